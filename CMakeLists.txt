@@ -1,0 +1,28 @@
+cmake_minimum_required(VERSION 3.22)
+project(mocapnav VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(MOCAPNAV_WERROR "Treat compiler warnings as errors" OFF)
+option(MOCAPNAV_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(MOCAPNAV_BUILD_BENCH "Build the benchmarks in bench/" ON)
+
+# Where the shared data is looked for when neither --mocap nor MOCAPNAV_MOCAP says.
+set(MOCAPNAV_DEFAULT_DATA_DIR "${CMAKE_SOURCE_DIR}/data" CACHE PATH "Default mocap data folder")
+
+include(cmake/Warnings.cmake)
+include(cmake/Dependencies.cmake)
+
+
+enable_testing()
+add_subdirectory(src)
+add_subdirectory(tests)
+if(MOCAPNAV_BUILD_BENCH)
+    add_subdirectory(bench)
+endif()

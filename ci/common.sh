@@ -1,0 +1,35 @@
+# Shared by ci/demo and ci/test: install what is missing, link the shared data, build.
+# Sourced, not run.
+
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$ROOT"
+
+# Links data/cmu and data/extra to the shared clips when they sit beside the project
+# (../shared/mocap), as in this repository's CI. Elsewhere, pass --mocap DIR or set
+# MOCAPNAV_MOCAP (see README.md).
+link_shared_data() {
+    mkdir -p data
+    local name
+    for name in cmu extra; do
+        if [[ -d ../shared/mocap/$name && ! -e data/$name ]]; then
+            ln -sfn "../../shared/mocap/$name" "data/$name"
+        fi
+    done
+    if [[ ! -e data/cmu/MANIFEST.tsv && -z "${MOCAPNAV_MOCAP:-}" ]]; then
+        echo "warning: no motion-capture data at data/cmu and MOCAPNAV_MOCAP is unset (see README.md)" >&2
+    fi
+}
+
+# build PRESET: configure once, then build.
+build() {
+    local preset="$1"
+    if [[ ! -f "build/$preset/build.ninja" ]]; then
+        cmake --preset "$preset" >"build-$preset-configure.log" 2>&1 || { cat "build-$preset-configure.log"; return 1; }
+        rm -f "build-$preset-configure.log"
+    fi
+    cmake --build --preset "$preset" -j "$(nproc)"
+}
+
+# Seconds since the script started, for the timing lines.
+elapsed() { echo "$(( $(date +%s) - CI_START ))s"; }
+CI_START=$(date +%s)

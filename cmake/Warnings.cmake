@@ -1,0 +1,25 @@
+# Warning and sanitizer flags for mocapnav's own targets (third-party headers are SYSTEM).
+add_library(mocapnav_options INTERFACE)
+target_compile_options(mocapnav_options INTERFACE
+    -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Woverloaded-virtual
+    -Wcast-align -Wdouble-promotion -Wformat=2 -Wimplicit-fallthrough)
+if(MOCAPNAV_WERROR)
+    target_compile_options(mocapnav_options INTERFACE -Werror)
+endif()
+if(MOCAPNAV_SANITIZE)
+    target_compile_options(mocapnav_options INTERFACE
+        -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+    target_link_options(mocapnav_options INTERFACE -fsanitize=address,undefined)
+endif()
+target_compile_definitions(mocapnav_options INTERFACE
+    MOCAPNAV_DEFAULT_DATA_DIR="${MOCAPNAV_DEFAULT_DATA_DIR}"
+    MOCAPNAV_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# mocapnav_module(NAME SOURCES... [DEPS ...]): one static library per pipeline stage.
+function(mocapnav_module name)
+    cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;PRIVATE_DEPS" ${ARGN})
+    add_library(mocapnav_${name} STATIC ${ARG_SOURCES})
+    target_include_directories(mocapnav_${name} PUBLIC ${CMAKE_SOURCE_DIR}/src)
+    target_link_libraries(mocapnav_${name} PUBLIC ${ARG_DEPS} PRIVATE mocapnav_options ${ARG_PRIVATE_DEPS})
+    add_library(mocapnav::${name} ALIAS mocapnav_${name})
+endfunction()
