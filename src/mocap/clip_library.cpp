@@ -1,0 +1,162 @@
+#include "mocap/clip_library.h"
+
+#include <cmath>
+#include <cstdlib>
+
+#include <fmt/format.h>
+#include <tbb/parallel_for.h>
+
+#include "core/error.h"
+#include "core/log.h"
+
+namespace mocapnav::mocap {
+namespace fs = std::filesystem;
+
+namespace {
+
+bool HasManifest(const fs::path& dir) { return fs::exists(dir / "MANIFEST.tsv"); }
+
+std::string Env(const char* name) {
+    const char* v = std::getenv(name);
+    return v ? std::string(v) : std::string();
+}
+
+// Root height in file units of the first motion frames decides the unit: CMU units put the
+// hips near 17, centimetres near 90, inches near 35.
+double GuessUnit(const BvhDocument& doc) {
+    const Skeleton s = Skeleton::FromRaw(doc.root);
+    int hips = -1;
+    for (int j = 0; j < s.num_joints() && hips < 0; ++j) {
+        if (s.channels(j).position[1] >= 0) hips = j;
+    }
+    if (hips < 0 || doc.num_frames == 0) return 0.056444;
+    const int row = std::min(doc.num_frames - 1, 1);
+    const double y = std::abs(
+        doc.motion[static_cast<size_t>(row * doc.num_channels + s.channels(hips).position[1])]);
+    if (y > 60) return 0.01;
+    if (y > 25) return 0.0254;
+    if (y > 5) return 0.056444;
+    return 1.0;
+}
+
+}  // namespace
+
+fs::path ResolveMocapDir(const std::string& option) {
+    std::vector<std::string> tried;
+    auto check = [&](const fs::path& dir, const std::string& how) -> bool {
+        if (HasManifest(dir)) return true;
+        tried.push_back(fmt::format("{} {} ({})", how, dir.string(),
+                                    fs::exists(dir) ? "has no MANIFEST.tsv" : "does not exist"));
+        return false;
+    };
+    if (!option.empty()) {
+        if (check(option, "--mocap")) return option;
+    } else if (const std::string env = Env("MOCAPNAV_MOCAP"); !env.empty()) {
+        if (check(env, "$MOCAPNAV_MOCAP")) return env;
+    } else {
+        const fs::path def = fs::path(MOCAPNAV_DEFAULT_DATA_DIR) / "cmu";
+        if (check(def, "default")) return def;
+    }
+    throw core::InputError(fmt::format(
+        "no motion-capture data: looked at {}.\n"
+        "  mocapnav needs the CMU clips listed in a MANIFEST.tsv (label, unit, frames to skip per "
+        "file).\n"
+        "  In this repository's checkout, ci/demo and ci/test link data/cmu to "
+        "../shared/mocap/cmu.\n"
+        "  Elsewhere: download the CMU Graphics Lab Motion Capture Database BVH conversions\n"
+        "  (http://mocap.cs.cmu.edu, BVH by cgspeed/B. Hahne), put them with a MANIFEST.tsv in a "
+        "folder,\n"
+        "  and pass --mocap DIR or set MOCAPNAV_MOCAP=DIR.",
+        fmt::join(tried, "; ")));
+}
+
+fs::path ResolveExtraDir(const std::string& option, const fs::path& cmu_dir) {
+    std::vector<fs::path> candidates;
+    if (!option.empty()) {
+        candidates.push_back(option);
+    } else {
+        if (const std::string env = Env("MOCAPNAV_EXTRA"); !env.empty()) candidates.push_back(env);
+        std::error_code ec;
+        const fs::path real = fs::weakly_canonical(cmu_dir, ec);
+        candidates.push_back((ec ? cmu_dir : real).parent_path() / "extra");
+        candidates.push_back(fs::path(MOCAPNAV_DEFAULT_DATA_DIR) / "extra");
+    }
+    for (const fs::path& c : candidates) {
+        if (HasManifest(c)) return c;
+    }
+    throw core::InputError(
+        fmt::format("the extra clips (--with-extra) were not found: looked at {}; pass --extra DIR",
+                    candidates.front().string()));
+}
+
+Clip LoadClip(const fs::path& bvh, const ManifestEntry& entry) {
+    BvhDocument doc = ReadBvhFile(bvh);
+    const double header_dt = doc.frame_time_s;
+    Clip clip = ClipFromDocument(std::move(doc), bvh.stem().string(), entry.unit_to_m);
+    if (entry.effective_fps > 0) {
+        const double true_dt = 1.0 / entry.effective_fps;
+        if (std::abs(true_dt - header_dt) > 0.01 * true_dt) {
+            core::Log().debug("{}: header Frame Time {} s overridden by the manifest's {} fps",
+                              bvh.string(), header_dt, entry.effective_fps);
+        }
+        clip.frame_time_s = true_dt;
+    }
+    for (int f : entry.skip_frames) {
+        if (f < 0 || f >= clip.num_frames()) {
+            throw core::InputError({bvh.string()},
+                                   fmt::format("manifest line {} skips frame {} of a {}-frame clip",
+                                               entry.line, f, clip.num_frames()));
+        }
+    }
+    if (!entry.skip_frames.empty()) clip = clip.WithoutFrames(entry.skip_frames);
+    if (clip.num_frames() < 2)
+        throw core::InputError({bvh.string()}, "clip has fewer than 2 frames of motion");
+    return clip;
+}
+
+Clip LoadClipAnywhere(const fs::path& bvh, double unit_to_m, ManifestEntry* used) {
+    ManifestEntry entry;
+    const fs::path manifest_path = bvh.parent_path() / "MANIFEST.tsv";
+    bool found = false;
+    if (unit_to_m <= 0 && fs::exists(manifest_path)) {
+        const Manifest m = ReadManifest(manifest_path);
+        if (const ManifestEntry* e = m.Find(bvh.filename().string())) {
+            entry = *e;
+            found = true;
+        }
+    }
+    if (!found) {
+        const BvhDocument doc = ReadBvhFile(bvh);
+        entry.file = bvh.filename().string();
+        entry.id = bvh.stem().string();
+        entry.label = "unknown";
+        entry.unit_to_m = unit_to_m > 0 ? unit_to_m : GuessUnit(doc);
+        if (unit_to_m <= 0) {
+            core::Log().warn(
+                "{}: no manifest row; guessed unit {} m from the root height (use --unit-to-m)",
+                bvh.string(), entry.unit_to_m);
+        }
+    }
+    if (used) *used = entry;
+    return LoadClip(bvh, entry);
+}
+
+std::vector<LibraryClip> LoadCollection(const fs::path& dir, const std::string& collection,
+                                        const std::vector<std::string>& labels) {
+    const Manifest manifest = ReadManifest(dir / "MANIFEST.tsv");
+    std::vector<const ManifestEntry*> rows;
+    for (const ManifestEntry& e : manifest.entries) {
+        if (labels.empty() || std::find(labels.begin(), labels.end(), e.label) != labels.end())
+            rows.push_back(&e);
+    }
+    std::vector<LibraryClip> out(rows.size());
+    tbb::parallel_for(size_t{0}, rows.size(), [&](size_t i) {
+        out[i].collection = collection;
+        out[i].entry = *rows[i];
+        out[i].path = dir / rows[i]->file;
+        out[i].clip = LoadClip(out[i].path, *rows[i]);
+    });
+    return out;
+}
+
+}  // namespace mocapnav::mocap
