@@ -1,0 +1,1 @@
+mocapnav_test(motiondb height_vector_test.cpp)
