@@ -1,0 +1,10 @@
+#pragma once
+// The mocapnav CLI: each file adds one group of subcommands.
+
+#include <CLI/CLI.hpp>
+
+namespace mocapnav::app {
+
+void AddClipCommands(CLI::App& app);
+
+}  // namespace mocapnav::app

@@ -1,0 +1,28 @@
+#pragma once
+// Options shared by every command that reads the motion-capture data.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "mocap/clip_library.h"
+
+namespace mocapnav::app {
+
+struct DataOptions {
+    std::string mocap;        // --mocap DIR (the CMU folder)
+    bool with_extra = false;  // --with-extra: add the non-CMU clips (non-commercial licences)
+    std::string extra;        // --extra DIR
+
+    void AddTo(CLI::App& cmd);
+    // The folders to read, CMU first; throws InputError saying where to get the data.
+    std::vector<std::pair<std::string, std::filesystem::path>> Folders() const;
+    // One line for reports: which data was used, and its licence terms.
+    std::string Describe() const;
+    // Loads every clip of the chosen folders whose label is in `labels` (all when empty).
+    std::vector<mocap::LibraryClip> Load(const std::vector<std::string>& labels = {}) const;
+};
+
+}  // namespace mocapnav::app

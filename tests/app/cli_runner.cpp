@@ -1,0 +1,36 @@
+#include "app/cli_runner.h"
+
+#include <cstdio>
+#include <fstream>
+
+#include <sys/wait.h>
+
+namespace mocapnav::testing {
+
+CliResult RunCli(const std::vector<std::string>& args, const std::filesystem::path& cwd) {
+    std::string cmd;
+    if (!cwd.empty()) cmd = "cd '" + cwd.string() + "' && ";
+    cmd += "'" + std::string(MOCAPNAV_CLI) + "'";
+    for (const std::string& a : args) cmd += " '" + a + "'";
+    cmd += " 2>&1";
+    CliResult r;
+    FILE* pipe = ::popen(cmd.c_str(), "r");
+    if (!pipe) return r;
+    char buf[4096];
+    size_t n = 0;
+    while ((n = std::fread(buf, 1, sizeof(buf), pipe)) > 0) r.output.append(buf, n);
+    const int status = ::pclose(pipe);
+    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return r;
+}
+
+std::pair<int, int> PngSize(const std::filesystem::path& png) {
+    std::ifstream in(png, std::ios::binary);
+    unsigned char h[24] = {};
+    in.read(reinterpret_cast<char*>(h), 24);
+    if (!in || h[1] != 'P' || h[2] != 'N' || h[3] != 'G') return {0, 0};
+    auto be32 = [&](int o) { return (h[o] << 24) | (h[o + 1] << 16) | (h[o + 2] << 8) | h[o + 3]; };
+    return {be32(16), be32(20)};
+}
+
+}  // namespace mocapnav::testing

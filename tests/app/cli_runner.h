@@ -1,0 +1,20 @@
+#pragma once
+// Runs the mocapnav binary as a user would, for end-to-end tests of commands.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace mocapnav::testing {
+
+struct CliResult {
+    int exit_code = -1;
+    std::string output;  // stdout + stderr
+};
+
+// Runs `mocapnav args...` in `cwd` (the test's scratch folder by default).
+CliResult RunCli(const std::vector<std::string>& args, const std::filesystem::path& cwd = {});
+// Width and height of a PNG file read from its IHDR chunk (0, 0 when not a PNG).
+std::pair<int, int> PngSize(const std::filesystem::path& png);
+
+}  // namespace mocapnav::testing
