@@ -1,0 +1,8 @@
+# Benchmarks (Google Benchmark): speed is measured here, never in unit tests.
+function(mocapnav_bench name)
+    add_executable(${name} ${ARGN})
+    target_link_libraries(${name} PRIVATE benchmark::benchmark mocapnav_options)
+endfunction()
+
+mocapnav_bench(bvh_parse_bench bvh_parse_bench.cpp)
+target_link_libraries(bvh_parse_bench PRIVATE mocapnav::mocap)
