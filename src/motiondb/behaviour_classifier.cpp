@@ -1,0 +1,78 @@
+#include "motiondb/behaviour_classifier.h"
+
+#include <algorithm>
+#include <map>
+#include <numeric>
+
+#include <fmt/format.h>
+
+#include "core/error.h"
+
+namespace mocapnav::motiondb {
+
+std::string Classification::ToString() const {
+    return fmt::format("Classification({}, nearest {} at {:.3f}, confidence {:.2f})", label,
+                       nearest_label, distance, confidence);
+}
+
+Classification KnnVote(const Eigen::MatrixXd& points, const std::vector<std::string>& labels,
+                       const Eigen::VectorXd& query, int k, double reject_distance) {
+    MOCAPNAV_CHECK(points.rows() > 0 && points.cols() == query.size(),
+                   "query dimension differs from the database");
+    const auto n = static_cast<int>(points.rows());
+    const int kk = std::clamp(k, 1, n);
+    thread_local std::vector<double> dist;
+    thread_local std::vector<int> order;
+    dist.resize(static_cast<size_t>(n));
+    order.resize(static_cast<size_t>(n));
+    for (int i = 0; i < n; ++i)
+        dist[static_cast<size_t>(i)] = (points.row(i).transpose() - query).squaredNorm();
+    std::iota(order.begin(), order.end(), 0);
+    std::partial_sort(order.begin(), order.begin() + kk, order.end(), [&](int a, int b) {
+        return dist[static_cast<size_t>(a)] < dist[static_cast<size_t>(b)] ||
+               (dist[static_cast<size_t>(a)] == dist[static_cast<size_t>(b)] && a < b);
+    });
+    Classification c;
+    c.coordinates = query;
+    c.neighbours.assign(order.begin(), order.begin() + kk);
+    c.distance = std::sqrt(dist[static_cast<size_t>(order[0])]);
+    c.nearest_label = labels[static_cast<size_t>(order[0])];
+    // Inverse-distance weights; ties go to the label of the nearest neighbour.
+    std::vector<std::pair<std::string, double>> votes;
+    double total = 0;
+    for (int i : c.neighbours) {
+        const double w = 1.0 / (std::sqrt(dist[static_cast<size_t>(i)]) + 1e-9);
+        total += w;
+        const std::string& l = labels[static_cast<size_t>(i)];
+        auto it =
+            std::find_if(votes.begin(), votes.end(), [&](const auto& v) { return v.first == l; });
+        if (it == votes.end()) {
+            votes.emplace_back(l, w);
+        } else {
+            it->second += w;
+        }
+    }
+    const auto best =
+        std::max_element(votes.begin(), votes.end(),
+                         [](const auto& a, const auto& b) { return a.second < b.second; });
+    c.label = best->first;
+    c.confidence = best->second / total;
+    if (reject_distance > 0 && c.distance > reject_distance) c.label = "unknown";
+    return c;
+}
+
+Classification BehaviourClassifier::Classify(const Eigen::VectorXd& height_vector) const {
+    if (height_vector.size() != db_.pca().dimension()) {
+        throw core::InputError(
+            fmt::format("height vector has {} values, the database expects {} (5 x m = {})",
+                        height_vector.size(), db_.pca().dimension(), db_.config().vector.m));
+    }
+    return KnnVote(db_.coordinates(), db_.example_labels(), db_.pca().Project(height_vector),
+                   db_.config().neighbours, db_.reject_distance());
+}
+
+Classification BehaviourClassifier::ClassifyHeights(const Eigen::MatrixXd& heights) const {
+    return Classify(MakeHeightVector(heights, db_.config().vector).values);
+}
+
+}  // namespace mocapnav::motiondb

@@ -1,0 +1,45 @@
+#pragma once
+// Classification of height vectors (paper Sec. 5.3, 6.2): k nearest neighbours among the
+// database's examples in the space of its principal components.
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "motiondb/motion_database.h"
+
+namespace mocapnav::motiondb {
+
+struct Classification {
+    std::string label;            // the winning label, or "unknown" when rejected
+    std::string nearest_label;    // the label of the nearest example, even when rejected
+    double distance = 0;          // to the nearest example
+    double confidence = 0;        // the winner's share of the inverse-distance-weighted vote
+    std::vector<int> neighbours;  // example indices, nearest first
+    Eigen::VectorXd coordinates;  // of the query
+    std::string ToString() const;
+};
+
+// The vote among the k nearest rows of `points` to `query` (any dimension, so the same vote
+// serves the PCA coordinates and the raw-vector baseline). A nearest distance above
+// `reject_distance` (when > 0) gives "unknown".
+Classification KnnVote(const Eigen::MatrixXd& points, const std::vector<std::string>& labels,
+                       const Eigen::VectorXd& query, int k, double reject_distance);
+
+class BehaviourClassifier {
+  public:
+    // The database must outlive the classifier.
+    explicit BehaviourClassifier(const MotionDatabase& db) : db_(db) {}
+
+    // Classifies a height vector of 5m values (the database's m).
+    Classification Classify(const Eigen::VectorXd& height_vector) const;
+    // Makes the height vector of a 5 x F height series with the database's parameters, then
+    // classifies it.
+    Classification ClassifyHeights(const Eigen::MatrixXd& heights) const;
+
+  private:
+    const MotionDatabase& db_;
+};
+
+}  // namespace mocapnav::motiondb

@@ -1,0 +1,105 @@
+#include "motiondb/database_config.h"
+
+#include <algorithm>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "core/strict_yaml.h"
+
+namespace mocapnav::motiondb {
+
+std::vector<std::string> DatabaseConfig::PaperClips() {
+    // 6 walks (slow to fast), 3 runs, 6 jumps (in place and forward), 1 bend: 16 clips as in
+    // the paper's Sec. 7. 02_06 is the only bend in the CMU selection (see the data README).
+    return {"02_01", "07_01", "07_04", "08_04", "12_01", "08_06", "02_03", "09_01",
+            "09_11", "01_01", "02_04", "13_11", "13_13", "16_01", "16_02", "02_06"};
+}
+
+bool DatabaseConfig::Selects(const std::string& collection, const std::string& clip,
+                             const std::string& label) const {
+    if (std::find(labels.begin(), labels.end(), label) == labels.end()) return false;
+    if (collection != "cmu" && all_extra_clips) return true;
+    return clips.empty() || std::find(clips.begin(), clips.end(), clip) != clips.end();
+}
+
+DatabaseConfig DatabaseConfig::FromYaml(const std::filesystem::path& path) {
+    DatabaseConfig c;
+    const core::YamlValue root = core::YamlValue::LoadFile(path);
+    root.ExpectKeys({"labels", "clips", "all_extra_clips", "m", "centre", "components",
+                     "variance_share", "neighbours", "reject_factor", "cutting"});
+    root.Read("labels", c.labels);
+    root.Read("clips", c.clips);
+    root.Read("all_extra_clips", c.all_extra_clips);
+    root.Read("m", c.vector.m);
+    if (c.vector.m < 2) root["m"].Fail("must be at least 2");
+    if (auto centre = root.Find("centre")) {
+        if (!ParseCentreRule(centre->AsString(), c.vector.centre)) {
+            centre->Fail("expected none, highest-peak or largest-excursion");
+        }
+    }
+    root.Read("components", c.components);
+    root.Read("variance_share", c.variance_share);
+    if (c.variance_share < 0 || c.variance_share > 1)
+        root["variance_share"].Fail("must be between 0 and 1");
+    root.Read("neighbours", c.neighbours);
+    if (c.neighbours < 1) root["neighbours"].Fail("must be at least 1");
+    root.Read("reject_factor", c.reject_factor);
+    if (auto cut = root.Find("cutting")) {
+        cut->ExpectKeys({"window_s", "locomotion_step_s", "max_locomotion_windows",
+                         "jump_feet_rise_m", "bend_head_drop_m", "bend_feet_max_m",
+                         "min_event_gap_s"});
+        cut->Read("window_s", c.cutting.window_s);
+        cut->Read("locomotion_step_s", c.cutting.locomotion_step_s);
+        cut->Read("max_locomotion_windows", c.cutting.max_locomotion_windows);
+        cut->Read("jump_feet_rise_m", c.cutting.jump_feet_rise_m);
+        cut->Read("bend_head_drop_m", c.cutting.bend_head_drop_m);
+        cut->Read("bend_feet_max_m", c.cutting.bend_feet_max_m);
+        cut->Read("min_event_gap_s", c.cutting.min_event_gap_s);
+    }
+    return c;
+}
+
+nlohmann::json DatabaseConfig::ToJson() const {
+    return {{"labels", labels},
+            {"clips", clips},
+            {"all_extra_clips", all_extra_clips},
+            {"m", vector.m},
+            {"centre", std::string(CentreRuleName(vector.centre))},
+            {"components", components},
+            {"variance_share", variance_share},
+            {"neighbours", neighbours},
+            {"reject_factor", reject_factor},
+            {"cutting",
+             {{"window_s", cutting.window_s},
+              {"locomotion_step_s", cutting.locomotion_step_s},
+              {"max_locomotion_windows", cutting.max_locomotion_windows},
+              {"jump_feet_rise_m", cutting.jump_feet_rise_m},
+              {"bend_head_drop_m", cutting.bend_head_drop_m},
+              {"bend_feet_max_m", cutting.bend_feet_max_m},
+              {"min_event_gap_s", cutting.min_event_gap_s}}}};
+}
+
+DatabaseConfig DatabaseConfig::FromJson(const nlohmann::json& j) {
+    DatabaseConfig c;
+    c.labels = j.at("labels").get<std::vector<std::string>>();
+    c.clips = j.at("clips").get<std::vector<std::string>>();
+    c.all_extra_clips = j.at("all_extra_clips").get<bool>();
+    c.vector.m = j.at("m").get<int>();
+    ParseCentreRule(j.at("centre").get<std::string>(), c.vector.centre);
+    c.components = j.at("components").get<int>();
+    c.variance_share = j.at("variance_share").get<double>();
+    c.neighbours = j.at("neighbours").get<int>();
+    c.reject_factor = j.at("reject_factor").get<double>();
+    const auto& cut = j.at("cutting");
+    c.cutting.window_s = cut.at("window_s").get<double>();
+    c.cutting.locomotion_step_s = cut.at("locomotion_step_s").get<double>();
+    c.cutting.max_locomotion_windows = cut.at("max_locomotion_windows").get<int>();
+    c.cutting.jump_feet_rise_m = cut.at("jump_feet_rise_m").get<double>();
+    c.cutting.bend_head_drop_m = cut.at("bend_head_drop_m").get<double>();
+    c.cutting.bend_feet_max_m = cut.at("bend_feet_max_m").get<double>();
+    c.cutting.min_event_gap_s = cut.at("min_event_gap_s").get<double>();
+    return c;
+}
+
+}  // namespace mocapnav::motiondb

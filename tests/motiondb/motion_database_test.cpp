@@ -1,0 +1,194 @@
+#include "motiondb/motion_database.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "mocap/clip_library.h"
+#include "motiondb/behaviour_classifier.h"
+#include "motiondb/evaluation.h"
+#include "support/test_data.h"
+
+namespace mocapnav::motiondb {
+namespace {
+
+// ---- cutting rule on constructed series ----------------------------------------------
+
+Eigen::MatrixXd Standing(int frames) {
+    Eigen::MatrixXd h(kNumPoints, frames);
+    const double base[kNumPoints] = {0.08, 0.5, 1.0, 1.3, 1.5};
+    for (int p = 0; p < kNumPoints; ++p) h.row(p).setConstant(base[p]);
+    return h;
+}
+
+TEST(CutClip, OneWindowPerJumpCentredOnItsFlight) {
+    Eigen::MatrixXd h = Standing(1200);  // 10 s at 120 Hz
+    for (int peak : {300, 800}) {
+        for (int f = peak - 20; f <= peak + 20; ++f) h.col(f).array() += 0.4;
+    }
+    const auto w = CutClip(h, 120, "jump", CuttingRule{});
+    ASSERT_EQ(w.size(), 2u);
+    for (size_t i = 0; i < 2; ++i) {
+        EXPECT_NEAR(w[i].peak, i == 0 ? 300 : 800, 20);
+        EXPECT_EQ(w[i].last - w[i].first + 1, 240);  // 2 s
+        EXPECT_LE(w[i].first, w[i].peak);
+        EXPECT_GE(w[i].last, w[i].peak);
+    }
+}
+
+TEST(CutClip, BendNeedsTheFeetDownAndWalksGetOverlappingWindows) {
+    Eigen::MatrixXd h = Standing(600);
+    for (int f = 250; f < 330; ++f) {
+        h(4, f) -= 0.6;  // head down ...
+        h(3, f) -= 0.4;
+    }
+    EXPECT_EQ(CutClip(h, 120, "bend", CuttingRule{}).size(), 1u);
+    for (int f = 250; f < 330; ++f) h(0, f) += 0.5;  // ... but with the feet up it is no bend
+    const auto fallback = CutClip(h, 120, "bend", CuttingRule{});
+    ASSERT_EQ(fallback.size(), 1u);  // falls back to the largest excursion
+    const auto walks = CutClip(Standing(600), 120, "walk", CuttingRule{});
+    ASSERT_EQ(walks.size(), 3u);
+    EXPECT_EQ(walks[1].first - walks[0].first, 60);  // 0.5 s apart
+    EXPECT_TRUE(CutClip(Standing(600), 120, "other", CuttingRule{}).empty());
+}
+
+// ---- the database on the shared clips ------------------------------------------------
+
+class SharedDatabase : public ::testing::Test {
+  protected:
+    static void SetUpTestSuite() {
+        if (testing::SharedCmuDir().empty()) return;
+        config_ = new DatabaseConfig;
+        const auto clips = mocap::LoadCollection(testing::SharedCmuDir(), "cmu", config_->labels);
+        examples_ = new std::vector<MotionExample>(
+            MakeExamples(PrepareSourceClips(clips, *config_), *config_));
+        db_ = new MotionDatabase(MotionDatabase::Build(*examples_, *config_, "CMU (tests)"));
+    }
+    static void TearDownTestSuite() {
+        delete db_;
+        delete examples_;
+        delete config_;
+    }
+    static DatabaseConfig* config_;
+    static std::vector<MotionExample>* examples_;
+    static MotionDatabase* db_;
+};
+DatabaseConfig* SharedDatabase::config_ = nullptr;
+std::vector<MotionExample>* SharedDatabase::examples_ = nullptr;
+MotionDatabase* SharedDatabase::db_ = nullptr;
+
+TEST_F(SharedDatabase, HasEveryLabelAndThreeComponentsHoldNinetyPercent) {
+    MOCAPNAV_NEED_SHARED_DATA();
+    for (const char* l : {"walk", "run", "jump", "bend"}) {
+        EXPECT_GT(std::count(db_->example_labels().begin(), db_->example_labels().end(), l), 0)
+            << l;
+    }
+    EXPECT_EQ(db_->pca().components(), 3);
+    EXPECT_GE(db_->pca().ExplainedShare(3), 0.9);  // the paper's claim for k = 3
+}
+
+TEST_F(SharedDatabase, ExamplesClassifyAsTheirOwnLabelWhenInTheDatabase) {
+    MOCAPNAV_NEED_SHARED_DATA();
+    const BehaviourClassifier classifier(*db_);
+    int correct = 0;
+    for (const MotionExample& e : db_->examples()) {
+        const Classification c = classifier.Classify(e.height_vector);
+        EXPECT_NEAR(c.distance, 0.0, 1e-9);  // it finds itself
+        correct += c.label == e.label ? 1 : 0;
+    }
+    EXPECT_GE(correct, static_cast<int>(db_->examples().size()) - 1);
+}
+
+TEST_F(SharedDatabase, LeaveOneClipOutAccuracyIsAboveTheMeasuredFloor) {
+    MOCAPNAV_NEED_SHARED_DATA();
+    const EvalResult r = Evaluate(*examples_, *config_, EvalMethod::kKernelPca, HoldOut::kClip);
+    std::printf("%s", r.ToString().c_str());
+    // Measured 84.2% (32 of 38) with the defaults; every miss is one of the 6 examples of the
+    // single CMU bend clip, which has nothing left to learn from when it is held out.
+    EXPECT_GE(r.accuracy(), 0.80);
+    EXPECT_GE(static_cast<double>(r.correct) / (r.total - r.unlearnable), 0.95);
+    const EvalResult raw = Evaluate(*examples_, *config_, EvalMethod::kRawVectors, HoldOut::kClip);
+    EXPECT_GE(raw.accuracy(), 0.7);
+}
+
+TEST_F(SharedDatabase, SaveLoadGivesIdenticalClassification) {
+    MOCAPNAV_NEED_SHARED_DATA();
+    const auto dir = testing::ScratchDir("motiondb_io");
+    db_->Save(dir / "db.bin");
+    const MotionDatabase loaded = MotionDatabase::Load(dir / "db.bin");
+    EXPECT_EQ(loaded.examples().size(), db_->examples().size());
+    EXPECT_EQ(loaded.reject_distance(), db_->reject_distance());
+    const BehaviourClassifier a(*db_), b(loaded);
+    for (const MotionExample& e : db_->examples()) {
+        const Eigen::VectorXd q =
+            e.height_vector + Eigen::VectorXd::Constant(e.height_vector.size(), 0.05);
+        const Classification ca = a.Classify(q), cb = b.Classify(q);
+        EXPECT_EQ(ca.label, cb.label);
+        EXPECT_EQ(ca.neighbours, cb.neighbours);
+        EXPECT_EQ(ca.distance, cb.distance);  // bit-identical
+    }
+}
+
+TEST_F(SharedDatabase, BadDatabaseFilesAreRejectedClearly) {
+    MOCAPNAV_NEED_SHARED_DATA();
+    const auto dir = testing::ScratchDir("motiondb_bad");
+    db_->Save(dir / "db.bin");
+    const std::string good = core::ReadFile(dir / "db.bin");
+    auto expect_error = [&](const std::string& bytes, const std::string& phrase) {
+        core::WriteFileAtomic(dir / "bad.bin", bytes);
+        try {
+            MotionDatabase::Load(dir / "bad.bin");
+            ADD_FAILURE() << "accepted: " << phrase;
+        } catch (const core::InputError& e) {
+            EXPECT_NE(std::string(e.what()).find(phrase), std::string::npos) << e.what();
+            EXPECT_NE(std::string(e.what()).find("bad.bin"), std::string::npos) << e.what();
+        }
+    };
+    expect_error(good.substr(0, good.size() / 2), "truncated");
+    std::string other_version = good;
+    other_version[8] = 7;
+    expect_error(other_version, "version 7");
+    std::string flipped = good;
+    flipped[good.size() - 100] ^= 0x40;
+    expect_error(flipped, "checksum");
+    expect_error("GIF89a not a database at all", "not a mocapnav motion database");
+}
+
+TEST(DatabaseConfig, UnknownKeyNamesFileLineAndPath) {
+    const auto dir = testing::ScratchDir("motiondb_config");
+    std::ofstream(dir / "c.yaml") << "components: 3\ncutting:\n  window_s: 2\n  windw_s: 3\n";
+    try {
+        DatabaseConfig::FromYaml(dir / "c.yaml");
+        FAIL();
+    } catch (const core::InputError& e) {
+        EXPECT_EQ(e.where().line, 4) << e.what();
+        EXPECT_NE(std::string(e.what()).find("cutting.windw_s: unknown key"), std::string::npos)
+            << e.what();
+    }
+}
+
+TEST(BehaviourClassifier, RejectsAQueryFarFromEveryExample) {
+    std::vector<MotionExample> ex(4);
+    const char* labels[] = {"walk", "walk", "jump", "jump"};
+    for (size_t i = 0; i < ex.size(); ++i) {
+        ex[i].label = labels[i];
+        ex[i].clip = "c" + std::to_string(i);
+        ex[i].height_vector = Eigen::VectorXd::Constant(10, i < 2 ? 1.0 : 2.0) +
+                              Eigen::VectorXd::LinSpaced(10, 0, 0.01 * i);
+    }
+    DatabaseConfig config;
+    config.vector.m = 2;
+    config.neighbours = 1;
+    const MotionDatabase db = MotionDatabase::Build(ex, config, "synthetic");
+    const BehaviourClassifier c(db);
+    EXPECT_EQ(c.Classify(Eigen::VectorXd::Constant(10, 1.0)).label, "walk");
+    EXPECT_EQ(c.Classify(Eigen::VectorXd::Constant(10, 2.02)).label, "jump");
+    const Classification far = c.Classify(Eigen::VectorXd::Constant(10, 40.0));
+    EXPECT_EQ(far.label, "unknown");
+    EXPECT_EQ(far.nearest_label, "jump");
+}
+
+}  // namespace
+}  // namespace mocapnav::motiondb
