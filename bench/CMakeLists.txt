@@ -6,3 +6,6 @@ endfunction()
 
 mocapnav_bench(bvh_parse_bench bvh_parse_bench.cpp)
 target_link_libraries(bvh_parse_bench PRIVATE mocapnav::mocap)
+
+mocapnav_bench(motiondb_bench motiondb_bench.cpp)
+target_link_libraries(motiondb_bench PRIVATE mocapnav::motiondb TBB::tbb)

@@ -1,3 +1,3 @@
-add_executable(mocapnav main.cpp data_options.cpp clip_commands.cpp)
+add_executable(mocapnav main.cpp data_options.cpp pipeline.cpp clip_commands.cpp db_commands.cpp db_figures.cpp)
 target_link_libraries(mocapnav PRIVATE mocapnav::core mocapnav::mocap mocapnav::motiondb mocapnav::report
                       CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt mocapnav_options)

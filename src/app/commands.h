@@ -6,5 +6,6 @@
 namespace mocapnav::app {
 
 void AddClipCommands(CLI::App& app);
+void AddDbCommands(CLI::App& app);
 
 }  // namespace mocapnav::app

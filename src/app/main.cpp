@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
     app.add_option("--log-level", log_level, "trace, debug, info, warn, error or off");
     app.parse_complete_callback([&] { core::SetLogLevel(log_level); });
     app::AddClipCommands(app);
+    app::AddDbCommands(app);
     core::InstallInterruptHandler();
     try {
         app.parse(argc, argv);

@@ -1,0 +1,34 @@
+#include "app/pipeline.h"
+
+namespace mocapnav::app {
+
+motiondb::DatabaseConfig LoadDatabaseConfig(const std::string& yaml) {
+    return yaml.empty() ? motiondb::DatabaseConfig{} : motiondb::DatabaseConfig::FromYaml(yaml);
+}
+
+std::vector<motiondb::MotionExample> BuildExamples(const DataOptions& data,
+                                                   const motiondb::DatabaseConfig& config,
+                                                   core::StageTimes* times) {
+    std::vector<mocap::LibraryClip> clips;
+    {
+        core::ScopedStageTimer t(times, core::Stage::kParse);
+        clips = data.Load(config.labels);
+    }
+    std::vector<motiondb::SourceClip> sources;
+    {
+        core::ScopedStageTimer t(times, core::Stage::kForwardKinematics);
+        sources = motiondb::PrepareSourceClips(clips, config);
+    }
+    core::ScopedStageTimer t(times, core::Stage::kHeightVectors);
+    return motiondb::MakeExamples(sources, config);
+}
+
+motiondb::MotionDatabase BuildDatabase(const DataOptions& data,
+                                       const motiondb::DatabaseConfig& config,
+                                       core::StageTimes* times) {
+    std::vector<motiondb::MotionExample> examples = BuildExamples(data, config, times);
+    core::ScopedStageTimer t(times, core::Stage::kPca);
+    return motiondb::MotionDatabase::Build(std::move(examples), config, data.Describe());
+}
+
+}  // namespace mocapnav::app
