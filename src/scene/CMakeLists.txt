@@ -1,0 +1,4 @@
+mocapnav_module(scene
+    SOURCES scene.cpp scene_file.cpp mesh_loader.cpp
+    DEPS mocapnav::core Eigen3::Eigen
+    PRIVATE_DEPS ${VTK_LIBRARIES} fmt::fmt)

@@ -1,0 +1,84 @@
+#pragma once
+// A scene file parsed into a plain description (pbrt-style): floor, start, goal, obstacles,
+// seed and per-stage settings. Every entity knows its file:line. No planner or renderer
+// objects are built here; each of them builds its own from this description.
+
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/error.h"
+
+namespace mocapnav::scene {
+
+// A position and heading on the floor (heading 0 = +X, counter-clockwise, radians).
+struct FloorPose {
+    double x = 0, y = 0, heading_rad = 0;
+};
+
+// Triangles in scene coordinates (metres, Z up).
+struct TriangleMesh {
+    std::vector<Eigen::Vector3d> vertices;
+    std::vector<std::array<int, 3>> triangles;
+    Eigen::Vector3d Min() const;
+    Eigen::Vector3d Max() const;
+};
+
+// An obstacle: a box (exact collision tests) or a mesh from a file. Both carry triangles,
+// for rendering and exports.
+struct Obstacle {
+    enum class Kind { kBox, kMesh };
+    Kind kind = Kind::kBox;
+    // Box: centre, full size and yaw about Z. For meshes, the bounding box of the triangles.
+    Eigen::Vector3d center = Eigen::Vector3d::Zero();
+    Eigen::Vector3d size = Eigen::Vector3d::Ones();
+    double yaw_rad = 0;
+    std::filesystem::path file;  // meshes only
+    TriangleMesh mesh;
+    core::SourceLocation where;
+    std::string ToString() const;
+};
+
+// Planner settings a scene may override (see planner/planner.h for their meaning).
+struct PlannerSection {
+    std::optional<int> milestones, neighbours;
+    std::optional<double> walk_speed_mps, resolution_m;
+};
+
+// Render settings a scene may override (see render/).
+struct RenderSection {
+    std::optional<std::string> camera;
+    std::optional<std::array<int, 2>> size;
+    std::optional<int> spp;
+    std::optional<double> fps;
+};
+
+struct Scene {
+    std::string name;
+    std::string description;
+    std::filesystem::path file;
+    Eigen::Vector2d floor_min{-5, -3}, floor_max{5, 3};
+    FloorPose start, goal;
+    std::vector<Obstacle> obstacles;
+    std::uint64_t seed = 1;
+    PlannerSection planner;
+    RenderSection render;
+    // The behaviour sequence the paper reports for this scene, for comparison (optional).
+    std::vector<std::string> expected_behaviours;
+    std::string ToString() const;
+};
+
+// Reads a scene file. Unknown keys, wrong types and impossible values are InputErrors naming
+// the file, line and dotted key path ("obstacles[1].box.size"); mesh files are read relative
+// to the scene file's folder.
+Scene LoadScene(const std::filesystem::path& path);
+
+// The 12 triangles of a box.
+TriangleMesh BoxMesh(const Eigen::Vector3d& center, const Eigen::Vector3d& size, double yaw_rad);
+
+}  // namespace mocapnav::scene

@@ -1,0 +1,131 @@
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "core/strict_yaml.h"
+#include "scene/mesh_loader.h"
+#include "scene/scene.h"
+
+namespace mocapnav::scene {
+namespace {
+
+constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
+
+FloorPose ReadPose(const core::YamlValue& v) {
+    v.ExpectKeys({"x", "y", "heading_deg"});
+    FloorPose p;
+    p.x = v["x"].AsDouble();
+    p.y = v["y"].AsDouble();
+    if (v.Has("heading_deg")) p.heading_rad = v["heading_deg"].AsDouble() * kDegToRad;
+    return p;
+}
+
+Eigen::Vector3d Vec3(const core::YamlValue& v) {
+    const auto d = v.AsDoubles(3);
+    return {d[0], d[1], d[2]};
+}
+
+Obstacle ReadBox(const core::YamlValue& v) {
+    v.ExpectKeys({"center", "size", "yaw_deg"});
+    Obstacle o;
+    o.kind = Obstacle::Kind::kBox;
+    o.center = Vec3(v["center"]);
+    o.size = Vec3(v["size"]);
+    if (o.size.minCoeff() <= 0) v["size"].Fail("every size must be positive");
+    if (v.Has("yaw_deg")) o.yaw_rad = v["yaw_deg"].AsDouble() * kDegToRad;
+    o.mesh = BoxMesh(o.center, o.size, o.yaw_rad);
+    return o;
+}
+
+Obstacle ReadMesh(const core::YamlValue& v, const std::filesystem::path& scene_dir) {
+    v.ExpectKeys({"file", "position", "yaw_deg", "scale"});
+    Obstacle o;
+    o.kind = Obstacle::Kind::kMesh;
+    o.file = scene_dir / v["file"].AsString();
+    const Eigen::Vector3d position =
+        v.Has("position") ? Vec3(v["position"]) : Eigen::Vector3d::Zero();
+    if (v.Has("yaw_deg")) o.yaw_rad = v["yaw_deg"].AsDouble() * kDegToRad;
+    double scale = 1.0;
+    if (v.Has("scale")) scale = v["scale"].AsDouble();
+    if (scale <= 0) v["scale"].Fail("must be positive");
+    if (!std::filesystem::exists(o.file))
+        v["file"].Fail(fmt::format("mesh file not found: {}", o.file.string()));
+    o.mesh = LoadMeshFile(o.file);
+    const double c = std::cos(o.yaw_rad), s = std::sin(o.yaw_rad);
+    for (Eigen::Vector3d& p : o.mesh.vertices) {
+        const Eigen::Vector3d q = scale * p;
+        p = Eigen::Vector3d(c * q.x() - s * q.y(), s * q.x() + c * q.y(), q.z()) + position;
+    }
+    o.center = 0.5 * (o.mesh.Min() + o.mesh.Max());
+    o.size = o.mesh.Max() - o.mesh.Min();
+    return o;
+}
+
+void ReadPlanner(const core::YamlValue& v, PlannerSection& p) {
+    v.ExpectKeys({"milestones", "neighbours", "walk_speed_mps", "resolution_m"});
+    if (v.Has("milestones")) p.milestones = v["milestones"].AsInt();
+    if (v.Has("neighbours")) p.neighbours = v["neighbours"].AsInt();
+    if (v.Has("walk_speed_mps")) p.walk_speed_mps = v["walk_speed_mps"].AsDouble();
+    if (v.Has("resolution_m")) p.resolution_m = v["resolution_m"].AsDouble();
+    if (p.milestones && *p.milestones < 2) v["milestones"].Fail("must be at least 2");
+    if (p.walk_speed_mps && *p.walk_speed_mps <= 0) v["walk_speed_mps"].Fail("must be positive");
+}
+
+void ReadRender(const core::YamlValue& v, RenderSection& r) {
+    v.ExpectKeys({"camera", "size", "spp", "fps"});
+    if (v.Has("camera")) r.camera = v["camera"].AsString();
+    if (v.Has("size")) {
+        const auto s = v["size"].AsDoubles(2);
+        if (s[0] < 16 || s[1] < 16 || s[0] > 8192 || s[1] > 8192)
+            v["size"].Fail("width and height must be 16..8192");
+        r.size = std::array<int, 2>{static_cast<int>(s[0]), static_cast<int>(s[1])};
+    }
+    if (v.Has("spp")) r.spp = v["spp"].AsInt();
+    if (v.Has("fps")) r.fps = v["fps"].AsDouble();
+}
+
+}  // namespace
+
+Scene LoadScene(const std::filesystem::path& path) {
+    const core::YamlValue root = core::YamlValue::LoadFile(path);
+    root.ExpectKeys({"name", "description", "floor", "start", "goal", "obstacles", "seed",
+                     "planner", "render", "expected"});
+    Scene s;
+    s.file = path;
+    s.name = root.Has("name") ? root["name"].AsString() : path.stem().string();
+    root.Read("description", s.description);
+    if (auto floor = root.Find("floor")) {
+        floor->ExpectKeys({"min", "max"});
+        const auto lo = (*floor)["min"].AsDoubles(2), hi = (*floor)["max"].AsDoubles(2);
+        s.floor_min = {lo[0], lo[1]};
+        s.floor_max = {hi[0], hi[1]};
+        if (hi[0] <= lo[0] || hi[1] <= lo[1]) floor->Fail("max must exceed min on both axes");
+    }
+    s.start = ReadPose(root["start"]);
+    s.goal = ReadPose(root["goal"]);
+    if (auto obstacles = root.Find("obstacles")) {
+        for (const core::YamlValue& item : obstacles->Items()) {
+            item.ExpectKeys({"box", "mesh"});
+            const std::vector<std::string> keys = item.Keys();
+            if (keys.size() != 1) item.Fail("an obstacle is either 'box' or 'mesh'");
+            Obstacle o = keys[0] == "box" ? ReadBox(item["box"])
+                                          : ReadMesh(item["mesh"], path.parent_path());
+            o.where = item.where();
+            s.obstacles.push_back(std::move(o));
+        }
+    }
+    if (auto seed = root.Find("seed")) {
+        const int v = seed->AsInt();
+        if (v < 0) seed->Fail("must not be negative");
+        s.seed = static_cast<std::uint64_t>(v);
+    }
+    if (auto p = root.Find("planner")) ReadPlanner(*p, s.planner);
+    if (auto r = root.Find("render")) ReadRender(*r, s.render);
+    if (auto e = root.Find("expected")) {
+        e->ExpectKeys({"behaviours"});
+        s.expected_behaviours = (*e)["behaviours"].AsStrings();
+    }
+    return s;
+}
+
+}  // namespace mocapnav::scene

@@ -1,0 +1,1 @@
+mocapnav_test(scene scene_file_test.cpp)

@@ -1,0 +1,128 @@
+#include "scene/scene.h"
+
+#include <gtest/gtest.h>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "scene/mesh_loader.h"
+#include "support/test_data.h"
+
+namespace mocapnav::scene {
+namespace {
+namespace fs = std::filesystem;
+
+const char* kGood = R"(name: tiny
+floor: {min: [-2, -1], max: [2, 1]}
+start: {x: -1.5, y: 0, heading_deg: 0}
+goal: {x: 1.5, y: 0, heading_deg: 90}
+seed: 7
+obstacles:
+  - box: {center: [0, 0, 0.15], size: [0.2, 2.0, 0.3], yaw_deg: 0}
+)";
+
+fs::path Write(const std::string& name, const std::string& text) {
+    const fs::path dir = testing::ScratchDir("scene_" + name);
+    core::WriteFileAtomic(dir / "scene.yaml", text);
+    return dir / "scene.yaml";
+}
+
+void ExpectError(const std::string& name, const std::string& text, int line,
+                 const std::string& phrase) {
+    try {
+        LoadScene(Write(name, text));
+        ADD_FAILURE() << name << ": accepted";
+    } catch (const core::InputError& e) {
+        EXPECT_EQ(e.where().line, line) << name << ": " << e.what();
+        EXPECT_NE(std::string(e.what()).find(phrase), std::string::npos)
+            << name << ": " << e.what();
+        EXPECT_NE(e.where().file.find("scene.yaml"), std::string::npos) << name;
+    }
+}
+
+// ---- validity ------------------------------------------------------------------------
+
+TEST(SceneFile, UnknownKeysNameTheirLineAndDottedPath) {
+    std::string t = kGood;
+    ExpectError("top", t + "colour: red\n", 8, "colour: unknown key");
+    t = kGood;
+    t.replace(t.find("yaw_deg"), 7, "yaw_dgr");
+    ExpectError("nested", t, 7, "obstacles[0].box.yaw_dgr: unknown key");
+    t = kGood;
+    t.replace(t.find("heading_deg: 90"), 15, "heading: 90");
+    ExpectError("pose", t, 4, "goal.heading: unknown key");
+}
+
+TEST(SceneFile, BadValuesAreErrorsWithTheirLocation) {
+    std::string t = kGood;
+    t.replace(t.find("[0.2, 2.0, 0.3]"), 15, "[0.2, -2.0, 0.3]");
+    ExpectError("negative_size", t, 7, "obstacles[0].box.size: every size must be positive");
+    t = kGood;
+    t.replace(t.find("[0.2, 2.0, 0.3]"), 15, "[0.2, 2.0]");
+    ExpectError("short_vector", t, 7, "expected 3 numbers, found 2");
+    t = kGood;
+    t.replace(t.find("x: -1.5"), 7, "x: left");
+    ExpectError("not_a_number", t, 3, "start.x: expected a number, found 'left'");
+    t = kGood;
+    t.replace(t.find("max: [2, 1]"), 11, "max: [-3, 1]");
+    ExpectError("floor", t, 2, "floor: max must exceed min");
+    ExpectError("missing_goal", "start: {x: 0, y: 0}\n", 1, "missing key 'goal'");
+    ExpectError("syntax", "start: {x: 0, y: 0\n", 2, "YAML syntax error");
+    ExpectError("mesh_missing", std::string(kGood) + "  - mesh: {file: nowhere.obj}\n", 8,
+                "mesh file not found");
+    ExpectError("neither", std::string(kGood) + "  - {}\n", 8, "either 'box' or 'mesh'");
+}
+
+TEST(SceneFile, MissingFileIsAnError) {
+    EXPECT_THROW(LoadScene("/nonexistent/scene.yaml"), core::InputError);
+}
+
+// ---- behaviour -----------------------------------------------------------------------
+
+TEST(SceneFile, ReadsAGoodScene) {
+    const Scene s = LoadScene(Write("good", kGood));
+    EXPECT_EQ(s.name, "tiny");
+    EXPECT_EQ(s.seed, 7u);
+    EXPECT_NEAR(s.goal.heading_rad, 3.14159265358979 / 2, 1e-12);
+    ASSERT_EQ(s.obstacles.size(), 1u);
+    EXPECT_EQ(s.obstacles[0].mesh.triangles.size(), 12u);
+    EXPECT_EQ(s.obstacles[0].where.line, 7);
+    EXPECT_NEAR(s.obstacles[0].mesh.Max().z(), 0.3, 1e-12);
+}
+
+TEST(SceneFile, ThePaperScenesLoad) {
+    for (const char* name :
+         {"walk-around", "walk-jump-walk", "walk-bend-walk", "composite", "table-mesh"}) {
+        const Scene s =
+            LoadScene(fs::path(MOCAPNAV_SOURCE_DIR) / "scenes" / (std::string(name) + ".yaml"));
+        EXPECT_EQ(s.name, name);
+        EXPECT_FALSE(s.obstacles.empty());
+        EXPECT_FALSE(s.expected_behaviours.empty());
+    }
+}
+
+TEST(MeshLoader, ReadsObjStlAndPlyThroughVtk) {
+    const fs::path dir = testing::ScratchDir("meshes");
+    core::WriteFileAtomic(dir / "t.stl",
+                          "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 "
+                          "0\nvertex 0 1 0\nendloop\n"
+                          "endfacet\nendsolid t\n");
+    core::WriteFileAtomic(dir / "t.ply",
+                          "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty "
+                          "float y\nproperty float z\n"
+                          "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 "
+                          "0\n1 0 0\n1 1 0\n0 1 0\n"
+                          "4 0 1 2 3\n");
+    EXPECT_EQ(LoadMeshFile(dir / "t.stl").triangles.size(), 1u);
+    EXPECT_EQ(LoadMeshFile(dir / "t.ply").triangles.size(), 2u);  // the quad is triangulated
+    const TriangleMesh table =
+        LoadMeshFile(fs::path(MOCAPNAV_SOURCE_DIR) / "scenes" / "meshes" / "table.obj");
+    EXPECT_EQ(table.triangles.size(), 60u);  // 5 boxes of 6 quads
+    EXPECT_NEAR(table.Max().z(), 1.2, 1e-4);
+    core::WriteFileAtomic(dir / "bad.dae", "<collada/>");
+    EXPECT_THROW(LoadMeshFile(dir / "bad.dae"), core::InputError);
+    core::WriteFileAtomic(dir / "empty.obj", "# nothing\n");
+    EXPECT_THROW(LoadMeshFile(dir / "empty.obj"), core::InputError);
+}
+
+}  // namespace
+}  // namespace mocapnav::scene
