@@ -2,5 +2,7 @@
 add_subdirectory(core)
 add_subdirectory(mocap)
 add_subdirectory(motiondb)
+add_subdirectory(scene)
+add_subdirectory(planner)
 add_subdirectory(report)
 add_subdirectory(app)

@@ -1,0 +1,190 @@
+#include "planner/collision_world.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace mocapnav::planner {
+namespace {
+
+// Separating-axis test of two oriented rectangles.
+bool RectanglesOverlap(const Footprint& f, const Eigen::Vector2d& c, const Eigen::Vector2d& ax,
+                       const Eigen::Vector2d& ay, double hx, double hy) {
+    const Eigen::Vector2d fy(-f.forward.y(), f.forward.x());
+    const Eigen::Vector2d d = c - f.center;
+    const Eigen::Vector2d axes[4] = {f.forward, fy, ax, ay};
+    for (const Eigen::Vector2d& n : axes) {
+        const double rf =
+            f.half_depth * std::abs(n.dot(f.forward)) + f.half_width * std::abs(n.dot(fy));
+        const double ro = hx * std::abs(n.dot(ax)) + hy * std::abs(n.dot(ay));
+        if (std::abs(n.dot(d)) > rf + ro) return false;
+    }
+    return true;
+}
+
+// Clips a triangle to the footprint's prism; extends [lo, hi] by the z range of what is left.
+void ClipTriangle(const Footprint& f, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                  const Eigen::Vector3d& c, double& lo, double& hi) {
+    const Eigen::Vector2d fy(-f.forward.y(), f.forward.x());
+    // Four half-planes: n.p <= n.center + half.
+    const std::pair<Eigen::Vector2d, double> planes[4] = {
+        {f.forward, f.forward.dot(f.center) + f.half_depth},
+        {-f.forward, -f.forward.dot(f.center) + f.half_depth},
+        {fy, fy.dot(f.center) + f.half_width},
+        {-fy, -fy.dot(f.center) + f.half_width}};
+    Eigen::Vector3d poly[12] = {a, b, c};
+    int n = 3;
+    for (const auto& [normal, offset] : planes) {
+        Eigen::Vector3d out[12];
+        int m = 0;
+        for (int i = 0; i < n; ++i) {
+            const Eigen::Vector3d& p = poly[i];
+            const Eigen::Vector3d& q = poly[(i + 1) % n];
+            const double dp = normal.dot(p.head<2>()) - offset,
+                         dq = normal.dot(q.head<2>()) - offset;
+            if (dp <= 0) out[m++] = p;
+            if ((dp < 0) != (dq < 0) && dp != dq) out[m++] = p + (q - p) * (dp / (dp - dq));
+        }
+        n = m;
+        if (n == 0) return;
+        std::copy(out, out + n, poly);
+    }
+    for (int i = 0; i < n; ++i) {
+        lo = std::min(lo, poly[i].z());
+        hi = std::max(hi, poly[i].z());
+    }
+}
+
+}  // namespace
+
+std::array<Eigen::Vector2d, 4> Footprint::Corners() const {
+    const Eigen::Vector2d side(-forward.y(), forward.x());
+    const Eigen::Vector2d a = forward * half_depth, b = side * half_width;
+    return {center + a + b, center + a - b, center - a - b, center - a + b};
+}
+
+CollisionWorld::CollisionWorld(const scene::Scene& scene)
+    : floor_min_(scene.floor_min), floor_max_(scene.floor_max) {
+    for (const scene::Obstacle& o : scene.obstacles) {
+        if (o.kind == scene::Obstacle::Kind::kBox) {
+            BoxObstacle b;
+            b.center = o.center.head<2>();
+            b.axis_x = Eigen::Vector2d(std::cos(o.yaw_rad), std::sin(o.yaw_rad));
+            b.axis_y = Eigen::Vector2d(-b.axis_x.y(), b.axis_x.x());
+            b.half_x = 0.5 * o.size.x();
+            b.half_y = 0.5 * o.size.y();
+            b.z = {o.center.z() - 0.5 * o.size.z(), o.center.z() + 0.5 * o.size.z()};
+            b.radius = std::hypot(b.half_x, b.half_y);
+            boxes_.push_back(b);
+        } else {
+            MeshObstacle m;
+            for (const auto& t : o.mesh.triangles) {
+                m.a.push_back(o.mesh.vertices[static_cast<size_t>(t[0])]);
+                m.b.push_back(o.mesh.vertices[static_cast<size_t>(t[1])]);
+                m.c.push_back(o.mesh.vertices[static_cast<size_t>(t[2])]);
+            }
+            m.min = o.mesh.Min().head<2>();
+            m.max = o.mesh.Max().head<2>();
+            meshes_.push_back(std::move(m));
+        }
+    }
+}
+
+void CollisionWorld::TestBox(const BoxObstacle& b, const Footprint& f, double fr,
+                             std::vector<Interval>& out) const {
+    tests_.fetch_add(1, std::memory_order_relaxed);
+    if ((b.center - f.center).squaredNorm() > (b.radius + fr) * (b.radius + fr)) return;
+    if (RectanglesOverlap(f, b.center, b.axis_x, b.axis_y, b.half_x, b.half_y)) out.push_back(b.z);
+}
+
+void CollisionWorld::TestMesh(const MeshObstacle& m, const Footprint& f, double fr,
+                              std::vector<Interval>& out) const {
+    tests_.fetch_add(1, std::memory_order_relaxed);
+    if (f.center.x() + fr < m.min.x() || f.center.x() - fr > m.max.x() ||
+        f.center.y() + fr < m.min.y() || f.center.y() - fr > m.max.y()) {
+        return;
+    }
+    double lo = 1e300, hi = -1e300;
+    for (size_t t = 0; t < m.a.size(); ++t) ClipTriangle(f, m.a[t], m.b[t], m.c[t], lo, hi);
+    if (lo <= hi) out.push_back({lo, hi});
+}
+
+void CollisionWorld::Intervals(const Footprint& f, std::vector<Interval>& out) const {
+    const double fr = std::sqrt(f.half_depth * f.half_depth + f.half_width * f.half_width);
+    for (const BoxObstacle& b : boxes_) TestBox(b, f, fr, out);
+    for (const MeshObstacle& m : meshes_) TestMesh(m, f, fr, out);
+}
+
+void CollisionWorld::Near(const Eigen::Vector2d& center, double radius, Candidates& out) const {
+    out.boxes.clear();
+    out.meshes.clear();
+    tests_.fetch_add(static_cast<long>(boxes_.size() + meshes_.size()), std::memory_order_relaxed);
+    for (size_t i = 0; i < boxes_.size(); ++i) {
+        const double r = boxes_[i].radius + radius;
+        if ((boxes_[i].center - center).squaredNorm() <= r * r)
+            out.boxes.push_back(static_cast<int>(i));
+    }
+    for (size_t i = 0; i < meshes_.size(); ++i) {
+        const MeshObstacle& m = meshes_[i];
+        if (center.x() + radius >= m.min.x() && center.x() - radius <= m.max.x() &&
+            center.y() + radius >= m.min.y() && center.y() - radius <= m.max.y()) {
+            out.meshes.push_back(static_cast<int>(i));
+        }
+    }
+}
+
+void CollisionWorld::Intervals(const Footprint& f, const Candidates& c,
+                               std::vector<Interval>& out) const {
+    const double fr = std::sqrt(f.half_depth * f.half_depth + f.half_width * f.half_width);
+    for (int i : c.boxes) TestBox(boxes_[static_cast<size_t>(i)], f, fr, out);
+    for (int i : c.meshes) TestMesh(meshes_[static_cast<size_t>(i)], f, fr, out);
+}
+
+bool CollisionWorld::InsideFloor(const Footprint& f) const {
+    for (const Eigen::Vector2d& c : f.Corners()) {
+        if (c.x() < floor_min_.x() || c.y() < floor_min_.y() || c.x() > floor_max_.x() ||
+            c.y() > floor_max_.y()) {
+            return false;
+        }
+    }
+    return true;
+}
+
+bool Overlaps(const std::vector<Interval>& intervals, double h, double below, double above) {
+    for (const Interval& i : intervals) {
+        if (h - below < i.high - kContactM && h + above > i.low + kContactM) return true;
+    }
+    return false;
+}
+
+double FreeHeightAbove(const std::vector<Interval>& intervals, double h, double below,
+                       double above) {
+    // Each overlap pushes the box up to the interval's top; repeat until nothing overlaps.
+    for (size_t guard = 0; guard <= intervals.size(); ++guard) {
+        bool moved = false;
+        for (const Interval& i : intervals) {
+            if (h - below < i.high - kContactM && h + above > i.low + kContactM) {
+                h = i.high + below + kContactM;
+                moved = true;
+            }
+        }
+        if (!moved) return h;
+    }
+    return h;
+}
+
+double FreeHeightBelow(const std::vector<Interval>& intervals, double h, double below,
+                       double above) {
+    for (size_t guard = 0; guard <= intervals.size(); ++guard) {
+        bool moved = false;
+        for (const Interval& i : intervals) {
+            if (h - below < i.high - kContactM && h + above > i.low + kContactM) {
+                h = i.low - above - kContactM;
+                moved = true;
+            }
+        }
+        if (!moved) return h;
+    }
+    return h;
+}
+
+}  // namespace mocapnav::planner

@@ -1,0 +1,70 @@
+#include "planner/planner.h"
+
+#include <fmt/format.h>
+
+#include "core/error.h"
+#include "core/stage.h"
+
+namespace mocapnav::planner {
+
+Planner::Planner(const scene::Scene& scene, const BoxModelParams& params,
+                 const PlannerSettings& settings)
+    : context_(scene, params, settings) {
+    MOCAPNAV_CHECK(settings.kind != PlannerKind::kRrtConnect,
+                   "RRT-Connect has no roadmap: use PlanRrtConnect");
+}
+
+const Roadmap& Planner::Learn() {
+    if (!roadmap_) {
+        roadmap_ = LearnRoadmap(context_);
+        adjacency_ = roadmap_->Adjacency();
+    }
+    return *roadmap_;
+}
+
+void Planner::LoadRoadmap(const std::filesystem::path& path) {
+    Roadmap map = Roadmap::Load(path);
+    if (map.fingerprint != RoadmapFingerprint(context_)) {
+        throw core::InputError(
+            {path.string()},
+            "this roadmap was built for another scene, box model or planner "
+            "settings (its fingerprint differs): delete it or pass another --roadmap");
+    }
+    roadmap_ = std::move(map);
+    adjacency_ = roadmap_->Adjacency();
+    loaded_ = true;
+}
+
+PlanResult Planner::Plan(const scene::FloorPose& start, const scene::FloorPose& goal) {
+    Learn();
+    PlanResult r;
+    r.kind = context_.settings().kind;
+    r.learning = roadmap_->stats;
+    r.roadmap_loaded = loaded_;
+    const QueryResult q = QueryRoadmap(context_, *roadmap_, adjacency_, start, goal);
+    r.query = q.stats;
+    r.status = q.status;
+    r.reason = q.reason;
+    if (!q.waypoints.empty()) {
+        r.raw = q.waypoints;
+        r.raw_length_m = PathLength(r.raw, context_.settings().limits);
+    }
+    if (q.status != PlanStatus::kSolved) return r;
+    const core::Stopwatch watch;
+    r.shortcut = ShortcutPath(context_.curves(), r.raw, r.smoothing);
+    r.shortcut_length_m = PathLength(r.shortcut, context_.settings().limits);
+    r.smoothed = SmoothPath(context_.curves(), r.shortcut, context_.settings().smoothing_passes,
+                            r.smoothing);
+    r.smoothed_length_m = PathLength(r.smoothed, context_.settings().limits);
+    SampledPath sampled = SamplePath(context_, r.smoothed);
+    r.smoothing.seconds = watch.Elapsed();
+    if (!sampled.valid) {
+        r.status = PlanStatus::kInvalidPath;
+        r.reason = sampled.reason;
+        return r;
+    }
+    r.samples = std::move(sampled.samples);
+    return r;
+}
+
+}  // namespace mocapnav::planner

@@ -1,0 +1,65 @@
+#pragma once
+// The planner of the paper (Sec. 6.1) as one object per scene: a learning phase that builds
+// (or loads) the roadmap once, and queries that connect, search, shortcut, smooth and sample.
+// Planning failure is a status, never an exception; bad input (a roadmap of another scene)
+// is an InputError.
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "planner/path_postprocess.h"
+#include "planner/planning_context.h"
+#include "planner/roadmap.h"
+#include "planner/roadmap_query.h"
+
+namespace mocapnav::planner {
+
+struct PlanResult {
+    PlanStatus status = PlanStatus::kNoConnection;
+    std::string reason;
+    PlannerKind kind = PlannerKind::kChainmailPrm;
+    std::vector<Waypoint> raw, shortcut, smoothed;  // Fig. 9: searched, detours removed, smoothed
+    double raw_length_m = 0, shortcut_length_m = 0, smoothed_length_m = 0;
+    std::vector<PathSample> samples;  // at the animation frame rate
+    LearningStats learning;
+    bool roadmap_loaded = false;
+    QueryStats query;
+    SmoothingStats smoothing;
+    long rrt_states = 0;  // RRT-Connect tree sizes
+    bool solved() const { return status == PlanStatus::kSolved; }
+};
+
+class Planner {
+  public:
+    // The scene and params must outlive the planner. `settings.kind` must not be rrtconnect.
+    Planner(const scene::Scene& scene, const BoxModelParams& params,
+            const PlannerSettings& settings);
+
+    // The learning phase: builds the roadmap unless one is loaded already.
+    const Roadmap& Learn();
+    // Uses a saved roadmap instead of learning; throws InputError when it was built for
+    // another scene, box model or settings.
+    void LoadRoadmap(const std::filesystem::path& path);
+    bool has_roadmap() const { return roadmap_.has_value(); }
+    const Roadmap& roadmap() const { return *roadmap_; }
+    const PlanningContext& context() const { return context_; }
+
+    // A query on the roadmap (learning first if needed).
+    PlanResult Plan(const scene::FloorPose& start, const scene::FloorPose& goal);
+
+  private:
+    PlanningContext context_;
+    std::optional<Roadmap> roadmap_;
+    std::vector<std::vector<int>> adjacency_;
+    bool loaded_ = false;
+};
+
+// OMPL's RRT-Connect over all 8 DOF (heights sampled within their limits like x, y and the
+// heading), with a seeded sampler and an iteration cap, so it is deterministic too.
+PlanResult PlanRrtConnect(const scene::Scene& scene, const BoxModelParams& params,
+                          const PlannerSettings& settings);
+
+}  // namespace mocapnav::planner

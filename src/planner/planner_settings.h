@@ -1,0 +1,40 @@
+#pragma once
+// Settings of the planners, with the defaults used for the paper's scenes.
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+#include "planner/bezier.h"
+
+namespace mocapnav::planner {
+
+enum class PlannerKind {
+    kChainmailPrm,  // the paper's planner: PRM whose colliding samples Chainmail repairs
+    kPrm2d,         // the same PRM without Chainmail: it must walk around everything
+    kRrtConnect,    // OMPL's RRT-Connect over all 8 DOF, heights sampled like the rest
+};
+std::string_view PlannerKindName(PlannerKind kind);
+bool ParsePlannerKind(std::string_view name, PlannerKind& kind);
+
+struct PlannerSettings {
+    PlannerKind kind = PlannerKind::kChainmailPrm;
+    int milestones = 250;       // the roadmap grows to this count, not for a time (deterministic)
+    int neighbours = 10;        // PRM connects each milestone to its k nearest
+    int query_neighbours = 30;  // milestones tried when connecting a start or goal
+    // Arc length between checks along a local path. Every box footprint is at least 0.24 m
+    // deep along the travel direction, so no obstacle slips between two checks; the final
+    // path is re-checked every dense_check_m.
+    double resolution_m = 0.08;
+    LocalPathLimits limits;
+    double walk_speed_mps = 1.2;  // for sampling the path in time
+    double fps = 30;              // path samples per second (the animation's frame rate)
+    double dense_check_m = 0.01;  // final re-check of the path
+    int smoothing_passes = 6;
+    long rrt_max_iterations = 20000;
+    double rrt_range_m = 0.6;
+    std::uint64_t seed = 1;
+    std::string ToString() const;
+};
+
+}  // namespace mocapnav::planner

@@ -1,0 +1,66 @@
+#include "planner/planning_context.h"
+
+#include <fmt/format.h>
+#include <ompl/util/Console.h>
+
+#include "planner/bezier_motion_validator.h"
+
+namespace mocapnav::planner {
+
+std::string_view PlannerKindName(PlannerKind kind) {
+    switch (kind) {
+        case PlannerKind::kChainmailPrm:
+            return "chainmail-prm";
+        case PlannerKind::kPrm2d:
+            return "prm2d";
+        case PlannerKind::kRrtConnect:
+            return "rrtconnect";
+    }
+    return "?";
+}
+
+bool ParsePlannerKind(std::string_view name, PlannerKind& kind) {
+    for (PlannerKind k :
+         {PlannerKind::kChainmailPrm, PlannerKind::kPrm2d, PlannerKind::kRrtConnect}) {
+        if (PlannerKindName(k) == name) {
+            kind = k;
+            return true;
+        }
+    }
+    return false;
+}
+
+std::string PlannerSettings::ToString() const {
+    return fmt::format("PlannerSettings({}, {} milestones, k = {}, resolution {} m, seed {})",
+                       PlannerKindName(kind), milestones, neighbours, resolution_m, seed);
+}
+
+PlanningContext::PlanningContext(const scene::Scene& scene, const BoxModelParams& params,
+                                 const PlannerSettings& settings)
+    : scene_(scene),
+      params_(params),
+      settings_(settings),
+      mode_(settings.kind == PlannerKind::kPrm2d ? RepairMode::kNone : RepairMode::kChainmail),
+      world_(scene),
+      checker_(world_, params_),
+      curves_(checker_, settings.limits, settings.resolution_m, mode_,
+              {params.max_rise_mps / settings.walk_speed_mps,
+               params.max_sink_mps / settings.walk_speed_mps}) {
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);  // OMPL's progress lines are not ours to print
+    space_ = std::make_shared<BoxModelStateSpace>(scene.floor_min, scene.floor_max, params,
+                                                  settings.limits);
+    si_ = std::make_shared<ompl::base::SpaceInformation>(space_);
+    si_->setStateValidityChecker(std::make_shared<BoxModelValidityChecker>(si_, checker_));
+    if (settings.kind != PlannerKind::kRrtConnect) {
+        si_->setMotionValidator(std::make_shared<BezierMotionValidator>(si_, curves_));
+    }
+    // OMPL checks RRT-Connect's motions at this fraction of the space's extent.
+    si_->setStateValidityCheckingResolution(settings.resolution_m / space_->getMaximumExtent());
+    const std::uint64_t seed = settings.seed;
+    si_->setValidStateSamplerAllocator([this, seed](const ompl::base::SpaceInformation* si) {
+        return std::make_shared<ChainmailSampler>(si, checker_, mode_, seed, sampler_stats_);
+    });
+    si_->setup();
+}
+
+}  // namespace mocapnav::planner

@@ -1,0 +1,233 @@
+#include "planner/roadmap.h"
+
+#include <cstring>
+#include <numeric>
+
+#include <fmt/format.h>
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/datastructures/NearestNeighborsLinear.h>
+#include <ompl/geometric/planners/prm/PRM.h>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "core/rng.h"
+#include "core/stage.h"
+#include "planner/planning_context.h"
+
+namespace mocapnav::planner {
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+namespace {
+
+constexpr char kMagic[8] = {'M', 'N', 'A', 'V', 'R', 'M', 'A', 'P'};
+
+struct UnionFind {
+    std::vector<int> parent;
+    explicit UnionFind(size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
+    int Find(int x) {
+        while (parent[static_cast<size_t>(x)] != x)
+            x = parent[static_cast<size_t>(x)] =
+                parent[static_cast<size_t>(parent[static_cast<size_t>(x)])];
+        return x;
+    }
+    void Unite(int a, int b) { parent[static_cast<size_t>(Find(a))] = Find(b); }
+};
+
+std::uint64_t Mix(std::uint64_t h, double v) {
+    std::uint64_t bits = 0;
+    std::memcpy(&bits, &v, 8);
+    return core::HashCombine(h, bits);
+}
+
+// OMPL's PRM with linear nearest neighbours. GNAT, the default, picks pivots with OMPL's
+// process-wide RNG, which would make the roadmap depend on what else ran in the process; and
+// PRM::setNearestNeighbors() leaves the new structure without a distance function (OMPL
+// 1.5), which only a subclass can set.
+class DeterministicPrm : public og::PRM {
+  public:
+    using og::PRM::PRM;
+    void UseLinearNearestNeighbors() {
+        setNearestNeighbors<ompl::NearestNeighborsLinear>();
+        nn_->setDistanceFunction(
+            [this](const Vertex a, const Vertex b) { return distanceFunction(a, b); });
+    }
+};
+
+template <typename T>
+void Put(std::string& out, const T& v) {
+    out.append(reinterpret_cast<const char*>(&v), sizeof(T));
+}
+
+}  // namespace
+
+std::vector<std::vector<int>> Roadmap::Adjacency() const {
+    std::vector<std::vector<int>> adj(milestones.size());
+    for (size_t e = 0; e < edges.size(); ++e) {
+        adj[static_cast<size_t>(edges[e].a)].push_back(static_cast<int>(e));
+        adj[static_cast<size_t>(edges[e].b)].push_back(static_cast<int>(e));
+    }
+    return adj;
+}
+
+long Roadmap::Components() const {
+    UnionFind uf(milestones.size());
+    for (const RoadmapEdge& e : edges) uf.Unite(e.a, e.b);
+    long n = 0;
+    for (size_t i = 0; i < milestones.size(); ++i)
+        n += uf.Find(static_cast<int>(i)) == static_cast<int>(i) ? 1 : 0;
+    return n;
+}
+
+std::uint64_t RoadmapFingerprint(const PlanningContext& c) {
+    std::uint64_t h = core::HashString("roadmap-v1");
+    h = Mix(
+        Mix(Mix(Mix(h, c.scene().floor_min.x()), c.scene().floor_min.y()), c.scene().floor_max.x()),
+        c.scene().floor_max.y());
+    for (const scene::Obstacle& o : c.scene().obstacles) {
+        for (const Eigen::Vector3d& v : o.mesh.vertices) h = Mix(Mix(Mix(h, v.x()), v.y()), v.z());
+    }
+    for (const BoxParams& b : c.params().boxes) {
+        for (double v : {b.neutral_m, b.below_m, b.above_m, b.half_depth_m, b.half_width_m,
+                         b.lowest_m, b.highest_m})
+            h = Mix(h, v);
+    }
+    for (const LinkParams& l : c.params().links)
+        h = Mix(Mix(Mix(h, l.compress_from_below_m), l.compress_from_above_m), l.stretch_m);
+    const PlannerSettings& s = c.settings();
+    for (double v : {static_cast<double>(s.kind), static_cast<double>(s.milestones),
+                     static_cast<double>(s.neighbours), s.resolution_m, s.limits.handle_ratio,
+                     s.limits.max_tangent_angle_rad, s.limits.min_turn_radius_m, s.walk_speed_mps,
+                     c.params().max_rise_mps, c.params().max_sink_mps}) {
+        h = Mix(h, v);
+    }
+    return core::HashCombine(h, s.seed);
+}
+
+Roadmap LearnRoadmap(PlanningContext& context) {
+    const core::Stopwatch watch;
+    const PlannerSettings& s = context.settings();
+    const long tests_before = context.world().tests();
+    auto prm = std::make_shared<DeterministicPrm>(context.si(), false);
+    prm->UseLinearNearestNeighbors();
+    prm->setMaxNearestNeighbors(static_cast<unsigned>(s.neighbours));
+    prm->setProblemDefinition(std::make_shared<ob::ProblemDefinition>(context.si()));
+    prm->setup();
+    // Grow to a milestone count (not a time); give up if the free space is almost empty.
+    const long attempt_cap = 500L * s.milestones;
+    prm->growRoadmap(ob::PlannerTerminationCondition([&] {
+        return prm->milestoneCount() >= static_cast<unsigned long>(s.milestones) ||
+               context.sampler_stats().attempts.load() >= attempt_cap;
+    }));
+
+    Roadmap map;
+    const og::PRM::Graph& g = prm->getRoadmap();
+    const auto n = static_cast<size_t>(boost::num_vertices(g));
+    map.milestones.resize(n);
+    for (size_t v = 0; v < n; ++v) {
+        const ob::State* st = boost::get(og::PRM::vertex_state_t(), g, v);
+        map.milestones[v] = {BoxModelStateSpace::Position(st), BoxModelStateSpace::Heading(st),
+                             BoxModelStateSpace::Heights(st)};
+    }
+    for (auto [it, end] = boost::edges(g); it != end; ++it) {
+        const auto a = static_cast<int>(boost::source(*it, g)),
+                   b = static_cast<int>(boost::target(*it, g));
+        const Milestone& ma = map.milestones[static_cast<size_t>(a)];
+        const Milestone& mb = map.milestones[static_cast<size_t>(b)];
+        const double len =
+            LocalPath(ma.position, ma.heading_rad, mb.position, mb.heading_rad, s.limits).Length();
+        map.edges.push_back({std::min(a, b), std::max(a, b), len});
+    }
+    map.fingerprint = RoadmapFingerprint(context);
+    LearningStats& st = map.stats;
+    st.seconds = watch.Elapsed();
+    st.milestones = static_cast<long>(map.milestones.size());
+    st.edges = static_cast<long>(map.edges.size());
+    st.components = map.Components();
+    st.sampler_attempts = context.sampler_stats().attempts.load();
+    st.repaired_samples = context.sampler_stats().repaired.load();
+    st.rejected_samples = context.sampler_stats().rejected.load();
+    st.curve_checks = context.curves().stats().curves.load();
+    st.curve_samples = context.curves().stats().samples.load();
+    st.collision_tests = context.world().tests() - tests_before;
+    return map;
+}
+
+void Roadmap::Save(const std::filesystem::path& path) const {
+    std::string out(kMagic, sizeof(kMagic));
+    Put(out, kFileVersion);
+    Put(out, fingerprint);
+    Put(out, static_cast<std::uint64_t>(milestones.size()));
+    Put(out, static_cast<std::uint64_t>(edges.size()));
+    Put(out, stats);
+    for (const Milestone& m : milestones) {
+        Put(out, m.position.x());
+        Put(out, m.position.y());
+        Put(out, m.heading_rad);
+        for (double h : m.heights) Put(out, h);
+    }
+    for (const RoadmapEdge& e : edges) {
+        Put(out, static_cast<std::int32_t>(e.a));
+        Put(out, static_cast<std::int32_t>(e.b));
+        Put(out, e.length_m);
+    }
+    Put(out, core::HashString(out));
+    core::WriteFileAtomic(path, out);
+}
+
+Roadmap Roadmap::Load(const std::filesystem::path& path) {
+    const std::string bytes = core::ReadFile(path);
+    size_t pos = 0;
+    auto fail = [&](const std::string& what) { throw core::InputError({path.string()}, what); };
+    auto get = [&](auto& v) {
+        if (pos + sizeof(v) > bytes.size()) fail("truncated roadmap file");
+        std::memcpy(&v, bytes.data() + pos, sizeof(v));
+        pos += sizeof(v);
+    };
+    if (bytes.size() < 16 || std::memcmp(bytes.data(), kMagic, 8) != 0)
+        fail("not a mocapnav roadmap (no MNAVRMAP tag)");
+    pos = 8;
+    std::uint32_t version = 0;
+    get(version);
+    if (version != kFileVersion)
+        fail(fmt::format("roadmap format version {}, this mocapnav reads {}", version,
+                         kFileVersion));
+    Roadmap map;
+    std::uint64_t n = 0, m = 0;
+    get(map.fingerprint);
+    get(n);
+    get(m);
+    get(map.stats);
+    if (n > 10'000'000 || m > 100'000'000 || bytes.size() < pos + n * 64 + m * 16 + 8)
+        fail("truncated roadmap file");
+    map.milestones.resize(n);
+    for (Milestone& ms : map.milestones) {
+        double x = 0, y = 0;
+        get(x);
+        get(y);
+        ms.position = {x, y};
+        get(ms.heading_rad);
+        for (double& h : ms.heights) get(h);
+    }
+    map.edges.resize(m);
+    for (RoadmapEdge& e : map.edges) {
+        std::int32_t a = 0, b = 0;
+        get(a);
+        get(b);
+        get(e.length_m);
+        if (a < 0 || b < 0 || static_cast<std::uint64_t>(a) >= n ||
+            static_cast<std::uint64_t>(b) >= n)
+            fail("corrupt roadmap: bad edge");
+        e.a = a;
+        e.b = b;
+    }
+    std::uint64_t checksum = 0;
+    const size_t body = pos;
+    get(checksum);
+    if (pos != bytes.size()) fail("corrupt roadmap: trailing bytes");
+    if (checksum != core::HashString(std::string_view(bytes.data(), body)))
+        fail("corrupt roadmap: checksum mismatch");
+    return map;
+}
+
+}  // namespace mocapnav::planner

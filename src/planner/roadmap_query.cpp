@@ -1,0 +1,176 @@
+#include "planner/roadmap_query.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <queue>
+
+#include <fmt/format.h>
+
+#include "core/stage.h"
+#include "planner/planning_context.h"
+
+namespace mocapnav::planner {
+namespace {
+
+Eigen::Vector2d Line(double heading) { return {std::cos(heading), std::sin(heading)}; }
+
+struct Link {
+    int milestone;
+    int sign;  // direction along the milestone's line: +1 or -1
+    double length;
+};
+
+// Local paths from a fixed pose to the nearest milestones (towards them, or from them when
+// `into` is true, i.e. milestone -> pose).
+std::vector<Link> Connect(const PlanningContext& c, const Roadmap& map, const Eigen::Vector2d& p,
+                          const Eigen::Vector2d& dir, bool into, QueryStats& stats) {
+    std::vector<int> order(map.milestones.size());
+    for (size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+    std::sort(order.begin(), order.end(), [&](int a, int b) {
+        const double da = (map.milestones[static_cast<size_t>(a)].position - p).squaredNorm();
+        const double db = (map.milestones[static_cast<size_t>(b)].position - p).squaredNorm();
+        return da < db || (da == db && a < b);
+    });
+    std::vector<Link> links;
+    int tried = 0;
+    for (int m : order) {
+        if (tried >= c.settings().query_neighbours) break;
+        const Milestone& ms = map.milestones[static_cast<size_t>(m)];
+        const Eigen::Vector2d from = into ? ms.position : p, to = into ? p : ms.position;
+        const Eigen::Vector2d md = DirectionTowards(Line(ms.heading_rad), from, to);
+        const Eigen::Vector2d da = into ? md : dir, db = into ? dir : md;
+        const BezierCurve curve = DirectedCurve(from, da, to, db, c.settings().limits);
+        if (!Admissible(curve, da, db, c.settings().limits))
+            continue;  // not counted: geometry only
+        ++tried;
+        ++stats.connection_checks;
+        if (c.curves().Check(curve, da, db)) {
+            links.push_back({m, md.dot(Line(ms.heading_rad)) > 0 ? 1 : -1, curve.Length()});
+        }
+    }
+    return links;
+}
+
+}  // namespace
+
+std::string_view PlanStatusName(PlanStatus status) {
+    switch (status) {
+        case PlanStatus::kSolved:
+            return "solved";
+        case PlanStatus::kStartBlocked:
+            return "start_blocked";
+        case PlanStatus::kGoalBlocked:
+            return "goal_blocked";
+        case PlanStatus::kNoConnection:
+            return "no_connection";
+        case PlanStatus::kInvalidPath:
+            return "invalid_path";
+    }
+    return "?";
+}
+
+QueryResult QueryRoadmap(const PlanningContext& c, const Roadmap& map,
+                         const std::vector<std::vector<int>>& adjacency,
+                         const scene::FloorPose& start, const scene::FloorPose& goal) {
+    const core::Stopwatch watch;
+    QueryResult r;
+    const Eigen::Vector2d ps(start.x, start.y), pg(goal.x, goal.y);
+    const Eigen::Vector2d ds = Line(start.heading_rad), dg = Line(goal.heading_rad);
+    const RepairResult rs = c.checker().Repair(ps, ds, c.mode());
+    if (!rs.freed) {
+        r.status = PlanStatus::kStartBlocked;
+        r.reason =
+            fmt::format("the start ({:.2f}, {:.2f}) cannot be freed: {}", start.x, start.y, rs.why);
+        return r;
+    }
+    const RepairResult rg = c.checker().Repair(pg, dg, c.mode());
+    if (!rg.freed) {
+        r.status = PlanStatus::kGoalBlocked;
+        r.reason =
+            fmt::format("the goal ({:.2f}, {:.2f}) cannot be freed: {}", goal.x, goal.y, rg.why);
+        return r;
+    }
+    const std::vector<Link> from_start = Connect(c, map, ps, ds, false, r.stats);
+    const std::vector<Link> to_goal = Connect(c, map, pg, dg, true, r.stats);
+    r.stats.start_connections = static_cast<long>(from_start.size());
+    r.stats.goal_connections = static_cast<long>(to_goal.size());
+
+    // Dijkstra over 2 nodes per milestone (one per direction), plus start and goal.
+    const int n = static_cast<int>(map.milestones.size());
+    const int start_node = 2 * n, goal_node = 2 * n + 1;
+    std::vector<double> dist(static_cast<size_t>(2 * n + 2),
+                             std::numeric_limits<double>::infinity());
+    std::vector<int> prev(static_cast<size_t>(2 * n + 2), -1);
+    using Item = std::pair<double, int>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+    auto node = [](int m, int sign) { return 2 * m + (sign > 0 ? 0 : 1); };
+    auto relax = [&](int from, int to, double len) {
+        const double d = dist[static_cast<size_t>(from)] + len;
+        if (d < dist[static_cast<size_t>(to)]) {
+            dist[static_cast<size_t>(to)] = d;
+            prev[static_cast<size_t>(to)] = from;
+            open.push({d, to});
+        }
+    };
+    dist[static_cast<size_t>(start_node)] = 0;
+    for (const Link& l : from_start) relax(start_node, node(l.milestone, l.sign), l.length);
+    const BezierCurve direct = DirectedCurve(ps, ds, pg, dg, c.settings().limits);
+    if (Admissible(direct, ds, dg, c.settings().limits)) {
+        ++r.stats.connection_checks;
+        if (c.curves().Check(direct, ds, dg)) relax(start_node, goal_node, direct.Length());
+    }
+    std::vector<double> goal_len(static_cast<size_t>(2 * n), -1);
+    for (const Link& l : to_goal)
+        goal_len[static_cast<size_t>(node(l.milestone, l.sign))] = l.length;
+    while (!open.empty()) {
+        const auto [d, u] = open.top();
+        open.pop();
+        if (d > dist[static_cast<size_t>(u)]) continue;
+        if (u == goal_node) break;
+        ++r.stats.expanded;
+        if (u >= 2 * n) continue;
+        if (goal_len[static_cast<size_t>(u)] >= 0)
+            relax(u, goal_node, goal_len[static_cast<size_t>(u)]);
+        const int m = u / 2, sign = (u % 2 == 0) ? 1 : -1;
+        const Milestone& mu = map.milestones[static_cast<size_t>(m)];
+        const Eigen::Vector2d leave = sign * Line(mu.heading_rad);
+        for (int e : adjacency[static_cast<size_t>(m)]) {
+            const RoadmapEdge& edge = map.edges[static_cast<size_t>(e)];
+            const int v = edge.a == m ? edge.b : edge.a;
+            const Milestone& mv = map.milestones[static_cast<size_t>(v)];
+            if (leave.dot(mv.position - mu.position) <= 0) continue;  // would reverse at m
+            const Eigen::Vector2d arrive =
+                DirectionTowards(Line(mv.heading_rad), mu.position, mv.position);
+            relax(u, node(v, arrive.dot(Line(mv.heading_rad)) > 0 ? 1 : -1), edge.length_m);
+        }
+    }
+    r.stats.seconds = watch.Elapsed();
+    if (!std::isfinite(dist[static_cast<size_t>(goal_node)])) {
+        r.status = PlanStatus::kNoConnection;
+        r.reason = from_start.empty() ? "the start connects to no milestone"
+                   : to_goal.empty()  ? "the goal connects to no milestone"
+                                      : "start and goal are not connected in the roadmap";
+        return r;
+    }
+    std::vector<int> chain;
+    for (int u = goal_node; u != -1; u = prev[static_cast<size_t>(u)]) chain.push_back(u);
+    std::reverse(chain.begin(), chain.end());
+    for (int u : chain) {
+        if (u == start_node) {
+            r.waypoints.push_back({ps, ds});
+        } else if (u == goal_node) {
+            r.waypoints.push_back({pg, dg});
+        } else {
+            const Milestone& ms = map.milestones[static_cast<size_t>(u / 2)];
+            r.waypoints.push_back(
+                {ms.position, ((u % 2 == 0) ? 1.0 : -1.0) * Line(ms.heading_rad)});
+        }
+    }
+    r.length_m = dist[static_cast<size_t>(goal_node)];
+    r.status = PlanStatus::kSolved;
+    r.stats.seconds = watch.Elapsed();
+    return r;
+}
+
+}  // namespace mocapnav::planner
