@@ -9,3 +9,6 @@ target_link_libraries(bvh_parse_bench PRIVATE mocapnav::mocap)
 
 mocapnav_bench(motiondb_bench motiondb_bench.cpp)
 target_link_libraries(motiondb_bench PRIVATE mocapnav::motiondb TBB::tbb)
+
+mocapnav_bench(planner_bench planner_bench.cpp)
+target_link_libraries(planner_bench PRIVATE mocapnav::planner mocapnav::scene TBB::tbb)

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
     app.parse_complete_callback([&] { core::SetLogLevel(log_level); });
     app::AddClipCommands(app);
     app::AddDbCommands(app);
+    app::AddPlanCommand(app);
     core::InstallInterruptHandler();
     try {
         app.parse(argc, argv);

@@ -5,10 +5,13 @@
 #include <string>
 #include <vector>
 
+#include "app/character.h"
 #include "app/data_options.h"
 #include "core/stage.h"
 #include "motiondb/database_config.h"
 #include "motiondb/motion_database.h"
+#include "planner/planner_settings.h"
+#include "scene/scene.h"
 
 namespace mocapnav::app {
 
@@ -23,5 +26,11 @@ motiondb::MotionDatabase BuildDatabase(const DataOptions& data,
 std::vector<motiondb::MotionExample> BuildExamples(const DataOptions& data,
                                                    const motiondb::DatabaseConfig& config,
                                                    core::StageTimes* times);
+
+// The planner settings of a scene: defaults overridden by its 'planner' section.
+planner::PlannerSettings PlannerSettingsFor(const scene::Scene& scene);
+// The character measured from the data, or, without data, the CMU proportions at 1.57 m
+// (with a warning saying so).
+Character ResolveCharacter(const DataOptions& data);
 
 }  // namespace mocapnav::app

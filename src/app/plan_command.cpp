@@ -1,0 +1,102 @@
+// mocapnav plan SCENE.yaml -o OUTDIR: the planner of paper Sec. 6.1 on one scene.
+
+#include <cstdio>
+
+#include <fmt/format.h>
+
+#include "app/character.h"
+#include "app/commands.h"
+#include "app/pipeline.h"
+#include "app/plan_outputs.h"
+#include "core/error.h"
+#include "core/log.h"
+#include "planner/planner.h"
+#include "scene/scene.h"
+
+namespace mocapnav::app {
+namespace {
+
+struct PlanOptions {
+    std::string scene, output = "plan_out", roadmap, planner = "chainmail-prm";
+    long seed = -1;
+    int milestones = 0;
+    double stature = 0;
+    bool json = false;
+    DataOptions data;
+};
+
+void RunPlan(const PlanOptions& o) {
+    const scene::Scene scene = scene::LoadScene(o.scene);
+    planner::PlannerSettings settings = PlannerSettingsFor(scene);
+    if (!planner::ParsePlannerKind(o.planner, settings.kind)) {
+        throw core::InputError(
+            fmt::format("--planner {}: expected chainmail-prm, prm2d or rrtconnect", o.planner));
+    }
+    if (o.seed >= 0) settings.seed = static_cast<std::uint64_t>(o.seed);
+    if (o.milestones > 0) settings.milestones = o.milestones;
+    const Character character =
+        o.stature > 0 ? CharacterFromStature(o.stature) : ResolveCharacter(o.data);
+    planner::PlanResult result;
+    std::optional<planner::Planner> planner;
+    if (settings.kind == planner::PlannerKind::kRrtConnect) {
+        result = planner::PlanRrtConnect(scene, character.box_model, settings);
+    } else {
+        planner.emplace(scene, character.box_model, settings);
+        const bool reuse = !o.roadmap.empty() && std::filesystem::exists(o.roadmap);
+        if (reuse) planner->LoadRoadmap(o.roadmap);
+        result = planner->Plan({scene.start.x, scene.start.y, scene.start.heading_rad},
+                               {scene.goal.x, scene.goal.y, scene.goal.heading_rad});
+        if (!o.roadmap.empty() && !reuse) planner->roadmap().Save(o.roadmap);
+    }
+    WritePlanOutputs(o.output, result, scene, settings, character,
+                     planner ? &planner->roadmap() : nullptr);
+    const auto j = PlanJson(result, scene, settings, character);
+    if (o.json) {
+        std::printf("%s\n", j.dump(2).c_str());
+    } else {
+        std::printf("%s: %s%s%s\n", scene.name.c_str(),
+                    std::string(planner::PlanStatusName(result.status)).c_str(),
+                    result.reason.empty() ? "" : ": ", result.reason.c_str());
+        std::printf(
+            "  %s: %s %ld milestones, %ld edges in %.1f ms; query %.2f ms; smoothing %.2f ms\n",
+            std::string(planner::PlannerKindName(result.kind)).c_str(),
+            result.roadmap_loaded ? "loaded" : "learned", result.learning.milestones,
+            result.learning.edges, 1e3 * result.learning.seconds, 1e3 * result.query.seconds,
+            1e3 * result.smoothing.seconds);
+        std::printf(
+            "  path %.2f m searched -> %.2f m shortcut -> %.2f m smoothed, %zu frames; outputs in "
+            "%s\n",
+            result.raw_length_m, result.shortcut_length_m, result.smoothed_length_m,
+            result.samples.size(), o.output.c_str());
+    }
+    // Outputs are written either way; a scene without a path is still a failed command.
+    if (!result.solved()) {
+        throw core::InputError(
+            {o.scene},
+            fmt::format("no path ({}): {}", planner::PlanStatusName(result.status), result.reason));
+    }
+}
+
+}  // namespace
+
+void AddPlanCommand(CLI::App& app) {
+    static PlanOptions o;
+    auto* cmd = app.add_subcommand(
+        "plan", "plan a path for the five-box model (PRM + Chainmail, Bezier local paths)");
+    cmd->add_option("scene", o.scene, "scene file")->required()->check(CLI::ExistingFile);
+    cmd->add_option("-o,--output", o.output, "output folder");
+    cmd->add_option("--seed", o.seed, "random seed (default: the scene's)");
+    cmd->add_option("--roadmap", o.roadmap,
+                    "roadmap file: loaded when it exists, else learned and saved there");
+    cmd->add_option(
+        "--planner", o.planner,
+        "chainmail-prm (the paper's), prm2d (no Chainmail) or rrtconnect (OMPL, 8 DOF)");
+    cmd->add_option("--milestones", o.milestones, "roadmap size (default: the scene's, else 250)");
+    cmd->add_option("--stature", o.stature,
+                    "size the box model for this stature instead of the character clip");
+    cmd->add_flag("--json", o.json, "print plan.json");
+    o.data.AddTo(*cmd);
+    cmd->callback([] { RunPlan(o); });
+}
+
+}  // namespace mocapnav::app
