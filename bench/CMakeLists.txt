@@ -12,3 +12,6 @@ target_link_libraries(motiondb_bench PRIVATE mocapnav::motiondb TBB::tbb)
 
 mocapnav_bench(planner_bench planner_bench.cpp)
 target_link_libraries(planner_bench PRIVATE mocapnav::planner mocapnav::scene TBB::tbb)
+
+mocapnav_bench(segment_bench segment_bench.cpp)
+target_link_libraries(segment_bench PRIVATE mocapnav::segment mocapnav::scene TBB::tbb fmt::fmt)

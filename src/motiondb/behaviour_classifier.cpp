@@ -61,6 +61,35 @@ Classification KnnVote(const Eigen::MatrixXd& points, const std::vector<std::str
     return c;
 }
 
+Classification KnnVote(const Eigen::MatrixXd& points, const std::vector<std::string>& labels,
+                       const Eigen::VectorXd& query, int k, double reject_distance,
+                       const std::vector<std::string>& allowed) {
+    std::vector<Eigen::Index> rows;
+    for (size_t i = 0; i < labels.size(); ++i) {
+        if (std::find(allowed.begin(), allowed.end(), labels[i]) != allowed.end())
+            rows.push_back(static_cast<Eigen::Index>(i));
+    }
+    if (rows.empty()) return KnnVote(points, labels, query, k, reject_distance);
+    Eigen::MatrixXd subset(static_cast<Eigen::Index>(rows.size()), points.cols());
+    std::vector<std::string> sub_labels;
+    for (size_t r = 0; r < rows.size(); ++r) {
+        subset.row(static_cast<Eigen::Index>(r)) = points.row(rows[r]);
+        sub_labels.push_back(labels[static_cast<size_t>(rows[r])]);
+    }
+    Classification c = KnnVote(subset, sub_labels, query, k, reject_distance);
+    for (int& n : c.neighbours)
+        n = static_cast<int>(rows[static_cast<size_t>(n)]);  // back to database indices
+    return c;
+}
+
+Classification BehaviourClassifier::ClassifyAmong(const Eigen::VectorXd& height_vector,
+                                                  const std::vector<std::string>& allowed) const {
+    if (height_vector.size() != db_.pca().dimension())
+        return Classify(height_vector);  // throws the size error
+    return KnnVote(db_.coordinates(), db_.example_labels(), db_.pca().Project(height_vector),
+                   db_.config().neighbours, db_.reject_distance(), allowed);
+}
+
 Classification BehaviourClassifier::Classify(const Eigen::VectorXd& height_vector) const {
     if (height_vector.size() != db_.pca().dimension()) {
         throw core::InputError(

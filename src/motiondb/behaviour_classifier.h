@@ -26,6 +26,10 @@ struct Classification {
 // `reject_distance` (when > 0) gives "unknown".
 Classification KnnVote(const Eigen::MatrixXd& points, const std::vector<std::string>& labels,
                        const Eigen::VectorXd& query, int k, double reject_distance);
+// The same vote among the rows whose label is in `allowed` (all rows when none is).
+Classification KnnVote(const Eigen::MatrixXd& points, const std::vector<std::string>& labels,
+                       const Eigen::VectorXd& query, int k, double reject_distance,
+                       const std::vector<std::string>& allowed);
 
 class BehaviourClassifier {
   public:
@@ -37,6 +41,9 @@ class BehaviourClassifier {
     // Makes the height vector of a 5 x F height series with the database's parameters, then
     // classifies it.
     Classification ClassifyHeights(const Eigen::MatrixXd& heights) const;
+    // Votes only among examples whose label is in `allowed` (all when none of them exists).
+    Classification ClassifyAmong(const Eigen::VectorXd& height_vector,
+                                 const std::vector<std::string>& allowed) const;
 
   private:
     const MotionDatabase& db_;

@@ -26,7 +26,7 @@ bool DatabaseConfig::Selects(const std::string& collection, const std::string& c
 DatabaseConfig DatabaseConfig::FromYaml(const std::filesystem::path& path) {
     DatabaseConfig c;
     const core::YamlValue root = core::YamlValue::LoadFile(path);
-    root.ExpectKeys({"labels", "clips", "all_extra_clips", "m", "centre", "components",
+    root.ExpectKeys({"labels", "clips", "all_extra_clips", "m", "centre", "reference", "components",
                      "variance_share", "neighbours", "reject_factor", "cutting"});
     root.Read("labels", c.labels);
     root.Read("clips", c.clips);
@@ -36,6 +36,11 @@ DatabaseConfig DatabaseConfig::FromYaml(const std::filesystem::path& path) {
     if (auto centre = root.Find("centre")) {
         if (!ParseCentreRule(centre->AsString(), c.vector.centre)) {
             centre->Fail("expected none, highest-peak or largest-excursion");
+        }
+    }
+    if (auto reference = root.Find("reference")) {
+        if (!ParseHeightReference(reference->AsString(), c.vector.reference)) {
+            reference->Fail("expected floor or ends-baseline");
         }
     }
     root.Read("components", c.components);
@@ -66,6 +71,7 @@ nlohmann::json DatabaseConfig::ToJson() const {
             {"all_extra_clips", all_extra_clips},
             {"m", vector.m},
             {"centre", std::string(CentreRuleName(vector.centre))},
+            {"reference", std::string(HeightReferenceName(vector.reference))},
             {"components", components},
             {"variance_share", variance_share},
             {"neighbours", neighbours},
@@ -87,6 +93,7 @@ DatabaseConfig DatabaseConfig::FromJson(const nlohmann::json& j) {
     c.all_extra_clips = j.at("all_extra_clips").get<bool>();
     c.vector.m = j.at("m").get<int>();
     ParseCentreRule(j.at("centre").get<std::string>(), c.vector.centre);
+    ParseHeightReference(j.at("reference").get<std::string>(), c.vector.reference);
     c.components = j.at("components").get<int>();
     c.variance_share = j.at("variance_share").get<double>();
     c.neighbours = j.at("neighbours").get<int>();

@@ -140,16 +140,34 @@ Eigen::MatrixXd ResampleRows(const Eigen::MatrixXd& rows, int m) {
     return out;
 }
 
+namespace {
+// The middle of the run of frames around the maximum that stay within `share` of it: the
+// maximum itself for a sharp peak, the middle of a plateau (the planner's boxes hold their
+// height while over or under an obstacle) rather than its first frame.
+int PlateauMiddle(const Eigen::VectorXd& signal, double share) {
+    Eigen::Index best = 0;
+    const double top = signal.maxCoeff(&best);
+    const double floor = signal.minCoeff();
+    const double level = floor + share * (top - floor);
+    Eigen::Index a = best, b = best;
+    while (a > 0 && signal[a - 1] >= level) --a;
+    while (b + 1 < signal.size() && signal[b + 1] >= level) ++b;
+    return static_cast<int>((a + b) / 2);
+}
+}  // namespace
+
 int FindCentreFrame(const Eigen::MatrixXd& heights, CentreRule rule) {
-    Eigen::Index best = heights.cols() / 2;
+    constexpr double kPlateauShare = 0.95;
     if (rule == CentreRule::kHighestPeak) {
-        heights.row(heights.rows() - 1).maxCoeff(&best);
-    } else if (rule == CentreRule::kLargestExcursion) {
+        return PlateauMiddle(heights.row(heights.rows() - 1).transpose(), kPlateauShare);
+    }
+    if (rule == CentreRule::kLargestExcursion) {
         Eigen::VectorXd median(heights.rows());
         for (Eigen::Index r = 0; r < heights.rows(); ++r) median[r] = RowMedian(heights, r);
-        (heights.colwise() - median).cwiseAbs().colwise().sum().maxCoeff(&best);
+        return PlateauMiddle((heights.colwise() - median).cwiseAbs().colwise().sum().transpose(),
+                             kPlateauShare);
     }
-    return static_cast<int>(best);
+    return static_cast<int>(heights.cols() / 2);
 }
 
 Eigen::MatrixXd TimeCentre(const Eigen::MatrixXd& heights, int centre) {
@@ -175,10 +193,41 @@ Eigen::MatrixXd UnstackRows(const Eigen::VectorXd& stacked, int rows) {
     return m;
 }
 
+std::string_view HeightReferenceName(HeightReference r) {
+    return r == HeightReference::kFloor ? "floor" : "ends-baseline";
+}
+
+bool ParseHeightReference(std::string_view name, HeightReference& r) {
+    for (HeightReference x : {HeightReference::kFloor, HeightReference::kEndsBaseline}) {
+        if (HeightReferenceName(x) == name) {
+            r = x;
+            return true;
+        }
+    }
+    return false;
+}
+
+Eigen::MatrixXd RelativeToEnds(const Eigen::MatrixXd& rows, double share) {
+    const auto n = rows.cols();
+    const auto k = std::max<Eigen::Index>(
+        1, static_cast<Eigen::Index>(std::lround(share * static_cast<double>(n))));
+    Eigen::MatrixXd out = rows;
+    std::vector<double> v;
+    for (Eigen::Index r = 0; r < rows.rows(); ++r) {
+        v.clear();
+        for (Eigen::Index c = 0; c < k; ++c) v.push_back(rows(r, c));
+        for (Eigen::Index c = n - k; c < n; ++c) v.push_back(rows(r, c));
+        std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
+        out.row(r).array() -= v[v.size() / 2];
+    }
+    return out;
+}
+
 HeightVector MakeHeightVector(const Eigen::MatrixXd& heights, const HeightVectorParams& params) {
     HeightVector hv;
     hv.m = params.m;
     Eigen::MatrixXd resampled = ResampleRows(heights, params.m);
+    if (params.reference == HeightReference::kEndsBaseline) resampled = RelativeToEnds(resampled);
     if (params.centre != CentreRule::kNone) {
         hv.centre_column = FindCentreFrame(resampled, params.centre);
         resampled = TimeCentre(resampled, hv.centre_column);

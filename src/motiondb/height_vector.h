@@ -61,14 +61,29 @@ enum class CentreRule {
 std::string_view CentreRuleName(CentreRule rule);
 bool ParseCentreRule(std::string_view name, CentreRule& rule);
 
+// What heights are measured from.
+enum class HeightReference {
+    kFloor,         // the paper's: heights above the floor
+    kEndsBaseline,  // each point relative to its own level at the ends of the piece (the
+                    // median of the first and last 15% of frames): the shape of the motion,
+                    // the same for subjects of any size
+};
+std::string_view HeightReferenceName(HeightReference r);
+bool ParseHeightReference(std::string_view name, HeightReference& r);
+
 struct HeightVectorParams {
     int m = 500;  // frames after resampling (paper: 500)
     CentreRule centre = CentreRule::kLargestExcursion;
+    HeightReference reference = HeightReference::kFloor;
 };
+
+// Subtracts from each row its median over the first and last `share` of the columns.
+Eigen::MatrixXd RelativeToEnds(const Eigen::MatrixXd& rows, double share = 0.15);
 
 // Each row resampled to m samples by linear interpolation over normalised time.
 Eigen::MatrixXd ResampleRows(const Eigen::MatrixXd& rows, int m);
-// The column that time-centring moves to the middle.
+// The column that time-centring moves to the middle: the peak of the rule's signal, or the
+// middle of its plateau when it holds (within 5%) its maximum for several frames.
 int FindCentreFrame(const Eigen::MatrixXd& heights, CentreRule rule);
 // Shifts the columns so that `centre` lands at cols/2. Padding: the vacated columns hold the
 // nearest end value ("hold ends"), so no height jumps to zero at the borders.

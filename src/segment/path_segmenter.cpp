@@ -1,0 +1,149 @@
+#include "segment/path_segmenter.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+namespace mocapnav::segment {
+namespace {
+
+double Deviation(const planner::BoxHeights& h, const planner::BoxHeights& neutral) {
+    double d = 0;
+    for (size_t b = 0; b < h.size(); ++b) d = std::max(d, std::abs(h[b] - neutral[b]));
+    return d;
+}
+
+}  // namespace
+
+std::string SegmentationParams::ToString() const {
+    return fmt::format("SegmentationParams(change rate {} m/s, margin {} s, tolerance {} m)",
+                       change_rate_mps, margin_s, neutral_tolerance_m);
+}
+
+std::vector<PathSegment> SegmentPath(const std::vector<planner::PathSample>& path,
+                                     const planner::BoxHeights& neutral, double fps,
+                                     const SegmentationParams& params) {
+    const int n = static_cast<int>(path.size());
+    std::vector<PathSegment> out;
+    if (n == 0) return out;
+    auto strong = [&](int i) {
+        if (i <= 0) return false;
+        double rate = 0;
+        for (size_t b = 0; b < neutral.size(); ++b) {
+            rate = std::max(rate, std::abs(path[static_cast<size_t>(i)].heights[b] -
+                                           path[static_cast<size_t>(i - 1)].heights[b]));
+        }
+        return rate * fps > params.change_rate_mps;
+    };
+    // 1. Events: from a strong change, through frames that stay away from neutral, to the last
+    //    strong change (a rise, its plateau and its fall are one event).
+    std::vector<PathSegment> events;
+    for (int i = 1; i < n; ++i) {
+        if (!strong(i)) continue;
+        int j = i;
+        while (j + 1 < n && (strong(j + 1) || Deviation(path[static_cast<size_t>(j + 1)].heights,
+                                                        neutral) > params.neutral_tolerance_m))
+            ++j;
+        PathSegment e{i - 1, j, true, i};
+        double best = -1;
+        for (int k = e.first; k <= e.last; ++k) {
+            const double d = Deviation(path[static_cast<size_t>(k)].heights, neutral);
+            if (d > best) {
+                best = d;
+                e.peak = k;
+            }
+        }
+        events.push_back(e);
+        i = j;
+    }
+    // 2. Margins, merging events whose margins meet.
+    const int margin = static_cast<int>(std::lround(params.margin_s * fps));
+    std::vector<PathSegment> merged;
+    for (PathSegment e : events) {
+        e.first = std::max(0, e.first - margin);
+        e.last = std::min(n - 1, e.last + margin);
+        if (!merged.empty() && e.first <= merged.back().last + 1) {
+            PathSegment& m = merged.back();
+            const bool keep_peak = Deviation(path[static_cast<size_t>(m.peak)].heights, neutral) >=
+                                   Deviation(path[static_cast<size_t>(e.peak)].heights, neutral);
+            m.last = e.last;
+            if (!keep_peak) m.peak = e.peak;
+        } else {
+            merged.push_back(e);
+        }
+    }
+    // 3. Locomotion fills the gaps.
+    int next = 0;
+    for (const PathSegment& e : merged) {
+        if (e.first > next) out.push_back({next, e.first - 1, false, -1});
+        out.push_back(e);
+        next = e.last + 1;
+    }
+    if (next < n) out.push_back({next, n - 1, false, -1});
+    return out;
+}
+
+Eigen::MatrixXd SegmentHeights(const std::vector<planner::PathSample>& path, const PathSegment& s) {
+    Eigen::MatrixXd h(5, s.last - s.first + 1);
+    for (int f = s.first; f <= s.last; ++f) {
+        for (int b = 0; b < 5; ++b)
+            h(b, f - s.first) = path[static_cast<size_t>(f)].heights[static_cast<size_t>(b)];
+    }
+    return h;
+}
+
+SegmentParams ComputeSegmentParams(const std::vector<planner::PathSample>& path,
+                                   const PathSegment& s, const planner::BoxHeights& neutral) {
+    SegmentParams p;
+    const planner::PathSample& a = path[static_cast<size_t>(s.first)];
+    const planner::PathSample& b = path[static_cast<size_t>(s.last)];
+    p.duration_s = b.t_s - a.t_s;
+    p.length_m = b.s_m - a.s_m;
+    p.speed_mps = p.duration_s > 0 ? p.length_m / p.duration_s : 0;
+    double turn = 0;
+    for (int f = s.first + 1; f <= s.last; ++f) {
+        turn += std::remainder(
+            path[static_cast<size_t>(f)].heading_rad - path[static_cast<size_t>(f - 1)].heading_rad,
+            2 * 3.14159265358979323846);
+    }
+    p.turn_rate_dps = p.duration_s > 0 ? turn * 180 / 3.14159265358979323846 / p.duration_s : 0;
+    for (int f = s.first; f <= s.last; ++f) {
+        const auto& h = path[static_cast<size_t>(f)].heights;
+        p.jump_height_m = std::max(p.jump_height_m, h[0] - neutral[0]);
+        p.bend_depth_m = std::max(p.bend_depth_m, neutral[4] - h[4]);
+    }
+    const int peak = s.peak >= 0 ? s.peak : (s.first + s.last) / 2;
+    p.obstacle_s_m = path[static_cast<size_t>(peak)].s_m;
+    p.obstacle_t_s = path[static_cast<size_t>(peak)].t_s;
+    return p;
+}
+
+const std::vector<std::string>& AllowedLabels(bool event) {
+    static const std::vector<std::string> kEvents = {"jump", "bend", "crawl"},
+                                          kLocomotion = {"walk", "run"};
+    return event ? kEvents : kLocomotion;
+}
+
+std::vector<ClassifiedSegment> ClassifySegments(const std::vector<planner::PathSample>& path,
+                                                const std::vector<PathSegment>& segments,
+                                                const motiondb::BehaviourClassifier& classifier,
+                                                const planner::BoxHeights& neutral,
+                                                const motiondb::HeightVectorParams& vector) {
+    std::vector<ClassifiedSegment> out;
+    for (const PathSegment& s : segments) {
+        ClassifiedSegment c;
+        c.range = s;
+        c.params = ComputeSegmentParams(path, s, neutral);
+        const Eigen::VectorXd hv =
+            motiondb::MakeHeightVector(SegmentHeights(path, s), vector).values;
+        c.unconstrained = classifier.Classify(hv);
+        c.classification = classifier.ClassifyAmong(hv, AllowedLabels(s.event));
+        c.beyond_reject = c.classification.label == "unknown";
+        c.label = c.beyond_reject ? c.classification.nearest_label : c.classification.label;
+        out.push_back(std::move(c));
+    }
+    return out;
+}
+
+}  // namespace mocapnav::segment

@@ -1,0 +1,127 @@
+#include "segment/path_segmenter.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "mocap/clip_library.h"
+#include "planner/planner.h"
+#include "scene/scene.h"
+#include "support/test_data.h"
+
+namespace mocapnav::segment {
+namespace {
+namespace fs = std::filesystem;
+
+const planner::BoxHeights kNeutral = {0.12, 0.48, 0.97, 1.21, 1.38};
+
+// A straight path at 1.2 m/s, 30 fps, with the feet box raised by `rise` on [a, b] (ramps of
+// `ramp` frames) and the head lowered by `drop` on [c, d].
+std::vector<planner::PathSample> Synthetic(int frames, int a, int b, double rise, int c, int d,
+                                           double drop, int ramp) {
+    std::vector<planner::PathSample> path(static_cast<size_t>(frames));
+    auto bump = [&](int f, int lo, int hi) {
+        if (f < lo - ramp || f > hi + ramp) return 0.0;
+        if (f < lo) return static_cast<double>(f - (lo - ramp)) / ramp;
+        if (f > hi) return static_cast<double>((hi + ramp) - f) / ramp;
+        return 1.0;
+    };
+    for (int f = 0; f < frames; ++f) {
+        planner::PathSample& s = path[static_cast<size_t>(f)];
+        s.t_s = f / 30.0;
+        s.s_m = 1.2 * s.t_s;
+        s.position = {s.s_m, 0};
+        s.heights = kNeutral;
+        s.heights[0] += rise * bump(f, a, b);
+        s.heights[1] += 0.7 * rise * bump(f, a, b);
+        s.heights[4] -= drop * bump(f, c, d);
+        s.heights[3] -= 0.6 * drop * bump(f, c, d);
+    }
+    return path;
+}
+
+TEST(SegmentPath, KnownStepsGiveEventsWithTheirMargins) {
+    SegmentationParams p;
+    p.margin_s = 0.2;  // 6 frames
+    const auto path = Synthetic(300, 60, 80, 0.3, 180, 200, 0.4, 5);
+    const auto segs = SegmentPath(path, kNeutral, 30, p);
+    ASSERT_EQ(segs.size(), 5u);
+    EXPECT_FALSE(segs[0].event);
+    EXPECT_TRUE(segs[1].event);
+    EXPECT_FALSE(segs[2].event);
+    EXPECT_TRUE(segs[3].event);
+    EXPECT_FALSE(segs[4].event);
+    // An event runs from the last neutral frame before the change (55) to the first neutral
+    // frame after it (85).
+    EXPECT_EQ(segs[1].first, 55 - 6);
+    EXPECT_EQ(segs[1].last, 85 + 6);
+    EXPECT_GE(segs[1].peak, 60);
+    EXPECT_LE(segs[1].peak, 80);
+    EXPECT_EQ(segs[3].first, 175 - 6);
+    EXPECT_EQ(segs[3].last, 205 + 6);
+    // The pieces cover every frame once, in order.
+    int next = 0;
+    for (const PathSegment& s : segs) {
+        EXPECT_EQ(s.first, next);
+        next = s.last + 1;
+    }
+    EXPECT_EQ(next, 300);
+    const SegmentParams jp = ComputeSegmentParams(path, segs[1], kNeutral);
+    EXPECT_NEAR(jp.jump_height_m, 0.3, 1e-12);
+    EXPECT_NEAR(jp.speed_mps, 1.2, 1e-9);
+    EXPECT_NEAR(jp.obstacle_s_m, 1.2 * segs[1].peak / 30.0, 1e-9);
+    EXPECT_NEAR(ComputeSegmentParams(path, segs[3], kNeutral).bend_depth_m, 0.4, 1e-12);
+}
+
+TEST(SegmentPath, CloseEventsMergeAndAFlatPathIsOneSegment) {
+    SegmentationParams p;
+    p.margin_s = 0.5;  // 15 frames: the two events below are 20 frames apart
+    const auto segs = SegmentPath(Synthetic(300, 60, 80, 0.3, 100, 120, 0.4, 5), kNeutral, 30, p);
+    ASSERT_EQ(segs.size(), 3u);
+    EXPECT_TRUE(segs[1].event);
+    const auto flat = SegmentPath(Synthetic(100, -100, -90, 0, -100, -90, 0, 5), kNeutral, 30, p);
+    ASSERT_EQ(flat.size(), 1u);
+    EXPECT_FALSE(flat[0].event);
+    EXPECT_TRUE(SegmentPath({}, kNeutral, 30, p).empty());
+}
+
+TEST(SegmentPath, SlowDriftIsNotAStrongChange) {
+    auto path = Synthetic(200, -100, -90, 0, -100, -90, 0, 5);
+    for (int f = 0; f < 200; ++f) path[static_cast<size_t>(f)].heights[2] += 0.001 * f;  // 0.03 m/s
+    EXPECT_EQ(SegmentPath(path, kNeutral, 30, {}).size(), 1u);
+}
+
+// The paper's four scenes: planned, segmented and classified against the CMU database.
+TEST(PaperScenes, LabelSequencesAreThePapers) {
+    MOCAPNAV_NEED_SHARED_DATA();
+    const motiondb::DatabaseConfig config;
+    const auto clips = mocap::LoadCollection(testing::SharedCmuDir(), "cmu", config.labels);
+    const motiondb::MotionDatabase db = motiondb::MotionDatabase::Build(
+        motiondb::MakeExamples(motiondb::PrepareSourceClips(clips, config), config), config,
+        "tests");
+    const motiondb::BehaviourClassifier classifier(db);
+    const planner::BoxModelParams params =
+        planner::BoxModelParams::FromPointHeights(kNeutral, 1.57);
+    for (const char* name : {"walk-around", "walk-jump-walk", "walk-bend-walk", "composite"}) {
+        const scene::Scene s = scene::LoadScene(fs::path(MOCAPNAV_SOURCE_DIR) / "scenes" /
+                                                (std::string(name) + ".yaml"));
+        planner::PlannerSettings settings;
+        settings.seed = s.seed;
+        planner::Planner planner(s, params, settings);
+        const auto plan = planner.Plan({s.start.x, s.start.y, s.start.heading_rad},
+                                       {s.goal.x, s.goal.y, s.goal.heading_rad});
+        ASSERT_TRUE(plan.solved()) << name;
+        const auto classified =
+            ClassifySegments(plan.samples, SegmentPath(plan.samples, kNeutral, settings.fps, {}),
+                             classifier, kNeutral, db.config().vector);
+        std::vector<std::string> labels;
+        for (const auto& c : classified) {
+            labels.push_back(c.label);
+            EXPECT_GT(c.classification.confidence, 0.5) << name;
+        }
+        EXPECT_EQ(labels, s.expected_behaviours) << name;
+    }
+}
+
+}  // namespace
+}  // namespace mocapnav::segment
