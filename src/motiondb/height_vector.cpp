@@ -157,7 +157,7 @@ int PlateauMiddle(const Eigen::VectorXd& signal, double share) {
 }  // namespace
 
 int FindCentreFrame(const Eigen::MatrixXd& heights, CentreRule rule) {
-    constexpr double kPlateauShare = 0.95;
+    constexpr double kPlateauShare = 0.995;
     if (rule == CentreRule::kHighestPeak) {
         return PlateauMiddle(heights.row(heights.rows() - 1).transpose(), kPlateauShare);
     }

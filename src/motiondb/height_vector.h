@@ -83,7 +83,7 @@ Eigen::MatrixXd RelativeToEnds(const Eigen::MatrixXd& rows, double share = 0.15)
 // Each row resampled to m samples by linear interpolation over normalised time.
 Eigen::MatrixXd ResampleRows(const Eigen::MatrixXd& rows, int m);
 // The column that time-centring moves to the middle: the peak of the rule's signal, or the
-// middle of its plateau when it holds (within 5%) its maximum for several frames.
+// middle of its plateau when it holds (within 0.5%) its maximum for several frames.
 int FindCentreFrame(const Eigen::MatrixXd& heights, CentreRule rule);
 // Shifts the columns so that `centre` lands at cols/2. Padding: the vacated columns hold the
 // nearest end value ("hold ends"), so no height jumps to zero at the borders.
