@@ -46,14 +46,19 @@ std::vector<PathSegment> SegmentPath(const std::vector<planner::PathSample>& pat
                                                         neutral) > params.neutral_tolerance_m))
             ++j;
         PathSegment e{i - 1, j, true, i};
+        // The peak is the middle of the frames at (within 0.5% of) the largest deviation: the
+        // boxes hold their height over the whole obstacle, which is under the plateau's middle.
         double best = -1;
+        for (int k = e.first; k <= e.last; ++k)
+            best = std::max(best, Deviation(path[static_cast<size_t>(k)].heights, neutral));
+        int a = -1, b = -1;
         for (int k = e.first; k <= e.last; ++k) {
-            const double d = Deviation(path[static_cast<size_t>(k)].heights, neutral);
-            if (d > best) {
-                best = d;
-                e.peak = k;
+            if (Deviation(path[static_cast<size_t>(k)].heights, neutral) >= 0.995 * best) {
+                if (a < 0) a = k;
+                b = k;
             }
         }
+        e.peak = (a + b) / 2;
         events.push_back(e);
         i = j;
     }

@@ -28,7 +28,7 @@ struct SegmentationParams {
 struct PathSegment {
     int first = 0, last = 0;
     bool event = false;
-    int peak = -1;  // event frame farthest from the neutral heights
+    int peak = -1;  // middle of the event frames farthest from the neutral heights
 };
 
 // Segments covering every frame in order. `heights` holds one row per frame, 5 columns.
