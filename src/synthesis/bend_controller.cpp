@@ -1,0 +1,144 @@
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "core/error.h"
+#include "synthesis/controllers.h"
+
+namespace mocapnav::synthesis {
+namespace {
+
+// Root and legs from `walk`, the upper body (and the pelvis tilt that carries it) from the
+// bend pose, by `alpha` in [0, 1].
+Pose Compose(const CharacterRig& rig, const Pose& walk, double walk_yaw, const Pose& bend,
+             const Eigen::Quaterniond& bend_rel, double alpha) {
+    Pose out = walk;
+    const Eigen::Quaterniond heading = YawRotation(walk_yaw);
+    const Eigen::Quaterniond walk_rel = heading.inverse() * walk.rotations[0];
+    const Eigen::Quaterniond rel = walk_rel.slerp(alpha, bend_rel);
+    out.rotations[0] = heading * rel;
+    const mocap::Skeleton& s = *rig.skeleton;
+    for (int c : s.Children(0)) {
+        if (std::find(rig.upper_body.begin(), rig.upper_body.end(), c) == rig.upper_body.end()) {
+            // Legs keep their world orientation although the pelvis tilts.
+            out.rotations[static_cast<size_t>(c)] =
+                rel.inverse() * walk_rel * walk.rotations[static_cast<size_t>(c)];
+        }
+    }
+    for (int j : rig.upper_body) {
+        out.rotations[static_cast<size_t>(j)] = walk.rotations[static_cast<size_t>(j)].slerp(
+            alpha, bend.rotations[static_cast<size_t>(j)]);
+    }
+    return out;
+}
+
+}  // namespace
+
+double HeadTopHeight(const CharacterRig& rig, const Pose& pose) {
+    Eigen::Matrix3Xd p;
+    PoseJointPositions(*rig.skeleton, pose, p);
+    const int head = rig.parts[mocap::BodyPart::kHead];
+    if (rig.parts.head_top >= 0 &&
+        (p.col(rig.parts.head_top) - p.col(head)).norm() * rig.unit_to_m >= 0.05) {
+        return p(1, rig.parts.head_top) + rig.head_radius_m / rig.unit_to_m;
+    }
+    return p(1, head) + 2 * rig.head_radius_m / rig.unit_to_m;
+}
+
+namespace {
+double DropAt(const std::vector<std::pair<double, double>>& profile, double s) {
+    if (profile.empty()) return 0;
+    if (s <= profile.front().first) return profile.front().second;
+    if (s >= profile.back().first) return profile.back().second;
+    const auto it = std::upper_bound(profile.begin(), profile.end(), s,
+                                     [](double v, const auto& p) { return v < p.first; });
+    const auto& b = *it;
+    const auto& a = *(it - 1);
+    const double t = (s - a.first) / std::max(1e-12, b.first - a.first);
+    return (1 - t) * a.second + t * b.second;
+}
+}  // namespace
+
+void RunBend(const CharacterRig& rig, const LocomotionBlender& blender,
+             const std::vector<EventSource>& bends, const FilePath& path, const BendRequest& req,
+             double fps, double& phase, std::vector<SynthFrame>& out, ControllerReport& report) {
+    MOCAPNAV_CHECK(!bends.empty(), "no bend example can drive the character");
+    double deepest = 0, deepest_s = req.s_from;
+    for (const auto& [s, d] : req.head_drop_m) {
+        if (d > deepest) {
+            deepest = d;
+            deepest_s = s;
+        }
+    }
+    // 1. The bend example closest in depth; its lowest-head frame is the pose to bend into.
+    const EventSource* best = &bends.front();
+    for (const EventSource& e : bends) {
+        if (std::abs(e.params.bend_depth_m - deepest) <
+            std::abs(best->params.bend_depth_m - deepest))
+            best = &e;
+    }
+    const SourceMotion& m = *best->motion;
+    const int peak =
+        best->window.peak >= 0 ? best->window.peak : (best->window.first + best->window.last) / 2;
+    const Pose& bend = m.poses[static_cast<size_t>(peak)];
+    const Eigen::Quaterniond bend_rel =
+        YawRotation(FacingYaw(bend.rotations[0])).inverse() * bend.rotations[0];
+    // 2. Walk through the piece; the legs and root come from locomotion.
+    std::vector<SynthFrame> walk;
+    ControllerReport walk_report;
+    const int n = RunLocomotion(blender, path, req.s_from, req.s_to, req.speed_mps, fps, phase,
+                                walk, walk_report);
+    for (const auto& [clip, w] : walk_report.clips) report.clips[clip] += w;
+    for (const std::string& note : walk_report.notes) report.notes.push_back(note);
+    const double step = (req.s_to - req.s_from) / n;
+    // 3. The bend factor (bisection) for the head to clear the obstacle at the deepest frame.
+    const size_t k = static_cast<size_t>(
+        std::clamp(static_cast<int>(std::lround((deepest_s - req.s_from) / step)), 0, n - 1));
+    const double limit = req.head_limit_m / rig.unit_to_m - 0.03 / rig.unit_to_m;
+    const double yaw_k = path.At(req.s_from + k * step).yaw;
+    auto head_top = [&](double alpha, double drop) {
+        Pose p = Compose(rig, walk[k].pose, yaw_k, bend, bend_rel, alpha);
+        p.root_position.y() -= drop;
+        return HeadTopHeight(rig, p);
+    };
+    double lo = 0, hi = 1;
+    if (head_top(1.0, 0) <= limit) {
+        for (int it = 0; it < 30; ++it) {
+            const double mid = 0.5 * (lo + hi);
+            (head_top(mid, 0) <= limit ? hi : lo) = mid;
+        }
+    }
+    const double alpha_max = hi;
+    const double crouch = std::max(0.0, head_top(alpha_max, 0) - limit);
+    // 4. Compose every frame, following the planner's head profile. Bent over, the head leads
+    //    the hips by `lead`; the whole span from hips to head must be low enough, so each frame
+    //    bends as deep as the planner asks anywhere in that span.
+    Eigen::Matrix3Xd joints;
+    PoseJointPositions(*rig.skeleton, Compose(rig, walk[k].pose, yaw_k, bend, bend_rel, alpha_max),
+                       joints);
+    const Eigen::Vector3d forward = YawRotation(yaw_k) * Eigen::Vector3d::UnitZ();
+    const double lead =
+        std::max(0.0, (joints.col(rig.parts[mocap::BodyPart::kHead]) - joints.col(0)).dot(forward) *
+                          rig.unit_to_m);
+    for (int i = 0; i < n; ++i) {
+        const double s = req.s_from + i * step;
+        double drop = 0;
+        for (double d = 0; d <= lead + 1e-9; d += 0.02)
+            drop = std::max(drop, DropAt(req.head_drop_m, s + d));
+        const double u = deepest > 0 ? std::clamp(drop / deepest, 0.0, 1.0) : 0.0;
+        SynthFrame f = walk[static_cast<size_t>(i)];
+        f.pose = Compose(rig, f.pose, path.At(s).yaw, bend, bend_rel, alpha_max * u);
+        f.pose.root_position.y() -= crouch * u;
+        out.push_back(std::move(f));
+    }
+    report.clips[m.clip + (m.mirrored ? ":mirrored" : "")] += alpha_max;
+    report.notes.push_back(fmt::format(
+        "upper body from bend example {} frame {} (head drop {:.2f} m) at factor {:.2f}, "
+        "pelvis lowered {:.3f} m, for a head limit of {:.2f} m; the head leads the hips "
+        "by {:.2f} m",
+        m.clip, peak, best->params.bend_depth_m, alpha_max, crouch * rig.unit_to_m,
+        req.head_limit_m, lead));
+}
+
+}  // namespace mocapnav::synthesis

@@ -1,0 +1,26 @@
+#pragma once
+// Foot contacts kept after blending, by two-bone IK on the leg (hip-knee-ankle): during a
+// contact the heel stays where the foot was flat while it is down, then the toe stays there
+// and the foot rolls about it. The foot keeps its animated orientation (holding it and then
+// letting go would turn the ankle in one frame); the correction fades in and out.
+
+#include <array>
+#include <vector>
+
+#include "synthesis/controllers.h"
+#include "synthesis/rig.h"
+
+namespace mocapnav::synthesis {
+
+// Moves the leg of `side` so its ankle reaches `target` (file frame) and the foot has the world
+// orientation `foot_world` (its current one when null); `weight` in [0, 1] blends the solution
+// with the original pose. Targets beyond 97% of the leg's reach are approached softly (the
+// knee never pops straight), and out-of-reach ones as far as the leg goes.
+void SolveLegIk(const CharacterRig& rig, Pose& pose, int side, const Eigen::Vector3d& target,
+                double weight, const Eigen::Quaterniond* foot_world = nullptr);
+
+// Plants every contact phase (contact weight above 0.5) of both feet, and lifts swinging feet
+// that would scuff the floor (ankle or toe within 2.5 cm of its planted height).
+void PlantFeet(const CharacterRig& rig, std::vector<SynthFrame>& frames, int fade_frames = 4);
+
+}  // namespace mocapnav::synthesis

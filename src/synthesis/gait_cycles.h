@@ -1,0 +1,71 @@
+#pragma once
+// The locomotion controller of Pettre and Laumond (2006), as the paper uses it (Sec. 6.3):
+// walking and running clips are annotated into gait cycles (left heel strike to left heel
+// strike), each with its linear and angular velocity (v, w); for the (v, w) a path asks, the
+// three cycles around it in a Delaunay triangulation of the cycles' points are blended with
+// barycentric weights, phase-aligned, joint rotations as quaternions.
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "synthesis/pose.h"
+#include "synthesis/rig.h"
+
+namespace mocapnav::synthesis {
+
+inline constexpr int kPhaseSamples = 64;
+
+struct GaitCycle {
+    std::string clip;
+    bool mirrored = false;
+    int first_frame = 0, last_frame = 0;  // in the source clip
+    double speed_mps = 0;                 // ground speed of the root over the cycle
+    double turn_rate_rps = 0;             // heading change per second, left positive
+    double duration_s = 0;
+    // Cycle-local poses at kPhaseSamples phases: the root position is its offset from the
+    // cycle's straight travel track in the heading frame (x lateral, z forward) with y the
+    // height above the floor; the root rotation is relative to the heading at that phase.
+    std::vector<Pose> poses;
+    std::vector<std::array<double, 2>> contact;  // 1 where the left/right foot is planted
+    std::string ToString() const;
+};
+
+// Cycles of a walking or running motion (durations 0.5-1.8 s).
+std::vector<GaitCycle> ExtractGaitCycles(const CharacterRig& rig, const SourceMotion& motion);
+
+class LocomotionBlender {
+  public:
+    // `turn_scale` weighs turning against speed in the triangulation (m/s per rad/s).
+    explicit LocomotionBlender(std::vector<GaitCycle> cycles, double turn_scale = 1.0);
+
+    struct Weights {
+        std::array<int, 3> cycle{};
+        std::array<double, 3> weight{};
+        double speed_mps = 0, turn_rate_rps = 0;  // where the query was answered (after clamping)
+        bool clamped = false;                     // the query was outside the data
+    };
+    Weights Query(double speed_mps, double turn_rate_rps) const;
+    double Duration(const Weights& w) const;
+    // The ground distance the blended cycle's feet cover in one cycle: sum of w_i v_i T_i.
+    // Advancing the phase by speed / Stride keeps the feet from sliding at any weights.
+    double Stride(const Weights& w) const;
+    // The blended cycle-local pose at a phase in [0, 1) (wraps around).
+    Pose Sample(const Weights& w, double phase) const;
+    std::array<double, 2> Contact(const Weights& w, double phase) const;
+
+    const std::vector<GaitCycle>& cycles() const { return cycles_; }
+    size_t num_triangles() const { return triangles_.size(); }
+    double min_speed() const { return min_speed_; }
+    double max_speed() const { return max_speed_; }
+    double max_turn_rate() const { return max_turn_; }
+
+  private:
+    std::vector<GaitCycle> cycles_;
+    std::vector<Eigen::Vector2d> points_;
+    std::vector<std::array<int, 3>> triangles_;
+    double turn_scale_;
+    double min_speed_ = 0, max_speed_ = 0, max_turn_ = 0;
+};
+
+}  // namespace mocapnav::synthesis

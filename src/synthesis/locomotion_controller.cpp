@@ -1,0 +1,51 @@
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "synthesis/controllers.h"
+
+namespace mocapnav::synthesis {
+
+int RunLocomotion(const LocomotionBlender& blender, const FilePath& path, double s_from,
+                  double s_to, double speed, double fps, double& phase,
+                  std::vector<SynthFrame>& out, ControllerReport& report) {
+    const double dt = 1.0 / fps;
+    const int frames = std::max(1, static_cast<int>(std::lround((s_to - s_from) / (speed * dt))));
+    const double step = (s_to - s_from) / frames;
+    int clamped = 0;
+    double max_turn = 0;
+    for (int i = 0; i < frames; ++i) {
+        const double s = s_from + i * step;
+        const PathPoint p = path.At(s);
+        const double turn = (path.At(s + 0.2).yaw - path.At(s - 0.2).yaw) / 0.4 * speed;
+        max_turn = std::max(max_turn, std::abs(turn));
+        const LocomotionBlender::Weights w = blender.Query(speed, turn);
+        clamped += w.clamped ? 1 : 0;
+        const Pose local = blender.Sample(w, phase);
+        SynthFrame frame;
+        frame.pose = local;
+        const Eigen::Quaterniond heading = YawRotation(p.yaw);
+        const Eigen::Vector3d sway(local.root_position.x(), 0, local.root_position.z());
+        frame.pose.root_position =
+            p.position + heading * sway + Eigen::Vector3d(0, local.root_position.y(), 0);
+        frame.pose.rotations[0] = heading * local.rotations[0];
+        frame.contact = blender.Contact(w, phase);
+        out.push_back(std::move(frame));
+        for (int k = 0; k < 3; ++k) {
+            const GaitCycle& c =
+                blender.cycles()[static_cast<size_t>(w.cycle[static_cast<size_t>(k)])];
+            report.clips[c.clip + (c.mirrored ? ":mirrored" : "")] +=
+                w.weight[static_cast<size_t>(k)] / frames;
+        }
+        phase += dt * speed / std::max(1e-6, blender.Stride(w));  // feet keep step with the path
+    }
+    if (clamped > 0) {
+        report.notes.push_back(fmt::format(
+            "{} of {} frames asked for speeds or turning rates beyond the gait cycles "
+            "(up to {:.0f} deg/s; the data turns at most {:.0f} deg/s) and were clamped",
+            clamped, frames, max_turn * 180 / M_PI, blender.max_turn_rate() * 180 / M_PI));
+    }
+    return frames;
+}
+
+}  // namespace mocapnav::synthesis

@@ -1,0 +1,231 @@
+#include "synthesis/motion_synthesizer.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "core/error.h"
+#include "core/log.h"
+#include "synthesis/foot_ik.h"
+#include "synthesis/path_frame.h"
+
+namespace mocapnav::synthesis {
+
+std::vector<std::string> DefaultLocomotionClips() {
+    return {"02_01", "02_02", "07_01", "07_04", "07_05", "07_11", "07_12",
+            "08_01", "08_04", "08_06", "08_11", "12_01", "05_01", "16_11",
+            "02_03", "09_01", "09_02", "09_05", "09_11"};
+}
+
+std::string MotionLibrary::ToString() const {
+    return fmt::format(
+        "MotionLibrary(character {}: {} gait cycles, {} jump and {} bend examples, {} clips "
+        "skipped)",
+        character_clip, locomotion ? locomotion->cycles().size() : 0, jumps.size(), bends.size(),
+        skipped.size());
+}
+
+MotionLibrary BuildMotionLibrary(const mocap::Clip& character, const std::string& character_source,
+                                 const std::vector<mocap::LibraryClip>& clips,
+                                 const motiondb::MotionDatabase& db,
+                                 const std::vector<std::string>& locomotion_clips) {
+    MotionLibrary lib;
+    lib.rig = MakeRig(character, character_source);
+    lib.character_clip = character.name;
+    std::map<std::string, const SourceMotion*> by_clip;
+    auto source = [&](const mocap::LibraryClip& c) -> const SourceMotion* {
+        const std::string key = c.collection + "/" + c.clip.name;
+        if (auto it = by_clip.find(key); it != by_clip.end()) return it->second;
+        std::string why;
+        if (!CanDrive(lib.rig, *c.clip.skeleton, &why)) {
+            lib.skipped.push_back(fmt::format("{}: {}", c.clip.name, why));
+            return by_clip[key] = nullptr;
+        }
+        lib.motions.push_back(Retarget(lib.rig, c.clip, c.entry.label));
+        return by_clip[key] = &lib.motions.back();
+    };
+    std::vector<GaitCycle> cycles;
+    for (const mocap::LibraryClip& c : clips) {
+        if (std::find(locomotion_clips.begin(), locomotion_clips.end(), c.clip.name) ==
+            locomotion_clips.end())
+            continue;
+        const SourceMotion* m = source(c);
+        if (!m) continue;
+        for (auto& cycle : ExtractGaitCycles(lib.rig, *m)) cycles.push_back(std::move(cycle));
+        for (auto& cycle : ExtractGaitCycles(lib.rig, Mirror(lib.rig, *m)))
+            cycles.push_back(std::move(cycle));
+    }
+    lib.locomotion = std::make_unique<LocomotionBlender>(std::move(cycles));
+    for (const motiondb::MotionExample& e : db.examples()) {
+        if (e.label != "jump" && e.label != "bend") continue;
+        const auto it = std::find_if(clips.begin(), clips.end(), [&](const mocap::LibraryClip& c) {
+            return c.clip.name == e.clip && c.collection == e.collection;
+        });
+        if (it == clips.end()) continue;
+        const SourceMotion* m = source(*it);
+        if (!m) continue;
+        (e.label == "jump" ? lib.jumps : lib.bends).push_back({e.label, m, e.window, e.params});
+    }
+    return lib;
+}
+
+namespace {
+
+// Where each piece runs along the path. Events get their natural extent (a jump its clip's
+// stride around the obstacle); walks fill the gaps; an event that would start before the
+// previous one ended starts where it ended (the paper's "consecutive segments that overlap").
+struct PieceExtent {
+    double s_from = 0, s_to = 0;
+    JumpPlan jump;
+    JumpRequest jump_request;
+};
+
+}  // namespace
+
+SynthesisResult Synthesize(const MotionLibrary& lib, const std::vector<planner::PathSample>& path,
+                           const std::vector<segment::ClassifiedSegment>& segments,
+                           const planner::BoxModelParams& box, const SynthesisParams& params) {
+    SynthesisResult r;
+    r.fps = params.fps;
+    const FilePath file_path(lib.rig, path);
+    const double speed =
+        path.size() > 1 && path.back().t_s > 0 ? path.back().s_m / path.back().t_s : 1.2;
+    auto nominal_end = [&](size_t i) {
+        return i + 1 < segments.size() ? path[static_cast<size_t>(segments[i + 1].range.first)].s_m
+                                       : path.back().s_m;
+    };
+    auto is_jump = [&](size_t i) { return segments[i].label == "jump" && !lib.jumps.empty(); };
+    // 1. Extents.
+    std::vector<PieceExtent> ext(segments.size());
+    double cursor = path.front().s_m;
+    for (size_t i = 0; i < segments.size(); ++i) {
+        const segment::ClassifiedSegment& seg = segments[i];
+        ext[i].s_from = path[static_cast<size_t>(seg.range.first)].s_m;
+        ext[i].s_to = nominal_end(i);
+        if (is_jump(i)) {
+            JumpRequest& req = ext[i].jump_request;
+            req.obstacle_s_m = seg.params.obstacle_s_m;
+            req.speed_mps = seg.params.speed_mps;
+            for (int f = seg.range.first; f <= seg.range.last; ++f) {
+                req.clearance_m = std::max(req.clearance_m,
+                                           box.Bottom(0, path[static_cast<size_t>(f)].heights[0]));
+            }
+            ext[i].jump = PlanJump(lib.rig, lib.jumps, req, 0.7);
+            ext[i].s_from = std::max(cursor, req.obstacle_s_m - ext[i].jump.before_m);
+            ext[i].s_to = std::max(ext[i].s_from + 0.2, req.obstacle_s_m + ext[i].jump.after_m);
+        } else if (seg.range.event) {
+            ext[i].s_from = std::max(cursor, ext[i].s_from);
+            ext[i].s_to = std::max(ext[i].s_from + 0.2, ext[i].s_to);
+        }
+        cursor = ext[i].s_to;
+    }
+    // Walks end where the next piece starts; the last piece ends at the goal.
+    for (size_t i = 0; i < segments.size(); ++i) {
+        if (i > 0) ext[i].s_from = ext[i - 1].s_to;
+        if (!segments[i].range.event && i + 1 < segments.size())
+            ext[i].s_to = std::max(ext[i].s_from, ext[i + 1].s_from);
+        if (i + 1 == segments.size()) ext[i].s_to = std::max(ext[i].s_from, path.back().s_m);
+    }
+    // 2. Pieces.
+    double phase = 0;
+    for (size_t i = 0; i < segments.size(); ++i) {
+        const segment::ClassifiedSegment& seg = segments[i];
+        SegmentSynthesis out;
+        out.label = seg.label;
+        out.confidence = seg.classification.confidence;
+        out.first_frame = static_cast<int>(r.frames.size());
+        if (ext[i].s_to - ext[i].s_from < 1e-3) {
+            out.report.notes.push_back(
+                "no room left on the path: the neighbouring pieces cover it");
+            out.last_frame = out.first_frame - 1;
+            r.segments.push_back(std::move(out));
+            continue;
+        }
+        if (!r.frames.empty()) r.boundaries.push_back(out.first_frame);
+        if (is_jump(i)) {
+            RunJump(lib.rig, ext[i].jump, file_path, ext[i].jump_request, ext[i].s_from,
+                    ext[i].s_to, params.fps, r.frames, out.report);
+            phase = 0;  // the next walk starts from a left heel strike
+        } else if ((seg.label == "bend" || seg.label == "crawl") && !lib.bends.empty()) {
+            BendRequest req;
+            req.s_from = ext[i].s_from;
+            req.s_to = ext[i].s_to;
+            req.speed_mps = speed;
+            req.crawl = seg.label == "crawl";
+            req.head_limit_m = 1e300;
+            for (int f = seg.range.first; f <= seg.range.last; ++f) {
+                const planner::PathSample& p = path[static_cast<size_t>(f)];
+                req.head_drop_m.emplace_back(p.s_m,
+                                             std::max(0.0, box.boxes[4].neutral_m - p.heights[4]));
+                req.head_limit_m = std::min(req.head_limit_m, box.Top(4, p.heights[4]));
+            }
+            RunBend(lib.rig, *lib.locomotion, lib.bends, file_path, req, params.fps, phase,
+                    r.frames, out.report);
+        } else {
+            if (seg.label != "walk" && seg.label != "run") {
+                out.report.notes.push_back(fmt::format(
+                    "no {} example can drive the character: walked instead", seg.label));
+            }
+            RunLocomotion(*lib.locomotion, file_path, ext[i].s_from, ext[i].s_to, speed, params.fps,
+                          phase, r.frames, out.report);
+        }
+        out.last_frame = static_cast<int>(r.frames.size()) - 1;
+        r.segments.push_back(std::move(out));
+    }
+    ApplyTransitions(r.frames, r.boundaries, params.transition, params.transition_s, params.fps);
+    if (params.foot_ik) PlantFeet(lib.rig, r.frames);
+    return r;
+}
+
+mocap::BvhDocument ToBvh(const MotionLibrary& lib, const SynthesisResult& result) {
+    const mocap::Skeleton& s = *lib.rig.skeleton;
+    mocap::BvhDocument doc;
+    doc.source = "synthesized";
+    doc.root = s.ToRaw();
+    doc.num_channels = s.num_channels();
+    doc.num_frames = static_cast<int>(result.frames.size());
+    doc.frame_time_s = 1.0 / result.fps;
+    doc.motion.resize(static_cast<size_t>(doc.num_frames) * static_cast<size_t>(doc.num_channels));
+    for (int f = 0; f < doc.num_frames; ++f) {
+        double* row =
+            doc.motion.data() + static_cast<size_t>(f) * static_cast<size_t>(doc.num_channels);
+        PoseToChannels(s, result.frames[static_cast<size_t>(f)].pose,
+                       f > 0 ? row - doc.num_channels : nullptr, row);
+    }
+    return doc;
+}
+
+nlohmann::json MotionJson(const SynthesisResult& result,
+                          const std::vector<segment::ClassifiedSegment>& classified) {
+    nlohmann::json segs = nlohmann::json::array();
+    for (size_t i = 0; i < result.segments.size(); ++i) {
+        const SegmentSynthesis& s = result.segments[i];
+        const segment::ClassifiedSegment& c = classified[i];
+        nlohmann::json clips = nlohmann::json::array();
+        for (const auto& [clip, w] : s.report.clips)
+            clips.push_back({{"clip", clip}, {"weight", w}});
+        segs.push_back({{"label", s.label},
+                        {"frames", {s.first_frame, s.last_frame}},
+                        {"path_frames", {c.range.first, c.range.last}},
+                        {"event", c.range.event},
+                        {"confidence", s.confidence},
+                        {"distance", c.classification.distance},
+                        {"beyond_reject_distance", c.beyond_reject},
+                        {"unconstrained_label", c.unconstrained.label == "unknown"
+                                                    ? c.unconstrained.nearest_label
+                                                    : c.unconstrained.label},
+                        {"unconstrained_distance", c.unconstrained.distance},
+                        {"speed_mps", c.params.speed_mps},
+                        {"turn_rate_dps", c.params.turn_rate_dps},
+                        {"jump_height_m", c.params.jump_height_m},
+                        {"bend_depth_m", c.params.bend_depth_m},
+                        {"obstacle_s_m", c.params.obstacle_s_m},
+                        {"clips", clips},
+                        {"notes", s.report.notes}});
+    }
+    return {{"fps", result.fps}, {"frames", result.frames.size()}, {"segments", segs}};
+}
+
+}  // namespace mocapnav::synthesis

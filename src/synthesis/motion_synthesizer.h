@@ -1,0 +1,83 @@
+#pragma once
+// Whole-body motion synthesis (paper Sec. 6.3, Algorithm 1): every classified segment of a
+// planned path is given to its behaviour's controller, the pieces are joined by transitions,
+// and planted feet are held by IK. The motion library is built once per character and then
+// shared read-only.
+
+#include <deque>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "mocap/bvh.h"
+#include "mocap/clip_library.h"
+#include "motiondb/motion_database.h"
+#include "planner/box_model.h"
+#include "segment/path_segmenter.h"
+#include "synthesis/controllers.h"
+#include "synthesis/gait_cycles.h"
+#include "synthesis/quality_metrics.h"
+#include "synthesis/transitions.h"
+
+namespace mocapnav::synthesis {
+
+// The locomotion clips the controller blends by default: the straight CMU walks and runs at
+// several speeds plus the curved walk 16_11 (the basketball turns 06_10/06_11, uneven terrain
+// 03_01 and mixed-direction 09_12 are left out).
+std::vector<std::string> DefaultLocomotionClips();
+
+struct MotionLibrary {
+    CharacterRig rig;
+    std::string character_clip;
+    std::deque<SourceMotion> motions;  // owned; sources point into it
+    std::unique_ptr<LocomotionBlender> locomotion;
+    std::vector<EventSource> jumps, bends;
+    std::vector<std::string> skipped;  // clips that cannot drive the character, and why
+    std::string ToString() const;
+};
+
+// Builds the library from the loaded clips: `character` is the clip whose skeleton is
+// animated; locomotion cycles come from `locomotion_clips` (and their mirror images), jump
+// and bend examples from the database's examples whose clips can drive the character.
+MotionLibrary BuildMotionLibrary(
+    const mocap::Clip& character, const std::string& character_source,
+    const std::vector<mocap::LibraryClip>& clips, const motiondb::MotionDatabase& db,
+    const std::vector<std::string>& locomotion_clips = DefaultLocomotionClips());
+
+struct SynthesisParams {
+    TransitionMode transition = TransitionMode::kInertialization;
+    double transition_s = 0.4;
+    bool foot_ik = true;
+    double fps = 30;
+};
+
+struct SegmentSynthesis {
+    std::string label;
+    int first_frame = 0, last_frame = 0;
+    double confidence = 0;
+    ControllerReport report;
+};
+
+struct SynthesisResult {
+    std::vector<SynthFrame> frames;
+    std::vector<int> boundaries;  // first frame of every segment after the first
+    std::vector<SegmentSynthesis> segments;
+    double fps = 30;
+};
+
+// Synthesizes the whole motion. `box_model` gives the obstacles' heights from the planned box
+// heights (the feet box bottom over a wall, the head box top under a beam).
+SynthesisResult Synthesize(const MotionLibrary& library,
+                           const std::vector<planner::PathSample>& path,
+                           const std::vector<segment::ClassifiedSegment>& segments,
+                           const planner::BoxModelParams& box_model, const SynthesisParams& params);
+
+// The motion as a BVH document of the character's skeleton.
+mocap::BvhDocument ToBvh(const MotionLibrary& library, const SynthesisResult& result);
+// motion.json: per segment its label, frames, confidence, clips and weights, and notes.
+nlohmann::json MotionJson(const SynthesisResult& result,
+                          const std::vector<segment::ClassifiedSegment>& classified);
+
+}  // namespace mocapnav::synthesis

@@ -1,0 +1,189 @@
+#include "synthesis/quality_metrics.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <nlohmann/json.hpp>
+
+#include "synthesis/path_frame.h"
+#include "synthesis/transitions.h"
+
+namespace mocapnav::synthesis {
+namespace {
+
+Eigen::Vector3d ScenePoint(const CharacterRig& rig, const Eigen::Vector3d& file) {
+    return Eigen::Vector3d(file.x(), -file.z(), file.y()) * rig.unit_to_m;
+}
+
+// Signed distance from a point to a box obstacle (negative inside).
+double BoxDistance(const scene::Obstacle& o, const Eigen::Vector3d& p) {
+    const double c = std::cos(o.yaw_rad), s = std::sin(o.yaw_rad);
+    const Eigen::Vector3d d = p - o.center;
+    const Eigen::Vector3d local(c * d.x() + s * d.y(), -s * d.x() + c * d.y(), d.z());
+    const Eigen::Vector3d q = local.cwiseAbs() - 0.5 * o.size;
+    return q.cwiseMax(0.0).norm() + std::min(q.maxCoeff(), 0.0);
+}
+
+double TriangleDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
+                        const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
+    // Ericson, Real-Time Collision Detection, closest point on a triangle.
+    const Eigen::Vector3d ab = b - a, ac = c - a, ap = p - a;
+    const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+    if (d1 <= 0 && d2 <= 0) return (p - a).norm();
+    const Eigen::Vector3d bp = p - b;
+    const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+    if (d3 >= 0 && d4 <= d3) return (p - b).norm();
+    const double vc = d1 * d4 - d3 * d2;
+    if (vc <= 0 && d1 >= 0 && d3 <= 0) return (p - (a + ab * (d1 / (d1 - d3)))).norm();
+    const Eigen::Vector3d cp = p - c;
+    const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+    if (d6 >= 0 && d5 <= d6) return (p - c).norm();
+    const double vb = d5 * d2 - d1 * d6;
+    if (vb <= 0 && d2 >= 0 && d6 <= 0) return (p - (a + ac * (d2 / (d2 - d6)))).norm();
+    const double va = d3 * d6 - d5 * d4;
+    if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
+        return (p - (b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6))))).norm();
+    const double den = 1.0 / (va + vb + vc);
+    return (p - (a + ab * (vb * den) + ac * (vc * den))).norm();
+}
+
+double ObstacleDistance(const scene::Obstacle& o, const Eigen::Vector3d& p, double reach) {
+    if (o.kind == scene::Obstacle::Kind::kBox) return BoxDistance(o, p);
+    const Eigen::Vector3d lo = o.mesh.Min(), hi = o.mesh.Max();
+    if ((p.array() < lo.array() - reach).any() || (p.array() > hi.array() + reach).any())
+        return 1e300;
+    double best = 1e300;
+    for (const auto& t : o.mesh.triangles) {
+        best = std::min(best, TriangleDistance(p, o.mesh.vertices[static_cast<size_t>(t[0])],
+                                               o.mesh.vertices[static_cast<size_t>(t[1])],
+                                               o.mesh.vertices[static_cast<size_t>(t[2])]));
+    }
+    return best;
+}
+
+double DistanceToPolyline(const Eigen::Vector2d& p, const std::vector<planner::PathSample>& path) {
+    double best = 1e300;
+    for (size_t i = 0; i + 1 < path.size(); ++i) {
+        const Eigen::Vector2d a = path[i].position, d = path[i + 1].position - a;
+        const double t =
+            d.squaredNorm() > 0 ? std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
+        best = std::min(best, (p - (a + t * d)).norm());
+    }
+    return path.size() == 1 ? (p - path[0].position).norm() : best;
+}
+
+}  // namespace
+
+std::vector<BodyCapsule> BodyCapsules(const CharacterRig& rig) {
+    const mocap::Skeleton& s = *rig.skeleton;
+    std::vector<BodyCapsule> out;
+    auto in_leg = [&](int j) {
+        for (int side = 0; side < 2; ++side) {
+            for (int a = j; a >= 0; a = s.parent(a)) {
+                if (a == rig.hip[static_cast<size_t>(side)]) return true;
+            }
+        }
+        return false;
+    };
+    const int spine = rig.parts[mocap::BodyPart::kSpine], head = rig.parts[mocap::BodyPart::kHead];
+    for (int j = 1; j < s.num_joints(); ++j) {
+        const int p = s.parent(j);
+        if (s.offset(j).norm() * rig.unit_to_m < 0.02) continue;  // zero-length bones add nothing
+        double r = 0.045;                                         // arms and hands
+        if (in_leg(j)) r = j == rig.toe[0] || j == rig.toe[1] || s.is_end_site(j) ? 0.035 : 0.055;
+        const bool trunk =
+            std::find(rig.upper_body.begin(), rig.upper_body.end(), j) != rig.upper_body.end() &&
+            (j == spine || p == 0 || s.Children(p).size() > 1 || j == s.parent(spine));
+        if (trunk && !in_leg(j)) r = 0.10;
+        if (p == head || j == head) r = j == head ? 0.05 : rig.head_radius_m;
+        out.push_back({p, j, r});
+    }
+    return out;
+}
+
+double FootSkating(const CharacterRig& rig, const std::vector<SynthFrame>& frames, double fps) {
+    constexpr double kH = 0.025;
+    const int n = static_cast<int>(frames.size());
+    if (n < 2) return 0;
+    const std::array<int, 4> joints = {rig.ankle[0], rig.ankle[1], rig.toe[0], rig.toe[1]};
+    std::vector<Eigen::Matrix3Xd> p(static_cast<size_t>(n));
+    for (int f = 0; f < n; ++f)
+        PoseJointPositions(*rig.skeleton, frames[static_cast<size_t>(f)].pose,
+                           p[static_cast<size_t>(f)]);
+    double total = 0;
+    for (int j : joints) {
+        std::vector<double> h;
+        for (const auto& q : p) h.push_back(q(1, j) * rig.unit_to_m);
+        std::vector<double> sorted = h;
+        std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(sorted.size() / 20),
+                         sorted.end());
+        const double planted =
+            sorted[sorted.size() / 20];  // 5th percentile: its height on the floor
+        double sum = 0;
+        for (int f = 1; f < n; ++f) {
+            const double height = h[static_cast<size_t>(f)] - planted;
+            if (height >= kH) continue;
+            Eigen::Vector3d v =
+                (p[static_cast<size_t>(f)].col(j) - p[static_cast<size_t>(f - 1)].col(j)) *
+                rig.unit_to_m * fps;
+            v.y() = 0;
+            sum += v.norm() * (2 - std::pow(2.0, std::max(0.0, height) / kH));
+        }
+        total += sum / (n - 1);
+    }
+    return total / static_cast<double>(joints.size());
+}
+
+void Penetration(const CharacterRig& rig, const std::vector<SynthFrame>& frames,
+                 const scene::Scene& scene, int& frames_over, double& max_depth) {
+    frames_over = 0;
+    max_depth = 0;
+    const std::vector<BodyCapsule> capsules = BodyCapsules(rig);
+    Eigen::Matrix3Xd p;
+    for (const SynthFrame& frame : frames) {
+        PoseJointPositions(*rig.skeleton, frame.pose, p);
+        double deepest = 0;
+        for (const BodyCapsule& c : capsules) {
+            const Eigen::Vector3d a = ScenePoint(rig, p.col(c.from)),
+                                  b = ScenePoint(rig, p.col(c.to));
+            const int steps = std::max(1, static_cast<int>(std::ceil((b - a).norm() / 0.02)));
+            for (int k = 0; k <= steps; ++k) {
+                const Eigen::Vector3d q = a + (b - a) * (static_cast<double>(k) / steps);
+                for (const scene::Obstacle& o : scene.obstacles) {
+                    deepest = std::max(deepest, c.radius_m - ObstacleDistance(o, q, c.radius_m));
+                }
+            }
+        }
+        max_depth = std::max(max_depth, deepest);
+        frames_over += deepest > 0.01 ? 1 : 0;
+    }
+}
+
+QualityMetrics MeasureQuality(const CharacterRig& rig, const std::vector<SynthFrame>& frames,
+                              double fps, const std::vector<planner::PathSample>& path,
+                              const scene::Scene& scene, const std::vector<int>& boundaries) {
+    QualityMetrics q;
+    double sum = 0;
+    for (const SynthFrame& f : frames) {
+        const Eigen::Vector3d root = ScenePoint(rig, f.pose.root_position);
+        const double d = DistanceToPolyline(root.head<2>(), path);
+        sum += d;
+        q.root_deviation_max_m = std::max(q.root_deviation_max_m, d);
+    }
+    q.root_deviation_mean_m = frames.empty() ? 0 : sum / static_cast<double>(frames.size());
+    q.foot_skating_mps = FootSkating(rig, frames, fps);
+    Penetration(rig, frames, scene, q.penetrating_frames, q.penetration_max_m);
+    q.transition_speed_jump_rps = LargestAngularSpeedJump(frames, boundaries, fps);
+    return q;
+}
+
+nlohmann::json QualityMetrics::ToJson() const {
+    return {{"root_deviation_mean_m", root_deviation_mean_m},
+            {"root_deviation_max_m", root_deviation_max_m},
+            {"foot_skating_mps", foot_skating_mps},
+            {"penetrating_frames", penetrating_frames},
+            {"penetration_max_m", penetration_max_m},
+            {"transition_speed_jump_rad_per_s", transition_speed_jump_rps}};
+}
+
+}  // namespace mocapnav::synthesis

@@ -1,0 +1,43 @@
+#pragma once
+// How good a synthesized motion is, measured: root deviation from the planned path, foot
+// skating, penetration of obstacles by the body, and smoothness at transitions.
+
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "planner/path_postprocess.h"
+#include "scene/scene.h"
+#include "synthesis/controllers.h"
+#include "synthesis/rig.h"
+
+namespace mocapnav::synthesis {
+
+// The body as capsules around its bones, for penetration checks and rendering.
+struct BodyCapsule {
+    int from = 0, to = 0;  // joints (a sphere when equal)
+    double radius_m = 0.05;
+};
+std::vector<BodyCapsule> BodyCapsules(const CharacterRig& rig);
+
+struct QualityMetrics {
+    double root_deviation_mean_m = 0, root_deviation_max_m = 0;  // horizontal distance to the path
+    double foot_skating_mps = 0;  // Zhang et al. 2018, see FootSkating()
+    int penetrating_frames = 0;   // frames with a capsule more than 1 cm inside an obstacle
+    double penetration_max_m = 0;
+    double transition_speed_jump_rps = 0;  // see LargestAngularSpeedJump()
+    nlohmann::json ToJson() const;
+};
+
+// Mean over frames and foot joints (ankles, toes) of the horizontal speed v of a joint while it
+// is within H = 2.5 cm of its planted height h0, weighted by (2 - 2^((h - h0)/H)) (Zhang, Starke,
+// Komura and Saito 2018, "Mode-adaptive neural networks for quadruped motion control").
+double FootSkating(const CharacterRig& rig, const std::vector<SynthFrame>& frames, double fps);
+// Frames penetrating more than 1 cm, and the deepest penetration (m).
+void Penetration(const CharacterRig& rig, const std::vector<SynthFrame>& frames,
+                 const scene::Scene& scene, int& frames_over, double& max_depth_m);
+QualityMetrics MeasureQuality(const CharacterRig& rig, const std::vector<SynthFrame>& frames,
+                              double fps, const std::vector<planner::PathSample>& path,
+                              const scene::Scene& scene, const std::vector<int>& boundaries);
+
+}  // namespace mocapnav::synthesis

@@ -1,0 +1,127 @@
+#include "synthesis/transitions.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace mocapnav::synthesis {
+namespace {
+
+// Rotation vector (axis * angle) of q, taking the short way round.
+Eigen::Vector3d Log(Eigen::Quaterniond q) {
+    if (q.w() < 0) q.coeffs() = -q.coeffs();
+    const Eigen::AngleAxisd aa(q);
+    return aa.axis() * aa.angle();
+}
+
+Eigen::Quaterniond Exp(const Eigen::Vector3d& v) {
+    const double angle = v.norm();
+    return angle < 1e-12 ? Eigen::Quaterniond::Identity()
+                         : Eigen::Quaterniond(Eigen::AngleAxisd(angle, v / angle));
+}
+
+// Quintic decay of an offset x0 with rate v0 to zero (value, rate and acceleration) at u = 1.
+double DecayShape(double u) {
+    return 1 - 10 * u * u * u + 15 * u * u * u * u - 6 * u * u * u * u * u;
+}
+double DecayRate(double u) { return u - 6 * u * u * u + 8 * u * u * u * u - 3 * u * u * u * u * u; }
+
+void Inertialize(std::vector<SynthFrame>& frames, int b, int n, double fps) {
+    const int size = static_cast<int>(frames.size());
+    if (b < 2 || b + 1 >= size) return;
+    const Pose& prev = frames[static_cast<size_t>(b - 1)].pose;
+    const Pose& prev2 = frames[static_cast<size_t>(b - 2)].pose;
+    const Pose cur = frames[static_cast<size_t>(b)].pose;
+    const Pose cur2 = frames[static_cast<size_t>(b + 1)].pose;
+    const double T = n / fps;
+    const size_t joints = cur.rotations.size();
+    std::vector<Eigen::Vector3d> x0(joints), v0(joints);
+    constexpr double kMaxRate =
+        10.0;  // rad/s: a bigger velocity mismatch is a pose switch, not motion
+    for (size_t j = 0; j < joints; ++j) {
+        // The old motion extrapolated one frame onto the switch, minus the new one there.
+        const Eigen::Quaterniond step = prev.rotations[j] * prev2.rotations[j].inverse();
+        x0[j] = Log(step * prev.rotations[j] * cur.rotations[j].inverse());
+        const Eigen::Vector3d w_prev = Log(step) * fps;
+        const Eigen::Vector3d w_cur = Log(cur2.rotations[j] * cur.rotations[j].inverse()) * fps;
+        v0[j] = w_prev - w_cur;
+        if (v0[j].norm() > kMaxRate) v0[j] *= kMaxRate / v0[j].norm();
+    }
+    const double h0 = 2 * prev.root_position.y() - prev2.root_position.y() - cur.root_position.y();
+    const double hv0 = (prev.root_position.y() - prev2.root_position.y() -
+                        (cur2.root_position.y() - cur.root_position.y())) *
+                       fps;
+    for (int k = 0; k < n && b + k < size; ++k) {
+        const double u = static_cast<double>(k) / n;
+        Pose& p = frames[static_cast<size_t>(b + k)].pose;
+        for (size_t j = 0; j < joints; ++j)
+            p.rotations[j] = Exp(x0[j] * DecayShape(u) + v0[j] * T * DecayRate(u)) * p.rotations[j];
+        p.root_position.y() += h0 * DecayShape(u) + hv0 * T * DecayRate(u);
+    }
+}
+
+void Crossfade(std::vector<SynthFrame>& frames, int b, int n) {
+    if (b < 1) return;
+    const Pose held = frames[static_cast<size_t>(b - 1)].pose;
+    for (int k = 0; k < n && b + k < static_cast<int>(frames.size()); ++k) {
+        const double u = static_cast<double>(k + 1) / (n + 1);
+        const double s = u * u * (3 - 2 * u);
+        Pose& p = frames[static_cast<size_t>(b + k)].pose;
+        const Eigen::Vector3d root = p.root_position;
+        p = Interpolate(held, p, s);
+        p.root_position.x() = root.x();
+        p.root_position.z() = root.z();
+    }
+}
+
+}  // namespace
+
+std::string_view TransitionModeName(TransitionMode mode) {
+    switch (mode) {
+        case TransitionMode::kCut:
+            return "cut";
+        case TransitionMode::kCrossfade:
+            return "crossfade";
+        case TransitionMode::kInertialization:
+            return "inertialization";
+    }
+    return "?";
+}
+
+bool ParseTransitionMode(std::string_view name, TransitionMode& mode) {
+    for (TransitionMode m :
+         {TransitionMode::kCut, TransitionMode::kCrossfade, TransitionMode::kInertialization}) {
+        if (TransitionModeName(m) == name) {
+            mode = m;
+            return true;
+        }
+    }
+    return false;
+}
+
+void ApplyTransitions(std::vector<SynthFrame>& frames, const std::vector<int>& boundaries,
+                      TransitionMode mode, double blend_s, double fps) {
+    const int n = std::max(1, static_cast<int>(std::lround(blend_s * fps)));
+    for (int b : boundaries) {
+        if (mode == TransitionMode::kInertialization) Inertialize(frames, b, n, fps);
+        if (mode == TransitionMode::kCrossfade) Crossfade(frames, b, n);
+    }
+}
+
+double LargestAngularSpeedJump(const std::vector<SynthFrame>& frames,
+                               const std::vector<int>& boundaries, double fps) {
+    double worst = 0;
+    for (int b : boundaries) {
+        if (b < 2 || b >= static_cast<int>(frames.size())) continue;
+        const Pose& a = frames[static_cast<size_t>(b - 2)].pose;
+        const Pose& p = frames[static_cast<size_t>(b - 1)].pose;
+        const Pose& c = frames[static_cast<size_t>(b)].pose;
+        for (size_t j = 0; j < c.rotations.size(); ++j) {
+            const Eigen::Vector3d before = Log(p.rotations[j] * a.rotations[j].inverse()) * fps;
+            const Eigen::Vector3d across = Log(c.rotations[j] * p.rotations[j].inverse()) * fps;
+            worst = std::max(worst, (across - before).norm());
+        }
+    }
+    return worst;
+}
+
+}  // namespace mocapnav::synthesis

@@ -1,0 +1,1 @@
+mocapnav_test(synthesis locomotion_test.cpp transitions_test.cpp synthesis_scenes_test.cpp)
