@@ -15,3 +15,6 @@ target_link_libraries(planner_bench PRIVATE mocapnav::planner mocapnav::scene TB
 
 mocapnav_bench(segment_bench segment_bench.cpp)
 target_link_libraries(segment_bench PRIVATE mocapnav::segment mocapnav::scene TBB::tbb fmt::fmt)
+
+mocapnav_bench(synthesis_bench synthesis_bench.cpp)
+target_link_libraries(synthesis_bench PRIVATE mocapnav::synthesis TBB::tbb)

@@ -8,5 +8,6 @@ namespace mocapnav::app {
 void AddClipCommands(CLI::App& app);
 void AddDbCommands(CLI::App& app);
 void AddPlanCommand(CLI::App& app);
+void AddRunCommand(CLI::App& app);
 
 }  // namespace mocapnav::app

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
     app::AddClipCommands(app);
     app::AddDbCommands(app);
     app::AddPlanCommand(app);
+    app::AddRunCommand(app);
     core::InstallInterruptHandler();
     try {
         app.parse(argc, argv);

@@ -1,0 +1,100 @@
+// Whole-body synthesis speed per output frame on the four paper scenes, one core
+// (target: under 1 ms per frame), with and without the foot IK pass.
+//   build/release/bench/synthesis_bench
+
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+
+#include <tbb/global_control.h>
+
+#include "mocap/clip_library.h"
+#include "motiondb/behaviour_classifier.h"
+#include "planner/planner.h"
+#include "scene/scene.h"
+#include "synthesis/motion_synthesizer.h"
+
+namespace fs = std::filesystem;
+using namespace mocapnav;
+
+namespace {
+
+const char* kScenes[] = {"walk-around", "walk-jump-walk", "walk-bend-walk", "composite"};
+
+struct Prepared {
+    motiondb::MotionDatabase db;
+    std::unique_ptr<synthesis::MotionLibrary> library;
+    planner::BoxModelParams box;
+    std::vector<std::vector<planner::PathSample>> paths;
+    std::vector<std::vector<segment::ClassifiedSegment>> segments;
+};
+
+const Prepared& Data() {
+    static const Prepared p = [] {
+        Prepared x;
+        const char* env = std::getenv("MOCAPNAV_MOCAP");
+        const fs::path dir =
+            env && *env ? fs::path(env) : fs::path(MOCAPNAV_DEFAULT_DATA_DIR) / "cmu";
+        const motiondb::DatabaseConfig config;
+        const auto clips = mocap::LoadCollection(dir, "cmu");
+        x.db = motiondb::MotionDatabase::Build(
+            motiondb::MakeExamples(motiondb::PrepareSourceClips(clips, config), config), config,
+            "bench");
+        const auto character = std::find_if(clips.begin(), clips.end(),
+                                            [](const auto& c) { return c.clip.name == "02_01"; });
+        x.library = std::make_unique<synthesis::MotionLibrary>(
+            synthesis::BuildMotionLibrary(character->clip, "02_01", clips, x.db));
+        x.box = planner::BoxModelParams::FromPointHeights({0.12, 0.48, 0.97, 1.21, 1.38}, 1.57);
+        const motiondb::BehaviourClassifier classifier(x.db);
+        for (const char* name : kScenes) {
+            const scene::Scene s = scene::LoadScene(fs::path(MOCAPNAV_SOURCE_DIR) / "scenes" /
+                                                    (std::string(name) + ".yaml"));
+            planner::PlannerSettings ps;
+            ps.seed = s.seed;
+            planner::Planner planner(s, x.box, ps);
+            auto plan = planner.Plan({s.start.x, s.start.y, s.start.heading_rad},
+                                     {s.goal.x, s.goal.y, s.goal.heading_rad});
+            x.segments.push_back(segment::ClassifySegments(
+                plan.samples, segment::SegmentPath(plan.samples, x.box.Neutral(), 30, {}),
+                classifier, x.box.Neutral(), x.db.config().vector));
+            x.paths.push_back(std::move(plan.samples));
+        }
+        return x;
+    }();
+    return p;
+}
+
+void BM_Synthesize(benchmark::State& state, bool ik) {
+    const Prepared& d = Data();
+    const size_t i = static_cast<size_t>(state.range(0));
+    synthesis::SynthesisParams params;
+    params.foot_ik = ik;
+    size_t frames = 0;
+    for (auto _ : state) {
+        const auto r = synthesis::Synthesize(*d.library, d.paths[i], d.segments[i], d.box, params);
+        frames = r.frames.size();
+        benchmark::DoNotOptimize(r.frames.data());
+    }
+    state.SetItemsProcessed(
+        static_cast<int64_t>(state.iterations() * frames));  // items = output frames
+    state.counters["frames"] = static_cast<double>(frames);
+    state.counters["us_per_frame"] = benchmark::Counter(
+        static_cast<double>(frames),
+        benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert,
+        benchmark::Counter::kIs1000);
+    state.SetLabel(kScenes[i]);
+}
+BENCHMARK_CAPTURE(BM_Synthesize, with_ik, true)->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Synthesize, without_ik, false)
+    ->DenseRange(0, 3)
+    ->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    benchmark::Initialize(&argc, argv);
+    const tbb::global_control one_thread(tbb::global_control::max_allowed_parallelism, 1);
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}

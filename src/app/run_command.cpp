@@ -1,0 +1,84 @@
+// mocapnav run SCENE.yaml -o OUTDIR: plan -> segment -> classify -> synthesize (-> render).
+
+#include <cstdio>
+
+#include <fmt/format.h>
+
+#include "app/commands.h"
+#include "app/pipeline.h"
+#include "app/scenario.h"
+#include "core/error.h"
+
+namespace mocapnav::app {
+namespace {
+
+struct RunOptions {
+    std::string scene, output = "run_out", planner = "chainmail-prm",
+                       transition = "inertialization", config, roadmap;
+    long seed = -1;
+    bool no_render = false, no_ik = false;
+    double margin_s = -1;
+    DataOptions data;
+};
+
+void RunRun(const RunOptions& o) {
+    const scene::Scene scene = scene::LoadScene(o.scene);
+    ScenarioSettings s;
+    if (!planner::ParsePlannerKind(o.planner, s.planner)) {
+        throw core::InputError(
+            fmt::format("--planner {}: expected chainmail-prm, prm2d or rrtconnect", o.planner));
+    }
+    if (!synthesis::ParseTransitionMode(o.transition, s.synthesis.transition)) {
+        throw core::InputError(fmt::format(
+            "--transition {}: expected cut, crossfade or inertialization", o.transition));
+    }
+    s.seed = o.seed;
+    s.roadmap = o.roadmap;
+    s.synthesis.foot_ik = !o.no_ik;
+    if (scene.render.fps) s.synthesis.fps = *scene.render.fps;
+    if (o.margin_s >= 0) s.segmentation.margin_s = o.margin_s;
+    const auto shared = BuildSharedResources(o.data, LoadDatabaseConfig(o.config));
+    const ScenarioResult r = RunScenario(*shared, scene, s, o.output);
+    if (r.status != "ok") {
+        throw core::InputError({o.scene}, fmt::format("no path ({}): {}", r.status, r.error));
+    }
+    const auto& q = r.synthesis_metrics["quality"];
+    std::printf("%s: %s (paper: %s)\n", scene.name.c_str(),
+                fmt::format("{}", fmt::join(r.labels(), "-")).c_str(),
+                fmt::format("{}", fmt::join(scene.expected_behaviours, "-")).c_str());
+    std::printf(
+        "  %zu frames; root deviation %.3f m max; foot skating %.4f m/s (%.0f%% less than without "
+        "IK);\n"
+        "  %d frames penetrating > 1 cm (deepest %.3f m); transition speed jump %.2f rad/s\n",
+        r.motion.frames.size(), q["root_deviation_max_m"].get<double>(),
+        q["foot_skating_mps"].get<double>(),
+        100 * r.synthesis_metrics["comparisons"]["foot_skating_reduction"].get<double>(),
+        q["penetrating_frames"].get<int>(), q["penetration_max_m"].get<double>(),
+        q["transition_speed_jump_rad_per_s"].get<double>());
+    std::printf("  timings: %s\n  outputs in %s\n", r.times.ToString().c_str(), o.output.c_str());
+}
+
+}  // namespace
+
+void AddRunCommand(CLI::App& app) {
+    static RunOptions o;
+    auto* cmd =
+        app.add_subcommand("run", "plan, segment, classify and synthesize one scene (then render)");
+    cmd->add_option("scene", o.scene, "scene file")->required()->check(CLI::ExistingFile);
+    cmd->add_option("-o,--output", o.output, "output folder");
+    cmd->add_option("--seed", o.seed, "random seed (default: the scene's)");
+    cmd->add_option("--planner", o.planner, "chainmail-prm, prm2d or rrtconnect");
+    cmd->add_option("--roadmap", o.roadmap,
+                    "roadmap file: loaded when it exists, else learned and saved there");
+    cmd->add_option("--transition", o.transition,
+                    "cut, crossfade (the paper's interpolation) or inertialization");
+    cmd->add_option("--segment-margin", o.margin_s,
+                    "frames added around each height change, in seconds (default 0.5)");
+    cmd->add_option("--config", o.config, "motion database config YAML");
+    cmd->add_flag("--no-ik", o.no_ik, "skip the foot-contact IK pass");
+    cmd->add_flag("--no-render", o.no_render, "stop after synthesis");
+    o.data.AddTo(*cmd);
+    cmd->callback([] { RunRun(o); });
+}
+
+}  // namespace mocapnav::app

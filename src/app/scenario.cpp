@@ -1,0 +1,172 @@
+#include "app/scenario.h"
+
+#include <fmt/format.h>
+
+#include "app/pipeline.h"
+#include "app/plan_outputs.h"
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "core/log.h"
+#include "mocap/bvh.h"
+#include "motiondb/behaviour_classifier.h"
+
+namespace mocapnav::app {
+namespace {
+
+nlohmann::json Comparisons(const SharedResources& shared, const ScenarioResult& r,
+                           const scene::Scene& scene, const ScenarioSettings& settings) {
+    // The same motion without IK, and with each transition mode, measured the same way.
+    const auto& lib = *shared.library;
+    const double fps = settings.synthesis.fps;
+    nlohmann::json modes = nlohmann::json::object();
+    for (synthesis::TransitionMode m :
+         {synthesis::TransitionMode::kCut, synthesis::TransitionMode::kCrossfade,
+          synthesis::TransitionMode::kInertialization}) {
+        synthesis::SynthesisParams p = settings.synthesis;
+        p.transition = m;
+        p.foot_ik = false;  // the IK pass would blur what the transitions did
+        const auto motion =
+            synthesis::Synthesize(lib, r.plan.samples, r.segments, shared.character.box_model, p);
+        modes[std::string(synthesis::TransitionModeName(m))] =
+            synthesis::LargestAngularSpeedJump(motion.frames, motion.boundaries, fps);
+    }
+    synthesis::SynthesisParams no_ik = settings.synthesis;
+    no_ik.foot_ik = false;
+    const auto raw =
+        synthesis::Synthesize(lib, r.plan.samples, r.segments, shared.character.box_model, no_ik);
+    const double skating_without = synthesis::FootSkating(lib.rig, raw.frames, fps);
+    const double skating_with = r.synthesis_metrics["quality"]["foot_skating_mps"].get<double>();
+    (void)scene;
+    return {
+        {"transition_speed_jump_rad_per_s_without_ik", modes},
+        {"foot_skating_without_ik_mps", skating_without},
+        {"foot_skating_reduction", skating_without > 0 ? 1 - skating_with / skating_without : 0.0}};
+}
+
+}  // namespace
+
+std::vector<std::string> ScenarioResult::labels() const {
+    std::vector<std::string> out;
+    for (const auto& s : segments) out.push_back(s.label);
+    return out;
+}
+
+std::unique_ptr<SharedResources> BuildSharedResources(const DataOptions& data,
+                                                      const motiondb::DatabaseConfig& config) {
+    auto shared = std::make_unique<SharedResources>();
+    shared->data_description = data.Describe();
+    std::vector<mocap::LibraryClip> clips;
+    {
+        core::ScopedStageTimer t(&shared->build_times, core::Stage::kParse);
+        clips = data.Load();
+    }
+    std::vector<motiondb::SourceClip> sources;
+    {
+        core::ScopedStageTimer t(&shared->build_times, core::Stage::kForwardKinematics);
+        sources = motiondb::PrepareSourceClips(clips, config);
+    }
+    std::vector<motiondb::MotionExample> examples;
+    {
+        core::ScopedStageTimer t(&shared->build_times, core::Stage::kHeightVectors);
+        examples = motiondb::MakeExamples(sources, config);
+    }
+    {
+        core::ScopedStageTimer t(&shared->build_times, core::Stage::kPca);
+        shared->db =
+            motiondb::MotionDatabase::Build(std::move(examples), config, shared->data_description);
+    }
+    shared->character = LoadCharacter(data);
+    const auto character =
+        std::find_if(clips.begin(), clips.end(), [&](const mocap::LibraryClip& c) {
+            return c.collection == "cmu" && c.clip.name == shared->character.clip;
+        });
+    if (character == clips.end())
+        throw core::InputError(
+            fmt::format("the character clip {} is not in the data", shared->character.clip));
+    shared->library = std::make_unique<synthesis::MotionLibrary>(synthesis::BuildMotionLibrary(
+        character->clip, character->path.string(), clips, shared->db));
+    return shared;
+}
+
+ScenarioResult RunScenario(const SharedResources& shared, const scene::Scene& scene,
+                           const ScenarioSettings& settings, const std::filesystem::path& dir) {
+    ScenarioResult r;
+    planner::PlannerSettings ps = PlannerSettingsFor(scene);
+    ps.kind = settings.planner;
+    if (settings.seed >= 0) ps.seed = static_cast<std::uint64_t>(settings.seed);
+    ps.fps = settings.synthesis.fps;
+    const planner::BoxModelParams& box = shared.character.box_model;
+    // 1. Plan.
+    std::optional<planner::Planner> planner;
+    if (ps.kind == planner::PlannerKind::kRrtConnect) {
+        core::ScopedStageTimer t(&r.times, core::Stage::kRoadmap);
+        r.plan = planner::PlanRrtConnect(scene, box, ps);
+    } else {
+        planner.emplace(scene, box, ps);
+        const bool reuse = !settings.roadmap.empty() && std::filesystem::exists(settings.roadmap);
+        if (reuse) planner->LoadRoadmap(settings.roadmap);
+        r.plan = planner->Plan({scene.start.x, scene.start.y, scene.start.heading_rad},
+                               {scene.goal.x, scene.goal.y, scene.goal.heading_rad});
+        if (!settings.roadmap.empty() && !reuse) planner->roadmap().Save(settings.roadmap);
+        r.times.Add(core::Stage::kRoadmap, r.plan.roadmap_loaded ? 0.0 : r.plan.learning.seconds);
+    }
+    r.times.Add(core::Stage::kQuery, r.plan.query.seconds);
+    r.times.Add(core::Stage::kSmoothing, r.plan.smoothing.seconds);
+    WritePlanOutputs(dir, r.plan, scene, ps, shared.character,
+                     planner ? &planner->roadmap() : nullptr);
+    if (!r.plan.solved()) {
+        r.status = std::string(planner::PlanStatusName(r.plan.status));
+        r.error = r.plan.reason;
+        return r;
+    }
+    // 2. Segment and classify.
+    const planner::BoxHeights neutral = box.Neutral();
+    std::vector<segment::PathSegment> pieces;
+    {
+        core::ScopedStageTimer t(&r.times, core::Stage::kSegmentation);
+        pieces = segment::SegmentPath(r.plan.samples, neutral, ps.fps, settings.segmentation);
+    }
+    {
+        core::ScopedStageTimer t(&r.times, core::Stage::kClassification);
+        const motiondb::BehaviourClassifier classifier(shared.db);
+        r.segments = segment::ClassifySegments(r.plan.samples, pieces, classifier, neutral,
+                                               shared.db.config().vector);
+    }
+    // 3. Synthesize.
+    {
+        core::ScopedStageTimer t(&r.times, core::Stage::kSynthesis);
+        r.motion = synthesis::Synthesize(*shared.library, r.plan.samples, r.segments, box,
+                                         settings.synthesis);
+    }
+    const auto quality =
+        synthesis::MeasureQuality(shared.library->rig, r.motion.frames, settings.synthesis.fps,
+                                  r.plan.samples, scene, r.motion.boundaries);
+    r.synthesis_metrics = {
+        {"scene", scene.name},
+        {"data", shared.data_description},
+        {"character", shared.character.source},
+        {"motion_library", shared.library->ToString()},
+        {"frames", r.motion.frames.size()},
+        {"fps", settings.synthesis.fps},
+        {"transition", std::string(synthesis::TransitionModeName(settings.synthesis.transition))},
+        {"transition_s", settings.synthesis.transition_s},
+        {"foot_ik", settings.synthesis.foot_ik},
+        {"synthesis_s", r.times.Seconds(core::Stage::kSynthesis)},
+        {"synthesis_ms_per_frame", 1e3 * r.times.Seconds(core::Stage::kSynthesis) /
+                                       std::max<size_t>(1, r.motion.frames.size())},
+        {"quality", quality.ToJson()},
+        {"labels", r.labels()},
+        {"expected_labels", scene.expected_behaviours},
+        {"targets",
+         {{"root_deviation_max_m", 0.15},
+          {"penetrating_frames", 0},
+          {"foot_skating_reduction", 0.5}}}};
+    r.synthesis_metrics["comparisons"] = Comparisons(shared, r, scene, settings);
+    mocap::WriteBvhFile(dir / "motion.bvh", synthesis::ToBvh(*shared.library, r.motion));
+    core::WriteFileAtomic(dir / "motion.json",
+                          synthesis::MotionJson(r.motion, r.segments).dump(2) + "\n");
+    core::WriteFileAtomic(dir / "synthesis.json", r.synthesis_metrics.dump(2) + "\n");
+    return r;
+}
+
+}  // namespace mocapnav::app

@@ -1,0 +1,62 @@
+#pragma once
+// One scenario end to end (Recast-style numbered steps): plan, segment and classify,
+// synthesize, (render), with every output written into the scenario's folder. The resources
+// every scenario shares (database, character, motion library) are built once.
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "app/character.h"
+#include "app/data_options.h"
+#include "core/stage.h"
+#include "motiondb/motion_database.h"
+#include "planner/planner.h"
+#include "scene/scene.h"
+#include "segment/path_segmenter.h"
+#include "synthesis/motion_synthesizer.h"
+
+namespace mocapnav::app {
+
+// Built once, then shared read-only by every scenario (and thread).
+struct SharedResources {
+    std::string data_description;
+    motiondb::MotionDatabase db;
+    Character character;
+    std::unique_ptr<synthesis::MotionLibrary> library;
+    core::StageTimes build_times;  // parse, fk, height vectors, pca
+};
+
+// 1. load clips, 2. database, 3. character, 4. motion library.
+std::unique_ptr<SharedResources> BuildSharedResources(const DataOptions& data,
+                                                      const motiondb::DatabaseConfig& config);
+
+struct ScenarioSettings {
+    planner::PlannerKind planner = planner::PlannerKind::kChainmailPrm;
+    long seed = -1;  // < 0: the scene's
+    segment::SegmentationParams segmentation;
+    synthesis::SynthesisParams synthesis;
+    std::string roadmap;  // load it when it exists, else save the learned one there
+};
+
+struct ScenarioResult {
+    std::string status = "ok";  // "ok", or the planning status
+    std::string error;
+    core::StageTimes times;
+    planner::PlanResult plan;
+    std::vector<segment::ClassifiedSegment> segments;
+    synthesis::SynthesisResult motion;
+    nlohmann::json synthesis_metrics;
+    std::vector<std::string> labels() const;
+};
+
+// Runs plan -> segment -> classify -> synthesize and writes path.csv, plan.json, roadmap.vtp,
+// path.vtp, the planner figures, motion.bvh, motion.json and synthesis.json into `dir`.
+// Planning failure is a status (and leaves the planner's outputs); bad input throws.
+ScenarioResult RunScenario(const SharedResources& shared, const scene::Scene& scene,
+                           const ScenarioSettings& settings, const std::filesystem::path& dir);
+
+}  // namespace mocapnav::app
