@@ -18,3 +18,6 @@ target_link_libraries(segment_bench PRIVATE mocapnav::segment mocapnav::scene TB
 
 mocapnav_bench(synthesis_bench synthesis_bench.cpp)
 target_link_libraries(synthesis_bench PRIVATE mocapnav::synthesis TBB::tbb)
+
+mocapnav_bench(render_bench render_bench.cpp)
+target_link_libraries(render_bench PRIVATE mocapnav::render mocapnav::scene TBB::tbb)

@@ -1,4 +1,5 @@
-# One library per pipeline stage; dependencies point down the pipeline, and only app/ knows them all.
+# One library per pipeline stage; dependencies point down the pipeline. batch/ composes the
+# stages into scenarios; only app/ (the CLI) knows them all.
 add_subdirectory(core)
 add_subdirectory(mocap)
 add_subdirectory(motiondb)
@@ -6,5 +7,7 @@ add_subdirectory(scene)
 add_subdirectory(planner)
 add_subdirectory(segment)
 add_subdirectory(synthesis)
+add_subdirectory(render)
 add_subdirectory(report)
+add_subdirectory(batch)
 add_subdirectory(app)

@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
-#include "app/data_options.h"
+#include "batch/data_source.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "mocap/clip_library.h"
@@ -240,7 +240,7 @@ void AddClipCommands(CLI::App& app) {
     static HeightsOptions sheet_h;
     auto* sheet =
         clip->add_subcommand("sheet", "height vectors of every clip in one figure (paper Fig. 6)");
-    sheet_data.AddTo(*sheet);
+    AddDataOptions(*sheet, sheet_data);
     sheet->add_option("-m", sheet_h.m, "frames after resampling");
     sheet->add_option("--centre", sheet_h.centre, "time-centring rule");
     sheet->add_option("-o,--output", sheet_h.plot,

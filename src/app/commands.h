@@ -3,11 +3,20 @@
 
 #include <CLI/CLI.hpp>
 
+#include "batch/data_source.h"
+
 namespace mocapnav::app {
+
+// The pipeline pieces the commands compose live in batch/.
+using namespace mocapnav::batch;  // NOLINT(google-build-using-namespace)
+
+// --mocap, --with-extra and --extra, bound to `data`.
+void AddDataOptions(CLI::App& cmd, DataOptions& data);
 
 void AddClipCommands(CLI::App& app);
 void AddDbCommands(CLI::App& app);
 void AddPlanCommand(CLI::App& app);
 void AddRunCommand(CLI::App& app);
+void AddRenderCommand(CLI::App& app);
 
 }  // namespace mocapnav::app

@@ -8,9 +8,9 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
-#include "app/data_options.h"
 #include "app/db_figures.h"
-#include "app/pipeline.h"
+#include "batch/data_source.h"
+#include "batch/pipeline.h"
 #include "core/error.h"
 #include "core/stage.h"
 #include "mocap/clip_library.h"
@@ -227,7 +227,7 @@ void AddDbCommands(CLI::App& app) {
 
     static DbOptions build_opts;
     auto* build = db->add_subcommand("build", "build the database from the clips and save it");
-    build_opts.data.AddTo(*build);
+    AddDataOptions(*build, build_opts.data);
     build->add_option("--config", build_opts.config,
                       "database config YAML (default: the paper's 16 clips)");
     build->add_option("-o,--output", build_opts.output, "database file to write");
@@ -241,7 +241,7 @@ void AddDbCommands(CLI::App& app) {
     static DbOptions eval_opts;
     auto* eval = db->add_subcommand(
         "eval", "leave-one-clip-out accuracy: kernel PCA, covariance PCA, raw vectors");
-    eval_opts.data.AddTo(*eval);
+    AddDataOptions(*eval, eval_opts.data);
     eval->add_option("--config", eval_opts.config, "database config YAML");
     eval->add_option("--components", eval_opts.components, "principal components to keep");
     eval->add_flag("--json", eval_opts.json, "print JSON");

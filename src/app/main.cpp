@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
     app::AddDbCommands(app);
     app::AddPlanCommand(app);
     app::AddRunCommand(app);
+    app::AddRenderCommand(app);
     core::InstallInterruptHandler();
     try {
         app.parse(argc, argv);

@@ -4,10 +4,10 @@
 
 #include <fmt/format.h>
 
-#include "app/character.h"
 #include "app/commands.h"
-#include "app/pipeline.h"
-#include "app/plan_outputs.h"
+#include "batch/character.h"
+#include "batch/pipeline.h"
+#include "batch/plan_outputs.h"
 #include "core/error.h"
 #include "core/log.h"
 #include "planner/planner.h"
@@ -95,7 +95,7 @@ void AddPlanCommand(CLI::App& app) {
     cmd->add_option("--stature", o.stature,
                     "size the box model for this stature instead of the character clip");
     cmd->add_flag("--json", o.json, "print plan.json");
-    o.data.AddTo(*cmd);
+    AddDataOptions(*cmd, o.data);
     cmd->callback([] { RunPlan(o); });
 }
 

@@ -1,12 +1,15 @@
 // mocapnav run SCENE.yaml -o OUTDIR: plan -> segment -> classify -> synthesize (-> render).
 
+#include <unistd.h>
+
 #include <cstdio>
 
 #include <fmt/format.h>
 
 #include "app/commands.h"
-#include "app/pipeline.h"
-#include "app/scenario.h"
+#include "app/render_options.h"
+#include "batch/pipeline.h"
+#include "batch/scenario.h"
 #include "core/error.h"
 
 namespace mocapnav::app {
@@ -16,7 +19,9 @@ struct RunOptions {
     std::string scene, output = "run_out", planner = "chainmail-prm",
                        transition = "inertialization", config, roadmap;
     long seed = -1;
-    bool no_render = false, no_ik = false;
+    bool no_render = false, no_ik = false, no_video = false;
+    int strobe = 8;
+    RenderCli render;
     double margin_s = -1;
     DataOptions data;
 };
@@ -37,6 +42,15 @@ void RunRun(const RunOptions& o) {
     s.synthesis.foot_ik = !o.no_ik;
     if (scene.render.fps) s.synthesis.fps = *scene.render.fps;
     if (o.margin_s >= 0) s.segmentation.margin_s = o.margin_s;
+    s.render = !o.no_render;
+    s.render_options = o.render.Resolve(!o.no_video, o.strobe);
+    const bool tty = isatty(fileno(stderr));
+    if (tty) {
+        s.render_progress = [](int done, int total) {
+            std::fprintf(stderr, "\rrender: frame %d of %d", done, total);
+            if (done == total) std::fprintf(stderr, "\n");
+        };
+    }
     const auto shared = BuildSharedResources(o.data, LoadDatabaseConfig(o.config));
     const ScenarioResult r = RunScenario(*shared, scene, s, o.output);
     if (r.status != "ok") {
@@ -55,6 +69,11 @@ void RunRun(const RunOptions& o) {
         100 * r.synthesis_metrics["comparisons"]["foot_skating_reduction"].get<double>(),
         q["penetrating_frames"].get<int>(), q["penetration_max_m"].get<double>(),
         q["transition_speed_jump_rad_per_s"].get<double>());
+    if (r.render) {
+        std::printf("  rendered %d frames (%.0f ms a frame, %.1f Mrays/s)\n", r.render->frames,
+                    1e3 * r.render->render_s / std::max(1, r.render->frames),
+                    1e-6 * r.render->rays.rays_per_second());
+    }
     std::printf("  timings: %s\n  outputs in %s\n", r.times.ToString().c_str(), o.output.c_str());
 }
 
@@ -77,7 +96,10 @@ void AddRunCommand(CLI::App& app) {
     cmd->add_option("--config", o.config, "motion database config YAML");
     cmd->add_flag("--no-ik", o.no_ik, "skip the foot-contact IK pass");
     cmd->add_flag("--no-render", o.no_render, "stop after synthesis");
-    o.data.AddTo(*cmd);
+    cmd->add_flag("--no-video", o.no_video, "render frames and the strobe but no video");
+    cmd->add_option("--strobe", o.strobe, "poses in strobe.png (0: none)");
+    AddRenderOptions(*cmd, o.render);
+    AddDataOptions(*cmd, o.data);
     cmd->callback([] { RunRun(o); });
 }
 

@@ -7,6 +7,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/palette.h"
 #include "report/process.h"
 
 namespace mocapnav::report {
@@ -71,13 +72,7 @@ std::string PanelScript(const Panel& p, const std::string& dat, int& block) {
 
 }  // namespace
 
-std::string LabelColor(const std::string& label) {
-    static const std::map<std::string, std::string> kColors = {
-        {"walk", "#1f77b4"},  {"run", "#17becf"},   {"jump", "#d62728"},    {"bend", "#2ca02c"},
-        {"crawl", "#8c564b"}, {"other", "#7f7f7f"}, {"unknown", "#000000"}, {"query", "#ff7f0e"}};
-    const auto it = kColors.find(label);
-    return it == kColors.end() ? "#9467bd" : it->second;
-}
+std::string LabelColor(const std::string& label) { return std::string(core::LabelColorHex(label)); }
 
 void RenderFigure(const Figure& figure, const std::filesystem::path& png) {
     if (!ProgramOnPath("gnuplot")) {

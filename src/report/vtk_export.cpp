@@ -3,11 +3,13 @@
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDoubleArray.h>
+#include <vtkIdList.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyLine.h>
+#include <vtkXMLPolyDataReader.h>
 #include <vtkXMLPolyDataWriter.h>
 
 #include "core/atomic_file.h"
@@ -59,6 +61,33 @@ void WriteVtp(const PolyData& data, const std::filesystem::path& path) {
     if (writer->Write() != 1)
         throw core::InputError({path.string()}, "VTK could not write this file");
     temp.Commit();
+}
+
+PolyData ReadVtp(const std::filesystem::path& path) {
+    if (!std::filesystem::exists(path)) throw core::InputError({path.string()}, "no such file");
+    vtkNew<vtkXMLPolyDataReader> reader;
+    reader->SetFileName(path.c_str());
+    reader->Update();
+    vtkPolyData* poly = reader->GetOutput();
+    if (reader->GetErrorCode() != 0 || !poly) {
+        throw core::InputError({path.string()}, "VTK cannot read this PolyData file");
+    }
+    PolyData out;
+    for (vtkIdType i = 0; i < poly->GetNumberOfPoints(); ++i) {
+        double p[3];
+        poly->GetPoint(i, p);
+        out.points.emplace_back(p[0], p[1], p[2]);
+    }
+    vtkCellArray* lines = poly->GetLines();
+    vtkNew<vtkIdList> ids;
+    lines->InitTraversal();
+    while (lines->GetNextCell(ids)) {
+        std::vector<int> line;
+        for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+            line.push_back(static_cast<int>(ids->GetId(k)));
+        out.lines.push_back(std::move(line));
+    }
+    return out;
 }
 
 }  // namespace mocapnav::report

@@ -22,5 +22,7 @@ struct PolyData {
 
 // Writes the file atomically; throws InputError when VTK cannot write it.
 void WriteVtp(const PolyData& data, const std::filesystem::path& path);
+// Reads the points and polylines of a .vtp file (no scalars); throws InputError naming it.
+PolyData ReadVtp(const std::filesystem::path& path);
 
 }  // namespace mocapnav::report

@@ -1,22 +1,20 @@
 #pragma once
-// Options shared by every command that reads the motion-capture data.
+// Where the motion-capture data comes from: the CMU folder, and whether to add the extra
+// clips (non-commercial / research-only licences). The CLI binds its options to this.
 
 #include <filesystem>
 #include <string>
 #include <vector>
 
-#include <CLI/CLI.hpp>
-
 #include "mocap/clip_library.h"
 
-namespace mocapnav::app {
+namespace mocapnav::batch {
 
 struct DataOptions {
     std::string mocap;        // --mocap DIR (the CMU folder)
     bool with_extra = false;  // --with-extra: add the non-CMU clips (non-commercial licences)
     std::string extra;        // --extra DIR
 
-    void AddTo(CLI::App& cmd);
     // The folders to read, CMU first; throws InputError saying where to get the data.
     std::vector<std::pair<std::string, std::filesystem::path>> Folders() const;
     // One line for reports: which data was used, and its licence terms.
@@ -25,4 +23,4 @@ struct DataOptions {
     std::vector<mocap::LibraryClip> Load(const std::vector<std::string>& labels = {}) const;
 };
 
-}  // namespace mocapnav::app
+}  // namespace mocapnav::batch

@@ -1,9 +1,9 @@
-#include "app/pipeline.h"
+#include "batch/pipeline.h"
 
 #include "core/error.h"
 #include "core/log.h"
 
-namespace mocapnav::app {
+namespace mocapnav::batch {
 
 motiondb::DatabaseConfig LoadDatabaseConfig(const std::string& yaml) {
     return yaml.empty() ? motiondb::DatabaseConfig{} : motiondb::DatabaseConfig::FromYaml(yaml);
@@ -54,4 +54,4 @@ Character ResolveCharacter(const DataOptions& data) {
     }
 }
 
-}  // namespace mocapnav::app
+}  // namespace mocapnav::batch

@@ -1,4 +1,4 @@
-#include "app/plan_outputs.h"
+#include "batch/plan_outputs.h"
 
 #include <cmath>
 
@@ -8,7 +8,7 @@
 #include "report/figure.h"
 #include "report/vtk_export.h"
 
-namespace mocapnav::app {
+namespace mocapnav::batch {
 namespace {
 using planner::kNumBoxes;
 constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
@@ -56,6 +56,14 @@ nlohmann::json PlanJson(const planner::PlanResult& r, const scene::Scene& scene,
         bend +=
             (s.hint == planner::HeightHint::kBend || s.hint == planner::HeightHint::kCrawl) ? 1 : 0;
     }
+    nlohmann::json boxes = nlohmann::json::array();
+    for (const planner::BoxParams& b : character.box_model.boxes) {
+        boxes.push_back({{"neutral_m", b.neutral_m},
+                         {"below_m", b.below_m},
+                         {"above_m", b.above_m},
+                         {"half_depth_m", b.half_depth_m},
+                         {"half_width_m", b.half_width_m}});
+    }
     return {
         {"scene", scene.name},
         {"scene_file", scene.file.string()},
@@ -96,6 +104,7 @@ nlohmann::json PlanJson(const planner::PlanResult& r, const scene::Scene& scene,
         {"neighbours_setting", settings.neighbours},
         {"character", character.source},
         {"box_model", character.box_model.ToString()},
+        {"boxes", boxes},
         {"stature_m", character.stature_m}};
 }
 
@@ -241,4 +250,4 @@ void WritePlanOutputs(const std::filesystem::path& dir, const planner::PlanResul
     if (!r.samples.empty()) DrawHeights(r, scene, dir / "fig_box_heights.png");
 }
 
-}  // namespace mocapnav::app
+}  // namespace mocapnav::batch

@@ -1,4 +1,4 @@
-#include "app/character.h"
+#include "batch/character.h"
 
 #include <algorithm>
 
@@ -8,7 +8,7 @@
 #include "mocap/clip_library.h"
 #include "motiondb/clip_analysis.h"
 
-namespace mocapnav::app {
+namespace mocapnav::batch {
 
 Character LoadCharacter(const DataOptions& data, const std::string& clip) {
     const auto folders = data.Folders();
@@ -48,4 +48,4 @@ Character CharacterFromStature(double stature_m) {
     return ch;
 }
 
-}  // namespace mocapnav::app
+}  // namespace mocapnav::batch

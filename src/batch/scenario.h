@@ -10,8 +10,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/character.h"
-#include "app/data_options.h"
+#include "batch/character.h"
+#include "batch/data_source.h"
+#include "batch/render_scenario.h"
 #include "core/stage.h"
 #include "motiondb/motion_database.h"
 #include "planner/planner.h"
@@ -19,7 +20,7 @@
 #include "segment/path_segmenter.h"
 #include "synthesis/motion_synthesizer.h"
 
-namespace mocapnav::app {
+namespace mocapnav::batch {
 
 // Built once, then shared read-only by every scenario (and thread).
 struct SharedResources {
@@ -40,6 +41,9 @@ struct ScenarioSettings {
     segment::SegmentationParams segmentation;
     synthesis::SynthesisParams synthesis;
     std::string roadmap;  // load it when it exists, else save the learned one there
+    bool render = true;
+    RenderOptions render_options;
+    render::ProgressFn render_progress;
 };
 
 struct ScenarioResult {
@@ -50,13 +54,15 @@ struct ScenarioResult {
     std::vector<segment::ClassifiedSegment> segments;
     synthesis::SynthesisResult motion;
     nlohmann::json synthesis_metrics;
+    std::optional<render::SequenceReport> render;
     std::vector<std::string> labels() const;
 };
 
-// Runs plan -> segment -> classify -> synthesize and writes path.csv, plan.json, roadmap.vtp,
-// path.vtp, the planner figures, motion.bvh, motion.json and synthesis.json into `dir`.
+// Runs plan -> segment -> classify -> synthesize -> render and writes path.csv, plan.json,
+// roadmap.vtp, path.vtp, the planner figures, motion.bvh, motion.json, synthesis.json,
+// frames/, video.mp4 and strobe.png into `dir`.
 // Planning failure is a status (and leaves the planner's outputs); bad input throws.
 ScenarioResult RunScenario(const SharedResources& shared, const scene::Scene& scene,
                            const ScenarioSettings& settings, const std::filesystem::path& dir);
 
-}  // namespace mocapnav::app
+}  // namespace mocapnav::batch

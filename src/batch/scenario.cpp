@@ -1,16 +1,16 @@
-#include "app/scenario.h"
+#include "batch/scenario.h"
 
 #include <fmt/format.h>
 
-#include "app/pipeline.h"
-#include "app/plan_outputs.h"
+#include "batch/pipeline.h"
+#include "batch/plan_outputs.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/log.h"
 #include "mocap/bvh.h"
 #include "motiondb/behaviour_classifier.h"
 
-namespace mocapnav::app {
+namespace mocapnav::batch {
 namespace {
 
 nlohmann::json Comparisons(const SharedResources& shared, const ScenarioResult& r,
@@ -162,11 +162,42 @@ ScenarioResult RunScenario(const SharedResources& shared, const scene::Scene& sc
           {"penetrating_frames", 0},
           {"foot_skating_reduction", 0.5}}}};
     r.synthesis_metrics["comparisons"] = Comparisons(shared, r, scene, settings);
-    mocap::WriteBvhFile(dir / "motion.bvh", synthesis::ToBvh(*shared.library, r.motion));
-    core::WriteFileAtomic(dir / "motion.json",
-                          synthesis::MotionJson(r.motion, r.segments).dump(2) + "\n");
+    mocap::BvhDocument bvh = synthesis::ToBvh(*shared.library, r.motion);
+    mocap::WriteBvhFile(dir / "motion.bvh", bvh);
+    nlohmann::json motion_json = synthesis::MotionJson(r.motion, r.segments);
+    motion_json["bvh_unit_to_m"] = shared.library->rig.unit_to_m;  // BVH has no unit field
+    core::WriteFileAtomic(dir / "motion.json", motion_json.dump(2) + "\n");
     core::WriteFileAtomic(dir / "synthesis.json", r.synthesis_metrics.dump(2) + "\n");
+    if (!settings.render) return r;
+    // 4. Render.
+    RenderInputs in;
+    in.motion = mocap::ClipFromDocument(std::move(bvh), "motion", shared.library->rig.unit_to_m);
+    in.frame_labels.assign(r.motion.frames.size(), "walk");
+    for (const auto& seg : r.motion.segments) {
+        for (int f = seg.first_frame;
+             f <= seg.last_frame && f < static_cast<int>(r.motion.frames.size()); ++f)
+            in.frame_labels[static_cast<size_t>(f)] = seg.label;
+    }
+    in.path = r.plan.samples;
+    in.path_labels.assign(in.path.size(), "walk");
+    for (const auto& seg : r.segments) {
+        for (int i = seg.range.first; i <= seg.range.last && i < static_cast<int>(in.path.size());
+             ++i)
+            in.path_labels[static_cast<size_t>(i)] = seg.label;
+    }
+    in.boxes = box.boxes;
+    if (planner) {
+        const planner::Roadmap& map = planner->roadmap();
+        for (const auto& e : map.edges) {
+            in.roadmap.push_back({map.milestones[static_cast<size_t>(e.a)].position.cast<float>(),
+                                  map.milestones[static_cast<size_t>(e.b)].position.cast<float>()});
+        }
+    }
+    r.render = RenderScenario(scene, in, settings.render_options, dir, settings.render_progress);
+    r.times.Add(core::Stage::kBvhBuild, r.render->static_build_s + r.render->update_s);
+    r.times.Add(core::Stage::kRender, r.render->render_s);
+    r.times.Add(core::Stage::kEncode, r.render->encode_s + r.render->write_s);
     return r;
 }
 
-}  // namespace mocapnav::app
+}  // namespace mocapnav::batch

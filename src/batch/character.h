@@ -5,10 +5,10 @@
 
 #include <string>
 
-#include "app/data_options.h"
+#include "batch/data_source.h"
 #include "planner/box_model.h"
 
-namespace mocapnav::app {
+namespace mocapnav::batch {
 
 struct Character {
     std::string clip;    // the walking clip that defines the skeleton
@@ -26,4 +26,4 @@ Character LoadCharacter(const DataOptions& data, const std::string& clip = kDefa
 // The box model of a character of this stature with the CMU proportions, when no data is at hand.
 Character CharacterFromStature(double stature_m);
 
-}  // namespace mocapnav::app
+}  // namespace mocapnav::batch

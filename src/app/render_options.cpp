@@ -1,0 +1,35 @@
+#include "app/render_options.h"
+
+namespace mocapnav::app {
+
+void AddRenderOptions(CLI::App& cmd, RenderCli& o) {
+    cmd.add_option("--camera", o.camera, "side (the paper's view), follow, top or three-quarter");
+    cmd.add_option("--size", o.size, "image size WxH (default: the scene's, else 1280x720)");
+    cmd.add_option("--spp", o.spp, "camera samples a pixel (default: the scene's, else 4)");
+    cmd.add_option("--frames", o.frames, "frames A:B to render (either may be empty)");
+    cmd.add_option("--format", o.format, "frame files: png (8-bit sRGB) or exr (linear half)");
+    cmd.add_option("--color", o.color, "colour the body by behaviour (default) or by side");
+    cmd.add_option("--render-seed", o.seed, "seed of the pixel sampling (default: the scene's)");
+    cmd.add_flag("--show-roadmap", o.show_roadmap, "draw the roadmap's edges on the floor");
+    cmd.add_flag("--show-boxes", o.show_boxes, "draw the reduced model's five boxes as wireframes");
+    cmd.add_flag("--no-frames", o.no_frames, "write no frame images (video and strobe only)");
+}
+
+batch::RenderOptions RenderCli::Resolve(bool video, int strobe) const {
+    batch::RenderOptions r;
+    if (!camera.empty()) r.camera = camera;
+    if (!size.empty()) r.size = batch::ParseImageSize(size);
+    if (spp > 0) r.spp = spp;
+    if (!frames.empty()) batch::ParseFrameRange(frames, r.first, r.last);
+    r.format = format;
+    r.color = color;
+    if (seed >= 0) r.seed = static_cast<std::uint64_t>(seed);
+    r.roadmap = show_roadmap;
+    r.boxes = show_boxes;
+    r.frames = !no_frames;
+    r.video = video;
+    r.strobe = strobe;
+    return r;
+}
+
+}  // namespace mocapnav::app

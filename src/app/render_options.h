@@ -1,0 +1,22 @@
+#pragma once
+// The render options 'mocapnav render' and 'mocapnav run' share.
+
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "batch/render_scenario.h"
+
+namespace mocapnav::app {
+
+struct RenderCli {
+    std::string camera, size, frames, format = "png", color = "behaviour";
+    int spp = 0;
+    long seed = -1;
+    bool show_roadmap = false, show_boxes = false, no_frames = false;
+    batch::RenderOptions Resolve(bool video, int strobe) const;
+};
+
+void AddRenderOptions(CLI::App& cmd, RenderCli& options);
+
+}  // namespace mocapnav::app

@@ -1,0 +1,281 @@
+#include "batch/render_scenario.h"
+
+#include <charconv>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "mocap/body_parts.h"
+#include "mocap/bvh.h"
+#include "mocap/forward_kinematics.h"
+#include "render/mannequin.h"
+#include "report/vtk_export.h"
+
+namespace mocapnav::batch {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
+
+nlohmann::json ReadJson(const fs::path& path) {
+    try {
+        return nlohmann::json::parse(core::ReadFile(path));
+    } catch (const nlohmann::json::exception& e) {
+        throw core::InputError({path.string()}, fmt::format("not valid JSON: {}", e.what()));
+    }
+}
+
+// Labels per index from segments' [first, last] ranges under `key`.
+std::vector<std::string> LabelsFrom(const nlohmann::json& segments, const char* key, size_t n) {
+    std::vector<std::string> labels(n, "walk");
+    for (const auto& s : segments) {
+        const int first = s.at(key).at(0).get<int>(), last = s.at(key).at(1).get<int>();
+        for (int i = std::max(0, first); i <= last && i < static_cast<int>(n); ++i)
+            labels[static_cast<size_t>(i)] = s.at("label").get<std::string>();
+    }
+    return labels;
+}
+
+std::vector<planner::PathSample> ReadPathCsv(const fs::path& path) {
+    std::istringstream in(core::ReadFile(path));
+    std::string line;
+    std::vector<planner::PathSample> out;
+    int number = 0;
+    while (std::getline(in, line)) {
+        ++number;
+        if (number == 1 || line.empty()) continue;  // header
+        std::vector<std::string> cells;
+        std::stringstream row(line);
+        for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
+        if (cells.size() != 10) {
+            throw core::InputError({path.string(), number},
+                                   fmt::format("expected 10 columns, found {}", cells.size()));
+        }
+        double v[9];
+        for (int k = 0; k < 9; ++k) {
+            const std::string& c = cells[static_cast<size_t>(k)];
+            const auto [end, ec] = std::from_chars(c.data(), c.data() + c.size(), v[k]);
+            if (ec != std::errc() || end != c.data() + c.size()) {
+                throw core::InputError({path.string(), number, k + 1},
+                                       fmt::format("'{}' is not a number", c));
+            }
+        }
+        planner::PathSample s;
+        s.t_s = v[0];
+        s.position = {v[1], v[2]};
+        s.heading_rad = v[3] * kDegToRad;
+        for (int k = 0; k < planner::kNumBoxes; ++k) s.heights[static_cast<size_t>(k)] = v[4 + k];
+        out.push_back(s);
+    }
+    return out;
+}
+
+std::shared_ptr<const render::EmbreeDevice> Device() {
+    // One Embree device for the process: it is thread-safe, and each one costs a start-up.
+    static const std::shared_ptr<const render::EmbreeDevice> device =
+        std::make_shared<render::EmbreeDevice>();
+    return device;
+}
+
+render::Rgb BoxColor(int box) {
+    static const render::Rgb kColors[planner::kNumBoxes] = {{0.9f, 0.6f, 0.1f},
+                                                            {0.2f, 0.7f, 0.3f},
+                                                            {0.2f, 0.4f, 0.9f},
+                                                            {0.7f, 0.2f, 0.8f},
+                                                            {0.9f, 0.9f, 0.2f}};
+    return kColors[box];
+}
+
+}  // namespace
+
+RenderInputs LoadRenderInputs(const fs::path& motion_bvh, double unit_to_m) {
+    RenderInputs in;
+    const fs::path dir = motion_bvh.parent_path();
+    nlohmann::json motion_json;
+    const fs::path mj = dir / "motion.json";
+    if (fs::exists(mj)) {
+        motion_json = ReadJson(mj);
+        if (unit_to_m <= 0 && motion_json.contains("bvh_unit_to_m"))
+            unit_to_m = motion_json["bvh_unit_to_m"].get<double>();
+    }
+    if (unit_to_m <= 0) {
+        throw core::InputError({motion_bvh.string()},
+                               fmt::format("the length unit of this BVH file is unknown: {} is "
+                                           "missing or has no bvh_unit_to_m; give --unit-to-m",
+                                           mj.string()));
+    }
+    in.motion = mocap::ClipFromDocument(mocap::ReadBvhFile(motion_bvh), motion_bvh.stem().string(),
+                                        unit_to_m);
+    try {
+        if (motion_json.contains("segments")) {
+            in.frame_labels = LabelsFrom(motion_json["segments"], "frames",
+                                         static_cast<size_t>(in.motion.num_frames()));
+        }
+        if (fs::exists(dir / "path.csv")) {
+            in.path = ReadPathCsv(dir / "path.csv");
+            if (motion_json.contains("segments"))
+                in.path_labels = LabelsFrom(motion_json["segments"], "path_frames", in.path.size());
+        }
+        const fs::path plan = dir / "plan.json";
+        if (fs::exists(plan)) {
+            const nlohmann::json pj = ReadJson(plan);
+            if (pj.contains("boxes") && pj["boxes"].size() == planner::kNumBoxes) {
+                std::array<planner::BoxParams, planner::kNumBoxes> boxes;
+                for (int k = 0; k < planner::kNumBoxes; ++k) {
+                    const auto& b = pj["boxes"][static_cast<size_t>(k)];
+                    boxes[static_cast<size_t>(k)].below_m = b.at("below_m").get<double>();
+                    boxes[static_cast<size_t>(k)].above_m = b.at("above_m").get<double>();
+                    boxes[static_cast<size_t>(k)].half_depth_m = b.at("half_depth_m").get<double>();
+                    boxes[static_cast<size_t>(k)].half_width_m = b.at("half_width_m").get<double>();
+                }
+                in.boxes = boxes;
+            }
+        }
+    } catch (const nlohmann::json::exception& e) {
+        throw core::InputError({dir.string()},
+                               fmt::format("motion.json or plan.json lacks a field: {}", e.what()));
+    }
+    if (fs::exists(dir / "roadmap.vtp")) {
+        const report::PolyData map = report::ReadVtp(dir / "roadmap.vtp");
+        for (const auto& line : map.lines) {
+            render::FloorPolyline l;
+            for (int i : line)
+                l.push_back(map.points[static_cast<size_t>(i)].head<2>().cast<float>());
+            in.roadmap.push_back(std::move(l));
+        }
+    }
+    return in;
+}
+
+void ParseFrameRange(const std::string& text, int& first, int& last) {
+    const size_t colon = text.find(':');
+    if (colon == std::string::npos) {
+        throw core::InputError(
+            fmt::format("--frames {}: expected A:B (either may be empty)", text));
+    }
+    auto number = [&](const std::string& s, int fallback) {
+        if (s.empty()) return fallback;
+        int v = 0;
+        const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+        if (ec != std::errc() || end != s.data() + s.size() || v < 0)
+            throw core::InputError(fmt::format("--frames {}: '{}' is not a frame number", text, s));
+        return v;
+    };
+    first = number(text.substr(0, colon), 0);
+    last = number(text.substr(colon + 1), -1);
+    if (last >= 0 && last < first)
+        throw core::InputError(
+            fmt::format("--frames {}: the last frame comes before the first", text));
+}
+
+std::array<int, 2> ParseImageSize(const std::string& text) {
+    const size_t x = text.find('x');
+    int w = 0, h = 0;
+    const bool ok = x != std::string::npos &&
+                    std::from_chars(text.data(), text.data() + x, w).ptr == text.data() + x &&
+                    std::from_chars(text.data() + x + 1, text.data() + text.size(), h).ptr ==
+                        text.data() + text.size();
+    if (!ok || w < 8 || h < 8 || w > 8192 || h > 8192)
+        throw core::InputError(
+            fmt::format("--size {}: expected WxH, 8 to 8192 pixels a side", text));
+    return {w, h};
+}
+
+render::SequenceReport RenderScenario(const scene::Scene& scene, const RenderInputs& in,
+                                      const RenderOptions& o, const fs::path& dir,
+                                      const render::ProgressFn& progress) {
+    render::SequenceSettings s;
+    const std::string camera = o.camera.value_or(scene.render.camera.value_or("side"));
+    if (!render::ParseCameraKind(camera, s.camera)) {
+        const std::string where = o.camera ? "--camera" : scene.file.string() + ": render.camera";
+        throw core::InputError(
+            fmt::format("{} {}: expected side, follow, top or three-quarter", where, camera));
+    }
+    const std::array<int, 2> size =
+        o.size.value_or(scene.render.size.value_or(std::array<int, 2>{1280, 720}));
+    s.image.width = size[0];
+    s.image.height = size[1];
+    s.image.spp = o.spp.value_or(scene.render.spp.value_or(4));
+    if (s.image.spp < 1 || s.image.spp > 256)
+        throw core::InputError(fmt::format("spp {}: expected 1 to 256", s.image.spp));
+    s.image.seed = o.seed.value_or(scene.seed);
+    s.first = o.first;
+    s.last = o.last;
+    s.write_frames = o.frames;
+    s.video = o.video;
+    s.strobe = o.strobe;
+    if (o.format != "png" && o.format != "exr")
+        throw core::InputError(fmt::format("--format {}: expected png or exr", o.format));
+    s.frame_format = o.format;
+    if (o.color != "behaviour" && o.color != "side")
+        throw core::InputError(fmt::format("--color {}: expected behaviour or side", o.color));
+    s.color_by_behaviour = o.color == "behaviour";
+    if (s.video && (size[0] % 2 || size[1] % 2)) {
+        throw core::InputError(fmt::format(
+            "size {}x{}: a video needs even width and height (yuv420p)", size[0], size[1]));
+    }
+    if (in.motion.num_frames() == 0) throw core::InputError("the motion has no frames");
+    s.video_settings.fps = in.motion.fps();
+
+    const mocap::BodyPartMap parts = mocap::MapBodyParts(*in.motion.skeleton, in.motion.name);
+    const render::Mannequin mannequin(*in.motion.skeleton, parts, in.motion.unit_to_m);
+    const mocap::JointPositions joints = mocap::ComputeJointPositions(in.motion);
+
+    render::PathOverlay overlay;
+    for (const auto& p : in.path) overlay.points.push_back(p.position.cast<float>());
+    overlay.labels = in.path_labels;
+    render::RenderWorld world(
+        Device(), render::BuildStaticWorld(scene, &overlay, o.roadmap ? &in.roadmap : nullptr));
+    float top = 0;
+    for (int f = 0; f < joints.num_frames(); ++f) {
+        for (int j = 0; j < joints.num_joints(); ++j)
+            top = std::max(top, static_cast<float>(joints.Height(f, j)));
+    }
+    s.framing.bounds =
+        render::FramingBounds(scene, in.path.empty() ? nullptr : &overlay, top + 0.15f);
+    s.framing.travel = Eigen::Vector2f(static_cast<float>(scene.goal.x - scene.start.x),
+                                       static_cast<float>(scene.goal.y - scene.start.y));
+
+    render::CharacterMotion motion;
+    motion.mannequin = &mannequin;
+    motion.joints = &joints;
+    motion.fps = in.motion.fps();
+    motion.frame_labels = in.frame_labels;
+    std::vector<int> nearest;
+    if (o.boxes && in.boxes && !in.path.empty()) {
+        // The path sample nearest the root in every frame, searched forward from the last.
+        int k = 0;
+        for (int f = 0; f < joints.num_frames(); ++f) {
+            const Eigen::Vector2d root = joints.At(f, 0).head<2>();
+            auto dist = [&](int i) {
+                return (in.path[static_cast<size_t>(i)].position - root).norm();
+            };
+            const int window = std::min(static_cast<int>(in.path.size()) - 1, k + 30);
+            int best = k;
+            for (int i = k; i <= window; ++i) best = dist(i) < dist(best) ? i : best;
+            nearest.push_back(k = best);
+        }
+        motion.overlays = [&](int frame, render::DynamicShapes& out) {
+            const planner::PathSample& p =
+                in.path[static_cast<size_t>(nearest[static_cast<size_t>(frame)])];
+            for (int b = 0; b < planner::kNumBoxes; ++b) {
+                const planner::BoxParams& bp = (*in.boxes)[static_cast<size_t>(b)];
+                const double h = p.heights[static_cast<size_t>(b)];
+                const double lo = h - bp.below_m, hi = h + bp.above_m;
+                render::AppendWireBox(Eigen::Vector3f(static_cast<float>(p.position.x()),
+                                                      static_cast<float>(p.position.y()),
+                                                      static_cast<float>(0.5 * (lo + hi))),
+                                      Eigen::Vector3f(static_cast<float>(2 * bp.half_depth_m),
+                                                      static_cast<float>(2 * bp.half_width_m),
+                                                      static_cast<float>(hi - lo)),
+                                      static_cast<float>(p.heading_rad), 0.008f, BoxColor(b), out);
+            }
+        };
+    }
+    return render::RenderSequence(world, motion, s, dir, progress);
+}
+
+}  // namespace mocapnav::batch

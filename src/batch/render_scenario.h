@@ -1,0 +1,60 @@
+#pragma once
+// Step 5 of a scenario: the synthesized motion rendered in its scene. The inputs come either
+// straight from the earlier steps or from their files (motion.bvh, motion.json, path.csv,
+// plan.json, roadmap.vtp), so 'mocapnav render' redraws any run's output.
+
+#include <array>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "mocap/clip.h"
+#include "planner/box_model.h"
+#include "planner/path_postprocess.h"
+#include "render/scene_world.h"
+#include "render/sequence.h"
+#include "scene/scene.h"
+
+namespace mocapnav::batch {
+
+struct RenderInputs {
+    mocap::Clip motion;                     // the character's motion (its unit set)
+    std::vector<std::string> frame_labels;  // behaviour per motion frame
+    std::vector<planner::PathSample> path;  // the planned path (may be empty)
+    std::vector<std::string> path_labels;   // behaviour per path sample
+    std::optional<std::array<planner::BoxParams, planner::kNumBoxes>> boxes;  // box extents
+    std::vector<render::FloorPolyline> roadmap;
+};
+
+// Reads a run's outputs beside `motion_bvh`: motion.json (unit, segments), path.csv and
+// plan.json (path, boxes) and roadmap.vtp, each when present. Without motion.json the unit
+// must be given (`unit_to_m` > 0); an explicit unit always wins.
+RenderInputs LoadRenderInputs(const std::filesystem::path& motion_bvh, double unit_to_m = 0);
+
+// Render settings: the command line over the scene file's `render` section over defaults.
+struct RenderOptions {
+    std::optional<std::string> camera;
+    std::optional<std::array<int, 2>> size;
+    std::optional<int> spp;
+    int first = 0, last = -1;
+    bool frames = true, video = true;
+    std::string format = "png";
+    int strobe = 8;
+    bool roadmap = false, boxes = false;
+    std::string color = "behaviour";  // or "side"
+    std::optional<std::uint64_t> seed;
+};
+
+// Parses "A:B" (either side may be empty) into first/last frames; throws InputError.
+void ParseFrameRange(const std::string& text, int& first, int& last);
+// Parses "WxH"; throws InputError.
+std::array<int, 2> ParseImageSize(const std::string& text);
+
+// Renders into `dir`: frames/, video.mp4, strobe.png. Throws InputError for bad settings.
+render::SequenceReport RenderScenario(const scene::Scene& scene, const RenderInputs& inputs,
+                                      const RenderOptions& options,
+                                      const std::filesystem::path& dir,
+                                      const render::ProgressFn& progress = {});
+
+}  // namespace mocapnav::batch

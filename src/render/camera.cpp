@@ -1,0 +1,153 @@
+#include "render/camera.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <utility>
+
+namespace mocapnav::render {
+namespace {
+
+constexpr float kDegToRad = 3.14159265358979f / 180.0f;
+
+// How far back along -forward the eye must sit, looking at `target`, so every corner of
+// `box` lies inside the field of view (with a small margin).
+float FitDistance(const Camera& cam, const Eigen::Vector3f& target,
+                  const Eigen::AlignedBox3f& box) {
+    const float th = cam.tan_half_vfov * 0.94f, tw = th * cam.aspect;
+    float distance = 0.5f;
+    for (int k = 0; k < 8; ++k) {
+        const Eigen::Vector3f p =
+            box.corner(static_cast<Eigen::AlignedBox3f::CornerType>(k)) - target;
+        const float depth = p.dot(cam.forward);
+        distance = std::max(distance, std::abs(p.dot(cam.right)) / tw - depth);
+        distance = std::max(distance, std::abs(p.dot(cam.up)) / th - depth);
+    }
+    return distance;
+}
+
+Camera Oriented(const Eigen::Vector3f& forward, const Eigen::Vector3f& up_hint, float vfov_deg,
+                float aspect) {
+    Camera c;
+    c.forward = forward.normalized();
+    c.right = c.forward.cross(up_hint).normalized();
+    c.up = c.right.cross(c.forward);
+    c.tan_half_vfov = std::tan(0.5f * vfov_deg * kDegToRad);
+    c.aspect = aspect;
+    return c;
+}
+
+Camera Framed(const Eigen::Vector3f& forward, const Eigen::Vector3f& up_hint,
+              const Eigen::AlignedBox3f& box, float vfov_deg, float aspect) {
+    Camera c = Oriented(forward, up_hint, vfov_deg, aspect);
+    const Eigen::Vector3f target = box.center();
+    c.eye = target - FitDistance(c, target, box) * c.forward;
+    return c;
+}
+
+// Across the direction of travel, so the motion runs left to right on screen.
+Eigen::Vector3f SideForward(const Eigen::Vector2f& travel, float pitch_deg) {
+    const Eigen::Vector2f t = travel.normalized();
+    const Eigen::Vector2f across(-t.y(), t.x());  // travel rotated +90 deg
+    const float p = pitch_deg * kDegToRad;
+    return Eigen::Vector3f(across.x() * std::cos(p), across.y() * std::cos(p), -std::sin(p));
+}
+
+}  // namespace
+
+Eigen::Vector3f Camera::Direction(float sx, float sy) const {
+    const float x = (2 * sx - 1) * tan_half_vfov * aspect;
+    const float y = (1 - 2 * sy) * tan_half_vfov;
+    return (forward + x * right + y * up).normalized();
+}
+
+bool Camera::Project(const Eigen::Vector3f& p, Eigen::Vector2f& image) const {
+    const Eigen::Vector3f d = p - eye;
+    const float z = d.dot(forward);
+    if (z <= 1e-6f) return false;
+    const float x = d.dot(right) / (z * tan_half_vfov * aspect);
+    const float y = d.dot(up) / (z * tan_half_vfov);
+    image = {0.5f * (x + 1), 0.5f * (1 - y)};
+    return true;
+}
+
+Camera LookAt(const Eigen::Vector3f& eye, const Eigen::Vector3f& target, float vfov_deg,
+              float aspect, const Eigen::Vector3f& up_hint) {
+    Camera c = Oriented(target - eye, up_hint, vfov_deg, aspect);
+    c.eye = eye;
+    return c;
+}
+
+std::string_view CameraKindName(CameraKind kind) {
+    switch (kind) {
+        case CameraKind::kSide:
+            return "side";
+        case CameraKind::kFollow:
+            return "follow";
+        case CameraKind::kTop:
+            return "top";
+        case CameraKind::kThreeQuarter:
+            return "three-quarter";
+    }
+    return "?";
+}
+
+bool ParseCameraKind(std::string_view name, CameraKind& kind) {
+    for (CameraKind k :
+         {CameraKind::kSide, CameraKind::kFollow, CameraKind::kTop, CameraKind::kThreeQuarter}) {
+        if (CameraKindName(k) == name) {
+            kind = k;
+            return true;
+        }
+    }
+    return false;
+}
+
+Camera FrameCamera(CameraKind kind, const Framing& f, float aspect, int frame) {
+    const Eigen::Vector2f t =
+        f.travel.norm() > 1e-6f ? f.travel.normalized() : Eigen::Vector2f(1, 0);
+    switch (kind) {
+        case CameraKind::kSide:
+            return Framed(SideForward(t, 12), Eigen::Vector3f::UnitZ(), f.bounds, f.vfov_deg,
+                          aspect);
+        case CameraKind::kTop: {
+            // Looking straight down with the travel direction to the right of the image.
+            const Eigen::Vector3f up_hint(-t.y(), t.x(), 0);
+            return Framed(-Eigen::Vector3f::UnitZ(), up_hint, f.bounds, f.vfov_deg, aspect);
+        }
+        case CameraKind::kThreeQuarter: {
+            const Eigen::Vector3f side = SideForward(t, 0);
+            const Eigen::Vector3f diagonal = side + 0.8f * Eigen::Vector3f(t.x(), t.y(), 0);
+            const Eigen::Vector2f h(diagonal.x(), diagonal.y());
+            const float p = 32 * kDegToRad;
+            const Eigen::Vector3f forward(h.normalized().x() * std::cos(p),
+                                          h.normalized().y() * std::cos(p), -std::sin(p));
+            return Framed(forward, Eigen::Vector3f::UnitZ(), f.bounds, f.vfov_deg, aspect);
+        }
+        case CameraKind::kFollow: {
+            // The root smoothed over about a second, so the camera glides instead of bobbing
+            // with every step; the window keeps 2 m either side and the whole body in view.
+            Eigen::Vector3f target = f.bounds.center();
+            if (!f.trajectory.empty()) {
+                const int n = static_cast<int>(f.trajectory.size());
+                const int c = std::clamp(frame, 0, n - 1);
+                Eigen::Vector3f sum = Eigen::Vector3f::Zero();
+                int count = 0;
+                for (int k = std::max(0, c - 15); k <= std::min(n - 1, c + 15); ++k, ++count)
+                    sum += f.trajectory[static_cast<size_t>(k)];
+                target = sum / static_cast<float>(count);
+            }
+            target.z() = 0.5f * (f.bounds.min().z() + f.bounds.max().z());
+            const float height = f.bounds.max().z() - std::min(0.0f, f.bounds.min().z());
+            Eigen::AlignedBox3f window(target - Eigen::Vector3f(2, 2, 0.5f * height),
+                                       target + Eigen::Vector3f(2, 2, 0.5f * height));
+            const Eigen::Vector3f forward = SideForward(t, 10);
+            Camera c = Oriented(forward, Eigen::Vector3f::UnitZ(), f.vfov_deg, aspect);
+            c.eye = target - FitDistance(c, target, window) * c.forward;
+            return c;
+        }
+    }
+    return Framed(SideForward(t, 12), Eigen::Vector3f::UnitZ(), f.bounds, f.vfov_deg, aspect);
+}
+
+}  // namespace mocapnav::render

@@ -1,0 +1,183 @@
+#include "render/render_world.h"
+
+#include <cmath>
+
+#include "core/error.h"
+#include "core/stage.h"
+
+namespace mocapnav::render {
+namespace {
+
+constexpr unsigned kFloorGeometry = 0;                         // static scene: 0 floor, 1.. meshes
+constexpr unsigned kCapsuleGeometry = 0, kSphereGeometry = 1;  // dynamic scene
+
+void AddTriangles(RTCDevice device, RTCScene scene, const std::vector<Eigen::Vector3f>& vertices,
+                  const std::vector<Eigen::Vector3i>& triangles, unsigned id) {
+    RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(
+        g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), vertices.size()));
+    auto* t = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
+        g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), triangles.size()));
+    if (!v || !t) {
+        rtcReleaseGeometry(g);
+        return;  // the device recorded why; the caller checks
+    }
+    for (size_t i = 0; i < vertices.size(); ++i) {
+        for (int k = 0; k < 3; ++k) v[3 * i + static_cast<size_t>(k)] = vertices[i][k];
+    }
+    for (size_t i = 0; i < triangles.size(); ++i) {
+        for (int k = 0; k < 3; ++k)
+            t[3 * i + static_cast<size_t>(k)] = static_cast<unsigned>(triangles[i][k]);
+    }
+    rtcCommitGeometry(g);
+    rtcAttachGeometryByID(scene, g, id);
+    rtcReleaseGeometry(g);
+}
+
+void SetIdentityTransform(RTCGeometry instance) {
+    const float identity[12] = {1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0};
+    rtcSetGeometryTransform(instance, 0, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, identity);
+}
+
+}  // namespace
+
+RenderWorld::RenderWorld(std::shared_ptr<const EmbreeDevice> device, const StaticWorld& world)
+    : device_(std::move(device)), world_(world) {
+    const core::Stopwatch watch;
+    RTCDevice d = device_->get();
+    static_ = SceneHandle(rtcNewScene(d));
+    rtcSetSceneBuildQuality(static_.get(), RTC_BUILD_QUALITY_HIGH);
+    // The floor: one quad spanning the walkable floor plus a plain margin around it.
+    const float m = world.ground_margin_m;
+    const Eigen::Vector2f lo = world.floor_min.array() - m, hi = world.floor_max.array() + m;
+    AddTriangles(
+        d, static_.get(),
+        {{lo.x(), lo.y(), 0}, {hi.x(), lo.y(), 0}, {hi.x(), hi.y(), 0}, {lo.x(), hi.y(), 0}},
+        {{0, 1, 2}, {0, 2, 3}}, kFloorGeometry);
+    static_bounds_.extend(Eigen::Vector3f(world.floor_min.x(), world.floor_min.y(), 0));
+    static_bounds_.extend(Eigen::Vector3f(world.floor_max.x(), world.floor_max.y(), 0));
+    for (size_t i = 0; i < world.meshes.size(); ++i) {
+        const Mesh& mesh = world.meshes[i];
+        if (mesh.triangles.empty()) continue;
+        if (!mesh.triangle_colors.empty() && mesh.triangle_colors.size() != mesh.triangles.size())
+            throw core::InternalError("render: a mesh's per-triangle colours do not match it");
+        AddTriangles(d, static_.get(), mesh.vertices, mesh.triangles, static_cast<unsigned>(i + 1));
+        for (const auto& v : mesh.vertices) static_bounds_.extend(v);
+    }
+    rtcCommitScene(static_.get());
+    device_->Check("building the static scene");
+
+    dynamic_ = SceneHandle(rtcNewScene(d));
+    // Rebuilt every frame: a fast build beats a better tree for a few dozen primitives.
+    rtcSetSceneBuildQuality(dynamic_.get(), RTC_BUILD_QUALITY_LOW);
+    rtcSetSceneFlags(dynamic_.get(), RTC_SCENE_FLAG_DYNAMIC);
+    rtcCommitScene(dynamic_.get());
+
+    top_ = SceneHandle(rtcNewScene(d));
+    RTCGeometry s = rtcNewGeometry(d, RTC_GEOMETRY_TYPE_INSTANCE);
+    rtcSetGeometryInstancedScene(s, static_.get());
+    SetIdentityTransform(s);
+    rtcCommitGeometry(s);
+    rtcAttachGeometryByID(top_.get(), s, kStaticInstance);
+    rtcReleaseGeometry(s);
+    dynamic_instance_ = GeometryHandle(rtcNewGeometry(d, RTC_GEOMETRY_TYPE_INSTANCE));
+    rtcSetGeometryInstancedScene(dynamic_instance_.get(), dynamic_.get());
+    SetIdentityTransform(dynamic_instance_.get());
+    rtcCommitGeometry(dynamic_instance_.get());
+    rtcAttachGeometryByID(top_.get(), dynamic_instance_.get(), kDynamicInstance);
+    rtcCommitScene(top_.get());
+    device_->Check("building the top-level scene");
+    static_build_s_ = watch.Elapsed();
+}
+
+void RenderWorld::AttachOrUpdate(GeometryHandle& geometry, unsigned id, RTCGeometryType type,
+                                 size_t count, size_t& capacity) {
+    // A new geometry only when the primitive count changes; otherwise its buffers are
+    // rewritten in place.
+    if (geometry.get() && capacity == count) return;
+    if (geometry.get()) rtcDetachGeometry(dynamic_.get(), id);
+    geometry = GeometryHandle(rtcNewGeometry(device_->get(), type));
+    const size_t vertices = type == RTC_GEOMETRY_TYPE_ROUND_LINEAR_CURVE ? 2 * count : count;
+    rtcSetNewGeometryBuffer(geometry.get(), RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4,
+                            4 * sizeof(float), vertices);
+    if (type == RTC_GEOMETRY_TYPE_ROUND_LINEAR_CURVE) {
+        auto* index = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
+            geometry.get(), RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT, sizeof(unsigned), count));
+        for (size_t i = 0; i < count && index; ++i) index[i] = static_cast<unsigned>(2 * i);
+    }
+    rtcAttachGeometryByID(dynamic_.get(), geometry.get(), id);
+    capacity = count;
+}
+
+double RenderWorld::SetDynamic(const DynamicShapes& shapes) {
+    const core::Stopwatch watch;
+    const size_t nc = shapes.capsules.size(), ns = shapes.spheres.size();
+    // Empty kinds are detached: Embree geometries may not have zero primitives.
+    if (nc == 0 && capsules_.get()) {
+        rtcDetachGeometry(dynamic_.get(), kCapsuleGeometry);
+        capsules_.Reset();
+        capsule_capacity_ = 0;
+    }
+    if (ns == 0 && spheres_.get()) {
+        rtcDetachGeometry(dynamic_.get(), kSphereGeometry);
+        spheres_.Reset();
+        sphere_capacity_ = 0;
+    }
+    if (nc > 0) {
+        AttachOrUpdate(capsules_, kCapsuleGeometry, RTC_GEOMETRY_TYPE_ROUND_LINEAR_CURVE, nc,
+                       capsule_capacity_);
+        auto* v = static_cast<float*>(
+            rtcGetGeometryBufferData(capsules_.get(), RTC_BUFFER_TYPE_VERTEX, 0));
+        capsule_colors_.resize(nc);
+        for (size_t i = 0; i < nc && v; ++i) {
+            const Capsule& c = shapes.capsules[i];
+            float* a = v + 8 * i;
+            a[0] = c.a.x(), a[1] = c.a.y(), a[2] = c.a.z(), a[3] = c.radius_a;
+            a[4] = c.b.x(), a[5] = c.b.y(), a[6] = c.b.z(), a[7] = c.radius_b;
+            capsule_colors_[i] = c.color;
+        }
+        rtcUpdateGeometryBuffer(capsules_.get(), RTC_BUFFER_TYPE_VERTEX, 0);
+        rtcCommitGeometry(capsules_.get());
+    }
+    if (ns > 0) {
+        AttachOrUpdate(spheres_, kSphereGeometry, RTC_GEOMETRY_TYPE_SPHERE_POINT, ns,
+                       sphere_capacity_);
+        auto* v = static_cast<float*>(
+            rtcGetGeometryBufferData(spheres_.get(), RTC_BUFFER_TYPE_VERTEX, 0));
+        sphere_colors_.resize(ns);
+        for (size_t i = 0; i < ns && v; ++i) {
+            const Sphere& s = shapes.spheres[i];
+            float* a = v + 4 * i;
+            a[0] = s.center.x(), a[1] = s.center.y(), a[2] = s.center.z(), a[3] = s.radius;
+            sphere_colors_[i] = s.color;
+        }
+        rtcUpdateGeometryBuffer(spheres_.get(), RTC_BUFFER_TYPE_VERTEX, 0);
+        rtcCommitGeometry(spheres_.get());
+    }
+    rtcCommitScene(dynamic_.get());
+    rtcCommitGeometry(dynamic_instance_.get());
+    rtcCommitScene(top_.get());
+    device_->Check("updating the moving shapes");
+    return watch.Elapsed();
+}
+
+Rgb RenderWorld::Albedo(unsigned instance, unsigned geometry, unsigned primitive,
+                        const Eigen::Vector3f& p) const {
+    if (instance == kDynamicInstance) {
+        const auto& colors = geometry == kCapsuleGeometry ? capsule_colors_ : sphere_colors_;
+        return primitive < colors.size() ? colors[primitive] : Rgb(1, 0, 1);
+    }
+    if (geometry == kFloorGeometry) {
+        const bool inside = p.x() >= world_.floor_min.x() && p.x() <= world_.floor_max.x() &&
+                            p.y() >= world_.floor_min.y() && p.y() <= world_.floor_max.y();
+        if (!inside) return world_.ground;
+        const auto cell = [&](float v) {
+            return static_cast<long>(std::floor(v / world_.checker_m));
+        };
+        return ((cell(p.x()) + cell(p.y())) & 1) ? world_.checker_dark : world_.checker_light;
+    }
+    const Mesh& mesh = world_.meshes[geometry - 1];
+    return primitive < mesh.triangle_colors.size() ? mesh.triangle_colors[primitive] : mesh.color;
+}
+
+}  // namespace mocapnav::render

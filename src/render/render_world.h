@@ -1,0 +1,56 @@
+#pragma once
+// The Embree scene of one scenario: a static part built once at high quality, and a dynamic
+// part (the character, overlays that move) rebuilt cheaply every frame. Both are instanced
+// into a two-entry top-level scene, so a frame's update touches only the few dozen moving
+// primitives and never the static BVH.
+
+#include <memory>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "render/embree_device.h"
+#include "render/shapes.h"
+
+namespace mocapnav::render {
+
+class RenderWorld {
+  public:
+    RenderWorld(std::shared_ptr<const EmbreeDevice> device, const StaticWorld& world);
+    RenderWorld(const RenderWorld&) = delete;
+    RenderWorld& operator=(const RenderWorld&) = delete;
+
+    // Replaces the moving shapes and recommits (capsules become Embree round linear curves,
+    // spheres sphere points). Returns the seconds it took.
+    double SetDynamic(const DynamicShapes& shapes);
+
+    RTCScene scene() const { return top_.get(); }
+    const EmbreeDevice& device() const { return *device_; }
+
+    // Albedo at a hit: instance (0 static, 1 dynamic), geometry, primitive and hit point.
+    Rgb Albedo(unsigned instance, unsigned geometry, unsigned primitive,
+               const Eigen::Vector3f& p) const;
+
+    // Bounds of the obstacles and overlays (not the plain ground around the floor).
+    const Eigen::AlignedBox3f& static_bounds() const { return static_bounds_; }
+    double static_build_s() const { return static_build_s_; }
+
+    static constexpr unsigned kStaticInstance = 0, kDynamicInstance = 1;
+
+  private:
+    void AttachOrUpdate(GeometryHandle& geometry, unsigned id, RTCGeometryType type, size_t count,
+                        size_t& capacity);
+
+    std::shared_ptr<const EmbreeDevice> device_;
+    StaticWorld world_;
+    SceneHandle static_, dynamic_, top_;
+    GeometryHandle dynamic_instance_;
+    GeometryHandle capsules_, spheres_;
+    size_t capsule_capacity_ = 0, sphere_capacity_ = 0;
+    bool capsules_attached_ = false, spheres_attached_ = false;
+    std::vector<Rgb> capsule_colors_, sphere_colors_;
+    Eigen::AlignedBox3f static_bounds_;
+    double static_build_s_ = 0;
+};
+
+}  // namespace mocapnav::render

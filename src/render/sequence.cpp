@@ -1,0 +1,209 @@
+#include "render/sequence.h"
+
+#include <algorithm>
+#include <condition_variable>
+#include <deque>
+#include <exception>
+#include <mutex>
+#include <thread>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "core/error.h"
+#include "core/palette.h"
+#include "core/stage.h"
+
+namespace mocapnav::render {
+namespace {
+
+Rgb ToRgb(const std::array<float, 3>& c) { return {c[0], c[1], c[2]}; }
+
+void PoseAt(const CharacterMotion& m, const SequenceSettings& s, int frame, DynamicShapes& out) {
+    const Eigen::Matrix3Xd joints = m.joints->Frame(frame);
+    std::optional<Rgb> color;
+    if (s.color_by_behaviour && !m.frame_labels.empty()) {
+        const size_t i = std::min(static_cast<size_t>(frame), m.frame_labels.size() - 1);
+        color = ToRgb(core::LabelColorLinear(m.frame_labels[i]));
+    }
+    m.mannequin->Pose(joints, color, out);
+}
+
+// Saves frames and feeds the encoder on its own thread; at most `kDepth` frames wait.
+class FrameWriter {
+  public:
+    FrameWriter(const SequenceSettings& s, const std::filesystem::path& dir)
+        : settings_(s), dir_(dir) {
+        if (s.video) {
+            encoder_.emplace(dir / "video.mp4", s.image.width, s.image.height, s.video_settings);
+        }
+        thread_ = std::thread([this] { Loop(); });
+    }
+    ~FrameWriter() {
+        Close();
+        if (thread_.joinable()) thread_.join();
+    }
+    void Push(int frame, Image image) {
+        std::unique_lock<std::mutex> lock(mutex_);
+        space_.wait(lock, [&] { return queue_.size() < kDepth || error_; });
+        if (error_) std::rethrow_exception(error_);
+        queue_.emplace_back(frame, std::move(image));
+        ready_.notify_one();
+    }
+    // Waits for every frame, finishes the video and rethrows a writer error.
+    void Finish(SequenceReport& report) {
+        Close();
+        thread_.join();
+        if (error_) std::rethrow_exception(error_);
+        if (encoder_) {
+            const core::Stopwatch w;
+            encoder_->Finish();
+            encode_s_ += w.Elapsed();
+            report.video = dir_ / "video.mp4";
+        }
+        report.write_s = write_s_;
+        report.encode_s = encode_s_;
+    }
+
+  private:
+    static constexpr size_t kDepth = 3;
+    void Close() {
+        std::lock_guard<std::mutex> lock(mutex_);
+        closed_ = true;
+        ready_.notify_all();
+    }
+    void Loop() {
+        for (;;) {
+            std::pair<int, Image> item;
+            {
+                std::unique_lock<std::mutex> lock(mutex_);
+                ready_.wait(lock, [&] { return !queue_.empty() || closed_; });
+                if (queue_.empty()) return;
+                item = std::move(queue_.front());
+                queue_.pop_front();
+                space_.notify_one();
+            }
+            try {
+                const Image& image = item.second;
+                if (settings_.write_frames) {
+                    const core::Stopwatch w;
+                    const auto name =
+                        fmt::format("frame_{:05d}.{}", item.first, settings_.frame_format);
+                    WriteImage(dir_ / "frames" / name, image);
+                    write_s_ += w.Elapsed();
+                }
+                if (encoder_) {
+                    const core::Stopwatch w;
+                    const auto pixels = ToSrgb8(image);
+                    encoder_->AddFrame(pixels.data());
+                    encode_s_ += w.Elapsed();
+                }
+            } catch (...) {
+                std::lock_guard<std::mutex> lock(mutex_);
+                error_ = std::current_exception();
+                space_.notify_all();
+                return;
+            }
+        }
+    }
+
+    const SequenceSettings& settings_;
+    std::filesystem::path dir_;
+    std::optional<VideoEncoder> encoder_;
+    std::thread thread_;
+    std::mutex mutex_;
+    std::condition_variable ready_, space_;
+    std::deque<std::pair<int, Image>> queue_;
+    bool closed_ = false;
+    std::exception_ptr error_;
+    double write_s_ = 0, encode_s_ = 0;
+};
+
+}  // namespace
+
+nlohmann::json SequenceReport::ToJson() const {
+    const double n = std::max(1, frames);
+    return {{"frames", frames},
+            {"static_build_s", static_build_s},
+            {"update_ms_per_frame", 1e3 * update_s / n},
+            {"update_max_ms", 1e3 * update_max_s},
+            {"render_ms_per_frame", 1e3 * render_s / n},
+            {"write_ms_per_frame", 1e3 * write_s / n},
+            {"encode_ms_per_frame", 1e3 * encode_s / n},
+            {"wall_s", wall_s},
+            {"rays", rays.rays()},
+            {"mrays_per_s", rays.seconds > 0 ? 1e-6 * rays.rays_per_second() : 0.0},
+            {"video", video.filename().string()},
+            {"strobe", strobe.filename().string()}};
+}
+
+SequenceReport RenderSequence(RenderWorld& world, const CharacterMotion& motion,
+                              const SequenceSettings& settings, const std::filesystem::path& dir,
+                              const ProgressFn& progress) {
+    if (!motion.mannequin || !motion.joints || motion.joints->num_frames() == 0)
+        throw core::InternalError("RenderSequence: no motion to render");
+    const core::Stopwatch wall;
+    SequenceReport report;
+    report.static_build_s = world.static_build_s();
+    const int n = motion.joints->num_frames();
+    const int first = std::clamp(settings.first, 0, n - 1);
+    const int last = settings.last < 0 ? n - 1 : std::clamp(settings.last, first, n - 1);
+    Framing framing = settings.framing;
+    if (framing.trajectory.empty()) {
+        for (int f = 0; f < n; ++f)
+            framing.trajectory.push_back(motion.joints->At(f, 0).cast<float>());
+    }
+    const float aspect =
+        static_cast<float>(settings.image.width) / static_cast<float>(settings.image.height);
+    const int total = (settings.write_frames || settings.video ? last - first + 1 : 0) +
+                      (settings.strobe > 0 ? 1 : 0);
+    int done = 0;
+    if (settings.write_frames || settings.video) {
+        FrameWriter writer(settings, dir);
+        DynamicShapes shapes;
+        for (int f = first; f <= last; ++f) {
+            core::ThrowIfInterrupted();
+            shapes.capsules.clear();
+            shapes.spheres.clear();
+            PoseAt(motion, settings, f, shapes);
+            if (motion.overlays) motion.overlays(f, shapes);
+            const double update = world.SetDynamic(shapes);
+            report.update_s += update;
+            report.update_max_s = std::max(report.update_max_s, update);
+            RenderStats stats;
+            Image image = RenderFrame(world, FrameCamera(settings.camera, framing, aspect, f),
+                                      settings.image, f, &stats);
+            report.render_s += stats.seconds;
+            report.rays.primary_rays += stats.primary_rays;
+            report.rays.shadow_rays += stats.shadow_rays;
+            report.rays.ao_rays += stats.ao_rays;
+            report.rays.seconds += stats.seconds;
+            ++report.frames;
+            writer.Push(f, std::move(image));
+            if (progress) progress(++done, total);
+        }
+        writer.Finish(report);
+    }
+    if (settings.strobe > 0) {
+        core::ThrowIfInterrupted();
+        DynamicShapes shapes;
+        const int k = std::max(1, settings.strobe);
+        for (int i = 0; i < k; ++i) {
+            const int f = k == 1 ? first : first + (last - first) * i / (k - 1);
+            PoseAt(motion, settings, f, shapes);
+        }
+        world.SetDynamic(shapes);
+        // A strobe shows the whole path, so a following camera becomes the side view.
+        const CameraKind kind =
+            settings.camera == CameraKind::kFollow ? CameraKind::kSide : settings.camera;
+        const Image image =
+            RenderFrame(world, FrameCamera(kind, framing, aspect, 0), settings.image, 0);
+        report.strobe = dir / "strobe.png";
+        WriteImage(report.strobe, image);
+        if (progress) progress(++done, total);
+    }
+    report.wall_s = wall.Elapsed();
+    return report;
+}
+
+}  // namespace mocapnav::render

@@ -1,0 +1,63 @@
+#pragma once
+// Rendering a whole motion: per frame, the character's shapes are updated in the world, the
+// frame is rendered (parallel inside) and handed to a writer thread that saves the image and
+// feeds the video encoder, so writing overlaps the next frame's rendering. Also the strobe
+// picture: the character at evenly spaced instants along the path, in one frame.
+
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "mocap/forward_kinematics.h"
+#include "render/camera.h"
+#include "render/mannequin.h"
+#include "render/renderer.h"
+#include "render/video.h"
+
+namespace mocapnav::render {
+
+struct CharacterMotion {
+    const Mannequin* mannequin = nullptr;
+    const mocap::JointPositions* joints = nullptr;  // scene metres
+    double fps = 30;
+    std::vector<std::string> frame_labels;  // behaviour per frame (empty: colour by side)
+    // Extra moving shapes of a frame (the reduced model's boxes), or empty.
+    std::function<void(int frame, DynamicShapes& out)> overlays;
+};
+
+struct SequenceSettings {
+    RenderSettings image;
+    CameraKind camera = CameraKind::kSide;
+    Framing framing;           // its trajectory is filled from the motion when empty
+    int first = 0, last = -1;  // frames [first, last]; last < 0: to the end
+    bool write_frames = true;
+    std::string frame_format = "png";  // or "exr"
+    bool video = false;
+    VideoSettings video_settings;
+    int strobe = 0;  // poses in the strobe picture, 0 for none
+    bool color_by_behaviour = true;
+};
+
+struct SequenceReport {
+    int frames = 0;
+    double static_build_s = 0;
+    double update_s = 0, update_max_s = 0;  // per-frame character updates, total and worst
+    double render_s = 0, write_s = 0, encode_s = 0, wall_s = 0;
+    RenderStats rays;  // summed over frames
+    std::filesystem::path video, strobe;
+    nlohmann::json ToJson() const;
+};
+
+using ProgressFn = std::function<void(int done, int total)>;
+
+// Renders frames into `dir`/frames/frame_NNNNN.<format>, the video into `dir`/video.mp4 and
+// the strobe into `dir`/strobe.png, each written atomically.
+SequenceReport RenderSequence(RenderWorld& world, const CharacterMotion& motion,
+                              const SequenceSettings& settings, const std::filesystem::path& dir,
+                              const ProgressFn& progress = {});
+
+}  // namespace mocapnav::render

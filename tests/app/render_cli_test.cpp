@@ -1,0 +1,86 @@
+// mocapnav run (with rendering) and mocapnav render, through the binary.
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "app/cli_runner.h"
+#include "core/atomic_file.h"
+#include "support/test_data.h"
+
+namespace mocapnav::testing {
+namespace {
+namespace fs = std::filesystem;
+
+std::string Scene(const char* name) {
+    return (fs::path(MOCAPNAV_SOURCE_DIR) / "scenes" / (std::string(name) + ".yaml")).string();
+}
+
+long CountFiles(const fs::path& dir) {
+    return fs::exists(dir) ? std::distance(fs::directory_iterator(dir), fs::directory_iterator())
+                           : 0;
+}
+
+TEST(RenderCli, RunRendersFramesVideoAndStrobeThenRenderRedrawsThem) {
+    MOCAPNAV_NEED_SHARED_DATA();
+    const fs::path dir = ScratchDir("cli_render");
+    const CliResult run = RunCli({"run", Scene("walk-jump-walk"), "-o", "out", "--size", "96x54",
+                                  "--spp", "1", "--strobe", "4"},
+                                 dir);
+    ASSERT_EQ(run.exit_code, 0) << run.output;
+    const auto motion = nlohmann::json::parse(core::ReadFile(dir / "out" / "motion.json"));
+    const long frames = motion["frames"].get<long>();
+    EXPECT_EQ(CountFiles(dir / "out" / "frames"), frames);
+    EXPECT_EQ(PngSize(dir / "out" / "frames" / "frame_00000.png"), std::make_pair(96, 54));
+    EXPECT_EQ(PngSize(dir / "out" / "strobe.png"), std::make_pair(96, 54));
+    ASSERT_TRUE(fs::exists(dir / "out" / "video.mp4"));
+
+    // Redraw part of it from the files, from above, with the boxes and the roadmap.
+    const CliResult r = RunCli({"render", Scene("walk-jump-walk"), "--motion", "out/motion.bvh",
+                                "-o", "again", "--camera", "top", "--size", "64x36", "--spp", "1",
+                                "--frames", "10:19", "--video", "--show-boxes", "--show-roadmap"},
+                               dir);
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_EQ(CountFiles(dir / "again" / "frames"), 10);
+    EXPECT_TRUE(fs::exists(dir / "again" / "frames" / "frame_00019.png"));
+    EXPECT_FALSE(fs::exists(dir / "again" / "strobe.png"));
+    const auto report = nlohmann::json::parse(core::ReadFile(dir / "again" / "render.json"));
+    EXPECT_EQ(report["frames"], 10);
+    EXPECT_GT(report["mrays_per_s"].get<double>(), 0);
+}
+
+TEST(RenderCli, BadSettingsAndMissingInputsAreClearErrors) {
+    MOCAPNAV_NEED_SHARED_DATA();
+    const fs::path dir = ScratchDir("cli_render_errors");
+    // A motion with no motion.json beside it has no known unit.
+    fs::copy_file(testing::SharedCmuDir() / "02_01.bvh", dir / "walk.bvh");
+    CliResult r = RunCli({"render", Scene("walk-around"), "--motion", "walk.bvh", "-o", "o"}, dir);
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find("walk.bvh"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("--unit-to-m"), std::string::npos) << r.output;
+    // With the unit, an unknown camera is named.
+    r = RunCli({"render", Scene("walk-around"), "--motion", "walk.bvh", "--unit-to-m", "0.056444",
+                "-o", "o", "--camera", "dolly"},
+               dir);
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find("--camera dolly"), std::string::npos) << r.output;
+    r = RunCli({"render", Scene("walk-around"), "--motion", "walk.bvh", "--unit-to-m", "0.056444",
+                "-o", "o", "--size", "65x36", "--video"},
+               dir);
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find("even"), std::string::npos) << r.output;
+    r = RunCli({"render", Scene("walk-around"), "--motion", "walk.bvh", "--unit-to-m", "0.056444",
+                "-o", "o", "--frames", "9:3"},
+               dir);
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_FALSE(fs::exists(dir / "o" / "frames"));
+    // A clip from the data renders with the unit given (no path or labels needed).
+    r = RunCli({"render", Scene("walk-around"), "--motion", "walk.bvh", "--unit-to-m", "0.056444",
+                "-o", "o", "--size", "48x32", "--spp", "1", "--frames", "0:2", "--color", "side"},
+               dir);
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_EQ(CountFiles(dir / "o" / "frames"), 3);
+}
+
+}  // namespace
+}  // namespace mocapnav::testing
