@@ -1,5 +1,6 @@
-add_executable(mocapnav main.cpp data_options.cpp clip_commands.cpp db_commands.cpp db_figures.cpp
-    plan_command.cpp run_command.cpp render_options.cpp render_command.cpp)
+add_executable(mocapnav main.cpp data_options.cpp clip_commands.cpp db_commands.cpp
+    plan_command.cpp run_command.cpp render_options.cpp render_command.cpp
+    batch_commands.cpp)
 target_link_libraries(mocapnav PRIVATE mocapnav::core mocapnav::mocap mocapnav::motiondb
                       mocapnav::scene mocapnav::planner mocapnav::segment mocapnav::synthesis
                       mocapnav::render mocapnav::report mocapnav::batch

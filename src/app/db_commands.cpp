@@ -8,8 +8,8 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
-#include "app/db_figures.h"
 #include "batch/data_source.h"
+#include "batch/db_figures.h"
 #include "batch/pipeline.h"
 #include "core/error.h"
 #include "core/stage.h"

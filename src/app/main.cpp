@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
     app::AddPlanCommand(app);
     app::AddRunCommand(app);
     app::AddRenderCommand(app);
+    app::AddBatchCommands(app);
     core::InstallInterruptHandler();
     try {
         app.parse(argc, argv);
@@ -41,5 +42,5 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "error: %s\n", e.what());
         return 1;
     }
-    return 0;
+    return app::ExitCode();
 }

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "batch/db_figures.h"
 #include "batch/pipeline.h"
 #include "batch/plan_outputs.h"
 #include "core/atomic_file.h"
@@ -96,7 +97,12 @@ ScenarioResult RunScenario(const SharedResources& shared, const scene::Scene& sc
     if (settings.seed >= 0) ps.seed = static_cast<std::uint64_t>(settings.seed);
     ps.fps = settings.synthesis.fps;
     const planner::BoxModelParams& box = shared.character.box_model;
+    const auto stage = [&](core::Stage st) {
+        core::ThrowIfInterrupted();
+        if (settings.on_stage) settings.on_stage(st);
+    };
     // 1. Plan.
+    stage(core::Stage::kRoadmap);
     std::optional<planner::Planner> planner;
     if (ps.kind == planner::PlannerKind::kRrtConnect) {
         core::ScopedStageTimer t(&r.times, core::Stage::kRoadmap);
@@ -120,6 +126,7 @@ ScenarioResult RunScenario(const SharedResources& shared, const scene::Scene& sc
         return r;
     }
     // 2. Segment and classify.
+    stage(core::Stage::kSegmentation);
     const planner::BoxHeights neutral = box.Neutral();
     std::vector<segment::PathSegment> pieces;
     {
@@ -132,7 +139,12 @@ ScenarioResult RunScenario(const SharedResources& shared, const scene::Scene& sc
         r.segments = segment::ClassifySegments(r.plan.samples, pieces, classifier, neutral,
                                                shared.db.config().vector);
     }
+    DrawSegmentsFigure(
+        shared.db, r.segments,
+        fmt::format("{}: {} segments classified among the database", scene.name, r.segments.size()),
+        dir / "fig_segments_pca.png");
     // 3. Synthesize.
+    stage(core::Stage::kSynthesis);
     {
         core::ScopedStageTimer t(&r.times, core::Stage::kSynthesis);
         r.motion = synthesis::Synthesize(*shared.library, r.plan.samples, r.segments, box,
@@ -170,6 +182,7 @@ ScenarioResult RunScenario(const SharedResources& shared, const scene::Scene& sc
     core::WriteFileAtomic(dir / "synthesis.json", r.synthesis_metrics.dump(2) + "\n");
     if (!settings.render) return r;
     // 4. Render.
+    stage(core::Stage::kRender);
     RenderInputs in;
     in.motion = mocap::ClipFromDocument(std::move(bvh), "motion", shared.library->rig.unit_to_m);
     in.frame_labels.assign(r.motion.frames.size(), "walk");

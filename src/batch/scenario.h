@@ -4,6 +4,7 @@
 // every scenario shares (database, character, motion library) are built once.
 
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -44,6 +45,7 @@ struct ScenarioSettings {
     bool render = true;
     RenderOptions render_options;
     render::ProgressFn render_progress;
+    std::function<void(core::Stage)> on_stage;  // told as each step starts (progress displays)
 };
 
 struct ScenarioResult {

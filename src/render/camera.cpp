@@ -108,7 +108,7 @@ Camera FrameCamera(CameraKind kind, const Framing& f, float aspect, int frame) {
         f.travel.norm() > 1e-6f ? f.travel.normalized() : Eigen::Vector2f(1, 0);
     switch (kind) {
         case CameraKind::kSide:
-            return Framed(SideForward(t, 12), Eigen::Vector3f::UnitZ(), f.bounds, f.vfov_deg,
+            return Framed(SideForward(t, 18), Eigen::Vector3f::UnitZ(), f.bounds, f.vfov_deg,
                           aspect);
         case CameraKind::kTop: {
             // Looking straight down with the travel direction to the right of the image.
@@ -147,7 +147,7 @@ Camera FrameCamera(CameraKind kind, const Framing& f, float aspect, int frame) {
             return c;
         }
     }
-    return Framed(SideForward(t, 12), Eigen::Vector3f::UnitZ(), f.bounds, f.vfov_deg, aspect);
+    return Framed(SideForward(t, 18), Eigen::Vector3f::UnitZ(), f.bounds, f.vfov_deg, aspect);
 }
 
 }  // namespace mocapnav::render

@@ -1,4 +1,4 @@
 mocapnav_module(report
-    SOURCES process.cpp figure.cpp vtk_export.cpp
-    DEPS mocapnav::core Eigen3::Eigen
+    SOURCES process.cpp figure.cpp vtk_export.cpp reproduction_report.cpp
+    DEPS mocapnav::core Eigen3::Eigen nlohmann_json::nlohmann_json
     PRIVATE_DEPS fmt::fmt ${VTK_LIBRARIES})

@@ -1,10 +1,10 @@
-#include "app/db_figures.h"
+#include "batch/db_figures.h"
 
 #include <fmt/format.h>
 
 #include "report/figure.h"
 
-namespace mocapnav::app {
+namespace mocapnav::batch {
 namespace {
 
 report::Panel ScatterPanel(const motiondb::MotionDatabase& db, const std::string& title) {
@@ -73,6 +73,32 @@ void DrawQueryFigure(const motiondb::MotionDatabase& db, const motiondb::Classif
     report::RenderFigure(fig, png);
 }
 
+void DrawSegmentsFigure(const motiondb::MotionDatabase& db,
+                        const std::vector<segment::ClassifiedSegment>& segments,
+                        const std::string& title, const std::filesystem::path& png) {
+    report::Figure fig;
+    fig.width_px = 1000;
+    fig.height_px = 800;
+    report::Panel p = ScatterPanel(db, title);
+    auto coord = [&](const Eigen::VectorXd& y, int i) { return i < y.size() ? y[i] : 0.0; };
+    for (size_t i = 0; i < segments.size(); ++i) {
+        const motiondb::Classification& c = segments[i].classification;
+        if (c.coordinates.size() == 0) continue;
+        report::Series q;
+        q.title = fmt::format("segment {}: {}", i + 1, segments[i].label);
+        q.color = report::LabelColor(segments[i].label);
+        q.style = "points pt 5 ps 2.8";
+        q.x = {coord(c.coordinates, 0)};
+        q.y = {coord(c.coordinates, 1)};
+        q.z = {coord(c.coordinates, 2)};
+        p.extra.push_back(fmt::format("set label {} '{}' at {},{},{} offset 1.5,1.5 front", i + 1,
+                                      i + 1, q.x[0], q.y[0], q.z[0]));
+        p.series.push_back(std::move(q));
+    }
+    fig.panels.push_back(std::move(p));
+    report::RenderFigure(fig, png);
+}
+
 void DrawReconstructionFigure(const motiondb::PcaModel& pca, const Eigen::VectorXd& height_vector,
                               int m, const std::string& name, const std::filesystem::path& png) {
     report::Figure fig;
@@ -111,4 +137,4 @@ void DrawReconstructionFigure(const motiondb::PcaModel& pca, const Eigen::Vector
     report::RenderFigure(fig, png);
 }
 
-}  // namespace mocapnav::app
+}  // namespace mocapnav::batch

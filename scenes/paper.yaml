@@ -1,0 +1,15 @@
+# The paper's four scenes (Sec. 7, Fig. 14-20), rendered from the side as the paper shows them.
+# ci/demo runs this batch: mocapnav batch scenes/paper.yaml -o renders
+name: paper
+description: "Arenas-Mena, Hayet and Esteves, Sec. 7: walk-around, walk-jump-walk, walk-bend-walk, composite"
+render:
+  camera: side
+  size: [960, 540]
+  spp: 4
+  video: true
+  strobe: 8
+scenarios:
+  - scene: walk-around.yaml
+  - scene: walk-jump-walk.yaml
+  - scene: walk-bend-walk.yaml
+  - scene: composite.yaml

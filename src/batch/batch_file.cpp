@@ -1,0 +1,102 @@
+#include "batch/batch_file.h"
+
+#include <charconv>
+#include <cmath>
+#include <set>
+
+#include <fmt/format.h>
+
+#include "core/strict_yaml.h"
+#include "scene/scene.h"
+
+namespace mocapnav::batch {
+namespace {
+
+// Reads a 'render' map into `o` (only the keys present change it).
+void ReadRender(const core::YamlValue& v, RenderOptions& o) {
+    v.ExpectKeys({"camera", "size", "spp", "video", "strobe", "frames", "format", "color",
+                  "show_boxes", "show_roadmap"});
+    if (v.Has("camera")) o.camera = v["camera"].AsString();
+    if (v.Has("size")) {
+        const auto s = v["size"].AsDoubles(2);
+        if (s[0] < 8 || s[1] < 8 || s[0] > 8192 || s[1] > 8192)
+            v["size"].Fail("expected [width, height], 8 to 8192 pixels a side");
+        o.size = std::array<int, 2>{static_cast<int>(s[0]), static_cast<int>(s[1])};
+    }
+    if (v.Has("spp")) {
+        o.spp = v["spp"].AsInt();
+        if (*o.spp < 1 || *o.spp > 256) v["spp"].Fail("expected 1 to 256");
+    }
+    v.Read("video", o.video);
+    v.Read("strobe", o.strobe);
+    if (o.strobe < 0) v["strobe"].Fail("must not be negative");
+    v.Read("frames", o.frames);
+    v.Read("format", o.format);
+    if (o.format != "png" && o.format != "exr") v["format"].Fail("expected png or exr");
+    v.Read("color", o.color);
+    if (o.color != "behaviour" && o.color != "side") v["color"].Fail("expected behaviour or side");
+    v.Read("show_boxes", o.boxes);
+    v.Read("show_roadmap", o.roadmap);
+}
+
+}  // namespace
+
+BatchSpec LoadBatch(const std::filesystem::path& path) {
+    const core::YamlValue root = core::YamlValue::LoadFile(path);
+    root.ExpectKeys({"name", "description", "render", "scenarios"});
+    BatchSpec b;
+    b.file = path;
+    b.name = root.Has("name") ? root["name"].AsString() : path.stem().string();
+    root.Read("description", b.description);
+    RenderOptions defaults;
+    if (root.Has("render")) ReadRender(root["render"], defaults);
+    const auto items = root["scenarios"].Items();
+    if (items.empty()) root["scenarios"].Fail("lists no scenario");
+    std::set<std::string> names;
+    for (const core::YamlValue& item : items) {
+        item.ExpectKeys({"scene", "name", "seed", "render"});
+        ScenarioSpec s;
+        s.scene_file = path.parent_path() / item["scene"].AsString();
+        if (!std::filesystem::exists(s.scene_file))
+            item["scene"].Fail(fmt::format("scene file not found: {}", s.scene_file.string()));
+        // The name is the scene file's stem unless given: cheap, and needs no parsing here,
+        // so one broken scene file fails its scenario, not the whole batch.
+        s.name = item.Has("name") ? item["name"].AsString() : s.scene_file.stem().string();
+        if (s.name.empty() || s.name.find_first_of("/\\ ") != std::string::npos)
+            item.Fail(fmt::format("scenario name '{}' must be a plain folder name", s.name));
+        if (!names.insert(s.name).second)
+            item.Fail(fmt::format("two scenarios are named '{}'; give one a 'name'", s.name));
+        if (item.Has("seed")) {
+            const double seed = item["seed"].AsDouble();
+            if (seed < 0 || seed != std::floor(seed))
+                item["seed"].Fail("expected a whole number >= 0");
+            s.seed = static_cast<long>(seed);
+        }
+        s.render = defaults;
+        if (item.Has("render")) ReadRender(item["render"], s.render);
+        b.scenarios.push_back(std::move(s));
+    }
+    return b;
+}
+
+std::vector<ScenarioSpec> Shard(const std::vector<ScenarioSpec>& all, int index, int count) {
+    std::vector<ScenarioSpec> out;
+    for (size_t i = 0; i < all.size(); ++i) {
+        if (static_cast<int>(i % static_cast<size_t>(count)) == index - 1) out.push_back(all[i]);
+    }
+    return out;
+}
+
+void ParseShard(const std::string& text, int& index, int& count) {
+    const size_t slash = text.find('/');
+    bool ok = slash != std::string::npos;
+    if (ok) {
+        ok = std::from_chars(text.data(), text.data() + slash, index).ptr == text.data() + slash &&
+             std::from_chars(text.data() + slash + 1, text.data() + text.size(), count).ptr ==
+                 text.data() + text.size();
+    }
+    if (!ok || count < 1 || index < 1 || index > count)
+        throw core::InputError(fmt::format("--shard {}: expected I/N with 1 <= I <= N", text));
+}
+
+}  // namespace mocapnav::batch

@@ -1,0 +1,132 @@
+#include "batch/scenario_metrics.h"
+
+#include <ctime>
+
+#include <fmt/format.h>
+
+#include "core/build_info.h"
+
+namespace mocapnav::batch {
+namespace {
+
+nlohmann::json Stages(const core::StageTimes& t) {
+    nlohmann::json j = nlohmann::json::object();
+    for (int s = 0; s < core::kStageCount; ++s) {
+        const auto stage = static_cast<core::Stage>(s);
+        j[std::string(core::StageName(stage))] = t.Seconds(stage);
+    }
+    return j;
+}
+
+std::string NowUtc() {
+    const std::time_t t = std::time(nullptr);
+    std::tm tm{};
+    gmtime_r(&t, &tm);
+    char buffer[32];
+    std::strftime(buffer, sizeof(buffer), "%Y-%m-%dT%H:%M:%SZ", &tm);
+    return buffer;
+}
+
+nlohmann::json Common(const ScenarioContext& c) {
+    return {{"format", kMetricsFormat},
+            {"name", c.name},
+            {"batch", c.batch},
+            {"batch_index", c.index},
+            {"scene_file", c.scene_file},
+            {"seed", c.seed},
+            {"repro", c.repro},
+            {"inputs_fingerprint", c.fingerprint},
+            {"data", c.data},
+            {"wall_s", c.wall_s},
+            {"shared_build_s", c.shared_build ? Stages(*c.shared_build) : nlohmann::json::object()},
+            {"machine", MachineJson(c.jobs)},
+            {"finished_utc", NowUtc()}};
+}
+
+}  // namespace
+
+nlohmann::json MachineJson(int jobs) {
+    return {{"cpu", core::CpuModel()},
+            {"hardware_threads", core::HardwareThreads()},
+            {"build_type", core::BuildType()},
+            {"git_revision", core::kGitRevision},
+            {"jobs", jobs}};
+}
+
+nlohmann::json ScenarioMetrics(const ScenarioResult& r, const scene::Scene& scene,
+                               const ScenarioContext& c) {
+    nlohmann::json j = Common(c);
+    j["status"] = r.status;
+    j["error"] = r.error;
+    j["scene"] = scene.name;
+    j["description"] = scene.description;
+    j["labels"] = r.labels();
+    j["expected_labels"] = scene.expected_behaviours;
+    j["matches_paper"] =
+        !scene.expected_behaviours.empty() && r.labels() == scene.expected_behaviours;
+    j["stages_s"] = Stages(r.times);
+    const planner::PlanResult& p = r.plan;
+    j["planning"] = {{"planner", std::string(planner::PlannerKindName(p.kind))},
+                     {"status", std::string(planner::PlanStatusName(p.status))},
+                     {"solved", p.solved()},
+                     {"roadmap_loaded", p.roadmap_loaded},
+                     {"learning_s", p.learning.seconds},
+                     {"query_s", p.query.seconds},
+                     {"smoothing_s", p.smoothing.seconds},
+                     {"path_length_m", p.smoothed_length_m},
+                     {"raw_length_m", p.raw_length_m}};
+    j["counts"] = {{"milestones", p.learning.milestones},
+                   {"edges", p.learning.edges},
+                   {"components", p.learning.components},
+                   {"chainmail_repairs", p.learning.repaired_samples},
+                   {"local_path_checks", p.learning.curve_checks},
+                   {"collision_checks", p.learning.collision_tests},
+                   {"path_samples", p.samples.size()},
+                   {"segments", r.segments.size()},
+                   {"frames", r.motion.frames.size()}};
+    nlohmann::json segs = nlohmann::json::array();
+    for (const auto& s : r.segments) {
+        segs.push_back({{"label", s.label},
+                        {"path_frames", {s.range.first, s.range.last}},
+                        {"event", s.range.event},
+                        {"distance", s.classification.distance},
+                        {"confidence", s.classification.confidence},
+                        {"beyond_reject_distance", s.beyond_reject}});
+    }
+    j["segments"] = segs;
+    if (!r.synthesis_metrics.is_null()) {
+        j["quality"] = r.synthesis_metrics.value("quality", nlohmann::json::object());
+        j["comparisons"] = r.synthesis_metrics.value("comparisons", nlohmann::json::object());
+    }
+    nlohmann::json outputs = {{"plan", "plan.json"},
+                              {"path", "path.csv"},
+                              {"roadmap", "roadmap.vtp"},
+                              {"path_vtp", "path.vtp"},
+                              {"top_view", "fig_top_view.png"},
+                              {"box_heights", "fig_box_heights.png"},
+                              {"ompl_log", "ompl_benchmark.log"}};
+    if (r.status == "ok") {
+        outputs["motion"] = "motion.bvh";
+        outputs["motion_json"] = "motion.json";
+        outputs["synthesis"] = "synthesis.json";
+        outputs["segments_pca"] = "fig_segments_pca.png";
+    }
+    if (r.render) {
+        j["render"] = r.render->ToJson();
+        if (!r.render->video.empty()) outputs["video"] = r.render->video.filename().string();
+        if (!r.render->strobe.empty()) outputs["strobe"] = r.render->strobe.filename().string();
+        if (r.render->frames > 0) outputs["frames"] = "frames";
+    }
+    j["outputs"] = outputs;
+    return j;
+}
+
+nlohmann::json FailedScenarioMetrics(const std::string& error, const ScenarioContext& c) {
+    nlohmann::json j = Common(c);
+    j["status"] = "failed";
+    j["error"] = error;
+    j["outputs"] = nlohmann::json::object();
+    return j;
+}
+
+}  // namespace mocapnav::batch

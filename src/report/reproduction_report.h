@@ -1,0 +1,41 @@
+#pragma once
+// The reproduction report of a batch (paper Sec. 7): index.html (self-contained: inline style,
+// no network, relative links to the scenario folders), report.md with the same tables, and
+// metrics.csv with one row per scenario. Built only from the scenarios' metrics.json files,
+// so shards run on different machines merge into one report.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace mocapnav::report {
+
+struct ScenarioRecord {
+    std::filesystem::path dir;  // the scenario's folder
+    nlohmann::json metrics;     // its metrics.json
+};
+
+// Every scenario under the given folders: a folder with metrics.json is one scenario, any
+// other folder is searched one level down. Sorted by name; a name found twice is an
+// InputError naming both folders. Throws InputError when a metrics file cannot be read.
+std::vector<ScenarioRecord> FindScenarios(const std::vector<std::filesystem::path>& dirs);
+
+// The paper's timings (Sec. 7) for a scene name, when it gives them.
+struct PaperTimes {
+    double planning_s = 0, segmentation_s = 0, classification_s = 0;
+};
+bool PaperTimesFor(const std::string& scene, PaperTimes& out);
+
+// Writes index.html, report.md and metrics.csv into `out_dir` (each atomically).
+void WriteReport(const std::vector<ScenarioRecord>& scenarios,
+                 const std::filesystem::path& out_dir);
+
+// metrics.csv's text (also used by tests to compare reports).
+std::string MetricsCsv(const std::vector<ScenarioRecord>& scenarios);
+
+// Every relative file a report's index.html refers to (src= and href=), for checks.
+std::vector<std::string> ReferencedFiles(const std::string& html);
+
+}  // namespace mocapnav::report

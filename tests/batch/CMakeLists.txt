@@ -1,0 +1,1 @@
+mocapnav_test(batch batch_file_test.cpp)

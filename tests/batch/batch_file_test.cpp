@@ -1,0 +1,96 @@
+// Batch files: strict parsing with file:line errors, and sharding that partitions a batch.
+
+#include <fstream>
+#include <set>
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include "batch/batch_file.h"
+#include "core/error.h"
+#include "support/test_data.h"
+
+namespace mocapnav::batch {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path Batch(const std::string& name, const std::string& text) {
+    const fs::path dir = testing::ScratchDir(name);
+    std::ofstream(dir / "a.yaml") << "name: a\n";
+    std::ofstream(dir / "b.yaml") << "name: b\n";
+    std::ofstream(dir / "batch.yaml") << text;
+    return dir / "batch.yaml";
+}
+
+std::string ErrorOf(const fs::path& file) {
+    try {
+        LoadBatch(file);
+    } catch (const core::InputError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+TEST(BatchFile, ReadsScenariosWithRenderDefaultsAndOverrides) {
+    const auto b = LoadBatch(
+        Batch("batch_ok",
+              "name: t\nrender: {size: [64, 36], spp: 2, strobe: 3}\nscenarios:\n"
+              "  - scene: a.yaml\n  - {scene: b.yaml, name: second, seed: 9, render: {spp: 5}}\n"));
+    EXPECT_EQ(b.name, "t");
+    ASSERT_EQ(b.scenarios.size(), 2u);
+    EXPECT_EQ(b.scenarios[0].name, "a");
+    EXPECT_FALSE(b.scenarios[0].seed.has_value());
+    EXPECT_EQ(*b.scenarios[0].render.spp, 2);
+    EXPECT_EQ(b.scenarios[1].name, "second");
+    EXPECT_EQ(*b.scenarios[1].seed, 9);
+    EXPECT_EQ(*b.scenarios[1].render.spp, 5);
+    EXPECT_EQ((*b.scenarios[1].render.size)[0], 64);
+    EXPECT_EQ(b.scenarios[1].render.strobe, 3);
+}
+
+TEST(BatchFile, BadInputNamesTheFileLineAndKey) {
+    EXPECT_NE(ErrorOf(Batch("batch_unknown", "scenarios:\n  - scene: a.yaml\n    sede: 3\n"))
+                  .find("batch.yaml:3:5: scenarios[0].sede"),
+              std::string::npos);
+    EXPECT_NE(ErrorOf(Batch("batch_unknown2", "scenarios:\n  - scene: a.yaml\n    sede: 3\n"))
+                  .find("sede"),
+              std::string::npos);
+    EXPECT_NE(ErrorOf(Batch("batch_missing", "scenarios:\n  - scene: nowhere.yaml\n"))
+                  .find("nowhere.yaml"),
+              std::string::npos);
+    EXPECT_NE(ErrorOf(Batch("batch_dup", "scenarios:\n  - scene: a.yaml\n  - scene: a.yaml\n"))
+                  .find("two scenarios"),
+              std::string::npos);
+    EXPECT_NE(ErrorOf(Batch("batch_spp", "render: {spp: 0}\nscenarios:\n  - scene: a.yaml\n"))
+                  .find("render.spp"),
+              std::string::npos);
+    EXPECT_NE(ErrorOf(Batch("batch_empty", "scenarios: []\n")).find("no scenario"),
+              std::string::npos);
+}
+
+TEST(BatchFile, ShardsPartitionTheBatch) {
+    std::vector<ScenarioSpec> all(7);
+    for (size_t i = 0; i < all.size(); ++i) all[i].name = fmt::format("s{}", i);
+    for (int n = 1; n <= 8; ++n) {
+        std::multiset<std::string> seen;
+        for (int i = 1; i <= n; ++i) {
+            const auto part = Shard(all, i, n);
+            EXPECT_LE(part.size(),
+                      (all.size() + static_cast<size_t>(n) - 1) / static_cast<size_t>(n));
+            for (const auto& s : part) seen.insert(s.name);
+        }
+        EXPECT_EQ(seen.size(), all.size());
+        EXPECT_EQ(std::set<std::string>(seen.begin(), seen.end()).size(), all.size())
+            << "each exactly once";
+    }
+    int i = 0, n = 0;
+    ParseShard("2/3", i, n);
+    EXPECT_EQ(i, 2);
+    EXPECT_EQ(n, 3);
+    for (const char* bad : {"0/3", "4/3", "3", "a/b", "1/0"})
+        EXPECT_THROW(ParseShard(bad, i, n), core::InputError) << bad;
+}
+
+}  // namespace
+}  // namespace mocapnav::batch
