@@ -157,6 +157,8 @@ BatchResult RunBatch(const BatchSpec& batch, const BatchOptions& o) {
 
     // Every scenario thread works inside one arena as wide as the machine, so the TBB work
     // of all of them (rendering tiles, loading) shares the cores instead of multiplying.
+    // (Measured on 2 cores: scenario threads in TBB's implicit arenas instead, whose workers
+    // roam between them, made the paper batch with --jobs 2 about 4% slower.)
     tbb::task_arena arena(core::HardwareThreads());
     std::atomic<size_t> next{0};
     std::exception_ptr interrupted;

@@ -64,7 +64,11 @@ std::vector<std::uint8_t> ToSrgb8(const Image& image) {
 void WritePng(const std::filesystem::path& path, int width, int height,
               const std::vector<std::uint8_t>& srgb8) {
     OIIO::ImageSpec spec(width, height, 3, OIIO::TypeDesc::UINT8);
-    spec.attribute("png:compressionLevel", 1);  // 2x faster than the default, ~10% larger
+    // zlib level 1 and no row filter: rendered frames are noisy, so PNG's adaptive filters
+    // cost time and even make files larger (960x540 frame: 11.8 ms and 257 KB, against
+    // 23 ms / 336 KB with adaptive filters and 88 ms / 274 KB at the default level 6).
+    spec.attribute("png:compressionLevel", 1);
+    spec.attribute("png:filter", 8);  // PNG_FILTER_NONE
     spec.attribute("oiio:ColorSpace", "sRGB");
     WriteWithOiio(path, spec, OIIO::TypeDesc::UINT8, srgb8.data());
 }
