@@ -9,6 +9,8 @@ void AddRenderOptions(CLI::App& cmd, RenderCli& o) {
     cmd.add_option("--frames", o.frames, "frames A:B to render (either may be empty)");
     cmd.add_option("--format", o.format, "frame files: png (8-bit sRGB) or exr (linear half)");
     cmd.add_option("--color", o.color, "colour the body by behaviour (default) or by side");
+    cmd.add_option("--soft-shadows", o.sun_angle_deg,
+                   "sun's angular radius in degrees for soft shadows (default 0: hard)");
     cmd.add_option("--render-seed", o.seed, "seed of the pixel sampling (default: the scene's)");
     cmd.add_flag("--show-roadmap", o.show_roadmap, "draw the roadmap's edges on the floor");
     cmd.add_flag("--show-boxes", o.show_boxes, "draw the reduced model's five boxes as wireframes");
@@ -24,6 +26,7 @@ batch::RenderOptions RenderCli::Resolve(bool video, int strobe) const {
     r.format = format;
     r.color = color;
     if (seed >= 0) r.seed = static_cast<std::uint64_t>(seed);
+    r.sun_angle_deg = sun_angle_deg;
     r.roadmap = show_roadmap;
     r.boxes = show_boxes;
     r.frames = !no_frames;

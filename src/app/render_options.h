@@ -12,6 +12,7 @@ namespace mocapnav::app {
 struct RenderCli {
     std::string camera, size, frames, format = "png", color = "behaviour";
     int spp = 0;
+    double sun_angle_deg = 0;
     long seed = -1;
     bool show_roadmap = false, show_boxes = false, no_frames = false;
     batch::RenderOptions Resolve(bool video, int strobe) const;

@@ -15,7 +15,7 @@ namespace {
 // Reads a 'render' map into `o` (only the keys present change it).
 void ReadRender(const core::YamlValue& v, RenderOptions& o) {
     v.ExpectKeys({"camera", "size", "spp", "video", "strobe", "frames", "format", "color",
-                  "show_boxes", "show_roadmap"});
+                  "show_boxes", "show_roadmap", "sun_angle_deg"});
     if (v.Has("camera")) o.camera = v["camera"].AsString();
     if (v.Has("size")) {
         const auto s = v["size"].AsDoubles(2);
@@ -37,6 +37,9 @@ void ReadRender(const core::YamlValue& v, RenderOptions& o) {
     if (o.color != "behaviour" && o.color != "side") v["color"].Fail("expected behaviour or side");
     v.Read("show_boxes", o.boxes);
     v.Read("show_roadmap", o.roadmap);
+    v.Read("sun_angle_deg", o.sun_angle_deg);
+    if (o.sun_angle_deg < 0 || o.sun_angle_deg > 20)
+        v["sun_angle_deg"].Fail("expected 0 to 20 degrees");
 }
 
 }  // namespace

@@ -41,10 +41,10 @@ std::string ReproCommand(const BatchSpec& b, const ScenarioSpec& s, const BatchO
 std::string RenderKey(const RenderOptions& r) {
     return fmt::format(
         "camera={} size={}x{} spp={} frames={}:{} write={} video={} format={} "
-        "strobe={} roadmap={} boxes={} color={} seed={}",
+        "strobe={} roadmap={} boxes={} color={} seed={} sun={}",
         r.camera.value_or("-"), r.size ? (*r.size)[0] : 0, r.size ? (*r.size)[1] : 0,
         r.spp.value_or(0), r.first, r.last, r.frames, r.video, r.format, r.strobe, r.roadmap,
-        r.boxes, r.color, r.seed ? static_cast<long>(*r.seed) : -1L);
+        r.boxes, r.color, r.seed ? static_cast<long>(*r.seed) : -1L, r.sun_angle_deg);
 }
 
 // True when a previous run left a good metrics.json with this fingerprint and its outputs.

@@ -202,6 +202,9 @@ render::SequenceReport RenderScenario(const scene::Scene& scene, const RenderInp
     if (s.image.spp < 1 || s.image.spp > 256)
         throw core::InputError(fmt::format("spp {}: expected 1 to 256", s.image.spp));
     s.image.seed = o.seed.value_or(scene.seed);
+    if (o.sun_angle_deg < 0 || o.sun_angle_deg > 20)
+        throw core::InputError(fmt::format("sun angle {} deg: expected 0 to 20", o.sun_angle_deg));
+    s.image.lighting.sun_angle_deg = static_cast<float>(o.sun_angle_deg);
     s.first = o.first;
     s.last = o.last;
     s.write_frames = o.frames;

@@ -43,6 +43,7 @@ struct RenderOptions {
     int strobe = 8;
     bool roadmap = false, boxes = false;
     std::string color = "behaviour";  // or "side"
+    double sun_angle_deg = 0;         // angular radius of the sun: 0 hard shadows, ~2 soft
     std::optional<std::uint64_t> seed;
 };
 

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <map>
-#include <regex>
 
 #include <fmt/format.h>
 
@@ -445,20 +444,27 @@ void WriteReport(const std::vector<ScenarioRecord>& scenarios, const fs::path& o
 
 std::vector<std::string> ReferencedFiles(const std::string& html) {
     std::vector<std::string> out;
-    static const std::regex attr(R"re((?:src|href)="([^"#][^"]*)")re");
-    for (auto it = std::sregex_iterator(html.begin(), html.end(), attr);
-         it != std::sregex_iterator(); ++it) {
-        std::string link = (*it)[1].str();
-        std::string decoded;
-        for (size_t i = 0; i < link.size(); ++i) {
-            if (link[i] == '%' && i + 2 < link.size()) {
-                decoded += static_cast<char>(std::stoi(link.substr(i + 1, 2), nullptr, 16));
-                i += 2;
-            } else {
-                decoded += link[i];
+    for (const std::string key : {"src=\"", "href=\""}) {
+        for (size_t at = html.find(key); at != std::string::npos; at = html.find(key, at + 1)) {
+            // Only whole attribute names: "src=" not inside "data-src=".
+            if (at > 0 &&
+                (std::isalnum(static_cast<unsigned char>(html[at - 1])) || html[at - 1] == '-'))
+                continue;
+            const size_t begin = at + key.size(), end = html.find('"', begin);
+            if (end == std::string::npos) break;
+            const std::string link = html.substr(begin, end - begin);
+            if (link.empty() || link[0] == '#') continue;  // anchors within the page
+            std::string decoded;
+            for (size_t i = 0; i < link.size(); ++i) {
+                if (link[i] == '%' && i + 2 < link.size()) {
+                    decoded += static_cast<char>(std::stoi(link.substr(i + 1, 2), nullptr, 16));
+                    i += 2;
+                } else {
+                    decoded += link[i];
+                }
             }
+            out.push_back(decoded);
         }
-        out.push_back(decoded);
     }
     return out;
 }

@@ -7,7 +7,6 @@
 
 #include <chrono>
 #include <fstream>
-#include <regex>
 #include <set>
 #include <thread>
 
@@ -17,6 +16,7 @@
 
 #include "app/cli_runner.h"
 #include "core/atomic_file.h"
+#include "report/reproduction_report.h"
 #include "support/test_data.h"
 
 namespace mocapnav::testing {
@@ -129,12 +129,9 @@ TEST(BatchCli, TwoTinyScenesEndToEnd) {
         EXPECT_TRUE(fs::exists(dir / "out" / f));
     // The HTML refers only to files that exist.
     const std::string html = core::ReadFile(dir / "out" / "index.html");
-    const std::regex attr(R"re((?:src|href)="([^"#][^"]*)")re");
-    int links = 0;
-    for (auto it = std::sregex_iterator(html.begin(), html.end(), attr);
-         it != std::sregex_iterator(); ++it, ++links)
-        EXPECT_TRUE(fs::exists(dir / "out" / (*it)[1].str())) << (*it)[1].str();
-    EXPECT_GE(links, 2 * 8);  // video, strobe, 3 figures and file links per scenario
+    const auto links = report::ReferencedFiles(html);
+    for (const std::string& link : links) EXPECT_TRUE(fs::exists(dir / "out" / link)) << link;
+    EXPECT_GE(links.size(), 2u * 8u);  // video, strobe, 3 figures and file links per scenario
     EXPECT_NE(html.find("<video"), std::string::npos);
 }
 
