@@ -58,32 +58,4 @@ void EmbreeDevice::Check(const char* what) const {
     throw core::InternalError(fmt::format("Embree error in {}: {}", what, message));
 }
 
-SceneHandle& SceneHandle::operator=(SceneHandle&& o) noexcept {
-    if (this != &o) {
-        Reset();
-        scene_ = o.scene_;
-        o.scene_ = nullptr;
-    }
-    return *this;
-}
-
-void SceneHandle::Reset() {
-    if (scene_) rtcReleaseScene(scene_);
-    scene_ = nullptr;
-}
-
-GeometryHandle& GeometryHandle::operator=(GeometryHandle&& o) noexcept {
-    if (this != &o) {
-        Reset();
-        geometry_ = o.geometry_;
-        o.geometry_ = nullptr;
-    }
-    return *this;
-}
-
-void GeometryHandle::Reset() {
-    if (geometry_) rtcReleaseGeometry(geometry_);
-    geometry_ = nullptr;
-}
-
 }  // namespace mocapnav::render

@@ -29,37 +29,35 @@ class EmbreeDevice {
     mutable std::string error_;
 };
 
-// Move-only owners of one reference to a scene or a geometry.
-class SceneHandle {
+// Move-only owner of one reference to an Embree object (scene or geometry).
+template <typename Handle, void (*Release)(Handle)>
+class EmbreeRef {
   public:
-    SceneHandle() = default;
-    explicit SceneHandle(RTCScene s) : scene_(s) {}
-    ~SceneHandle() { Reset(); }
-    SceneHandle(SceneHandle&& o) noexcept : scene_(o.scene_) { o.scene_ = nullptr; }
-    SceneHandle& operator=(SceneHandle&& o) noexcept;
-    SceneHandle(const SceneHandle&) = delete;
-    SceneHandle& operator=(const SceneHandle&) = delete;
-    RTCScene get() const { return scene_; }
-    void Reset();
+    EmbreeRef() = default;
+    explicit EmbreeRef(Handle h) : handle_(h) {}
+    ~EmbreeRef() { Reset(); }
+    EmbreeRef(EmbreeRef&& o) noexcept : handle_(o.handle_) { o.handle_ = nullptr; }
+    EmbreeRef& operator=(EmbreeRef&& o) noexcept {
+        if (this != &o) {
+            Reset();
+            handle_ = o.handle_;
+            o.handle_ = nullptr;
+        }
+        return *this;
+    }
+    EmbreeRef(const EmbreeRef&) = delete;
+    EmbreeRef& operator=(const EmbreeRef&) = delete;
+    Handle get() const { return handle_; }
+    void Reset() {
+        if (handle_) Release(handle_);
+        handle_ = nullptr;
+    }
 
   private:
-    RTCScene scene_ = nullptr;
+    Handle handle_ = nullptr;
 };
 
-class GeometryHandle {
-  public:
-    GeometryHandle() = default;
-    explicit GeometryHandle(RTCGeometry g) : geometry_(g) {}
-    ~GeometryHandle() { Reset(); }
-    GeometryHandle(GeometryHandle&& o) noexcept : geometry_(o.geometry_) { o.geometry_ = nullptr; }
-    GeometryHandle& operator=(GeometryHandle&& o) noexcept;
-    GeometryHandle(const GeometryHandle&) = delete;
-    GeometryHandle& operator=(const GeometryHandle&) = delete;
-    RTCGeometry get() const { return geometry_; }
-    void Reset();
-
-  private:
-    RTCGeometry geometry_ = nullptr;
-};
+using SceneHandle = EmbreeRef<RTCScene, rtcReleaseScene>;
+using GeometryHandle = EmbreeRef<RTCGeometry, rtcReleaseGeometry>;
 
 }  // namespace mocapnav::render

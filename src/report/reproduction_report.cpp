@@ -190,27 +190,28 @@ std::string ScenarioSection(const ScenarioRecord& s, const fs::path& out_dir) {
     if (!media.empty()) h += "<div class=grid>\n" + media + "</div>\n";
     if (m.contains("quality") && m["quality"].is_object()) {
         const json& q = m["quality"];
+        struct Row {
+            const char* what;
+            std::string value;
+            const char* target;
+        };
+        const Row rows[] = {
+            {"root deviation from the path, max",
+             fmt::format("{:.3f} m", q.value("root_deviation_max_m", 0.0)), "&le; 0.15 m"},
+            {"frames with a body capsule &gt; 1 cm inside an obstacle",
+             fmt::format("{}", q.value("penetrating_frames", 0)), "0"},
+            {"foot skating (Zhang et al. 2018)",
+             fmt::format("{:.4f} m/s", q.value("foot_skating_mps", 0.0)), ""},
+            {"foot skating reduction by the IK pass",
+             fmt::format("{:.0f}%", 100 * Num(m, "comparisons", "foot_skating_reduction")),
+             "&ge; 50%"},
+            {"largest angular speed jump at a transition",
+             fmt::format("{:.2f} rad/s", q.value("transition_speed_jump_rad_per_s", 0.0)), ""},
+        };
         h += "<table><tr><th>quality</th><th>value</th><th>target</th></tr>\n";
-        h += fmt::format(
-            "<tr><td>root deviation from the path, max</td><td class=n>{:.3f} m</td><td>&le; 0.15 "
-            "m</td></tr>\n",
-            q.value("root_deviation_max_m", 0.0));
-        h += fmt::format(
-            "<tr><td>frames with a body capsule &gt; 1 cm inside an obstacle</td><td "
-            "class=n>{}</td><td>0</td></tr>\n",
-            q.value("penetrating_frames", 0));
-        h += fmt::format(
-            "<tr><td>foot skating (Zhang et al. 2018)</td><td class=n>{:.4f} "
-            "m/s</td><td></td></tr>\n",
-            q.value("foot_skating_mps", 0.0));
-        h += fmt::format(
-            "<tr><td>foot skating reduction by the IK pass</td><td class=n>{:.0f}%</td><td>&ge; "
-            "50%</td></tr>\n",
-            100 * Num(m, "comparisons", "foot_skating_reduction"));
-        h += fmt::format(
-            "<tr><td>largest angular speed jump at a transition</td><td class=n>{:.2f} "
-            "rad/s</td><td></td></tr>\n",
-            q.value("transition_speed_jump_rad_per_s", 0.0));
+        for (const Row& row : rows)
+            h += fmt::format("<tr><td>{}</td><td class=n>{}</td><td>{}</td></tr>\n", row.what,
+                             row.value, row.target);
         h += "</table>\n";
     }
     if (m.contains("render")) {
