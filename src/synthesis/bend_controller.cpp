@@ -5,6 +5,7 @@
 
 #include "core/error.h"
 #include "synthesis/controllers.h"
+#include "synthesis/foot_ik.h"
 
 namespace mocapnav::synthesis {
 namespace {
@@ -129,7 +130,15 @@ void RunBend(const CharacterRig& rig, const LocomotionBlender& blender,
         const double u = deepest > 0 ? std::clamp(drop / deepest, 0.0, 1.0) : 0.0;
         SynthFrame f = walk[static_cast<size_t>(i)];
         f.pose = Compose(rig, f.pose, path.At(s).yaw, bend, bend_rel, alpha_max * u);
-        f.pose.root_position.y() -= crouch * u;
+        if (crouch * u > 0) {
+            // The pelvis sinks and the knees bend: the feet stay where locomotion put them
+            // (lowering the root alone would sink them into the floor).
+            PoseJointPositions(*rig.skeleton, f.pose, joints);
+            f.pose.root_position.y() -= crouch * u;
+            for (int side = 0; side < 2; ++side)
+                SolveLegIk(rig, f.pose, side, joints.col(rig.ankle[static_cast<size_t>(side)]),
+                           1.0);
+        }
         out.push_back(std::move(f));
     }
     report.clips[m.clip + (m.mirrored ? ":mirrored" : "")] += alpha_max;

@@ -59,7 +59,7 @@ void SolveLegIk(const CharacterRig& rig, Pose& pose, int side, const Eigen::Vect
     r[static_cast<size_t>(ankle)] = r[static_cast<size_t>(ankle)].slerp(weight, ankle_local);
 }
 
-void PlantFeet(const CharacterRig& rig, std::vector<SynthFrame>& frames, int fade) {
+void PlantFeet(const CharacterRig& rig, std::vector<SynthFrame>& frames, double fps, int fade) {
     const int n = static_cast<int>(frames.size());
     const double heel_band = 0.015 / rig.unit_to_m;  // the heel is down within 1.5 cm of its lowest
     std::vector<Eigen::Matrix3Xd> p(static_cast<size_t>(n));
@@ -125,9 +125,16 @@ void PlantFeet(const CharacterRig& rig, std::vector<SynthFrame>& frames, int fad
             plant_target(f, t_in, q_in);
             plant_target(e, t_out, q_out);
             const Eigen::Vector3d offset_out = t_out - p[static_cast<size_t>(e)].col(ankle);
-            for (int k = std::max(0, f - fade); k <= std::min(n - 1, e + fade); ++k) {
+            // A foot that the plant held far from where the blend put it lets go over more
+            // frames, so it never catches up faster than kCatchUp on top of its own motion
+            // (a fixed fade let it jump 25 cm a frame after a turn).
+            constexpr double kCatchUp = 1.0;  // m/s
+            const int fade_out = std::clamp(
+                static_cast<int>(std::ceil(offset_out.norm() * rig.unit_to_m * fps / kCatchUp)),
+                fade, 3 * fade);
+            for (int k = std::max(0, f - fade); k <= std::min(n - 1, e + fade_out); ++k) {
                 const double u = k < f   ? static_cast<double>(k - (f - fade)) / (fade + 1)
-                                 : k > e ? static_cast<double>((e + fade) - k) / (fade + 1)
+                                 : k > e ? static_cast<double>((e + fade_out) - k) / (fade_out + 1)
                                          : 1.0;
                 const double w = u * u * (3 - 2 * u);  // ease in and out
                 if (w <= weight[static_cast<size_t>(k)]) continue;

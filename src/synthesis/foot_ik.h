@@ -20,7 +20,9 @@ void SolveLegIk(const CharacterRig& rig, Pose& pose, int side, const Eigen::Vect
                 double weight, const Eigen::Quaterniond* foot_world = nullptr);
 
 // Plants every contact phase (contact weight above 0.5) of both feet, and lifts swinging feet
-// that would scuff the floor (ankle or toe within 2.5 cm of its planted height).
-void PlantFeet(const CharacterRig& rig, std::vector<SynthFrame>& frames, int fade_frames = 4);
+// that would scuff the floor (ankle or toe within 2.5 cm of its planted height). A foot lets
+// go of its plant over at least `fade_frames`, more when it must catch up far.
+void PlantFeet(const CharacterRig& rig, std::vector<SynthFrame>& frames, double fps,
+               int fade_frames = 4);
 
 }  // namespace mocapnav::synthesis

@@ -175,7 +175,7 @@ SynthesisResult Synthesize(const MotionLibrary& lib, const std::vector<planner::
         r.segments.push_back(std::move(out));
     }
     ApplyTransitions(r.frames, r.boundaries, params.transition, params.transition_s, params.fps);
-    if (params.foot_ik) PlantFeet(lib.rig, r.frames);
+    if (params.foot_ik) PlantFeet(lib.rig, r.frames, params.fps);
     return r;
 }
 

@@ -46,10 +46,17 @@ void Inertialize(std::vector<SynthFrame>& frames, int b, int n, double fps) {
         v0[j] = w_prev - w_cur;
         if (v0[j].norm() > kMaxRate) v0[j] *= kMaxRate / v0[j].norm();
     }
-    const double h0 = 2 * prev.root_position.y() - prev2.root_position.y() - cur.root_position.y();
-    const double hv0 = (prev.root_position.y() - prev2.root_position.y() -
-                        (cur2.root_position.y() - cur.root_position.y())) *
-                       fps;
+    // Root height rates from the smaller of two consecutive differences on each side: a gait
+    // cycle's wrap can step the pelvis a centimetre in one frame, and that step, carried
+    // through the switch as a velocity, would dip the whole body for the blend's length.
+    auto y = [&](int f) {
+        return frames[static_cast<size_t>(std::clamp(f, 0, size - 1))].pose.root_position.y();
+    };
+    auto calm = [](double d1, double d2) { return std::abs(d1) < std::abs(d2) ? d1 : d2; };
+    const double rate_prev = calm(y(b - 1) - y(b - 2), y(b - 2) - y(b - 3));
+    const double rate_cur = calm(y(b + 1) - y(b), y(b + 2) - y(b + 1));
+    const double h0 = y(b - 1) + rate_prev - y(b);
+    const double hv0 = (rate_prev - rate_cur) * fps;
     for (int k = 0; k < n && b + k < size; ++k) {
         const double u = static_cast<double>(k) / n;
         Pose& p = frames[static_cast<size_t>(b + k)].pose;

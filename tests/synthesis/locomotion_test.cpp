@@ -119,7 +119,7 @@ TEST(Locomotion, StraightPathAtTheClipsSpeedReproducesItsStride) {
     // Blending averages joint angles, not foot positions, so the blend slides some; the IK pass
     // must bring it down to about the clip's own (mocap is never perfectly planted).
     const double skating = FootSkating(f.rig, frames, 30);
-    PlantFeet(f.rig, frames);
+    PlantFeet(f.rig, frames, 30);
     const double planted = FootSkating(f.rig, frames, 30);
     std::printf(
         "stride %.3f m (clip %.3f m); foot skating: clip %.4f, blend %.4f, after IK %.4f m/s\n",
