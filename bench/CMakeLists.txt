@@ -7,16 +7,16 @@ endfunction()
 mocapnav_bench(bvh_parse_bench bvh_parse_bench.cpp)
 target_link_libraries(bvh_parse_bench PRIVATE mocapnav::mocap)
 
-mocapnav_bench(motiondb_bench motiondb_bench.cpp)
+mocapnav_bench(motiondb_bench motiondb_bench.cpp one_core_main.cpp)
 target_link_libraries(motiondb_bench PRIVATE mocapnav::motiondb TBB::tbb)
 
-mocapnav_bench(planner_bench planner_bench.cpp)
+mocapnav_bench(planner_bench planner_bench.cpp one_core_main.cpp)
 target_link_libraries(planner_bench PRIVATE mocapnav::planner mocapnav::scene TBB::tbb)
 
 mocapnav_bench(segment_bench segment_bench.cpp)
 target_link_libraries(segment_bench PRIVATE mocapnav::segment mocapnav::scene TBB::tbb fmt::fmt)
 
-mocapnav_bench(synthesis_bench synthesis_bench.cpp)
+mocapnav_bench(synthesis_bench synthesis_bench.cpp one_core_main.cpp)
 target_link_libraries(synthesis_bench PRIVATE mocapnav::synthesis TBB::tbb)
 
 mocapnav_bench(render_bench render_bench.cpp)

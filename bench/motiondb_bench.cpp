@@ -7,8 +7,6 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include <tbb/global_control.h>
-
 #include "mocap/clip_library.h"
 #include "motiondb/behaviour_classifier.h"
 #include "motiondb/motion_database.h"
@@ -80,12 +78,3 @@ void BM_ClassifySegmentHeights(benchmark::State& state) {
 BENCHMARK(BM_ClassifySegmentHeights)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
-
-int main(int argc, char** argv) {
-    benchmark::Initialize(&argc, argv);
-    // One core, as the targets say; the database build is measured on one core too.
-    const tbb::global_control one_thread(tbb::global_control::max_allowed_parallelism, 1);
-    benchmark::RunSpecifiedBenchmarks();
-    benchmark::Shutdown();
-    return 0;
-}

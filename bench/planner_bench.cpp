@@ -7,8 +7,6 @@
 
 #include <filesystem>
 
-#include <tbb/global_control.h>
-
 #include "planner/planner.h"
 #include "scene/scene.h"
 
@@ -114,11 +112,3 @@ BENCHMARK_CAPTURE(BM_QueryOnSavedRoadmap, prm2d, planner::PlannerKind::kPrm2d)
 BENCHMARK(BM_RrtConnect)->DenseRange(0, 3)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace
-
-int main(int argc, char** argv) {
-    benchmark::Initialize(&argc, argv);
-    const tbb::global_control one_thread(tbb::global_control::max_allowed_parallelism, 1);
-    benchmark::RunSpecifiedBenchmarks();
-    benchmark::Shutdown();
-    return 0;
-}

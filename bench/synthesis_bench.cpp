@@ -6,8 +6,6 @@
 
 #include <filesystem>
 
-#include <tbb/global_control.h>
-
 #include "mocap/clip_library.h"
 #include "motiondb/behaviour_classifier.h"
 #include "planner/planner.h"
@@ -90,11 +88,3 @@ BENCHMARK_CAPTURE(BM_Synthesize, without_ik, false)
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace
-
-int main(int argc, char** argv) {
-    benchmark::Initialize(&argc, argv);
-    const tbb::global_control one_thread(tbb::global_control::max_allowed_parallelism, 1);
-    benchmark::RunSpecifiedBenchmarks();
-    benchmark::Shutdown();
-    return 0;
-}

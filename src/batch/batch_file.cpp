@@ -19,13 +19,15 @@ void ReadRender(const core::YamlValue& v, RenderOptions& o) {
     if (v.Has("camera")) o.camera = v["camera"].AsString();
     if (v.Has("size")) {
         const auto s = v["size"].AsDoubles(2);
-        if (s[0] < 8 || s[1] < 8 || s[0] > 8192 || s[1] > 8192)
-            v["size"].Fail("expected [width, height], 8 to 8192 pixels a side");
+        if (!scene::ValidImageSize(s[0], s[1]))
+            v["size"].Fail(fmt::format("expected [width, height], {} to {} pixels a side",
+                                       scene::kMinImageSide, scene::kMaxImageSide));
         o.size = std::array<int, 2>{static_cast<int>(s[0]), static_cast<int>(s[1])};
     }
     if (v.Has("spp")) {
         o.spp = v["spp"].AsInt();
-        if (*o.spp < 1 || *o.spp > 256) v["spp"].Fail("expected 1 to 256");
+        if (!scene::ValidSamplesPerPixel(*o.spp))
+            v["spp"].Fail(fmt::format("expected 1 to {}", scene::kMaxSamplesPerPixel));
     }
     v.Read("video", o.video);
     v.Read("strobe", o.strobe);

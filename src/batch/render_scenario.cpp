@@ -178,9 +178,9 @@ std::array<int, 2> ParseImageSize(const std::string& text) {
                     std::from_chars(text.data(), text.data() + x, w).ptr == text.data() + x &&
                     std::from_chars(text.data() + x + 1, text.data() + text.size(), h).ptr ==
                         text.data() + text.size();
-    if (!ok || w < 8 || h < 8 || w > 8192 || h > 8192)
-        throw core::InputError(
-            fmt::format("--size {}: expected WxH, 8 to 8192 pixels a side", text));
+    if (!ok || !scene::ValidImageSize(w, h))
+        throw core::InputError(fmt::format("--size {}: expected WxH, {} to {} pixels a side", text,
+                                           scene::kMinImageSide, scene::kMaxImageSide));
     return {w, h};
 }
 
@@ -199,8 +199,9 @@ render::SequenceReport RenderScenario(const scene::Scene& scene, const RenderInp
     s.image.width = size[0];
     s.image.height = size[1];
     s.image.spp = o.spp.value_or(scene.render.spp.value_or(4));
-    if (s.image.spp < 1 || s.image.spp > 256)
-        throw core::InputError(fmt::format("spp {}: expected 1 to 256", s.image.spp));
+    if (!scene::ValidSamplesPerPixel(s.image.spp))
+        throw core::InputError(
+            fmt::format("spp {}: expected 1 to {}", s.image.spp, scene::kMaxSamplesPerPixel));
     s.image.seed = o.seed.value_or(scene.seed);
     if (o.sun_angle_deg < 0 || o.sun_angle_deg > 20)
         throw core::InputError(fmt::format("sun angle {} deg: expected 0 to 20", o.sun_angle_deg));

@@ -50,6 +50,16 @@ struct PlannerSection {
     std::optional<double> walk_speed_mps, resolution_m;
 };
 
+// The ranges of render settings, wherever they are given (scene file, batch file, command
+// line), so that the three agree.
+inline constexpr int kMinImageSide = 8, kMaxImageSide = 8192;
+inline constexpr int kMaxSamplesPerPixel = 256;
+inline bool ValidImageSize(double width, double height) {
+    return width >= kMinImageSide && height >= kMinImageSide && width <= kMaxImageSide &&
+           height <= kMaxImageSide;
+}
+inline bool ValidSamplesPerPixel(int spp) { return spp >= 1 && spp <= kMaxSamplesPerPixel; }
+
 // Render settings a scene may override (see render/).
 struct RenderSection {
     std::optional<std::string> camera;

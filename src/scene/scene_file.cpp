@@ -76,11 +76,16 @@ void ReadRender(const core::YamlValue& v, RenderSection& r) {
     if (v.Has("camera")) r.camera = v["camera"].AsString();
     if (v.Has("size")) {
         const auto s = v["size"].AsDoubles(2);
-        if (s[0] < 16 || s[1] < 16 || s[0] > 8192 || s[1] > 8192)
-            v["size"].Fail("width and height must be 16..8192");
+        if (!ValidImageSize(s[0], s[1]))
+            v["size"].Fail(fmt::format("expected [width, height], {} to {} pixels a side",
+                                       kMinImageSide, kMaxImageSide));
         r.size = std::array<int, 2>{static_cast<int>(s[0]), static_cast<int>(s[1])};
     }
-    if (v.Has("spp")) r.spp = v["spp"].AsInt();
+    if (v.Has("spp")) {
+        r.spp = v["spp"].AsInt();
+        if (!ValidSamplesPerPixel(*r.spp))
+            v["spp"].Fail(fmt::format("expected 1 to {}", kMaxSamplesPerPixel));
+    }
     if (v.Has("fps")) r.fps = v["fps"].AsDouble();
 }
 

@@ -70,6 +70,11 @@ TEST(SceneFile, BadValuesAreErrorsWithTheirLocation) {
     ExpectError("mesh_missing", std::string(kGood) + "  - mesh: {file: nowhere.obj}\n", 8,
                 "mesh file not found");
     ExpectError("neither", std::string(kGood) + "  - {}\n", 8, "either 'box' or 'mesh'");
+    // Render settings have the ranges the batch file and the command line have.
+    ExpectError("render_size", std::string(kGood) + "render: {size: [4, 300]}\n", 8,
+                "render.size: expected [width, height], 8 to 8192 pixels a side");
+    ExpectError("render_spp", std::string(kGood) + "render: {spp: 0}\n", 8,
+                "render.spp: expected 1 to 256");
 }
 
 TEST(SceneFile, MissingFileIsAnError) {
