@@ -15,11 +15,13 @@ namespace mocapnav::batch {
 namespace {
 
 nlohmann::json Comparisons(const SharedResources& shared, const ScenarioResult& r,
-                           const scene::Scene& scene, const ScenarioSettings& settings) {
-    // The same motion without IK, and with each transition mode, measured the same way.
+                           const ScenarioSettings& settings) {
+    // The same motion without IK, with each transition mode, measured the same way; the one in
+    // the scenario's own mode is also the no-IK reference for foot skating.
     const auto& lib = *shared.library;
     const double fps = settings.synthesis.fps;
     nlohmann::json modes = nlohmann::json::object();
+    double skating_without = 0;
     for (synthesis::TransitionMode m :
          {synthesis::TransitionMode::kCut, synthesis::TransitionMode::kCrossfade,
           synthesis::TransitionMode::kInertialization}) {
@@ -30,14 +32,10 @@ nlohmann::json Comparisons(const SharedResources& shared, const ScenarioResult& 
             synthesis::Synthesize(lib, r.plan.samples, r.segments, shared.character.box_model, p);
         modes[std::string(synthesis::TransitionModeName(m))] =
             synthesis::LargestAngularSpeedJump(motion.frames, motion.boundaries, fps);
+        if (m == settings.synthesis.transition)
+            skating_without = synthesis::FootSkating(lib.rig, motion.frames, fps);
     }
-    synthesis::SynthesisParams no_ik = settings.synthesis;
-    no_ik.foot_ik = false;
-    const auto raw =
-        synthesis::Synthesize(lib, r.plan.samples, r.segments, shared.character.box_model, no_ik);
-    const double skating_without = synthesis::FootSkating(lib.rig, raw.frames, fps);
     const double skating_with = r.synthesis_metrics["quality"]["foot_skating_mps"].get<double>();
-    (void)scene;
     return {
         {"transition_speed_jump_rad_per_s_without_ik", modes},
         {"foot_skating_without_ik_mps", skating_without},
@@ -173,7 +171,7 @@ ScenarioResult RunScenario(const SharedResources& shared, const scene::Scene& sc
          {{"root_deviation_max_m", 0.15},
           {"penetrating_frames", 0},
           {"foot_skating_reduction", 0.5}}}};
-    r.synthesis_metrics["comparisons"] = Comparisons(shared, r, scene, settings);
+    r.synthesis_metrics["comparisons"] = Comparisons(shared, r, settings);
     mocap::BvhDocument bvh = synthesis::ToBvh(*shared.library, r.motion);
     mocap::WriteBvhFile(dir / "motion.bvh", bvh);
     nlohmann::json motion_json = synthesis::MotionJson(r.motion, r.segments);
