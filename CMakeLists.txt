@@ -16,6 +16,12 @@ option(MOCAPNAV_BUILD_BENCH "Build the benchmarks in bench/" ON)
 # Where the shared data is looked for when neither --mocap nor MOCAPNAV_MOCAP says.
 set(MOCAPNAV_DEFAULT_DATA_DIR "${CMAKE_SOURCE_DIR}/data" CACHE PATH "Default mocap data folder")
 
+# ccache keeps rebuilds of unchanged files cheap across fresh clones (CI builds one each run).
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+    set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
 include(cmake/Warnings.cmake)
 include(cmake/Dependencies.cmake)
 

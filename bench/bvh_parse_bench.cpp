@@ -13,6 +13,7 @@
 #include <map>
 
 #include "core/atomic_file.h"
+#include "core/build_info.h"
 #include "core/mapped_file.h"
 #include "mocap/bvh.h"
 
@@ -23,7 +24,7 @@ namespace {
 
 fs::path LargestSharedClip() {
     const char* env = std::getenv("MOCAPNAV_MOCAP");
-    const fs::path cmu = env && *env ? fs::path(env) : fs::path(MOCAPNAV_DEFAULT_DATA_DIR) / "cmu";
+    const fs::path cmu = env && *env ? fs::path(env) : core::DefaultDataDir() / "cmu";
     fs::path best;
     std::uintmax_t size = 0;
     for (const fs::path& dir : {cmu, cmu.parent_path() / "extra"}) {

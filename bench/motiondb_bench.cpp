@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "core/build_info.h"
 #include "mocap/clip_library.h"
 #include "motiondb/behaviour_classifier.h"
 #include "motiondb/motion_database.h"
@@ -19,7 +20,7 @@ namespace {
 
 fs::path CmuDir() {
     const char* env = std::getenv("MOCAPNAV_MOCAP");
-    return env && *env ? fs::path(env) : fs::path(MOCAPNAV_DEFAULT_DATA_DIR) / "cmu";
+    return env && *env ? fs::path(env) : core::DefaultDataDir() / "cmu";
 }
 
 const std::vector<mocap::LibraryClip>& Clips() {

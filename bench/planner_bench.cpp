@@ -7,6 +7,7 @@
 
 #include <filesystem>
 
+#include "core/build_info.h"
 #include "planner/planner.h"
 #include "scene/scene.h"
 
@@ -21,8 +22,8 @@ const scene::Scene& Scene(int i) {
     static std::vector<scene::Scene> scenes = [] {
         std::vector<scene::Scene> v;
         for (const char* name : kScenes) {
-            v.push_back(scene::LoadScene(fs::path(MOCAPNAV_SOURCE_DIR) / "scenes" /
-                                         (std::string(name) + ".yaml")));
+            v.push_back(
+                scene::LoadScene(core::SourceDir() / "scenes" / (std::string(name) + ".yaml")));
         }
         return v;
     }();

@@ -1,20 +1,23 @@
 // Renderer speed against the physical limit, on a 1280x720 frame of the walk-jump-walk scene
 // with the CMU walker (02_01) as the mannequin: 1 primary, 1 shadow and 4 sky (AO) rays a
-// pixel, both cores.
+// pixel, both cores, under every Embree ISA this CPU runs.
 //   build/release/bench/render_bench
-// Prints, beside Google Benchmark's table, the renderer's rays/s as a fraction of a bare
-// Embree loop casting the same rays with no shading (target >= 70%), the per-frame character
-// update time, and H.264 encoding frames/s through libavcodec beside the ffmpeg program.
+// Prints, beside Google Benchmark's table, per ISA the renderer's rays/s as a fraction of a
+// bare Embree loop casting the same rays with no shading under the same ISA (target >= 70%),
+// the per-frame character update time, and H.264 encoding frames/s through libavcodec beside
+// the ffmpeg program.
 
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include "core/build_info.h"
 #include "core/stage.h"
 #include "mocap/body_parts.h"
 #include "mocap/clip_library.h"
@@ -42,14 +45,16 @@ struct Setup {
     render::RenderSettings settings;
 };
 
-Setup& Data() {
-    static Setup s = [] {
+// One world per ISA (each on its own device), built when first asked for.
+Setup& Data(render::EmbreeIsa isa = render::ResolveIsa("auto")) {
+    static std::map<render::EmbreeIsa, Setup> worlds;
+    auto it = worlds.find(isa);
+    if (it != worlds.end()) return it->second;
+    Setup& s = worlds[isa] = [isa] {
         Setup x;
-        x.scene =
-            scene::LoadScene(fs::path(MOCAPNAV_SOURCE_DIR) / "scenes" / "walk-jump-walk.yaml");
+        x.scene = scene::LoadScene(core::SourceDir() / "scenes" / "walk-jump-walk.yaml");
         const char* env = std::getenv("MOCAPNAV_MOCAP");
-        const fs::path dir =
-            env && *env ? fs::path(env) : fs::path(MOCAPNAV_DEFAULT_DATA_DIR) / "cmu";
+        const fs::path dir = env && *env ? fs::path(env) : core::DefaultDataDir() / "cmu";
         x.clip = mocap::LoadClipAnywhere(dir / "02_01.bvh", 0);
         x.mannequin = std::make_unique<render::Mannequin>(
             *x.clip.skeleton, mocap::MapBodyParts(*x.clip.skeleton, x.clip.name), x.clip.unit_to_m);
@@ -58,7 +63,7 @@ Setup& Data() {
         for (int f = 0; f < x.joints.num_frames(); f += 4)
             path.points.push_back(x.joints.At(f, 0).head<2>().cast<float>());
         x.world = std::make_unique<render::RenderWorld>(
-            std::make_shared<render::EmbreeDevice>(),
+            std::make_shared<render::EmbreeDevice>(isa),
             render::BuildStaticWorld(x.scene, &path, nullptr));
         render::DynamicShapes shapes;
         x.mannequin->Pose(x.joints.Frame(x.joints.num_frames() / 2), std::nullopt, shapes);
@@ -75,10 +80,14 @@ Setup& Data() {
     return s;
 }
 
-double g_renderer_rays_per_s = 0, g_bare_rays_per_s = 0, g_update_ms = 0, g_frame_ms = 0;
+struct IsaRates {
+    double renderer = 0, bare = 0;  // rays a second
+};
+std::map<render::EmbreeIsa, IsaRates> g_rates;
+double g_update_ms = 0, g_frame_ms = 0;
 
-void BM_Renderer(benchmark::State& state) {
-    Setup& d = Data();
+void BM_Renderer(benchmark::State& state, render::EmbreeIsa isa) {
+    Setup& d = Data(isa);
     std::uint64_t rays = 0;
     double seconds = 0;
     int frame = 0;
@@ -90,19 +99,20 @@ void BM_Renderer(benchmark::State& state) {
         rays += stats.rays();
         seconds += stats.seconds;
     }
-    g_renderer_rays_per_s = static_cast<double>(rays) / seconds;
-    g_frame_ms = 1e3 * seconds / static_cast<double>(state.iterations());
-    state.counters["Mrays_per_s"] = 1e-6 * g_renderer_rays_per_s;
+    g_rates[isa].renderer = static_cast<double>(rays) / seconds;
+    if (isa == render::ResolveIsa("auto"))
+        g_frame_ms = 1e3 * seconds / static_cast<double>(state.iterations());
+    state.counters["Mrays_per_s"] = 1e-6 * g_rates[isa].renderer;
     state.counters["rays_per_frame"] =
         static_cast<double>(rays) / static_cast<double>(state.iterations());
 }
-BENCHMARK(BM_Renderer)->Unit(benchmark::kMillisecond)->MinTime(3)->UseRealTime();
 
 // The same rays, straight through Embree: the same camera and 4x4 packets over 16x16 tiles,
 // then from every hit one shadow ray to the sun and 4 cosine-distributed sky rays, with a
-// minimal random number generator and no shading, albedo or image.
-void BM_BareEmbree(benchmark::State& state) {
-    Setup& d = Data();
+// minimal random number generator and no shading, albedo or image. Like the renderer, it
+// value-initialises its packets: AVX2 kernels check the lanes that carry no ray.
+void BM_BareEmbree(benchmark::State& state, render::EmbreeIsa isa) {
+    Setup& d = Data(isa);
     RTCScene scene = d.world->scene();
     const render::Camera cam = d.camera;
     const Eigen::Vector3f sun = d.settings.lighting.to_sun.normalized();
@@ -121,9 +131,9 @@ void BM_BareEmbree(benchmark::State& state) {
                     return static_cast<float>(seed >> 8) * (1.0f / 16777216.0f);
                 };
                 RTCIntersectContext ctx;
-                alignas(64) RTCRayHit16 rh;
-                alignas(64) RTCRay16 sh;
-                alignas(64) int valid[16], hit[16];
+                alignas(64) RTCRayHit16 rh{};
+                alignas(64) RTCRay16 sh{};
+                alignas(64) int valid[16] = {}, hit[16] = {};
                 for (int t = r.begin(); t != r.end(); ++t) {
                     const int x0 = (t % tiles_x) * 16, y0 = (t / tiles_x) * 16;
                     for (int by = y0; by < y0 + 16; by += 4) {
@@ -190,12 +200,11 @@ void BM_BareEmbree(benchmark::State& state) {
         seconds += watch.Elapsed();
         total += rays;
     }
-    g_bare_rays_per_s = static_cast<double>(total) / seconds;
-    state.counters["Mrays_per_s"] = 1e-6 * g_bare_rays_per_s;
+    g_rates[isa].bare = static_cast<double>(total) / seconds;
+    state.counters["Mrays_per_s"] = 1e-6 * g_rates[isa].bare;
     state.counters["rays_per_frame"] =
         static_cast<double>(total) / static_cast<double>(state.iterations());
 }
-BENCHMARK(BM_BareEmbree)->Unit(benchmark::kMillisecond)->MinTime(3)->UseRealTime();
 
 // Moving the mannequin to the next pose and recommitting the scene.
 void BM_CharacterUpdate(benchmark::State& state) {
@@ -267,14 +276,27 @@ void CompareEncoders() {
 }
 
 int main(int argc, char** argv) {
+    // The renderer and the bare loop side by side, under each ISA in turn.
+    for (render::EmbreeIsa isa : render::SupportedIsas()) {
+        const std::string name = render::IsaName(isa);
+        benchmark::RegisterBenchmark(("BM_Renderer/" + name).c_str(), BM_Renderer, isa)
+            ->Unit(benchmark::kMillisecond)
+            ->MinTime(3)
+            ->UseRealTime();
+        benchmark::RegisterBenchmark(("BM_BareEmbree/" + name).c_str(), BM_BareEmbree, isa)
+            ->Unit(benchmark::kMillisecond)
+            ->MinTime(3)
+            ->UseRealTime();
+    }
     benchmark::Initialize(&argc, argv);
     benchmark::RunSpecifiedBenchmarks();
-    if (g_renderer_rays_per_s > 0 && g_bare_rays_per_s > 0) {
-        std::printf(
-            "\nrenderer %.1f Mrays/s, bare Embree loop %.1f Mrays/s: %.0f%% of the bare loop "
-            "(target >= 70%%)\n",
-            1e-6 * g_renderer_rays_per_s, 1e-6 * g_bare_rays_per_s,
-            100 * g_renderer_rays_per_s / g_bare_rays_per_s);
+    if (!g_rates.empty())
+        std::printf("\nrenderer against a bare Embree loop, per ISA (target >= 70%%):\n");
+    for (const auto& [isa, r] : g_rates) {
+        if (r.renderer <= 0 || r.bare <= 0) continue;
+        std::printf("  %-7s renderer %5.1f Mrays/s, bare loop %5.1f Mrays/s: %3.0f%%\n",
+                    render::IsaName(isa), 1e-6 * r.renderer, 1e-6 * r.bare,
+                    100 * r.renderer / r.bare);
     }
     if (g_update_ms > 0 && g_frame_ms > 0) {
         std::printf("character update %.3f ms a frame = %.2f%% of the frame's %.0f ms of rays\n",

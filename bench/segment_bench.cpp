@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 #include <tbb/global_control.h>
 
+#include "core/build_info.h"
 #include "mocap/clip_library.h"
 #include "motiondb/behaviour_classifier.h"
 #include "planner/planner.h"
@@ -30,8 +31,7 @@ const planner::BoxHeights kNeutral = {0.12, 0.48, 0.97, 1.21, 1.38};
 const motiondb::MotionDatabase& Db() {
     static const motiondb::MotionDatabase db = [] {
         const char* env = std::getenv("MOCAPNAV_MOCAP");
-        const fs::path dir =
-            env && *env ? fs::path(env) : fs::path(MOCAPNAV_DEFAULT_DATA_DIR) / "cmu";
+        const fs::path dir = env && *env ? fs::path(env) : core::DefaultDataDir() / "cmu";
         motiondb::DatabaseConfig c;
         const auto clips = mocap::LoadCollection(dir, "cmu", c.labels);
         return motiondb::MotionDatabase::Build(
@@ -51,9 +51,8 @@ const std::vector<Planned>& Paths() {
             planner::BoxModelParams::FromPointHeights(kNeutral, 1.57);
         std::vector<Planned> v;
         for (const char* name : kScenes) {
-            Planned p{scene::LoadScene(fs::path(MOCAPNAV_SOURCE_DIR) / "scenes" /
-                                       (std::string(name) + ".yaml")),
-                      {}};
+            Planned p{
+                scene::LoadScene(core::SourceDir() / "scenes" / (std::string(name) + ".yaml")), {}};
             planner::PlannerSettings settings;
             settings.seed = p.scene.seed;
             planner::Planner planner(p.scene, params, settings);

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 
+#include "core/build_info.h"
 #include "mocap/clip_library.h"
 #include "motiondb/behaviour_classifier.h"
 #include "planner/planner.h"
@@ -31,8 +32,7 @@ const Prepared& Data() {
     static const Prepared p = [] {
         Prepared x;
         const char* env = std::getenv("MOCAPNAV_MOCAP");
-        const fs::path dir =
-            env && *env ? fs::path(env) : fs::path(MOCAPNAV_DEFAULT_DATA_DIR) / "cmu";
+        const fs::path dir = env && *env ? fs::path(env) : core::DefaultDataDir() / "cmu";
         const motiondb::DatabaseConfig config;
         const auto clips = mocap::LoadCollection(dir, "cmu");
         x.db = motiondb::MotionDatabase::Build(
@@ -45,8 +45,8 @@ const Prepared& Data() {
         x.box = planner::BoxModelParams::FromPointHeights({0.12, 0.48, 0.97, 1.21, 1.38}, 1.57);
         const motiondb::BehaviourClassifier classifier(x.db);
         for (const char* name : kScenes) {
-            const scene::Scene s = scene::LoadScene(fs::path(MOCAPNAV_SOURCE_DIR) / "scenes" /
-                                                    (std::string(name) + ".yaml"));
+            const scene::Scene s =
+                scene::LoadScene(core::SourceDir() / "scenes" / (std::string(name) + ".yaml"));
             planner::PlannerSettings ps;
             ps.seed = s.seed;
             planner::Planner planner(s, x.box, ps);

@@ -11,9 +11,9 @@ if(MOCAPNAV_SANITIZE)
         -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
     target_link_options(mocapnav_options INTERFACE -fsanitize=address,undefined)
 endif()
-target_compile_definitions(mocapnav_options INTERFACE
-    MOCAPNAV_DEFAULT_DATA_DIR="${MOCAPNAV_DEFAULT_DATA_DIR}"
-    MOCAPNAV_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# The checkout's paths are not compile definitions: they live in one generated file
+# (core/build_info.h: SourceDir, DefaultDataDir), so ccache serves every other object of a
+# fresh clone in another folder from the cache.
 
 # mocapnav_module(NAME SOURCES... [DEPS ...]): one static library per pipeline stage.
 function(mocapnav_module name)

@@ -1,5 +1,5 @@
-# One library per pipeline stage; dependencies point down the pipeline. batch/ composes the
-# stages into scenarios; only app/ (the CLI) knows them all.
+# One library per pipeline stage; dependencies point down the pipeline. scenario/ composes the
+# stages into one scenario, batch/ runs many; only app/ (the CLI) knows them all.
 add_subdirectory(core)
 add_subdirectory(mocap)
 add_subdirectory(motiondb)
@@ -9,5 +9,6 @@ add_subdirectory(segment)
 add_subdirectory(synthesis)
 add_subdirectory(render)
 add_subdirectory(report)
+add_subdirectory(scenario)
 add_subdirectory(batch)
 add_subdirectory(app)

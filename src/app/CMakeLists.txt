@@ -3,5 +3,5 @@ add_executable(mocapnav main.cpp data_options.cpp clip_commands.cpp db_commands.
     batch_commands.cpp)
 target_link_libraries(mocapnav PRIVATE mocapnav::core mocapnav::mocap mocapnav::motiondb
                       mocapnav::scene mocapnav::planner mocapnav::segment mocapnav::synthesis
-                      mocapnav::render mocapnav::report mocapnav::batch
+                      mocapnav::render mocapnav::report mocapnav::scenario mocapnav::batch
                       CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt mocapnav_options)

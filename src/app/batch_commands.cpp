@@ -10,6 +10,7 @@
 #include "app/commands.h"
 #include "batch/batch_runner.h"
 #include "core/error.h"
+#include "render/embree_isa.h"
 #include "report/reproduction_report.h"
 
 namespace mocapnav::app {
@@ -18,12 +19,50 @@ namespace {
 namespace fs = std::filesystem;
 
 struct BatchCli {
-    std::string file = "scenes/paper.yaml", output = "renders", shard = "1/1", config;
+    std::string file = "scenes/paper.yaml", output = "renders", shard = "1/1", config, embree_isa;
     int jobs = 0;
+    double timeout_s = 7200;
     std::vector<std::string> only;
     bool no_render = false, force = false, no_report = false;
-    DataOptions data;
+    scenario::DataOptions data;
+    batch::WorkerOptions worker;  // batch-worker only
+
+    batch::BatchOptions Options() const;
 };
+
+batch::BatchOptions BatchCli::Options() const {
+    batch::BatchOptions o;
+    o.output = output;
+    o.jobs = jobs;
+    o.only = only;
+    batch::ParseShard(shard, o.shard_index, o.shard_count);
+    o.render = !no_render;
+    o.force = force;
+    o.data = data;
+    o.config = config;
+    if (!embree_isa.empty()) {
+        render::ResolveIsa(embree_isa);  // an ISA the CPU lacks fails here, not in a worker
+        o.embree_isa = embree_isa;
+    }
+    if (timeout_s < 0)
+        throw core::InputError(fmt::format("--timeout {}: expected 0 (none) or more", timeout_s));
+    o.timeout_s = timeout_s;
+    o.interactive = isatty(fileno(stderr));
+    return o;
+}
+
+// The options the batch and its workers share.
+void AddSharedOptions(CLI::App& cmd, BatchCli& c) {
+    cmd.add_option("file", c.file, "batch file (default scenes/paper.yaml)")
+        ->check(CLI::ExistingFile);
+    cmd.add_option("-o,--output", c.output, "output folder (one subfolder per scenario)");
+    cmd.add_option("--config", c.config, "motion database config YAML");
+    cmd.add_option("--embree-isa", c.embree_isa,
+                   "Embree kernels for every scenario: sse4.2, avx, avx2, avx512 or auto "
+                   "(default: MOCAPNAV_EMBREE_ISA, else auto)");
+    cmd.add_flag("--no-render", c.no_render, "stop every scenario after synthesis");
+    AddDataOptions(cmd, c.data);
+}
 
 void WriteReportOf(const std::vector<fs::path>& dirs, const fs::path& out) {
     const auto scenarios = report::FindScenarios(dirs);
@@ -34,19 +73,13 @@ void WriteReportOf(const std::vector<fs::path>& dirs, const fs::path& out) {
 
 void RunBatchCommand(const BatchCli& c) {
     const batch::BatchSpec spec = batch::LoadBatch(c.file);
-    batch::BatchOptions o;
-    o.output = c.output;
-    o.jobs = c.jobs;
-    o.only = c.only;
-    batch::ParseShard(c.shard, o.shard_index, o.shard_count);
-    o.render = !c.no_render;
-    o.force = c.force;
-    o.data = c.data;
-    o.config = c.config;
-    o.interactive = isatty(fileno(stderr));
+    const batch::BatchOptions o = c.Options();
     const batch::BatchResult r = batch::RunBatch(spec, o);
-    std::printf("batch %s: %zu scenarios, %d jobs, %.1f s (database and character %.1f s)\n",
-                spec.name.c_str(), r.outcomes.size(), r.jobs, r.wall_s, r.shared_build_s);
+    std::printf(
+        "batch %s: %zu scenarios, %d workers x %d threads, %.1f s (database and character "
+        "%.1f s)\n",
+        spec.name.c_str(), r.outcomes.size(), r.jobs, r.threads_per_job, r.wall_s,
+        r.shared_build_s);
     for (const auto& s : r.outcomes) {
         std::printf("  %-18s %-12s %s\n", s.name.c_str(),
                     s.skipped ? "up to date" : s.status.c_str(),
@@ -73,18 +106,31 @@ int& ExitCode() {
 void AddBatchCommands(CLI::App& app) {
     static BatchCli c;
     auto* cmd = app.add_subcommand("batch", "run a batch of scenarios in parallel and report them");
-    cmd->add_option("file", c.file, "batch file (default scenes/paper.yaml)")
-        ->check(CLI::ExistingFile);
-    cmd->add_option("-o,--output", c.output, "output folder (one subfolder per scenario)");
-    cmd->add_option("--jobs", c.jobs, "scenarios at once (default: one per hardware thread)");
+    AddSharedOptions(*cmd, c);
+    cmd->add_option("--jobs", c.jobs,
+                    "scenarios at once, each in its own worker process (default: one per "
+                    "hardware thread); the hardware threads are shared out among them");
     cmd->add_option("--only", c.only, "run only these scenarios (by name)");
     cmd->add_option("--shard", c.shard, "run the I-th of N disjoint parts (I/N, 1-based)");
-    cmd->add_option("--config", c.config, "motion database config YAML");
-    cmd->add_flag("--no-render", c.no_render, "stop every scenario after synthesis");
+    cmd->add_option("--timeout", c.timeout_s,
+                    "seconds a scenario may run before its worker is killed (0: no limit)");
     cmd->add_flag("--force", c.force, "rerun scenarios even when they are up to date");
     cmd->add_flag("--no-report", c.no_report, "do not rebuild index.html, report.md, metrics.csv");
-    AddDataOptions(*cmd, c.data);
     cmd->callback([] { RunBatchCommand(c); });
+
+    // One scenario of a batch, in its own process: started by 'batch', not by hand.
+    static BatchCli w;
+    auto* worker = app.add_subcommand("batch-worker", "");
+    worker->group("");  // hidden from --help
+    AddSharedOptions(*worker, w);
+    worker->add_option("--scenario", w.worker.scenario)->required();
+    worker->add_option("--shared", w.worker.shared)->required();
+    worker->add_option("--fingerprint", w.worker.fingerprint)->required();
+    worker->add_option("--threads", w.worker.threads);
+    worker->add_option("--jobs", w.worker.jobs);
+    worker->callback([] {
+        ExitCode() = batch::RunScenarioWorker(batch::LoadBatch(w.file), w.Options(), w.worker);
+    });
 
     static std::vector<std::string> dirs;
     static std::string out;

@@ -8,13 +8,13 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
-#include "batch/data_source.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "mocap/clip_library.h"
 #include "motiondb/clip_analysis.h"
 #include "motiondb/height_vector.h"
 #include "report/figure.h"
+#include "scenario/data_source.h"
 
 namespace mocapnav::app {
 namespace {

@@ -3,12 +3,12 @@
 
 #include <CLI/CLI.hpp>
 
-#include "batch/data_source.h"
+#include "scenario/data_source.h"
 
 namespace mocapnav::app {
 
-// The pipeline pieces the commands compose live in batch/.
-using namespace mocapnav::batch;  // NOLINT(google-build-using-namespace)
+// The pipeline pieces the commands compose live in scenario/.
+using namespace mocapnav::scenario;  // NOLINT(google-build-using-namespace)
 
 // --mocap, --with-extra and --extra, bound to `data`.
 void AddDataOptions(CLI::App& cmd, DataOptions& data);

@@ -8,15 +8,15 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
-#include "batch/data_source.h"
-#include "batch/db_figures.h"
-#include "batch/pipeline.h"
 #include "core/error.h"
 #include "core/stage.h"
 #include "mocap/clip_library.h"
 #include "motiondb/behaviour_classifier.h"
 #include "motiondb/clip_analysis.h"
 #include "motiondb/evaluation.h"
+#include "scenario/data_source.h"
+#include "scenario/db_figures.h"
+#include "scenario/pipeline.h"
 
 namespace mocapnav::app {
 namespace {

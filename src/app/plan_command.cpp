@@ -5,12 +5,12 @@
 #include <fmt/format.h>
 
 #include "app/commands.h"
-#include "batch/character.h"
-#include "batch/pipeline.h"
-#include "batch/plan_outputs.h"
 #include "core/error.h"
 #include "core/log.h"
 #include "planner/planner.h"
+#include "scenario/character.h"
+#include "scenario/pipeline.h"
+#include "scenario/plan_outputs.h"
 #include "scene/scene.h"
 
 namespace mocapnav::app {

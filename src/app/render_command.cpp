@@ -9,8 +9,8 @@
 
 #include "app/commands.h"
 #include "app/render_options.h"
-#include "batch/render_scenario.h"
 #include "core/atomic_file.h"
+#include "scenario/render_scenario.h"
 #include "scene/scene.h"
 
 namespace mocapnav::app {
@@ -26,11 +26,11 @@ struct RenderCommandOptions {
 
 void RunRender(const RenderCommandOptions& o) {
     const scene::Scene scene = scene::LoadScene(o.scene);
-    const batch::RenderOptions options = o.render.Resolve(o.video, o.strobe);
-    const batch::RenderInputs inputs = batch::LoadRenderInputs(o.motion, o.unit_to_m);
+    const scenario::RenderOptions options = o.render.Resolve(o.video, o.strobe);
+    const scenario::RenderInputs inputs = scenario::LoadRenderInputs(o.motion, o.unit_to_m);
     const bool tty = isatty(fileno(stderr));
     const auto report =
-        batch::RenderScenario(scene, inputs, options, o.output, [&](int done, int total) {
+        scenario::RenderScenario(scene, inputs, options, o.output, [&](int done, int total) {
             if (tty) std::fprintf(stderr, "\rrender: %d of %d", done, total);
         });
     if (tty) std::fprintf(stderr, "\n");

@@ -12,21 +12,25 @@ void AddRenderOptions(CLI::App& cmd, RenderCli& o) {
     cmd.add_option("--soft-shadows", o.sun_angle_deg,
                    "sun's angular radius in degrees for soft shadows (default 0: hard)");
     cmd.add_option("--render-seed", o.seed, "seed of the pixel sampling (default: the scene's)");
+    cmd.add_option("--embree-isa", o.embree_isa,
+                   "Embree kernels: sse4.2, avx, avx2, avx512 or auto (default: "
+                   "MOCAPNAV_EMBREE_ISA, else auto, the best this CPU runs)");
     cmd.add_flag("--show-roadmap", o.show_roadmap, "draw the roadmap's edges on the floor");
     cmd.add_flag("--show-boxes", o.show_boxes, "draw the reduced model's five boxes as wireframes");
     cmd.add_flag("--no-frames", o.no_frames, "write no frame images (video and strobe only)");
 }
 
-batch::RenderOptions RenderCli::Resolve(bool video, int strobe) const {
-    batch::RenderOptions r;
+scenario::RenderOptions RenderCli::Resolve(bool video, int strobe) const {
+    scenario::RenderOptions r;
     if (!camera.empty()) r.camera = camera;
-    if (!size.empty()) r.size = batch::ParseImageSize(size);
+    if (!size.empty()) r.size = scenario::ParseImageSize(size);
     if (spp > 0) r.spp = spp;
-    if (!frames.empty()) batch::ParseFrameRange(frames, r.first, r.last);
+    if (!frames.empty()) scenario::ParseFrameRange(frames, r.first, r.last);
     r.format = format;
     r.color = color;
     if (seed >= 0) r.seed = static_cast<std::uint64_t>(seed);
     r.sun_angle_deg = sun_angle_deg;
+    if (!embree_isa.empty()) r.embree_isa = embree_isa;
     r.roadmap = show_roadmap;
     r.boxes = show_boxes;
     r.frames = !no_frames;

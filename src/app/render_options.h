@@ -5,17 +5,17 @@
 
 #include <CLI/CLI.hpp>
 
-#include "batch/render_scenario.h"
+#include "scenario/render_scenario.h"
 
 namespace mocapnav::app {
 
 struct RenderCli {
-    std::string camera, size, frames, format = "png", color = "behaviour";
+    std::string camera, size, frames, format = "png", color = "behaviour", embree_isa;
     int spp = 0;
     double sun_angle_deg = 0;
     long seed = -1;
     bool show_roadmap = false, show_boxes = false, no_frames = false;
-    batch::RenderOptions Resolve(bool video, int strobe) const;
+    scenario::RenderOptions Resolve(bool video, int strobe) const;
 };
 
 void AddRenderOptions(CLI::App& cmd, RenderCli& options);

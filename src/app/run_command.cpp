@@ -8,9 +8,9 @@
 
 #include "app/commands.h"
 #include "app/render_options.h"
-#include "batch/pipeline.h"
-#include "batch/scenario.h"
 #include "core/error.h"
+#include "scenario/pipeline.h"
+#include "scenario/scenario.h"
 
 namespace mocapnav::app {
 namespace {

@@ -13,7 +13,7 @@ namespace mocapnav::batch {
 namespace {
 
 // Reads a 'render' map into `o` (only the keys present change it).
-void ReadRender(const core::YamlValue& v, RenderOptions& o) {
+void ReadRender(const core::YamlValue& v, scenario::RenderOptions& o) {
     v.ExpectKeys({"camera", "size", "spp", "video", "strobe", "frames", "format", "color",
                   "show_boxes", "show_roadmap", "sun_angle_deg"});
     if (v.Has("camera")) o.camera = v["camera"].AsString();
@@ -53,7 +53,7 @@ BatchSpec LoadBatch(const std::filesystem::path& path) {
     b.file = path;
     b.name = root.Has("name") ? root["name"].AsString() : path.stem().string();
     root.Read("description", b.description);
-    RenderOptions defaults;
+    scenario::RenderOptions defaults;
     if (root.Has("render")) ReadRender(root["render"], defaults);
     const auto items = root["scenarios"].Items();
     if (items.empty()) root["scenarios"].Fail("lists no scenario");

@@ -7,15 +7,15 @@
 #include <string>
 #include <vector>
 
-#include "batch/render_scenario.h"
+#include "scenario/render_scenario.h"
 
 namespace mocapnav::batch {
 
 struct ScenarioSpec {
     std::string name;  // output folder name; the scene's name by default
     std::filesystem::path scene_file;
-    std::optional<long> seed;  // the scene's when absent
-    RenderOptions render;      // the batch's render settings with this entry's overrides
+    std::optional<long> seed;        // the scene's when absent
+    scenario::RenderOptions render;  // the batch's render settings with this entry's overrides
 };
 
 struct BatchSpec {

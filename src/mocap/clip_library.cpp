@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 #include <tbb/parallel_for.h>
 
+#include "core/build_info.h"
 #include "core/error.h"
 #include "core/log.h"
 
@@ -54,7 +55,7 @@ fs::path ResolveMocapDir(const std::string& option) {
     } else if (const std::string env = Env("MOCAPNAV_MOCAP"); !env.empty()) {
         if (check(env, "$MOCAPNAV_MOCAP")) return env;
     } else {
-        const fs::path def = fs::path(MOCAPNAV_DEFAULT_DATA_DIR) / "cmu";
+        const fs::path def = core::DefaultDataDir() / "cmu";
         if (check(def, "default")) return def;
     }
     throw core::InputError(fmt::format(
@@ -79,7 +80,7 @@ fs::path ResolveExtraDir(const std::string& option, const fs::path& cmu_dir) {
         std::error_code ec;
         const fs::path real = fs::weakly_canonical(cmu_dir, ec);
         candidates.push_back((ec ? cmu_dir : real).parent_path() / "extra");
-        candidates.push_back(fs::path(MOCAPNAV_DEFAULT_DATA_DIR) / "extra");
+        candidates.push_back(core::DefaultDataDir() / "extra");
     }
     for (const fs::path& c : candidates) {
         if (HasManifest(c)) return c;

@@ -5,9 +5,18 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "core/error.h"
 #include "core/strict_yaml.h"
 
 namespace mocapnav::motiondb {
+namespace {
+
+// Bounds that keep a hostile file from asking for gigabytes: 100000 frames a height vector
+// is 200 times the paper's m = 500.
+constexpr int kMaxM = 100000;
+constexpr int kMaxComponents = 1000;
+
+}  // namespace
 
 std::vector<std::string> DatabaseConfig::PaperClips() {
     // 6 walks (slow to fast), 3 runs, 6 jumps (in place and forward), 1 bend: 16 clips as in
@@ -32,7 +41,7 @@ DatabaseConfig DatabaseConfig::FromYaml(const std::filesystem::path& path) {
     root.Read("clips", c.clips);
     root.Read("all_extra_clips", c.all_extra_clips);
     root.Read("m", c.vector.m);
-    if (c.vector.m < 2) root["m"].Fail("must be at least 2");
+    if (c.vector.m < 2 || c.vector.m > kMaxM) root["m"].Fail(fmt::format("must be 2 to {}", kMaxM));
     if (auto centre = root.Find("centre")) {
         if (!ParseCentreRule(centre->AsString(), c.vector.centre)) {
             centre->Fail("expected none, highest-peak or largest-excursion");
@@ -44,12 +53,15 @@ DatabaseConfig DatabaseConfig::FromYaml(const std::filesystem::path& path) {
         }
     }
     root.Read("components", c.components);
+    if (c.components < 1 || c.components > kMaxComponents)
+        root["components"].Fail(fmt::format("must be 1 to {}", kMaxComponents));
     root.Read("variance_share", c.variance_share);
     if (c.variance_share < 0 || c.variance_share > 1)
         root["variance_share"].Fail("must be between 0 and 1");
     root.Read("neighbours", c.neighbours);
     if (c.neighbours < 1) root["neighbours"].Fail("must be at least 1");
     root.Read("reject_factor", c.reject_factor);
+    if (!(c.reject_factor > 0)) root["reject_factor"].Fail("must be above 0");
     if (auto cut = root.Find("cutting")) {
         cut->ExpectKeys({"window_s", "locomotion_step_s", "max_locomotion_windows",
                          "jump_feet_rise_m", "bend_head_drop_m", "bend_feet_max_m",
@@ -86,14 +98,32 @@ nlohmann::json DatabaseConfig::ToJson() const {
               {"min_event_gap_s", cutting.min_event_gap_s}}}};
 }
 
-DatabaseConfig DatabaseConfig::FromJson(const nlohmann::json& j) {
+std::string DatabaseConfig::Problem() const {
+    if (vector.m < 2 || vector.m > kMaxM)
+        return fmt::format("m {}: expected 2 to {}", vector.m, kMaxM);
+    if (components < 1 || components > kMaxComponents)
+        return fmt::format("components {}: expected 1 to {}", components, kMaxComponents);
+    if (!(variance_share >= 0 && variance_share <= 1))
+        return fmt::format("variance_share {}: expected 0 to 1", variance_share);
+    if (neighbours < 1) return fmt::format("neighbours {}: expected at least 1", neighbours);
+    if (!(reject_factor > 0))
+        return fmt::format("reject_factor {}: expected above 0", reject_factor);
+    if (labels.empty()) return "labels: expected at least one";
+    return "";
+}
+
+DatabaseConfig DatabaseConfig::FromJson(const nlohmann::json& j, const std::string& file) {
     DatabaseConfig c;
     c.labels = j.at("labels").get<std::vector<std::string>>();
     c.clips = j.at("clips").get<std::vector<std::string>>();
     c.all_extra_clips = j.at("all_extra_clips").get<bool>();
     c.vector.m = j.at("m").get<int>();
-    ParseCentreRule(j.at("centre").get<std::string>(), c.vector.centre);
-    ParseHeightReference(j.at("reference").get<std::string>(), c.vector.reference);
+    const std::string centre = j.at("centre").get<std::string>();
+    const std::string reference = j.at("reference").get<std::string>();
+    if (!ParseCentreRule(centre, c.vector.centre))
+        throw core::InputError({file}, fmt::format("config centre {}: unknown rule", centre));
+    if (!ParseHeightReference(reference, c.vector.reference))
+        throw core::InputError({file}, fmt::format("config reference {}: unknown", reference));
     c.components = j.at("components").get<int>();
     c.variance_share = j.at("variance_share").get<double>();
     c.neighbours = j.at("neighbours").get<int>();
@@ -106,6 +136,8 @@ DatabaseConfig DatabaseConfig::FromJson(const nlohmann::json& j) {
     c.cutting.bend_head_drop_m = cut.at("bend_head_drop_m").get<double>();
     c.cutting.bend_feet_max_m = cut.at("bend_feet_max_m").get<double>();
     c.cutting.min_event_gap_s = cut.at("min_event_gap_s").get<double>();
+    if (const std::string problem = c.Problem(); !problem.empty())
+        throw core::InputError({file}, "config " + problem);
     return c;
 }
 

@@ -32,7 +32,10 @@ struct DatabaseConfig {
     // Reads a YAML file; unknown keys are errors naming file, line and key path.
     static DatabaseConfig FromYaml(const std::filesystem::path& path);
     nlohmann::json ToJson() const;
-    static DatabaseConfig FromJson(const nlohmann::json& j);
+    // Throws InputError naming `file` when a field is out of range.
+    static DatabaseConfig FromJson(const nlohmann::json& j, const std::string& file = "");
+    // The first field out of its range ("m 0: expected 2 to 100000"), or "" when all are in.
+    std::string Problem() const;
     // Whether a clip of a collection enters the database.
     bool Selects(const std::string& collection, const std::string& clip,
                  const std::string& label) const;

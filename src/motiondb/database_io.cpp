@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/atomic_file.h"
+#include "core/byte_reader.h"
 #include "core/error.h"
 #include "core/rng.h"
 #include "motiondb/motion_database.h"
@@ -29,44 +30,6 @@ void Put(std::string& out, const T& v) {
 void PutDoubles(std::string& out, const double* p, size_t n) {
     out.append(reinterpret_cast<const char*>(p), n * 8);
 }
-
-class Reader {
-  public:
-    Reader(const std::string& bytes, std::string file) : bytes_(bytes), file_(std::move(file)) {}
-    template <typename T>
-    T Get(const char* what) {
-        T v{};
-        Need(sizeof(T), what);
-        std::memcpy(&v, bytes_.data() + pos_, sizeof(T));
-        pos_ += sizeof(T);
-        return v;
-    }
-    std::string Text(size_t n, const char* what) {
-        Need(n, what);
-        std::string s = bytes_.substr(pos_, n);
-        pos_ += n;
-        return s;
-    }
-    void Doubles(double* out, size_t n, const char* what) {
-        Need(n * 8, what);
-        std::memcpy(out, bytes_.data() + pos_, n * 8);
-        pos_ += n * 8;
-    }
-    size_t pos() const { return pos_; }
-    [[noreturn]] void Fail(const std::string& what) const { throw core::InputError({file_}, what); }
-
-  private:
-    void Need(size_t n, const char* what) const {
-        if (n > bytes_.size() || pos_ > bytes_.size() - n) {
-            Fail(fmt::format(
-                "truncated motion database: the file ends inside the {} (at byte {} of {})", what,
-                pos_, bytes_.size()));
-        }
-    }
-    const std::string& bytes_;
-    std::string file_;
-    size_t pos_ = 0;
-};
 
 std::uint64_t Checksum(const char* p, size_t n) { return core::HashString(std::string_view(p, n)); }
 
@@ -128,57 +91,76 @@ void MotionDatabase::Save(const std::filesystem::path& path) const {
     core::WriteFileAtomic(path, out);
 }
 
+namespace {
+
+// The header's sizes, checked against each other and against the bytes left before any
+// buffer is sized from them.
+struct Sizes {
+    size_t d = 0, k = 0, e = 0, n = 0;
+};
+
+Sizes ReadSizes(const nlohmann::json& h, const DatabaseConfig& config, core::ByteReader& r,
+                size_t header_at) {
+    Sizes z{h.at("dimension").get<size_t>(), h.at("components").get<size_t>(),
+            h.at("eigenvalues").get<size_t>(), h.at("examples").size()};
+    const auto expected_d = static_cast<size_t>(config.vector.m) * kNumPoints;
+    if (z.d != expected_d)
+        r.Fail(header_at, fmt::format("header dimension {}: the config's m = {} gives {}", z.d,
+                                      config.vector.m, expected_d));
+    if (z.k < 1 || z.k > z.d || z.k > z.e)
+        r.Fail(header_at, fmt::format("header components {}: expected 1 to {} (eigenvalues {})",
+                                      z.k, std::min(z.d, z.e), z.e));
+    // Every array is 8-byte doubles, then the 8-byte checksum.
+    r.ExpectRoom(z.d, 8, 8, header_at, "dimension");
+    r.ExpectRoom(z.k, 8 * z.d, 8 + 8 * z.d, header_at, "components");
+    r.ExpectRoom(z.e, 8, 8 + 8 * z.d * (1 + z.k), header_at, "eigenvalues");
+    r.ExpectRoom(z.n, 8 * z.d, 8 + 8 * (z.d * (1 + z.k) + z.e), header_at, "examples");
+    return z;
+}
+
+}  // namespace
+
 MotionDatabase MotionDatabase::Load(const std::filesystem::path& path) {
     const std::string bytes = core::ReadFile(path);
-    Reader r(bytes, path.string());
-    if (bytes.size() < sizeof(kMagic) || std::memcmp(bytes.data(), kMagic, sizeof(kMagic)) != 0) {
-        r.Fail(
-            "not a mocapnav motion database (no MNAVMDB tag at the start); build one with "
-            "'mocapnav db build'");
-    }
-    r.Text(sizeof(kMagic), "tag");
-    const auto version = r.Get<std::uint32_t>("version");
-    if (version != kFileVersion) {
-        r.Fail(fmt::format(
-            "motion database format version {}, this mocapnav reads version {}: rebuild it with "
-            "'mocapnav db build'",
-            version, kFileVersion));
-    }
-    if (bytes.size() < 8) r.Fail("truncated motion database");
-    std::uint64_t stored = 0;
-    std::memcpy(&stored, bytes.data() + bytes.size() - 8, 8);
+    core::ByteReader r(bytes, path.string());
+    r.ExpectHeader(kMagic, kFileVersion, "mocapnav motion database");
+    const size_t length_at = r.pos();
     const auto header_len = r.Get<std::uint64_t>("header length");
-    const std::string text = r.Text(static_cast<size_t>(header_len), "header");
+    r.ExpectRoom(header_len, 1, 8, length_at, "header length");
+    const size_t header_at = r.pos();
+    const std::string_view text = r.Bytes(static_cast<size_t>(header_len), "header");
     MotionDatabase db;
+    Sizes z;
     try {
         const nlohmann::json h = nlohmann::json::parse(text);
-        db.config_ = DatabaseConfig::FromJson(h.at("config"));
+        db.config_ = DatabaseConfig::FromJson(h.at("config"), path.string());
         db.data_ = h.at("data");
         db.reject_distance_ = h.at("reject_distance");
-        const auto d = h.at("dimension").get<size_t>();
-        const auto k = h.at("components").get<size_t>();
-        const auto e = h.at("eigenvalues").get<size_t>();
-        db.pca_.mean.resize(static_cast<Eigen::Index>(d));
-        db.pca_.axes.resize(static_cast<Eigen::Index>(d), static_cast<Eigen::Index>(k));
-        db.pca_.eigenvalues.resize(static_cast<Eigen::Index>(e));
-        r.Doubles(db.pca_.mean.data(), d, "mean");
-        r.Doubles(db.pca_.axes.data(), d * k, "principal axes");
-        r.Doubles(db.pca_.eigenvalues.data(), e, "eigenvalues");
-        for (const auto& ej : h.at("examples")) {
-            MotionExample ex = ExampleFromJson(ej);
-            ex.height_vector.resize(static_cast<Eigen::Index>(d));
-            r.Doubles(ex.height_vector.data(), d, "height vectors");
-            db.examples_.push_back(std::move(ex));
-        }
+        z = ReadSizes(h, db.config_, r, header_at);
+        for (const auto& ej : h.at("examples")) db.examples_.push_back(ExampleFromJson(ej));
     } catch (const nlohmann::json::exception& e) {
-        r.Fail(fmt::format("corrupt motion database header: {}", e.what()));
+        r.Fail(header_at, fmt::format("corrupt motion database header: {}", e.what()));
     }
-    if (r.pos() + 8 != bytes.size()) {
-        r.Fail(fmt::format("corrupt motion database: {} bytes of data where {} were expected",
-                           bytes.size(), r.pos() + 8));
+    const size_t expected = r.pos() + 8 * (z.d * (1 + z.k) + z.e + z.n * z.d) + 8;
+    if (expected != bytes.size())
+        r.Fail(header_at,
+               fmt::format("the header promises a file of {} bytes, it has {}{}", expected,
+                           bytes.size(), bytes.size() < expected ? " (cut short)" : ""));
+    r.ExpectChecksum(core::HashString);
+    const auto rows = [](size_t n) { return static_cast<Eigen::Index>(n); };
+    db.pca_.mean.resize(rows(z.d));
+    db.pca_.axes.resize(rows(z.d), rows(z.k));
+    db.pca_.eigenvalues.resize(rows(z.e));
+    r.Doubles(db.pca_.mean.data(), z.d, "mean");
+    r.Doubles(db.pca_.axes.data(), z.d * z.k, "principal axes");
+    r.Doubles(db.pca_.eigenvalues.data(), z.e, "eigenvalues");
+    for (MotionExample& ex : db.examples_) {
+        ex.height_vector.resize(rows(z.d));
+        r.Doubles(ex.height_vector.data(), z.d, "height vectors");
+        if (!ex.height_vector.allFinite()) r.Fail("a height vector holds NaN or infinity");
     }
-    if (Checksum(bytes.data(), bytes.size() - 8) != stored)
-        r.Fail("corrupt motion database: checksum mismatch");
+    if (!db.pca_.mean.allFinite() || !db.pca_.axes.allFinite() || !db.pca_.eigenvalues.allFinite())
+        r.Fail(header_at, "the principal axes hold NaN or infinity");
     db.Finish();
     return db;
 }

@@ -10,6 +10,7 @@
 #include <ompl/geometric/planners/prm/PRM.h>
 
 #include "core/atomic_file.h"
+#include "core/byte_reader.h"
 #include "core/error.h"
 #include "core/rng.h"
 #include "core/stage.h"
@@ -177,56 +178,45 @@ void Roadmap::Save(const std::filesystem::path& path) const {
 
 Roadmap Roadmap::Load(const std::filesystem::path& path) {
     const std::string bytes = core::ReadFile(path);
-    size_t pos = 0;
-    auto fail = [&](const std::string& what) { throw core::InputError({path.string()}, what); };
-    auto get = [&](auto& v) {
-        if (pos + sizeof(v) > bytes.size()) fail("truncated roadmap file");
-        std::memcpy(&v, bytes.data() + pos, sizeof(v));
-        pos += sizeof(v);
-    };
-    if (bytes.size() < 16 || std::memcmp(bytes.data(), kMagic, 8) != 0)
-        fail("not a mocapnav roadmap (no MNAVRMAP tag)");
-    pos = 8;
-    std::uint32_t version = 0;
-    get(version);
-    if (version != kFileVersion)
-        fail(fmt::format("roadmap format version {}, this mocapnav reads {}", version,
-                         kFileVersion));
+    core::ByteReader r(bytes, path.string());
+    r.ExpectHeader(kMagic, kFileVersion, "mocapnav roadmap");
     Roadmap map;
-    std::uint64_t n = 0, m = 0;
-    get(map.fingerprint);
-    get(n);
-    get(m);
-    get(map.stats);
-    if (n > 10'000'000 || m > 100'000'000 || bytes.size() < pos + n * 64 + m * 16 + 8)
-        fail("truncated roadmap file");
+    map.fingerprint = r.Get<decltype(map.fingerprint)>("fingerprint");
+    const size_t counts_at = r.pos();
+    const auto n = r.Get<std::uint64_t>("milestone count");
+    const auto m = r.Get<std::uint64_t>("edge count");
+    map.stats = r.Get<decltype(map.stats)>("learning statistics");
+    constexpr std::uint64_t kMilestoneBytes = 8 * (3 + kNumBoxes), kEdgeBytes = 16;
+    r.ExpectRoom(n, kMilestoneBytes, 8, counts_at, "milestone count");
+    r.ExpectRoom(m, kEdgeBytes, 8 + n * kMilestoneBytes, counts_at + 8, "edge count");
+    if (r.Left() != n * kMilestoneBytes + m * kEdgeBytes + 8)
+        r.Fail(counts_at, fmt::format("{} milestones and {} edges leave {} bytes unread", n, m,
+                                      r.Left() - n * kMilestoneBytes - m * kEdgeBytes - 8));
+    r.ExpectChecksum(core::HashString);
     map.milestones.resize(n);
     for (Milestone& ms : map.milestones) {
-        double x = 0, y = 0;
-        get(x);
-        get(y);
+        const size_t at = r.pos();
+        const double x = r.Get<double>("milestone"), y = r.Get<double>("milestone");
         ms.position = {x, y};
-        get(ms.heading_rad);
-        for (double& h : ms.heights) get(h);
+        ms.heading_rad = r.Get<double>("milestone");
+        for (double& h : ms.heights) h = r.Get<double>("milestone");
+        if (!ms.position.allFinite() || !std::isfinite(ms.heading_rad))
+            r.Fail(at, "a milestone's position or heading is NaN or infinite");
     }
     map.edges.resize(m);
     for (RoadmapEdge& e : map.edges) {
-        std::int32_t a = 0, b = 0;
-        get(a);
-        get(b);
-        get(e.length_m);
+        const size_t at = r.pos();
+        const auto a = r.Get<std::int32_t>("edge"), b = r.Get<std::int32_t>("edge");
+        e.length_m = r.Get<double>("edge");
         if (a < 0 || b < 0 || static_cast<std::uint64_t>(a) >= n ||
             static_cast<std::uint64_t>(b) >= n)
-            fail("corrupt roadmap: bad edge");
+            r.Fail(at, fmt::format("edge {}-{}: the roadmap has milestones 0 to {}", a, b,
+                                   static_cast<std::int64_t>(n) - 1));
+        if (!(e.length_m >= 0) || !std::isfinite(e.length_m))
+            r.Fail(at + 8, fmt::format("edge length {}: expected a finite length", e.length_m));
         e.a = a;
         e.b = b;
     }
-    std::uint64_t checksum = 0;
-    const size_t body = pos;
-    get(checksum);
-    if (pos != bytes.size()) fail("corrupt roadmap: trailing bytes");
-    if (checksum != core::HashString(std::string_view(bytes.data(), body)))
-        fail("corrupt roadmap: checksum mismatch");
     return map;
 }
 

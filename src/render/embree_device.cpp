@@ -29,13 +29,19 @@ const char* ErrorName(RTCError code) {
 
 }  // namespace
 
-EmbreeDevice::EmbreeDevice() {
-    // Embree's default: tasking through the caller's TBB arena, so rendering shares the
-    // threads of the rest of the program instead of oversubscribing them.
-    device_ = rtcNewDevice(nullptr);
+EmbreeDevice::EmbreeDevice(EmbreeIsa isa) : isa_(isa) {
+    // Tasking stays Embree's default, through the caller's TBB arena, so rendering shares
+    // the threads of the rest of the program instead of oversubscribing them. The ISA is
+    // always named: Embree would otherwise fall back silently to one the CPU has.
+    if (!CpuSupports(isa)) {
+        throw core::InputError(
+            fmt::format("Embree ISA {}: this CPU cannot run its kernels", IsaName(isa)));
+    }
+    const std::string config = fmt::format("isa={}", IsaName(isa));
+    device_ = rtcNewDevice(config.c_str());
     if (!device_) {
-        throw core::InternalError(fmt::format("Embree: cannot create a device ({})",
-                                              ErrorName(rtcGetDeviceError(nullptr))));
+        throw core::InternalError(fmt::format("Embree: cannot create a device with '{}' ({})",
+                                              config, ErrorName(rtcGetDeviceError(nullptr))));
     }
     rtcSetDeviceErrorFunction(device_, &EmbreeDevice::OnError, this);
 }

@@ -9,22 +9,28 @@
 
 #include <embree3/rtcore.h>
 
+#include "render/embree_isa.h"
+
 namespace mocapnav::render {
 
 class EmbreeDevice {
   public:
-    EmbreeDevice();
+    // A device running `isa`'s kernels; the default resolves MOCAPNAV_EMBREE_ISA, else the
+    // best ISA of this CPU. Throws core::InputError for an ISA the CPU lacks.
+    explicit EmbreeDevice(EmbreeIsa isa = ResolveIsa(""));
     ~EmbreeDevice();
     EmbreeDevice(const EmbreeDevice&) = delete;
     EmbreeDevice& operator=(const EmbreeDevice&) = delete;
 
     RTCDevice get() const { return device_; }
+    EmbreeIsa isa() const { return isa_; }
     // Throws core::InternalError when Embree reported an error since the last check.
     void Check(const char* what) const;
 
   private:
     static void OnError(void* self, RTCError code, const char* message);
     RTCDevice device_ = nullptr;
+    EmbreeIsa isa_;
     mutable std::mutex mutex_;
     mutable std::string error_;
 };

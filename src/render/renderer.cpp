@@ -78,191 +78,220 @@ struct Counters {
     std::uint64_t primary = 0, shadow = 0, ao = 0;
 };
 
-void RenderTile(const RenderWorld& world, const Camera& cam, const RenderSettings& s, int frame,
-                int x0, int y0, Image& image, Counters& count) {
-    RTCScene scene = world.scene();
-    const int spp = std::clamp(s.spp, 1, kMaxSpp);
-    const Lighting& L = s.lighting;
-    const Eigen::Vector3f to_sun = L.to_sun.normalized();
-    Eigen::Vector3f sun_t, sun_b;
-    Basis(to_sun, sun_t, sun_b);
-    const float sun_radius = std::tan(L.sun_angle_deg * kPi / 180.0f);
-    const float inv_w = 1.0f / static_cast<float>(s.width),
-                inv_h = 1.0f / static_cast<float>(s.height);
-    const std::uint64_t frame_seed = core::HashCombine(s.seed, static_cast<std::uint64_t>(frame));
+// A lane of a 16-wide packet that carries no ray still has to hold a valid one: on AVX2 CPUs
+// Embree splits the packet into 8-wide halves and asserts on every lane it finds (Debian's
+// build keeps its asserts). Packets are therefore value-initialised (all lanes: origin 0,
+// direction 0, tnear = tfar = 0, which Embree accepts), and only finite rays are written.
+void SetRay(RTCRay16& r, int l, const Eigen::Vector3f& org, const Eigen::Vector3f& dir,
+            float tfar) {
+    r.org_x[l] = org.x();
+    r.org_y[l] = org.y();
+    r.org_z[l] = org.z();
+    r.dir_x[l] = dir.x();
+    r.dir_y[l] = dir.y();
+    r.dir_z[l] = dir.z();
+    r.tnear[l] = 0;
+    r.tfar[l] = tfar;
+    r.time[l] = 0;
+    r.mask[l] = ~0u;
+    r.id[l] = static_cast<unsigned>(l);
+    r.flags[l] = 0;
+}
 
-    RTCIntersectContext context;
-    alignas(64) RTCRayHit16 primary;
-    alignas(64) RTCRay16 shadow;
-    alignas(64) int valid[kLanes], shade_valid[kLanes];
-    PixelPlan plan[kLanes];
-    Rgb sum[kLanes];
-    Eigen::Vector3f point[kLanes], normal[kLanes];
-    Rgb albedo[kLanes];
+// The geometric normal at a hit, facing the viewer. A degenerate triangle's normal (zero or
+// not finite) falls back to facing the ray, so no NaN reaches a secondary ray.
+Eigen::Vector3f FacingNormal(const RTCHit16& hit, int l, const Eigen::Vector3f& d) {
+    Eigen::Vector3f n(hit.Ng_x[l], hit.Ng_y[l], hit.Ng_z[l]);
+    const float len = n.norm();
+    if (!(len > 1e-20f) || !std::isfinite(len)) return -d;
+    n /= len;
+    return n.dot(d) > 0 ? -n : n;
+}
 
-    for (int by = y0; by < std::min(y0 + kTile, s.height); by += 4) {
-        for (int bx = x0; bx < std::min(x0 + kTile, s.width); bx += 4) {
-            int active = 0;
-            for (int l = 0; l < kLanes; ++l) {
-                const int x = bx + (l & 3), y = by + (l >> 2);
-                valid[l] = (x < s.width && y < s.height) ? -1 : 0;
-                sum[l] = Rgb::Zero();
-                if (!valid[l]) continue;
-                ++active;
-                plan[l].Init(core::HashCombine(frame_seed, static_cast<std::uint64_t>(y) * 65536u +
-                                                               static_cast<std::uint64_t>(x)),
-                             spp);
-            }
-            for (int sample = 0; sample < spp; ++sample) {
-                // 1. Camera rays.
-                for (int l = 0; l < kLanes; ++l) {
-                    if (!valid[l]) continue;
-                    PixelPlan& p = plan[l];
-                    const float jx =
-                        (static_cast<float>(sample) + p.rng.Next()) / static_cast<float>(spp);
-                    const float jy = (static_cast<float>(p.perm[0][sample]) + p.rng.Next()) /
-                                     static_cast<float>(spp);
-                    const Eigen::Vector3f d =
-                        cam.Direction((static_cast<float>(bx + (l & 3)) + jx) * inv_w,
-                                      (static_cast<float>(by + (l >> 2)) + jy) * inv_h);
-                    primary.ray.org_x[l] = cam.eye.x();
-                    primary.ray.org_y[l] = cam.eye.y();
-                    primary.ray.org_z[l] = cam.eye.z();
-                    primary.ray.dir_x[l] = d.x();
-                    primary.ray.dir_y[l] = d.y();
-                    primary.ray.dir_z[l] = d.z();
-                    primary.ray.tnear[l] = 0;
-                    primary.ray.tfar[l] = 1e30f;
-                    primary.ray.time[l] = 0;
-                    primary.ray.mask[l] = ~0u;
-                    primary.ray.id[l] = static_cast<unsigned>(l);
-                    primary.ray.flags[l] = 0;
-                    primary.hit.geomID[l] = RTC_INVALID_GEOMETRY_ID;
-                    primary.hit.instID[0][l] = RTC_INVALID_GEOMETRY_ID;
-                }
-                rtcInitIntersectContext(&context);
-                rtcIntersect16(valid, scene, &context, &primary);
-                count.primary += static_cast<std::uint64_t>(active);
-                // 2. Surfaces: albedo, normal facing the viewer; misses see the sky.
-                int shading = 0;
-                for (int l = 0; l < kLanes; ++l) {
-                    shade_valid[l] = 0;
-                    if (!valid[l]) continue;
-                    const Eigen::Vector3f d(primary.ray.dir_x[l], primary.ray.dir_y[l],
-                                            primary.ray.dir_z[l]);
-                    if (primary.hit.geomID[l] == RTC_INVALID_GEOMETRY_ID) {
-                        sum[l] += Gradient(L.background_horizon, L.background_zenith, d.z());
-                        continue;
-                    }
-                    Eigen::Vector3f n(primary.hit.Ng_x[l], primary.hit.Ng_y[l],
-                                      primary.hit.Ng_z[l]);
-                    n.normalize();
-                    if (n.dot(d) > 0) n = -n;
-                    const Eigen::Vector3f pt =
-                        Eigen::Vector3f(primary.ray.org_x[l], primary.ray.org_y[l],
-                                        primary.ray.org_z[l]) +
-                        primary.ray.tfar[l] * d;
-                    point[l] = pt + kEpsilon * n;
-                    normal[l] = n;
-                    albedo[l] = world.Albedo(primary.hit.instID[0][l], primary.hit.geomID[l],
-                                             primary.hit.primID[l], pt);
-                    shade_valid[l] = -1;
-                    ++shading;
-                }
-                if (shading == 0) continue;
-                // 3. Sun: one shadow ray a sample, towards a stratified point of the sun's disc.
-                int lit[kLanes] = {};
-                alignas(64) int sun_valid[kLanes];
-                int sun_count = 0;
-                Eigen::Vector3f sun_dir[kLanes];
-                for (int l = 0; l < kLanes; ++l) {
-                    sun_valid[l] = 0;
-                    if (!shade_valid[l]) continue;
-                    PixelPlan& p = plan[l];
-                    Eigen::Vector3f ls = to_sun;
-                    if (sun_radius > 0) {
-                        const float u = (static_cast<float>(p.perm[1][sample]) + p.rng.Next()) /
-                                        static_cast<float>(spp);
-                        const float r = sun_radius * std::sqrt(u), phi = 2 * kPi * p.rng.Next();
-                        ls = (to_sun + r * std::cos(phi) * sun_t + r * std::sin(phi) * sun_b)
-                                 .normalized();
-                    }
-                    sun_dir[l] = ls;
-                    if (normal[l].dot(ls) <= 0) continue;
-                    lit[l] = 1;
-                    if (!s.shadows) continue;
-                    sun_valid[l] = -1;
-                    ++sun_count;
-                    shadow.org_x[l] = point[l].x();
-                    shadow.org_y[l] = point[l].y();
-                    shadow.org_z[l] = point[l].z();
-                    shadow.dir_x[l] = ls.x();
-                    shadow.dir_y[l] = ls.y();
-                    shadow.dir_z[l] = ls.z();
-                    shadow.tnear[l] = 0;
-                    shadow.tfar[l] = 1e30f;
-                    shadow.time[l] = 0;
-                    shadow.mask[l] = ~0u;
-                    shadow.id[l] = static_cast<unsigned>(l);
-                    shadow.flags[l] = 0;
-                }
-                if (sun_count > 0) {
-                    rtcInitIntersectContext(&context);
-                    rtcOccluded16(sun_valid, scene, &context, &shadow);
-                    count.shadow += static_cast<std::uint64_t>(sun_count);
-                    for (int l = 0; l < kLanes; ++l) {
-                        if (sun_valid[l] && shadow.tfar[l] < 0) lit[l] = 0;  // -inf: occluded
-                    }
-                }
-                for (int l = 0; l < kLanes; ++l) {
-                    if (shade_valid[l] && lit[l]) {
-                        sum[l] += albedo[l] * (L.sun * normal[l].dot(sun_dir[l]));
-                    }
-                }
-                // 4. Sky: cosine-weighted rays, occluded within ao_distance_m.
-                if (L.sky <= 0) continue;
-                const float ao_weight = L.sky / static_cast<float>(std::max(1, s.ao_per_sample));
-                for (int k = 0; k < std::max(1, s.ao_per_sample); ++k) {
-                    Eigen::Vector3f dir[kLanes];
-                    for (int l = 0; l < kLanes; ++l) {
-                        if (!shade_valid[l]) continue;
-                        PixelPlan& p = plan[l];
-                        const float u1 =
-                            k == 0 ? (static_cast<float>(p.perm[2][sample]) + p.rng.Next()) /
-                                         static_cast<float>(spp)
-                                   : p.rng.Next();
-                        dir[l] = CosineDirection(normal[l], u1, p.rng.Next());
-                        shadow.org_x[l] = point[l].x();
-                        shadow.org_y[l] = point[l].y();
-                        shadow.org_z[l] = point[l].z();
-                        shadow.dir_x[l] = dir[l].x();
-                        shadow.dir_y[l] = dir[l].y();
-                        shadow.dir_z[l] = dir[l].z();
-                        shadow.tnear[l] = 0;
-                        shadow.tfar[l] = L.ao_distance_m;
-                        shadow.time[l] = 0;
-                        shadow.mask[l] = ~0u;
-                        shadow.id[l] = static_cast<unsigned>(l);
-                        shadow.flags[l] = 0;
-                    }
-                    rtcInitIntersectContext(&context);
-                    rtcOccluded16(shade_valid, scene, &context, &shadow);
-                    count.ao += static_cast<std::uint64_t>(shading);
-                    for (int l = 0; l < kLanes; ++l) {
-                        if (!shade_valid[l] || shadow.tfar[l] < 0) continue;
-                        sum[l] += ao_weight * albedo[l].cwiseProduct(Gradient(
-                                                  L.sky_horizon, L.sky_zenith, dir[l].z()));
-                    }
-                }
-            }
-            const float inv_spp = 1.0f / static_cast<float>(spp);
-            for (int l = 0; l < kLanes; ++l) {
-                if (!valid[l]) continue;
-                float* px = image.Pixel(bx + (l & 3), by + (l >> 2));
-                for (int c = 0; c < 3; ++c) px[c] = sum[l][c] * inv_spp;
-            }
+// Shades one 4x4 block of pixels, one camera sample at a time: camera rays, surfaces, the
+// sun's shadow rays, then the sky's occlusion rays, each as one packet.
+class PacketIntegrator {
+  public:
+    PacketIntegrator(const RenderWorld& world, const Camera& cam, const RenderSettings& s,
+                     int frame)
+        : world_(world),
+          cam_(cam),
+          s_(s),
+          L_(s.lighting),
+          spp_(std::clamp(s.spp, 1, kMaxSpp)),
+          to_sun_(L_.to_sun.normalized()),
+          sun_radius_(std::tan(L_.sun_angle_deg * kPi / 180.0f)),
+          frame_seed_(core::HashCombine(s.seed, static_cast<std::uint64_t>(frame))) {
+        Basis(to_sun_, sun_t_, sun_b_);
+    }
+
+    void RenderBlock(int bx, int by, Image& image, Counters& count) {
+        Begin(bx, by);
+        for (int sample = 0; sample < spp_; ++sample) {
+            count.primary += TraceCamera(sample);
+            if (ShadeHits() == 0) continue;
+            count.shadow += TraceSun(sample);
+            count.ao += TraceSky(sample);
+        }
+        const float inv_spp = 1.0f / static_cast<float>(spp_);
+        for (int l = 0; l < kLanes; ++l) {
+            if (!valid_[l]) continue;
+            float* px = image.Pixel(bx_ + (l & 3), by_ + (l >> 2));
+            for (int c = 0; c < 3; ++c) px[c] = sum_[l][c] * inv_spp;
         }
     }
+
+  private:
+    float Stratum(int dim, int sample, PixelPlan& p) const {
+        return (static_cast<float>(p.perm[dim][sample]) + p.rng.Next()) / static_cast<float>(spp_);
+    }
+
+    void Begin(int bx, int by) {
+        bx_ = bx;
+        by_ = by;
+        for (int l = 0; l < kLanes; ++l) {
+            const int x = bx + (l & 3), y = by + (l >> 2);
+            valid_[l] = (x < s_.width && y < s_.height) ? -1 : 0;
+            sum_[l] = Rgb::Zero();
+            if (!valid_[l]) continue;
+            plan_[l].Init(core::HashCombine(frame_seed_, static_cast<std::uint64_t>(y) * 65536u +
+                                                             static_cast<std::uint64_t>(x)),
+                          spp_);
+        }
+    }
+
+    int TraceCamera(int sample) {
+        const float inv_w = 1.0f / static_cast<float>(s_.width),
+                    inv_h = 1.0f / static_cast<float>(s_.height);
+        int active = 0;
+        for (int l = 0; l < kLanes; ++l) {
+            primary_.hit.geomID[l] = RTC_INVALID_GEOMETRY_ID;
+            primary_.hit.instID[0][l] = RTC_INVALID_GEOMETRY_ID;
+            if (!valid_[l]) continue;
+            PixelPlan& p = plan_[l];
+            const float jx = (static_cast<float>(sample) + p.rng.Next()) / static_cast<float>(spp_);
+            const float jy = Stratum(0, sample, p);
+            dir_[l] = cam_.Direction((static_cast<float>(bx_ + (l & 3)) + jx) * inv_w,
+                                     (static_cast<float>(by_ + (l >> 2)) + jy) * inv_h);
+            SetRay(primary_.ray, l, cam_.eye, dir_[l], 1e30f);
+            ++active;
+        }
+        rtcInitIntersectContext(&context_);
+        rtcIntersect16(valid_, world_.scene(), &context_, &primary_);
+        return active;
+    }
+
+    // Surfaces: albedo, normal facing the viewer; misses see the sky. Returns the hits.
+    int ShadeHits() {
+        int shading = 0;
+        for (int l = 0; l < kLanes; ++l) {
+            shade_[l] = 0;
+            if (!valid_[l]) continue;
+            const Eigen::Vector3f& d = dir_[l];
+            if (primary_.hit.geomID[l] == RTC_INVALID_GEOMETRY_ID) {
+                sum_[l] += Gradient(L_.background_horizon, L_.background_zenith, d.z());
+                continue;
+            }
+            const Eigen::Vector3f n = FacingNormal(primary_.hit, l, d);
+            const Eigen::Vector3f pt = cam_.eye + primary_.ray.tfar[l] * d;
+            point_[l] = pt + kEpsilon * n;
+            normal_[l] = n;
+            albedo_[l] = world_.Albedo(primary_.hit.instID[0][l], primary_.hit.geomID[l],
+                                       primary_.hit.primID[l], pt);
+            shade_[l] = -1;
+            ++shading;
+        }
+        shading_ = shading;
+        return shading;
+    }
+
+    // Sun: one shadow ray a sample, towards a stratified point of the sun's disc.
+    int TraceSun(int sample) {
+        alignas(64) int sun_valid[kLanes] = {};
+        bool lit[kLanes] = {};
+        Eigen::Vector3f sun_dir[kLanes];
+        int count = 0;
+        for (int l = 0; l < kLanes; ++l) {
+            if (!shade_[l]) continue;
+            PixelPlan& p = plan_[l];
+            Eigen::Vector3f ls = to_sun_;
+            if (sun_radius_ > 0) {
+                const float r = sun_radius_ * std::sqrt(Stratum(1, sample, p));
+                const float phi = 2 * kPi * p.rng.Next();
+                ls = (to_sun_ + r * std::cos(phi) * sun_t_ + r * std::sin(phi) * sun_b_)
+                         .normalized();
+            }
+            sun_dir[l] = ls;
+            if (normal_[l].dot(ls) <= 0) continue;
+            lit[l] = true;
+            if (!s_.shadows) continue;
+            sun_valid[l] = -1;
+            ++count;
+            SetRay(shadow_, l, point_[l], ls, 1e30f);
+        }
+        if (count > 0) {
+            rtcInitIntersectContext(&context_);
+            rtcOccluded16(sun_valid, world_.scene(), &context_, &shadow_);
+            for (int l = 0; l < kLanes; ++l)
+                if (sun_valid[l] && shadow_.tfar[l] < 0) lit[l] = false;  // -inf: occluded
+        }
+        for (int l = 0; l < kLanes; ++l)
+            if (lit[l]) sum_[l] += albedo_[l] * (L_.sun * normal_[l].dot(sun_dir[l]));
+        return count;
+    }
+
+    // Sky: cosine-weighted rays, occluded within ao_distance_m.
+    int TraceSky(int sample) {
+        if (L_.sky <= 0) return 0;
+        const int rays = std::max(1, s_.ao_per_sample);
+        const float weight = L_.sky / static_cast<float>(rays);
+        Eigen::Vector3f dir[kLanes];
+        for (int k = 0; k < rays; ++k) {
+            for (int l = 0; l < kLanes; ++l) {
+                if (!shade_[l]) continue;
+                PixelPlan& p = plan_[l];
+                const float u1 = k == 0 ? Stratum(2, sample, p) : p.rng.Next();
+                dir[l] = CosineDirection(normal_[l], u1, p.rng.Next());
+                SetRay(shadow_, l, point_[l], dir[l], L_.ao_distance_m);
+            }
+            rtcInitIntersectContext(&context_);
+            rtcOccluded16(shade_, world_.scene(), &context_, &shadow_);
+            for (int l = 0; l < kLanes; ++l) {
+                if (!shade_[l] || shadow_.tfar[l] < 0) continue;
+                sum_[l] += weight * albedo_[l].cwiseProduct(
+                                        Gradient(L_.sky_horizon, L_.sky_zenith, dir[l].z()));
+            }
+        }
+        return rays * shading_;
+    }
+
+    const RenderWorld& world_;
+    const Camera& cam_;
+    const RenderSettings& s_;
+    const Lighting& L_;
+    const int spp_;
+    const Eigen::Vector3f to_sun_;
+    const float sun_radius_;
+    const std::uint64_t frame_seed_;
+    Eigen::Vector3f sun_t_, sun_b_;
+
+    RTCIntersectContext context_{};
+    alignas(64) RTCRayHit16 primary_{};
+    alignas(64) RTCRay16 shadow_{};
+    alignas(64) int valid_[kLanes] = {};
+    alignas(64) int shade_[kLanes] = {};
+    int bx_ = 0, by_ = 0, shading_ = 0;
+    PixelPlan plan_[kLanes];
+    Rgb sum_[kLanes], albedo_[kLanes];
+    Eigen::Vector3f dir_[kLanes], point_[kLanes], normal_[kLanes];
+};
+
+void RenderTile(const RenderWorld& world, const Camera& cam, const RenderSettings& s, int frame,
+                int x0, int y0, Image& image, Counters& count) {
+    PacketIntegrator integrator(world, cam, s, frame);
+    for (int by = y0; by < std::min(y0 + kTile, s.height); by += 4)
+        for (int bx = x0; bx < std::min(x0 + kTile, s.width); bx += 4)
+            integrator.RenderBlock(bx, by, image, count);
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
+#include "core/failpoint.h"
 #include "core/palette.h"
 #include "core/stage.h"
 
@@ -93,6 +94,7 @@ class FrameWriter {
                     write_s_ += w.Elapsed();
                 }
                 if (encoder_) {
+                    core::Failpoint("encode");
                     const core::Stopwatch w;
                     const auto pixels = ToSrgb8(image);
                     encoder_->AddFrame(pixels.data());
@@ -133,6 +135,7 @@ nlohmann::json SequenceReport::ToJson() const {
             {"wall_s", wall_s},
             {"rays", rays.rays()},
             {"mrays_per_s", rays.seconds > 0 ? 1e-6 * rays.rays_per_second() : 0.0},
+            {"embree_isa", embree_isa},
             {"video", video.filename().string()},
             {"strobe", strobe.filename().string()}};
 }

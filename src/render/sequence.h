@@ -47,7 +47,8 @@ struct SequenceReport {
     double static_build_s = 0;
     double update_s = 0, update_max_s = 0;  // per-frame character updates, total and worst
     double render_s = 0, write_s = 0, encode_s = 0, wall_s = 0;
-    RenderStats rays;  // summed over frames
+    RenderStats rays;        // summed over frames
+    std::string embree_isa;  // the kernels that traced the rays ("avx2", ...)
     std::filesystem::path video, strobe;
     nlohmann::json ToJson() const;
 };

@@ -217,12 +217,12 @@ std::string ScenarioSection(const ScenarioRecord& s, const fs::path& out_dir) {
     if (m.contains("render")) {
         const json& r = m["render"];
         h += fmt::format(
-            "<p class=muted>{} frames rendered, {:.0f} ms a frame, {:.1f} Mrays/s, character "
-            "update {:.3f} ms a frame; "
+            "<p class=muted>{} frames rendered, {:.0f} ms a frame, {:.1f} Mrays/s (Embree ISA "
+            "{}), character update {:.3f} ms a frame; "
             "scenario wall time {}; seed {}.</p>\n",
             r.value("frames", 0), r.value("render_ms_per_frame", 0.0), r.value("mrays_per_s", 0.0),
-            r.value("update_ms_per_frame", 0.0), Seconds(m.value("wall_s", 0.0)),
-            m.value("seed", 0L));
+            r.value("embree_isa", "?"), r.value("update_ms_per_frame", 0.0),
+            Seconds(m.value("wall_s", 0.0)), m.value("seed", 0L));
     }
     const std::vector<std::pair<const char*, const char*>> files = {
         {"plan", "plan.json"},      {"path", "path.csv"},

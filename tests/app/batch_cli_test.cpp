@@ -16,6 +16,7 @@
 
 #include "app/cli_runner.h"
 #include "core/atomic_file.h"
+#include "core/build_info.h"
 #include "report/reproduction_report.h"
 #include "support/test_data.h"
 
@@ -296,7 +297,7 @@ TEST(BatchCli, ReportOpensInHeadlessChromiumWithoutConsoleErrors) {
     const std::string broken =
         console_errors(open(dir / "out" / "broken.html", dir / "broken.png"));
     EXPECT_NE(broken.find("cannot load"), std::string::npos) << broken;
-    const fs::path shot = fs::path(MOCAPNAV_SOURCE_DIR) / "renders" / "report_screenshot_test.png";
+    const fs::path shot = core::SourceDir() / "renders" / "report_screenshot_test.png";
     fs::create_directories(shot.parent_path());
     const std::string log = open(dir / "out" / "index.html", shot);
     EXPECT_EQ(console_errors(log), "") << log;

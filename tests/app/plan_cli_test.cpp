@@ -8,15 +8,14 @@
 
 #include "app/cli_runner.h"
 #include "core/atomic_file.h"
+#include "core/build_info.h"
 #include "support/test_data.h"
 
 namespace mocapnav::testing {
 namespace {
 namespace fs = std::filesystem;
 
-fs::path Scene(const std::string& name) {
-    return fs::path(MOCAPNAV_SOURCE_DIR) / "scenes" / (name + ".yaml");
-}
+fs::path Scene(const std::string& name) { return core::SourceDir() / "scenes" / (name + ".yaml"); }
 
 TEST(PlanCli, WritesEveryOutputAndReusesASavedRoadmap) {
     const fs::path dir = ScratchDir("cli_plan");

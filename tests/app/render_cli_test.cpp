@@ -6,6 +6,7 @@
 
 #include "app/cli_runner.h"
 #include "core/atomic_file.h"
+#include "core/build_info.h"
 #include "support/test_data.h"
 
 namespace mocapnav::testing {
@@ -13,7 +14,7 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string Scene(const char* name) {
-    return (fs::path(MOCAPNAV_SOURCE_DIR) / "scenes" / (std::string(name) + ".yaml")).string();
+    return (core::SourceDir() / "scenes" / (std::string(name) + ".yaml")).string();
 }
 
 long CountFiles(const fs::path& dir) {

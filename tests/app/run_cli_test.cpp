@@ -6,6 +6,7 @@
 
 #include "app/cli_runner.h"
 #include "core/atomic_file.h"
+#include "core/build_info.h"
 #include "support/test_data.h"
 
 namespace mocapnav::testing {
@@ -16,8 +17,8 @@ TEST(RunCli, WritesTheMotionItsSegmentsAndItsMetrics) {
     MOCAPNAV_NEED_SHARED_DATA();
     const fs::path dir = ScratchDir("cli_run");
     const CliResult r =
-        RunCli({"run", (fs::path(MOCAPNAV_SOURCE_DIR) / "scenes" / "walk-bend-walk.yaml").string(),
-                "-o", "out", "--no-render"},
+        RunCli({"run", (core::SourceDir() / "scenes" / "walk-bend-walk.yaml").string(), "-o", "out",
+                "--no-render"},
                dir);
     ASSERT_EQ(r.exit_code, 0) << r.output;
     EXPECT_NE(r.output.find("walk-bend-walk (paper: walk-bend-walk)"), std::string::npos)

@@ -8,25 +8,33 @@
 #include "mocap/clip_library.h"
 #include "mocap/clip_stats.h"
 #include "mocap/forward_kinematics.h"
+#include "mocap/manifest.h"
 #include "support/test_data.h"
 
 namespace mocapnav::mocap {
 namespace {
 
-void CheckCollection(const std::filesystem::path& dir, const std::string& name,
-                     size_t expected_count) {
+// Every clip of a folder, with the expectations taken from its manifest: the clip count, the
+// real frame rate, and a stature that fits the label (the highest head position of a clip:
+// a standing adult's for upright motion, well under a metre for a crawl).
+void CheckCollection(const std::filesystem::path& dir, const std::string& name) {
+    const Manifest manifest = ReadManifest(dir / "MANIFEST.tsv");
     const auto clips = LoadCollection(dir, name);
-    ASSERT_EQ(clips.size(), expected_count);
+    ASSERT_EQ(clips.size(), manifest.entries.size());
     for (const LibraryClip& c : clips) {
         SCOPED_TRACE(c.entry.file);
         const BodyPartMap parts = MapBodyParts(*c.clip.skeleton, c.path.string());
         const JointPositions pos = ComputeJointPositions(c.clip);
         const ClipStats st = ComputeClipStats(c.clip, pos, parts);
-        EXPECT_GE(st.stature_m, 1.4);
-        EXPECT_LE(st.stature_m, 2.0);
-        // Every clip has 120 Hz or 30 Hz data; the wrong 16_01/16_02 headers are overridden.
-        EXPECT_TRUE(std::abs(c.clip.fps() - 120) < 0.5 || std::abs(c.clip.fps() - 30) < 0.5)
-            << c.clip.fps();
+        if (c.entry.label == "crawl") {
+            EXPECT_GE(st.stature_m, 0.3);
+            EXPECT_LE(st.stature_m, 1.0);
+        } else {
+            EXPECT_GE(st.stature_m, 1.4);
+            EXPECT_LE(st.stature_m, 2.0);
+        }
+        // The manifest's true rate wins over a wrong header (16_01/16_02).
+        EXPECT_NEAR(c.clip.fps(), c.entry.effective_fps, 0.5);
         // The manifest's author measured the median hips height and mean ground speed with
         // another FK pass; ours must agree roughly (their floor and smoothing differ).
         if (std::isfinite(c.entry.ref_hips_height_m)) {
@@ -41,13 +49,13 @@ void CheckCollection(const std::filesystem::path& dir, const std::string& name,
 
 TEST(SharedClips, AllCmuClipsLoadWithPlausibleStatureAndSpeed) {
     MOCAPNAV_NEED_SHARED_DATA();
-    CheckCollection(testing::SharedCmuDir(), "cmu", 36);
+    CheckCollection(testing::SharedCmuDir(), "cmu");
 }
 
 TEST(SharedClips, AllExtraClipsLoadWithPlausibleStatureAndSpeed) {
     MOCAPNAV_NEED_SHARED_DATA();
     if (testing::SharedExtraDir().empty()) GTEST_SKIP() << "no extra folder";
-    CheckCollection(testing::SharedExtraDir(), "extra", 11);
+    CheckCollection(testing::SharedExtraDir(), "extra");
 }
 
 TEST(SharedClips, DialectsOfTheSharedDataAreRecognised) {

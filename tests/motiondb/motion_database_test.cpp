@@ -146,14 +146,24 @@ TEST_F(SharedDatabase, BadDatabaseFilesAreRejectedClearly) {
             EXPECT_NE(std::string(e.what()).find("bad.bin"), std::string::npos) << e.what();
         }
     };
-    expect_error(good.substr(0, good.size() / 2), "truncated");
+    expect_error(good.substr(0, good.size() / 2), "cut short");
+    expect_error(good.substr(0, 14), "byte 12: the file is cut short inside the header length");
+    expect_error(good + "xx", "it has " + std::to_string(good.size() + 2));
     std::string other_version = good;
     other_version[8] = 7;
-    expect_error(other_version, "version 7");
+    expect_error(other_version, "byte 8: mocapnav motion database format version 7");
+    std::string big_endian = good;
+    std::swap(big_endian[8], big_endian[11]);
+    std::swap(big_endian[9], big_endian[10]);
+    expect_error(big_endian, "big-endian");
+    // A length field that would need more bytes than the file holds is refused, not allocated.
+    std::string huge = good;
+    for (int i = 12; i < 20; ++i) huge[static_cast<size_t>(i)] = '\x7f';
+    expect_error(huge, "byte 12: header length");
     std::string flipped = good;
     flipped[good.size() - 100] ^= 0x40;
-    expect_error(flipped, "checksum");
-    expect_error("GIF89a not a database at all", "not a mocapnav motion database");
+    expect_error(flipped, "checksum mismatch");
+    expect_error("GIF89a not a database at all", "byte 0: not a mocapnav motion database");
 }
 
 TEST(DatabaseConfig, UnknownKeyNamesFileLineAndPath) {

@@ -10,6 +10,7 @@
 #include <ompl/base/ScopedState.h>
 
 #include "core/atomic_file.h"
+#include "core/build_info.h"
 #include "core/error.h"
 #include "core/rng.h"
 #include "planner/planner.h"
@@ -27,7 +28,7 @@ const BoxModelParams& Params() {
 }
 
 scene::Scene PaperScene(const std::string& name) {
-    return scene::LoadScene(fs::path(MOCAPNAV_SOURCE_DIR) / "scenes" / (name + ".yaml"));
+    return scene::LoadScene(core::SourceDir() / "scenes" / (name + ".yaml"));
 }
 
 PlannerSettings Settings(const scene::Scene& s) {
@@ -258,6 +259,46 @@ TEST(PlannerRoadmap, RoadmapOfAnotherSceneOrACorruptFileIsRejected) {
     EXPECT_THROW(Roadmap::Load(dir / "b.roadmap"), core::InputError);
     core::WriteFileAtomic(dir / "c.roadmap", bytes.substr(0, 100));
     EXPECT_THROW(Roadmap::Load(dir / "c.roadmap"), core::InputError);
+}
+
+// Damaged roadmap files: each refused with the file, the byte offset and what is wrong, and
+// a count field that would need more bytes than the file holds is never allocated.
+TEST(PlannerRoadmap, DamagedFilesNameTheByteOffset) {
+    const scene::Scene s = PaperScene("walk-around");
+    const fs::path dir = testing::ScratchDir("roadmap_damaged");
+    Planner p(s, Params(), Settings(s));
+    p.Learn().Save(dir / "good.roadmap");
+    const std::string good = core::ReadFile(dir / "good.roadmap");
+    auto expect_error = [&](const std::string& bytes, const std::string& phrase) {
+        core::WriteFileAtomic(dir / "bad.roadmap", bytes);
+        try {
+            Roadmap::Load(dir / "bad.roadmap");
+            ADD_FAILURE() << "accepted: " << phrase;
+        } catch (const core::InputError& e) {
+            const std::string m = e.what();
+            EXPECT_NE(m.find(phrase), std::string::npos) << m;
+            EXPECT_NE(m.find("bad.roadmap: byte "), std::string::npos) << m;
+        }
+    };
+    EXPECT_NO_THROW(Roadmap::Load(dir / "good.roadmap"));
+    expect_error(good.substr(0, 10), "cut short inside the format version");
+    expect_error(good.substr(0, good.size() - 100), "cut short");
+    expect_error(good + "trailing", "leave 8 bytes unread");
+    std::string version = good;
+    version[8] = 9;
+    expect_error(version, "byte 8: mocapnav roadmap format version 9");
+    std::string swapped = good;
+    std::swap(swapped[8], swapped[11]);
+    std::swap(swapped[9], swapped[10]);
+    expect_error(swapped, "big-endian");
+    // The milestone count sits after the tag, the version and the 8-byte fingerprint.
+    std::string huge = good;
+    for (size_t i = 20; i < 28; ++i) huge[i] = '\x40';
+    expect_error(huge, "byte 20: milestone count");
+    std::string flipped = good;
+    flipped[good.size() / 2] ^= 1;
+    expect_error(flipped, "checksum mismatch");
+    expect_error("not a roadmap at all, just text", "byte 0: not a mocapnav roadmap");
 }
 
 TEST(BoxModelStateSpace, PassesOmplSanityChecks) {

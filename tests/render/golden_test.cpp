@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/build_info.h"
 #include "render/image.h"
 #include "render/render_test_scenes.h"
 #include "support/test_data.h"
@@ -20,6 +21,8 @@ namespace fs = std::filesystem;
 // at most 0.5% of the pixels.
 constexpr float kChannelTolerance = 0.02f;
 constexpr double kFailingFraction = 0.005;
+
+fs::path GoldenDir() { return core::SourceDir() / "tests" / "golden"; }
 
 bool Regenerate() {
     const char* v = std::getenv("MOCAPNAV_REGENERATE_GOLDENS");
@@ -41,9 +44,9 @@ fs::path RenderGolden(const std::string& name, float box_shift_m, const fs::path
 }
 
 TEST(Golden, SceneMatchesItsGolden) {
-    const fs::path golden = fs::path(MOCAPNAV_GOLDEN_DIR) / "render_scene.png";
+    const fs::path golden = GoldenDir() / "render_scene.png";
     if (Regenerate()) {
-        RenderGolden("render_scene", 0, MOCAPNAV_GOLDEN_DIR);
+        RenderGolden("render_scene", 0, GoldenDir());
         GTEST_SKIP() << "regenerated " << golden;
     }
     ASSERT_TRUE(fs::exists(golden))
@@ -57,7 +60,7 @@ TEST(Golden, SceneMatchesItsGolden) {
 }
 
 TEST(Golden, MovingTheBoxTenCentimetresFailsTheComparison) {
-    const fs::path golden = fs::path(MOCAPNAV_GOLDEN_DIR) / "render_scene.png";
+    const fs::path golden = GoldenDir() / "render_scene.png";
     if (Regenerate() || !fs::exists(golden)) GTEST_SKIP() << "no golden to compare with";
     const fs::path moved =
         RenderGolden("render_scene_moved", 0.1f, testing::ScratchDir("golden_moved"));

@@ -1,9 +1,37 @@
 #include "render/render_test_scenes.h"
 
+#include <cstdio>
+#include <cstdlib>
+#include <string_view>
+
+#include <gtest/gtest.h>
+
 namespace mocapnav::testing {
 
+namespace {
+
+// With MOCAPNAV_EMBREE_ISA naming an ISA this CPU lacks, the run exits with status 77,
+// which ctest reports as skipped (SKIP_RETURN_CODE), instead of failing on the machine's
+// limits. (GoogleTest 1.12 reports a skip in a global environment as a pass.)
+class IsaEnvironment : public ::testing::Environment {
+  public:
+    void SetUp() override {
+        const char* isa = std::getenv("MOCAPNAV_EMBREE_ISA");
+        if (!isa || !*isa || std::string_view(isa) == "auto") return;
+        for (render::EmbreeIsa i : render::SupportedIsas())
+            if (std::string_view(isa) == render::IsaName(i)) return;
+        std::printf("skipped: this CPU cannot run Embree's %s kernels\n", isa);
+        std::fflush(stdout);
+        std::_Exit(77);
+    }
+};
+[[maybe_unused]] ::testing::Environment* const kIsaEnvironment =
+    ::testing::AddGlobalTestEnvironment(new IsaEnvironment);
+
+}  // namespace
+
 std::shared_ptr<const render::EmbreeDevice> TestDevice() {
-    static const auto device = std::make_shared<render::EmbreeDevice>();
+    static const auto device = std::make_shared<render::EmbreeDevice>(render::ResolveIsa(""));
     return device;
 }
 

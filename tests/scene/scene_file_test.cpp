@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "core/atomic_file.h"
+#include "core/build_info.h"
 #include "core/error.h"
 #include "scene/mesh_loader.h"
 #include "support/test_data.h"
@@ -97,8 +98,7 @@ TEST(SceneFile, ReadsAGoodScene) {
 TEST(SceneFile, ThePaperScenesLoad) {
     for (const char* name :
          {"walk-around", "walk-jump-walk", "walk-bend-walk", "composite", "table-mesh"}) {
-        const Scene s =
-            LoadScene(fs::path(MOCAPNAV_SOURCE_DIR) / "scenes" / (std::string(name) + ".yaml"));
+        const Scene s = LoadScene(core::SourceDir() / "scenes" / (std::string(name) + ".yaml"));
         EXPECT_EQ(s.name, name);
         EXPECT_FALSE(s.obstacles.empty());
         EXPECT_FALSE(s.expected_behaviours.empty());
@@ -119,8 +119,7 @@ TEST(MeshLoader, ReadsObjStlAndPlyThroughVtk) {
                           "4 0 1 2 3\n");
     EXPECT_EQ(LoadMeshFile(dir / "t.stl").triangles.size(), 1u);
     EXPECT_EQ(LoadMeshFile(dir / "t.ply").triangles.size(), 2u);  // the quad is triangulated
-    const TriangleMesh table =
-        LoadMeshFile(fs::path(MOCAPNAV_SOURCE_DIR) / "scenes" / "meshes" / "table.obj");
+    const TriangleMesh table = LoadMeshFile(core::SourceDir() / "scenes" / "meshes" / "table.obj");
     EXPECT_EQ(table.triangles.size(), 60u);  // 5 boxes of 6 quads
     EXPECT_NEAR(table.Max().z(), 1.2, 1e-4);
     core::WriteFileAtomic(dir / "bad.dae", "<collada/>");

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 
+#include "core/build_info.h"
 #include "mocap/clip_library.h"
 #include "planner/planner.h"
 #include "scene/scene.h"
@@ -103,8 +104,8 @@ TEST(PaperScenes, LabelSequencesAreThePapers) {
     const planner::BoxModelParams params =
         planner::BoxModelParams::FromPointHeights(kNeutral, 1.57);
     for (const char* name : {"walk-around", "walk-jump-walk", "walk-bend-walk", "composite"}) {
-        const scene::Scene s = scene::LoadScene(fs::path(MOCAPNAV_SOURCE_DIR) / "scenes" /
-                                                (std::string(name) + ".yaml"));
+        const scene::Scene s =
+            scene::LoadScene(core::SourceDir() / "scenes" / (std::string(name) + ".yaml"));
         planner::PlannerSettings settings;
         settings.seed = s.seed;
         planner::Planner planner(s, params, settings);

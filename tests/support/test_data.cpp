@@ -1,6 +1,7 @@
 #include "support/test_data.h"
 
 #include <cstdlib>
+#include "core/build_info.h"
 
 namespace mocapnav::testing {
 namespace fs = std::filesystem;
@@ -13,9 +14,7 @@ fs::path FromEnvOr(const char* var, const fs::path& fallback) {
 }
 }  // namespace
 
-fs::path SharedCmuDir() {
-    return FromEnvOr("MOCAPNAV_MOCAP", fs::path(MOCAPNAV_DEFAULT_DATA_DIR) / "cmu");
-}
+fs::path SharedCmuDir() { return FromEnvOr("MOCAPNAV_MOCAP", core::DefaultDataDir() / "cmu"); }
 
 fs::path SharedExtraDir() {
     const fs::path cmu = SharedCmuDir();

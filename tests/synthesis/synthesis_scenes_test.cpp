@@ -4,6 +4,7 @@
 
 #include <filesystem>
 
+#include "core/build_info.h"
 #include "mocap/bvh.h"
 #include "mocap/clip_library.h"
 #include "mocap/forward_kinematics.h"
@@ -49,7 +50,7 @@ struct Result {
 
 Result Prepare(const std::string& name) {
     const World& w = Shared();
-    Result r{scene::LoadScene(fs::path(MOCAPNAV_SOURCE_DIR) / "scenes" / (name + ".yaml")), {}, {}};
+    Result r{scene::LoadScene(core::SourceDir() / "scenes" / (name + ".yaml")), {}, {}};
     planner::PlannerSettings ps;
     ps.seed = r.scene.seed;
     planner::Planner planner(r.scene, w.box, ps);

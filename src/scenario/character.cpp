@@ -1,4 +1,4 @@
-#include "batch/character.h"
+#include "scenario/character.h"
 
 #include <algorithm>
 
@@ -8,7 +8,7 @@
 #include "mocap/clip_library.h"
 #include "motiondb/clip_analysis.h"
 
-namespace mocapnav::batch {
+namespace mocapnav::scenario {
 
 Character LoadCharacter(const DataOptions& data, const std::string& clip) {
     const auto folders = data.Folders();
@@ -48,4 +48,4 @@ Character CharacterFromStature(double stature_m) {
     return ch;
 }
 
-}  // namespace mocapnav::batch
+}  // namespace mocapnav::scenario

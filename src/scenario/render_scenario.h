@@ -16,7 +16,7 @@
 #include "render/sequence.h"
 #include "scene/scene.h"
 
-namespace mocapnav::batch {
+namespace mocapnav::scenario {
 
 struct RenderInputs {
     mocap::Clip motion;                     // the character's motion (its unit set)
@@ -45,6 +45,7 @@ struct RenderOptions {
     std::string color = "behaviour";  // or "side"
     double sun_angle_deg = 0;         // angular radius of the sun: 0 hard shadows, ~2 soft
     std::optional<std::uint64_t> seed;
+    std::string embree_isa;  // sse4.2, avx, avx2, avx512, auto; empty: MOCAPNAV_EMBREE_ISA
 };
 
 // Parses "A:B" (either side may be empty) into first/last frames; throws InputError.
@@ -58,4 +59,4 @@ render::SequenceReport RenderScenario(const scene::Scene& scene, const RenderInp
                                       const std::filesystem::path& dir,
                                       const render::ProgressFn& progress = {});
 
-}  // namespace mocapnav::batch
+}  // namespace mocapnav::scenario

@@ -1,4 +1,4 @@
-#include "batch/scenario_metrics.h"
+#include "scenario/scenario_metrics.h"
 
 #include <ctime>
 
@@ -6,7 +6,7 @@
 
 #include "core/build_info.h"
 
-namespace mocapnav::batch {
+namespace mocapnav::scenario {
 namespace {
 
 nlohmann::json Stages(const core::StageTimes& t) {
@@ -129,4 +129,4 @@ nlohmann::json FailedScenarioMetrics(const std::string& error, const ScenarioCon
     return j;
 }
 
-}  // namespace mocapnav::batch
+}  // namespace mocapnav::scenario

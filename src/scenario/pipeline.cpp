@@ -1,9 +1,9 @@
-#include "batch/pipeline.h"
+#include "scenario/pipeline.h"
 
 #include "core/error.h"
 #include "core/log.h"
 
-namespace mocapnav::batch {
+namespace mocapnav::scenario {
 
 motiondb::DatabaseConfig LoadDatabaseConfig(const std::string& yaml) {
     return yaml.empty() ? motiondb::DatabaseConfig{} : motiondb::DatabaseConfig::FromYaml(yaml);
@@ -54,4 +54,4 @@ Character ResolveCharacter(const DataOptions& data) {
     }
 }
 
-}  // namespace mocapnav::batch
+}  // namespace mocapnav::scenario

@@ -5,15 +5,15 @@
 #include <string>
 #include <vector>
 
-#include "batch/character.h"
-#include "batch/data_source.h"
 #include "core/stage.h"
 #include "motiondb/database_config.h"
 #include "motiondb/motion_database.h"
 #include "planner/planner_settings.h"
+#include "scenario/character.h"
+#include "scenario/data_source.h"
 #include "scene/scene.h"
 
-namespace mocapnav::batch {
+namespace mocapnav::scenario {
 
 // The database config: a YAML file when given, the paper's defaults otherwise.
 motiondb::DatabaseConfig LoadDatabaseConfig(const std::string& yaml);
@@ -33,4 +33,4 @@ planner::PlannerSettings PlannerSettingsFor(const scene::Scene& scene);
 // (with a warning saying so).
 Character ResolveCharacter(const DataOptions& data);
 
-}  // namespace mocapnav::batch
+}  // namespace mocapnav::scenario

@@ -1,8 +1,8 @@
-#include "batch/data_source.h"
+#include "scenario/data_source.h"
 
 #include <fmt/format.h>
 
-namespace mocapnav::batch {
+namespace mocapnav::scenario {
 
 std::vector<std::pair<std::string, std::filesystem::path>> DataOptions::Folders() const {
     std::vector<std::pair<std::string, std::filesystem::path>> out;
@@ -34,4 +34,4 @@ std::vector<mocap::LibraryClip> DataOptions::Load(const std::vector<std::string>
     return all;
 }
 
-}  // namespace mocapnav::batch
+}  // namespace mocapnav::scenario

@@ -7,9 +7,9 @@
 
 #include <nlohmann/json.hpp>
 
-namespace mocapnav::batch {
+namespace mocapnav::scenario {
 
 // One experiment (the scenario), one planner, one run.
 std::string OmplBenchmarkLog(const nlohmann::json& metrics);
 
-}  // namespace mocapnav::batch
+}  // namespace mocapnav::scenario

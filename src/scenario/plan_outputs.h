@@ -7,11 +7,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "batch/character.h"
 #include "planner/planner.h"
+#include "scenario/character.h"
 #include "scene/scene.h"
 
-namespace mocapnav::batch {
+namespace mocapnav::scenario {
 
 // One row per frame: t_s, x, y, heading_deg, h1..h5 (m, lowest box first), hint.
 std::string PathCsv(const planner::PlanResult& result);
@@ -29,4 +29,4 @@ void DrawTopView(const planner::PlanResult& result, const scene::Scene& scene,
 void DrawHeights(const planner::PlanResult& result, const scene::Scene& scene,
                  const std::filesystem::path& png);
 
-}  // namespace mocapnav::batch
+}  // namespace mocapnav::scenario

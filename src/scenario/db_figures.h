@@ -9,7 +9,7 @@
 #include "motiondb/motion_database.h"
 #include "segment/path_segmenter.h"
 
-namespace mocapnav::batch {
+namespace mocapnav::scenario {
 
 // Fig. 7: the examples in the first three components, coloured by label.
 void DrawDatabaseFigure(const motiondb::MotionDatabase& db, const std::filesystem::path& png);
@@ -25,4 +25,4 @@ void DrawSegmentsFigure(const motiondb::MotionDatabase& db,
 void DrawReconstructionFigure(const motiondb::PcaModel& pca, const Eigen::VectorXd& height_vector,
                               int m, const std::string& name, const std::filesystem::path& png);
 
-}  // namespace mocapnav::batch
+}  // namespace mocapnav::scenario

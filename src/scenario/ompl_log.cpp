@@ -1,4 +1,4 @@
-#include "batch/ompl_log.h"
+#include "scenario/ompl_log.h"
 
 #include <unistd.h>
 
@@ -7,7 +7,7 @@
 #include <fmt/format.h>
 #include <ompl/base/PlannerStatus.h>
 
-namespace mocapnav::batch {
+namespace mocapnav::scenario {
 namespace {
 
 std::string Hostname() {
@@ -75,4 +75,4 @@ std::string OmplBenchmarkLog(const nlohmann::json& m) {
     return out;
 }
 
-}  // namespace mocapnav::batch
+}  // namespace mocapnav::scenario

@@ -11,17 +11,17 @@
 
 #include <nlohmann/json.hpp>
 
-#include "batch/character.h"
-#include "batch/data_source.h"
-#include "batch/render_scenario.h"
 #include "core/stage.h"
 #include "motiondb/motion_database.h"
 #include "planner/planner.h"
+#include "scenario/character.h"
+#include "scenario/data_source.h"
+#include "scenario/render_scenario.h"
 #include "scene/scene.h"
 #include "segment/path_segmenter.h"
 #include "synthesis/motion_synthesizer.h"
 
-namespace mocapnav::batch {
+namespace mocapnav::scenario {
 
 // Built once, then shared read-only by every scenario (and thread).
 struct SharedResources {
@@ -35,6 +35,14 @@ struct SharedResources {
 // 1. load clips, 2. database, 3. character, 4. motion library.
 std::unique_ptr<SharedResources> BuildSharedResources(const DataOptions& data,
                                                       const motiondb::DatabaseConfig& config);
+
+// Hands the database and the character to other processes: `dir`/motiondb.bin and
+// `dir`/character.json, each written atomically.
+void SaveSharedResources(const SharedResources& shared, const std::filesystem::path& dir);
+// Reads what SaveSharedResources wrote and rebuilds the motion library from the clips of
+// `data` (which must be the data the database was built from).
+std::unique_ptr<SharedResources> LoadSharedResources(const std::filesystem::path& dir,
+                                                     const DataOptions& data);
 
 struct ScenarioSettings {
     planner::PlannerKind planner = planner::PlannerKind::kChainmailPrm;
@@ -67,4 +75,4 @@ struct ScenarioResult {
 ScenarioResult RunScenario(const SharedResources& shared, const scene::Scene& scene,
                            const ScenarioSettings& settings, const std::filesystem::path& dir);
 
-}  // namespace mocapnav::batch
+}  // namespace mocapnav::scenario

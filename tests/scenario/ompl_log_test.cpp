@@ -14,9 +14,9 @@
 #include <ompl/tools/benchmark/Benchmark.h>
 #include <ompl/util/Console.h>
 
-#include "batch/ompl_log.h"
+#include "scenario/ompl_log.h"
 
-namespace mocapnav::batch {
+namespace mocapnav::scenario {
 namespace {
 
 std::vector<std::string> Lines(const std::string& text) {
@@ -133,4 +133,4 @@ TEST(OmplLog, HasTheStructureOfOmplsOwnBenchmarkLog) {
 }
 
 }  // namespace
-}  // namespace mocapnav::batch
+}  // namespace mocapnav::scenario

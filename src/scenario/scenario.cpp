@@ -1,17 +1,18 @@
-#include "batch/scenario.h"
+#include "scenario/scenario.h"
 
 #include <fmt/format.h>
 
-#include "batch/db_figures.h"
-#include "batch/pipeline.h"
-#include "batch/plan_outputs.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/failpoint.h"
 #include "core/log.h"
 #include "mocap/bvh.h"
 #include "motiondb/behaviour_classifier.h"
+#include "scenario/db_figures.h"
+#include "scenario/pipeline.h"
+#include "scenario/plan_outputs.h"
 
-namespace mocapnav::batch {
+namespace mocapnav::scenario {
 namespace {
 
 nlohmann::json Comparisons(const SharedResources& shared, const ScenarioResult& r,
@@ -40,6 +41,35 @@ nlohmann::json Comparisons(const SharedResources& shared, const ScenarioResult& 
         {"transition_speed_jump_rad_per_s_without_ik", modes},
         {"foot_skating_without_ik_mps", skating_without},
         {"foot_skating_reduction", skating_without > 0 ? 1 - skating_with / skating_without : 0.0}};
+}
+
+// The failpoint stage names (core/failpoint.h) of the steps that start a stage.
+const char* FailpointStage(core::Stage st) {
+    switch (st) {
+        case core::Stage::kRoadmap:
+            return "plan";
+        case core::Stage::kSegmentation:
+            return "segment";
+        case core::Stage::kSynthesis:
+            return "synthesize";
+        case core::Stage::kRender:
+            return "render";
+        default:
+            return nullptr;
+    }
+}
+
+// 4. The motion library of the character's clip, from every clip and the database.
+void BuildLibrary(SharedResources& shared, const std::vector<mocap::LibraryClip>& clips) {
+    const auto character =
+        std::find_if(clips.begin(), clips.end(), [&](const mocap::LibraryClip& c) {
+            return c.collection == "cmu" && c.clip.name == shared.character.clip;
+        });
+    if (character == clips.end())
+        throw core::InputError(
+            fmt::format("the character clip {} is not in the data", shared.character.clip));
+    shared.library = std::make_unique<synthesis::MotionLibrary>(
+        synthesis::BuildMotionLibrary(character->clip, character->path.string(), clips, shared.db));
 }
 
 }  // namespace
@@ -75,15 +105,49 @@ std::unique_ptr<SharedResources> BuildSharedResources(const DataOptions& data,
             motiondb::MotionDatabase::Build(std::move(examples), config, shared->data_description);
     }
     shared->character = LoadCharacter(data);
-    const auto character =
-        std::find_if(clips.begin(), clips.end(), [&](const mocap::LibraryClip& c) {
-            return c.collection == "cmu" && c.clip.name == shared->character.clip;
-        });
-    if (character == clips.end())
-        throw core::InputError(
-            fmt::format("the character clip {} is not in the data", shared->character.clip));
-    shared->library = std::make_unique<synthesis::MotionLibrary>(synthesis::BuildMotionLibrary(
-        character->clip, character->path.string(), clips, shared->db));
+    BuildLibrary(*shared, clips);
+    return shared;
+}
+
+void SaveSharedResources(const SharedResources& shared, const std::filesystem::path& dir) {
+    std::filesystem::create_directories(dir);
+    shared.db.Save(dir / "motiondb.bin");
+    const Character& c = shared.character;
+    nlohmann::json times = nlohmann::json::object();
+    for (int s = 0; s < core::kStageCount; ++s) {
+        const auto stage = static_cast<core::Stage>(s);
+        if (shared.build_times.Calls(stage) > 0)
+            times[std::string(core::StageName(stage))] = shared.build_times.Seconds(stage);
+    }
+    const nlohmann::json j = {
+        {"data", shared.data_description}, {"clip", c.clip},       {"source", c.source},
+        {"stature_m", c.stature_m},        {"neutral", c.neutral}, {"build_times_s", times}};
+    core::WriteFileAtomic(dir / "character.json", j.dump(2) + "\n");
+}
+
+std::unique_ptr<SharedResources> LoadSharedResources(const std::filesystem::path& dir,
+                                                     const DataOptions& data) {
+    auto shared = std::make_unique<SharedResources>();
+    shared->db = motiondb::MotionDatabase::Load(dir / "motiondb.bin");
+    const std::filesystem::path file = dir / "character.json";
+    try {
+        const auto j = nlohmann::json::parse(core::ReadFile(file));
+        shared->data_description = j.at("data").get<std::string>();
+        Character& c = shared->character;
+        c.clip = j.at("clip").get<std::string>();
+        c.source = j.at("source").get<std::string>();
+        c.stature_m = j.at("stature_m").get<double>();
+        c.neutral = j.at("neutral").get<planner::BoxHeights>();
+        c.box_model = planner::BoxModelParams::FromPointHeights(c.neutral, c.stature_m);
+        for (const auto& [name, seconds] : j.at("build_times_s").items()) {
+            for (int s = 0; s < core::kStageCount; ++s)
+                if (core::StageName(static_cast<core::Stage>(s)) == name)
+                    shared->build_times.Add(static_cast<core::Stage>(s), seconds.get<double>());
+        }
+    } catch (const nlohmann::json::exception& e) {
+        throw core::InputError({file.string()}, fmt::format("not a character file: {}", e.what()));
+    }
+    BuildLibrary(*shared, data.Load());
     return shared;
 }
 
@@ -98,6 +162,7 @@ ScenarioResult RunScenario(const SharedResources& shared, const scene::Scene& sc
     const auto stage = [&](core::Stage st) {
         core::ThrowIfInterrupted();
         if (settings.on_stage) settings.on_stage(st);
+        if (const char* name = FailpointStage(st)) core::Failpoint(name);
     };
     // 1. Plan.
     stage(core::Stage::kRoadmap);
@@ -211,4 +276,4 @@ ScenarioResult RunScenario(const SharedResources& shared, const scene::Scene& sc
     return r;
 }
 
-}  // namespace mocapnav::batch
+}  // namespace mocapnav::scenario

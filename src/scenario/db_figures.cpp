@@ -1,10 +1,10 @@
-#include "batch/db_figures.h"
+#include "scenario/db_figures.h"
 
 #include <fmt/format.h>
 
 #include "report/figure.h"
 
-namespace mocapnav::batch {
+namespace mocapnav::scenario {
 namespace {
 
 report::Panel ScatterPanel(const motiondb::MotionDatabase& db, const std::string& title) {
@@ -137,4 +137,4 @@ void DrawReconstructionFigure(const motiondb::PcaModel& pca, const Eigen::Vector
     report::RenderFigure(fig, png);
 }
 
-}  // namespace mocapnav::batch
+}  // namespace mocapnav::scenario

@@ -1,4 +1,4 @@
-#include "batch/plan_outputs.h"
+#include "scenario/plan_outputs.h"
 
 #include <cmath>
 
@@ -8,7 +8,7 @@
 #include "report/figure.h"
 #include "report/vtk_export.h"
 
-namespace mocapnav::batch {
+namespace mocapnav::scenario {
 namespace {
 using planner::kNumBoxes;
 constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
@@ -250,4 +250,4 @@ void WritePlanOutputs(const std::filesystem::path& dir, const planner::PlanResul
     if (!r.samples.empty()) DrawHeights(r, scene, dir / "fig_box_heights.png");
 }
 
-}  // namespace mocapnav::batch
+}  // namespace mocapnav::scenario

@@ -7,9 +7,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "batch/scenario.h"
+#include "scenario/scenario.h"
 
-namespace mocapnav::batch {
+namespace mocapnav::scenario {
 
 inline constexpr const char* kMetricsFormat = "mocapnav-scenario-metrics/1";
 
@@ -31,4 +31,4 @@ nlohmann::json FailedScenarioMetrics(const std::string& error, const ScenarioCon
 // The machine and build, as recorded in every metrics file.
 nlohmann::json MachineJson(int jobs);
 
-}  // namespace mocapnav::batch
+}  // namespace mocapnav::scenario

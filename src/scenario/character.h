@@ -5,10 +5,10 @@
 
 #include <string>
 
-#include "batch/data_source.h"
 #include "planner/box_model.h"
+#include "scenario/data_source.h"
 
-namespace mocapnav::batch {
+namespace mocapnav::scenario {
 
 struct Character {
     std::string clip;    // the walking clip that defines the skeleton
@@ -26,4 +26,4 @@ Character LoadCharacter(const DataOptions& data, const std::string& clip = kDefa
 // The box model of a character of this stature with the CMU proportions, when no data is at hand.
 Character CharacterFromStature(double stature_m);
 
-}  // namespace mocapnav::batch
+}  // namespace mocapnav::scenario

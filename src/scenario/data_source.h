@@ -8,7 +8,7 @@
 
 #include "mocap/clip_library.h"
 
-namespace mocapnav::batch {
+namespace mocapnav::scenario {
 
 struct DataOptions {
     std::string mocap;        // --mocap DIR (the CMU folder)
@@ -23,4 +23,4 @@ struct DataOptions {
     std::vector<mocap::LibraryClip> Load(const std::vector<std::string>& labels = {}) const;
 };
 
-}  // namespace mocapnav::batch
+}  // namespace mocapnav::scenario

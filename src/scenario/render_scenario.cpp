@@ -1,6 +1,8 @@
-#include "batch/render_scenario.h"
+#include "scenario/render_scenario.h"
 
 #include <charconv>
+#include <map>
+#include <mutex>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -14,7 +16,7 @@
 #include "render/mannequin.h"
 #include "report/vtk_export.h"
 
-namespace mocapnav::batch {
+namespace mocapnav::scenario {
 namespace {
 
 namespace fs = std::filesystem;
@@ -73,10 +75,14 @@ std::vector<planner::PathSample> ReadPathCsv(const fs::path& path) {
     return out;
 }
 
-std::shared_ptr<const render::EmbreeDevice> Device() {
-    // One Embree device for the process: it is thread-safe, and each one costs a start-up.
-    static const std::shared_ptr<const render::EmbreeDevice> device =
-        std::make_shared<render::EmbreeDevice>();
+std::shared_ptr<const render::EmbreeDevice> Device(render::EmbreeIsa isa) {
+    // One Embree device for each ISA in the process: a device is thread-safe, and each one
+    // costs a start-up.
+    static std::mutex mutex;
+    static std::map<render::EmbreeIsa, std::shared_ptr<const render::EmbreeDevice>> devices;
+    const std::lock_guard<std::mutex> lock(mutex);
+    auto& device = devices[isa];
+    if (!device) device = std::make_shared<render::EmbreeDevice>(isa);
     return device;
 }
 
@@ -231,8 +237,9 @@ render::SequenceReport RenderScenario(const scene::Scene& scene, const RenderInp
     render::PathOverlay overlay;
     for (const auto& p : in.path) overlay.points.push_back(p.position.cast<float>());
     overlay.labels = in.path_labels;
+    const render::EmbreeIsa isa = render::ResolveIsa(o.embree_isa);
     render::RenderWorld world(
-        Device(), render::BuildStaticWorld(scene, &overlay, o.roadmap ? &in.roadmap : nullptr));
+        Device(isa), render::BuildStaticWorld(scene, &overlay, o.roadmap ? &in.roadmap : nullptr));
     float top = 0;
     for (int f = 0; f < joints.num_frames(); ++f) {
         for (int j = 0; j < joints.num_joints(); ++j)
@@ -279,7 +286,9 @@ render::SequenceReport RenderScenario(const scene::Scene& scene, const RenderInp
             }
         };
     }
-    return render::RenderSequence(world, motion, s, dir, progress);
+    render::SequenceReport report = render::RenderSequence(world, motion, s, dir, progress);
+    report.embree_isa = render::IsaName(isa);
+    return report;
 }
 
-}  // namespace mocapnav::batch
+}  // namespace mocapnav::scenario

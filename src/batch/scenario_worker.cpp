@@ -1,0 +1,84 @@
+// The worker's side of a batch: one scenario, in its own process.
+
+#include <cstdio>
+
+#include <fmt/format.h>
+#include <tbb/global_control.h>
+
+#include "batch/batch_runner.h"
+#include "batch/scenario_job.h"
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "core/failpoint.h"
+#include "scenario/ompl_log.h"
+#include "scenario/pipeline.h"
+#include "scenario/scenario.h"
+
+namespace mocapnav::batch {
+namespace {
+
+namespace fs = std::filesystem;
+
+// One progress line to the batch (stdout is the batch's pipe, nothing else is written there).
+void Tell(const std::string& line) {
+    std::fputs((line + "\n").c_str(), stdout);
+    std::fflush(stdout);
+}
+
+const ScenarioSpec& Find(const BatchSpec& batch, const std::string& name) {
+    for (const ScenarioSpec& s : batch.scenarios)
+        if (s.name == name) return s;
+    throw core::InputError({batch.file.string()}, fmt::format("no scenario named {}", name));
+}
+
+}  // namespace
+
+int RunScenarioWorker(const BatchSpec& batch, const BatchOptions& o, const WorkerOptions& w) {
+    const core::Stopwatch watch;
+    const ScenarioSpec& spec = Find(batch, w.scenario);
+    core::SetFailpointScenario(spec.name);
+    // This worker's share of the cores: the batch runs `jobs` workers of `threads` each.
+    const tbb::global_control threads(tbb::global_control::max_allowed_parallelism,
+                                      static_cast<size_t>(std::max(1, w.threads)));
+    scenario::ScenarioContext ctx = ContextFor(batch, spec, o, w.fingerprint, w.jobs);
+    const fs::path dir = o.output / spec.name;
+    fs::create_directories(dir);
+    nlohmann::json metrics;
+    try {
+        const std::unique_ptr<scenario::SharedResources> shared =
+            scenario::LoadSharedResources(w.shared, o.data);
+        ctx.data = shared->data_description;
+        ctx.shared_build = &shared->build_times;
+        const scene::Scene scene = scene::LoadScene(spec.scene_file);
+        scenario::ScenarioSettings settings;
+        if (spec.seed) settings.seed = *spec.seed;
+        ctx.seed = spec.seed.value_or(static_cast<long>(scene.seed));
+        if (scene.render.fps) settings.synthesis.fps = *scene.render.fps;
+        settings.render = o.render;
+        settings.render_options = spec.render;
+        if (!o.embree_isa.empty()) settings.render_options.embree_isa = o.embree_isa;
+        settings.on_stage = [](core::Stage st) {
+            Tell(fmt::format("stage {}", core::StageName(st)));
+        };
+        settings.render_progress = [](int done, int total) {
+            Tell(fmt::format("frame {} {}", done, total));
+        };
+        const scenario::ScenarioResult r = scenario::RunScenario(*shared, scene, settings, dir);
+        ctx.wall_s = watch.Elapsed();
+        metrics = scenario::ScenarioMetrics(r, scene, ctx);
+    } catch (const core::Interrupted&) {
+        return 130;  // nothing recorded: the batch says "interrupted"
+    } catch (const std::exception& e) {
+        // InputError (bad scene), InternalError (a bug caught by a check), anything else:
+        // this scenario's failure, recorded; the others go on.
+        ctx.wall_s = watch.Elapsed();
+        metrics = scenario::FailedScenarioMetrics(e.what(), ctx);
+        metrics["failure"] = {{"kind", "error"}};
+    }
+    if (metrics.contains("planning"))
+        core::WriteFileAtomic(dir / "ompl_benchmark.log", scenario::OmplBenchmarkLog(metrics));
+    core::WriteFileAtomic(dir / "metrics.json", metrics.dump(2) + "\n");
+    return 0;
+}
+
+}  // namespace mocapnav::batch
