@@ -4,13 +4,17 @@
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
 
+# ccache (CMakeLists.txt uses it when installed): paths relative to the checkout, so a fresh
+# clone in another folder is served from the cache of the last one.
+export CCACHE_BASEDIR="$ROOT" CCACHE_NOHASHDIR=1 CCACHE_MAXSIZE="${CCACHE_MAXSIZE:-12G}"
+
 # Links data/cmu and data/extra to the shared clips when they sit beside the project
 # (../shared/mocap), as in this repository's CI. Elsewhere, pass --mocap DIR or set
 # MOCAPNAV_MOCAP (see README.md).
 link_shared_data() {
     mkdir -p data
     local name
-    for name in cmu extra; do
+    for name in cmu accad extra; do
         if [[ -d ../shared/mocap/$name && ! -e data/$name ]]; then
             ln -sfn "../../shared/mocap/$name" "data/$name"
         fi

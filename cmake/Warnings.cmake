@@ -6,7 +6,14 @@ target_compile_options(mocapnav_options INTERFACE
 if(MOCAPNAV_WERROR)
     target_compile_options(mocapnav_options INTERFACE -Werror)
 endif()
-if(MOCAPNAV_SANITIZE)
+if(MOCAPNAV_FUZZ)
+    # Coverage for libFuzzer on all of mocapnav's code, plus ASan and UBSan; the harness
+    # executables add -fsanitize=fuzzer (fuzz/CMakeLists.txt).
+    target_compile_options(mocapnav_options INTERFACE
+        -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+        -fno-sanitize-recover=undefined)
+    target_link_options(mocapnav_options INTERFACE -fsanitize=address,undefined)
+elseif(MOCAPNAV_SANITIZE)
     target_compile_options(mocapnav_options INTERFACE
         -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
     target_link_options(mocapnav_options INTERFACE -fsanitize=address,undefined)

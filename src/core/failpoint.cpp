@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <csignal>
+#include <cstdio>
 #include <cstdlib>
 #include <mutex>
 #include <sstream>
@@ -28,6 +29,9 @@ bool OneOf(std::string_view v, const std::string_view (&set)[N]) {
 }
 
 [[noreturn]] void Act(std::string_view action, std::string_view stage) {
+    std::fprintf(stderr, "failpoint: %.*s at stage %.*s\n", static_cast<int>(action.size()),
+                 action.data(), static_cast<int>(stage.size()), stage.data());
+    std::fflush(stderr);
     if (action == "abort") std::abort();
     if (action == "segv") {
         // The default action, not a sanitizer's handler: the process must die by SIGSEGV.

@@ -38,10 +38,17 @@ void YamlValue::Fail(const std::string& message) const {
     throw InputError(where(), path_.empty() ? message : fmt::format("{}: {}", path_, message));
 }
 
+std::string YamlValue::KeyName(const YAML::Node& key) const {
+    // A list or a map as a key ("{center:, [0, 0, 1]}" reads so) names nothing.
+    if (!key.IsScalar())
+        YamlValue(key, file_, path_).Fail("expected a key name, found a list or a map");
+    return key.Scalar();
+}
+
 void YamlValue::ExpectKeys(const std::vector<std::string>& known) const {
     if (!node_.IsMap()) Fail("expected a map of keys");
     for (const auto& kv : node_) {
-        const std::string key = kv.first.as<std::string>();
+        const std::string key = KeyName(kv.first);
         if (std::find(known.begin(), known.end(), key) == known.end()) {
             const YamlValue k(kv.first, file_, path_.empty() ? key : path_ + "." + key);
             k.Fail(fmt::format("unknown key (expected one of: {})", fmt::join(known, ", ")));
@@ -66,7 +73,7 @@ std::optional<YamlValue> YamlValue::Find(const std::string& key) const {
 std::vector<std::string> YamlValue::Keys() const {
     std::vector<std::string> keys;
     if (!node_.IsMap()) Fail("expected a map of keys");
-    for (const auto& kv : node_) keys.push_back(kv.first.as<std::string>());
+    for (const auto& kv : node_) keys.push_back(KeyName(kv.first));
     return keys;
 }
 

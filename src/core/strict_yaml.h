@@ -61,6 +61,8 @@ class YamlValue {
 
   private:
     YamlValue(YAML::Node node, std::shared_ptr<const std::string> file, std::string path);
+    // The text of a map key; fails (naming its line) when the key is a list or a map.
+    std::string KeyName(const YAML::Node& key) const;
     YAML::Node node_;
     std::shared_ptr<const std::string> file_;
     std::string path_;

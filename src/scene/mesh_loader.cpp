@@ -36,6 +36,9 @@ TriangleMesh LoadMeshFile(const std::filesystem::path& path) {
     std::string ext = path.extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(),
                    [](unsigned char c) { return std::tolower(c); });
+    // Not a device, a FIFO or a folder: a scene naming /dev/zero must not hang the reader.
+    if (!std::filesystem::is_regular_file(path))
+        throw core::InputError({path.string()}, "not a regular file (a mesh must be a file)");
     vtkSmartPointer<vtkPolyData> poly;
     if (ext == ".obj") {
         poly = Read<vtkOBJReader>(path);
