@@ -109,6 +109,17 @@ void RecordExit(const BatchSpec& batch, const BatchOptions& o, const Job& job, i
     if (!tail.empty()) out.error += "; its stderr ends:\n" + tail;
 }
 
+// With nothing left to start, the running workers share the cores a finished one freed.
+void WidenRunning(const fs::path& output, const std::vector<Job>& jobs,
+                  const std::vector<int>& running, int hardware_threads) {
+    if (running.empty()) return;
+    const int share = std::max(1, hardware_threads / static_cast<int>(running.size()));
+    for (int j : running) {
+        core::WriteFileAtomic(output / jobs[static_cast<size_t>(j)].spec.name / kWorkerThreads,
+                              fmt::format("{}\n", share));
+    }
+}
+
 }  // namespace
 
 int BatchResult::Failed() const {
@@ -168,13 +179,20 @@ BatchResult RunBatch(const BatchSpec& batch, const BatchOptions& options) {
         const fs::path dir = o.output / job.spec.name;
         fs::create_directories(dir);
         fs::remove(dir / "metrics.json");
+        fs::remove(dir / kWorkerThreads);
         fs::remove_all(dir / "frames");
         const WorkerOptions w{job.spec.name, shared_dir, job.fingerprint, result.threads_per_job,
                               result.jobs};
         work.push_back({WorkerArgv(batch, o, w), dir / kWorkerLog, dir / kWorkerPid, o.timeout_s});
     }
     WorkerCallbacks cb;
-    cb.started = [&](int j) { progress.Started(job_outcome[static_cast<size_t>(j)]); };
+    std::vector<int> running;  // jobs started and not finished
+    size_t started = 0;
+    cb.started = [&](int j) {
+        ++started;
+        running.push_back(j);
+        progress.Started(job_outcome[static_cast<size_t>(j)]);
+    };
     cb.line = [&](int j, const std::string& line) {
         const int row = job_outcome[static_cast<size_t>(j)];
         int done = 0, total = 0;
@@ -192,6 +210,9 @@ BatchResult RunBatch(const BatchSpec& batch, const BatchOptions& options) {
         RecordExit(batch, o, jobs[static_cast<size_t>(j)], result.jobs, exit, out);
         progress.Finished(row, out.status == "ok" ? "ok" : out.status + ": " + out.error,
                           out.wall_s);
+        fs::remove(out.dir / kWorkerThreads);
+        std::erase(running, j);
+        if (started == jobs.size()) WidenRunning(o.output, jobs, running, hw);
     };
     RunWorkers(work, result.jobs, cb);
     if (core::InterruptRequested()) throw core::Interrupted();

@@ -25,5 +25,8 @@ std::vector<std::string> WorkerArgv(const BatchSpec& batch, const BatchOptions& 
 // Where a scenario's worker writes: its stderr, and its pid while it runs.
 inline constexpr const char* kWorkerLog = "worker.log";
 inline constexpr const char* kWorkerPid = "worker.pid";
+// The threads a running worker may now use, raised by the batch when others have finished
+// and none is left to start (so the last scenario does not run on one core of many).
+inline constexpr const char* kWorkerThreads = "worker.threads";
 
 }  // namespace mocapnav::batch

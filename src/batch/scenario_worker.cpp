@@ -25,6 +25,42 @@ void Tell(const std::string& line) {
     std::fflush(stdout);
 }
 
+// This worker's share of the cores: `threads` at the start, raised when the batch writes a
+// larger count into worker.threads (checked at every stage and frame, a stat call each).
+class ThreadShare {
+  public:
+    ThreadShare(fs::path file, int threads) : file_(std::move(file)) { Set(threads); }
+    void Poll() {
+        std::error_code ec;
+        const auto stamp = fs::last_write_time(file_, ec);
+        if (ec || stamp == seen_) return;
+        seen_ = stamp;
+        try {
+            const int n = std::stoi(core::ReadFile(file_));
+            if (n > threads_) Set(n);
+        } catch (const std::exception&) {
+            // Half a file or none: the next poll reads it again.
+        }
+    }
+    // Every thread count this worker ran with, in order.
+    const std::vector<int>& history() const { return history_; }
+
+  private:
+    void Set(int threads) {
+        threads_ = std::max(1, threads);
+        history_.push_back(threads_);
+        // The tightest control in force wins, so the old one goes before the new one comes.
+        control_.reset();
+        control_ = std::make_unique<tbb::global_control>(
+            tbb::global_control::max_allowed_parallelism, static_cast<size_t>(threads_));
+    }
+    fs::path file_;
+    fs::file_time_type seen_{};
+    int threads_ = 1;
+    std::vector<int> history_;
+    std::unique_ptr<tbb::global_control> control_;
+};
+
 const ScenarioSpec& Find(const BatchSpec& batch, const std::string& name) {
     for (const ScenarioSpec& s : batch.scenarios)
         if (s.name == name) return s;
@@ -37,12 +73,11 @@ int RunScenarioWorker(const BatchSpec& batch, const BatchOptions& o, const Worke
     const core::Stopwatch watch;
     const ScenarioSpec& spec = Find(batch, w.scenario);
     core::SetFailpointScenario(spec.name);
-    // This worker's share of the cores: the batch runs `jobs` workers of `threads` each.
-    const tbb::global_control threads(tbb::global_control::max_allowed_parallelism,
-                                      static_cast<size_t>(std::max(1, w.threads)));
     scenario::ScenarioContext ctx = ContextFor(batch, spec, o, w.fingerprint, w.jobs);
     const fs::path dir = o.output / spec.name;
     fs::create_directories(dir);
+    // The batch runs `jobs` workers of `threads` each, and may widen this one later.
+    ThreadShare share(dir / kWorkerThreads, w.threads);
     nlohmann::json metrics;
     try {
         const std::unique_ptr<scenario::SharedResources> shared =
@@ -57,10 +92,12 @@ int RunScenarioWorker(const BatchSpec& batch, const BatchOptions& o, const Worke
         settings.render = o.render;
         settings.render_options = spec.render;
         if (!o.embree_isa.empty()) settings.render_options.embree_isa = o.embree_isa;
-        settings.on_stage = [](core::Stage st) {
+        settings.on_stage = [&share](core::Stage st) {
+            share.Poll();
             Tell(fmt::format("stage {}", core::StageName(st)));
         };
-        settings.render_progress = [](int done, int total) {
+        settings.render_progress = [&share](int done, int total) {
+            share.Poll();
             Tell(fmt::format("frame {} {}", done, total));
         };
         const scenario::ScenarioResult r = scenario::RunScenario(*shared, scene, settings, dir);
@@ -75,6 +112,7 @@ int RunScenarioWorker(const BatchSpec& batch, const BatchOptions& o, const Worke
         metrics = scenario::FailedScenarioMetrics(e.what(), ctx);
         metrics["failure"] = {{"kind", "error"}};
     }
+    metrics["machine"]["threads"] = share.history();
     if (metrics.contains("planning"))
         core::WriteFileAtomic(dir / "ompl_benchmark.log", scenario::OmplBenchmarkLog(metrics));
     core::WriteFileAtomic(dir / "metrics.json", metrics.dump(2) + "\n");

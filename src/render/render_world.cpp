@@ -111,6 +111,16 @@ void RenderWorld::AttachOrUpdate(GeometryHandle& geometry, unsigned id, RTCGeome
 
 double RenderWorld::SetDynamic(const DynamicShapes& shapes) {
     const core::Stopwatch watch;
+    // A NaN or infinite primitive would reach Embree's BVH builder and every ray near it.
+    for (const auto& c : shapes.capsules) {
+        if (!c.a.allFinite() || !c.b.allFinite() || !std::isfinite(c.radius_a) ||
+            !std::isfinite(c.radius_b))
+            throw core::InputError("the character's pose holds a NaN or infinite capsule");
+    }
+    for (const auto& s : shapes.spheres) {
+        if (!s.center.allFinite() || !std::isfinite(s.radius))
+            throw core::InputError("the character's pose holds a NaN or infinite sphere");
+    }
     const size_t nc = shapes.capsules.size(), ns = shapes.spheres.size();
     // Empty kinds are detached: Embree geometries may not have zero primitives.
     if (nc == 0 && capsules_.get()) {

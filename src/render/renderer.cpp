@@ -301,6 +301,11 @@ Image RenderFrame(const RenderWorld& world, const Camera& camera, const RenderSe
     if (s.width <= 0 || s.height <= 0 || s.width > 16384 || s.height > 16384)
         throw core::InputError(
             fmt::format("image size {}x{}: expected 1 to 16384 pixels a side", s.width, s.height));
+    // Every camera ray starts at the eye along a mix of these: they must be finite.
+    if (!camera.eye.allFinite() || !camera.forward.allFinite() || !camera.right.allFinite() ||
+        !camera.up.allFinite() || camera.forward.squaredNorm() < 0.5f ||
+        !std::isfinite(camera.tan_half_vfov) || !std::isfinite(camera.aspect))
+        throw core::InputError("the camera has a NaN, infinite or zero axis (eye at the target?)");
     const core::Stopwatch watch;
     Image image(s.width, s.height);
     const int tiles_x = (s.width + kTile - 1) / kTile, tiles_y = (s.height + kTile - 1) / kTile;

@@ -164,6 +164,29 @@ TEST(BatchWorkers, WorkersShareTheHardwareThreads) {
               std::string::npos)
         << r.output;
     EXPECT_EQ(Metrics(dir / "out" / "first")["machine"]["jobs"], 1);
+    EXPECT_EQ(Metrics(dir / "out" / "first")["machine"]["threads"],
+              nlohmann::json::array({std::max(1, hw)}));
+}
+
+// Two workers on two or more cores: when the quick one finishes, nothing is left to start,
+// and the slow one still rendering is told to use the cores the quick one freed.
+TEST(BatchWorkers, TheLastRunningWorkerIsWidened) {
+    MOCAPNAV_NEED_SHARED_DATA();
+    const int hw = core::HardwareThreads();
+    if (hw < 2) GTEST_SKIP() << "one hardware thread: nothing to widen";
+    const fs::path dir = MakeBatch("workers_widen");
+    std::ofstream(dir / "uneven.yaml")
+        << "name: uneven\nrender: {size: [64, 36], spp: 1, strobe: 0, video: false}\n"
+           "scenarios:\n  - scene: first.yaml\n"
+           "  - scene: second.yaml\n    render: {size: [480, 270], spp: 2}\n";
+    const CliResult r = RunCli({"batch", "uneven.yaml", "-o", "out", "--jobs", "2"}, dir);
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_EQ(Metrics(dir / "out" / "first")["machine"]["threads"],
+              nlohmann::json::array({hw / 2}));
+    EXPECT_EQ(Metrics(dir / "out" / "second")["machine"]["threads"],
+              nlohmann::json::array({hw / 2, hw}))
+        << r.output;
+    EXPECT_FALSE(fs::exists(dir / "out" / "second" / "worker.threads"));
 }
 
 }  // namespace

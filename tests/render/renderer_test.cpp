@@ -209,5 +209,22 @@ TEST(Renderer, RejectsImpossibleSizes) {
     EXPECT_THROW(RenderFrame(world, LookingDown(3), s, 0), core::InputError);
 }
 
+// No NaN reaches Embree: not from the camera, not from a pose.
+TEST(Renderer, NonFiniteCamerasAndPosesAreRefused) {
+    RenderWorld world(TestDevice(), testing::PlainFloor(0.5f));
+    const RenderSettings s = Small(8, 8, 1, testing::SunOnly({0, 0, 1}, 1));
+    const Camera degenerate = LookAt({0, 0, 1}, {0, 0, 1}, 40, 1.0f);  // eye at the target
+    EXPECT_THROW(RenderFrame(world, degenerate, s, 0), core::InputError);
+    Camera nan = LookingDown(3);
+    nan.eye.x() = std::nanf("");
+    EXPECT_THROW(RenderFrame(world, nan, s, 0), core::InputError);
+    DynamicShapes pose;
+    pose.spheres.push_back({{0, std::nanf(""), 1}, 0.5f, {1, 0, 0}});
+    EXPECT_THROW(world.SetDynamic(pose), core::InputError);
+    pose.spheres.clear();
+    pose.capsules.push_back({{0, 0, 0}, {0, 0, 1}, INFINITY, 0.1f, {1, 1, 1}});
+    EXPECT_THROW(world.SetDynamic(pose), core::InputError);
+}
+
 }  // namespace
 }  // namespace mocapnav::render
