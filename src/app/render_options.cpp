@@ -1,5 +1,7 @@
 #include "app/render_options.h"
 
+#include "render/embree_isa.h"
+
 namespace mocapnav::app {
 
 void AddRenderOptions(CLI::App& cmd, RenderCli& o) {
@@ -30,7 +32,10 @@ scenario::RenderOptions RenderCli::Resolve(bool video, int strobe) const {
     r.color = color;
     if (seed >= 0) r.seed = static_cast<std::uint64_t>(seed);
     r.sun_angle_deg = sun_angle_deg;
-    if (!embree_isa.empty()) r.embree_isa = embree_isa;
+    if (!embree_isa.empty()) {
+        render::ResolveIsa(embree_isa);  // refused before anything is planned or written
+        r.embree_isa = embree_isa;
+    }
     r.roadmap = show_roadmap;
     r.boxes = show_boxes;
     r.frames = !no_frames;

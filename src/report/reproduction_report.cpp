@@ -150,6 +150,10 @@ std::string ScenarioSection(const ScenarioRecord& s, const fs::path& out_dir) {
     if (!ok) {
         h += fmt::format("<p class=bad>{}</p>\n<p>Reproduce with:</p><pre>{}</pre>\n",
                          Html(m.value("error", "")), Html(m.value("repro", "")));
+        // A worker that crashed or was killed: the end of what it wrote on stderr.
+        if (m.contains("failure") && !m["failure"].value("stderr_tail", "").empty())
+            h += fmt::format("<p>The end of its stderr (worker.log):</p><pre>{}</pre>\n",
+                             Html(m["failure"].value("stderr_tail", "")));
     }
     if (m.contains("labels")) {
         const bool match = m.value("matches_paper", false);

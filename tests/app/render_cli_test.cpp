@@ -7,6 +7,7 @@
 #include "app/cli_runner.h"
 #include "core/atomic_file.h"
 #include "core/build_info.h"
+#include "render/embree_isa.h"
 #include "support/test_data.h"
 
 namespace mocapnav::testing {
@@ -37,10 +38,11 @@ TEST(RenderCli, RunRendersFramesVideoAndStrobeThenRenderRedrawsThem) {
     ASSERT_TRUE(fs::exists(dir / "out" / "video.mp4"));
 
     // Redraw part of it from the files, from above, with the boxes and the roadmap.
-    const CliResult r = RunCli({"render", Scene("walk-jump-walk"), "--motion", "out/motion.bvh",
-                                "-o", "again", "--camera", "top", "--size", "64x36", "--spp", "1",
-                                "--frames", "10:19", "--video", "--show-boxes", "--show-roadmap"},
-                               dir);
+    const CliResult r =
+        RunCli({"render", Scene("walk-jump-walk"), "--motion", "out/motion.bvh", "-o", "again",
+                "--camera", "top", "--size", "64x36", "--spp", "1", "--frames", "10:19", "--video",
+                "--show-boxes", "--show-roadmap", "--embree-isa", "sse4.2"},
+               dir);
     ASSERT_EQ(r.exit_code, 0) << r.output;
     EXPECT_EQ(CountFiles(dir / "again" / "frames"), 10);
     EXPECT_TRUE(fs::exists(dir / "again" / "frames" / "frame_00019.png"));
@@ -48,6 +50,27 @@ TEST(RenderCli, RunRendersFramesVideoAndStrobeThenRenderRedrawsThem) {
     const auto report = nlohmann::json::parse(core::ReadFile(dir / "again" / "render.json"));
     EXPECT_EQ(report["frames"], 10);
     EXPECT_GT(report["mrays_per_s"].get<double>(), 0);
+    EXPECT_EQ(report["embree_isa"], "sse4.2");
+}
+
+TEST(RenderCli, AnEmbreeIsaTheCpuLacksIsAClearError) {
+    MOCAPNAV_NEED_SHARED_DATA();
+    const fs::path dir = ScratchDir("cli_render_isa");
+    CliResult r = RunCli({"run", Scene("walk-around"), "-o", "run", "--embree-isa", "mmx"}, dir);
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_FALSE(fs::exists(dir / "run")) << "refused before anything was planned or written";
+    EXPECT_NE(r.output.find("--embree-isa mmx: expected sse4.2, avx, avx2, avx512 or auto"),
+              std::string::npos)
+        << r.output;
+    for (render::EmbreeIsa isa : {render::EmbreeIsa::kAvx2, render::EmbreeIsa::kAvx512}) {
+        if (render::CpuSupports(isa)) continue;
+        r = RunCli({"batch", (core::SourceDir() / "scenes" / "paper.yaml").string(), "--embree-isa",
+                    render::IsaName(isa), "-o", "out"},
+                   dir);
+        EXPECT_EQ(r.exit_code, 2) << r.output;
+        EXPECT_NE(r.output.find("this CPU cannot run Embree's"), std::string::npos) << r.output;
+        EXPECT_FALSE(fs::exists(dir / "out")) << "refused before anything was written";
+    }
 }
 
 TEST(RenderCli, BadSettingsAndMissingInputsAreClearErrors) {
