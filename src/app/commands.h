@@ -18,6 +18,7 @@ void AddDbCommands(CLI::App& app);
 void AddPlanCommand(CLI::App& app);
 void AddRunCommand(CLI::App& app);
 void AddRenderCommand(CLI::App& app);
+void AddCompareCommand(CLI::App& app);
 void AddBatchCommands(CLI::App& app);
 
 // The exit code a command sets without throwing (a batch with failed scenarios: 1).

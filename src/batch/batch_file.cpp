@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "core/atomic_file.h"
 #include "core/strict_yaml.h"
 #include "scene/scene.h"
 
@@ -62,7 +63,7 @@ BatchSpec LoadBatch(const std::filesystem::path& path) {
         item.ExpectKeys({"scene", "name", "seed", "render"});
         ScenarioSpec s;
         s.scene_file = path.parent_path() / item["scene"].AsString();
-        if (!std::filesystem::exists(s.scene_file))
+        if (!core::IsFile(s.scene_file))
             item["scene"].Fail(fmt::format("scene file not found: {}", s.scene_file.string()));
         // The name is the scene file's stem unless given: cheap, and needs no parsing here,
         // so one broken scene file fails its scenario, not the whole batch.

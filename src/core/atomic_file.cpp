@@ -10,6 +10,11 @@
 #include "core/error.h"
 
 namespace mocapnav::core {
+
+bool IsFile(const std::filesystem::path& path) {
+    std::error_code ec;
+    return std::filesystem::is_regular_file(path, ec) && !ec;
+}
 namespace fs = std::filesystem;
 
 namespace {

@@ -8,6 +8,10 @@
 
 namespace mocapnav::core {
 
+// Whether `path` names a regular file (after links). Never throws: a name too long for the
+// file system, or a folder that cannot be searched, is simply not a file.
+bool IsFile(const std::filesystem::path& path);
+
 // Reads a whole file; throws InputError naming the file when it cannot be read.
 std::string ReadFile(const std::filesystem::path& path);
 

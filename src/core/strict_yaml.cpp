@@ -1,4 +1,5 @@
 #include "core/strict_yaml.h"
+#include "core/atomic_file.h"
 
 #include <algorithm>
 #include <cmath>
@@ -11,7 +12,7 @@ YamlValue::YamlValue(YAML::Node node, std::shared_ptr<const std::string> file, s
     : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {}
 
 YamlValue YamlValue::LoadFile(const std::filesystem::path& path) {
-    if (!std::filesystem::exists(path)) throw InputError({path.string()}, "file not found");
+    if (!IsFile(path)) throw InputError({path.string()}, "file not found (or not a file)");
     try {
         return YamlValue(YAML::LoadFile(path.string()),
                          std::make_shared<std::string>(path.string()), "");

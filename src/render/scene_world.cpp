@@ -18,8 +18,9 @@ StaticWorld BuildStaticWorld(const scene::Scene& scene, const PathOverlay* path,
         Mesh m;
         for (const auto& v : o.mesh.vertices) m.vertices.push_back(v.cast<float>());
         for (const auto& t : o.mesh.triangles) m.triangles.emplace_back(t[0], t[1], t[2]);
-        m.color = o.kind == scene::Obstacle::Kind::kBox ? Rgb(0.70f, 0.50f, 0.30f)
-                                                        : Rgb(0.55f, 0.48f, 0.40f);
+        m.color = o.color                                 ? Rgb(o.color->cast<float>())
+                  : o.kind == scene::Obstacle::Kind::kBox ? Rgb(0.70f, 0.50f, 0.30f)
+                                                          : Rgb(0.55f, 0.48f, 0.40f);
         w.meshes.push_back(std::move(m));
     }
     if (roadmap) {

@@ -13,6 +13,7 @@
 #include <vtkSmartPointer.h>
 #include <vtkTriangleFilter.h>
 
+#include "core/atomic_file.h"
 #include "core/error.h"
 
 namespace mocapnav::scene {
@@ -37,7 +38,7 @@ TriangleMesh LoadMeshFile(const std::filesystem::path& path) {
     std::transform(ext.begin(), ext.end(), ext.begin(),
                    [](unsigned char c) { return std::tolower(c); });
     // Not a device, a FIFO or a folder: a scene naming /dev/zero must not hang the reader.
-    if (!std::filesystem::is_regular_file(path))
+    if (!core::IsFile(path))
         throw core::InputError({path.string()}, "not a regular file (a mesh must be a file)");
     vtkSmartPointer<vtkPolyData> poly;
     if (ext == ".obj") {

@@ -40,6 +40,8 @@ struct Obstacle {
     double yaw_rad = 0;
     std::filesystem::path file;  // meshes only
     TriangleMesh mesh;
+    // Albedo (linear RGB, 0-1) for rendering; the renderer's default by kind when absent.
+    std::optional<Eigen::Vector3d> color;
     core::SourceLocation where;
     std::string ToString() const;
 };

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "core/atomic_file.h"
 #include "core/strict_yaml.h"
 #include "scene/mesh_loader.h"
 #include "scene/scene.h"
@@ -48,7 +49,7 @@ Obstacle ReadMesh(const core::YamlValue& v, const std::filesystem::path& scene_d
     double scale = 1.0;
     if (v.Has("scale")) scale = v["scale"].AsDouble();
     if (scale <= 0) v["scale"].Fail("must be positive");
-    if (!std::filesystem::exists(o.file))
+    if (!core::IsFile(o.file))
         v["file"].Fail(fmt::format("mesh file not found: {}", o.file.string()));
     o.mesh = LoadMeshFile(o.file);
     const double c = std::cos(o.yaw_rad), s = std::sin(o.yaw_rad);
@@ -110,11 +111,17 @@ Scene LoadScene(const std::filesystem::path& path) {
     s.goal = ReadPose(root["goal"]);
     if (auto obstacles = root.Find("obstacles")) {
         for (const core::YamlValue& item : obstacles->Items()) {
-            item.ExpectKeys({"box", "mesh"});
-            const std::vector<std::string> keys = item.Keys();
-            if (keys.size() != 1) item.Fail("an obstacle is either 'box' or 'mesh'");
-            Obstacle o = keys[0] == "box" ? ReadBox(item["box"])
-                                          : ReadMesh(item["mesh"], path.parent_path());
+            item.ExpectKeys({"box", "mesh", "color"});
+            if (item.Has("box") == item.Has("mesh"))
+                item.Fail("an obstacle is either 'box' or 'mesh'");
+            Obstacle o =
+                item.Has("box") ? ReadBox(item["box"]) : ReadMesh(item["mesh"], path.parent_path());
+            if (const auto c = item.Find("color")) {
+                const std::vector<double> rgb = c->AsDoubles(3);
+                for (double v : rgb)
+                    if (v < 0 || v > 1) c->Fail("expected [r, g, b], each 0 to 1 (linear albedo)");
+                o.color = Eigen::Vector3d(rgb[0], rgb[1], rgb[2]);
+            }
             o.where = item.where();
             s.obstacles.push_back(std::move(o));
         }

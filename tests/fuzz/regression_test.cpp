@@ -40,8 +40,11 @@ class FuzzRegressions : public ::testing::TestWithParam<NamedHarness> {};
 TEST_P(FuzzRegressions, EveryFixtureIsReadOrRefusedCleanly) {
     const NamedHarness h = GetParam();
     for (const fs::path& input : Inputs(h.name)) {
-        SCOPED_TRACE(input.string());
-        EXPECT_NO_THROW(h.run(core::ReadFile(input)));
+        try {
+            h.run(core::ReadFile(input));
+        } catch (const std::exception& e) {
+            ADD_FAILURE() << input << ": " << e.what();
+        }
     }
 }
 

@@ -1,0 +1,71 @@
+// mocapnav compare BASELINE CANDIDATE [-o DIR] [--tolerance FILE.yaml] [--json]: a candidate's
+// renders and outputs against a baseline's, with a verdict a CI can act on (exit status 0
+// within tolerance, warnings included; 1 a regression; 2 bad input).
+
+#include <cstdio>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "app/commands.h"
+#include "compare/comparison.h"
+#include "core/atomic_file.h"
+
+namespace mocapnav::app {
+namespace {
+
+struct CompareCli {
+    std::string baseline, candidate, output = "compare_out", tolerance;
+    bool json = false;
+};
+
+void PrintSummary(const compare::Comparison& c) {
+    for (const auto& s : c.scenarios) {
+        std::printf("%-20s %-5s %zu frames\n", s.name.c_str(), s.status.c_str(), s.frames.size());
+        for (const auto& check : s.checks) {
+            if (check.status == "pass") continue;
+            std::printf("    %-5s %-28s %s\n", check.status.c_str(), check.name.c_str(),
+                        check.message.c_str());
+        }
+    }
+    std::printf("compare: %s (%zu scenarios, %.1f s)\n", c.status.c_str(), c.scenarios.size(),
+                c.seconds);
+}
+
+void RunCompare(const CompareCli& o) {
+    compare::CompareOptions opts;
+    opts.baseline = o.baseline;
+    opts.candidate = o.candidate;
+    opts.output = o.output;
+    if (!o.tolerance.empty()) opts.tolerances = compare::LoadTolerances(o.tolerance);
+    const compare::Comparison c = compare::Compare(opts);
+    const std::string json = c.ToJson().dump(2) + "\n";
+    core::WriteFileAtomic(opts.output / "compare.json", json);
+    core::WriteFileAtomic(opts.output / "junit.xml", c.ToJunit());
+    if (o.json) {
+        std::fputs(json.c_str(), stdout);
+    } else {
+        PrintSummary(c);
+        std::printf("  %s/compare.json, %s/junit.xml\n", o.output.c_str(), o.output.c_str());
+    }
+    if (c.status == "fail") ExitCode() = 1;
+}
+
+}  // namespace
+
+void AddCompareCommand(CLI::App& app) {
+    static CompareCli o;
+    auto* cmd = app.add_subcommand(
+        "compare", "compare a candidate's renders and outputs with a baseline's (CI regressions)");
+    cmd->add_option("baseline", o.baseline,
+                    "batch output folder, scenario folder, folder of frames or one image")
+        ->required();
+    cmd->add_option("candidate", o.candidate, "the same kind of thing, to check")->required();
+    cmd->add_option("-o,--output", o.output, "where compare.json, junit.xml and diff/ go");
+    cmd->add_option("--tolerance", o.tolerance, "tolerance YAML (default: the built-in levels)")
+        ->check(CLI::ExistingFile);
+    cmd->add_flag("--json", o.json, "print compare.json instead of the summary");
+    cmd->callback([] { RunCompare(o); });
+}
+
+}  // namespace mocapnav::app

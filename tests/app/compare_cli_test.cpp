@@ -1,0 +1,180 @@
+// mocapnav compare end to end: real renders and batch outputs against each other, with the
+// verdicts a CI acts on (exit status 0, 1 or 2) and the files it publishes.
+
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "app/cli_runner.h"
+#include "core/atomic_file.h"
+#include "render/embree_isa.h"
+#include "support/test_data.h"
+
+namespace mocapnav::testing {
+namespace {
+namespace fs = std::filesystem;
+
+constexpr const char* kWall = R"(name: low-wall
+floor: {min: [-2.5, -1.5], max: [2.5, 1.5]}
+start: {x: -2.0, y: 0, heading_deg: 0}
+goal: {x: 2.0, y: 0, heading_deg: 0}
+obstacles:
+  - box: {center: [0, 0, 0.125], size: [0.2, 3.0, 0.25]}
+    COLOR
+seed: 1
+planner: {milestones: 80}
+expected: {behaviours: [walk, jump, walk]}
+)";
+
+std::string Scene(const std::string& center, const std::string& color) {
+    std::string s = kWall;
+    s.replace(s.find("[0, 0, 0.125]"), 13, center);
+    s.replace(s.find("COLOR"), 5, color.empty() ? "" : "color: " + color);
+    return s;
+}
+
+nlohmann::json Json(const fs::path& p) { return nlohmann::json::parse(core::ReadFile(p)); }
+
+// A batch of the wall scene, and renders of its motion in variants of the scene.
+class CompareCli : public ::testing::Test {
+  protected:
+    static void SetUpTestSuite() {
+        if (SharedCmuDir().empty()) return;
+        dir_ = new fs::path(ScratchDir("cli_compare"));
+        const fs::path& d = *dir_;
+        std::ofstream(d / "low-wall.yaml") << Scene("[0, 0, 0.125]", "");
+        std::ofstream(d / "moved.yaml") << Scene("[0.1, 0, 0.125]", "");
+        std::ofstream(d / "blue.yaml") << Scene("[0, 0, 0.125]", "[0.2, 0.35, 0.8]");
+        std::ofstream(d / "tiny.yaml")
+            << "name: tiny\nrender: {size: [64, 36], spp: 1, strobe: "
+               "0, video: false}\nscenarios:\n  - scene: low-wall.yaml\n";
+        ASSERT_EQ(RunCli({"batch", "tiny.yaml", "-o", "base"}, d).exit_code, 0);
+        const auto render = [&](const char* scene, const char* out,
+                                std::vector<std::string> extra) {
+            std::vector<std::string> args = {
+                "render", scene,   "--motion", "base/low-wall/motion.bvh", "-o", out, "--size",
+                "96x54",  "--spp", "2"};
+            args.insert(args.end(), extra.begin(), extra.end());
+            const CliResult r = RunCli(args, d);
+            ASSERT_EQ(r.exit_code, 0) << r.output;
+        };
+        render("low-wall.yaml", "r_auto", {});
+        render("low-wall.yaml", "r_sse", {"--embree-isa", "sse4.2"});
+        render("moved.yaml", "r_moved", {});
+        render("blue.yaml", "r_blue", {});
+        render("low-wall.yaml", "r_small", {"--size", "64x36"});
+    }
+    static void TearDownTestSuite() { delete dir_; }
+    void SetUp() override {
+        MOCAPNAV_NEED_SHARED_DATA();
+        ASSERT_NE(dir_, nullptr);
+    }
+    CliResult Compare(const std::string& a, const std::string& b, const std::string& out,
+                      std::vector<std::string> extra = {}) {
+        std::vector<std::string> args = {"compare", a, b, "-o", out};
+        args.insert(args.end(), extra.begin(), extra.end());
+        return RunCli(args, *dir_);
+    }
+    static fs::path* dir_;
+};
+fs::path* CompareCli::dir_ = nullptr;
+
+TEST_F(CompareCli, IdenticalOutputsPassAndThePublishedFilesSaySo) {
+    const CliResult r = Compare("base", "base", "same");
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    const auto j = Json(*dir_ / "same" / "compare.json");
+    EXPECT_EQ(j["status"], "pass");
+    ASSERT_EQ(j["scenarios"].size(), 1u);
+    EXPECT_EQ(j["scenarios"][0]["name"], "low-wall");
+    EXPECT_GT(j["scenarios"][0]["frames"].size(), 10u);
+    for (const char* key :
+         {"index", "status", "psnr_db", "ssim", "max_abs", "fail_fraction", "perceptual_fraction"})
+        EXPECT_TRUE(j["scenarios"][0]["frames"][0].contains(key)) << key;
+    const std::string junit = core::ReadFile(*dir_ / "same" / "junit.xml");
+    EXPECT_NE(junit.find("failures=\"0\""), std::string::npos) << junit;
+    EXPECT_NE(junit.find("<testcase classname=\"low-wall\" name=\"behaviours\">"),
+              std::string::npos);
+}
+
+TEST_F(CompareCli, TheSameSceneUnderAnotherEmbreeIsaPasses) {
+    const CliResult r = Compare("r_auto/frames", "r_sse/frames", "isa");
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(Json(*dir_ / "isa" / "compare.json")["status"], "fail");
+}
+
+TEST_F(CompareCli, AMovedObstacleAndAChangedColourFail) {
+    for (const char* variant : {"r_moved", "r_blue"}) {
+        const CliResult r =
+            Compare("r_auto/frames", std::string(variant) + "/frames", std::string("c_") + variant);
+        EXPECT_EQ(r.exit_code, 1) << variant << "\n" << r.output;
+        const auto j = Json(*dir_ / (std::string("c_") + variant) / "compare.json");
+        EXPECT_EQ(j["status"], "fail") << variant;
+        bool map = false;
+        for (const auto& f : j["scenarios"][0]["frames"])
+            map |=
+                f.contains("difference_map") && fs::exists(*dir_ / (std::string("c_") + variant) /
+                                                           f["difference_map"].get<std::string>());
+        EXPECT_TRUE(map) << "a heat map of a failing frame is written";
+    }
+}
+
+TEST_F(CompareCli, MissingFramesSizesAndCorruptFilesAreBadInput) {
+    const fs::path& d = *dir_;
+    fs::copy(d / "r_auto" / "frames", d / "missing", fs::copy_options::recursive);
+    fs::remove(d / "missing" / "frame_00004.png");
+    CliResult r = Compare("r_auto/frames", "missing", "c_missing");
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find("missing in the candidate: [frame_00004.png]"), std::string::npos)
+        << r.output;
+    r = Compare("r_auto/frames", "r_small/frames", "c_small");
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find("64x36"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("96x54"), std::string::npos) << r.output;
+    fs::copy(d / "r_auto" / "frames", d / "corrupt", fs::copy_options::recursive);
+    std::ofstream(d / "corrupt" / "frame_00003.png", std::ios::trunc) << "\x89PNG\r\n\x1a\n junk";
+    r = Compare("r_auto/frames", "corrupt", "c_corrupt");
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find("corrupt/frame_00003.png"), std::string::npos) << r.output;
+    r = Compare("r_auto/frames", "nowhere", "c_nowhere");
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find("nowhere"), std::string::npos) << r.output;
+}
+
+TEST_F(CompareCli, AChangedBehaviourSequenceFailsThoughThePixelsPass) {
+    const fs::path& d = *dir_;
+    fs::copy(d / "base", d / "relabelled", fs::copy_options::recursive);
+    auto m = Json(d / "relabelled" / "low-wall" / "metrics.json");
+    m["labels"] = {"walk", "bend", "walk"};
+    core::WriteFileAtomic(d / "relabelled" / "low-wall" / "metrics.json", m.dump());
+    const CliResult r = Compare("base", "relabelled", "c_relabelled");
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    const auto j = Json(d / "c_relabelled" / "compare.json");
+    for (const auto& c : j["scenarios"][0]["checks"]) {
+        if (c["name"] == "behaviours") {
+            EXPECT_EQ(c["status"], "fail");
+        }
+        if (c["name"] == "frames.ssim") {
+            EXPECT_EQ(c["status"], "pass");
+        }
+    }
+    EXPECT_NE(core::ReadFile(d / "c_relabelled" / "junit.xml").find("failures=\"1\""),
+              std::string::npos);
+}
+
+TEST_F(CompareCli, ATwiceSlowerStageWarnsWithoutFailing) {
+    const fs::path& d = *dir_;
+    fs::copy(d / "base", d / "slow", fs::copy_options::recursive);
+    auto m = Json(d / "slow" / "low-wall" / "metrics.json");
+    m["stages_s"]["synthesis"] = 2 * m["stages_s"]["synthesis"].get<double>() + 1e-3;
+    core::WriteFileAtomic(d / "slow" / "low-wall" / "metrics.json", m.dump());
+    std::ofstream(d / "timing.yaml") << "defaults:\n  timing_floor_s: 0\n";
+    const CliResult r = Compare("base", "slow", "c_slow", {"--tolerance", "timing.yaml"});
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_EQ(Json(d / "c_slow" / "compare.json")["status"], "warn") << r.output;
+    EXPECT_NE(r.output.find("timing.synthesis"), std::string::npos) << r.output;
+}
+
+}  // namespace
+}  // namespace mocapnav::testing

@@ -1,0 +1,1 @@
+mocapnav_test(compare frame_metrics_test.cpp tolerance_test.cpp)
