@@ -79,9 +79,10 @@ int RunScenarioWorker(const BatchSpec& batch, const BatchOptions& o, const Worke
     // The batch runs `jobs` workers of `threads` each, and may widen this one later.
     ThreadShare share(dir / kWorkerThreads, w.threads);
     nlohmann::json metrics;
+    // Outside the try: a failure's metrics still read the shared build times through ctx.
+    std::unique_ptr<scenario::SharedResources> shared;
     try {
-        const std::unique_ptr<scenario::SharedResources> shared =
-            scenario::LoadSharedResources(w.shared, o.data);
+        shared = scenario::LoadSharedResources(w.shared, o.data);
         ctx.data = shared->data_description;
         ctx.shared_build = &shared->build_times;
         const scene::Scene scene = scene::LoadScene(spec.scene_file);

@@ -4,32 +4,12 @@
 #include <nlohmann/json.hpp>
 
 #include "compare/comparison.h"
+#include "core/markup.h"
 
 namespace mocapnav::compare {
 namespace {
 
-std::string Xml(const std::string& s) {
-    std::string out;
-    for (char c : s) {
-        switch (c) {
-            case '&':
-                out += "&amp;";
-                break;
-            case '<':
-                out += "&lt;";
-                break;
-            case '>':
-                out += "&gt;";
-                break;
-            case '"':
-                out += "&quot;";
-                break;
-            default:
-                out += c;
-        }
-    }
-    return out;
-}
+std::string Xml(const std::string& s) { return core::EscapeMarkup(s); }
 
 }  // namespace
 

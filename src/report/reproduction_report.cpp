@@ -7,6 +7,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/markup.h"
 #include "core/palette.h"
 
 namespace mocapnav::report {
@@ -15,28 +16,7 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-std::string Html(const std::string& s) {
-    std::string out;
-    for (char c : s) {
-        switch (c) {
-            case '&':
-                out += "&amp;";
-                break;
-            case '<':
-                out += "&lt;";
-                break;
-            case '>':
-                out += "&gt;";
-                break;
-            case '"':
-                out += "&quot;";
-                break;
-            default:
-                out += c;
-        }
-    }
-    return out;
-}
+std::string Html(const std::string& s) { return core::EscapeMarkup(s); }
 
 // A path relative to the report, with URL-unsafe characters escaped.
 std::string Link(const fs::path& file, const fs::path& out_dir) {

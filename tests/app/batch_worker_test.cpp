@@ -97,9 +97,10 @@ TEST(BatchWorkers, EveryFailpointKindIsRecordedAndTheOtherScenarioFinishes) {
     ExpectDeath(dir / "out" / "first", "failpoint: throw at stage segment", "", "error");
     EXPECT_EQ(Metrics(dir / "out" / "second")["status"], "ok") << "no failpoint: it finishes";
 
-    r = RunWithFailpoints(dir, "first:plan:hang", {"--no-render", "--timeout", "3"});
+    // Long enough for a worker under ASan on a loaded machine to reach the planner.
+    r = RunWithFailpoints(dir, "first:plan:hang", {"--no-render", "--timeout", "15"});
     EXPECT_EQ(r.exit_code, 1) << r.output;
-    ExpectDeath(dir / "out" / "first", "timed out after 3 s", "roadmap", "timeout");
+    ExpectDeath(dir / "out" / "first", "timed out after 15 s", "roadmap", "timeout");
     EXPECT_NE(r.output.find("up to date"), std::string::npos) << "second was done: " << r.output;
 
     // The render stages: frames, then the video encoder.
