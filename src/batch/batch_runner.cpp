@@ -135,8 +135,6 @@ BatchResult RunBatch(const BatchSpec& batch, const BatchOptions& options) {
     BatchResult result;
     fs::create_directories(o.output);  // even for an empty shard, so a merge finds it
     const int n = static_cast<int>(chosen.size()), hw = core::HardwareThreads();
-    result.jobs = std::clamp(o.jobs > 0 ? o.jobs : hw, 1, std::max(1, n));
-    result.threads_per_job = std::max(1, hw / result.jobs);
     // 1. What is up to date stays; the rest becomes jobs.
     std::vector<Job> jobs;
     std::vector<int> job_outcome;
@@ -158,6 +156,9 @@ BatchResult RunBatch(const BatchSpec& batch, const BatchOptions& options) {
         result.wall_s = wall.Elapsed();
         return result;  // nothing changed: not even the database is built
     }
+    // As many workers as there is work for, sharing the hardware threads.
+    result.jobs = std::clamp(o.jobs > 0 ? o.jobs : hw, 1, static_cast<int>(jobs.size()));
+    result.threads_per_job = std::max(1, hw / result.jobs);
     std::vector<std::string> names;
     for (const auto& s : chosen) names.push_back(s.name);
     BatchProgress progress(names, o.interactive);

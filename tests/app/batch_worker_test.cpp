@@ -149,6 +149,9 @@ TEST(BatchWorkers, AWorkerKilledFromOutsideIsRecordedAndTheRerunRedoesOnlyIt) {
     // The rerun redoes only the killed scenario.
     const CliResult again = RunCli({"batch", "batch.yaml", "-o", "out"}, dir);
     EXPECT_EQ(again.exit_code, 0) << again.output;
+    // One scenario left to run: one worker, with every hardware thread.
+    EXPECT_EQ(Metrics(dir / "out" / "second")["machine"]["threads"],
+              nlohmann::json::array({core::HardwareThreads()}));
     EXPECT_NE(again.output.find("first              up to date"), std::string::npos)
         << again.output;
     EXPECT_EQ(Metrics(dir / "out" / "second")["status"], "ok");
