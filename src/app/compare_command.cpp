@@ -15,7 +15,7 @@ namespace mocapnav::app {
 namespace {
 
 struct CompareCli {
-    std::string baseline, candidate, output = "compare_out", tolerance;
+    std::string baseline, candidate, output = "compare_out", tolerance, machine;
     bool json = false;
 };
 
@@ -37,6 +37,7 @@ void RunCompare(const CompareCli& o) {
     opts.baseline = o.baseline;
     opts.candidate = o.candidate;
     opts.output = o.output;
+    opts.machine = o.machine;
     if (!o.tolerance.empty()) opts.tolerances = compare::LoadTolerances(o.tolerance);
     const compare::Comparison c = compare::Compare(opts);
     const std::string json = c.ToJson().dump(2) + "\n";
@@ -64,6 +65,8 @@ void AddCompareCommand(CLI::App& app) {
     cmd->add_option("-o,--output", o.output, "where compare.json, junit.xml and diff/ go");
     cmd->add_option("--tolerance", o.tolerance, "tolerance YAML (default: the built-in levels)")
         ->check(CLI::ExistingFile);
+    cmd->add_option("--machine", o.machine,
+                    "machine name the tolerance file's overrides match (default: this host's)");
     cmd->add_flag("--json", o.json, "print compare.json instead of the summary");
     cmd->callback([] { RunCompare(o); });
 }

@@ -9,6 +9,10 @@ void AddRenderOptions(CLI::App& cmd, RenderCli& o) {
     cmd.add_option("--size", o.size, "image size WxH (default: the scene's, else 1280x720)");
     cmd.add_option("--spp", o.spp, "camera samples a pixel (default: the scene's, else 4)");
     cmd.add_option("--frames", o.frames, "frames A:B to render (either may be empty)");
+    cmd.add_option("--frame-step", o.frame_step, "render every N-th frame (video at fps / N)")
+        ->check(CLI::PositiveNumber);
+    cmd.add_flag("--variance", o.variance,
+                 "also write frames/variance/*.exr, each pixel's standard error (for compare)");
     cmd.add_option("--format", o.format, "frame files: png (8-bit sRGB) or exr (linear half)");
     cmd.add_option("--color", o.color, "colour the body by behaviour (default) or by side");
     cmd.add_option("--soft-shadows", o.sun_angle_deg,
@@ -28,6 +32,8 @@ scenario::RenderOptions RenderCli::Resolve(bool video, int strobe) const {
     if (!size.empty()) r.size = scenario::ParseImageSize(size);
     if (spp > 0) r.spp = spp;
     if (!frames.empty()) scenario::ParseFrameRange(frames, r.first, r.last);
+    r.frame_step = frame_step;
+    r.variance = variance;
     r.format = format;
     r.color = color;
     if (seed >= 0) r.seed = static_cast<std::uint64_t>(seed);

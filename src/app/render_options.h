@@ -11,10 +11,10 @@ namespace mocapnav::app {
 
 struct RenderCli {
     std::string camera, size, frames, format = "png", color = "behaviour", embree_isa;
-    int spp = 0;
+    int spp = 0, frame_step = 1;
     double sun_angle_deg = 0;
     long seed = -1;
-    bool show_roadmap = false, show_boxes = false, no_frames = false;
+    bool variance = false, show_roadmap = false, show_boxes = false, no_frames = false;
     scenario::RenderOptions Resolve(bool video, int strobe) const;
 };
 

@@ -15,8 +15,8 @@ namespace {
 
 // Reads a 'render' map into `o` (only the keys present change it).
 void ReadRender(const core::YamlValue& v, scenario::RenderOptions& o) {
-    v.ExpectKeys({"camera", "size", "spp", "video", "strobe", "frames", "format", "color",
-                  "show_boxes", "show_roadmap", "sun_angle_deg"});
+    v.ExpectKeys({"camera", "size", "spp", "video", "strobe", "frames", "frame_step", "variance",
+                  "format", "color", "show_boxes", "show_roadmap", "sun_angle_deg", "seed"});
     if (v.Has("camera")) o.camera = v["camera"].AsString();
     if (v.Has("size")) {
         const auto s = v["size"].AsDoubles(2);
@@ -34,6 +34,14 @@ void ReadRender(const core::YamlValue& v, scenario::RenderOptions& o) {
     v.Read("strobe", o.strobe);
     if (o.strobe < 0) v["strobe"].Fail("must not be negative");
     v.Read("frames", o.frames);
+    v.Read("frame_step", o.frame_step);
+    if (o.frame_step < 1) v["frame_step"].Fail("expected 1 or more");
+    v.Read("variance", o.variance);
+    if (v.Has("seed")) {
+        const long seed = v["seed"].AsInt();
+        if (seed < 0) v["seed"].Fail("expected a render seed of 0 or more");
+        o.seed = static_cast<std::uint64_t>(seed);
+    }
     v.Read("format", o.format);
     if (o.format != "png" && o.format != "exr") v["format"].Fail("expected png or exr");
     v.Read("color", o.color);

@@ -8,9 +8,13 @@
 #include <tbb/parallel_for.h>
 #include <nlohmann/json.hpp>
 
+#include <unistd.h>
+
 #include "compare/scenario_checks.h"
+#include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/stage.h"
+#include "render/embree_isa.h"
 
 namespace mocapnav::compare {
 namespace {
@@ -87,12 +91,26 @@ Check FrameCheck(const std::string& name, const std::vector<FrameResult>& frames
     return c;
 }
 
-std::string StatusOf(const FrameMetrics& m, const Tolerances& t) {
+std::string StatusOf(const FrameResult& f, const Tolerances& t) {
+    if (f.noise) return t.noise.significant_fraction.Judge(f.noise->significant_fraction);
+    const FrameMetrics& m = f.metrics;
     std::string s = "pass";
     for (const char* v : {t.fail_fraction.Judge(m.fail_fraction), t.psnr_db.Judge(m.psnr_db),
                           t.ssim.Judge(m.ssim), t.perceptual_fraction.Judge(m.perceptual_fraction)})
         s = Worse(s, v);
     return s;
+}
+
+// Whether a frame pair is tested against its noise: "on" needs both standard-error images.
+bool UseNoise(const fs::path& a, const fs::path& b, const NoiseTolerance& n) {
+    if (n.mode == "off") return false;
+    const bool both = fs::exists(StandardErrorPath(a)) && fs::exists(StandardErrorPath(b));
+    if (n.mode == "on" && !both)
+        throw core::InputError(
+            {(fs::exists(StandardErrorPath(a)) ? StandardErrorPath(b) : StandardErrorPath(a))
+                 .string()},
+            "noise mode 'on' needs a standard-error image of every frame (render --variance)");
+    return both;
 }
 
 using FramePairs = std::vector<std::pair<fs::path, fs::path>>;
@@ -135,7 +153,10 @@ std::vector<FrameResult> CompareFramePairs(const FramePairs& pairs, const Tolera
         f.index = static_cast<int>(i);
         f.file = pa.filename().string();
         f.metrics = CompareFrames(ia, ib, t.pixel_threshold, t.masks);
-        f.status = StatusOf(f.metrics, t);
+        if (UseNoise(pa, pb, t.noise))
+            f.noise = NoiseTest(ia, ib, ReadStandardError(StandardErrorPath(pa)),
+                                ReadStandardError(StandardErrorPath(pb)), t.noise.test, t.masks);
+        f.status = StatusOf(f, t);
         if (f.status == "fail" && !output.empty()) {
             const fs::path rel = fs::path("diff") / label / (pa.stem().string() + ".png");
             fs::create_directories((output / rel).parent_path());
@@ -152,6 +173,14 @@ ScenarioComparison CompareOne(const std::string& name, const FramePairs& pairs, 
     s.name = name;
     s.frames = CompareFramePairs(pairs, t, output, name);
     const auto& f = s.frames;
+    if (!f.empty() && f.front().noise) {
+        // The fixed-threshold measures only describe the noise here: reported, not judged.
+        s.checks.push_back(FrameCheck(
+            "frames.noise_significant_fraction", f, t.noise.significant_fraction,
+            [](const FrameResult& r) { return r.noise ? r.noise->significant_fraction : 0.0; },
+            "{:.6f}"));
+        return s;
+    }
     s.checks.push_back(FrameCheck(
         "frames.fail_fraction", f, t.fail_fraction,
         [](const FrameResult& r) { return r.metrics.fail_fraction; }, "{:.5f}"));
@@ -164,6 +193,28 @@ ScenarioComparison CompareOne(const std::string& name, const FramePairs& pairs, 
         "frames.perceptual_fraction", f, t.perceptual_fraction,
         [](const FrameResult& r) { return r.metrics.perceptual_fraction; }, "{:.5f}"));
     return s;
+}
+
+// The Embree ISA that rendered a candidate folder, as it records it; "" when it does not.
+std::string RecordedIsa(const fs::path& dir) {
+    for (const auto& [file, pointer] : {std::pair{"metrics.json", "/render/embree_isa"},
+                                        std::pair{"render.json", "/embree_isa"}}) {
+        const fs::path p = dir / file;
+        if (!core::IsFile(p)) continue;
+        try {
+            const auto j = nlohmann::json::parse(core::ReadFile(p));
+            const auto ptr = nlohmann::json::json_pointer(pointer);
+            if (j.contains(ptr) && j[ptr].is_string()) return j[ptr].get<std::string>();
+        } catch (const std::exception&) {
+            // An unreadable record is the scenario checks' to report; the ISA falls back.
+        }
+    }
+    return "";
+}
+
+std::string HostName() {
+    char name[256] = {};
+    return gethostname(name, sizeof name - 1) == 0 ? name : "";
 }
 
 void Finish(ScenarioComparison& s) {
@@ -186,8 +237,16 @@ Comparison Compare(const CompareOptions& o) {
                                            KindName(kb)));
     if (!o.output.empty()) fs::create_directories(o.output);
     Comparison result;
+    const std::string machine = o.machine.empty() ? HostName() : o.machine;
+    const std::string own_isa = render::IsaName(render::ResolveIsa("auto"));
+    std::map<std::string, std::string> isa_of;
+    const auto tolerances = [&](const std::string& name, const fs::path& candidate_dir) {
+        const std::string recorded = RecordedIsa(candidate_dir);
+        const std::string& isa = isa_of[name] = recorded.empty() ? own_isa : recorded;
+        return o.tolerances.For(name, {isa, machine});
+    };
     const auto scenario = [&](const std::string& name, const fs::path& a, const fs::path& b) {
-        const Tolerances& t = o.tolerances.For(name);
+        const Tolerances t = tolerances(name, b);
         ScenarioComparison s = CompareOne(
             name, PairByName(Images(a / "frames"), Images(b / "frames"), name), t, o.output);
         for (Check& c : ScenarioChecks(a, b, t)) s.checks.push_back(std::move(c));
@@ -198,14 +257,15 @@ Comparison Compare(const CompareOptions& o) {
         // Two single images pair whatever their names.
         const std::string name = o.baseline.stem().string();
         ScenarioComparison s =
-            CompareOne(name, {{o.baseline, o.candidate}}, o.tolerances.For(name), o.output);
+            CompareOne(name, {{o.baseline, o.candidate}},
+                       tolerances(name, o.candidate.parent_path().parent_path()), o.output);
         Finish(s);
         result.scenarios.push_back(std::move(s));
     } else if (ka == Kind::kFrames) {
         const std::string name = o.baseline.filename().string();
         ScenarioComparison s =
             CompareOne(name, PairByName(Images(o.baseline), Images(o.candidate), name),
-                       o.tolerances.For(name), o.output);
+                       tolerances(name, o.candidate.parent_path()), o.output);
         Finish(s);
         result.scenarios.push_back(std::move(s));
     } else if (ka == Kind::kScenario) {
@@ -232,8 +292,11 @@ Comparison Compare(const CompareOptions& o) {
             result.scenarios.push_back(scenario(name, a, b));
         }
     }
-    for (const ScenarioComparison& s : result.scenarios)
+    result.machine = machine;
+    for (ScenarioComparison& s : result.scenarios) {
+        s.isa = isa_of[s.name];
         result.status = Worse(result.status, s.status);
+    }
     result.seconds = watch.Elapsed();
     return result;
 }

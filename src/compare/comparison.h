@@ -7,6 +7,7 @@
 // and the stage timings (a slower stage warns: a performance regression).
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,17 +27,20 @@ struct FrameResult {
     int index = 0;
     std::string file, status = "pass";
     FrameMetrics metrics;
-    std::string difference_map;  // relative to the output folder, for failing frames
+    std::optional<NoiseTestResult> noise;  // noise-aware mode only
+    std::string difference_map;            // relative to the output folder, for failing frames
 };
 
 struct ScenarioComparison {
     std::string name, status = "pass";
+    std::string isa;  // the platform its tolerances were chosen for
     std::vector<FrameResult> frames;
     std::vector<Check> checks;  // one per measure of the frames, and the non-pixel checks
 };
 
 struct Comparison {
     std::string status = "pass";  // the worst of every scenario's
+    std::string machine;
     std::vector<ScenarioComparison> scenarios;
     double seconds = 0;
     nlohmann::json ToJson() const;
@@ -49,6 +53,9 @@ struct CompareOptions {
     std::filesystem::path baseline, candidate;
     std::filesystem::path output;  // compare.json, junit.xml, difference maps ("" for none)
     ToleranceFile tolerances;
+    // The machine name platform overrides match (default: this host's name). The ISA is
+    // the one the candidate records (metrics.json, render.json), else this CPU's best.
+    std::string machine;
 };
 
 // Compares; throws core::InputError for bad input (a missing folder, a corrupt image, frames

@@ -17,10 +17,12 @@ nlohmann::json Comparison::ToJson() const {
     nlohmann::json j = {{"format", "mocapnav-compare/1"},
                         {"status", status},
                         {"seconds", seconds},
+                        {"machine", machine},
                         {"scenarios", nlohmann::json::array()}};
     for (const ScenarioComparison& s : scenarios) {
         nlohmann::json js = {{"name", s.name},
                              {"status", s.status},
+                             {"isa", s.isa},
                              {"checks", nlohmann::json::array()},
                              {"frames", nlohmann::json::array()}};
         for (const Check& c : s.checks)
@@ -39,6 +41,14 @@ nlohmann::json Comparison::ToJson() const {
                                  {"max_at", {m.max_x, m.max_y, m.max_channel}},
                                  {"fail_fraction", m.fail_fraction},
                                  {"perceptual_fraction", m.perceptual_fraction}};
+            if (f.noise)
+                jf["noise"] = {{"significant_fraction", f.noise->significant_fraction},
+                               {"significant_channels", f.noise->significant},
+                               {"tested_channels", f.noise->tested},
+                               {"max_t", f.noise->max_t},
+                               {"max_t_at", {f.noise->max_x, f.noise->max_y}},
+                               {"critical_t", f.noise->critical_t},
+                               {"dof", f.noise->dof}};
             if (!f.difference_map.empty()) jf["difference_map"] = f.difference_map;
             js["frames"].push_back(jf);
         }

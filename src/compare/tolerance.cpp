@@ -1,5 +1,7 @@
 #include "compare/tolerance.h"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 #include "core/strict_yaml.h"
@@ -23,7 +25,7 @@ void ReadLevel(const core::YamlValue& parent, const char* key, Level& level) {
 void ReadTolerances(const core::YamlValue& v, Tolerances& t) {
     v.ExpectKeys({"pixel_threshold", "fail_fraction", "psnr_db", "ssim", "perceptual_fraction",
                   "path_m", "joint_mm", "quality_relative", "stage_slowdown", "timing_floor_s",
-                  "masks"});
+                  "noise", "masks"});
     v.Read("pixel_threshold", t.pixel_threshold);
     if (t.pixel_threshold < 0 || t.pixel_threshold > 1)
         v["pixel_threshold"].Fail("expected 0 to 1 (of full scale)");
@@ -36,6 +38,19 @@ void ReadTolerances(const core::YamlValue& v, Tolerances& t) {
     ReadLevel(v, "quality_relative", t.quality_relative);
     ReadLevel(v, "stage_slowdown", t.stage_slowdown);
     v.Read("timing_floor_s", t.timing_floor_s);
+    if (const auto n = v.Find("noise")) {
+        n->ExpectKeys({"mode", "alpha", "pool_radius", "significant_fraction"});
+        n->Read("mode", t.noise.mode);
+        if (t.noise.mode != "auto" && t.noise.mode != "on" && t.noise.mode != "off")
+            (*n)["mode"].Fail("expected auto, on or off");
+        n->Read("alpha", t.noise.test.alpha);
+        if (!(t.noise.test.alpha > 0 && t.noise.test.alpha < 1))
+            (*n)["alpha"].Fail("expected a probability between 0 and 1");
+        n->Read("pool_radius", t.noise.test.pool_radius);
+        if (t.noise.test.pool_radius < 0 || t.noise.test.pool_radius > 8)
+            (*n)["pool_radius"].Fail("expected 0 to 8 pixels");
+        ReadLevel(*n, "significant_fraction", t.noise.significant_fraction);
+    }
     if (const auto masks = v.Find("masks")) {
         t.masks.clear();
         for (const core::YamlValue& m : masks->Items()) {
@@ -55,22 +70,48 @@ const char* Level::Judge(double value) const {
     return fails ? "fail" : warns ? "warn" : "pass";
 }
 
-const Tolerances& ToleranceFile::For(const std::string& scenario) const {
+bool PlatformOverride::Matches(const std::string& scenario, const Platform& p) const {
+    if (!isa.empty() && isa != p.isa) return false;
+    if (!machine.empty() && machine != p.machine) return false;
+    return scenarios.empty() ||
+           std::find(scenarios.begin(), scenarios.end(), scenario) != scenarios.end();
+}
+
+Tolerances ToleranceFile::For(const std::string& scenario, const Platform& platform) const {
     const auto it = scenarios.find(scenario);
-    return it == scenarios.end() ? defaults : it->second;
+    Tolerances t = it == scenarios.end() ? defaults : it->second;
+    for (const PlatformOverride& o : overrides)
+        if (o.Matches(scenario, platform)) o.apply(t);
+    return t;
 }
 
 ToleranceFile LoadTolerances(const std::filesystem::path& path) {
     ToleranceFile f;
     f.file = path;
     const core::YamlValue root = core::YamlValue::LoadFile(path);
-    root.ExpectKeys({"defaults", "scenarios"});
+    root.ExpectKeys({"defaults", "scenarios", "overrides"});
     if (const auto d = root.Find("defaults")) ReadTolerances(*d, f.defaults);
     if (const auto s = root.Find("scenarios")) {
         for (const std::string& name : s->Keys()) {
             Tolerances t = f.defaults;
             ReadTolerances((*s)[name], t);
             f.scenarios[name] = t;
+        }
+    }
+    if (const auto list = root.Find("overrides")) {
+        for (const core::YamlValue& item : list->Items()) {
+            item.ExpectKeys({"isa", "machine", "scenarios", "set"});
+            PlatformOverride o;
+            item.Read("isa", o.isa);
+            item.Read("machine", o.machine);
+            item.Read("scenarios", o.scenarios);
+            if (o.isa.empty() && o.machine.empty())
+                item.Fail("an override needs an isa or a machine to apply on");
+            const core::YamlValue set = item["set"];
+            Tolerances check = f.defaults;
+            ReadTolerances(set, check);  // errors now, not when a platform first matches
+            o.apply = [set](Tolerances& t) { ReadTolerances(set, t); };
+            f.overrides.push_back(std::move(o));
         }
     }
     return f;

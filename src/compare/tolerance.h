@@ -5,12 +5,14 @@
 // same scene under any Embree ISA and fail a moved obstacle or a changed colour.
 
 #include <filesystem>
+#include <functional>
 #include <limits>
 #include <map>
 #include <string>
 #include <vector>
 
 #include "compare/frame_metrics.h"
+#include "compare/noise_test.h"
 
 namespace mocapnav::compare {
 
@@ -24,6 +26,16 @@ struct Level {
     const char* Judge(double value) const;
 };
 
+// Noise-aware mode (noise_test.h): "auto" tests against the renders' noise when both sides
+// have standard-error images, "on" requires them, "off" never uses them. In that mode a
+// frame's verdict is the test's; PSNR, SSIM and the fixed-threshold measures, which measure
+// the noise itself, are still reported but not judged.
+struct NoiseTolerance {
+    std::string mode = "auto";
+    NoiseTestSettings test;
+    Level significant_fraction{0.0002, 0.0005};  // pixels whose difference the noise cannot explain
+};
+
 struct Tolerances {
     double pixel_threshold = 0.02;  // a channel difference (0-1) that makes a pixel fail
     Level fail_fraction{0.001, 0.005};
@@ -35,14 +47,31 @@ struct Tolerances {
     Level quality_relative{0.05, 0.25};  // relative change of each quality metric
     Level stage_slowdown{1.5, std::numeric_limits<double>::infinity()};  // candidate / baseline
     double timing_floor_s = 0.05;  // stages faster than this in the baseline are not timed
+    NoiseTolerance noise;
     std::vector<Mask> masks;
+};
+
+// What the rare platform-specific override is keyed by: the Embree ISA that rendered the
+// candidate and the name of the machine comparing.
+struct Platform {
+    std::string isa, machine;
+};
+
+// An override that applies on one ISA or machine (or both), to some scenarios or all.
+struct PlatformOverride {
+    std::string isa, machine;            // empty: any
+    std::vector<std::string> scenarios;  // empty: every scenario
+    std::function<void(Tolerances&)> apply;
+    bool Matches(const std::string& scenario, const Platform& platform) const;
 };
 
 struct ToleranceFile {
     std::filesystem::path file;  // empty: the defaults
     Tolerances defaults;
     std::map<std::string, Tolerances> scenarios;  // defaults with that scenario's overrides
-    const Tolerances& For(const std::string& scenario) const;
+    std::vector<PlatformOverride> overrides;      // applied in file order, after the above
+    // A scenario's tolerances on a platform.
+    Tolerances For(const std::string& scenario, const Platform& platform = {}) const;
 };
 
 // Reads a tolerance file (see README.md, "Image regressions in CI").

@@ -96,6 +96,14 @@ void WriteImage(const std::filesystem::path& path, const Image& image) {
     WriteWithOiio(path, spec, OIIO::TypeDesc::UINT8, pixels.data());
 }
 
+void WriteStandardError(const std::filesystem::path& path, const Image& standard_error,
+                        int samples) {
+    OIIO::ImageSpec spec(standard_error.width, standard_error.height, 3, OIIO::TypeDesc::HALF);
+    spec.attribute("compression", "zip");
+    spec.attribute("mocapnav:samples", samples);
+    WriteWithOiio(path, spec, OIIO::TypeDesc::FLOAT, standard_error.rgb.data());
+}
+
 std::vector<std::uint8_t> ReadImage8(const std::filesystem::path& path, int& width, int& height) {
     auto in = OIIO::ImageInput::open(path.string());
     if (!in) {

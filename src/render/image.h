@@ -31,6 +31,11 @@ void WriteImage(const std::filesystem::path& path, const Image& image);
 void WritePng(const std::filesystem::path& path, int width, int height,
               const std::vector<std::uint8_t>& srgb8);
 
+// Writes a standard-error image (RenderFrame's, in 8-bit sRGB steps) as a float EXR that
+// records the samples a pixel it was estimated from (attribute "mocapnav:samples").
+void WriteStandardError(const std::filesystem::path& path, const Image& standard_error,
+                        int samples);
+
 // Reads any image OpenImageIO reads, as 8-bit RGB (first three channels). Throws InputError.
 std::vector<std::uint8_t> ReadImage8(const std::filesystem::path& path, int& width, int& height);
 

@@ -69,6 +69,12 @@ Eigen::Vector3f CosineDirection(const Eigen::Vector3f& n, float u1, float u2) {
         .normalized();
 }
 
+// d sRGB / d linear at v (clamped to [0, 1], as LinearToSrgb clamps).
+float SrgbSlope(float v) {
+    v = std::clamp(v, 0.0f, 1.0f);
+    return v <= 0.0031308f ? 12.92f : (1.055f / 2.4f) * std::pow(v, 1 / 2.4f - 1);
+}
+
 Rgb Gradient(const Rgb& horizon, const Rgb& zenith, float z) {
     const float t = std::clamp(z, 0.0f, 1.0f);
     return horizon + (zenith - horizon) * t;
@@ -125,23 +131,41 @@ class PacketIntegrator {
         Basis(to_sun_, sun_t_, sun_b_);
     }
 
-    void RenderBlock(int bx, int by, Image& image, Counters& count) {
+    void RenderBlock(int bx, int by, Image& image, Image* standard_error, Counters& count) {
         Begin(bx, by);
         for (int sample = 0; sample < spp_; ++sample) {
+            if (standard_error)
+                for (int l = 0; l < kLanes; ++l) before_[l] = sum_[l];
             count.primary += TraceCamera(sample);
-            if (ShadeHits() == 0) continue;
-            count.shadow += TraceSun(sample);
-            count.ao += TraceSky(sample);
+            if (ShadeHits() > 0) {
+                count.shadow += TraceSun(sample);
+                count.ao += TraceSky(sample);
+            }
+            if (standard_error)
+                for (int l = 0; l < kLanes; ++l) sum_sq_[l] += (sum_[l] - before_[l]).cwiseAbs2();
         }
         const float inv_spp = 1.0f / static_cast<float>(spp_);
         for (int l = 0; l < kLanes; ++l) {
             if (!valid_[l]) continue;
-            float* px = image.Pixel(bx_ + (l & 3), by_ + (l >> 2));
+            const int x = bx_ + (l & 3), y = by_ + (l >> 2);
+            float* px = image.Pixel(x, y);
             for (int c = 0; c < 3; ++c) px[c] = sum_[l][c] * inv_spp;
+            if (standard_error) WriteStandardError(l, px, standard_error->Pixel(x, y));
         }
     }
 
   private:
+    // The standard error of the pixel's mean, in 8-bit sRGB steps (the unit compare tests
+    // differences in): the sample variance over spp, through the sRGB curve's slope at the
+    // mean (the delta method).
+    void WriteStandardError(int l, const float* mean, float* out) const {
+        const float n = static_cast<float>(spp_);
+        for (int c = 0; c < 3; ++c) {
+            const float var = std::max(0.0f, (sum_sq_[l][c] - n * mean[c] * mean[c]) / (n - 1));
+            out[c] = 255 * SrgbSlope(mean[c]) * std::sqrt(var / n);
+        }
+    }
+
     float Stratum(int dim, int sample, PixelPlan& p) const {
         return (static_cast<float>(p.perm[dim][sample]) + p.rng.Next()) / static_cast<float>(spp_);
     }
@@ -153,6 +177,7 @@ class PacketIntegrator {
             const int x = bx + (l & 3), y = by + (l >> 2);
             valid_[l] = (x < s_.width && y < s_.height) ? -1 : 0;
             sum_[l] = Rgb::Zero();
+            sum_sq_[l] = Rgb::Zero();
             if (!valid_[l]) continue;
             plan_[l].Init(core::HashCombine(frame_seed_, static_cast<std::uint64_t>(y) * 65536u +
                                                              static_cast<std::uint64_t>(x)),
@@ -282,22 +307,22 @@ class PacketIntegrator {
     alignas(64) int shade_[kLanes] = {};
     int bx_ = 0, by_ = 0, shading_ = 0;
     PixelPlan plan_[kLanes];
-    Rgb sum_[kLanes], albedo_[kLanes];
+    Rgb sum_[kLanes], sum_sq_[kLanes], before_[kLanes], albedo_[kLanes];
     Eigen::Vector3f dir_[kLanes], point_[kLanes], normal_[kLanes];
 };
 
 void RenderTile(const RenderWorld& world, const Camera& cam, const RenderSettings& s, int frame,
-                int x0, int y0, Image& image, Counters& count) {
+                int x0, int y0, Image& image, Image* standard_error, Counters& count) {
     PacketIntegrator integrator(world, cam, s, frame);
     for (int by = y0; by < std::min(y0 + kTile, s.height); by += 4)
         for (int bx = x0; bx < std::min(x0 + kTile, s.width); bx += 4)
-            integrator.RenderBlock(bx, by, image, count);
+            integrator.RenderBlock(bx, by, image, standard_error, count);
 }
 
 }  // namespace
 
 Image RenderFrame(const RenderWorld& world, const Camera& camera, const RenderSettings& s,
-                  int frame, RenderStats* stats) {
+                  int frame, RenderStats* stats, Image* standard_error) {
     if (s.width <= 0 || s.height <= 0 || s.width > 16384 || s.height > 16384)
         throw core::InputError(
             fmt::format("image size {}x{}: expected 1 to 16384 pixels a side", s.width, s.height));
@@ -306,8 +331,12 @@ Image RenderFrame(const RenderWorld& world, const Camera& camera, const RenderSe
         !camera.up.allFinite() || camera.forward.squaredNorm() < 0.5f ||
         !std::isfinite(camera.tan_half_vfov) || !std::isfinite(camera.aspect))
         throw core::InputError("the camera has a NaN, infinite or zero axis (eye at the target?)");
+    if (standard_error && s.spp < 2)
+        throw core::InputError(
+            fmt::format("a variance image needs 2 or more samples a pixel (spp is {})", s.spp));
     const core::Stopwatch watch;
     Image image(s.width, s.height);
+    if (standard_error) *standard_error = Image(s.width, s.height);
     const int tiles_x = (s.width + kTile - 1) / kTile, tiles_y = (s.height + kTile - 1) / kTile;
     std::atomic<std::uint64_t> primary{0}, shadow{0}, ao{0};
     tbb::parallel_for(tbb::blocked_range<int>(0, tiles_x * tiles_y),
@@ -315,7 +344,7 @@ Image RenderFrame(const RenderWorld& world, const Camera& camera, const RenderSe
                           Counters c;
                           for (int t = r.begin(); t != r.end(); ++t) {
                               RenderTile(world, camera, s, frame, (t % tiles_x) * kTile,
-                                         (t / tiles_x) * kTile, image, c);
+                                         (t / tiles_x) * kTile, image, standard_error, c);
                           }
                           primary += c.primary;
                           shadow += c.shadow;

@@ -44,7 +44,9 @@ struct RenderStats {
 };
 
 // Renders one frame of the world as it is now. `frame` only selects the random streams.
+// With `standard_error`, also the standard error of every pixel's mean in 8-bit sRGB steps
+// (needs spp >= 2): what `mocapnav compare` tests a difference against (noise-aware mode).
 Image RenderFrame(const RenderWorld& world, const Camera& camera, const RenderSettings& settings,
-                  int frame, RenderStats* stats = nullptr);
+                  int frame, RenderStats* stats = nullptr, Image* standard_error = nullptr);
 
 }  // namespace mocapnav::render

@@ -44,11 +44,11 @@ class FrameWriter {
         Close();
         if (thread_.joinable()) thread_.join();
     }
-    void Push(int frame, Image image) {
+    void Push(int frame, Image image, Image standard_error) {
         std::unique_lock<std::mutex> lock(mutex_);
         space_.wait(lock, [&] { return queue_.size() < kDepth || error_; });
         if (error_) std::rethrow_exception(error_);
-        queue_.emplace_back(frame, std::move(image));
+        queue_.push_back({frame, std::move(image), std::move(standard_error)});
         ready_.notify_one();
     }
     // Waits for every frame, finishes the video and rethrows a writer error.
@@ -68,6 +68,10 @@ class FrameWriter {
 
   private:
     static constexpr size_t kDepth = 3;
+    struct Item {
+        int frame = 0;
+        Image image, standard_error;
+    };
     void Close() {
         std::lock_guard<std::mutex> lock(mutex_);
         closed_ = true;
@@ -75,7 +79,7 @@ class FrameWriter {
     }
     void Loop() {
         for (;;) {
-            std::pair<int, Image> item;
+            Item item;
             {
                 std::unique_lock<std::mutex> lock(mutex_);
                 ready_.wait(lock, [&] { return !queue_.empty() || closed_; });
@@ -85,12 +89,14 @@ class FrameWriter {
                 space_.notify_one();
             }
             try {
-                const Image& image = item.second;
+                const Image& image = item.image;
                 if (settings_.write_frames) {
                     const core::Stopwatch w;
-                    const auto name =
-                        fmt::format("frame_{:05d}.{}", item.first, settings_.frame_format);
-                    WriteImage(dir_ / "frames" / name, image);
+                    const auto name = fmt::format("frame_{:05d}", item.frame);
+                    WriteImage(dir_ / "frames" / (name + "." + settings_.frame_format), image);
+                    if (settings_.variance)
+                        WriteStandardError(dir_ / "frames" / "variance" / (name + ".exr"),
+                                           item.standard_error, settings_.image.spp);
                     write_s_ += w.Elapsed();
                 }
                 if (encoder_) {
@@ -115,7 +121,7 @@ class FrameWriter {
     std::thread thread_;
     std::mutex mutex_;
     std::condition_variable ready_, space_;
-    std::deque<std::pair<int, Image>> queue_;
+    std::deque<Item> queue_;
     bool closed_ = false;
     std::exception_ptr error_;
     double write_s_ = 0, encode_s_ = 0;
@@ -158,13 +164,14 @@ SequenceReport RenderSequence(RenderWorld& world, const CharacterMotion& motion,
     }
     const float aspect =
         static_cast<float>(settings.image.width) / static_cast<float>(settings.image.height);
-    const int total = (settings.write_frames || settings.video ? last - first + 1 : 0) +
+    const int step = std::max(1, settings.step);
+    const int total = (settings.write_frames || settings.video ? (last - first) / step + 1 : 0) +
                       (settings.strobe > 0 ? 1 : 0);
     int done = 0;
     if (settings.write_frames || settings.video) {
         FrameWriter writer(settings, dir);
         DynamicShapes shapes;
-        for (int f = first; f <= last; ++f) {
+        for (int f = first; f <= last; f += std::max(1, settings.step)) {
             core::ThrowIfInterrupted();
             shapes.capsules.clear();
             shapes.spheres.clear();
@@ -174,15 +181,17 @@ SequenceReport RenderSequence(RenderWorld& world, const CharacterMotion& motion,
             report.update_s += update;
             report.update_max_s = std::max(report.update_max_s, update);
             RenderStats stats;
-            Image image = RenderFrame(world, FrameCamera(settings.camera, framing, aspect, f),
-                                      settings.image, f, &stats);
+            Image standard_error;
+            Image image =
+                RenderFrame(world, FrameCamera(settings.camera, framing, aspect, f), settings.image,
+                            f, &stats, settings.variance ? &standard_error : nullptr);
             report.render_s += stats.seconds;
             report.rays.primary_rays += stats.primary_rays;
             report.rays.shadow_rays += stats.shadow_rays;
             report.rays.ao_rays += stats.ao_rays;
             report.rays.seconds += stats.seconds;
             ++report.frames;
-            writer.Push(f, std::move(image));
+            writer.Push(f, std::move(image), std::move(standard_error));
             if (progress) progress(++done, total);
         }
         writer.Finish(report);

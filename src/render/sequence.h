@@ -34,6 +34,8 @@ struct SequenceSettings {
     CameraKind camera = CameraKind::kSide;
     Framing framing;           // its trajectory is filled from the motion when empty
     int first = 0, last = -1;  // frames [first, last]; last < 0: to the end
+    int step = 1;              // every step-th frame of them (the video plays at fps / step)
+    bool variance = false;     // also frames/variance/*.exr: each pixel's standard error
     bool write_frames = true;
     std::string frame_format = "png";  // or "exr"
     bool video = false;

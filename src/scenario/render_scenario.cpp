@@ -214,6 +214,13 @@ render::SequenceReport RenderScenario(const scene::Scene& scene, const RenderInp
     s.image.lighting.sun_angle_deg = static_cast<float>(o.sun_angle_deg);
     s.first = o.first;
     s.last = o.last;
+    if (o.frame_step < 1 || o.frame_step > 100000)
+        throw core::InputError(fmt::format("frame step {}: expected 1 or more", o.frame_step));
+    s.step = o.frame_step;
+    s.variance = o.variance;
+    if (o.variance && s.image.spp < 2)
+        throw core::InputError(fmt::format(
+            "variance images need 2 or more samples a pixel (spp is {})", s.image.spp));
     s.write_frames = o.frames;
     s.video = o.video;
     s.strobe = o.strobe;
@@ -228,7 +235,7 @@ render::SequenceReport RenderScenario(const scene::Scene& scene, const RenderInp
             "size {}x{}: a video needs even width and height (yuv420p)", size[0], size[1]));
     }
     if (in.motion.num_frames() == 0) throw core::InputError("the motion has no frames");
-    s.video_settings.fps = in.motion.fps();
+    s.video_settings.fps = in.motion.fps() / s.step;
 
     const mocap::BodyPartMap parts = mocap::MapBodyParts(*in.motion.skeleton, in.motion.name);
     const render::Mannequin mannequin(*in.motion.skeleton, parts, in.motion.unit_to_m);

@@ -38,6 +38,8 @@ struct RenderOptions {
     std::optional<std::array<int, 2>> size;
     std::optional<int> spp;
     int first = 0, last = -1;
+    int frame_step = 1;     // every N-th frame (a video then plays at fps / N)
+    bool variance = false;  // frames/variance/*.exr for compare's noise-aware mode
     bool frames = true, video = true;
     std::string format = "png";
     int strobe = 8;

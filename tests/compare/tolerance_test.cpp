@@ -39,11 +39,37 @@ scenarios:
 )"));
     EXPECT_EQ(f.defaults.ssim.fail, 0.99);
     EXPECT_EQ(f.defaults.masks.size(), 1u);
-    const Tolerances& c = f.For("composite");
+    const Tolerances c = f.For("composite");
     EXPECT_EQ(c.fail_fraction.fail, 0.02);
     EXPECT_EQ(c.ssim.fail, 0.99) << "the defaults carry into the override";
     EXPECT_EQ(c.masks.size(), 1u);
-    EXPECT_EQ(&f.For("walk-around"), &f.defaults);
+    EXPECT_EQ(f.For("walk-around").fail_fraction.fail, f.defaults.fail_fraction.fail);
+    EXPECT_EQ(f.For("walk-around").ssim.warn, 0.995);
+}
+
+TEST(Tolerance, PlatformOverridesApplyOnlyWhereTheyMatch) {
+    const ToleranceFile f = LoadTolerances(Write("platform", R"(defaults:
+  psnr_db: {warn: 35, fail: 28}
+scenarios:
+  composite:
+    ssim: {warn: 0.98, fail: 0.96}
+overrides:
+  - isa: avx512
+    set: {psnr_db: {warn: 33, fail: 26}}
+  - machine: old-runner
+    scenarios: [composite]
+    set: {ssim: {warn: 0.95, fail: 0.9}}
+)"));
+    ASSERT_EQ(f.overrides.size(), 2u);
+    EXPECT_EQ(f.For("walk-around", {"avx2", "ci"}).psnr_db.fail, 28);
+    EXPECT_EQ(f.For("walk-around", {"avx512", "ci"}).psnr_db.fail, 26);
+    EXPECT_EQ(f.For("composite", {"avx512", "ci"}).ssim.fail, 0.96) << "scenario level kept";
+    EXPECT_EQ(f.For("composite", {"avx2", "old-runner"}).ssim.fail, 0.9);
+    EXPECT_EQ(f.For("walk-around", {"avx2", "old-runner"}).ssim.fail, f.defaults.ssim.fail)
+        << "that override names one scenario";
+    const Tolerances both = f.For("composite", {"avx512", "old-runner"});
+    EXPECT_EQ(both.psnr_db.fail, 26);
+    EXPECT_EQ(both.ssim.fail, 0.9);
 }
 
 TEST(Tolerance, BadFilesNameTheLineAndKey) {
@@ -65,6 +91,13 @@ TEST(Tolerance, BadFilesNameTheLineAndKey) {
               std::string::npos);
     EXPECT_NE(message("defaults:\n  pixel_threshold: 3\n").find("expected 0 to 1"),
               std::string::npos);
+    EXPECT_NE(message("defaults:\n  noise: {mode: sometimes}\n").find("noise.mode"),
+              std::string::npos);
+    EXPECT_NE(message("overrides:\n  - set: {ssim: {fail: 0.9}}\n").find("needs an isa"),
+              std::string::npos);
+    const std::string bad_set = message("overrides:\n  - isa: avx2\n    set: {psnr: 3}\n");
+    EXPECT_NE(bad_set.find(":3:11: overrides[0].set.psnr: unknown key"), std::string::npos)
+        << bad_set;
 }
 
 }  // namespace
