@@ -2,12 +2,16 @@ include(GoogleTest)
 # mocapnav_test(MODULE SOURCES...): one test executable per module.
 function(mocapnav_test module)
     add_executable(${module}_tests ${ARGN})
-    target_link_libraries(${module}_tests PRIVATE mocapnav::${module} mocapnav_test_support GTest::gtest_main mocapnav_options)
+    target_link_libraries(${module}_tests PRIVATE mocapnav::${module} mocapnav_test_support mocapnav_test_main mocapnav_options)
     gtest_discover_tests(${module}_tests DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
                          PROPERTIES ENVIRONMENT "MOCAPNAV_TEST_TMP=${CMAKE_BINARY_DIR}/test_tmp")
 endfunction()
 
 add_library(mocapnav_test_support STATIC support/test_data.cpp)
+# main() for every test binary: gtest_main, but a failed SetUpTestSuite fails the run
+# instead of showing its tests as skipped.
+add_library(mocapnav_test_main STATIC support/test_main.cpp)
+target_link_libraries(mocapnav_test_main PUBLIC GTest::gtest PRIVATE mocapnav_options)
 target_include_directories(mocapnav_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mocapnav_test_support PUBLIC mocapnav::core GTest::gtest PRIVATE mocapnav_options)
 

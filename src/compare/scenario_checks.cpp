@@ -113,18 +113,20 @@ void MetricsChecks(const json& ma, const json& mb, const Tolerances& t, std::vec
         status.message += fmt::format(" where the baseline is {}", ma.value("status", "?"));
     }
     out.push_back(status);
-    for (const auto& [key, va] : ma.value("quality", json::object()).items()) {
-        if (!va.is_number() || !mb["quality"].contains(key) || !mb["quality"][key].is_number())
-            continue;
-        const double x = va.get<double>(), y = mb["quality"][key].get<double>();
+    // value() returns a copy: bound here, as a range-for over a temporary's items() dangles.
+    const json qa = ma.value("quality", json::object()), qb = mb.value("quality", json::object());
+    for (const auto& [key, va] : qa.items()) {
+        if (!va.is_number() || !qb.contains(key) || !qb[key].is_number()) continue;
+        const double x = va.get<double>(), y = qb[key].get<double>();
         const double change = std::abs(y - x) / std::max(std::abs(x), 1e-3);
         out.push_back({"quality." + key, t.quality_relative.Judge(change),
                        fmt::format("{:.4g} against {:.4g} ({:+.1f}%)", y, x,
                                    100 * (y - x) / std::max(std::abs(x), 1e-9))});
     }
-    for (const auto& [stage, sa] : ma.value("stages_s", json::object()).items()) {
-        if (!sa.is_number() || !mb["stages_s"].contains(stage)) continue;
-        const double x = sa.get<double>(), y = mb["stages_s"][stage].get<double>();
+    const json ta = ma.value("stages_s", json::object()), tb = mb.value("stages_s", json::object());
+    for (const auto& [stage, sa] : ta.items()) {
+        if (!sa.is_number() || !tb.contains(stage) || !tb[stage].is_number()) continue;
+        const double x = sa.get<double>(), y = tb[stage].get<double>();
         if (x < t.timing_floor_s) continue;  // too short to time reliably
         const double ratio = y / x;
         // A slower stage is a performance regression to look at, never a wrong result.

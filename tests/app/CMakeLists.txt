@@ -4,7 +4,7 @@ add_executable(app_tests cli_runner.cpp clip_cli_test.cpp db_cli_test.cpp plan_c
     compare_noise_cli_test.cpp)
 target_include_directories(app_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 target_compile_definitions(app_tests PRIVATE MOCAPNAV_CLI="$<TARGET_FILE:mocapnav>")
-target_link_libraries(app_tests PRIVATE mocapnav_test_support mocapnav::core mocapnav::render mocapnav::report GTest::gtest_main
+target_link_libraries(app_tests PRIVATE mocapnav_test_support mocapnav::core mocapnav::render mocapnav::report mocapnav_test_main
                       nlohmann_json::nlohmann_json mocapnav_options)
 add_dependencies(app_tests mocapnav)
 gtest_discover_tests(app_tests DISCOVERY_MODE PRE_TEST

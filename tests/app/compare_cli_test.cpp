@@ -51,20 +51,20 @@ class CompareCli : public ::testing::Test {
             << "name: tiny\nrender: {size: [64, 36], spp: 1, strobe: "
                "0, video: false}\nscenarios:\n  - scene: low-wall.yaml\n";
         ASSERT_EQ(RunCli({"batch", "tiny.yaml", "-o", "base"}, d).exit_code, 0);
-        const auto render = [&](const char* scene, const char* out,
+        const auto render = [&](const char* scene, const char* out, const char* size,
                                 std::vector<std::string> extra) {
             std::vector<std::string> args = {
                 "render", scene,   "--motion", "base/low-wall/motion.bvh", "-o", out, "--size",
-                "96x54",  "--spp", "2"};
+                size,     "--spp", "2"};
             args.insert(args.end(), extra.begin(), extra.end());
             const CliResult r = RunCli(args, d);
             ASSERT_EQ(r.exit_code, 0) << r.output;
         };
-        render("low-wall.yaml", "r_auto", {});
-        render("low-wall.yaml", "r_sse", {"--embree-isa", "sse4.2"});
-        render("moved.yaml", "r_moved", {});
-        render("blue.yaml", "r_blue", {});
-        render("low-wall.yaml", "r_small", {"--size", "64x36"});
+        render("low-wall.yaml", "r_auto", "96x54", {});
+        render("low-wall.yaml", "r_sse", "96x54", {"--embree-isa", "sse4.2"});
+        render("moved.yaml", "r_moved", "96x54", {});
+        render("blue.yaml", "r_blue", "96x54", {});
+        render("low-wall.yaml", "r_small", "64x36", {});
     }
     static void TearDownTestSuite() { delete dir_; }
     void SetUp() override {

@@ -1,6 +1,11 @@
 #include "support/test_data.h"
 
+#include <signal.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdlib>
+
 #include "core/build_info.h"
 
 namespace mocapnav::testing {
@@ -30,9 +35,22 @@ bool DataRequired() {
 }
 
 fs::path ScratchDir(const std::string& name) {
+    // One folder per process: ctest -j runs each test of a suite in its own process, and
+    // every one of them sets the suite's fixture up in its scratch folder. Folders of
+    // processes that have ended are removed.
     const char* base = std::getenv("MOCAPNAV_TEST_TMP");
-    fs::path dir = fs::path(base && *base ? base : fs::temp_directory_path().string()) /
-                   "mocapnav_tests" / name;
+    const fs::path parent = fs::path(base && *base ? base : fs::temp_directory_path().string()) /
+                            "mocapnav_tests" / name;
+    std::error_code ec;
+    fs::create_directories(parent);
+    for (const auto& e : fs::directory_iterator(parent, ec)) {
+        const std::string n = e.path().filename().string();
+        const long pid = std::strtol(n.c_str() + (n.rfind("pid", 0) == 0 ? 3 : 0), nullptr, 10);
+        if (n.rfind("pid", 0) == 0 && pid > 0 && kill(static_cast<pid_t>(pid), 0) != 0 &&
+            errno == ESRCH)
+            fs::remove_all(e.path(), ec);
+    }
+    const fs::path dir = parent / ("pid" + std::to_string(getpid()));
     fs::remove_all(dir);
     fs::create_directories(dir);
     return dir;
