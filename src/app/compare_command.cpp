@@ -1,6 +1,6 @@
-// mocapnav compare BASELINE CANDIDATE [-o DIR] [--tolerance FILE.yaml] [--json]: a candidate's
-// renders and outputs against a baseline's, with a verdict a CI can act on (exit status 0
-// within tolerance, warnings included; 1 a regression; 2 bad input).
+// mocapnav compare BASELINE CANDIDATE [-o DIR] [--tolerance FILE.yaml] [--accept] [--json]: a
+// candidate's renders and outputs against a baseline's, with a verdict a CI can act on (exit status
+// 0 within tolerance, warnings included; 1 a regression; 2 bad input).
 
 #include <cstdio>
 
@@ -8,7 +8,9 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
+#include "compare/accept.h"
 #include "compare/comparison.h"
+#include "compare/triage_page.h"
 #include "core/atomic_file.h"
 
 namespace mocapnav::app {
@@ -16,8 +18,39 @@ namespace {
 
 struct CompareCli {
     std::string baseline, candidate, output = "compare_out", tolerance, machine;
-    bool json = false;
+    bool json = false, accept = false;
 };
+
+// A word for a shell command line, quoted when it needs to be.
+std::string ShellWord(const std::string& w) {
+    if (!w.empty() && w.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                          "0123456789_-./=:+,@") == std::string::npos)
+        return w;
+    std::string q = "'";
+    for (char c : w) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return q + "'";
+}
+
+std::string AcceptCommand(const CompareCli& o) {
+    std::string cmd = "mocapnav compare " + ShellWord(o.baseline) + " " + ShellWord(o.candidate);
+    if (!o.tolerance.empty()) cmd += " --tolerance " + ShellWord(o.tolerance);
+    return cmd + " --accept";
+}
+
+// Lists what accepting changes, then does it.
+void Accept(const CompareCli& o) {
+    const auto changes = compare::PlanAccept(o.baseline, o.candidate);
+    int n[3] = {};
+    for (const auto& c : changes) {
+        ++n[c.kind];
+        std::printf("  %-6s %s\n", compare::AcceptKindName(c.kind),
+                    (std::filesystem::path(o.baseline) / c.relative).string().c_str());
+    }
+    compare::ApplyAccept(changes, o.baseline, o.candidate);
+    std::printf("accepted: %s now holds the candidate (%d added, %d updated, %d removed)\n",
+                o.baseline.c_str(), n[compare::AcceptChange::kAdd],
+                n[compare::AcceptChange::kUpdate], n[compare::AcceptChange::kRemove]);
+}
 
 void PrintSummary(const compare::Comparison& c) {
     for (const auto& s : c.scenarios) {
@@ -33,6 +66,12 @@ void PrintSummary(const compare::Comparison& c) {
 }
 
 void RunCompare(const CompareCli& o) {
+    if (o.accept && !std::filesystem::exists(o.baseline)) {
+        std::printf("compare: no baseline at %s yet; accepting the candidate as it\n",
+                    o.baseline.c_str());
+        Accept(o);
+        return;
+    }
     compare::CompareOptions opts;
     opts.baseline = o.baseline;
     opts.candidate = o.candidate;
@@ -43,11 +82,16 @@ void RunCompare(const CompareCli& o) {
     const std::string json = c.ToJson().dump(2) + "\n";
     core::WriteFileAtomic(opts.output / "compare.json", json);
     core::WriteFileAtomic(opts.output / "junit.xml", c.ToJunit());
+    compare::WriteTriagePage(c, AcceptCommand(o), opts.output);
     if (o.json) {
         std::fputs(json.c_str(), stdout);
     } else {
         PrintSummary(c);
-        std::printf("  %s/compare.json, %s/junit.xml\n", o.output.c_str(), o.output.c_str());
+        std::printf("  %s/index.html, compare.json, junit.xml\n", o.output.c_str());
+    }
+    if (o.accept) {
+        Accept(o);  // an accepted regression is the new baseline, not a failure
+        return;
     }
     if (c.status == "fail") ExitCode() = 1;
 }
@@ -68,6 +112,9 @@ void AddCompareCommand(CLI::App& app) {
     cmd->add_option("--machine", o.machine,
                     "machine name the tolerance file's overrides match (default: this host's)");
     cmd->add_flag("--json", o.json, "print compare.json instead of the summary");
+    cmd->add_flag("--accept", o.accept,
+                  "then copy the candidate over the baseline (what compare reads), listing what "
+                  "changes");
     cmd->callback([] { RunCompare(o); });
 }
 

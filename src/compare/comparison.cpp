@@ -152,6 +152,8 @@ std::vector<FrameResult> CompareFramePairs(const FramePairs& pairs, const Tolera
         FrameResult& f = frames[i];
         f.index = static_cast<int>(i);
         f.file = pa.filename().string();
+        f.baseline = pa;
+        f.candidate = pb;
         f.metrics = CompareFrames(ia, ib, t.pixel_threshold, t.masks);
         if (UseNoise(pa, pb, t.noise))
             f.noise = NoiseTest(ia, ib, ReadStandardError(StandardErrorPath(pa)),
@@ -171,6 +173,7 @@ ScenarioComparison CompareOne(const std::string& name, const FramePairs& pairs, 
                               const fs::path& output) {
     ScenarioComparison s;
     s.name = name;
+    s.tolerances = t;
     s.frames = CompareFramePairs(pairs, t, output, name);
     const auto& f = s.frames;
     if (!f.empty() && f.front().noise) {

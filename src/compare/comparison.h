@@ -26,6 +26,7 @@ struct Check {
 struct FrameResult {
     int index = 0;
     std::string file, status = "pass";
+    std::filesystem::path baseline, candidate;  // the two frame files
     FrameMetrics metrics;
     std::optional<NoiseTestResult> noise;  // noise-aware mode only
     std::string difference_map;            // relative to the output folder, for failing frames
@@ -33,7 +34,8 @@ struct FrameResult {
 
 struct ScenarioComparison {
     std::string name, status = "pass";
-    std::string isa;  // the platform its tolerances were chosen for
+    std::string isa;        // the platform its tolerances were chosen for
+    Tolerances tolerances;  // and what they are
     std::vector<FrameResult> frames;
     std::vector<Check> checks;  // one per measure of the frames, and the non-pixel checks
 };

@@ -256,39 +256,15 @@ TEST(BatchCli, CtrlCLeavesNothingHalfWritten) {
 
 TEST(BatchCli, ReportOpensInHeadlessChromiumWithoutConsoleErrors) {
     MOCAPNAV_NEED_SHARED_DATA();
-    const bool need = std::getenv("MOCAPNAV_REQUIRE_BROWSER") &&
-                      std::string(std::getenv("MOCAPNAV_REQUIRE_BROWSER")) == "1";
-    if (RunCli({"--help"}).exit_code != 0 ||
-        std::system("command -v chromium >/dev/null 2>&1") != 0) {
-        if (need)
+    if (RunCli({"--help"}).exit_code != 0 || !ChromiumInstalled()) {
+        if (BrowserRequired())
             FAIL() << "chromium is not installed (ci/install-deps with MOCAPNAV_WITH_BROWSER=1)";
         GTEST_SKIP() << "chromium not installed";
     }
     const fs::path dir = MakeBatch("batch_browser");
     ASSERT_EQ(RunCli({"batch", "tiny.yaml", "-o", "out"}, dir).exit_code, 0);
-    auto open = [&](const fs::path& html, const fs::path& png) {
-        const std::string cmd =
-            "timeout 120 chromium --headless --no-sandbox --disable-gpu --enable-logging=stderr "
-            "--v=0 --window-size=1280,2400 --screenshot='" +
-            png.string() + "' 'file://" + fs::absolute(html).string() + "' 2>&1";
-        std::string output;
-        FILE* pipe = popen(cmd.c_str(), "r");
-        char buffer[4096];
-        for (size_t n; (n = fread(buffer, 1, sizeof(buffer), pipe)) > 0;) output.append(buffer, n);
-        pclose(pipe);
-        return output;
-    };
-    auto console_errors = [](const std::string& log) {
-        std::string errors;
-        std::istringstream in(log);
-        for (std::string line; std::getline(in, line);) {
-            if (line.find("CONSOLE") != std::string::npos ||
-                line.find("ERR_FILE_NOT_FOUND") != std::string::npos ||
-                line.find("Failed to load resource") != std::string::npos)
-                errors += line + "\n";
-        }
-        return errors;
-    };
+    const auto open = OpenInChromium;
+    const auto console_errors = ConsoleErrors;
     // The check can fail: the report with one picture's file missing logs a console error.
     std::string html = core::ReadFile(dir / "out" / "index.html");
     const size_t strobe = html.find("strobe.png");

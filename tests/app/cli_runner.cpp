@@ -1,7 +1,9 @@
 #include "app/cli_runner.h"
 
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
+#include <sstream>
 
 #include <sys/wait.h>
 
@@ -31,6 +33,43 @@ std::pair<int, int> PngSize(const std::filesystem::path& png) {
     if (!in || h[1] != 'P' || h[2] != 'N' || h[3] != 'G') return {0, 0};
     auto be32 = [&](int o) { return (h[o] << 24) | (h[o + 1] << 16) | (h[o + 2] << 8) | h[o + 3]; };
     return {be32(16), be32(20)};
+}
+
+}  // namespace mocapnav::testing
+
+namespace mocapnav::testing {
+
+bool ChromiumInstalled() { return std::system("command -v chromium >/dev/null 2>&1") == 0; }
+
+bool BrowserRequired() {
+    const char* v = std::getenv("MOCAPNAV_REQUIRE_BROWSER");
+    return v && std::string(v) == "1";
+}
+
+std::string OpenInChromium(const std::filesystem::path& html, const std::filesystem::path& png) {
+    const std::string cmd =
+        "timeout 120 chromium --headless --no-sandbox --disable-gpu --enable-logging=stderr "
+        "--v=0 --window-size=1280,2400 --screenshot='" +
+        png.string() + "' 'file://" + std::filesystem::absolute(html).string() + "' 2>&1";
+    std::string output;
+    FILE* pipe = popen(cmd.c_str(), "r");
+    if (!pipe) return "popen failed";
+    char buffer[4096];
+    for (size_t n; (n = fread(buffer, 1, sizeof(buffer), pipe)) > 0;) output.append(buffer, n);
+    pclose(pipe);
+    return output;
+}
+
+std::string ConsoleErrors(const std::string& log) {
+    std::string errors;
+    std::istringstream in(log);
+    for (std::string line; std::getline(in, line);) {
+        if (line.find("CONSOLE") != std::string::npos ||
+            line.find("ERR_FILE_NOT_FOUND") != std::string::npos ||
+            line.find("Failed to load resource") != std::string::npos)
+            errors += line + "\n";
+    }
+    return errors;
 }
 
 }  // namespace mocapnav::testing

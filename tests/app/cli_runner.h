@@ -14,6 +14,15 @@ struct CliResult {
 
 // Runs `mocapnav args...` in `cwd` (the test's scratch folder by default).
 CliResult RunCli(const std::vector<std::string>& args, const std::filesystem::path& cwd = {});
+// Whether headless Chromium is installed, and whether a test must fail without it
+// (MOCAPNAV_REQUIRE_BROWSER=1, as in CI) rather than skip.
+bool ChromiumInstalled();
+bool BrowserRequired();
+// Opens a page in headless Chromium, saves a screenshot, returns its log.
+std::string OpenInChromium(const std::filesystem::path& html, const std::filesystem::path& png);
+// The lines of a Chromium log that tell of console errors or files that did not load.
+std::string ConsoleErrors(const std::string& log);
+
 // Width and height of a PNG file read from its IHDR chunk (0, 0 when not a PNG).
 std::pair<int, int> PngSize(const std::filesystem::path& png);
 

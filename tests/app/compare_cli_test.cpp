@@ -9,6 +9,7 @@
 
 #include "app/cli_runner.h"
 #include "core/atomic_file.h"
+#include "core/build_info.h"
 #include "render/embree_isa.h"
 #include "support/test_data.h"
 
@@ -174,6 +175,81 @@ TEST_F(CompareCli, ATwiceSlowerStageWarnsWithoutFailing) {
     EXPECT_EQ(r.exit_code, 0) << r.output;
     EXPECT_EQ(Json(d / "c_slow" / "compare.json")["status"], "warn") << r.output;
     EXPECT_NE(r.output.find("timing.synthesis"), std::string::npos) << r.output;
+}
+
+TEST_F(CompareCli, TheTriagePageShowsFailuresFirstAndOpensInChromiumCleanly) {
+    const fs::path& d = *dir_;
+    for (const char* side : {"tri_a", "tri_b"}) {
+        fs::create_directories(d / side);
+        fs::copy(d / "r_auto", d / side / "a-passes", fs::copy_options::recursive);
+        fs::copy(d / (std::string(side) == "tri_a" ? "r_auto" : "r_moved"), d / side / "z-fails",
+                 fs::copy_options::recursive);
+    }
+    const CliResult r = Compare("tri_a", "tri_b", "c_tri");
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    const std::string html = core::ReadFile(d / "c_tri" / "index.html");
+    const size_t fails = html.find("data-name=\"z-fails\""),
+                 passes = html.find("data-name=\"a-passes\"");
+    ASSERT_NE(fails, std::string::npos);
+    ASSERT_NE(passes, std::string::npos);
+    EXPECT_LT(fails, passes) << "failures first";
+    EXPECT_NE(html.find("mocapnav compare tri_a tri_b --accept"), std::string::npos);
+    EXPECT_NE(html.find("<svg"), std::string::npos) << "a per-frame chart";
+    EXPECT_NE(html.find("type=\"range\""), std::string::npos) << "a slider swap";
+    // Every picture it shows is beside it.
+    int images = 0;
+    for (size_t at = 0; (at = html.find("<img src=\"", at)) != std::string::npos; ++images) {
+        at += 10;
+        const std::string src = html.substr(at, html.find('"', at) - at);
+        EXPECT_TRUE(fs::exists(d / "c_tri" / src)) << src;
+    }
+    EXPECT_GT(images, 6);
+    if (!ChromiumInstalled()) {
+        if (BrowserRequired()) FAIL() << "chromium is not installed";
+        GTEST_SKIP() << "chromium not installed";
+    }
+    const fs::path shot = core::SourceDir() / "renders" / "compare_screenshot_test.png";
+    fs::create_directories(shot.parent_path());
+    const std::string log = OpenInChromium(d / "c_tri" / "index.html", shot);
+    EXPECT_EQ(ConsoleErrors(log), "") << log;
+    EXPECT_GT(PngSize(shot).first, 0) << log;
+    // The check can fail: a picture removed is a console error.
+    fs::remove(
+        d / "c_tri" /
+        html.substr(html.find("<img src=\"") + 10,
+                    html.find('"', html.find("<img src=\"") + 10) - html.find("<img src=\"") - 10));
+    EXPECT_NE(ConsoleErrors(OpenInChromium(d / "c_tri" / "index.html", d / "broken.png"))
+                  .find("cannot load"),
+              std::string::npos);
+}
+
+TEST_F(CompareCli, AcceptMakesTheCandidateTheBaselineAndKeepsTheBaselinesShape) {
+    const fs::path& d = *dir_;
+    fs::copy(d / "r_auto", d / "acc", fs::copy_options::recursive);
+    CliResult r = Compare("acc", "r_moved", "c_acc", {"--accept"});
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("update"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("acc/frames/frame_00000.png"), std::string::npos) << r.output;
+    r = Compare("acc", "r_moved", "c_acc2");
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_EQ(Json(d / "c_acc2" / "compare.json")["status"], "pass");
+    // A baseline kept without motion.bvh stays without one; its metrics follow.
+    fs::copy(d / "base", d / "slim", fs::copy_options::recursive);
+    fs::remove(d / "slim" / "low-wall" / "motion.bvh");
+    fs::copy(d / "base", d / "cand", fs::copy_options::recursive);
+    auto m = Json(d / "cand" / "low-wall" / "metrics.json");
+    m["labels"] = {"walk", "bend", "walk"};
+    core::WriteFileAtomic(d / "cand" / "low-wall" / "metrics.json", m.dump());
+    r = Compare("slim", "cand", "c_slim", {"--accept"});
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_FALSE(fs::exists(d / "slim" / "low-wall" / "motion.bvh"));
+    EXPECT_EQ(Json(d / "slim" / "low-wall" / "metrics.json")["labels"], m["labels"]);
+    // No baseline yet: the candidate is copied whole.
+    r = Compare("fresh", "cand", "c_fresh", {"--accept"});
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_TRUE(fs::exists(d / "fresh" / "low-wall" / "motion.bvh"));
+    EXPECT_TRUE(fs::exists(d / "fresh" / "low-wall" / "frames" / "frame_00000.png"));
+    EXPECT_EQ(Compare("fresh", "cand", "c_fresh2").exit_code, 0);
 }
 
 }  // namespace
