@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "compare/frame_pairs.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 
@@ -13,26 +14,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr const char* kScenarioFiles[] = {"metrics.json", "plan.json",  "path.csv",
-                                          "motion.json",  "motion.bvh", "render.json"};
-
-bool IsFrame(const fs::path& p) {
-    std::string e = p.extension().string();
-    std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return std::tolower(c); });
-    return e == ".png" || e == ".exr" || e == ".jpg" || e == ".jpeg" || e == ".tif" || e == ".tiff";
-}
-
-bool IsScenario(const fs::path& d) {
-    return core::IsFile(d / "metrics.json") || fs::is_directory(d / "frames") ||
-           core::IsFile(d / "motion.bvh");
-}
+constexpr const char* kScenarioFiles[] = {"metrics.json", "plan.json",   "path.csv", "motion.json",
+                                          "motion.bvh",   "render.json", "video.mp4"};
 
 std::set<std::string> FilesIn(const fs::path& dir, bool frames_only) {
     std::set<std::string> out;
     std::error_code ec;
     if (!fs::is_directory(dir, ec)) return out;
     for (const auto& e : fs::directory_iterator(dir))
-        if (e.is_regular_file() && (!frames_only || IsFrame(e.path())))
+        if (e.is_regular_file() && (!frames_only || IsImage(e.path())))
             out.insert(e.path().filename().string());
     return out;
 }
@@ -100,7 +90,7 @@ std::vector<AcceptChange> PlanAccept(const fs::path& baseline, const fs::path& c
         throw core::InputError({candidate.string()}, "candidate: no such file or folder");
     Planner p(baseline, candidate);
     if (!fs::is_directory(candidate)) {
-        if (!IsFrame(candidate)) throw core::InputError({candidate.string()}, "not an image");
+        if (!IsImage(candidate)) throw core::InputError({candidate.string()}, "not an image");
         // A single image: the baseline file is the target itself.
         if (!core::IsFile(baseline) || core::ReadFile(baseline) != core::ReadFile(candidate))
             return {{core::IsFile(baseline) ? AcceptChange::kUpdate : AcceptChange::kAdd, ""}};

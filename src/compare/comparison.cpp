@@ -5,11 +5,11 @@
 #include <set>
 
 #include <fmt/format.h>
-#include <tbb/parallel_for.h>
 #include <nlohmann/json.hpp>
 
 #include <unistd.h>
 
+#include "compare/frame_pairs.h"
 #include "compare/scenario_checks.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -21,12 +21,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
-enum class Kind { kImage, kFrames, kScenario, kBatch };
+enum class Kind { kImage, kVideo, kFrames, kScenario, kBatch };
 
 const char* KindName(Kind k) {
     switch (k) {
         case Kind::kImage:
             return "an image";
+        case Kind::kVideo:
+            return "a video";
         case Kind::kFrames:
             return "a folder of frames";
         case Kind::kScenario:
@@ -35,17 +37,6 @@ const char* KindName(Kind k) {
             return "a batch output folder";
     }
     return "?";
-}
-
-bool IsImage(const fs::path& p) {
-    std::string e = p.extension().string();
-    std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return std::tolower(c); });
-    return e == ".png" || e == ".exr" || e == ".jpg" || e == ".jpeg" || e == ".tif" || e == ".tiff";
-}
-
-bool IsScenario(const fs::path& d) {
-    return fs::exists(d / "metrics.json") || fs::is_directory(d / "frames") ||
-           fs::exists(d / "motion.bvh");
 }
 
 std::vector<fs::path> Images(const fs::path& dir) {
@@ -61,7 +52,9 @@ Kind Classify(const fs::path& p, const char* side) {
     if (!fs::exists(p))
         throw core::InputError({p.string()}, fmt::format("{}: no such file or folder", side));
     if (!fs::is_directory(p)) {
-        if (!IsImage(p)) throw core::InputError({p.string()}, "not an image, nor an output folder");
+        if (IsVideo(p)) return Kind::kVideo;
+        if (!IsImage(p))
+            throw core::InputError({p.string()}, "not an image or a video, nor an output folder");
         return Kind::kImage;
     }
     if (IsScenario(p)) return Kind::kScenario;
@@ -91,90 +84,12 @@ Check FrameCheck(const std::string& name, const std::vector<FrameResult>& frames
     return c;
 }
 
-std::string StatusOf(const FrameResult& f, const Tolerances& t) {
-    if (f.noise) return t.noise.significant_fraction.Judge(f.noise->significant_fraction);
-    const FrameMetrics& m = f.metrics;
-    std::string s = "pass";
-    for (const char* v : {t.fail_fraction.Judge(m.fail_fraction), t.psnr_db.Judge(m.psnr_db),
-                          t.ssim.Judge(m.ssim), t.perceptual_fraction.Judge(m.perceptual_fraction)})
-        s = Worse(s, v);
-    return s;
-}
-
-// Whether a frame pair is tested against its noise: "on" needs both standard-error images.
-bool UseNoise(const fs::path& a, const fs::path& b, const NoiseTolerance& n) {
-    if (n.mode == "off") return false;
-    const bool both = fs::exists(StandardErrorPath(a)) && fs::exists(StandardErrorPath(b));
-    if (n.mode == "on" && !both)
-        throw core::InputError(
-            {(fs::exists(StandardErrorPath(a)) ? StandardErrorPath(b) : StandardErrorPath(a))
-                 .string()},
-            "noise mode 'on' needs a standard-error image of every frame (render --variance)");
-    return both;
-}
-
-using FramePairs = std::vector<std::pair<fs::path, fs::path>>;
-
-// The frames of both sides, paired by file name; frames on one side only are bad input.
-FramePairs PairByName(const std::vector<fs::path>& a, const std::vector<fs::path>& b,
-                      const std::string& label) {
-    std::map<std::string, fs::path> in_b;
-    for (const auto& p : b) in_b[p.filename().string()] = p;
-    FramePairs pairs;
-    std::vector<std::string> only_a, only_b;
-    for (const auto& p : a) {
-        const auto it = in_b.find(p.filename().string());
-        if (it == in_b.end()) {
-            only_a.push_back(p.filename().string());
-            continue;
-        }
-        pairs.emplace_back(p, it->second);
-        in_b.erase(it);
-    }
-    for (const auto& [name, path] : in_b) only_b.push_back(name);
-    if (!only_a.empty() || !only_b.empty())
-        throw core::InputError(
-            fmt::format("{}: frames missing in the candidate: [{}]; missing in the baseline: [{}]",
-                        label, fmt::join(only_a, ", "), fmt::join(only_b, ", ")));
-    return pairs;
-}
-
-std::vector<FrameResult> CompareFramePairs(const FramePairs& pairs, const Tolerances& t,
-                                           const fs::path& output, const std::string& label) {
-    std::vector<FrameResult> frames(pairs.size());
-    tbb::parallel_for(size_t{0}, pairs.size(), [&](size_t i) {
-        const auto& [pa, pb] = pairs[i];
-        const Rgb8Image ia = ReadFrame(pa), ib = ReadFrame(pb);
-        if (ia.width != ib.width || ia.height != ib.height)
-            throw core::InputError({pb.string()},
-                                   fmt::format("size {}x{}, the baseline's {} is {}x{}", ib.width,
-                                               ib.height, pa.string(), ia.width, ia.height));
-        FrameResult& f = frames[i];
-        f.index = static_cast<int>(i);
-        f.file = pa.filename().string();
-        f.baseline = pa;
-        f.candidate = pb;
-        f.metrics = CompareFrames(ia, ib, t.pixel_threshold, t.masks);
-        if (UseNoise(pa, pb, t.noise))
-            f.noise = NoiseTest(ia, ib, ReadStandardError(StandardErrorPath(pa)),
-                                ReadStandardError(StandardErrorPath(pb)), t.noise.test, t.masks);
-        f.status = StatusOf(f, t);
-        if (f.status == "fail" && !output.empty()) {
-            const fs::path rel = fs::path("diff") / label / (pa.stem().string() + ".png");
-            fs::create_directories((output / rel).parent_path());
-            WriteDifferenceMap(ia, ib, std::max(0.1, 4 * t.pixel_threshold), output / rel);
-            f.difference_map = rel.string();
-        }
-    });
-    return frames;
-}
-
-ScenarioComparison CompareOne(const std::string& name, const FramePairs& pairs, const Tolerances& t,
-                              const fs::path& output) {
+ScenarioComparison CompareOne(const std::string& name, std::vector<FrameResult> frames,
+                              const Tolerances& t) {
     ScenarioComparison s;
     s.name = name;
     s.tolerances = t;
-    s.frames = CompareFramePairs(pairs, t, output, name);
+    s.frames = std::move(frames);
     const auto& f = s.frames;
     if (!f.empty() && f.front().noise) {
         // The fixed-threshold measures only describe the noise here: reported, not judged.
@@ -250,25 +165,40 @@ Comparison Compare(const CompareOptions& o) {
     };
     const auto scenario = [&](const std::string& name, const fs::path& a, const fs::path& b) {
         const Tolerances t = tolerances(name, b);
+        // Frame files when there are, else the videos (a run with --no-frames).
+        const bool videos = Images(a / "frames").empty() && Images(b / "frames").empty() &&
+                            core::IsFile(a / "video.mp4") && core::IsFile(b / "video.mp4");
         ScenarioComparison s = CompareOne(
-            name, PairByName(Images(a / "frames"), Images(b / "frames"), name), t, o.output);
+            name,
+            videos ? CompareVideos(a / "video.mp4", b / "video.mp4", t, o.output, name)
+                   : CompareFrameFiles(PairByName(Images(a / "frames"), Images(b / "frames"), name),
+                                       t, o.output, name),
+            t);
         for (Check& c : ScenarioChecks(a, b, t)) s.checks.push_back(std::move(c));
         Finish(s);
         return s;
     };
-    if (ka == Kind::kImage) {
-        // Two single images pair whatever their names.
+    if (ka == Kind::kImage || ka == Kind::kVideo) {
+        // Two single files pair whatever their names.
         const std::string name = o.baseline.stem().string();
-        ScenarioComparison s =
-            CompareOne(name, {{o.baseline, o.candidate}},
-                       tolerances(name, o.candidate.parent_path().parent_path()), o.output);
+        const Tolerances t =
+            tolerances(name, ka == Kind::kImage ? o.candidate.parent_path().parent_path()
+                                                : o.candidate.parent_path());
+        ScenarioComparison s = CompareOne(
+            name,
+            ka == Kind::kImage ? CompareFrameFiles({{o.baseline, o.candidate}}, t, o.output, name)
+                               : CompareVideos(o.baseline, o.candidate, t, o.output, name),
+            t);
         Finish(s);
         result.scenarios.push_back(std::move(s));
     } else if (ka == Kind::kFrames) {
         const std::string name = o.baseline.filename().string();
+        const Tolerances t = tolerances(name, o.candidate.parent_path());
         ScenarioComparison s =
-            CompareOne(name, PairByName(Images(o.baseline), Images(o.candidate), name),
-                       tolerances(name, o.candidate.parent_path()), o.output);
+            CompareOne(name,
+                       CompareFrameFiles(PairByName(Images(o.baseline), Images(o.candidate), name),
+                                         t, o.output, name),
+                       t);
         Finish(s);
         result.scenarios.push_back(std::move(s));
     } else if (ka == Kind::kScenario) {

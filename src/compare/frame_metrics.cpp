@@ -187,11 +187,15 @@ void WriteDifferenceMap(const Rgb8Image& a, const Rgb8Image& b, double full_scal
         map.rgb[3 * p + 1] = ramp(1.0 / 3, 2.0 / 3);
         map.rgb[3 * p + 2] = ramp(2.0 / 3, 1.0);
     }
-    const std::filesystem::path tmp = png.string() + ".tmp.png";
-    OIIO::ImageBuf buf = Wrap(map);
-    if (!buf.write(tmp.string()))
+    WriteFrame(map, png);
+}
+
+void WriteFrame(const Rgb8Image& image, const std::filesystem::path& png) {
+    core::TempFile tmp(png);
+    OIIO::ImageBuf buf = Wrap(image);
+    if (!buf.write(tmp.path().string()))
         throw core::InputError({png.string()}, fmt::format("cannot write: {}", buf.geterror()));
-    std::filesystem::rename(tmp, png);
+    tmp.Commit();
 }
 
 }  // namespace mocapnav::compare

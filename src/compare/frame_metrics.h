@@ -50,6 +50,9 @@ FrameMetrics CompareFrames(const Rgb8Image& a, const Rgb8Image& b, double pixel_
 // FFmpeg's SSIM of two same-sized RGB frames (the average of the three planes' SSIM).
 double Ssim(const Rgb8Image& a, const Rgb8Image& b);
 
+// Writes a frame as a PNG, atomically.
+void WriteFrame(const Rgb8Image& image, const std::filesystem::path& png);
+
 // Writes a heat map of the per-pixel largest channel difference (black 0, through red and
 // yellow to white at `full_scale` and above) as a PNG, atomically.
 void WriteDifferenceMap(const Rgb8Image& a, const Rgb8Image& b, double full_scale,

@@ -98,8 +98,9 @@ std::string CopyImage(const fs::path& from, const fs::path& dir, const std::stri
 }
 
 std::string FrameViewer(const ScenarioComparison& s, const FrameResult& f, const fs::path& dir) {
+    // The extension of the file shown (a video's frames are saved as PNG).
     const std::string stem = fs::path(f.file).stem().string(),
-                      ext = fs::path(f.file).extension().string();
+                      ext = f.baseline.extension().string();
     const std::string base = CopyImage(f.baseline, dir, s.name + "/baseline_" + stem + ext);
     const std::string cand = CopyImage(f.candidate, dir, s.name + "/candidate_" + stem + ext);
     std::string diff = f.difference_map;

@@ -15,17 +15,9 @@ extern "C" {
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "render/av_error.h"
 
 namespace mocapnav::render {
-namespace {
-
-std::string AvError(int code) {
-    char buffer[AV_ERROR_MAX_STRING_SIZE] = {};
-    av_strerror(code, buffer, sizeof(buffer));
-    return buffer;
-}
-
-}  // namespace
 
 struct VideoEncoder::State {
     std::filesystem::path target;

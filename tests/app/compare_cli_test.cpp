@@ -61,9 +61,9 @@ class CompareCli : public ::testing::Test {
             const CliResult r = RunCli(args, d);
             ASSERT_EQ(r.exit_code, 0) << r.output;
         };
-        render("low-wall.yaml", "r_auto", "96x54", {});
-        render("low-wall.yaml", "r_sse", "96x54", {"--embree-isa", "sse4.2"});
-        render("moved.yaml", "r_moved", "96x54", {});
+        render("low-wall.yaml", "r_auto", "96x54", {"--video"});
+        render("low-wall.yaml", "r_sse", "96x54", {"--embree-isa", "sse4.2", "--video"});
+        render("moved.yaml", "r_moved", "96x54", {"--video"});
         render("blue.yaml", "r_blue", "96x54", {});
         render("low-wall.yaml", "r_small", "64x36", {});
     }
@@ -250,6 +250,37 @@ TEST_F(CompareCli, AcceptMakesTheCandidateTheBaselineAndKeepsTheBaselinesShape) 
     EXPECT_TRUE(fs::exists(d / "fresh" / "low-wall" / "motion.bvh"));
     EXPECT_TRUE(fs::exists(d / "fresh" / "low-wall" / "frames" / "frame_00000.png"));
     EXPECT_EQ(Compare("fresh", "cand", "c_fresh2").exit_code, 0);
+}
+
+TEST_F(CompareCli, VideosCompareFrameByFrame) {
+    const fs::path& d = *dir_;
+    CliResult r = Compare("r_auto/video.mp4", "r_sse/video.mp4", "v_isa");
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    const auto j = Json(d / "v_isa" / "compare.json");
+    EXPECT_GT(j["scenarios"][0]["frames"].size(), 10u);
+    r = Compare("r_auto/video.mp4", "r_moved/video.mp4", "v_moved");
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    // A scenario folder without frame files compares its videos.
+    fs::create_directories(d / "vid_a");
+    fs::create_directories(d / "vid_b");
+    fs::copy_file(d / "r_auto" / "video.mp4", d / "vid_a" / "video.mp4");
+    fs::copy_file(d / "r_moved" / "video.mp4", d / "vid_b" / "video.mp4");
+    r = Compare("vid_a", "vid_b", "v_folders");
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_GT(Json(d / "v_folders" / "compare.json")["scenarios"][0]["frames"].size(), 10u);
+    // A shorter video is bad input that says how many frames are missing.
+    const std::string cut = "ffmpeg -v error -y -i '" + (d / "r_auto" / "video.mp4").string() +
+                            "' -frames:v 7 -c copy '" + (d / "short.mp4").string() + "'";
+    ASSERT_EQ(std::system(cut.c_str()), 0);
+    r = Compare("r_auto/video.mp4", "short.mp4", "v_short");
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find("the candidate 7"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("missing in the candidate"), std::string::npos) << r.output;
+    // A file that is not a video names itself.
+    std::ofstream(d / "junk.mp4") << "not a video";
+    r = Compare("r_auto/video.mp4", "junk.mp4", "v_junk");
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find("junk.mp4"), std::string::npos) << r.output;
 }
 
 }  // namespace
