@@ -21,3 +21,6 @@ target_link_libraries(synthesis_bench PRIVATE mocapnav::synthesis TBB::tbb)
 
 mocapnav_bench(render_bench render_bench.cpp)
 target_link_libraries(render_bench PRIVATE mocapnav::render mocapnav::scene TBB::tbb)
+
+mocapnav_bench(compare_bench compare_bench.cpp one_core_main.cpp)
+target_link_libraries(compare_bench PRIVATE mocapnav::compare)

@@ -24,6 +24,7 @@ struct BatchCli {
     double timeout_s = 7200;
     std::vector<std::string> only;
     bool no_render = false, force = false, no_report = false;
+    std::string baseline, tolerance;
     scenario::DataOptions data;
     batch::WorkerOptions worker;  // batch-worker only
 
@@ -88,7 +89,15 @@ void RunBatchCommand(const BatchCli& c) {
             std::printf("      %s\n      reproduce: %s\n", s.error.c_str(), s.repro.c_str());
         }
     }
+    // Compared before the report is written, so the report carries the verdict.
+    const std::string regression =
+        c.baseline.empty() ? "" : CompareWithBaseline(c.baseline, o.output.string(), c.tolerance);
     if (!c.no_report) WriteReportOf({o.output}, o.output);
+    if (regression == "fail") {
+        std::fprintf(stderr, "error: the outputs regressed against the baseline %s\n",
+                     c.baseline.c_str());
+        ExitCode() = 1;
+    }
     if (r.Failed() > 0) {
         std::fprintf(stderr, "error: %d of %zu scenarios did not finish (see above)\n", r.Failed(),
                      r.outcomes.size());
@@ -116,6 +125,12 @@ void AddBatchCommands(CLI::App& app) {
                     "seconds a scenario may run before its worker is killed (0: no limit)");
     cmd->add_flag("--force", c.force, "rerun scenarios even when they are up to date");
     cmd->add_flag("--no-report", c.no_report, "do not rebuild index.html, report.md, metrics.csv");
+    cmd->add_option("--baseline", c.baseline,
+                    "then compare the outputs with this baseline (OUTPUT/compare/, exit 1 on a "
+                    "regression) and add the verdict to the report")
+        ->check(CLI::ExistingDirectory);
+    cmd->add_option("--tolerance", c.tolerance, "tolerance YAML for --baseline")
+        ->check(CLI::ExistingFile);
     cmd->callback([] { RunBatchCommand(c); });
 
     // One scenario of a batch, in its own process: started by 'batch', not by hand.

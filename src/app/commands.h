@@ -21,6 +21,12 @@ void AddRenderCommand(CLI::App& app);
 void AddCompareCommand(CLI::App& app);
 void AddBatchCommands(CLI::App& app);
 
+// Compares a batch's output with a baseline (mocapnav batch --baseline): writes
+// OUTPUT/compare/{compare.json,junit.xml,index.html}, prints the summary, and returns the
+// verdict ("pass", "warn" or "fail").
+std::string CompareWithBaseline(const std::string& baseline, const std::string& output,
+                                const std::string& tolerance);
+
 // The exit code a command sets without throwing (a batch with failed scenarios: 1).
 int& ExitCode();
 

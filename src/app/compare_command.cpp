@@ -65,13 +65,7 @@ void PrintSummary(const compare::Comparison& c) {
                 c.seconds);
 }
 
-void RunCompare(const CompareCli& o) {
-    if (o.accept && !std::filesystem::exists(o.baseline)) {
-        std::printf("compare: no baseline at %s yet; accepting the candidate as it\n",
-                    o.baseline.c_str());
-        Accept(o);
-        return;
-    }
+compare::Comparison CompareAndPublish(const CompareCli& o, bool quiet) {
     compare::CompareOptions opts;
     opts.baseline = o.baseline;
     opts.candidate = o.candidate;
@@ -83,12 +77,23 @@ void RunCompare(const CompareCli& o) {
     core::WriteFileAtomic(opts.output / "compare.json", json);
     core::WriteFileAtomic(opts.output / "junit.xml", c.ToJunit());
     compare::WriteTriagePage(c, AcceptCommand(o), opts.output);
-    if (o.json) {
+    if (quiet) {
         std::fputs(json.c_str(), stdout);
     } else {
         PrintSummary(c);
         std::printf("  %s/index.html, compare.json, junit.xml\n", o.output.c_str());
     }
+    return c;
+}
+
+void RunCompare(const CompareCli& o) {
+    if (o.accept && !std::filesystem::exists(o.baseline)) {
+        std::printf("compare: no baseline at %s yet; accepting the candidate as it\n",
+                    o.baseline.c_str());
+        Accept(o);
+        return;
+    }
+    const compare::Comparison c = CompareAndPublish(o, o.json);
     if (o.accept) {
         Accept(o);  // an accepted regression is the new baseline, not a failure
         return;
@@ -97,6 +102,17 @@ void RunCompare(const CompareCli& o) {
 }
 
 }  // namespace
+
+std::string CompareWithBaseline(const std::string& baseline, const std::string& output,
+                                const std::string& tolerance) {
+    CompareCli o;
+    o.baseline = baseline;
+    o.candidate = output;
+    o.output = (std::filesystem::path(output) / "compare").string();
+    o.tolerance = tolerance;
+    std::printf("compare with the baseline %s:\n", baseline.c_str());
+    return CompareAndPublish(o, false).status;
+}
 
 void AddCompareCommand(CLI::App& app) {
     static CompareCli o;

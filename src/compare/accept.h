@@ -1,8 +1,8 @@
 #pragma once
 // `mocapnav compare --accept`: the candidate becomes the baseline. Only what compare reads is
 // copied (frames and their standard-error images; a scenario's metrics.json, plan.json,
-// path.csv, motion.json, motion.bvh, render.json, video.mp4), and a baseline keeps its shape: frames
-// follow the candidate's, while a kind of file the baseline leaves out (a committed CI
+// path.csv, motion.json, motion.bvh, render.json, video.mp4), and a baseline keeps its shape:
+// frames follow the candidate's, while a kind of file the baseline leaves out (a committed CI
 // baseline without motion.bvh, say) is not added. A missing baseline is created whole.
 // Every file is replaced atomically; what changes is listed before anything is written.
 

@@ -108,8 +108,7 @@ ScenarioComparison CompareOne(const std::string& name, std::vector<FrameResult> 
     s.checks.push_back(FrameCheck(
         "frames.ssim", f, t.ssim, [](const FrameResult& r) { return r.metrics.ssim; }, "{:.5f}"));
     s.checks.push_back(FrameCheck(
-        "frames.perceptual_fraction", f, t.perceptual_fraction,
-        [](const FrameResult& r) { return r.metrics.perceptual_fraction; }, "{:.5f}"));
+        "frames.flip", f, t.flip, [](const FrameResult& r) { return r.metrics.flip; }, "{:.5f}"));
     return s;
 }
 
@@ -226,6 +225,8 @@ Comparison Compare(const CompareOptions& o) {
         }
     }
     result.machine = machine;
+    result.baseline = o.baseline.string();
+    result.candidate = o.candidate.string();
     for (ScenarioComparison& s : result.scenarios) {
         s.isa = isa_of[s.name];
         result.status = Worse(result.status, s.status);

@@ -42,7 +42,7 @@ struct ScenarioComparison {
 
 struct Comparison {
     std::string status = "pass";  // the worst of every scenario's
-    std::string machine;
+    std::string machine, baseline, candidate;
     std::vector<ScenarioComparison> scenarios;
     double seconds = 0;
     nlohmann::json ToJson() const;

@@ -18,6 +18,8 @@ nlohmann::json Comparison::ToJson() const {
                         {"status", status},
                         {"seconds", seconds},
                         {"machine", machine},
+                        {"baseline", baseline},
+                        {"candidate", candidate},
                         {"scenarios", nlohmann::json::array()}};
     for (const ScenarioComparison& s : scenarios) {
         nlohmann::json js = {{"name", s.name},
@@ -40,7 +42,7 @@ nlohmann::json Comparison::ToJson() const {
                                  {"max_abs", m.max_abs},
                                  {"max_at", {m.max_x, m.max_y, m.max_channel}},
                                  {"fail_fraction", m.fail_fraction},
-                                 {"perceptual_fraction", m.perceptual_fraction}};
+                                 {"flip", m.flip}};
             if (f.noise)
                 jf["noise"] = {{"significant_fraction", f.noise->significant_fraction},
                                {"significant_channels", f.noise->significant},

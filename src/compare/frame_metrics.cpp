@@ -8,6 +8,7 @@
 #include <OpenImageIO/imageio.h>
 #include <fmt/format.h>
 
+#include "compare/flip.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 
@@ -162,10 +163,7 @@ FrameMetrics CompareFrames(const Rgb8Image& a, const Rgb8Image& b_in, double pix
     m.fail_fraction =
         static_cast<double>(failing) / std::max<double>(1, static_cast<double>(pixels));
     m.ssim = Ssim(a, cand);
-    OIIO::ImageBufAlgo::CompareResults yee;
-    const int visible = OIIO::ImageBufAlgo::compare_Yee(Wrap(a), Wrap(cand), yee);
-    m.perceptual_fraction = static_cast<double>(std::max(0, visible)) /
-                            std::max<double>(1, static_cast<double>(pixels));
+    m.flip = MeanFlip(a, cand);
     return m;
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 // How two renders of the same frame differ, in the measures rendering engineers use: mean
 // absolute and RMS error, PSNR, the largest error and where it is, the share of pixels over a
-// per-pixel threshold, SSIM, and a perceptual measure (Yee et al. 2001, through OpenImageIO).
+// per-pixel threshold, SSIM, and a perceptual measure (FLIP, Andersson et al. 2020: flip.h).
 // PSNR and SSIM are computed as FFmpeg's psnr and ssim filters do on RGB frames (8-bit
 // values; SSIM over 8x8 windows stepped by 4 pixels, the planes averaged), so a user can check
 // a verdict with `ffmpeg -lavfi ssim`.
@@ -33,9 +33,9 @@ struct FrameMetrics {
     double psnr_db = 0;        // kPsnrIdentical when the frames are the same
     double max_abs = 0;        // the largest channel difference, 0-1
     int max_x = 0, max_y = 0, max_channel = 0;
-    double fail_fraction = 0;        // pixels with a channel over the threshold
-    double ssim = 1;                 // FFmpeg's "All" value
-    double perceptual_fraction = 0;  // pixels Yee's model finds visibly different
+    double fail_fraction = 0;  // pixels with a channel over the threshold
+    double ssim = 1;           // FFmpeg's "All" value
+    double flip = 0;           // mean FLIP error, 0 (the same) to 1
 };
 
 // PSNR reported for identical frames (FFmpeg says "inf"; JSON has no infinity).

@@ -21,7 +21,7 @@ std::string StatusOf(const FrameResult& f, const Tolerances& t) {
     const FrameMetrics& m = f.metrics;
     std::string s = "pass";
     for (const char* v : {t.fail_fraction.Judge(m.fail_fraction), t.psnr_db.Judge(m.psnr_db),
-                          t.ssim.Judge(m.ssim), t.perceptual_fraction.Judge(m.perceptual_fraction)})
+                          t.ssim.Judge(m.ssim), t.flip.Judge(m.flip)})
         s = Worse(s, v);
     return s;
 }

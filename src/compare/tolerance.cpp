@@ -23,16 +23,16 @@ void ReadLevel(const core::YamlValue& parent, const char* key, Level& level) {
 }
 
 void ReadTolerances(const core::YamlValue& v, Tolerances& t) {
-    v.ExpectKeys({"pixel_threshold", "fail_fraction", "psnr_db", "ssim", "perceptual_fraction",
-                  "path_m", "joint_mm", "quality_relative", "stage_slowdown", "timing_floor_s",
-                  "noise", "masks"});
+    v.ExpectKeys({"pixel_threshold", "fail_fraction", "psnr_db", "ssim", "flip", "path_m",
+                  "joint_mm", "quality_relative", "stage_slowdown", "timing_floor_s", "noise",
+                  "masks"});
     v.Read("pixel_threshold", t.pixel_threshold);
     if (t.pixel_threshold < 0 || t.pixel_threshold > 1)
         v["pixel_threshold"].Fail("expected 0 to 1 (of full scale)");
     ReadLevel(v, "fail_fraction", t.fail_fraction);
     ReadLevel(v, "psnr_db", t.psnr_db);
     ReadLevel(v, "ssim", t.ssim);
-    ReadLevel(v, "perceptual_fraction", t.perceptual_fraction);
+    ReadLevel(v, "flip", t.flip);
     ReadLevel(v, "path_m", t.path_m);
     ReadLevel(v, "joint_mm", t.joint_mm);
     ReadLevel(v, "quality_relative", t.quality_relative);

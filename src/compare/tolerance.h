@@ -41,7 +41,7 @@ struct Tolerances {
     Level fail_fraction{0.001, 0.005};
     Level psnr_db{35, 28, true};
     Level ssim{0.99, 0.97, true};
-    Level perceptual_fraction{0.002, 0.01};
+    Level flip{0.002, 0.01};
     Level path_m{0.01, 0.05};            // largest distance between the two planned paths
     Level joint_mm{5, 20};               // largest joint-position difference of the motions
     Level quality_relative{0.05, 0.25};  // relative change of each quality metric

@@ -113,9 +113,9 @@ std::string FrameViewer(const ScenarioComparison& s, const FrameResult& f, const
     std::string h = fmt::format(
         "<div class=\"frame\" id=\"{0}-{1}\"><b>{2}</b> <span class=\"badge {3}\">{3}</span> "
         "PSNR {4:.2f} dB, SSIM {5:.5f}, max {6:.3f} at ({7}, {8}), over threshold {9:.5f}, "
-        "perceptual {10:.5f}",
+        "FLIP {10:.5f}",
         Html(s.name), f.index, Html(f.file), f.status, m.psnr_db, m.ssim, m.max_abs, m.max_x,
-        m.max_y, m.fail_fraction, m.perceptual_fraction);
+        m.max_y, m.fail_fraction, m.flip);
     if (f.noise)
         h +=
             fmt::format(", noise: {:.6f} of the pixels significant (max t {:.1f}, critical {:.1f})",

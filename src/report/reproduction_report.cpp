@@ -325,6 +325,43 @@ std::string MetricsCsv(const std::vector<ScenarioRecord>& scenarios) {
     return csv;
 }
 
+// The regression verdict of `mocapnav batch --baseline` (DIR/compare/compare.json, written
+// before the report), as an HTML section and a Markdown one; empty without one.
+std::pair<std::string, std::string> RegressionSection(const fs::path& dir) {
+    const fs::path file = dir / "compare" / "compare.json";
+    if (!core::IsFile(file)) return {};
+    json c;
+    try {
+        c = json::parse(core::ReadFile(file));
+    } catch (const std::exception& e) {
+        throw core::InputError({file.string()}, fmt::format("not a compare.json: {}", e.what()));
+    }
+    const std::string status = c.value("status", "?");
+    std::string h = fmt::format(
+        "<h2 id=\"regression\">Regression against the baseline: <span class=\"{}\">{}</span></h2>\n"
+        "<p>Baseline {}; triage page <a href=\"compare/index.html\">compare/index.html</a>, "
+        "<a href=\"compare/junit.xml\">junit.xml</a>.</p>\n<table><tr><th>scenario</th>"
+        "<th>status</th><th>not passing</th></tr>\n",
+        status == "fail" ? "bad" : "ok", Html(status), Html(c.value("baseline", "?")));
+    std::string md = fmt::format(
+        "\n## Regression against the baseline: {}\n\n| scenario | status "
+        "| not passing |\n|---|---|---|\n",
+        status);
+    for (const json& sc : c.value("scenarios", json::array())) {
+        std::vector<std::string> bad;
+        for (const json& ch : sc.value("checks", json::array()))
+            if (ch.value("status", "pass") != "pass")
+                bad.push_back(ch.value("name", "") + " " + ch.value("status", ""));
+        const std::string list = fmt::format("{}", fmt::join(bad, ", "));
+        h +=
+            fmt::format("<tr><td>{}</td><td class=\"{}\">{}</td><td>{}</td></tr>\n",
+                        Html(sc.value("name", "")), sc.value("status", "") == "fail" ? "bad" : "ok",
+                        Html(sc.value("status", "")), Html(list));
+        md += fmt::format("| {} | {} | {} |\n", sc.value("name", ""), sc.value("status", ""), list);
+    }
+    return {h + "</table>\n", md};
+}
+
 void WriteReport(const std::vector<ScenarioRecord>& scenarios, const fs::path& out_dir) {
     fs::create_directories(out_dir);
     const fs::path dir = fs::absolute(out_dir).lexically_normal();
@@ -338,6 +375,7 @@ void WriteReport(const std::vector<ScenarioRecord>& scenarios, const fs::path& o
         if (!s.metrics.value("data", "").empty()) data = s.metrics.value("data", "");
     }
     const auto timings = Timings(scenarios);
+    const auto [regression_html, regression_md] = RegressionSection(dir);
     int ok = 0, matching = 0;
     for (const auto& s : scenarios) {
         ok += s.metrics.value("status", "") == "ok" ? 1 : 0;
@@ -368,7 +406,7 @@ void WriteReport(const std::vector<ScenarioRecord>& scenarios, const fs::path& o
             Html(m.value("status", "")), Chips(m, "labels"), Chips(m, "expected_labels"),
             Seconds(m.value("wall_s", 0.0)));
     }
-    h += "</table>\n<h2>Timings beside the paper's</h2>\n";
+    h += "</table>\n" + regression_html + "<h2>Timings beside the paper's</h2>\n";
     h += "<table><tr><th>scenario</th><th>stage</th><th>ours</th><th>paper (standard PC, "
          "2012)</th><th>speed-up</th></tr>\n";
     for (const auto& r : timings) {
@@ -397,6 +435,7 @@ void WriteReport(const std::vector<ScenarioRecord>& scenarios, const fs::path& o
                           m.value("status", ""), Labels(m, "labels"), Labels(m, "expected_labels"),
                           m.value("matches_paper", false) ? "yes" : "no");
     }
+    md += regression_md;
     md +=
         "\n## Timings beside the paper's\n\n| scenario | stage | ours | paper | speed-up "
         "|\n|---|---|---|---|---|\n";

@@ -91,7 +91,7 @@ TEST_F(CompareCli, IdenticalOutputsPassAndThePublishedFilesSaySo) {
     EXPECT_EQ(j["scenarios"][0]["name"], "low-wall");
     EXPECT_GT(j["scenarios"][0]["frames"].size(), 10u);
     for (const char* key :
-         {"index", "status", "psnr_db", "ssim", "max_abs", "fail_fraction", "perceptual_fraction"})
+         {"index", "status", "psnr_db", "ssim", "max_abs", "fail_fraction", "flip"})
         EXPECT_TRUE(j["scenarios"][0]["frames"][0].contains(key)) << key;
     const std::string junit = core::ReadFile(*dir_ / "same" / "junit.xml");
     EXPECT_NE(junit.find("failures=\"0\""), std::string::npos) << junit;

@@ -36,7 +36,7 @@ TEST(FrameMetrics, IdenticalFramesAreEqualInEveryMeasure) {
     EXPECT_EQ(m.psnr_db, kPsnrIdentical);
     EXPECT_EQ(m.fail_fraction, 0);
     EXPECT_DOUBLE_EQ(m.ssim, 1);
-    EXPECT_EQ(m.perceptual_fraction, 0);
+    EXPECT_EQ(m.flip, 0);
 }
 
 TEST(FrameMetrics, KnownDifferencesGiveKnownMeasures) {
