@@ -29,3 +29,13 @@ add_subdirectory(batch)
 add_subdirectory(compare)
 add_subdirectory(fuzz)
 add_subdirectory(ci)
+
+# The committed image-regression baseline (tests/regression/), rendered and compared under
+# every Embree ISA: what ci/test runs as a user's CI would.
+foreach(isa sse4.2 avx avx2 avx512)
+    add_test(NAME regression_baseline_${isa}
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/run.sh ${isa} $<TARGET_FILE:mocapnav>
+                     ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/regression/${isa})
+    set_tests_properties(regression_baseline_${isa} PROPERTIES SKIP_RETURN_CODE 77
+                         LABELS regression TIMEOUT 1200 RUN_SERIAL TRUE)
+endforeach()

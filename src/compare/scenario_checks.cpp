@@ -141,11 +141,14 @@ void MetricsChecks(const json& ma, const json& mb, const Tolerances& t, std::vec
 std::vector<Check> ScenarioChecks(const fs::path& a, const fs::path& b, const Tolerances& t) {
     std::vector<Check> out;
     const auto both = [&](const char* file, const char* check) {
+        // A file the candidate lost fails; one the baseline leaves out (a committed baseline
+        // kept small, without motion.bvh) is not compared.
         const bool in_a = fs::exists(a / file), in_b = fs::exists(b / file);
-        if (in_a != in_b)
+        if (in_a && !in_b)
+            out.push_back({check, "fail", fmt::format("{} missing in the candidate", file)});
+        else if (in_b && !in_a)
             out.push_back(
-                {check, "fail",
-                 fmt::format("{} only in the {}", file, in_a ? "baseline" : "candidate")});
+                {check, "pass", fmt::format("{} not in the baseline: not compared", file)});
         return in_a && in_b;
     };
     if (both("metrics.json", "metrics"))
