@@ -12,6 +12,7 @@ if(MOCAPNAV_BUILD_BENCH)
     find_package(benchmark REQUIRED)
 endif()
 find_path(FAST_FLOAT_INCLUDE_DIR fast_float/fast_float.h REQUIRED)
+find_package(Boost 1.74 REQUIRED)     # compare/: Boost.Math's Student t quantile (header-only)
 
 # Heavy libraries: each is linked only by the module that needs it.
 find_package(ompl REQUIRED)           # planner/: OMPL_INCLUDE_DIRS, OMPL_LIBRARIES (no target)

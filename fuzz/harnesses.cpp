@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "batch/batch_file.h"
+#include "compare/tolerance.h"
 #include "core/build_info.h"
 #include "core/error.h"
 #include "core/rng.h"
@@ -94,6 +95,10 @@ void MotionDb(std::string_view bytes) {
     Refusing([&] { (void)motiondb::MotionDatabase::Load(WriteWithChecksum(bytes, "fuzz.mdb")); });
 }
 
+void Tolerance(std::string_view bytes) {
+    Refusing([&] { (void)compare::LoadTolerances(WriteInput(bytes, "fuzz-tolerance.yaml")); });
+}
+
 void Roadmap(std::string_view bytes) {
     Refusing([&] { (void)planner::Roadmap::Load(WriteWithChecksum(bytes, "fuzz.roadmap")); });
 }
@@ -102,9 +107,9 @@ void Roadmap(std::string_view bytes) {
 
 const std::vector<NamedHarness>& Harnesses() {
     static const std::vector<NamedHarness> all = {
-        {"bvh", Bvh},        {"manifest", Manifest},  {"scene", Scene},
-        {"batch", Batch},    {"db_config", DbConfig}, {"motion_db", MotionDb},
-        {"roadmap", Roadmap}};
+        {"bvh", Bvh},         {"manifest", Manifest},  {"scene", Scene},
+        {"batch", Batch},     {"db_config", DbConfig}, {"motion_db", MotionDb},
+        {"roadmap", Roadmap}, {"tolerance", Tolerance}};
     return all;
 }
 

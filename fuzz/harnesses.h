@@ -13,7 +13,8 @@ namespace mocapnav::fuzz {
 using Harness = void (*)(std::string_view bytes);
 
 struct NamedHarness {
-    const char* name;  // "bvh", "manifest", "scene", "batch", "db_config", "motion_db", "roadmap"
+    const char* name;  // "bvh", "manifest", "scene", "batch", "db_config", "motion_db", "roadmap",
+                       // "tolerance"
     Harness run;
 };
 
