@@ -7,7 +7,10 @@
 #include <filesystem>
 
 #include "core/build_info.h"
+#include "mocap/bvh.h"
 #include "mocap/clip_library.h"
+#include "mocap/manifest.h"
+#include "mocap/structural_mapping.h"
 #include "motiondb/behaviour_classifier.h"
 #include "planner/planner.h"
 #include "scene/scene.h"
@@ -86,5 +89,26 @@ BENCHMARK_CAPTURE(BM_Synthesize, with_ik, true)->DenseRange(0, 3)->Unit(benchmar
 BENCHMARK_CAPTURE(BM_Synthesize, without_ik, false)
     ->DenseRange(0, 3)
     ->Unit(benchmark::kMillisecond);
+
+// Body-part mapping of a skeleton by its structure (issue 13's goal: under 1 ms), on the
+// skeletons of the shared data, one per clip, mapped in turn.
+void BM_MapByStructure(benchmark::State& state) {
+    static const std::vector<mocap::Skeleton> skeletons = [] {
+        const char* env = std::getenv("MOCAPNAV_MOCAP");
+        const fs::path dir = env && *env ? fs::path(env) : core::DefaultDataDir() / "cmu";
+        std::vector<mocap::Skeleton> out;
+        for (const auto& e : mocap::ReadManifest(dir / "MANIFEST.tsv").entries)
+            out.push_back(mocap::Skeleton::FromRaw(mocap::ReadBvhFile(dir / e.file).root));
+        return out;
+    }();
+    size_t i = 0;
+    std::string why;
+    for (auto _ : state) {
+        auto m = mocap::MapByStructure(skeletons[i++ % skeletons.size()], &why);
+        benchmark::DoNotOptimize(m);
+    }
+    state.SetLabel(std::to_string(skeletons.size()) + " skeletons");
+}
+BENCHMARK(BM_MapByStructure)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

@@ -1,4 +1,4 @@
-add_executable(mocapnav main.cpp data_options.cpp clip_commands.cpp db_commands.cpp
+add_executable(mocapnav main.cpp data_options.cpp clip_commands.cpp clip_info_command.cpp db_commands.cpp
     plan_command.cpp run_command.cpp render_options.cpp render_command.cpp
     batch_commands.cpp compare_command.cpp)
 target_link_libraries(mocapnav PRIVATE mocapnav::core mocapnav::mocap mocapnav::motiondb

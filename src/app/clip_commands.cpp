@@ -46,59 +46,6 @@ LoadedForInfo Load(const ClipOptions& o) {
     return l;
 }
 
-nlohmann::json InfoJson(const ClipOptions& o, const LoadedForInfo& l) {
-    const auto& s = *l.clip.skeleton;
-    const auto& st = l.analysis.stats;
-    return {{"file", o.file},
-            {"label", l.entry.label},
-            {"dialect", st.dialect},
-            {"joints", s.num_real_joints()},
-            {"end_sites", s.num_joints() - s.num_real_joints()},
-            {"channels", s.num_channels()},
-            {"frames", l.clip.num_frames()},
-            {"skipped_frames", l.entry.skip_frames},
-            {"frame_time_s", l.clip.frame_time_s},
-            {"fps", l.clip.fps()},
-            {"duration_s", l.clip.duration_s()},
-            {"unit_to_m", l.clip.unit_to_m},
-            {"unit_source",
-             o.unit_to_m > 0 ? "option" : (l.entry.label == "unknown" ? "guessed" : "manifest")},
-            {"height_range_m", {st.min_height_m, st.max_height_m}},
-            {"stature_m", st.stature_m},
-            {"pelvis_height_median_m", st.pelvis_height_median_m},
-            {"head_min_m", st.head_min_m},
-            {"mean_ground_speed_mps", st.mean_ground_speed_mps},
-            {"net_turn_deg", st.net_turn_deg}};
-}
-
-void RunInfo(const ClipOptions& o, bool json) {
-    const LoadedForInfo l = Load(o);
-    const nlohmann::json j = InfoJson(o, l);
-    if (json) {
-        std::printf("%s\n", j.dump(2).c_str());
-        return;
-    }
-    std::printf(
-        "%s\n",
-        fmt::format(
-            "file          {}\nlabel         {}\ndialect       {}\njoints        {} (+{} End "
-            "Sites), {} channels\n"
-            "frames        {} (skipped {}), frame time {:.6f} s ({:.1f} fps), duration {:.2f} s\n"
-            "unit          {} m per file unit ({})\nheight range  {:.3f} .. {:.3f} m above the "
-            "floor\n"
-            "stature       {:.3f} m (median head top above the floor)\npelvis height {:.3f} m "
-            "median; head lowest {:.3f} m\n"
-            "ground speed  {:.2f} m/s mean; net turn {:+.0f} deg (left positive)",
-            o.file, l.entry.label, j["dialect"].get<std::string>(), j["joints"].get<int>(),
-            j["end_sites"].get<int>(), j["channels"].get<int>(), l.clip.num_frames(),
-            l.entry.skip_frames.size(), l.clip.frame_time_s, l.clip.fps(), l.clip.duration_s(),
-            l.clip.unit_to_m, j["unit_source"].get<std::string>(), l.analysis.stats.min_height_m,
-            l.analysis.stats.max_height_m, l.analysis.stats.stature_m,
-            l.analysis.stats.pelvis_height_median_m, l.analysis.stats.head_min_m,
-            l.analysis.stats.mean_ground_speed_mps, l.analysis.stats.net_turn_deg)
-            .c_str());
-}
-
 report::Panel HeightPanel(const Eigen::MatrixXd& rows, const std::string& title, bool legend) {
     report::Panel p;
     p.title = title;
@@ -208,15 +155,7 @@ void AddClipCommands(CLI::App& app) {
     auto* clip = app.add_subcommand("clip", "inspect motion-capture clips");
     clip->require_subcommand(1);
 
-    static ClipOptions info_opts;
-    static bool json = false;
-    auto* info =
-        clip->add_subcommand("info", "skeleton, frames, units, stature and speed of one BVH file");
-    info->add_option("file", info_opts.file, "BVH file")->required()->check(CLI::ExistingFile);
-    info->add_option("--unit-to-m", info_opts.unit_to_m,
-                     "metres per file unit (default: manifest, else guessed)");
-    info->add_flag("--json", json, "print JSON");
-    info->callback([] { RunInfo(info_opts, json); });
+    AddClipInfoCommand(*clip);
 
     static ClipOptions heights_opts;
     static HeightsOptions h;

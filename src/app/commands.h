@@ -14,6 +14,8 @@ using namespace mocapnav::scenario;  // NOLINT(google-build-using-namespace)
 void AddDataOptions(CLI::App& cmd, DataOptions& data);
 
 void AddClipCommands(CLI::App& app);
+// `clip info`, added by AddClipCommands to the `clip` command.
+void AddClipInfoCommand(CLI::App& clip);
 void AddDbCommands(CLI::App& app);
 void AddPlanCommand(CLI::App& app);
 void AddRunCommand(CLI::App& app);

@@ -4,6 +4,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include "core/error.h"
+#include "core/strict_yaml.h"
+#include "mocap/structural_mapping.h"
 
 namespace mocapnav::mocap {
 namespace {
@@ -100,46 +102,73 @@ std::vector<SkeletonDialect> ReadDialects(const std::filesystem::path& yaml) {
     return out;
 }
 
-BodyPartMap MapBodyParts(const Skeleton& skeleton, const std::string& source,
-                         const std::vector<SkeletonDialect>& dialects) {
-    const SkeletonDialect* best = nullptr;
-    size_t best_found = 0;
+MappingAttempt TryMapBodyParts(const Skeleton& skeleton,
+                               const std::vector<SkeletonDialect>& dialects,
+                               const std::vector<Eigen::Vector3d>* pose) {
+    MappingAttempt out;
+    std::string dialect_note;
     for (const SkeletonDialect& d : dialects) {
         size_t found = 0;
         for (const std::string& name : d.signature) found += skeleton.Find(name) >= 0 ? 1 : 0;
-        if (found == d.signature.size() && !d.signature.empty()) {
-            BodyPartMap map;
-            map.dialect = d.name;
-            std::vector<std::string> missing;
-            for (int p = 0; p < kBodyPartCount; ++p) {
-                const int j = skeleton.Find(d.part_joint[static_cast<size_t>(p)]);
-                map.joint[static_cast<size_t>(p)] = j;
-                if (j < 0) {
-                    missing.push_back(fmt::format("{} (joint '{}')",
-                                                  BodyPartName(static_cast<BodyPart>(p)),
-                                                  d.part_joint[static_cast<size_t>(p)]));
-                }
-            }
-            if (!missing.empty()) {
-                throw core::InputError(
-                    {source}, fmt::format("skeleton looks like dialect '{}' but lacks: {}", d.name,
-                                          fmt::join(missing, ", ")));
-            }
+        if (found != d.signature.size() || d.signature.empty()) continue;
+        BodyPartMap map;
+        map.dialect = d.name;
+        std::vector<std::string> missing;
+        for (int p = 0; p < kBodyPartCount; ++p) {
+            const int j = skeleton.Find(d.part_joint[static_cast<size_t>(p)]);
+            map.joint[static_cast<size_t>(p)] = j;
+            map.match[static_cast<size_t>(p)] = {1.0, fmt::format("dialect {}", d.name)};
+            if (j < 0)
+                missing.push_back(fmt::format("{} (joint '{}')",
+                                              BodyPartName(static_cast<BodyPart>(p)),
+                                              d.part_joint[static_cast<size_t>(p)]));
+        }
+        if (missing.empty()) {
             map.head_top = HeadTop(skeleton, map[BodyPart::kHead]);
-            return map;
+            out.map = std::move(map);
+            return out;
         }
-        if (found > best_found) {
-            best_found = found;
-            best = &d;
-        }
+        dialect_note = fmt::format("; it looks like dialect '{}' but lacks {}", d.name,
+                                   fmt::join(missing, ", "));
+        break;
     }
-    std::string hint = best ? fmt::format(" (closest: '{}', which needs joints {})", best->name,
-                                          fmt::join(best->signature, ", "))
-                            : "";
-    throw core::InputError(
-        {source}, fmt::format("cannot map the skeleton's joints to head, spine, pelvis, knees, "
-                              "feet and toes: no known dialect matches{}; root joint is '{}'",
-                              hint, skeleton.num_joints() ? skeleton.name(0) : ""));
+    std::string why;
+    if (auto map = MapByStructure(skeleton, &why, pose)) {
+        out.map = std::move(map);
+        return out;
+    }
+    out.failure = why + dialect_note;
+    return out;
+}
+
+BodyPartMap MapBodyParts(const Skeleton& skeleton, const std::string& source,
+                         const std::vector<SkeletonDialect>& dialects,
+                         const std::vector<Eigen::Vector3d>* pose) {
+    MappingAttempt a = TryMapBodyParts(skeleton, dialects, pose);
+    if (!a.map)
+        throw core::InputError(
+            {source}, fmt::format("cannot map the skeleton's joints to head, spine, pelvis, "
+                                  "knees, feet and toes: {}",
+                                  a.failure));
+    return *std::move(a.map);
+}
+
+void ApplyJointMap(const Skeleton& skeleton, const std::filesystem::path& yaml, BodyPartMap& map) {
+    const core::YamlValue root = core::YamlValue::LoadFile(yaml);
+    std::vector<std::string> names;
+    for (int i = 0; i < kBodyPartCount; ++i) names.emplace_back(kPartNames[static_cast<size_t>(i)]);
+    root.ExpectKeys(names);
+    for (const std::string& key : root.Keys()) {
+        BodyPart part{};
+        ParseBodyPart(key, part);
+        const std::string joint = root[key].AsString();
+        const int j = skeleton.Find(joint);
+        if (j < 0) root[key].Fail(fmt::format("no joint named '{}' in the skeleton", joint));
+        map.joint[static_cast<size_t>(part)] = j;
+        map.match[static_cast<size_t>(part)] = {
+            1.0, fmt::format("joint map {}", yaml.filename().string())};
+        if (part == BodyPart::kHead) map.head_top = HeadTop(skeleton, j);
+    }
 }
 
 }  // namespace mocapnav::mocap

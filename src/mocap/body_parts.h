@@ -4,6 +4,7 @@
 
 #include <array>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -46,17 +47,42 @@ const std::vector<SkeletonDialect>& BuiltinDialects();
 // Reads extra dialects from a YAML file: a list of {name, signature: [...], parts: {head: ...}}.
 std::vector<SkeletonDialect> ReadDialects(const std::filesystem::path& yaml);
 
+// How one body part was found, and how sure the mapping is of it (0-1).
+struct PartMatch {
+    double confidence = 0;
+    std::string how;
+};
+
 // Joint index of each body part in one skeleton.
 struct BodyPartMap {
-    std::string dialect;
+    std::string dialect;  // the dialect's name, or "structure" (structural_mapping.h)
     std::array<int, kBodyPartCount> joint{};
+    std::array<PartMatch, kBodyPartCount> match{};
     int head_top = -1;  // an End Site at the top of the head, or -1
     int operator[](BodyPart p) const { return joint[static_cast<size_t>(p)]; }
 };
 
-// Maps a skeleton's joints to body parts with the first dialect whose signature matches.
-// Throws core::InputError naming `source`, the best-matching dialect and each missing part.
+// Maps a skeleton's joints to body parts: with the first dialect whose signature matches
+// (the shared data's, whose mapping every result so far was computed with), else by the
+// skeleton's structure, names confirming (structural_mapping.h). Throws core::InputError
+// naming `source` and what could not be mapped, and why.
+// `pose` (every joint's position in one motion frame) serves rigs that do not stand in their
+// rest pose.
 BodyPartMap MapBodyParts(const Skeleton& skeleton, const std::string& source,
-                         const std::vector<SkeletonDialect>& dialects = BuiltinDialects());
+                         const std::vector<SkeletonDialect>& dialects = BuiltinDialects(),
+                         const std::vector<Eigen::Vector3d>* pose = nullptr);
+
+// The mapping, or why there is none (for `clip info`, which shows either).
+struct MappingAttempt {
+    std::optional<BodyPartMap> map;
+    std::string failure;
+};
+MappingAttempt TryMapBodyParts(const Skeleton& skeleton,
+                               const std::vector<SkeletonDialect>& dialects = BuiltinDialects(),
+                               const std::vector<Eigen::Vector3d>* pose = nullptr);
+
+// Overrides entries of a mapping from a YAML map {body part: joint name} (`--joint-map`);
+// errors name the file, line and key (an unknown body part or joint).
+void ApplyJointMap(const Skeleton& skeleton, const std::filesystem::path& yaml, BodyPartMap& map);
 
 }  // namespace mocapnav::mocap

@@ -9,6 +9,8 @@
 #include "core/build_info.h"
 #include "core/error.h"
 #include "core/log.h"
+#include "mocap/body_parts.h"
+#include "mocap/structural_mapping.h"
 
 namespace mocapnav::mocap {
 namespace fs = std::filesystem;
@@ -23,8 +25,9 @@ std::string Env(const char* name) {
 }
 
 // Root height in file units of the first motion frames decides the unit: CMU units put the
-// hips near 17, centimetres near 90, inches near 35.
-double GuessUnit(const BvhDocument& doc) {
+// hips near 17, centimetres near 90, inches near 35. Only for skeletons that do not map: it
+// fails on any motion that is not upright.
+double GuessUnitFromRootHeight(const BvhDocument& doc) {
     const Skeleton s = Skeleton::FromRaw(doc.root);
     int hips = -1;
     for (int j = 0; j < s.num_joints() && hips < 0; ++j) {
@@ -90,7 +93,7 @@ fs::path ResolveExtraDir(const std::string& option, const fs::path& cmu_dir) {
                     candidates.front().string()));
 }
 
-Clip LoadClip(const fs::path& bvh, const ManifestEntry& entry) {
+Clip LoadClip(const fs::path& bvh, const ManifestEntry& entry, int min_frames) {
     BvhDocument doc = ReadBvhFile(bvh);
     const double header_dt = doc.frame_time_s;
     Clip clip = ClipFromDocument(std::move(doc), bvh.stem().string(), entry.unit_to_m);
@@ -110,12 +113,14 @@ Clip LoadClip(const fs::path& bvh, const ManifestEntry& entry) {
         }
     }
     if (!entry.skip_frames.empty()) clip = clip.WithoutFrames(entry.skip_frames);
-    if (clip.num_frames() < 2)
-        throw core::InputError({bvh.string()}, "clip has fewer than 2 frames of motion");
+    if (clip.num_frames() < min_frames)
+        throw core::InputError({bvh.string()},
+                               fmt::format("clip has {} frames of motion, fewer than {}",
+                                           clip.num_frames(), min_frames));
     return clip;
 }
 
-Clip LoadClipAnywhere(const fs::path& bvh, double unit_to_m, ManifestEntry* used) {
+Clip LoadClipAnywhere(const fs::path& bvh, double unit_to_m, ManifestEntry* used, int min_frames) {
     ManifestEntry entry;
     const fs::path manifest_path = bvh.parent_path() / "MANIFEST.tsv";
     bool found = false;
@@ -131,15 +136,23 @@ Clip LoadClipAnywhere(const fs::path& bvh, double unit_to_m, ManifestEntry* used
         entry.file = bvh.filename().string();
         entry.id = bvh.stem().string();
         entry.label = "unknown";
-        entry.unit_to_m = unit_to_m > 0 ? unit_to_m : GuessUnit(doc);
+        entry.unit_to_m = unit_to_m;
+        entry.unit_source = unit_to_m > 0 ? "option" : "";
         if (unit_to_m <= 0) {
-            core::Log().warn(
-                "{}: no manifest row; guessed unit {} m from the root height (use --unit-to-m)",
-                bvh.string(), entry.unit_to_m);
+            // From the skeleton, not the motion: the rest pose's leg length.
+            const Skeleton s = Skeleton::FromRaw(doc.root);
+            const MappingAttempt m = TryMapBodyParts(s);
+            const double from_legs = m.map ? GuessUnitFromSkeleton(s, *m.map) : 0;
+            entry.unit_to_m = from_legs > 0 ? from_legs : GuessUnitFromRootHeight(doc);
+            entry.unit_source = from_legs > 0 ? "guessed from the leg length in the rest pose"
+                                              : "guessed from the root height";
+            core::Log().warn("{}: no manifest row; unit {} m {} (use --unit-to-m)", bvh.string(),
+                             entry.unit_to_m, entry.unit_source);
         }
     }
+    if (entry.unit_source.empty()) entry.unit_source = "manifest";
     if (used) *used = entry;
-    return LoadClip(bvh, entry);
+    return LoadClip(bvh, entry, min_frames);
 }
 
 std::vector<LibraryClip> LoadCollection(const fs::path& dir, const std::string& collection,

@@ -28,13 +28,15 @@ struct LibraryClip {
     Clip clip;
 };
 
-// Loads one BVH with its manifest facts: unit, true frame rate, frames to skip.
-Clip LoadClip(const std::filesystem::path& bvh, const ManifestEntry& entry);
+// Loads one BVH with its manifest facts: unit, true frame rate, frames to skip. A clip of
+// fewer than `min_frames` frames is an InputError (a rest pose has one).
+Clip LoadClip(const std::filesystem::path& bvh, const ManifestEntry& entry, int min_frames = 2);
 // Loads one BVH with no manifest at hand: looks for MANIFEST.tsv beside the file, else
-// guesses the unit from the root's height (CMU units, centimetres or inches) unless
-// unit_to_m > 0 is given. `used` receives the entry applied (label "unknown" when guessed).
+// infers the unit from the skeleton (the rest pose's leg length; the root's height when the
+// skeleton does not map) unless unit_to_m > 0 is given. `used` receives the entry applied
+// (label "unknown" when guessed; unit_source says how the unit was found).
 Clip LoadClipAnywhere(const std::filesystem::path& bvh, double unit_to_m,
-                      ManifestEntry* used = nullptr);
+                      ManifestEntry* used = nullptr, int min_frames = 2);
 
 // Loads every clip of a manifest folder (in parallel; the order is the manifest's), keeping
 // the rows whose label is in `labels` (all when empty).

@@ -17,6 +17,7 @@ struct ManifestEntry {
     std::string license;      // empty for CMU (the folder README gives its terms)
     std::string notes;
     double unit_to_m = 0.0;
+    std::string unit_source;  // "manifest", "option" or how it was guessed (LoadClipAnywhere)
     double header_frame_time_s = 0.0;
     double effective_fps = 0.0;  // the true frame rate (16_01/16_02 headers are wrong)
     // Frame indices to drop: T-pose frames and dropouts ("0", "0,1" or empty).

@@ -21,8 +21,14 @@ struct ClipAnalysis {
     Eigen::MatrixXd heights;  // 5 x frames, metres above the clip's floor
 };
 
-// Maps body parts (errors name `source`), runs FK and measures the clip.
+// Maps body parts (errors name `source`; `parts` when given, e.g. after --joint-map), runs
+// FK and measures the clip.
 ClipAnalysis AnalyseClip(const mocap::Clip& clip, const std::string& source,
-                         const ObservedPointModel& model = ObservedPointModel::PaperDefaults());
+                         const ObservedPointModel& model = ObservedPointModel::PaperDefaults(),
+                         const mocap::BodyPartMap* parts = nullptr);
+
+// Every joint's position in the clip's first frame (for mapping rigs that do not stand in
+// their rest pose).
+std::vector<Eigen::Vector3d> FirstFramePose(const mocap::JointPositions& positions);
 
 }  // namespace mocapnav::motiondb

@@ -1,7 +1,7 @@
 # End-to-end tests of the mocapnav binary.
 add_executable(app_tests cli_runner.cpp clip_cli_test.cpp db_cli_test.cpp plan_cli_test.cpp run_cli_test.cpp
     render_cli_test.cpp batch_cli_test.cpp batch_worker_test.cpp compare_cli_test.cpp
-    compare_noise_cli_test.cpp)
+    compare_noise_cli_test.cpp clip_info_cli_test.cpp ${CMAKE_SOURCE_DIR}/tests/mocap/humanoid_fixtures.cpp)
 target_include_directories(app_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 target_compile_definitions(app_tests PRIVATE MOCAPNAV_CLI="$<TARGET_FILE:mocapnav>")
 target_link_libraries(app_tests PRIVATE mocapnav_test_support mocapnav::core mocapnav::render mocapnav::report mocapnav_test_main
