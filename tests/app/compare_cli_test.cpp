@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/cli_runner.h"
+#include "app/wall_scene.h"
 #include "core/atomic_file.h"
 #include "core/build_info.h"
 #include "render/embree_isa.h"
@@ -17,26 +18,11 @@ namespace mocapnav::testing {
 namespace {
 namespace fs = std::filesystem;
 
-constexpr const char* kWall = R"(name: low-wall
-floor: {min: [-2.5, -1.5], max: [2.5, 1.5]}
-start: {x: -2.0, y: 0, heading_deg: 0}
-goal: {x: 2.0, y: 0, heading_deg: 0}
-obstacles:
-  - box: {center: [0, 0, 0.125], size: [0.2, 3.0, 0.25]}
-    COLOR
-seed: 1
-planner: {milestones: 80}
-expected: {behaviours: [walk, jump, walk]}
-)";
-
 std::string Scene(const std::string& center, const std::string& color) {
-    std::string s = kWall;
-    s.replace(s.find("[0, 0, 0.125]"), 13, center);
-    s.replace(s.find("COLOR"), 5, color.empty() ? "" : "color: " + color);
-    return s;
+    return WallScene(center, color);
 }
 
-nlohmann::json Json(const fs::path& p) { return nlohmann::json::parse(core::ReadFile(p)); }
+nlohmann::json Json(const fs::path& p) { return ReadJson(p); }
 
 // A batch of the wall scene, and renders of its motion in variants of the scene.
 class CompareCli : public ::testing::Test {

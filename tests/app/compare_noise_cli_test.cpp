@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/cli_runner.h"
+#include "app/wall_scene.h"
 #include "core/atomic_file.h"
 #include "support/test_data.h"
 
@@ -16,27 +17,11 @@ namespace mocapnav::testing {
 namespace {
 namespace fs = std::filesystem;
 
-constexpr const char* kWall = R"(name: low-wall
-floor: {min: [-2.5, -1.5], max: [2.5, 1.5]}
-start: {x: -2.0, y: 0, heading_deg: 0}
-goal: {x: 2.0, y: 0, heading_deg: 0}
-obstacles:
-  - box: {center: CENTER, size: [0.2, 3.0, 0.25]}
-    COLOR
-seed: 1
-planner: {milestones: 80}
-render: {size: [128, 72], spp: 4}
-expected: {behaviours: [walk, jump, walk]}
-)";
-
 std::string Scene(const std::string& center, const std::string& color) {
-    std::string s = kWall;
-    s.replace(s.find("CENTER"), 6, center);
-    s.replace(s.find("COLOR"), 5, color.empty() ? "" : "color: " + color);
-    return s;
+    return WallScene(center, color, "render: {size: [128, 72], spp: 4}");
 }
 
-nlohmann::json Json(const fs::path& p) { return nlohmann::json::parse(core::ReadFile(p)); }
+nlohmann::json Json(const fs::path& p) { return ReadJson(p); }
 
 class CompareNoiseCli : public ::testing::Test {
   protected:
