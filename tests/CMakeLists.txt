@@ -37,5 +37,5 @@ foreach(isa sse4.2 avx avx2 avx512)
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/run.sh ${isa} $<TARGET_FILE:mocapnav>
                      ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/regression/${isa})
     set_tests_properties(regression_baseline_${isa} PROPERTIES SKIP_RETURN_CODE 77
-                         LABELS regression TIMEOUT 1200 RUN_SERIAL TRUE)
+                         LABELS regression TIMEOUT 1200)
 endforeach()
