@@ -17,13 +17,13 @@ namespace fs = std::filesystem;
 constexpr const char* kScenarioFiles[] = {"metrics.json", "plan.json",   "path.csv", "motion.json",
                                           "motion.bvh",   "render.json", "video.mp4"};
 
-std::set<std::string> FilesIn(const fs::path& dir, bool frames_only) {
+// The frame files (by extension) directly in a folder.
+std::set<std::string> FrameFilesIn(const fs::path& dir) {
     std::set<std::string> out;
     std::error_code ec;
     if (!fs::is_directory(dir, ec)) return out;
     for (const auto& e : fs::directory_iterator(dir))
-        if (e.is_regular_file() && (!frames_only || IsImage(e.path())))
-            out.insert(e.path().filename().string());
+        if (e.is_regular_file() && IsImage(e.path())) out.insert(e.path().filename().string());
     return out;
 }
 
@@ -33,9 +33,9 @@ class Planner {
         : base_(std::move(baseline)), cand_(std::move(candidate)), fresh_(!fs::exists(base_)) {}
 
     void Frames(const fs::path& rel) {
-        Mirror(rel, true);
+        Mirror(rel);
         // Standard-error images only where the baseline keeps them.
-        if (fresh_ || fs::is_directory(base_ / rel / "variance")) Mirror(rel / "variance", true);
+        if (fresh_ || fs::is_directory(base_ / rel / "variance")) Mirror(rel / "variance");
     }
 
     void Scenario(const fs::path& rel) {
@@ -58,10 +58,9 @@ class Planner {
     std::vector<AcceptChange> changes;
 
   private:
-    // The baseline folder's files of a kind become the candidate's.
-    void Mirror(const fs::path& rel, bool frames_only) {
-        const auto have = FilesIn(base_ / rel, frames_only),
-                   want = FilesIn(cand_ / rel, frames_only);
+    // The baseline folder's frame files become the candidate's.
+    void Mirror(const fs::path& rel) {
+        const auto have = FrameFilesIn(base_ / rel), want = FrameFilesIn(cand_ / rel);
         for (const std::string& f : want) File(rel / f);
         for (const std::string& f : have)
             if (!want.count(f)) changes.push_back({AcceptChange::kRemove, rel / f});
@@ -106,7 +105,7 @@ std::vector<AcceptChange> PlanAccept(const fs::path& baseline, const fs::path& c
             any = true;
         }
         if (!any) {
-            if (FilesIn(candidate, true).empty())
+            if (FrameFilesIn(candidate).empty())
                 throw core::InputError({candidate.string()},
                                        "holds no frames, scenario or batch output to accept");
             p.Frames("");

@@ -74,12 +74,6 @@ double PlaneSsim(const Rgb8Image& a, const Rgb8Image& b, int channel) {
     return total / (static_cast<double>(bh - 1) * static_cast<double>(bw - 1));
 }
 
-bool Masked(const std::vector<Mask>& masks, int x, int y) {
-    for (const Mask& m : masks)
-        if (x >= m.x && x < m.x + m.width && y >= m.y && y < m.y + m.height) return true;
-    return false;
-}
-
 // A copy of `b` with the masked pixels taken from `a`, so they compare as equal.
 Rgb8Image WithMasksFrom(const Rgb8Image& a, const Rgb8Image& b, const std::vector<Mask>& masks) {
     Rgb8Image out = b;

@@ -26,7 +26,17 @@ Rgb8Image ReadFrame(const std::filesystem::path& path);
 // A pixel rectangle left out of a comparison (e.g. a timestamp overlay).
 struct Mask {
     int x = 0, y = 0, width = 0, height = 0;
+    bool Contains(int px, int py) const {
+        return px >= x && px < x + width && py >= y && py < y + height;
+    }
 };
+
+// Whether any of the masks covers the pixel.
+inline bool Masked(const std::vector<Mask>& masks, int x, int y) {
+    for (const Mask& m : masks)
+        if (m.Contains(x, y)) return true;
+    return false;
+}
 
 struct FrameMetrics {
     double mae = 0, rmse = 0;  // 0-1 of full scale, over every channel of every pixel

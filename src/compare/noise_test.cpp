@@ -50,12 +50,6 @@ std::vector<double> PooledVariance(const StandardErrorImage& a, const StandardEr
     return out;
 }
 
-bool Masked(const std::vector<Mask>& masks, int x, int y) {
-    for (const Mask& m : masks)
-        if (x >= m.x && x < m.x + m.width && y >= m.y && y < m.y + m.height) return true;
-    return false;
-}
-
 }  // namespace
 
 std::filesystem::path StandardErrorPath(const std::filesystem::path& frame) {
