@@ -17,7 +17,7 @@ mocapnav_bench(segment_bench segment_bench.cpp)
 target_link_libraries(segment_bench PRIVATE mocapnav::segment mocapnav::scene TBB::tbb fmt::fmt)
 
 mocapnav_bench(synthesis_bench synthesis_bench.cpp one_core_main.cpp)
-target_link_libraries(synthesis_bench PRIVATE mocapnav::synthesis TBB::tbb)
+target_link_libraries(synthesis_bench PRIVATE mocapnav::synthesis mocapnav::retarget TBB::tbb fmt::fmt)
 
 mocapnav_bench(render_bench render_bench.cpp)
 target_link_libraries(render_bench PRIVATE mocapnav::render mocapnav::scene TBB::tbb)

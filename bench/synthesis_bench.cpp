@@ -6,6 +6,8 @@
 
 #include <filesystem>
 
+#include <fmt/format.h>
+
 #include "core/build_info.h"
 #include "mocap/bvh.h"
 #include "mocap/clip_library.h"
@@ -13,6 +15,7 @@
 #include "mocap/structural_mapping.h"
 #include "motiondb/behaviour_classifier.h"
 #include "planner/planner.h"
+#include "retarget/retargeter.h"
 #include "scene/scene.h"
 #include "synthesis/motion_synthesizer.h"
 
@@ -110,5 +113,31 @@ void BM_MapByStructure(benchmark::State& state) {
     state.SetLabel(std::to_string(skeletons.size()) + " skeletons");
 }
 BENCHMARK(BM_MapByStructure)->Unit(benchmark::kMicrosecond);
+
+// Retargeting (issue 13's goal: under 20 us an output frame): the CMU walk 02_01 onto the
+// ACCAD skeleton (another rig, unit and rest pose), rotations, root and leg IK, one frame
+// per iteration (Euler channels included).
+void BM_RetargetFrame(benchmark::State& state) {
+    const char* env = std::getenv("MOCAPNAV_MOCAP");
+    const fs::path dir = env && *env ? fs::path(env) : core::DefaultDataDir() / "cmu";
+    const mocap::Clip walk = mocap::LoadClipAnywhere(dir / "02_01.bvh", 0);
+    const retarget::HumanoidSkeleton source = retarget::SkeletonOfClip(walk, "02_01");
+    const retarget::HumanoidSkeleton target =
+        retarget::LoadHumanoidSkeleton(dir.parent_path() / "accad" / "accad_female1_b03_walk1.bvh");
+    const retarget::Retargeter r(source, target);
+    std::vector<double> row(static_cast<size_t>(target.skeleton->num_channels()));
+    synthesis::Pose pose;
+    int f = 0;
+    for (auto _ : state) {
+        r.RetargetPose(synthesis::PoseFromChannels(*walk.skeleton, walk.row(f)), pose);
+        synthesis::PoseToChannels(*target.skeleton, pose, nullptr, row.data());
+        benchmark::DoNotOptimize(row.data());
+        f = (f + 1) % walk.num_frames();
+    }
+    state.SetItemsProcessed(state.iterations());
+    state.SetLabel(
+        fmt::format("{} -> {} joints", walk.skeleton->num_joints(), target.skeleton->num_joints()));
+}
+BENCHMARK(BM_RetargetFrame)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

@@ -19,7 +19,8 @@ namespace {
 namespace fs = std::filesystem;
 
 struct BatchCli {
-    std::string file = "scenes/paper.yaml", output = "renders", shard = "1/1", config, embree_isa;
+    std::string file = "scenes/paper.yaml", output = "renders", shard = "1/1", config, embree_isa,
+                skeleton;
     int jobs = 0;
     double timeout_s = 7200;
     std::vector<std::string> only;
@@ -41,6 +42,7 @@ batch::BatchOptions BatchCli::Options() const {
     o.force = force;
     o.data = data;
     o.config = config;
+    o.skeleton = skeleton;
     if (!embree_isa.empty()) {
         render::ResolveIsa(embree_isa);  // an ISA the CPU lacks fails here, not in a worker
         o.embree_isa = embree_isa;
@@ -62,6 +64,10 @@ void AddSharedOptions(CLI::App& cmd, BatchCli& c) {
                    "Embree kernels for every scenario: sse4.2, avx, avx2, avx512 or auto "
                    "(default: MOCAPNAV_EMBREE_ISA, else auto)");
     cmd.add_flag("--no-render", c.no_render, "stop every scenario after synthesis");
+    cmd.add_option("--skeleton", c.skeleton,
+                   "write every scenario's motion.bvh on this BVH file's humanoid skeleton "
+                   "(over the batch file's 'skeleton' keys)")
+        ->check(CLI::ExistingFile);
     AddDataOptions(cmd, c.data);
 }
 

@@ -156,6 +156,7 @@ void AddClipCommands(CLI::App& app) {
     clip->require_subcommand(1);
 
     AddClipInfoCommand(*clip);
+    AddClipRetargetCommand(*clip);
 
     static ClipOptions heights_opts;
     static HeightsOptions h;

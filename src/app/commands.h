@@ -16,6 +16,7 @@ void AddDataOptions(CLI::App& cmd, DataOptions& data);
 void AddClipCommands(CLI::App& app);
 // `clip info`, added by AddClipCommands to the `clip` command.
 void AddClipInfoCommand(CLI::App& clip);
+void AddClipRetargetCommand(CLI::App& clip);
 void AddDbCommands(CLI::App& app);
 void AddPlanCommand(CLI::App& app);
 void AddRunCommand(CLI::App& app);

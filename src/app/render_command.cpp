@@ -10,6 +10,8 @@
 #include "app/commands.h"
 #include "app/render_options.h"
 #include "core/atomic_file.h"
+#include "mocap/bvh.h"
+#include "scenario/motion_output.h"
 #include "scenario/render_scenario.h"
 #include "scene/scene.h"
 
@@ -17,7 +19,7 @@ namespace mocapnav::app {
 namespace {
 
 struct RenderCommandOptions {
-    std::string scene, motion, output = "render_out";
+    std::string scene, motion, output = "render_out", skeleton;
     bool video = false;
     int strobe = 0;
     double unit_to_m = 0;
@@ -27,7 +29,17 @@ struct RenderCommandOptions {
 void RunRender(const RenderCommandOptions& o) {
     const scene::Scene scene = scene::LoadScene(o.scene);
     const scenario::RenderOptions options = o.render.Resolve(o.video, o.strobe);
-    const scenario::RenderInputs inputs = scenario::LoadRenderInputs(o.motion, o.unit_to_m);
+    scenario::RenderInputs inputs = scenario::LoadRenderInputs(o.motion, o.unit_to_m);
+    if (!o.skeleton.empty()) {
+        // The motion on the user's skeleton: written, then drawn.
+        nlohmann::json check;
+        inputs.motion = scenario::RetargetMotion(inputs.motion, o.skeleton, &check);
+        std::filesystem::create_directories(o.output);
+        mocap::WriteBvhFile(std::filesystem::path(o.output) / "motion.bvh",
+                            inputs.motion.ToDocument());
+        core::WriteFileAtomic(std::filesystem::path(o.output) / "retarget.json",
+                              check.dump(2) + "\n");
+    }
     const bool tty = isatty(fileno(stderr));
     const auto report =
         scenario::RenderScenario(scene, inputs, options, o.output, [&](int done, int total) {
@@ -61,6 +73,10 @@ void AddRenderCommand(CLI::App& app) {
     cmd->add_option("--strobe", o.strobe, "also draw strobe.png with this many poses");
     cmd->add_option("--unit-to-m", o.unit_to_m,
                     "metres per BVH length unit (default: from motion.json beside the BVH)");
+    cmd->add_option("--skeleton", o.skeleton,
+                    "retarget the motion onto this BVH file's humanoid skeleton (written as "
+                    "motion.bvh) and render that")
+        ->check(CLI::ExistingFile);
     AddRenderOptions(*cmd, o.render);
     cmd->callback([] { RunRender(o); });
 }

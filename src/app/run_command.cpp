@@ -9,6 +9,7 @@
 #include "app/commands.h"
 #include "app/render_options.h"
 #include "core/error.h"
+#include "retarget/humanoid_skeleton.h"
 #include "scenario/pipeline.h"
 #include "scenario/scenario.h"
 
@@ -17,7 +18,7 @@ namespace {
 
 struct RunOptions {
     std::string scene, output = "run_out", planner = "chainmail-prm",
-                       transition = "inertialization", config, roadmap;
+                       transition = "inertialization", config, roadmap, skeleton;
     long seed = -1;
     bool no_render = false, no_ik = false, no_video = false;
     int strobe = 8;
@@ -39,6 +40,9 @@ void RunRun(const RunOptions& o) {
     }
     s.seed = o.seed;
     s.roadmap = o.roadmap;
+    s.skeleton = o.skeleton;
+    // A skeleton that cannot be retargeted onto fails now, not after planning.
+    if (!o.skeleton.empty()) retarget::LoadHumanoidSkeleton(o.skeleton);
     s.synthesis.foot_ik = !o.no_ik;
     if (scene.render.fps) s.synthesis.fps = *scene.render.fps;
     if (o.margin_s >= 0) s.segmentation.margin_s = o.margin_s;
@@ -94,6 +98,9 @@ void AddRunCommand(CLI::App& app) {
     cmd->add_option("--segment-margin", o.margin_s,
                     "frames added around each height change, in seconds (default 0.5)");
     cmd->add_option("--config", o.config, "motion database config YAML");
+    cmd->add_option("--skeleton", o.skeleton,
+                    "write motion.bvh on this BVH file's humanoid skeleton (retargeted)")
+        ->check(CLI::ExistingFile);
     cmd->add_flag("--no-ik", o.no_ik, "skip the foot-contact IK pass");
     cmd->add_flag("--no-render", o.no_render, "stop after synthesis");
     cmd->add_flag("--no-video", o.no_video, "render frames and the strobe but no video");

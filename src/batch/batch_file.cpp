@@ -57,18 +57,26 @@ void ReadRender(const core::YamlValue& v, scenario::RenderOptions& o) {
 
 BatchSpec LoadBatch(const std::filesystem::path& path) {
     const core::YamlValue root = core::YamlValue::LoadFile(path);
-    root.ExpectKeys({"name", "description", "render", "scenarios"});
+    root.ExpectKeys({"name", "description", "render", "skeleton", "scenarios"});
     BatchSpec b;
     b.file = path;
     b.name = root.Has("name") ? root["name"].AsString() : path.stem().string();
     root.Read("description", b.description);
     scenario::RenderOptions defaults;
     if (root.Has("render")) ReadRender(root["render"], defaults);
+    // A skeleton file, relative to the batch file like the scenes.
+    auto skeleton_of = [&](const core::YamlValue& v) {
+        const std::filesystem::path f = path.parent_path() / v.AsString();
+        if (!core::IsFile(f)) v.Fail(fmt::format("skeleton file not found: {}", f.string()));
+        return f;
+    };
+    const std::filesystem::path skeleton =
+        root.Has("skeleton") ? skeleton_of(root["skeleton"]) : std::filesystem::path();
     const auto items = root["scenarios"].Items();
     if (items.empty()) root["scenarios"].Fail("lists no scenario");
     std::set<std::string> names;
     for (const core::YamlValue& item : items) {
-        item.ExpectKeys({"scene", "name", "seed", "render"});
+        item.ExpectKeys({"scene", "name", "seed", "render", "skeleton"});
         ScenarioSpec s;
         s.scene_file = path.parent_path() / item["scene"].AsString();
         if (!core::IsFile(s.scene_file))
@@ -88,6 +96,7 @@ BatchSpec LoadBatch(const std::filesystem::path& path) {
         }
         s.render = defaults;
         if (item.Has("render")) ReadRender(item["render"], s.render);
+        s.skeleton = item.Has("skeleton") ? skeleton_of(item["skeleton"]) : skeleton;
         b.scenarios.push_back(std::move(s));
     }
     return b;

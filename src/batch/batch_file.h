@@ -16,6 +16,7 @@ struct ScenarioSpec {
     std::filesystem::path scene_file;
     std::optional<long> seed;        // the scene's when absent
     scenario::RenderOptions render;  // the batch's render settings with this entry's overrides
+    std::filesystem::path skeleton;  // motion.bvh retargeted onto it (the batch's unless given)
 };
 
 struct BatchSpec {

@@ -24,10 +24,11 @@ struct BatchOptions {
     bool render = true;
     bool force = false;  // rerun even what is up to date
     scenario::DataOptions data;
-    std::string config;                // database config YAML ("" for the paper's)
-    std::string embree_isa;            // passed to every worker ("" : MOCAPNAV_EMBREE_ISA or auto)
-    double timeout_s = 7200;           // per scenario; 0: none
-    bool interactive = false;          // draw progress on the terminal
+    std::string config;              // database config YAML ("" for the paper's)
+    std::string embree_isa;          // passed to every worker ("" : MOCAPNAV_EMBREE_ISA or auto)
+    std::filesystem::path skeleton;  // retarget every scenario onto it ("": each its own, or none)
+    double timeout_s = 7200;         // per scenario; 0: none
+    bool interactive = false;        // draw progress on the terminal
     std::filesystem::path executable;  // the mocapnav binary the workers run ("": this one)
 };
 

@@ -21,8 +21,8 @@ std::string RenderKey(const scenario::RenderOptions& r) {
         "strobe={} roadmap={} boxes={} color={} seed={} sun={} step={} variance={}",
         r.camera.value_or("-"), r.size ? (*r.size)[0] : 0, r.size ? (*r.size)[1] : 0,
         r.spp.value_or(0), r.first, r.last, r.frames, r.video, r.format, r.strobe, r.roadmap,
-        r.boxes, r.color, r.seed ? static_cast<long>(*r.seed) : -1L, r.sun_angle_deg,
-        r.frame_step, r.variance);
+        r.boxes, r.color, r.seed ? static_cast<long>(*r.seed) : -1L, r.sun_angle_deg, r.frame_step,
+        r.variance);
 }
 
 }  // namespace
@@ -62,6 +62,8 @@ std::string ScenarioFingerprint(const ScenarioSpec& spec, const BatchOptions& o)
     // rerun under another ISA reuses the frames (the record keeps the ISA that made them).
     add(fmt::format("name={} seed={} render={} {}", spec.name, spec.seed.value_or(-1), o.render,
                     RenderKey(spec.render)));
+    const fs::path skeleton = o.skeleton.empty() ? spec.skeleton : o.skeleton;
+    if (!skeleton.empty()) add_file(skeleton);
     add(o.config.empty() ? std::string("<paper database>") : core::ReadFile(o.config));
     try {
         for (const auto& [name, dir] : o.data.Folders()) add_file(dir / "MANIFEST.tsv");

@@ -11,7 +11,7 @@ namespace mocapnav::mocap {
 
 Eigen::Affine3d Clip::SceneFromFile() const {
     Eigen::Affine3d t = Eigen::Affine3d::Identity();
-    t.linear() = core::SceneFromYUp() * unit_to_m;
+    t.linear() = (up_axis == 2 ? Eigen::Matrix3d::Identity() : core::SceneFromYUp()) * unit_to_m;
     return t;
 }
 

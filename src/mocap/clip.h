@@ -25,6 +25,7 @@ struct Clip {
     core::LargeDoubleBuffer values;
     double frame_time_s = 1.0 / 120.0;
     double unit_to_m = 1.0;  // metres per file length unit
+    int up_axis = 1;         // the file's up axis: 1 (+Y, BVH's) or 2 (+Z, Xsens-style exports)
 
     int num_channels() const { return skeleton ? skeleton->num_channels() : 0; }
     int num_frames() const {
@@ -43,7 +44,7 @@ struct Clip {
     }
     double duration_s() const { return num_frames() > 1 ? (num_frames() - 1) * frame_time_s : 0.0; }
     double fps() const { return 1.0 / frame_time_s; }
-    // File units and +Y up -> scene metres and Z up.
+    // File units and axes (+Y or +Z up) -> scene metres and Z up.
     Eigen::Affine3d SceneFromFile() const;
     // Frames [first, first + count).
     Clip Slice(int first, int count) const;

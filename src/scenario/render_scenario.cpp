@@ -115,6 +115,8 @@ RenderInputs LoadRenderInputs(const fs::path& motion_bvh, double unit_to_m) {
     }
     in.motion = mocap::ClipFromDocument(mocap::ReadBvhFile(motion_bvh), motion_bvh.stem().string(),
                                         unit_to_m);
+    if (motion_json.is_object() && motion_json.value("bvh_up_axis", "y") == "z")
+        in.motion.up_axis = 2;
     try {
         if (motion_json.contains("segments")) {
             in.frame_labels = LabelsFrom(motion_json["segments"], "frames",
@@ -219,8 +221,8 @@ render::SequenceReport RenderScenario(const scene::Scene& scene, const RenderInp
     s.step = o.frame_step;
     s.variance = o.variance;
     if (o.variance && s.image.spp < 2)
-        throw core::InputError(fmt::format(
-            "variance images need 2 or more samples a pixel (spp is {})", s.image.spp));
+        throw core::InputError(
+            fmt::format("variance images need 2 or more samples a pixel (spp is {})", s.image.spp));
     s.write_frames = o.frames;
     s.video = o.video;
     s.strobe = o.strobe;

@@ -9,6 +9,7 @@
 #include "mocap/bvh.h"
 #include "motiondb/behaviour_classifier.h"
 #include "scenario/db_figures.h"
+#include "scenario/motion_output.h"
 #include "scenario/pipeline.h"
 #include "scenario/plan_outputs.h"
 
@@ -237,17 +238,18 @@ ScenarioResult RunScenario(const SharedResources& shared, const scene::Scene& sc
           {"penetrating_frames", 0},
           {"foot_skating_reduction", 0.5}}}};
     r.synthesis_metrics["comparisons"] = Comparisons(shared, r, settings);
-    mocap::BvhDocument bvh = synthesis::ToBvh(*shared.library, r.motion);
-    mocap::WriteBvhFile(dir / "motion.bvh", bvh);
-    nlohmann::json motion_json = synthesis::MotionJson(r.motion, r.segments);
-    motion_json["bvh_unit_to_m"] = shared.library->rig.unit_to_m;  // BVH has no unit field
-    core::WriteFileAtomic(dir / "motion.json", motion_json.dump(2) + "\n");
+    const mocap::Clip character_motion = mocap::ClipFromDocument(
+        synthesis::ToBvh(*shared.library, r.motion), "motion", shared.library->rig.unit_to_m);
+    nlohmann::json retarget;
+    mocap::Clip written = WriteMotion(character_motion, settings.skeleton,
+                                      synthesis::MotionJson(r.motion, r.segments), dir, &retarget);
+    if (!settings.skeleton.empty()) r.synthesis_metrics["retarget"] = retarget;
     core::WriteFileAtomic(dir / "synthesis.json", r.synthesis_metrics.dump(2) + "\n");
     if (!settings.render) return r;
     // 4. Render.
     stage(core::Stage::kRender);
     RenderInputs in;
-    in.motion = mocap::ClipFromDocument(std::move(bvh), "motion", shared.library->rig.unit_to_m);
+    in.motion = std::move(written);
     in.frame_labels.assign(r.motion.frames.size(), "walk");
     for (const auto& seg : r.motion.segments) {
         for (int f = seg.first_frame;

@@ -50,6 +50,7 @@ struct ScenarioSettings {
     segment::SegmentationParams segmentation;
     synthesis::SynthesisParams synthesis;
     std::string roadmap;  // load it when it exists, else save the learned one there
+    std::filesystem::path skeleton;  // motion.bvh retargeted onto this BVH's skeleton ("" : none)
     bool render = true;
     RenderOptions render_options;
     render::ProgressFn render_progress;

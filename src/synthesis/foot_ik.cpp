@@ -6,7 +6,7 @@
 namespace mocapnav::synthesis {
 
 void SolveLegIk(const CharacterRig& rig, Pose& pose, int side, const Eigen::Vector3d& target,
-                double weight, const Eigen::Quaterniond* foot_world) {
+                double weight, const Eigen::Quaterniond* foot_world, double softness) {
     if (weight <= 0) return;
     const mocap::Skeleton& s = *rig.skeleton;
     const int hip = rig.hip[static_cast<size_t>(side)], knee = rig.knee[static_cast<size_t>(side)],
@@ -18,11 +18,11 @@ void SolveLegIk(const CharacterRig& rig, Pose& pose, int side, const Eigen::Vect
     const Eigen::Vector3d H = p.col(hip), K = p.col(knee), A = p.col(ankle);
     const double l1 = (K - H).norm(), l2 = (A - K).norm();
     Eigen::Vector3d to_target = target - H;
-    // Soft IK: within the last 3% of the leg's length the reach approaches full extension
-    // exponentially, so the knee straightens smoothly instead of popping.
-    const double reach = l1 + l2, soft = 0.03 * reach, hard = reach - soft;
+    // Soft IK: within the last few per cent of the leg's length the reach approaches full
+    // extension exponentially, so the knee straightens smoothly instead of popping.
+    const double reach = l1 + l2, soft = softness * reach, hard = reach - soft;
     double d = to_target.norm();
-    if (d > hard) {
+    if (d > hard && soft > 0) {
         d = hard + soft * (1 - std::exp(-(d - hard) / soft));
         to_target = to_target.normalized() * d;
     }

@@ -14,10 +14,11 @@ namespace mocapnav::synthesis {
 
 // Moves the leg of `side` so its ankle reaches `target` (file frame) and the foot has the world
 // orientation `foot_world` (its current one when null); `weight` in [0, 1] blends the solution
-// with the original pose. Targets beyond 97% of the leg's reach are approached softly (the
-// knee never pops straight), and out-of-reach ones as far as the leg goes.
+// with the original pose. Targets beyond (1 - softness) of the leg's reach are approached
+// softly (the knee never pops straight), and out-of-reach ones as far as the leg goes.
 void SolveLegIk(const CharacterRig& rig, Pose& pose, int side, const Eigen::Vector3d& target,
-                double weight, const Eigen::Quaterniond* foot_world = nullptr);
+                double weight, const Eigen::Quaterniond* foot_world = nullptr,
+                double softness = 0.03);
 
 // Plants every contact phase (contact weight above 0.5) of both feet, and lifts swinging feet
 // that would scuff the floor (ankle or toe within 2.5 cm of its planted height). A foot lets

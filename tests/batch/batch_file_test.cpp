@@ -69,6 +69,21 @@ TEST(BatchFile, BadInputNamesTheFileLineAndKey) {
               std::string::npos);
 }
 
+TEST(BatchFile, ASkeletonForAllOrPerScenarioRelativeToTheFile) {
+    const fs::path file = Batch("batch_skeleton",
+                                "skeleton: rig.bvh\nscenarios:\n  - scene: a.yaml\n"
+                                "  - {scene: b.yaml, skeleton: other.bvh}\n");
+    std::ofstream(file.parent_path() / "rig.bvh") << "x";
+    std::ofstream(file.parent_path() / "other.bvh") << "x";
+    const auto b = LoadBatch(file);
+    EXPECT_EQ(b.scenarios[0].skeleton, file.parent_path() / "rig.bvh");
+    EXPECT_EQ(b.scenarios[1].skeleton, file.parent_path() / "other.bvh");
+    const std::string e = ErrorOf(
+        Batch("batch_skeleton_missing", "scenarios:\n  - {scene: a.yaml, skeleton: gone.bvh}\n"));
+    EXPECT_NE(e.find("batch.yaml:2"), std::string::npos) << e;
+    EXPECT_NE(e.find("skeleton file not found"), std::string::npos) << e;
+}
+
 TEST(BatchFile, ShardsPartitionTheBatch) {
     std::vector<ScenarioSpec> all(7);
     for (size_t i = 0; i < all.size(); ++i) all[i].name = fmt::format("s{}", i);

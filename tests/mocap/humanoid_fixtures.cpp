@@ -1,5 +1,6 @@
 #include "mocap/humanoid_fixtures.h"
 
+#include <cmath>
 #include <functional>
 
 #include <fmt/format.h>
@@ -27,6 +28,26 @@ std::string RoleName(const HumanoidConvention& c, const std::string& role, char 
         if (r == role) return Replace(name, side == 'L' ? c.left : side == 'R' ? c.right : "");
     return "";
 }
+
+namespace {
+
+// The part names of the limbs and spine, in role order, and the sides that fill {S}.
+HumanoidConvention Make(std::string name, std::vector<std::string> names, std::string left,
+                        std::string right, double unit_to_m) {
+    static const char* kRoles[] = {"pelvis", "spine0",   "spine1",   "spine2",  "neck",
+                                   "head",   "clavicle", "upperarm", "forearm", "hand",
+                                   "hip",    "thigh",    "shin",     "foot",    "toe"};
+    HumanoidConvention c;
+    c.name = std::move(name);
+    for (size_t i = 0; i < names.size(); ++i)
+        if (!names[i].empty()) c.roles.emplace_back(kRoles[i], names[i]);
+    c.left = std::move(left);
+    c.right = std::move(right);
+    c.unit_to_m = unit_to_m;
+    return c;
+}
+
+}  // namespace
 
 std::vector<HumanoidConvention> HumanoidConventions() {
     std::vector<HumanoidConvention> v;
@@ -223,6 +244,66 @@ std::vector<HumanoidConvention> HumanoidConventions() {
                  true,
                  false,
                  0.01});
+    // MakeHuman's default skeleton: decimetres, an A-pose, toes and fingers.
+    v.push_back(Make("makehuman-default-with-toes",
+                     {"root", "spine05", "spine03", "spine01", "neck01", "head", "clavicle.{S}",
+                      "upperarm01.{S}", "lowerarm01.{S}", "wrist.{S}", "pelvis.{S}",
+                      "upperleg01.{S}", "lowerleg01.{S}", "foot.{S}", "toe1-1.{S}"},
+                     "L", "R", 0.1));
+    v.back().arm_down_deg = 45;
+    v.back().fingers = true;
+    v.push_back(Make("3dsmax-cat",
+                     {"CATRigHub001", "CATRigSpine1", "CATRigSpine2", "CATRigHub002", "CATRigNeck1",
+                      "CATRigHead", "CATRig{S}ArmCollarbone", "CATRig{S}Arm1", "CATRig{S}Arm2",
+                      "CATRig{S}ArmPalm", "", "CATRig{S}Leg1", "CATRig{S}Leg2", "CATRig{S}LegAnkle",
+                      "CATRig{S}LegDigit11"},
+                     "L", "R", 0.0254));
+    v.push_back(
+        Make("motionbuilder-humanik",
+             {"Character1_Hips", "Character1_Spine", "Character1_Spine1", "Character1_Spine2",
+              "Character1_Neck", "Character1_Head", "Character1_{S}Shoulder", "Character1_{S}Arm",
+              "Character1_{S}ForeArm", "Character1_{S}Hand", "", "Character1_{S}UpLeg",
+              "Character1_{S}Leg", "Character1_{S}Foot", "Character1_{S}ToeBase"},
+             "Left", "Right", 0.01));
+    v.back().floor_root = "Character1_Reference";
+    v.push_back(Make("rokoko",
+                     {"Hips", "Spine", "Spine1", "Spine2", "Neck", "Head", "{S}Shoulder", "{S}Arm",
+                      "{S}ForeArm", "{S}Hand", "", "{S}Thigh", "{S}Shin", "{S}Foot", "{S}Toe"},
+                     "Left", "Right", 0.01));
+    v.back().fingers = true;
+    v.back().face = true;
+    v.push_back(Make("vicon-blade-millimetres",
+                     {"Hips", "Spine", "Spine1", "Spine2", "Neck", "Head", "{S}Shoulder", "{S}Arm",
+                      "{S}ForeArm", "{S}Hand", "", "{S}UpLeg", "{S}Leg", "{S}Foot", "{S}ToeBase"},
+                     "Left", "Right", 0.001));
+    v.push_back(Make("truebones",
+                     {"Hips", "Spine", "Spine1", "", "Neck", "Head", "{S}Collar", "{S}UpperArm",
+                      "{S}LowerArm", "{S}Hand", "", "{S}UpLeg", "{S}LowLeg", "{S}Foot", "{S}Toes"},
+                     "Left", "Right", 0.01));
+    v.back().face = true;
+    v.push_back(Make(
+        "bandai-namco",
+        {"Hips", "Spine", "Chest", "", "Neck", "Head", "Shoulder_{S}", "UpperArm_{S}",
+         "LowerArm_{S}", "Hand_{S}", "", "UpperLeg_{S}", "LowerLeg_{S}", "Foot_{S}", "Toes_{S}"},
+        "L", "R", 0.01));
+    v.back().floor_root = "joint_Root";
+    v.push_back(Make("sfu",
+                     {"Hips", "Spine", "Spine1", "", "Neck", "Head", "{S}Shoulder", "{S}Arm",
+                      "{S}ForeArm", "{S}Hand", "", "{S}UpLeg", "{S}Leg", "{S}Foot", "{S}ToeBase"},
+                     "Left", "Right", 0.01));
+    v.push_back(Make("accad-motionbuilder",
+                     {"Hips", "Spine", "Spine1", "Spine2", "Neck", "Head", "{S}Shoulder", "{S}Arm",
+                      "{S}ForeArm", "{S}Hand", "", "{S}UpLeg", "{S}Leg", "{S}Foot", "{S}ToeBase"},
+                     "Left", "Right", 0.01));
+    v.push_back(Make("cmu-asf-named",
+                     {"hip", "lowerback", "upperback", "thorax", "lowerneck", "head", "{S}clavicle",
+                      "{S}humerus", "{S}radius", "{S}wrist", "{S}hipjoint", "{S}femur", "{S}tibia",
+                      "{S}foot", "{S}toes"},
+                     "l", "r", 0.056444));
+    v.push_back(Make("cmu-daz-friendly",
+                     {"hip", "abdomen", "chest", "", "neck", "head", "{S}Collar", "{S}Shldr",
+                      "{S}ForeArm", "{S}Hand", "", "{S}Thigh", "{S}Shin", "{S}Foot", ""},
+                     "l", "r", 0.056444));
     return v;
 }
 
@@ -249,19 +330,30 @@ std::string HumanoidBvh(const HumanoidConvention& c) {
     if (c.thighs_under_spine) leg_parent = name("spine0");
     js.push_back({name("neck"), top, 0, 0.15, 0});
     js.push_back({name("head"), name("neck"), 0, 0.1, 0, true, 0, 0.18, 0});
+    if (c.face) {  // a jaw and two eyes, below the top of the head
+        js.push_back({name("head") + "Jaw", name("head"), 0, -0.02, 0.03, true, 0, -0.03, 0.08});
+        for (double sx : {1.0, -1.0})
+            js.push_back({name("head") + (sx > 0 ? "LeftEye" : "RightEye"), name("head"), sx * 0.03,
+                          0.07, 0.08, true, 0, 0, 0.02});
+    }
     for (char side : {'L', 'R'}) {
         const double sx = side == 'L' ? 1 : -1;
         js.push_back({name("clavicle", side), top, sx * 0.04, 0.1, 0});
+        // The arm from the shoulder out, tilted down by arm_down_deg (an A-pose).
+        const double down = c.arm_down_deg * 3.14159265358979323846 / 180;
+        const double ax = sx * std::cos(down), ay = -std::sin(down);
         js.push_back({name("upperarm", side), name("clavicle", side), sx * 0.14, 0, 0});
-        js.push_back({name("forearm", side), name("upperarm", side), sx * 0.28, 0, 0});
-        js.push_back({name("hand", side), name("forearm", side), sx * 0.25, 0, 0, !c.fingers,
-                      sx * 0.08, 0, 0});
+        js.push_back({name("forearm", side), name("upperarm", side), 0.28 * ax, 0.28 * ay, 0});
+        js.push_back({name("hand", side), name("forearm", side), 0.25 * ax, 0.25 * ay, 0,
+                      !c.fingers, 0.08 * ax, 0.08 * ay, 0});
         if (c.fingers)
             for (int f = 0; f < 5; ++f) {
                 const std::string base = name("hand", side) + fmt::format("Finger{}", f);
-                js.push_back({base + "_1", name("hand", side), sx * 0.06, 0, 0.03 - 0.015 * f});
-                js.push_back({base + "_2", base + "_1", sx * 0.03, 0, 0});
-                js.push_back({base + "_3", base + "_2", sx * 0.02, 0, 0, true, sx * 0.02, 0, 0});
+                js.push_back(
+                    {base + "_1", name("hand", side), 0.06 * ax, 0.06 * ay, 0.03 - 0.015 * f});
+                js.push_back({base + "_2", base + "_1", 0.03 * ax, 0.03 * ay, 0});
+                js.push_back({base + "_3", base + "_2", 0.02 * ax, 0.02 * ay, 0, true, 0.02 * ax,
+                              0.02 * ay, 0});
             }
         std::string p = leg_parent;
         const double hip_y = c.thighs_under_spine       ? -0.17

@@ -21,6 +21,8 @@ struct HumanoidConvention {
     bool fingers = false;
     bool z_up = false;
     double unit_to_m = 0.01;  // file units
+    double arm_down_deg = 0;  // 0: T-pose; 45: an A-pose (MakeHuman's)
+    bool face = false;        // jaw and eye joints under the head
 };
 
 // The conventions the tests map.

@@ -2,6 +2,10 @@
 // name, with left and right right and the unit inferred from the rest pose; a one-frame rest
 // pose maps too, and a skeleton that is not a humanoid says why.
 
+#include <algorithm>
+#include <iterator>
+#include <sstream>
+
 #include <gtest/gtest.h>
 
 #include "mocap/body_parts.h"
@@ -83,6 +87,55 @@ TEST(HumanoidMapping, ANonHumanoidSaysWhatIsMissing) {
         ADD_FAILURE() << "mapped a snake";
     } catch (const std::exception& e) {
         EXPECT_NE(std::string(e.what()).find("snake.bvh"), std::string::npos) << e.what();
+    }
+}
+
+// What other BVH writers do: CRLF line endings, the root's rotations before its positions, a
+// frame time printed to full double precision.
+TEST(HumanoidMapping, FilesOfOtherBvhWritersReadAndMap) {
+    const std::string mixamo = testing::HumanoidBvh(HumanoidConventions().front());
+    std::string crlf;
+    for (char ch : mixamo) crlf += ch == '\n' ? std::string("\r\n") : std::string(1, ch);
+    // The root's channels rotation first: the first three values of each frame row move back.
+    std::string rotation_first;
+    {
+        const std::string from =
+            "CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation "
+            "Yrotation";
+        std::string text = mixamo;
+        text.replace(text.find(from), from.size(),
+                     "CHANNELS 6 Zrotation Xrotation Yrotation Xposition Yposition Zposition");
+        const size_t motion = text.find("Frame Time:");
+        rotation_first = text.substr(0, text.find('\n', motion) + 1);
+        std::istringstream rows(text.substr(rotation_first.size()));
+        for (std::string row; std::getline(rows, row);) {
+            std::istringstream in(row);
+            std::vector<std::string> v{std::istream_iterator<std::string>(in), {}};
+            std::rotate(v.begin(), v.begin() + 3, v.begin() + 6);
+            for (size_t i = 0; i < v.size(); ++i) rotation_first += (i ? " " : "") + v[i];
+            rotation_first += "\n";
+        }
+    }
+    std::string precise = mixamo;
+    precise.replace(precise.find("Frame Time: 0.0333333"), 21, "Frame Time: 0.033333333333333333");
+    for (const auto& [name, text] :
+         {std::pair{"crlf", crlf}, std::pair{"rotation-first", rotation_first},
+          std::pair{"full-precision", precise}}) {
+        SCOPED_TRACE(name);
+        const BvhDocument doc = ParseBvh(text, std::string(name) + ".bvh");
+        EXPECT_EQ(doc.num_frames, 2);
+        const Skeleton s = Skeleton::FromRaw(doc.root);
+        const BodyPartMap m = MapBodyParts(s, name);
+        EXPECT_EQ(s.name(m[BodyPart::kLeftKnee]), "mixamorig:LeftLeg");
+        EXPECT_NEAR(doc.frame_time_s, 1.0 / 30, 1e-6);
+        // The root's height in frame 0 is the same whichever order its channels come in.
+        const Eigen::Vector3d root =
+            s.channels(0).has_position()
+                ? Eigen::Vector3d(doc.motion[static_cast<size_t>(s.channels(0).position[0])],
+                                  doc.motion[static_cast<size_t>(s.channels(0).position[1])],
+                                  doc.motion[static_cast<size_t>(s.channels(0).position[2])])
+                : Eigen::Vector3d::Zero();
+        EXPECT_NEAR(root.y(), 95.0, 1e-9);
     }
 }
 
