@@ -16,6 +16,8 @@ std::vector<std::string> CommonArgs(const BatchOptions& o) {
     std::vector<std::string> a;
     if (!o.render) a.push_back("--no-render");
     if (!o.data.mocap.empty()) a.insert(a.end(), {"--mocap", o.data.mocap});
+    if (!o.data.data.empty()) a.insert(a.end(), {"--data", o.data.data});
+    if (!o.data.accad.empty()) a.insert(a.end(), {"--accad", o.data.accad});
     if (o.data.with_extra) a.push_back("--with-extra");
     if (!o.data.extra.empty()) a.insert(a.end(), {"--extra", o.data.extra});
     if (!o.config.empty()) a.insert(a.end(), {"--config", o.config});

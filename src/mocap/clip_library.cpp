@@ -74,23 +74,34 @@ fs::path ResolveMocapDir(const std::string& option) {
         fmt::join(tried, "; ")));
 }
 
-fs::path ResolveExtraDir(const std::string& option, const fs::path& cmu_dir) {
+fs::path FindCollectionDir(const std::string& option, const char* env, const std::string& folder,
+                           const fs::path& cmu_dir, std::string* looked) {
     std::vector<fs::path> candidates;
     if (!option.empty()) {
         candidates.push_back(option);
     } else {
-        if (const std::string env = Env("MOCAPNAV_EXTRA"); !env.empty()) candidates.push_back(env);
+        if (const std::string e = Env(env); !e.empty()) candidates.push_back(e);
         std::error_code ec;
         const fs::path real = fs::weakly_canonical(cmu_dir, ec);
-        candidates.push_back((ec ? cmu_dir : real).parent_path() / "extra");
-        candidates.push_back(core::DefaultDataDir() / "extra");
+        candidates.push_back((ec ? cmu_dir : real).parent_path() / folder);
+        candidates.push_back(core::DefaultDataDir() / folder);
     }
+    if (looked) *looked = candidates.front().string();
     for (const fs::path& c : candidates) {
         if (HasManifest(c)) return c;
     }
-    throw core::InputError(
-        fmt::format("the extra clips (--with-extra) were not found: looked at {}; pass --extra DIR",
-                    candidates.front().string()));
+    return {};
+}
+
+fs::path ResolveExtraDir(const std::string& option, const fs::path& cmu_dir) {
+    std::string looked;
+    const fs::path dir = FindCollectionDir(option, "MOCAPNAV_EXTRA", "extra", cmu_dir, &looked);
+    if (dir.empty()) {
+        throw core::InputError(fmt::format(
+            "the extra clips (--with-extra) were not found: looked at {}; pass --extra DIR",
+            looked));
+    }
+    return dir;
 }
 
 Clip LoadClip(const fs::path& bvh, const ManifestEntry& entry, int min_frames) {

@@ -19,6 +19,13 @@ std::filesystem::path ResolveMocapDir(const std::string& option);
 // "extra" beside the CMU folder's real path, else data/extra.
 std::filesystem::path ResolveExtraDir(const std::string& option,
                                       const std::filesystem::path& cmu_dir);
+// A collection folder named `folder` ("accad", "extra"): `option`, else $`env`, else beside the
+// CMU folder's real path, else data/`folder`; empty when none holds a MANIFEST.tsv. `looked`
+// receives the first place looked at.
+std::filesystem::path FindCollectionDir(const std::string& option, const char* env,
+                                        const std::string& folder,
+                                        const std::filesystem::path& cmu_dir,
+                                        std::string* looked = nullptr);
 
 // A clip of a collection with the manifest row it was loaded by.
 struct LibraryClip {

@@ -13,7 +13,7 @@
 namespace mocapnav::motiondb {
 
 struct DatabaseConfig {
-    std::vector<std::string> labels = {"walk", "run", "jump", "bend"};
+    std::vector<std::string> labels = {"walk", "run", "jump", "bend", "crawl"};
     // Clip names (file stems) to use; empty means every clip whose label is in `labels`.
     // The default mirrors the paper's 16 CMU clips of walking/running, jumping and bending.
     std::vector<std::string> clips = PaperClips();

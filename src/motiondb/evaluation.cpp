@@ -135,6 +135,12 @@ EvalResult Evaluate(const std::vector<MotionExample>& examples, const DatabaseCo
             r.total += 1;
             r.correct += truth == predicted[f][t] ? 1 : 0;
             r.unlearnable += train_labels.count(truth) ? 0 : 1;
+            if (truth != predicted[f][t]) {
+                const MotionExample& e = examples[folds[f].test[t]];
+                r.misses.push_back(fmt::format("{}/{} frames {}-{}: {} -> {}", e.collection, e.clip,
+                                               e.window.first, e.window.last, truth,
+                                               predicted[f][t]));
+            }
         }
     }
     r.seconds = watch.Elapsed();
@@ -154,6 +160,7 @@ nlohmann::json EvalResult::ToJson() const {
             {"labels", labels},
             {"confusion", confusion},
             {"per_label", per_label},
+            {"misses", misses},
             {"seconds", seconds}};
 }
 

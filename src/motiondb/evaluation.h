@@ -32,6 +32,8 @@ struct EvalResult {
     double Recall(size_t label) const;
     // Examples whose label has no example left in the database when they are held out.
     int unlearnable = 0;
+    // Every misclassified example: "collection/clip frames A-B: truth -> predicted".
+    std::vector<std::string> misses;
     nlohmann::json ToJson() const;
     std::string ToString() const;
 };

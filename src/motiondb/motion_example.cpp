@@ -52,6 +52,10 @@ std::vector<int> EventPeaks(const Eigen::VectorXd& signal, double threshold, int
     return peaks;
 }
 
+// Crawling holds the pelvis above this; lying flat (the rests of the ACCAD crawls, pelvis
+// 0.10-0.15 m) does not.
+constexpr double kCrawlPelvisMinM = 0.16;
+
 }  // namespace
 
 std::vector<ExampleWindow> CutClip(const Eigen::MatrixXd& heights, double fps,
@@ -59,15 +63,22 @@ std::vector<ExampleWindow> CutClip(const Eigen::MatrixXd& heights, double fps,
     const int frames = static_cast<int>(heights.cols());
     const int length = std::max(2, static_cast<int>(std::lround(rule.window_s * fps)));
     std::vector<ExampleWindow> out;
-    if (label == "walk" || label == "run") {
+    if (label == "walk" || label == "run" || label == "crawl") {
+        // A crawl clip rests lying flat at its ends: its windows are those of the crawl, the
+        // pelvis up off the floor throughout.
+        const auto pelvis = static_cast<Eigen::Index>(ObservedPoint::kPelvis);
+        const auto moving = [&](int first) {
+            return label != "crawl" ||
+                   heights.row(pelvis).segment(first, length).minCoeff() > kCrawlPelvisMinM;
+        };
         const int step = std::max(1, static_cast<int>(std::lround(rule.locomotion_step_s * fps)));
         for (int start = 0; out.size() < static_cast<size_t>(rule.max_locomotion_windows);
              start += step) {
             if (start + length > frames) {
-                if (out.empty()) out.push_back({0, frames - 1, -1});
+                if (out.empty() && label != "crawl") out.push_back({0, frames - 1, -1});
                 break;
             }
-            out.push_back({start, start + length - 1, -1});
+            if (moving(start)) out.push_back({start, start + length - 1, -1});
         }
         return out;
     }

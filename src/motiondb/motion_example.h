@@ -31,7 +31,8 @@ struct ExampleWindow {
 };
 
 // Where the events of a clip are, by its label: "jump" and "bend" clips give one window per
-// event; "walk" and "run" clips give consecutive windows; other labels give none. A jump or
+// event; "walk", "run" and "crawl" clips give consecutive windows (a crawl's only where the
+// pelvis is off the floor, not lying); other labels give none. A jump or
 // bend clip whose events fall under the thresholds gives one window around its largest
 // excursion instead.
 std::vector<ExampleWindow> CutClip(const Eigen::MatrixXd& heights, double fps,

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdio>
 #include <fstream>
 
 #include "core/atomic_file.h"
@@ -52,6 +54,24 @@ TEST(CutClip, BendNeedsTheFeetDownAndWalksGetOverlappingWindows) {
     ASSERT_EQ(walks.size(), 3u);
     EXPECT_EQ(walks[1].first - walks[0].first, 60);  // 0.5 s apart
     EXPECT_TRUE(CutClip(Standing(600), 120, "other", CuttingRule{}).empty());
+}
+
+TEST(CutClip, ACrawlGivesWindowsOnlyWhereThePelvisIsOffTheFloor) {
+    // 2 s lying flat (pelvis 0.11 m), 6 s crawling (pelvis 0.25 m), 2 s lying again, 30 Hz.
+    Eigen::MatrixXd h(kNumPoints, 300);
+    const double crawling[kNumPoints] = {0.10, 0.08, 0.25, 0.30, 0.30};
+    for (int p = 0; p < kNumPoints; ++p) h.row(p).setConstant(crawling[p]);
+    for (int f : {0, 1}) {
+        for (int k = 0; k < 60; ++k) h(2, f == 0 ? k : 299 - k) = 0.11;
+    }
+    const auto w = CutClip(h, 30, "crawl", CuttingRule{});
+    ASSERT_EQ(w.size(), 3u);  // at most three, as walks
+    for (const ExampleWindow& x : w) {
+        EXPECT_GE(x.first, 60);
+        EXPECT_LT(x.last, 240);
+    }
+    h.row(2).setConstant(0.11);  // lying throughout: no crawl window
+    EXPECT_TRUE(CutClip(h, 30, "crawl", CuttingRule{}).empty());
 }
 
 // ---- the database on the shared clips ------------------------------------------------
@@ -109,8 +129,33 @@ TEST_F(SharedDatabase, LeaveOneClipOutAccuracyIsAboveTheMeasuredFloor) {
     // single CMU bend clip, which has nothing left to learn from when it is held out.
     EXPECT_GE(r.accuracy(), 0.80);
     EXPECT_GE(static_cast<double>(r.correct) / (r.total - r.unlearnable), 0.95);
+    EXPECT_EQ(static_cast<int>(r.misses.size()), r.total - r.correct);
+    for (const std::string& m : r.misses) EXPECT_NE(m.find("cmu/02_06"), std::string::npos) << m;
     const EvalResult raw = Evaluate(*examples_, *config_, EvalMethod::kRawVectors, HoldOut::kClip);
     EXPECT_GE(raw.accuracy(), 0.7);
+}
+
+// With the ACCAD clips (the default data): crawl is a behaviour of its own, told from bend.
+TEST(SharedDatabaseWithAccad, CrawlsAreToldApartLeavingOneClipOut) {
+    MOCAPNAV_NEED_SHARED_DATA();
+    const std::filesystem::path accad = testing::SharedCmuDir().parent_path() / "accad";
+    if (!std::filesystem::exists(accad / "MANIFEST.tsv")) GTEST_SKIP() << "no ACCAD folder";
+    const DatabaseConfig config;
+    auto clips = mocap::LoadCollection(testing::SharedCmuDir(), "cmu", config.labels);
+    for (auto& c : mocap::LoadCollection(accad, "accad", config.labels))
+        clips.push_back(std::move(c));
+    const auto examples = MakeExamples(PrepareSourceClips(clips, config), config);
+    const EvalResult r = Evaluate(examples, config, EvalMethod::kKernelPca, HoldOut::kClip);
+    std::printf("%s", r.ToString().c_str());
+    const size_t crawl = static_cast<size_t>(std::find(r.labels.begin(), r.labels.end(), "crawl") -
+                                             r.labels.begin());
+    ASSERT_LT(crawl, r.labels.size());
+    EXPECT_GE(r.confusion[crawl][crawl], 4);  // both ACCAD crawls, their rests left out
+    EXPECT_DOUBLE_EQ(r.Recall(crawl), 1.0);
+    EXPECT_DOUBLE_EQ(r.Precision(crawl), 1.0);
+    // Measured 82.5% (80 of 97): the misses are CMU 02_06's ducks (no bend like them left),
+    // ACCAD's run-ins and run-offs of a squat, and turning runs taken for walks.
+    EXPECT_GE(r.accuracy(), 0.78);
 }
 
 TEST_F(SharedDatabase, SaveLoadGivesIdenticalClassification) {
