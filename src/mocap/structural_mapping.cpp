@@ -14,15 +14,6 @@ namespace {
 
 using Eigen::Vector3d;
 
-std::vector<Vector3d> RestPositions(const Skeleton& s) {
-    std::vector<Vector3d> p(static_cast<size_t>(s.num_joints()));
-    for (int j = 0; j < s.num_joints(); ++j)
-        p[static_cast<size_t>(j)] =
-            (s.parent(j) < 0 ? Vector3d::Zero() : p[static_cast<size_t>(s.parent(j))]) +
-            s.offset(j);
-    return p;
-}
-
 // Every joint of j's subtree (j first).
 std::vector<int> Subtree(const Skeleton& s, int j) {
     std::vector<int> out{j};
@@ -125,6 +116,15 @@ std::optional<BodyPartMap> MapInPose(const Skeleton& s, const std::vector<Vector
                                      std::string* why);
 
 }  // namespace
+
+std::vector<Vector3d> RestPositions(const Skeleton& s) {
+    std::vector<Vector3d> p(static_cast<size_t>(s.num_joints()));
+    for (int j = 0; j < s.num_joints(); ++j)
+        p[static_cast<size_t>(j)] =
+            (s.parent(j) < 0 ? Vector3d::Zero() : p[static_cast<size_t>(s.parent(j))]) +
+            s.offset(j);
+    return p;
+}
 
 std::optional<BodyPartMap> MapByStructure(const Skeleton& s, std::string* why,
                                           const std::vector<Vector3d>* pose) {

@@ -26,6 +26,9 @@ namespace mocapnav::mocap {
 std::optional<BodyPartMap> MapByStructure(const Skeleton& skeleton, std::string* why,
                                           const std::vector<Eigen::Vector3d>* pose = nullptr);
 
+// Every joint's rest position (all rotations zero), file units and axes.
+std::vector<Eigen::Vector3d> RestPositions(const Skeleton& skeleton);
+
 // What the rest pose says about the body, in file units and axes.
 struct RestGeometry {
     Eigen::Vector3d up = Eigen::Vector3d::UnitY();
@@ -35,7 +38,8 @@ struct RestGeometry {
 RestGeometry MeasureRestPose(const Skeleton& skeleton, const BodyPartMap& map);
 
 // Metres per file unit from the rest pose's leg length: the unit among metres, decimetres
-// (MakeHuman's), centimetres, millimetres, inches and CMU's (0.056444 m) that gives an adult leg (0.85 m hip to ankle).
+// (MakeHuman's), centimetres, millimetres, inches and CMU's (0.056444 m) that gives an adult leg
+// (0.85 m hip to ankle).
 double GuessUnitFromSkeleton(const Skeleton& skeleton, const BodyPartMap& map);
 
 }  // namespace mocapnav::mocap

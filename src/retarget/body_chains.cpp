@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "core/error.h"
+#include "mocap/structural_mapping.h"
 
 namespace mocapnav::retarget {
 namespace {
@@ -77,15 +78,6 @@ ArmChain SplitArm(const mocap::Skeleton& s, const std::vector<int>& chain, doubl
 
 }  // namespace
 
-std::vector<Vector3d> RestPositions(const mocap::Skeleton& s) {
-    std::vector<Vector3d> p(static_cast<size_t>(s.num_joints()));
-    for (int j = 0; j < s.num_joints(); ++j)
-        p[static_cast<size_t>(j)] =
-            (s.parent(j) < 0 ? Vector3d::Zero() : p[static_cast<size_t>(s.parent(j))]) +
-            s.offset(j);
-    return p;
-}
-
 BodyChains FindBodyChains(const mocap::Skeleton& s, const mocap::BodyPartMap& parts,
                           const Eigen::Matrix3d& scene_from_file, const std::string& source) {
     BodyChains c;
@@ -104,7 +96,7 @@ BodyChains FindBodyChains(const mocap::Skeleton& s, const mocap::BodyPartMap& pa
     }
     c.chest = static_cast<int>(at - c.spine.begin());
 
-    const std::vector<Vector3d> rest = RestPositions(s);
+    const std::vector<Vector3d> rest = mocap::RestPositions(s);
     auto scene = [&](int j) -> Vector3d { return scene_from_file * rest[static_cast<size_t>(j)]; };
     Vector3d left = scene(parts[BodyPart::kLeftHip]) - scene(parts[BodyPart::kRightHip]);
     left.z() = 0;

@@ -32,9 +32,6 @@ struct BodyChains {
     Eigen::Vector3d left = Eigen::Vector3d::UnitX(), forward = -Eigen::Vector3d::UnitY();
 };
 
-// Every joint's rest position (zero rotations), file units and axes.
-std::vector<Eigen::Vector3d> RestPositions(const mocap::Skeleton& skeleton);
-
 // The chains of a mapped skeleton; `scene_from_file` rotates its file axes into the scene's.
 // Throws core::InputError naming `source` when the head is not above the pelvis in the tree.
 BodyChains FindBodyChains(const mocap::Skeleton& skeleton, const mocap::BodyPartMap& parts,

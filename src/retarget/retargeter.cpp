@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/convention.h"
+#include "mocap/structural_mapping.h"
 #include "synthesis/foot_ik.h"
 
 namespace mocapnav::retarget {
@@ -28,7 +29,8 @@ struct RestBody {
 
     RestBody(const HumanoidSkeleton& skeleton, const Matrix3d& axes) : h(&skeleton) {
         chains = FindBodyChains(*h->skeleton, h->parts, axes, h->source);
-        for (const Vector3d& r : RestPositions(*h->skeleton)) p.push_back(axes * r * h->unit_to_m);
+        for (const Vector3d& r : mocap::RestPositions(*h->skeleton))
+            p.push_back(axes * r * h->unit_to_m);
     }
     double LegLength() const {
         double sum = 0;

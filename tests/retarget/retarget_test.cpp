@@ -32,6 +32,22 @@ HumanoidSkeleton Fixture(const HumanoidConvention& c) {
     return LoadHumanoidSkeleton(f);
 }
 
+// The largest distance of a joint between two clips of one skeleton (scene metres), and where.
+double LargestJointDistance(const mocap::Clip& a, const mocap::Clip& b, std::string* where) {
+    const mocap::JointPositions pa = mocap::ComputeJointPositions(a);
+    const mocap::JointPositions pb = mocap::ComputeJointPositions(b);
+    double worst = 0;
+    for (int f = 0; f < pa.num_frames(); ++f) {
+        for (int j = 0; j < pa.num_joints(); ++j) {
+            const double d = (pa.At(f, j) - pb.At(f, j)).norm();
+            if (d <= worst) continue;
+            worst = d;
+            *where = fmt::format("{} in frame {}", a.skeleton->name(j), f);
+        }
+    }
+    return worst;
+}
+
 double AngleDeg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
     return std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0)) * 180 / M_PI;
 }
@@ -78,17 +94,9 @@ TEST(Retarget, OntoItsOwnSkeletonTheMotionIsUnchanged) {
     const Retargeter r(s, s);
     EXPECT_DOUBLE_EQ(r.scale(), 1.0);
     const mocap::Clip out = r.Retarget(walk);
-    const mocap::JointPositions a = mocap::ComputeJointPositions(walk);
-    const mocap::JointPositions b = mocap::ComputeJointPositions(out);
-    double worst = 0;
     std::string worst_at;
-    for (int f = 0; f < a.num_frames(); ++f)
-        for (int j = 0; j < a.num_joints(); ++j)
-            if ((a.At(f, j) - b.At(f, j)).norm() > worst) {
-                worst = (a.At(f, j) - b.At(f, j)).norm();
-                worst_at = fmt::format("{} in frame {}", walk.skeleton->name(j), f);
-            }
-    EXPECT_LT(worst, 1e-4) << worst_at;  // the leg IK's soft last 0.3% of reach
+    EXPECT_LT(LargestJointDistance(walk, out, &worst_at), 1e-4)  // the leg IK's soft last 0.3%
+        << worst_at;
 }
 
 TEST(Retarget, EveryConventionKeepsThePlantedFeetTheKneesAndTheBoneDirections) {
@@ -125,17 +133,8 @@ TEST(Retarget, AZUpRigMovesAsItsYUpTwin) {
     y.name += "-as-y-up";
     const mocap::Clip a = Retargeter(src, Fixture(z)).Retarget(walk);
     const mocap::Clip b = Retargeter(src, Fixture(y)).Retarget(walk);
-    const mocap::JointPositions pa = mocap::ComputeJointPositions(a);
-    const mocap::JointPositions pb = mocap::ComputeJointPositions(b);
-    double worst = 0;
     std::string worst_at;
-    for (int f = 0; f < pa.num_frames(); ++f)
-        for (int j = 0; j < pa.num_joints(); ++j)
-            if ((pa.At(f, j) - pb.At(f, j)).norm() > worst) {
-                worst = (pa.At(f, j) - pb.At(f, j)).norm();
-                worst_at = fmt::format("{} in frame {}", a.skeleton->name(j), f);
-            }
-    EXPECT_LT(worst, 1e-6) << worst_at;
+    EXPECT_LT(LargestJointDistance(a, b, &worst_at), 1e-6) << worst_at;
 }
 
 TEST(Retarget, TheProneCrawlKeepsItsKneesAndLimbsOnAnotherRig) {
