@@ -1,11 +1,15 @@
 #include "render/sequence.h"
 
 #include <algorithm>
+#include <cmath>
 #include <condition_variable>
 #include <deque>
 #include <exception>
+#include <memory>
 #include <mutex>
 #include <thread>
+#include <tuple>
+#include <vector>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -36,7 +40,20 @@ class FrameWriter {
     FrameWriter(const SequenceSettings& s, const std::filesystem::path& dir)
         : settings_(s), dir_(dir) {
         if (s.video) {
-            encoder_.emplace(dir / "video.mp4", s.image.width, s.image.height, s.video_settings);
+            // The MP4 for players, the WebM for any browser, the preview for pages.
+            VideoSettings webm = s.video_settings, preview = s.video_settings;
+            webm.format = VideoFormat::kWebmVp9;
+            preview.format = VideoFormat::kAnimatedWebp;
+            preview.max_width = 256;
+            const int every = std::max(1, static_cast<int>(std::lround(s.video_settings.fps / 10)));
+            preview.fps = s.video_settings.fps / every;
+            for (auto [name, settings, keep] :
+                 {std::tuple{"video.mp4", s.video_settings, 1}, std::tuple{"video.webm", webm, 1},
+                  std::tuple{"preview.webp", preview, every}}) {
+                encoders_.push_back({std::make_unique<VideoEncoder>(dir / name, s.image.width,
+                                                                    s.image.height, settings),
+                                     dir / name, keep});
+            }
         }
         thread_ = std::thread([this] { Loop(); });
     }
@@ -56,11 +73,13 @@ class FrameWriter {
         Close();
         thread_.join();
         if (error_) std::rethrow_exception(error_);
-        if (encoder_) {
+        if (!encoders_.empty()) {
             const core::Stopwatch w;
-            encoder_->Finish();
+            for (Encoder& e : encoders_) e.encoder->Finish();
             encode_s_ += w.Elapsed();
-            report.video = dir_ / "video.mp4";
+            report.video = encoders_[0].path;
+            report.webm = encoders_[1].path;
+            report.preview = encoders_[2].path;
         }
         report.write_s = write_s_;
         report.encode_s = encode_s_;
@@ -99,11 +118,13 @@ class FrameWriter {
                                            item.standard_error, settings_.image.spp);
                     write_s_ += w.Elapsed();
                 }
-                if (encoder_) {
+                if (!encoders_.empty()) {
                     core::Failpoint("encode");
                     const core::Stopwatch w;
                     const auto pixels = ToSrgb8(image);
-                    encoder_->AddFrame(pixels.data());
+                    for (Encoder& e : encoders_)
+                        if (encoded_ % e.keep_every == 0) e.encoder->AddFrame(pixels.data());
+                    ++encoded_;
                     encode_s_ += w.Elapsed();
                 }
             } catch (...) {
@@ -117,7 +138,13 @@ class FrameWriter {
 
     const SequenceSettings& settings_;
     std::filesystem::path dir_;
-    std::optional<VideoEncoder> encoder_;
+    struct Encoder {
+        std::unique_ptr<VideoEncoder> encoder;
+        std::filesystem::path path;
+        int keep_every = 1;  // every n-th frame
+    };
+    std::vector<Encoder> encoders_;
+    int encoded_ = 0;
     std::thread thread_;
     std::mutex mutex_;
     std::condition_variable ready_, space_;
@@ -143,6 +170,8 @@ nlohmann::json SequenceReport::ToJson() const {
             {"mrays_per_s", rays.seconds > 0 ? 1e-6 * rays.rays_per_second() : 0.0},
             {"embree_isa", embree_isa},
             {"video", video.filename().string()},
+            {"webm", webm.filename().string()},
+            {"preview", preview.filename().string()},
             {"strobe", strobe.filename().string()}};
 }
 

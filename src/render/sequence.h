@@ -52,13 +52,16 @@ struct SequenceReport {
     RenderStats rays;        // summed over frames
     std::string embree_isa;  // the kernels that traced the rays ("avx2", ...)
     std::filesystem::path video, strobe;
+    std::filesystem::path webm, preview;  // video.webm (VP9), preview.webp (animated, small)
     nlohmann::json ToJson() const;
 };
 
 using ProgressFn = std::function<void(int done, int total)>;
 
-// Renders frames into `dir`/frames/frame_NNNNN.<format>, the video into `dir`/video.mp4 and
-// the strobe into `dir`/strobe.png, each written atomically.
+// Renders frames into `dir`/frames/frame_NNNNN.<format>, the video into `dir`/video.mp4
+// (H.264) and `dir`/video.webm (VP9) with a looping preview `dir`/preview.webp (256 pixels
+// wide, about 10 frames a second), and the strobe into `dir`/strobe.png, each written
+// atomically.
 SequenceReport RenderSequence(RenderWorld& world, const CharacterMotion& motion,
                               const SequenceSettings& settings, const std::filesystem::path& dir,
                               const ProgressFn& progress = {});

@@ -1,5 +1,6 @@
 #include "render/video.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -22,7 +23,8 @@ namespace mocapnav::render {
 struct VideoEncoder::State {
     std::filesystem::path target;
     std::unique_ptr<core::TempFile> temp;
-    int width = 0, height = 0;
+    int width = 0, height = 0;          // of the frames given
+    int out_width = 0, out_height = 0;  // of the frames written
     AVFormatContext* format = nullptr;
     AVCodecContext* codec = nullptr;
     AVStream* stream = nullptr;
@@ -79,14 +81,35 @@ VideoEncoder::VideoEncoder(const std::filesystem::path& path, int width, int hei
     std::filesystem::create_directories(path.parent_path().empty() ? "." : path.parent_path());
     s.temp = std::make_unique<core::TempFile>(path);
     av_log_set_level(AV_LOG_ERROR);  // x264's statistics are noise in a batch log
-    int ret = avformat_alloc_output_context2(&s.format, nullptr, "mp4", s.temp->path().c_str());
-    if (ret < 0) s.Fail("creating the MP4 container", ret);
-    const AVCodec* h264 = avcodec_find_encoder_by_name("libx264");
-    if (!h264) h264 = avcodec_find_encoder(AV_CODEC_ID_H264);
-    if (!h264) throw core::InputError({path.string()}, "video: FFmpeg has no H.264 encoder");
-    s.codec = avcodec_alloc_context3(h264);
-    s.codec->width = width;
-    s.codec->height = height;
+    s.out_width = width;
+    s.out_height = height;
+    if (settings.max_width > 0 && settings.max_width < width) {
+        s.out_width = settings.max_width & ~1;
+        s.out_height = std::max(
+            2,
+            static_cast<int>(std::lround(static_cast<double>(height) * s.out_width / width)) & ~1);
+    }
+    const VideoFormat kind = settings.format;
+    const char* container = kind == VideoFormat::kMp4H264   ? "mp4"
+                            : kind == VideoFormat::kWebmVp9 ? "webm"
+                                                            : "webp";
+    int ret = avformat_alloc_output_context2(&s.format, nullptr, container, s.temp->path().c_str());
+    if (ret < 0) s.Fail(fmt::format("creating the {} container", container), ret);
+    const AVCodec* encoder = nullptr;
+    if (kind == VideoFormat::kMp4H264) {
+        encoder = avcodec_find_encoder_by_name("libx264");
+        if (!encoder) encoder = avcodec_find_encoder(AV_CODEC_ID_H264);
+    } else {
+        encoder = avcodec_find_encoder_by_name(kind == VideoFormat::kWebmVp9 ? "libvpx-vp9"
+                                                                             : "libwebp_anim");
+    }
+    if (!encoder) {
+        throw core::InputError({path.string()},
+                               fmt::format("video: FFmpeg has no encoder for {}", container));
+    }
+    s.codec = avcodec_alloc_context3(encoder);
+    s.codec->width = s.out_width;
+    s.codec->height = s.out_height;
     s.codec->pix_fmt = AV_PIX_FMT_YUV420P;
     const AVRational rate = av_d2q(settings.fps, 100000);
     s.codec->time_base = av_inv_q(rate);
@@ -99,9 +122,20 @@ VideoEncoder::VideoEncoder(const std::filesystem::path& path, int width, int hei
     s.codec->color_trc = AVCOL_TRC_BT709;
     s.codec->colorspace = AVCOL_SPC_BT709;
     s.codec->color_range = AVCOL_RANGE_MPEG;
-    av_opt_set(s.codec->priv_data, "preset", settings.preset.c_str(), 0);
-    av_opt_set(s.codec->priv_data, "crf", std::to_string(settings.crf).c_str(), 0);
-    if ((ret = avcodec_open2(s.codec, h264, nullptr)) < 0) s.Fail("opening the H.264 encoder", ret);
+    if (kind == VideoFormat::kMp4H264) {
+        av_opt_set(s.codec->priv_data, "preset", settings.preset.c_str(), 0);
+        av_opt_set(s.codec->priv_data, "crf", std::to_string(settings.crf).c_str(), 0);
+    } else if (kind == VideoFormat::kWebmVp9) {
+        // Constant quality at libvpx's fastest settings: a batch encodes while it renders.
+        av_opt_set(s.codec->priv_data, "deadline", "realtime", 0);
+        av_opt_set(s.codec->priv_data, "cpu-used", "8", 0);
+        av_opt_set(s.codec->priv_data, "crf", std::to_string(settings.crf + 12).c_str(), 0);
+        s.codec->bit_rate = 0;
+    } else {
+        av_opt_set(s.codec->priv_data, "quality", "55", 0);
+    }
+    if ((ret = avcodec_open2(s.codec, encoder, nullptr)) < 0)
+        s.Fail(fmt::format("opening the {} encoder", encoder->name), ret);
     s.stream = avformat_new_stream(s.format, nullptr);
     s.stream->time_base = s.codec->time_base;
     s.stream->avg_frame_rate = rate;
@@ -109,19 +143,21 @@ VideoEncoder::VideoEncoder(const std::filesystem::path& path, int width, int hei
     if ((ret = avio_open(&s.format->pb, s.temp->path().c_str(), AVIO_FLAG_WRITE)) < 0)
         s.Fail("opening the file", ret);
     AVDictionary* options = nullptr;
-    av_dict_set(&options, "movflags", "+faststart", 0);
+    if (kind == VideoFormat::kMp4H264) av_dict_set(&options, "movflags", "+faststart", 0);
+    if (kind == VideoFormat::kAnimatedWebp) av_dict_set(&options, "loop", "0", 0);  // forever
     ret = avformat_write_header(s.format, &options);
     av_dict_free(&options);
     if (ret < 0) s.Fail("writing the header", ret);
     s.frame = av_frame_alloc();
     s.frame->format = AV_PIX_FMT_YUV420P;
-    s.frame->width = width;
-    s.frame->height = height;
+    s.frame->width = s.out_width;
+    s.frame->height = s.out_height;
     if ((ret = av_frame_get_buffer(s.frame, 0)) < 0) s.Fail("allocating a frame", ret);
     s.packet = av_packet_alloc();
     // BT.709 limited range, as players assume for HD H.264 without colour tags.
-    s.sws = sws_getContext(width, height, AV_PIX_FMT_RGB24, width, height, AV_PIX_FMT_YUV420P,
-                           SWS_BILINEAR, nullptr, nullptr, nullptr);
+    s.sws = sws_getContext(width, height, AV_PIX_FMT_RGB24, s.out_width, s.out_height,
+                           AV_PIX_FMT_YUV420P, s.out_width < width ? SWS_AREA : SWS_BILINEAR,
+                           nullptr, nullptr, nullptr);
     if (!s.sws)
         throw core::InputError({path.string()}, "video: cannot create the RGB to YUV converter");
     sws_setColorspaceDetails(s.sws, sws_getCoefficients(SWS_CS_ITU709), 1,

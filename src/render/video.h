@@ -1,6 +1,8 @@
 #pragma once
-// H.264 video in MP4 through FFmpeg's libraries (libavformat, libavcodec, libswscale): yuv420p
-// so every common player opens it, "faststart" so a browser plays it before it has loaded.
+// Video through FFmpeg's libraries (libavformat, libavcodec, libswscale): H.264 in MP4
+// (yuv420p so every common player opens it, "faststart" so a browser plays it before it has
+// loaded), VP9 in WebM (what any browser plays without H.264), or an animated WebP (a small
+// looping preview for pages).
 // Written to a temporary file and renamed by Finish(); an encoder destroyed unfinished leaves
 // nothing behind.
 
@@ -11,7 +13,11 @@
 
 namespace mocapnav::render {
 
+enum class VideoFormat { kMp4H264, kWebmVp9, kAnimatedWebp };
+
 struct VideoSettings {
+    VideoFormat format = VideoFormat::kMp4H264;
+    int max_width = 0;  // > 0: frames scaled down to this width (even sides), aspect kept
     double fps = 30;
     int crf = 20;                     // x264 constant rate factor: lower is better
     std::string preset = "veryfast";  // x264 speed preset
@@ -20,7 +26,7 @@ struct VideoSettings {
 
 class VideoEncoder {
   public:
-    // Width and height must be even (yuv420p halves the chroma planes).
+    // Width and height (of the frames given) must be even (yuv420p halves the chroma planes).
     VideoEncoder(const std::filesystem::path& path, int width, int height,
                  const VideoSettings& settings);
     ~VideoEncoder();

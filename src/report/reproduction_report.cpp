@@ -109,7 +109,7 @@ table{border-collapse:collapse;margin:1em 0}td,th{border:1px solid #ccc;padding:
 th{background:#f3f3f3}td.n{text-align:right;font-variant-numeric:tabular-nums}
 .chip{display:inline-block;color:#fff;border-radius:.8em;padding:.05em .6em;margin:0 .1em;font-size:.9em}
 .ok{color:#1a7f37}.bad{color:#c62828;font-weight:bold}.grid{display:grid;grid-template-columns:1fr 1fr;gap:1em}
-.grid img,video{width:100%;border:1px solid #ddd}pre{background:#f6f6f6;padding:.6em;overflow-x:auto}
+.grid img,video{width:100%;border:1px solid #ddd}img.preview{width:128px;display:block}pre{background:#f6f6f6;padding:.6em;overflow-x:auto}
 .muted{color:#666;font-size:.9em})";
 
 // Reports a picture or video that fails to load, on the page and in the console (which is how
@@ -151,11 +151,17 @@ std::string ScenarioSection(const ScenarioRecord& s, const fs::path& out_dir) {
         return fs::exists(f) ? Link(f, out_dir) : "";
     };
     std::string media;
-    if (const std::string v = file("video"); !v.empty())
+    if (const std::string v = file("video"); !v.empty()) {
+        // VP9 in WebM first (any browser), H.264 in MP4 as well.
+        const fs::path webm = s.dir / "video.webm";
         media += fmt::format(
-            "<div><video controls muted loop preload=metadata src=\"{}\"></video><p "
-            "class=muted>video</p></div>\n",
+            "<div><video controls muted loop preload=metadata>{}<source src=\"{}\" "
+            "type=\"video/mp4\"></video><p class=muted>video</p></div>\n",
+            fs::exists(webm)
+                ? fmt::format("<source src=\"{}\" type=\"video/webm\">", Link(webm, out_dir))
+                : "",
             v);
+    }
     if (const std::string st = file("strobe"); !st.empty())
         media += fmt::format(
             "<div><img alt=\"strobe\" src=\"{}\"><p class=muted>strobe: the character at evenly "
@@ -396,15 +402,19 @@ void WriteReport(const std::vector<ScenarioRecord>& scenarios, const fs::path& o
     h += fmt::format("<p>{} of {} scenarios ran; {} found the paper's behaviour sequence.</p>\n",
                      ok, scenarios.size(), matching);
     h += "<table><tr><th>scenario</th><th>status</th><th>sequence found</th><th>paper</th><th>wall "
-         "time</th></tr>\n";
+         "time</th><th>preview</th></tr>\n";
     for (const auto& s : scenarios) {
         const json& m = s.metrics;
+        const fs::path preview = s.dir / "preview.webp";  // the looping preview of the video
         h += fmt::format(
             "<tr><td><a href=\"#{0}\">{0}</a></td><td "
-            "class=\"{1}\">{2}</td><td>{3}</td><td>{4}</td><td class=n>{5}</td></tr>\n",
+            "class=\"{1}\">{2}</td><td>{3}</td><td>{4}</td><td class=n>{5}</td><td>{6}</td></tr>\n",
             Html(m.value("name", "")), m.value("status", "") == "ok" ? "ok" : "bad",
             Html(m.value("status", "")), Chips(m, "labels"), Chips(m, "expected_labels"),
-            Seconds(m.value("wall_s", 0.0)));
+            Seconds(m.value("wall_s", 0.0)),
+            fs::exists(preview)
+                ? fmt::format("<img class=preview alt=\"preview\" src=\"{}\">", Link(preview, dir))
+                : "");
     }
     h += "</table>\n" + regression_html + "<h2>Timings beside the paper's</h2>\n";
     h += "<table><tr><th>scenario</th><th>stage</th><th>ours</th><th>paper (standard PC, "

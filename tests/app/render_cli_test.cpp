@@ -36,6 +36,10 @@ TEST(RenderCli, RunRendersFramesVideoAndStrobeThenRenderRedrawsThem) {
     EXPECT_EQ(PngSize(dir / "out" / "frames" / "frame_00000.png"), std::make_pair(96, 54));
     EXPECT_EQ(PngSize(dir / "out" / "strobe.png"), std::make_pair(96, 54));
     ASSERT_TRUE(fs::exists(dir / "out" / "video.mp4"));
+    // The same video as WebM for browsers, and a looping preview well under 2 MB.
+    ASSERT_TRUE(fs::exists(dir / "out" / "video.webm"));
+    ASSERT_TRUE(fs::exists(dir / "out" / "preview.webp"));
+    EXPECT_LT(fs::file_size(dir / "out" / "preview.webp"), 2u << 20);
 
     // Redraw part of it from the files, from above, with the boxes and the roadmap.
     const CliResult r =

@@ -1,6 +1,9 @@
 // Image files through OpenImageIO and video through FFmpeg, read back.
 
 #include <filesystem>
+#include <fstream>
+
+#include <iterator>
 
 #include <gtest/gtest.h>
 
@@ -89,6 +92,70 @@ TEST(Video, ReadsBackWithTheFramesSizeAndDurationWritten) {
                                        "-of", "csv=p=0", (dir / "v.mp4").string()});
     ASSERT_EQ(r.exit_code, 0) << r.output;
     EXPECT_EQ(r.output.substr(0, r.output.find_last_not_of("\n") + 1), "64,48,45");
+}
+
+// The frames, canvas and loop count of an animated WebP, read from its RIFF chunks (FFmpeg
+// 5.1 cannot decode animated WebP).
+struct WebpInfo {
+    int frames = 0, width = 0, height = 0, loop = -1;
+    bool animated = false;
+};
+WebpInfo ReadWebp(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    const std::string d((std::istreambuf_iterator<char>(in)), {});
+    WebpInfo w;
+    if (d.size() < 12 || d.compare(0, 4, "RIFF") != 0 || d.compare(8, 4, "WEBP") != 0) return w;
+    auto le = [&](size_t at, int bytes) {
+        int v = 0;
+        for (int b = bytes - 1; b >= 0; --b)
+            v = v * 256 + static_cast<unsigned char>(d[at + static_cast<size_t>(b)]);
+        return v;
+    };
+    for (size_t i = 12; i + 8 <= d.size();) {
+        const std::string type = d.substr(i, 4);
+        const auto size = static_cast<size_t>(le(i + 4, 4));
+        if (type == "VP8X") {
+            w.animated = (static_cast<unsigned char>(d[i + 8]) & 0x02) != 0;
+            w.width = le(i + 12, 3) + 1;
+            w.height = le(i + 15, 3) + 1;
+        } else if (type == "ANIM") {
+            w.loop = le(i + 12, 2);
+        } else if (type == "ANMF") {
+            ++w.frames;
+        }
+        i += 8 + size + (size & 1);
+    }
+    return w;
+}
+
+TEST(Video, WebmAndAnAnimatedWebpPreviewReadBack) {
+    const fs::path dir = testing::ScratchDir("video_webm");
+    const int w = 64, h = 48, n = 45;
+    VideoSettings webm, preview;
+    webm.format = VideoFormat::kWebmVp9;
+    preview.format = VideoFormat::kAnimatedWebp;
+    preview.max_width = 32;
+    preview.fps = 10;
+    {
+        VideoEncoder a(dir / "v.webm", w, h, webm), b(dir / "p.webp", w, h, preview);
+        for (int f = 0; f < n; ++f) {
+            const auto rgb = ToSrgb8(Gradient(w, h, f));
+            a.AddFrame(rgb.data());
+            if (f % 3 == 0) b.AddFrame(rgb.data());
+        }
+        a.Finish();
+        b.Finish();
+    }
+    const VideoInfo info = ProbeVideo(dir / "v.webm");
+    EXPECT_EQ(info.codec, "vp9");
+    EXPECT_EQ(info.frames, n);
+    EXPECT_EQ(info.width, w);
+    const WebpInfo p = ReadWebp(dir / "p.webp");
+    EXPECT_TRUE(p.animated);
+    EXPECT_EQ(p.frames, 15);
+    EXPECT_EQ(p.width, 32);
+    EXPECT_EQ(p.height, 24);
+    EXPECT_EQ(p.loop, 0);  // forever
 }
 
 TEST(Video, AnUnfinishedVideoLeavesNothingBehind) {
