@@ -21,23 +21,23 @@ mocap::Clip RetargetMotion(const mocap::Clip& motion, const std::filesystem::pat
     return out;
 }
 
-mocap::Clip WriteMotion(const mocap::Clip& character_motion,
-                        const std::filesystem::path& skeleton_bvh, nlohmann::json motion_json,
-                        const std::filesystem::path& dir, nlohmann::json* check_out) {
-    mocap::Clip written = character_motion;
+mocap::Clip WriteMotion(mocap::Clip motion, const std::filesystem::path& skeleton_bvh,
+                        nlohmann::json motion_json, const std::filesystem::path& dir,
+                        nlohmann::json* check_out) {
     if (!skeleton_bvh.empty()) {
         nlohmann::json check;
-        written = RetargetMotion(character_motion, skeleton_bvh, &check);
-        mocap::WriteBvhFile(dir / "motion_character.bvh", character_motion.ToDocument());
+        mocap::Clip retargeted = RetargetMotion(motion, skeleton_bvh, &check);
+        mocap::WriteBvhFile(dir / "motion_character.bvh", motion.ToDocument());
         motion_json["retarget"] = check;
-        motion_json["character_bvh_unit_to_m"] = character_motion.unit_to_m;
+        motion_json["character_bvh_unit_to_m"] = motion.unit_to_m;
         if (check_out) *check_out = check;
+        motion = std::move(retargeted);
     }
-    mocap::WriteBvhFile(dir / "motion.bvh", written.ToDocument());
-    motion_json["bvh_unit_to_m"] = written.unit_to_m;  // BVH has no unit field
-    motion_json["bvh_up_axis"] = written.up_axis == 2 ? "z" : "y";
+    mocap::WriteBvhFile(dir / "motion.bvh", motion.ToDocument());
+    motion_json["bvh_unit_to_m"] = motion.unit_to_m;  // BVH has no unit field
+    motion_json["bvh_up_axis"] = motion.up_axis == 2 ? "z" : "y";
     core::WriteFileAtomic(dir / "motion.json", motion_json.dump(2) + "\n");
-    return written;
+    return motion;
 }
 
 }  // namespace mocapnav::scenario

@@ -16,13 +16,13 @@ namespace mocapnav::scenario {
 mocap::Clip RetargetMotion(const mocap::Clip& motion, const std::filesystem::path& skeleton_bvh,
                            nlohmann::json* check);
 
-// Writes `dir`/motion.bvh from `character_motion`, or from its retargeting onto
+// Writes `dir`/motion.bvh from `motion` (the character's), or from its retargeting onto
 // `skeleton_bvh` when that is not empty (then also motion_character.bvh), and motion.json
 // (`motion_json` with the unit, up axis and, when retargeted, the skeleton and its checks).
 // Returns the clip written as motion.bvh (what the render draws); `check` (may be null)
 // receives the retargeting's checks.
-mocap::Clip WriteMotion(const mocap::Clip& character_motion,
-                        const std::filesystem::path& skeleton_bvh, nlohmann::json motion_json,
-                        const std::filesystem::path& dir, nlohmann::json* check = nullptr);
+mocap::Clip WriteMotion(mocap::Clip motion, const std::filesystem::path& skeleton_bvh,
+                        nlohmann::json motion_json, const std::filesystem::path& dir,
+                        nlohmann::json* check = nullptr);
 
 }  // namespace mocapnav::scenario

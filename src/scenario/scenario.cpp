@@ -238,10 +238,10 @@ ScenarioResult RunScenario(const SharedResources& shared, const scene::Scene& sc
           {"penetrating_frames", 0},
           {"foot_skating_reduction", 0.5}}}};
     r.synthesis_metrics["comparisons"] = Comparisons(shared, r, settings);
-    const mocap::Clip character_motion = mocap::ClipFromDocument(
+    mocap::Clip character_motion = mocap::ClipFromDocument(
         synthesis::ToBvh(*shared.library, r.motion), "motion", shared.library->rig.unit_to_m);
     nlohmann::json retarget;
-    mocap::Clip written = WriteMotion(character_motion, settings.skeleton,
+    mocap::Clip written = WriteMotion(std::move(character_motion), settings.skeleton,
                                       synthesis::MotionJson(r.motion, r.segments), dir, &retarget);
     if (!settings.skeleton.empty()) r.synthesis_metrics["retarget"] = retarget;
     core::WriteFileAtomic(dir / "synthesis.json", r.synthesis_metrics.dump(2) + "\n");
