@@ -81,8 +81,9 @@ void PrintMarginSweep() {
         std::string detail;
         for (const Planned& p : Paths()) {
             const auto segs = segment::SegmentPath(p.plan.samples, kNeutral, 30, params);
-            const auto classified = segment::ClassifySegments(p.plan.samples, segs, classifier,
-                                                              kNeutral, Db().config().vector);
+            const auto classified =
+                segment::ClassifySegments(p.plan.samples, segs, classifier, kNeutral,
+                                          Db().config().vector, Db().config().cutting.window_s);
             std::vector<std::string> labels;
             for (const auto& c : classified) {
                 labels.push_back(c.label + (c.beyond_reject ? "*" : ""));
@@ -125,7 +126,8 @@ void BM_ClassifySegments(benchmark::State& state) {
     const auto segs = segment::SegmentPath(p.plan.samples, kNeutral, 30, {});
     for (auto _ : state) {
         benchmark::DoNotOptimize(segment::ClassifySegments(p.plan.samples, segs, classifier,
-                                                           kNeutral, Db().config().vector)
+                                                           kNeutral, Db().config().vector,
+                                                           Db().config().cutting.window_s)
                                      .data());
     }
     state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * segs.size()));

@@ -60,7 +60,7 @@ const Prepared& Data() {
                                      {s.goal.x, s.goal.y, s.goal.heading_rad});
             x.segments.push_back(segment::ClassifySegments(
                 plan.samples, segment::SegmentPath(plan.samples, x.box.Neutral(), 30, {}),
-                classifier, x.box.Neutral(), x.db.config().vector));
+                classifier, x.box.Neutral(), x.db.config().vector, x.db.config().cutting.window_s));
             x.paths.push_back(std::move(plan.samples));
         }
         return x;

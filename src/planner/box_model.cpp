@@ -1,5 +1,7 @@
 #include "planner/box_model.h"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 #include "core/error.h"
@@ -13,11 +15,16 @@ constexpr BoxHeights kReferenceNeutral = {0.07, 0.47, 0.97, 1.20, 1.38};
 // the feet box covers a stride, the upper boxes the trunk, shoulders and head.
 constexpr double kHalfDepth[kNumBoxes] = {0.30, 0.22, 0.17, 0.15, 0.12};
 constexpr double kHalfWidth[kNumBoxes] = {0.17, 0.17, 0.20, 0.24, 0.11};
-// How far each point may rise (jump clips: feet 0.28-0.48 m) and sink (bend clip 02_06).
+// How far each point may rise (jump clips: feet 0.28-0.48 m) and sink in a bend (clip 02_06).
 constexpr double kRise[kNumBoxes] = {0.50, 0.45, 0.45, 0.45, 0.45};
 constexpr double kSink[kNumBoxes] = {0.0, 0.10, 0.38, 0.56, 0.68};
 constexpr double kCompressBelow[kNumBoxes - 1] = {0.07, 0.01, 0.01, 0.01};
 constexpr double kCompressAbove[kNumBoxes - 1] = {0.10, 0.30, 0.18, 0.12};
+// The crawl posture as a fraction of the walking point heights: the median heights of the
+// crawling frames of ACCAD A11 (prone crawl on forearms and knees, `mocapnav clip heights
+// --raw`) over those of the same subject's walk B03 (feet 0.13/0.13, knees 0.066/0.454,
+// pelvis 0.230/0.945, spine 0.275/1.169, head 0.316/1.521 m). The feet stay on the floor.
+constexpr double kCrawlFraction[kNumBoxes] = {1.0, 0.145, 0.243, 0.235, 0.208};
 
 }  // namespace
 
@@ -48,7 +55,9 @@ BoxModelParams BoxModelParams::FromPointHeights(const BoxHeights& neutral, doubl
         b.half_depth_m = kHalfDepth[k] * s;
         b.half_width_m = kHalfWidth[k] * s;
         b.highest_m = neutral[k] + kRise[k] * s;
-        b.lowest_m = neutral[k] - kSink[k] * s;
+        b.bend_lowest_m = neutral[k] - kSink[k] * s;
+        b.crawl_m = neutral[k] * kCrawlFraction[k];
+        b.lowest_m = std::min(b.bend_lowest_m, b.crawl_m);
     }
     for (int i = 0; i < kNumBoxes - 1; ++i) {
         const auto k = static_cast<size_t>(i);
@@ -67,6 +76,21 @@ BoxHeights BoxModelParams::Neutral() const {
     return h;
 }
 
+BoxHeights BoxModelParams::CrawlPosture() const {
+    BoxHeights h;
+    for (int i = 0; i < kNumBoxes; ++i)
+        h[static_cast<size_t>(i)] = boxes[static_cast<size_t>(i)].crawl_m;
+    return h;
+}
+
+double BoxModelParams::MostCompression(int link) const {
+    const LinkParams& l = links[static_cast<size_t>(link)];
+    const BoxParams &a = boxes[static_cast<size_t>(link)],
+                    &b = boxes[static_cast<size_t>(link + 1)];
+    return std::max({l.compress_from_below_m, l.compress_from_above_m,
+                     (b.neutral_m - a.neutral_m) - (b.crawl_m - a.crawl_m)});
+}
+
 void BoxModelParams::Validate() const {
     auto fail = [](const std::string& what) { throw core::InputError("box model: " + what); };
     if (!(stature_m > 0.5 && stature_m < 3.0))
@@ -81,6 +105,12 @@ void BoxModelParams::Validate() const {
             fail(fmt::format("boxes[{}].neutral_m {} is outside [lowest_m {}, highest_m {}]", i,
                              b.neutral_m, b.lowest_m, b.highest_m));
         }
+        if (!(b.lowest_m <= b.bend_lowest_m && b.bend_lowest_m <= b.neutral_m))
+            fail(fmt::format("boxes[{}].bend_lowest_m {} is outside [lowest_m {}, neutral_m {}]", i,
+                             b.bend_lowest_m, b.lowest_m, b.neutral_m));
+        if (!(b.lowest_m <= b.crawl_m && b.crawl_m <= b.neutral_m))
+            fail(fmt::format("boxes[{}].crawl_m {} is outside [lowest_m {}, neutral_m {}]", i,
+                             b.crawl_m, b.lowest_m, b.neutral_m));
         if (i > 0 && b.neutral_m <= boxes[static_cast<size_t>(i - 1)].neutral_m) {
             fail(fmt::format("boxes[{}] is not above boxes[{}]", i, i - 1));
         }
@@ -97,8 +127,10 @@ void BoxModelParams::Validate() const {
 std::string BoxModelParams::ToString() const {
     std::string s = fmt::format("BoxModelParams(stature {:.2f} m:", stature_m);
     for (const BoxParams& b : boxes) {
-        s += fmt::format(" [{:.2f} in {:.2f}..{:.2f}, spans -{:.2f}/+{:.2f}]", b.neutral_m,
-                         b.lowest_m, b.highest_m, b.below_m, b.above_m);
+        s += fmt::format(
+            " [{:.2f} in {:.2f}..{:.2f}, bend to {:.2f}, crawl {:.2f}, spans "
+            "-{:.2f}/+{:.2f}]",
+            b.neutral_m, b.lowest_m, b.highest_m, b.bend_lowest_m, b.crawl_m, b.below_m, b.above_m);
     }
     return s + ")";
 }

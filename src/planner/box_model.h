@@ -19,8 +19,10 @@ struct BoxParams {
     double above_m = 0;
     double half_depth_m = 0.15;  // footprint half extents along and across the heading
     double half_width_m = 0.15;
-    double lowest_m = 0;   // joint limits of the point height: bend/crawl ...
-    double highest_m = 0;  // ... and jump
+    double lowest_m = 0;       // joint limits of the point height: crawl (the lowest of all) ...
+    double highest_m = 0;      // ... and jump
+    double bend_lowest_m = 0;  // how low Chainmail may push the point (a bend)
+    double crawl_m = 0;        // the point's height in the crawl posture
 };
 
 // The link between box i and box i + 1 (Eq. 2): how far the gap between their points may
@@ -51,6 +53,12 @@ struct BoxModelParams {
     static BoxModelParams FromPointHeights(const BoxHeights& neutral, double stature_m);
 
     BoxHeights Neutral() const;
+    // The heights of the crawl posture, measured on the crawl clips: where even the deepest
+    // bend cannot pass, the model lies down into it (see BoxModelChecker::Repair).
+    BoxHeights CrawlPosture() const;
+    // How far link `link`'s gap may shrink in any behaviour: the Chainmail limits, or the
+    // crawl posture's, which folds the chain further than any push does.
+    double MostCompression(int link) const;
     double Bottom(int box, double h) const { return h - boxes[static_cast<size_t>(box)].below_m; }
     double Top(int box, double h) const { return h + boxes[static_cast<size_t>(box)].above_m; }
     // Throws core::InputError naming the first bad field.

@@ -102,7 +102,18 @@ RepairResult BoxModelChecker::Repair(const PoseIntervals& q, RepairMode mode) co
         r.why = "collides (no Chainmail repair)";
         return r;
     }
-    const RepairResult up = RepairOneWay(q, true), down = RepairOneWay(q, false);
+    const RepairResult up = RepairOneWay(q, true);
+    RepairResult down = RepairOneWay(q, false);
+    if (!down.freed) {
+        // Too low to bend under: lie down into the crawl posture when that fits.
+        const BoxHeights crawl = params_.CrawlPosture();
+        if (IsFree(q, crawl)) {
+            down.freed = true;
+            down.heights = crawl;
+        } else {
+            down.why += "; too low to crawl under";
+        }
+    }
     auto moved = [&](const RepairResult& x) {
         double s = 0;
         for (int i = 0; i < kNumBoxes; ++i)

@@ -1,7 +1,8 @@
 #pragma once
 // Collision of the five-box model against a scene, and the Chainmail repair of a colliding
 // configuration (paper Sec. 6.1): boxes are pushed up (over a low obstacle: jump) or down
-// (under a high one: bend/crawl) until the model is free or a joint limit is reached.
+// (under a high one: bend) until the model is free or a joint limit is reached; below the
+// deepest bend the model lies down into the crawl posture.
 
 #include <array>
 #include <string>
@@ -43,7 +44,8 @@ class BoxModelChecker {
     bool IsFree(const Eigen::Vector2d& position, const Eigen::Vector2d& forward,
                 const BoxHeights& h) const;
     // Chainmail repair from the neutral heights: the "up" and "down" strategies are both
-    // tried and the one that moves the boxes least is kept.
+    // tried and the one that moves the boxes least is kept; where "down" reaches the bend's
+    // joint limits, the crawl posture is tried instead.
     RepairResult Repair(const PoseIntervals& intervals,
                         RepairMode mode = RepairMode::kChainmail) const;
     RepairResult Repair(const Eigen::Vector2d& position, const Eigen::Vector2d& forward,

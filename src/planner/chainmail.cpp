@@ -38,7 +38,7 @@ bool PropagateChainmail(const BoxModelParams& p, int box, BoxHeights& h) {
     constexpr double kSlack = 1e-9;
     for (int j = 0; j < kNumBoxes; ++j) {
         const BoxParams& b = p.boxes[static_cast<size_t>(j)];
-        if (h[static_cast<size_t>(j)] < b.lowest_m - kSlack ||
+        if (h[static_cast<size_t>(j)] < b.bend_lowest_m - kSlack ||
             h[static_cast<size_t>(j)] > b.highest_m + kSlack) {
             return false;
         }

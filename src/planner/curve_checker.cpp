@@ -42,7 +42,7 @@ bool ChainConsistent(const BoxModelParams& p, const BoxHeights& h) {
         const double rest = p.boxes[static_cast<size_t>(i + 1)].neutral_m -
                             p.boxes[static_cast<size_t>(i)].neutral_m;
         const double gap = h[static_cast<size_t>(i + 1)] - h[static_cast<size_t>(i)];
-        const double compress = std::max(l.compress_from_below_m, l.compress_from_above_m);
+        const double compress = p.MostCompression(i);
         if (gap < rest - compress - kSlack || gap > rest + l.stretch_m + kSlack) return false;
     }
     return true;

@@ -90,7 +90,7 @@ std::uint64_t RoadmapFingerprint(const PlanningContext& c) {
     }
     for (const BoxParams& b : c.params().boxes) {
         for (double v : {b.neutral_m, b.below_m, b.above_m, b.half_depth_m, b.half_width_m,
-                         b.lowest_m, b.highest_m})
+                         b.lowest_m, b.highest_m, b.bend_lowest_m, b.crawl_m})
             h = Mix(h, v);
     }
     for (const LinkParams& l : c.params().links)

@@ -8,41 +8,15 @@
 #include "core/log.h"
 #include "mocap/bvh.h"
 #include "motiondb/behaviour_classifier.h"
+#include "retarget/retargeter.h"
 #include "scenario/db_figures.h"
 #include "scenario/motion_output.h"
 #include "scenario/pipeline.h"
 #include "scenario/plan_outputs.h"
+#include "scenario/synthesis_metrics.h"
 
 namespace mocapnav::scenario {
 namespace {
-
-nlohmann::json Comparisons(const SharedResources& shared, const ScenarioResult& r,
-                           const ScenarioSettings& settings) {
-    // The same motion without IK, with each transition mode, measured the same way; the one in
-    // the scenario's own mode is also the no-IK reference for foot skating.
-    const auto& lib = *shared.library;
-    const double fps = settings.synthesis.fps;
-    nlohmann::json modes = nlohmann::json::object();
-    double skating_without = 0;
-    for (synthesis::TransitionMode m :
-         {synthesis::TransitionMode::kCut, synthesis::TransitionMode::kCrossfade,
-          synthesis::TransitionMode::kInertialization}) {
-        synthesis::SynthesisParams p = settings.synthesis;
-        p.transition = m;
-        p.foot_ik = false;  // the IK pass would blur what the transitions did
-        const auto motion =
-            synthesis::Synthesize(lib, r.plan.samples, r.segments, shared.character.box_model, p);
-        modes[std::string(synthesis::TransitionModeName(m))] =
-            synthesis::LargestAngularSpeedJump(motion.frames, motion.boundaries, fps);
-        if (m == settings.synthesis.transition)
-            skating_without = synthesis::FootSkating(lib.rig, motion.frames, fps);
-    }
-    const double skating_with = r.synthesis_metrics["quality"]["foot_skating_mps"].get<double>();
-    return {
-        {"transition_speed_jump_rad_per_s_without_ik", modes},
-        {"foot_skating_without_ik_mps", skating_without},
-        {"foot_skating_reduction", skating_without > 0 ? 1 - skating_with / skating_without : 0.0}};
-}
 
 // The failpoint stage names (core/failpoint.h) of the steps that start a stage.
 const char* FailpointStage(core::Stage st) {
@@ -69,8 +43,33 @@ void BuildLibrary(SharedResources& shared, const std::vector<mocap::LibraryClip>
     if (character == clips.end())
         throw core::InputError(
             fmt::format("the character clip {} is not in the data", shared.character.clip));
+    // The crawl chain's clips come from other subjects and skeletons: retargeted onto the
+    // character, they drive it as its own clips do.
+    const synthesis::CharacterRig rig =
+        synthesis::MakeRig(character->clip, character->path.string());
+    const synthesis::CrawlChainClips chain;
+    const retarget::HumanoidSkeleton target =
+        retarget::SkeletonOfClip(character->clip, character->path.string());
+    std::vector<mocap::LibraryClip> on_character;
+    for (const mocap::LibraryClip& c : clips) {
+        const bool in_chain = c.clip.name == chain.walk_to_crouch ||
+                              c.clip.name == chain.crouch_to_lie || c.clip.name == chain.crawl ||
+                              c.clip.name == chain.lie_to_crouch ||
+                              c.clip.name == chain.crouch_to_walk;
+        if (!in_chain || synthesis::CanDrive(rig, *c.clip.skeleton, nullptr)) continue;
+        mocap::LibraryClip r = c;
+        r.clip = retarget::Retargeter(retarget::SkeletonOfClip(c.clip, c.path.string()), target)
+                     .Retarget(c.clip);
+        r.clip.name = c.clip.name;
+        on_character.push_back(std::move(r));
+    }
+    std::vector<mocap::LibraryClip> all = clips;
+    for (auto& r : on_character) {
+        for (auto& c : all)
+            if (c.clip.name == r.clip.name && c.collection == r.collection) c = std::move(r);
+    }
     shared.library = std::make_unique<synthesis::MotionLibrary>(
-        synthesis::BuildMotionLibrary(character->clip, character->path.string(), clips, shared.db));
+        synthesis::BuildMotionLibrary(character->clip, character->path.string(), all, shared.db));
 }
 
 }  // namespace
@@ -201,7 +200,8 @@ ScenarioResult RunScenario(const SharedResources& shared, const scene::Scene& sc
         core::ScopedStageTimer t(&r.times, core::Stage::kClassification);
         const motiondb::BehaviourClassifier classifier(shared.db);
         r.segments = segment::ClassifySegments(r.plan.samples, pieces, classifier, neutral,
-                                               shared.db.config().vector);
+                                               shared.db.config().vector,
+                                               shared.db.config().cutting.window_s);
     }
     DrawSegmentsFigure(
         shared.db, r.segments,
@@ -214,30 +214,7 @@ ScenarioResult RunScenario(const SharedResources& shared, const scene::Scene& sc
         r.motion = synthesis::Synthesize(*shared.library, r.plan.samples, r.segments, box,
                                          settings.synthesis);
     }
-    const auto quality =
-        synthesis::MeasureQuality(shared.library->rig, r.motion.frames, settings.synthesis.fps,
-                                  r.plan.samples, scene, r.motion.boundaries);
-    r.synthesis_metrics = {
-        {"scene", scene.name},
-        {"data", shared.data_description},
-        {"character", shared.character.source},
-        {"motion_library", shared.library->ToString()},
-        {"frames", r.motion.frames.size()},
-        {"fps", settings.synthesis.fps},
-        {"transition", std::string(synthesis::TransitionModeName(settings.synthesis.transition))},
-        {"transition_s", settings.synthesis.transition_s},
-        {"foot_ik", settings.synthesis.foot_ik},
-        {"synthesis_s", r.times.Seconds(core::Stage::kSynthesis)},
-        {"synthesis_ms_per_frame", 1e3 * r.times.Seconds(core::Stage::kSynthesis) /
-                                       std::max<size_t>(1, r.motion.frames.size())},
-        {"quality", quality.ToJson()},
-        {"labels", r.labels()},
-        {"expected_labels", scene.expected_behaviours},
-        {"targets",
-         {{"root_deviation_max_m", 0.15},
-          {"penetrating_frames", 0},
-          {"foot_skating_reduction", 0.5}}}};
-    r.synthesis_metrics["comparisons"] = Comparisons(shared, r, settings);
+    r.synthesis_metrics = SynthesisMetrics(shared, r, scene, settings);
     mocap::Clip character_motion = mocap::ClipFromDocument(
         synthesis::ToBvh(*shared.library, r.motion), "motion", shared.library->rig.unit_to_m);
     nlohmann::json retarget;

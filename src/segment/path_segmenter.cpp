@@ -134,14 +134,24 @@ std::vector<ClassifiedSegment> ClassifySegments(const std::vector<planner::PathS
                                                 const std::vector<PathSegment>& segments,
                                                 const motiondb::BehaviourClassifier& classifier,
                                                 const planner::BoxHeights& neutral,
-                                                const motiondb::HeightVectorParams& vector) {
+                                                const motiondb::HeightVectorParams& vector,
+                                                double window_s) {
+    const double fps =
+        path.size() > 1 && path[1].t_s > path[0].t_s ? 1.0 / (path[1].t_s - path[0].t_s) : 30.0;
+    const int window = std::max(2, static_cast<int>(std::lround(window_s * fps)));
     std::vector<ClassifiedSegment> out;
     for (const PathSegment& s : segments) {
         ClassifiedSegment c;
         c.range = s;
         c.params = ComputeSegmentParams(path, s, neutral);
+        PathSegment query = s;
+        if (s.event && window_s > 0 && s.peak >= 0 && s.last - s.first + 1 > window * 5 / 4) {
+            query.first = std::max(s.first, s.peak - window / 2);
+            query.last = std::min(s.last, query.first + window - 1);
+            query.first = std::max(s.first, query.last - window + 1);
+        }
         const Eigen::VectorXd hv =
-            motiondb::MakeHeightVector(SegmentHeights(path, s), vector).values;
+            motiondb::MakeHeightVector(SegmentHeights(path, query), vector).values;
         c.unconstrained = classifier.Classify(hv);
         c.classification = classifier.ClassifyAmong(hv, AllowedLabels(s.event));
         c.beyond_reject = c.classification.label == "unknown";

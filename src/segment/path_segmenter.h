@@ -70,11 +70,15 @@ Eigen::MatrixXd SegmentHeights(const std::vector<planner::PathSample>& path,
 SegmentParams ComputeSegmentParams(const std::vector<planner::PathSample>& path,
                                    const PathSegment& segment, const planner::BoxHeights& neutral);
 
-// Classifies every segment among its allowed labels (see AllowedLabels).
+// Classifies every segment among its allowed labels (see AllowedLabels). An event longer than
+// the database's examples (`window_s`, 5/4 of it as for clips) is classified by the window of
+// that length around its peak: a crawl under a deep slab is mostly crawling, as are the
+// examples cut from the crawl clips, while its way down and up resembles a bend's.
 std::vector<ClassifiedSegment> ClassifySegments(const std::vector<planner::PathSample>& path,
                                                 const std::vector<PathSegment>& segments,
                                                 const motiondb::BehaviourClassifier& classifier,
                                                 const planner::BoxHeights& neutral,
-                                                const motiondb::HeightVectorParams& vector);
+                                                const motiondb::HeightVectorParams& vector,
+                                                double window_s);
 
 }  // namespace mocapnav::segment

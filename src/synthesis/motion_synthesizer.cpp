@@ -21,16 +21,18 @@ std::vector<std::string> DefaultLocomotionClips() {
 
 std::string MotionLibrary::ToString() const {
     return fmt::format(
-        "MotionLibrary(character {}: {} gait cycles, {} jump and {} bend examples, {} clips "
-        "skipped)",
+        "MotionLibrary(character {}: {} gait cycles, {} jump and {} bend examples, crawl {}, {} "
+        "clips skipped)",
         character_clip, locomotion ? locomotion->cycles().size() : 0, jumps.size(), bends.size(),
+        crawl.complete() ? "from " + crawl.crawl.motion->clip : "missing " + crawl.missing,
         skipped.size());
 }
 
 MotionLibrary BuildMotionLibrary(const mocap::Clip& character, const std::string& character_source,
                                  const std::vector<mocap::LibraryClip>& clips,
                                  const motiondb::MotionDatabase& db,
-                                 const std::vector<std::string>& locomotion_clips) {
+                                 const std::vector<std::string>& locomotion_clips,
+                                 const CrawlChainClips& crawl_clips) {
     MotionLibrary lib;
     lib.rig = MakeRig(character, character_source);
     lib.character_clip = character.name;
@@ -68,6 +70,16 @@ MotionLibrary BuildMotionLibrary(const mocap::Clip& character, const std::string
         if (!m) continue;
         (e.label == "jump" ? lib.jumps : lib.bends).push_back({e.label, m, e.window, e.params});
     }
+    auto named = [&](const std::string& name) -> const SourceMotion* {
+        const auto it = std::find_if(clips.begin(), clips.end(), [&](const mocap::LibraryClip& c) {
+            return c.clip.name == name;
+        });
+        return it == clips.end() ? nullptr : source(*it);
+    };
+    lib.crawl = MakeCrawlSources(
+        lib.rig, {named(crawl_clips.walk_to_crouch), named(crawl_clips.crouch_to_lie),
+                  named(crawl_clips.crawl), named(crawl_clips.lie_to_crouch),
+                  named(crawl_clips.crouch_to_walk)});
     return lib;
 }
 
@@ -80,24 +92,46 @@ struct PieceExtent {
     double s_from = 0, s_to = 0;
     JumpPlan jump;
     JumpRequest jump_request;
+    CrawlPlan crawl;
 };
 
-}  // namespace
+// Where the planner lay the model down into the crawl posture along a segment, and the
+// lowest height its head box kept free there.
+CrawlRequest CrawlRequestOf(const std::vector<planner::PathSample>& path,
+                            const segment::ClassifiedSegment& seg,
+                            const planner::BoxModelParams& box) {
+    CrawlRequest req;
+    req.under_from_m = 1e300;
+    req.under_to_m = -1e300;
+    req.clearance_m = 1e300;
+    const double lying =
+        box.boxes[4].crawl_m + 0.5 * (box.boxes[4].bend_lowest_m - box.boxes[4].crawl_m);
+    for (int f = seg.range.first; f <= seg.range.last; ++f) {
+        const planner::PathSample& p = path[static_cast<size_t>(f)];
+        if (p.heights[4] > lying) continue;
+        req.under_from_m = std::min(req.under_from_m, p.s_m);
+        req.under_to_m = std::max(req.under_to_m, p.s_m);
+        req.clearance_m = std::min(req.clearance_m, box.Top(4, p.heights[4]));
+    }
+    return req;
+}
 
-SynthesisResult Synthesize(const MotionLibrary& lib, const std::vector<planner::PathSample>& path,
-                           const std::vector<segment::ClassifiedSegment>& segments,
-                           const planner::BoxModelParams& box, const SynthesisParams& params) {
-    SynthesisResult r;
-    r.fps = params.fps;
-    const FilePath file_path(lib.rig, path);
-    const double speed =
-        path.size() > 1 && path.back().t_s > 0 ? path.back().s_m / path.back().t_s : 1.2;
+// 1. Where each piece runs along the path; `crawls[i]` says whether segment i crawls.
+std::vector<PieceExtent> PlaceEvents(const MotionLibrary& lib,
+                                     const std::vector<planner::PathSample>& path,
+                                     const std::vector<segment::ClassifiedSegment>& segments,
+                                     const planner::BoxModelParams& box,
+                                     std::vector<bool>& crawls) {
     auto nominal_end = [&](size_t i) {
         return i + 1 < segments.size() ? path[static_cast<size_t>(segments[i + 1].range.first)].s_m
                                        : path.back().s_m;
     };
     auto is_jump = [&](size_t i) { return segments[i].label == "jump" && !lib.jumps.empty(); };
-    // 1. Extents.
+    crawls.assign(segments.size(), false);
+    for (size_t i = 0; i < segments.size(); ++i) {
+        crawls[i] = segments[i].label == "crawl" && lib.crawl.complete() &&
+                    CrawlRequestOf(path, segments[i], box).under_to_m >= 0;
+    }
     std::vector<PieceExtent> ext(segments.size());
     double cursor = path.front().s_m;
     for (size_t i = 0; i < segments.size(); ++i) {
@@ -115,6 +149,13 @@ SynthesisResult Synthesize(const MotionLibrary& lib, const std::vector<planner::
             ext[i].jump = PlanJump(lib.rig, lib.jumps, req, 0.7);
             ext[i].s_from = std::max(cursor, req.obstacle_s_m - ext[i].jump.before_m);
             ext[i].s_to = std::max(ext[i].s_from + 0.2, req.obstacle_s_m + ext[i].jump.after_m);
+        } else if (crawls[i]) {
+            // The chain is placed by the obstacle; a walk before it that is too short is
+            // shortened to nothing.
+            ext[i].crawl = PlanCrawl(lib.rig, lib.crawl, CrawlRequestOf(path, seg, box));
+            StartNoEarlierThan(lib.rig, cursor, ext[i].crawl);
+            ext[i].s_from = ext[i].crawl.s_from;
+            ext[i].s_to = ext[i].crawl.s_to;
         } else if (seg.range.event) {
             ext[i].s_from = std::max(cursor, ext[i].s_from);
             ext[i].s_to = std::max(ext[i].s_from + 0.2, ext[i].s_to);
@@ -128,6 +169,22 @@ SynthesisResult Synthesize(const MotionLibrary& lib, const std::vector<planner::
             ext[i].s_to = std::max(ext[i].s_from, ext[i + 1].s_from);
         if (i + 1 == segments.size()) ext[i].s_to = std::max(ext[i].s_from, path.back().s_m);
     }
+    return ext;
+}
+
+}  // namespace
+
+SynthesisResult Synthesize(const MotionLibrary& lib, const std::vector<planner::PathSample>& path,
+                           const std::vector<segment::ClassifiedSegment>& segments,
+                           const planner::BoxModelParams& box, const SynthesisParams& params) {
+    SynthesisResult r;
+    r.fps = params.fps;
+    const FilePath file_path(lib.rig, path);
+    const double speed =
+        path.size() > 1 && path.back().t_s > 0 ? path.back().s_m / path.back().t_s : 1.2;
+    std::vector<bool> crawls;
+    const std::vector<PieceExtent> ext = PlaceEvents(lib, path, segments, box, crawls);
+    auto is_jump = [&](size_t i) { return segments[i].label == "jump" && !lib.jumps.empty(); };
     // 2. Pieces.
     double phase = 0;
     for (size_t i = 0; i < segments.size(); ++i) {
@@ -148,6 +205,10 @@ SynthesisResult Synthesize(const MotionLibrary& lib, const std::vector<planner::
             RunJump(lib.rig, ext[i].jump, file_path, ext[i].jump_request, ext[i].s_from,
                     ext[i].s_to, params.fps, r.frames, out.report);
             phase = 0;  // the next walk starts from a left heel strike
+        } else if (crawls[i]) {
+            RunCrawl(lib.rig, ext[i].crawl, file_path, params.fps, r.frames, r.boundaries,
+                     out.report);
+            phase = 0;
         } else if ((seg.label == "bend" || seg.label == "crawl") && !lib.bends.empty()) {
             BendRequest req;
             req.s_from = ext[i].s_from;

@@ -17,6 +17,7 @@
 #include "planner/box_model.h"
 #include "segment/path_segmenter.h"
 #include "synthesis/controllers.h"
+#include "synthesis/crawl_controller.h"
 #include "synthesis/gait_cycles.h"
 #include "synthesis/quality_metrics.h"
 #include "synthesis/transitions.h"
@@ -34,17 +35,20 @@ struct MotionLibrary {
     std::deque<SourceMotion> motions;  // owned; sources point into it
     std::unique_ptr<LocomotionBlender> locomotion;
     std::vector<EventSource> jumps, bends;
+    CrawlSources crawl;  // complete when every clip of the crawl chain drives the character
     std::vector<std::string> skipped;  // clips that cannot drive the character, and why
     std::string ToString() const;
 };
 
 // Builds the library from the loaded clips: `character` is the clip whose skeleton is
 // animated; locomotion cycles come from `locomotion_clips` (and their mirror images), jump
-// and bend examples from the database's examples whose clips can drive the character.
+// and bend examples from the database's examples whose clips can drive the character, the
+// crawl from the clips of `crawl_clips`.
 MotionLibrary BuildMotionLibrary(
     const mocap::Clip& character, const std::string& character_source,
     const std::vector<mocap::LibraryClip>& clips, const motiondb::MotionDatabase& db,
-    const std::vector<std::string>& locomotion_clips = DefaultLocomotionClips());
+    const std::vector<std::string>& locomotion_clips = DefaultLocomotionClips(),
+    const CrawlChainClips& crawl_clips = {});
 
 struct SynthesisParams {
     TransitionMode transition = TransitionMode::kInertialization;

@@ -134,15 +134,15 @@ double FootSkating(const CharacterRig& rig, const std::vector<SynthFrame>& frame
     return total / static_cast<double>(joints.size());
 }
 
-void Penetration(const CharacterRig& rig, const std::vector<SynthFrame>& frames,
-                 const scene::Scene& scene, int& frames_over, double& max_depth) {
-    frames_over = 0;
-    max_depth = 0;
+std::vector<double> FrameClearances(const CharacterRig& rig, const std::vector<SynthFrame>& frames,
+                                    const scene::Scene& scene, double reach_m) {
+    std::vector<double> out;
+    out.reserve(frames.size());
     const std::vector<BodyCapsule> capsules = BodyCapsules(rig);
     Eigen::Matrix3Xd p;
     for (const SynthFrame& frame : frames) {
         PoseJointPositions(*rig.skeleton, frame.pose, p);
-        double deepest = 0;
+        double closest = reach_m;
         for (const BodyCapsule& c : capsules) {
             const Eigen::Vector3d a = ScenePoint(rig, p.col(c.from)),
                                   b = ScenePoint(rig, p.col(c.to));
@@ -150,13 +150,90 @@ void Penetration(const CharacterRig& rig, const std::vector<SynthFrame>& frames,
             for (int k = 0; k <= steps; ++k) {
                 const Eigen::Vector3d q = a + (b - a) * (static_cast<double>(k) / steps);
                 for (const scene::Obstacle& o : scene.obstacles) {
-                    deepest = std::max(deepest, c.radius_m - ObstacleDistance(o, q, c.radius_m));
+                    closest = std::min(closest,
+                                       ObstacleDistance(o, q, c.radius_m + reach_m) - c.radius_m);
                 }
             }
         }
-        max_depth = std::max(max_depth, deepest);
-        frames_over += deepest > 0.01 ? 1 : 0;
+        out.push_back(closest);
     }
+    return out;
+}
+
+void Penetration(const CharacterRig& rig, const std::vector<SynthFrame>& frames,
+                 const scene::Scene& scene, int& frames_over, double& max_depth) {
+    frames_over = 0;
+    max_depth = 0;
+    for (double c : FrameClearances(rig, frames, scene, 0.0)) {
+        max_depth = std::max(max_depth, -c);
+        frames_over += -c > 0.01 ? 1 : 0;
+    }
+}
+
+CrawlSupport MeasureCrawlSupport(const CharacterRig& rig, const std::vector<SynthFrame>& frames,
+                                 int first, int last, double fps) {
+    CrawlSupport out;
+    constexpr double kOnFloor = 0.03, kH = 0.025;
+    // Support points: the knees, and the joints of the arms (the upper body's bones of arm
+    // radius, not the trunk, neck or head), each with its capsule radius.
+    std::vector<std::pair<int, double>> knees, arms;
+    for (int side = 0; side < 2; ++side)
+        knees.push_back({rig.knee[static_cast<size_t>(side)], 0.055});
+    for (const BodyCapsule& c : BodyCapsules(rig)) {
+        const bool upper =
+            std::find(rig.upper_body.begin(), rig.upper_body.end(), c.to) != rig.upper_body.end();
+        if (upper && c.radius_m < 0.05) arms.push_back({c.to, c.radius_m});
+    }
+    std::vector<Eigen::Matrix3Xd> p;  // the crawling frames' joints, scene metres
+    Eigen::Matrix3Xd q;
+    for (int f = std::max(0, first); f <= last && f < static_cast<int>(frames.size()); ++f) {
+        PoseJointPositions(*rig.skeleton, frames[static_cast<size_t>(f)].pose, q);
+        if (q(1, 0) * rig.unit_to_m > 0.45) continue;  // crouched or standing, not crawling
+        Eigen::Matrix3Xd m(3, q.cols());
+        for (Eigen::Index j = 0; j < q.cols(); ++j) m.col(j) = ScenePoint(rig, q.col(j));
+        p.push_back(std::move(m));
+    }
+    out.frames = static_cast<int>(p.size());
+    auto surface = [&](size_t f, const std::pair<int, double>& j) {
+        return p[f](2, j.first) - j.second;
+    };
+    auto any_down = [&](size_t f, const std::vector<std::pair<int, double>>& points) {
+        return std::any_of(points.begin(), points.end(),
+                           [&](const auto& j) { return surface(f, j) <= kOnFloor; });
+    };
+    for (size_t f = 0; f < p.size(); ++f) {
+        out.knees_on_floor += any_down(f, knees) ? 1 : 0;
+        out.arms_on_floor += any_down(f, arms) ? 1 : 0;
+    }
+    // Sliding as foot skating is measured (FootSkating), over the points that rest on the
+    // floor at all (their 5th-percentile surface height within 3 cm of it).
+    auto slide = [&](const std::vector<std::pair<int, double>>& points) {
+        double total = 0;
+        int used = 0;
+        for (const auto& j : points) {
+            std::vector<double> h;
+            for (size_t f = 0; f < p.size(); ++f) h.push_back(surface(f, j));
+            if (h.size() < 2) continue;
+            std::vector<double> sorted = h;
+            std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(sorted.size() / 20),
+                             sorted.end());
+            const double planted = sorted[sorted.size() / 20];
+            if (planted > kOnFloor) continue;
+            double sum = 0;
+            for (size_t f = 1; f < p.size(); ++f) {
+                const double height = h[f] - planted;
+                if (height >= kH) continue;
+                const double v = (p[f].col(j.first) - p[f - 1].col(j.first)).head<2>().norm() * fps;
+                sum += v * (2 - std::pow(2.0, std::max(0.0, height) / kH));
+            }
+            total += sum / static_cast<double>(p.size() - 1);
+            ++used;
+        }
+        return used > 0 ? total / used : 0.0;
+    };
+    out.knee_slide_mps = slide(knees);
+    out.arm_slide_mps = slide(arms);
+    return out;
 }
 
 QualityMetrics MeasureQuality(const CharacterRig& rig, const std::vector<SynthFrame>& frames,
@@ -175,6 +252,14 @@ QualityMetrics MeasureQuality(const CharacterRig& rig, const std::vector<SynthFr
     Penetration(rig, frames, scene, q.penetrating_frames, q.penetration_max_m);
     q.transition_speed_jump_rps = LargestAngularSpeedJump(frames, boundaries, fps);
     return q;
+}
+
+nlohmann::json CrawlSupport::ToJson() const {
+    return {{"crawling_frames", frames},
+            {"knees_on_floor_frames", knees_on_floor},
+            {"forearms_or_hands_on_floor_frames", arms_on_floor},
+            {"knee_slide_mps", knee_slide_mps},
+            {"forearm_or_hand_slide_mps", arm_slide_mps}};
 }
 
 nlohmann::json QualityMetrics::ToJson() const {

@@ -36,6 +36,22 @@ double FootSkating(const CharacterRig& rig, const std::vector<SynthFrame>& frame
 // Frames penetrating more than 1 cm, and the deepest penetration (m).
 void Penetration(const CharacterRig& rig, const std::vector<SynthFrame>& frames,
                  const scene::Scene& scene, int& frames_over, double& max_depth_m);
+// Per frame, the smallest distance between the body's capsules and the obstacles (negative:
+// inside), at most `reach_m`.
+std::vector<double> FrameClearances(const CharacterRig& rig, const std::vector<SynthFrame>& frames,
+                                    const scene::Scene& scene, double reach_m);
+
+// How a crawl rests on the floor over frames [first, last]: of the crawling frames (pelvis
+// below 0.45 m), those with a knee and those with a forearm or hand within 3 cm of the floor
+// (capsule surfaces), and how fast a supporting knee or arm slides while it stays down.
+struct CrawlSupport {
+    int frames = 0, knees_on_floor = 0, arms_on_floor = 0;
+    double knee_slide_mps = 0, arm_slide_mps = 0;
+    nlohmann::json ToJson() const;
+};
+CrawlSupport MeasureCrawlSupport(const CharacterRig& rig, const std::vector<SynthFrame>& frames,
+                                 int first, int last, double fps);
+
 QualityMetrics MeasureQuality(const CharacterRig& rig, const std::vector<SynthFrame>& frames,
                               double fps, const std::vector<planner::PathSample>& path,
                               const scene::Scene& scene, const std::vector<int>& boundaries);

@@ -5,6 +5,7 @@
 #include "core/error.h"
 #include "planner/box_model.h"
 #include "planner/box_model_checker.h"
+#include "planner/curve_checker.h"
 #include "scene/scene.h"
 
 namespace mocapnav::planner {
@@ -95,8 +96,8 @@ TEST_F(Chainmail, StretchPullsNeighboursAlong) {
 TEST_F(Chainmail, FailsAtTheJointLimits) {
     EXPECT_FALSE(DisplaceBox(p, n, 0, p.boxes[0].highest_m - n[0] + 0.01)
                      .ok);  // feet above their jump limit
-    EXPECT_FALSE(
-        DisplaceBox(p, n, 4, p.boxes[4].lowest_m - n[4] - 0.01).ok);  // head below its bend limit
+    EXPECT_FALSE(DisplaceBox(p, n, 4, p.boxes[4].bend_lowest_m - n[4] - 0.01)
+                     .ok);                         // head below its bend limit
     EXPECT_FALSE(DisplaceBox(p, n, 0, -0.01).ok);  // feet cannot sink into the floor
     EXPECT_TRUE(DisplaceBox(p, n, 0, p.boxes[0].highest_m - n[0]).ok);
 }
@@ -136,6 +137,35 @@ TEST(ChainmailRepair, HighBeamLowersTheBoxesUnderIt) {
     ASSERT_TRUE(r.freed) << r.why;
     EXPECT_LE(p.Top(4, r.heights[4]), 1.15 + 1e-9);
     EXPECT_EQ(r.heights[0], p.boxes[0].neutral_m);
+}
+
+TEST(ChainmailRepair, SlabTooLowToBendUnderLaysTheModelIntoTheCrawlPosture) {
+    const BoxModelParams p = BoxModelParams::FromStature(1.57);
+    const Eigen::Vector2d at(0, 0), forward(1, 0);
+    // Underside 0.70 m: the deepest bend keeps the head box top at 0.89 m.
+    ASSERT_GT(p.Top(4, p.boxes[4].bend_lowest_m), 0.70);
+    const scene::Scene slab = OneObstacle({0, 0, 0.8}, {1.6, 6, 0.2});
+    const CollisionWorld world(slab);
+    const RepairResult r = BoxModelChecker(world, p).Repair(at, forward);
+    ASSERT_TRUE(r.freed) << r.why;
+    for (int i = 0; i < kNumBoxes; ++i)
+        EXPECT_EQ(r.heights[static_cast<size_t>(i)], p.CrawlPosture()[static_cast<size_t>(i)]);
+    EXPECT_LE(p.Top(4, r.heights[4]), 0.70);
+    // The crawl posture folds the chain further than any push: local paths still accept it.
+    EXPECT_TRUE(ChainConsistent(p, r.heights));
+    // A beam the bend passes under is still bent under, not crawled.
+    const scene::Scene table = OneObstacle({0, 0, 1.1}, {1.2, 6, 0.2});  // underside 1.0 m
+    const CollisionWorld table_world(table);
+    const RepairResult bend = BoxModelChecker(table_world, p).Repair(at, forward);
+    ASSERT_TRUE(bend.freed) << bend.why;
+    EXPECT_GT(bend.heights[4], p.boxes[4].bend_lowest_m - 1e-9);
+    EXPECT_GT(bend.heights[2], p.boxes[2].crawl_m + 0.2);  // the pelvis stays up
+    // Under 0.40 m even the crawl posture's head box (top 0.48 m) collides.
+    const scene::Scene low = OneObstacle({0, 0, 0.5}, {1.6, 6, 0.2});
+    const CollisionWorld low_world(low);
+    const RepairResult none = BoxModelChecker(low_world, p).Repair(at, forward);
+    EXPECT_FALSE(none.freed);
+    EXPECT_NE(none.why.find("too low to crawl under"), std::string::npos) << none.why;
 }
 
 TEST(ChainmailRepair, TallBoxCannotBeFreed) {

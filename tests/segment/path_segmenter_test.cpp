@@ -112,9 +112,9 @@ TEST(PaperScenes, LabelSequencesAreThePapers) {
         const auto plan = planner.Plan({s.start.x, s.start.y, s.start.heading_rad},
                                        {s.goal.x, s.goal.y, s.goal.heading_rad});
         ASSERT_TRUE(plan.solved()) << name;
-        const auto classified =
-            ClassifySegments(plan.samples, SegmentPath(plan.samples, kNeutral, settings.fps, {}),
-                             classifier, kNeutral, db.config().vector);
+        const auto classified = ClassifySegments(
+            plan.samples, SegmentPath(plan.samples, kNeutral, settings.fps, {}), classifier,
+            kNeutral, db.config().vector, db.config().cutting.window_s);
         std::vector<std::string> labels;
         for (const auto& c : classified) {
             labels.push_back(c.label);

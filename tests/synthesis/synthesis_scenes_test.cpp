@@ -59,7 +59,7 @@ Result Prepare(const std::string& name) {
     const motiondb::BehaviourClassifier classifier(w.db);
     r.segments = segment::ClassifySegments(
         r.plan.samples, segment::SegmentPath(r.plan.samples, w.box.Neutral(), 30, {}), classifier,
-        w.box.Neutral(), w.db.config().vector);
+        w.box.Neutral(), w.db.config().vector, w.db.config().cutting.window_s);
     return r;
 }
 

@@ -1,0 +1,93 @@
+#include "scenario/synthesis_metrics.h"
+
+#include <algorithm>
+#include <map>
+
+#include "synthesis/quality_metrics.h"
+#include "synthesis/transitions.h"
+
+namespace mocapnav::scenario {
+namespace {
+
+nlohmann::json Comparisons(const SharedResources& shared, const ScenarioResult& r,
+                           const ScenarioSettings& settings, double skating_with) {
+    // The same motion without IK, with each transition mode, measured the same way; the one in
+    // the scenario's own mode is also the no-IK reference for foot skating.
+    const auto& lib = *shared.library;
+    const double fps = settings.synthesis.fps;
+    nlohmann::json modes = nlohmann::json::object();
+    double skating_without = 0;
+    for (synthesis::TransitionMode m :
+         {synthesis::TransitionMode::kCut, synthesis::TransitionMode::kCrossfade,
+          synthesis::TransitionMode::kInertialization}) {
+        synthesis::SynthesisParams p = settings.synthesis;
+        p.transition = m;
+        p.foot_ik = false;  // the IK pass would blur what the transitions did
+        const auto motion =
+            synthesis::Synthesize(lib, r.plan.samples, r.segments, shared.character.box_model, p);
+        modes[std::string(synthesis::TransitionModeName(m))] =
+            synthesis::LargestAngularSpeedJump(motion.frames, motion.boundaries, fps);
+        if (m == settings.synthesis.transition)
+            skating_without = synthesis::FootSkating(lib.rig, motion.frames, fps);
+    }
+    return {
+        {"transition_speed_jump_rad_per_s_without_ik", modes},
+        {"foot_skating_without_ik_mps", skating_without},
+        {"foot_skating_reduction", skating_without > 0 ? 1 - skating_with / skating_without : 0.0}};
+}
+
+}  // namespace
+
+nlohmann::json BehaviourMetrics(const synthesis::CharacterRig& rig, const ScenarioResult& r,
+                                const scene::Scene& scene, double fps) {
+    const std::vector<double> clearance =
+        synthesis::FrameClearances(rig, r.motion.frames, scene, 2.0);
+    std::map<std::string, double> closest;
+    nlohmann::json crawls = nlohmann::json::array();
+    for (const synthesis::SegmentSynthesis& s : r.motion.segments) {
+        if (s.last_frame < s.first_frame) continue;
+        double& c = closest.emplace(s.label, 2.0).first->second;
+        for (int f = s.first_frame; f <= s.last_frame; ++f)
+            c = std::min(c, clearance[static_cast<size_t>(f)]);
+        if (s.label == "crawl")
+            crawls.push_back(synthesis::MeasureCrawlSupport(rig, r.motion.frames, s.first_frame,
+                                                            s.last_frame, fps)
+                                 .ToJson());
+    }
+    nlohmann::json out = nlohmann::json::object();
+    for (const auto& [label, c] : closest) out[label] = {{"clearance_min_m", c}};
+    if (!crawls.empty()) out["crawl"]["support"] = crawls;
+    return out;
+}
+
+nlohmann::json SynthesisMetrics(const SharedResources& shared, const ScenarioResult& r,
+                                const scene::Scene& scene, const ScenarioSettings& settings) {
+    const auto quality =
+        synthesis::MeasureQuality(shared.library->rig, r.motion.frames, settings.synthesis.fps,
+                                  r.plan.samples, scene, r.motion.boundaries);
+    nlohmann::json m = {
+        {"scene", scene.name},
+        {"data", shared.data_description},
+        {"character", shared.character.source},
+        {"motion_library", shared.library->ToString()},
+        {"frames", r.motion.frames.size()},
+        {"fps", settings.synthesis.fps},
+        {"transition", std::string(synthesis::TransitionModeName(settings.synthesis.transition))},
+        {"transition_s", settings.synthesis.transition_s},
+        {"foot_ik", settings.synthesis.foot_ik},
+        {"synthesis_s", r.times.Seconds(core::Stage::kSynthesis)},
+        {"synthesis_ms_per_frame", 1e3 * r.times.Seconds(core::Stage::kSynthesis) /
+                                       std::max<size_t>(1, r.motion.frames.size())},
+        {"quality", quality.ToJson()},
+        {"labels", r.labels()},
+        {"expected_labels", scene.expected_behaviours},
+        {"targets",
+         {{"root_deviation_max_m", 0.15},
+          {"penetrating_frames", 0},
+          {"foot_skating_reduction", 0.5}}}};
+    m["comparisons"] = Comparisons(shared, r, settings, quality.foot_skating_mps);
+    m["behaviours"] = BehaviourMetrics(shared.library->rig, r, scene, settings.synthesis.fps);
+    return m;
+}
+
+}  // namespace mocapnav::scenario

@@ -1,0 +1,352 @@
+#include "synthesis/crawl_controller.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <fmt/format.h>
+
+namespace mocapnav::synthesis {
+namespace {
+
+constexpr double kMarginM = 0.05;  // kept between the obstacle and anything above it
+constexpr double kLyingS = 0.5;    // lying frames kept before and after the crawl
+// The ACCAD crawl is slow (0.19 m/s) but played faster its dragging toes slide: at 1.5 times
+// walk-crawl-walk's foot skating rose from 0.013 to 0.039 m/s. It is played as captured.
+constexpr double kCrawlRate = 1.0;
+
+Eigen::Vector3d Dir(double yaw) { return {std::sin(yaw), 0, std::cos(yaw)}; }
+Eigen::Vector3d Side(double yaw) { return {std::cos(yaw), 0, -std::sin(yaw)}; }
+
+double PelvisM(const CharacterRig& rig, const SourceMotion& m, int f) {
+    return m.poses[static_cast<size_t>(f)].root_position.y() * rig.unit_to_m;
+}
+
+Eigen::Vector3d Flat(Eigen::Vector3d v) {
+    v.y() = 0;
+    return v;
+}
+
+// The direction a stretch maps onto the path: where its root travels, or, for a stretch done
+// on the spot (lying down, getting up), the body's axis from pelvis to head where it lies.
+double StretchYaw(const CharacterRig& rig, const ClipStretch& s) {
+    const SourceMotion& m = *s.motion;
+    const Eigen::Vector3d travel = Flat(m.poses[static_cast<size_t>(s.last)].root_position -
+                                        m.poses[static_cast<size_t>(s.first)].root_position);
+    if (travel.norm() * rig.unit_to_m >= 0.3) return std::atan2(travel.x(), travel.z());
+    Eigen::Vector3d best = Eigen::Vector3d::UnitZ();
+    double longest = -1;
+    Eigen::Matrix3Xd p;
+    for (int f : {s.first, s.last}) {
+        PoseJointPositions(*rig.skeleton, m.poses[static_cast<size_t>(f)], p);
+        const Eigen::Vector3d axis = Flat(p.col(rig.parts[mocap::BodyPart::kHead]) - p.col(0));
+        if (axis.norm() > longest) {
+            longest = axis.norm();
+            best = axis;
+        }
+    }
+    return std::atan2(best.x(), best.z());
+}
+
+double AlongM(const CharacterRig& rig, const SourceMotion& m, int from, int f, double yaw) {
+    return (m.poses[static_cast<size_t>(f)].root_position -
+            m.poses[static_cast<size_t>(from)].root_position)
+               .dot(Dir(yaw)) *
+           rig.unit_to_m;
+}
+
+PlacedStretch Place(const CharacterRig& rig, const ClipStretch& s, double yaw, double s_m) {
+    return {s, yaw, s_m, AlongM(rig, *s.motion, s.first, s.last, yaw)};
+}
+
+// How far ahead of (`ahead`) or behind the stretch's start any part of the body above
+// `height_m` reaches over the stretches `group` (placed one after another from 0).
+double HighReach(const CharacterRig& rig, const std::vector<PlacedStretch>& group, double height_m,
+                 bool ahead, bool finite = true) {
+    double reach =
+        ahead ? -std::numeric_limits<double>::infinity() : std::numeric_limits<double>::infinity();
+    double offset = 0;
+    Eigen::Matrix3Xd p;
+    const int head = rig.parts[mocap::BodyPart::kHead];
+    for (const PlacedStretch& g : group) {
+        const SourceMotion& m = *g.stretch.motion;
+        const Eigen::Vector3d origin = m.poses[static_cast<size_t>(g.stretch.first)].root_position;
+        for (int f = g.stretch.first; f <= g.stretch.last; ++f) {
+            const Pose& pose = m.poses[static_cast<size_t>(f)];
+            PoseJointPositions(*rig.skeleton, pose, p);
+            const double head_top = HeadTopHeight(rig, pose) * rig.unit_to_m;
+            for (Eigen::Index j = 0; j < p.cols(); ++j) {
+                const double h = j == head ? head_top : p(1, j) * rig.unit_to_m;
+                if (h <= height_m) continue;
+                const double a = offset + (p.col(j) - origin).dot(Dir(g.yaw)) * rig.unit_to_m;
+                reach = ahead ? std::max(reach, a) : std::min(reach, a);
+            }
+        }
+        offset += g.length_m;
+    }
+    return std::isfinite(reach) || !finite ? reach : 0.0;
+}
+
+// The first frame in [from, to) (stepping by `step`) where `pred` holds, else `to - step`.
+template <class Pred>
+int FirstWhere(int from, int to, int step, Pred pred) {
+    for (int f = from; f != to; f += step)
+        if (pred(f)) return f;
+    return to - step;
+}
+
+double PoseDistance(const CharacterRig& rig, const Pose& a, const Pose& b) {
+    double d = 10 * std::abs(a.root_position.y() - b.root_position.y()) * rig.unit_to_m;
+    for (size_t j = 0; j < a.rotations.size(); ++j)
+        d += a.rotations[j].angularDistance(b.rotations[j]);
+    return d;
+}
+
+}  // namespace
+
+bool CrawlSources::complete() const {
+    return walk_to_crouch.motion && crouch_to_lie.motion && crawl.motion && lie_to_crouch.motion &&
+           crouch_to_walk.motion && crawl_to > crawl_from;
+}
+
+CrawlSources MakeCrawlSources(const CharacterRig& rig,
+                              const std::array<const SourceMotion*, 5>& motions) {
+    CrawlSources c;
+    static const char* kSteps[5] = {"walk to crouch", "crouch to lie", "crawl", "lie to crouch",
+                                    "crouch to walk"};
+    for (size_t i = 0; i < motions.size(); ++i) {
+        if (!motions[i]) c.missing += (c.missing.empty() ? "" : ", ") + std::string(kSteps[i]);
+    }
+    if (!c.missing.empty()) return c;
+    auto pelvis = [&](const SourceMotion* m, int f) { return PelvisM(rig, *m, f); };
+    auto lowest = [&](const SourceMotion* m, int a, int b) {
+        double v = 1e9;
+        for (int f = a; f <= b; ++f) v = std::min(v, pelvis(m, f));
+        return v;
+    };
+    {  // Walk to crouch: 1.8 s of walking into the squat, ending 0.2 s after it is reached.
+        const SourceMotion* m = motions[0];
+        const int n = m->num_frames(), fps = static_cast<int>(std::lround(m->fps));
+        const double low = lowest(m, 0, n - 1);
+        const int squat = FirstWhere(0, n, 1, [&](int f) { return pelvis(m, f) <= low + 0.02; });
+        c.walk_to_crouch = {m, std::max(0, squat + fps / 5 - 9 * fps / 5),
+                            std::min(n - 1, squat + fps / 5)};
+    }
+    {  // Crouch to lie: from its start until 0.3 s after the pelvis reaches the floor.
+        const SourceMotion* m = motions[1];
+        const int n = m->num_frames(), fps = static_cast<int>(std::lround(m->fps));
+        const double low = lowest(m, 0, n - 1);
+        const int down = FirstWhere(0, n, 1, [&](int f) { return pelvis(m, f) <= low + 0.02; });
+        c.crouch_to_lie = {m, 0, std::min(n - 1, down + 3 * fps / 10)};
+    }
+    {  // Crawl: the frames with the pelvis off the floor (above the middle of its height lying
+        // and its median, mostly crawling), and lying frames either side.
+        const SourceMotion* m = motions[2];
+        const int n = m->num_frames(), lying = static_cast<int>(std::lround(kLyingS * m->fps));
+        std::vector<double> h(static_cast<size_t>(n));
+        for (int f = 0; f < n; ++f) h[static_cast<size_t>(f)] = pelvis(m, f);
+        const double low = *std::min_element(h.begin(), h.end());
+        std::nth_element(h.begin(), h.begin() + n / 2, h.end());
+        const double off_floor = 0.5 * (low + h[static_cast<size_t>(n / 2)]);
+        c.crawl_from = FirstWhere(0, n, 1, [&](int f) { return pelvis(m, f) > off_floor; });
+        c.crawl_to = FirstWhere(n - 1, -1, -1, [&](int f) { return pelvis(m, f) > off_floor; });
+        c.crawl = {m, std::max(0, c.crawl_from - lying), std::min(n - 1, c.crawl_to + lying)};
+    }
+    {  // Lie to crouch: from 0.3 s before the push-up until 0.2 s after the crouch is reached.
+        const SourceMotion* m = motions[3];
+        const int n = m->num_frames(), fps = static_cast<int>(std::lround(m->fps));
+        const double rest = pelvis(m, 0);
+        const int up = FirstWhere(0, n, 1, [&](int f) { return pelvis(m, f) > rest + 0.03; });
+        double high = 0;
+        for (int f = up; f < n; ++f) high = std::max(high, pelvis(m, f));
+        const int crouch = FirstWhere(up, n, 1, [&](int f) { return pelvis(m, f) >= high - 0.02; });
+        c.lie_to_crouch = {m, std::max(0, up - 3 * fps / 10), std::min(n - 1, crouch + fps / 5)};
+    }
+    {  // Crouch to walk: from 0.3 s before standing up to 2.5 s later.
+        const SourceMotion* m = motions[4];
+        const int n = m->num_frames(), fps = static_cast<int>(std::lround(m->fps));
+        const double squat = pelvis(m, 0);
+        const int up = FirstWhere(0, n, 1, [&](int f) { return pelvis(m, f) > squat + 0.03; });
+        const int first = std::max(0, up - 3 * fps / 10);
+        c.crouch_to_walk = {m, first, std::min(n - 1, first + 5 * fps / 2)};
+    }
+    return c;
+}
+
+namespace {
+
+// The crawl covering at least `length_m`: its stretch from lying to lying, with the part
+// between two well-matching crawling frames skipped (shorter) or repeated (longer).
+std::vector<PlacedStretch> CrawlStretches(const CharacterRig& rig, const CrawlSources& c,
+                                          double yaw, double length_m,
+                                          std::vector<std::string>& notes) {
+    const SourceMotion& m = *c.crawl.motion;
+    const int in = c.crawl.first, out = c.crawl.last;
+    const int fps = static_cast<int>(std::lround(m.fps));
+    auto d = [&](int f) { return AlongM(rig, m, in, f, yaw); };
+    const double available = d(out);
+    const int lo = c.crawl_from + fps / 2, hi = c.crawl_to - fps / 2;
+    int best_x = -1, best_y = -1;
+    double best = std::numeric_limits<double>::infinity(), step_m = 0;
+    const bool shorter = length_m < available;
+    if (shorter && available - length_m < 0.1) {
+        PlacedStretch whole = Place(rig, c.crawl, yaw, 0);
+        whole.rate = kCrawlRate;
+        return {whole};
+    }
+    for (int x = lo; x <= hi; x += 2) {
+        for (int y = lo; y <= hi; y += 2) {
+            const double gap = d(y) - d(x);  // skipped (> 0) or repeated (< 0) distance
+            if (shorter ? (y <= x || gap > available - length_m) : (x - y < fps || gap > -0.25))
+                continue;
+            const double cost = PoseDistance(rig, m.poses[static_cast<size_t>(x)],
+                                             m.poses[static_cast<size_t>(y)]) +
+                                (shorter ? 4 * (available - length_m - gap) : 0.0);
+            if (cost < best) {
+                best = cost;
+                best_x = x;
+                best_y = y;
+                step_m = gap;
+            }
+        }
+    }
+    if (best_x < 0) {
+        notes.push_back("no pair of crawl frames to cut at: the whole crawl is played");
+        PlacedStretch whole = Place(rig, c.crawl, yaw, 0);
+        whole.rate = kCrawlRate;
+        return {whole};
+    }
+    std::vector<ClipStretch> parts = {{&m, in, best_x}};
+    const int repeats =
+        shorter ? 0 : static_cast<int>(std::ceil((length_m - available) / -step_m)) - 1;
+    for (int k = 0; k < repeats; ++k) parts.push_back({&m, best_y, best_x});
+    parts.push_back({&m, best_y, out});
+    notes.push_back(fmt::format(
+        "crawl clip {} frames {}-{}, {} {:.2f} m between frames {} and {} (pose distance "
+        "{:.2f} rad){}",
+        m.clip, in, out, shorter ? "skipping" : "repeating", std::abs(step_m), best_x, best_y,
+        PoseDistance(rig, m.poses[static_cast<size_t>(best_x)],
+                     m.poses[static_cast<size_t>(best_y)]),
+        repeats > 0 ? fmt::format(", {} times", repeats + 1) : ""));
+    std::vector<PlacedStretch> placed;
+    double s = 0;
+    for (const ClipStretch& p : parts) {
+        placed.push_back(Place(rig, p, yaw, s));
+        s += placed.back().length_m;
+    }
+    for (PlacedStretch& p : placed) p.rate = kCrawlRate;
+    return placed;
+}
+
+}  // namespace
+
+CrawlPlan PlanCrawl(const CharacterRig& rig, const CrawlSources& c, const CrawlRequest& req) {
+    CrawlPlan plan;
+    const double high = req.clearance_m - kMarginM;
+    std::vector<PlacedStretch> entry = {
+        Place(rig, c.walk_to_crouch, StretchYaw(rig, c.walk_to_crouch), 0),
+        Place(rig, c.crouch_to_lie, StretchYaw(rig, c.crouch_to_lie), 0)};
+    entry[1].s_m = entry[0].length_m;
+    std::vector<PlacedStretch> exit = {
+        Place(rig, c.lie_to_crouch, StretchYaw(rig, c.lie_to_crouch), 0),
+        Place(rig, c.crouch_to_walk, StretchYaw(rig, c.crouch_to_walk), 0)};
+    exit[1].s_m = exit[0].length_m;
+    // Everything above the clearance stays before the obstacle on the way down, after it on
+    // the way up.
+    const double entry_s = req.under_from_m - kMarginM - HighReach(rig, entry, high, true);
+    const double crawl_s = entry_s + entry[0].length_m + entry[1].length_m;
+    const double exit_min = req.under_to_m + kMarginM - HighReach(rig, exit, high, false);
+    const double crawl_yaw = StretchYaw(rig, {c.crawl.motion, c.crawl_from, c.crawl_to});
+    std::vector<PlacedStretch> crawl =
+        CrawlStretches(rig, c, crawl_yaw, std::max(0.3, exit_min - crawl_s), plan.notes);
+    for (PlacedStretch& p : entry) {
+        p.s_m += entry_s;
+        plan.stretches.push_back(p);
+    }
+    for (PlacedStretch& p : crawl) {
+        p.s_m += crawl_s;
+        plan.crawl_m += p.length_m;
+        plan.stretches.push_back(p);
+    }
+    const double exit_s = crawl_s + plan.crawl_m;
+    for (PlacedStretch& p : exit) {
+        p.s_m += exit_s;
+        plan.stretches.push_back(p);
+    }
+    plan.s_from = entry_s;
+    plan.s_to = exit_s + exit[0].length_m + exit[1].length_m;
+    if (std::isfinite(HighReach(rig, crawl, req.clearance_m, true, false))) {
+        plan.notes.push_back(fmt::format(
+            "the crawl clip reaches above the {:.2f} m the planner kept free", req.clearance_m));
+    }
+    return plan;
+}
+
+void StartNoEarlierThan(const CharacterRig& rig, double s_m, CrawlPlan& plan) {
+    if (plan.stretches.empty() || s_m <= plan.s_from) return;
+    PlacedStretch& first = plan.stretches.front();
+    const SourceMotion& m = *first.stretch.motion;
+    // At most until 0.6 s before the stretch's end: the squat itself stays.
+    const int latest = first.stretch.last - static_cast<int>(std::lround(0.6 * m.fps));
+    int f = first.stretch.first;
+    while (f < latest && first.s_m + AlongM(rig, m, first.stretch.first, f, first.yaw) < s_m) ++f;
+    const double trimmed = AlongM(rig, m, first.stretch.first, f, first.yaw);
+    first.stretch.first = f;
+    first.s_m += trimmed;
+    first.length_m -= trimmed;
+    plan.s_from = first.s_m;
+    if (plan.s_from < s_m - 1e-9) {
+        const double shift = s_m - plan.s_from;
+        for (PlacedStretch& p : plan.stretches) p.s_m += shift;
+        plan.s_from += shift;
+        plan.s_to += shift;
+        plan.notes.push_back(fmt::format(
+            "the piece before ends late: the crawl chain moved on by {:.2f} m, nearer the obstacle",
+            shift));
+    }
+}
+
+void RunCrawl(const CharacterRig& rig, const CrawlPlan& plan, const FilePath& path, double fps,
+              std::vector<SynthFrame>& out, std::vector<int>& cuts, ControllerReport& report) {
+    const size_t start = out.size();
+    for (const PlacedStretch& p : plan.stretches) {
+        const SourceMotion& m = *p.stretch.motion;
+        if (out.size() > start) cuts.push_back(static_cast<int>(out.size()));
+        const Eigen::Vector3d origin = m.poses[static_cast<size_t>(p.stretch.first)].root_position;
+        const double span = std::max(1, p.stretch.last - p.stretch.first);
+        const double end_side =
+            Flat(m.poses[static_cast<size_t>(p.stretch.last)].root_position - origin)
+                .dot(Side(p.yaw));
+        const double clip_frames_per_frame = m.fps * p.rate / fps;
+        const int frames =
+            std::max(1, static_cast<int>(std::floor((p.stretch.last - p.stretch.first) /
+                                                    clip_frames_per_frame)));
+        for (int t = 0; t < frames; ++t) {
+            const double c = p.stretch.first + t * clip_frames_per_frame;
+            const int i = std::min(static_cast<int>(c), m.num_frames() - 2);
+            const Pose& a = m.poses[static_cast<size_t>(i)];
+            SynthFrame f;
+            f.pose = Interpolate(a, m.poses[static_cast<size_t>(i + 1)], c - i);
+            const Eigen::Vector3d rel = Flat(f.pose.root_position - origin);
+            // Sideways drift is kept inside the stretch but not across its ends.
+            const double side = rel.dot(Side(p.yaw)) - end_side * (c - p.stretch.first) / span;
+            const PathPoint pt = path.At(p.s_m + rel.dot(Dir(p.yaw)) * rig.unit_to_m);
+            const double height = f.pose.root_position.y();
+            f.pose.root_position = pt.position + side * Side(pt.yaw);
+            f.pose.root_position.y() = height;
+            f.pose.rotations[0] = YawRotation(pt.yaw - p.yaw) * f.pose.rotations[0];
+            const auto& contact = m.contacts[static_cast<size_t>(std::lround(c))];
+            f.contact = {contact[0] ? 1.0 : 0.0, contact[1] ? 1.0 : 0.0};
+            out.push_back(std::move(f));
+        }
+        report.clips[m.clip] += static_cast<double>(frames);
+    }
+    const double total = static_cast<double>(out.size() - start);
+    for (auto& [clip, w] : report.clips) w /= std::max(1.0, total);
+    for (const std::string& n : plan.notes) report.notes.push_back(n);
+    report.notes.push_back(fmt::format(
+        "walk to crouch, lie down, crawl {:.2f} m, get up and walk: {} stretches of {} frames",
+        plan.crawl_m, plan.stretches.size(), out.size() - start));
+}
+
+}  // namespace mocapnav::synthesis

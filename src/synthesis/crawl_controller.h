@@ -1,0 +1,75 @@
+#pragma once
+// The crawl (beyond the paper): under an obstacle too low to bend under, the character goes
+// walk -> crouch -> lie -> crawl -> lie -> crouch -> walk, each step a stretch of a real clip
+// (by default the ACCAD chain: walk to crouch, crouch to lie, the prone crawl on forearms and
+// knees, lie to crouch, crouch to walk) played along the path. The crawl is lengthened by
+// repeating, or shortened by skipping, a stretch between its two best-matching frames, and it
+// is placed so that no part of the body above the clearance is ever under the obstacle.
+
+#include <string>
+#include <vector>
+
+#include "synthesis/controllers.h"
+
+namespace mocapnav::synthesis {
+
+// The clips of the crawl chain, by name.
+struct CrawlChainClips {
+    std::string walk_to_crouch = "accad_female1_b24_walk_to_crouch";
+    std::string crouch_to_lie = "accad_female1_a08_crouch_to_lie";
+    std::string crawl = "accad_female1_a11_crawl_forward";
+    std::string lie_to_crouch = "accad_female1_a10_lie_to_crouch";
+    std::string crouch_to_walk = "accad_female1_b25_crouch_to_walk";
+};
+
+// Frames [first, last] of a clip on the character.
+struct ClipStretch {
+    const SourceMotion* motion = nullptr;
+    int first = 0, last = 0;
+};
+
+// The chain's stretches, cut where the clips' pelvis heights say the crouch, the lying and the
+// crawl begin and end.
+struct CrawlSources {
+    ClipStretch walk_to_crouch, crouch_to_lie, crawl, lie_to_crouch, crouch_to_walk;
+    int crawl_from = 0, crawl_to = 0;  // the crawl clip's crawling frames (pelvis off the floor)
+    bool complete() const;
+    std::string missing;  // what is missing when not complete
+};
+// `motions[i]` is the clip of the i-th chain step or null when it is not in the data.
+CrawlSources MakeCrawlSources(const CharacterRig& rig,
+                              const std::array<const SourceMotion*, 5>& motions);
+
+struct CrawlRequest {
+    double under_from_m = 0, under_to_m = 0;  // arc length where the planner lay down
+    double clearance_m = 0;  // above the floor: nothing higher may be under the obstacle
+};
+
+// A stretch placed on the path: its root starts at arc length `s_m`, its travel along `yaw`
+// in the clip's frame maps onto the path's heading.
+struct PlacedStretch {
+    ClipStretch stretch;
+    double yaw = 0;
+    double s_m = 0;
+    double length_m = 0;  // how far its root travels along `yaw`
+    double rate = 1;      // played this many times faster than captured
+};
+
+struct CrawlPlan {
+    std::vector<PlacedStretch> stretches;
+    double s_from = 0, s_to = 0;
+    double crawl_m = 0;  // arc length covered crawling
+    std::vector<std::string> notes;
+};
+
+CrawlPlan PlanCrawl(const CharacterRig& rig, const CrawlSources& sources, const CrawlRequest& req);
+// Makes the plan start at `s_m` or later: the walk into the crouch starts later in its clip
+// (its first steps are walking, which the piece before already does); only what that cannot
+// absorb moves the whole chain on, with a note.
+void StartNoEarlierThan(const CharacterRig& rig, double s_m, CrawlPlan& plan);
+// Writes the frames; `cuts` receives the indices in `out` where a new stretch starts after
+// the first (for the transitions).
+void RunCrawl(const CharacterRig& rig, const CrawlPlan& plan, const FilePath& path, double fps,
+              std::vector<SynthFrame>& out, std::vector<int>& cuts, ControllerReport& report);
+
+}  // namespace mocapnav::synthesis

@@ -1,0 +1,139 @@
+// The crawl end to end on the default data (CMU and ACCAD): a slab too low to bend under is
+// crawled under with the ACCAD chain, a table at 1.0 m is bent under, and a composite scene
+// jumps, bends and crawls, with no body part in an obstacle and the crawl resting on knees
+// and forearms.
+
+#include <gtest/gtest.h>
+
+#include <functional>
+
+#include "core/build_info.h"
+#include "mocap/clip_library.h"
+#include "motiondb/clip_analysis.h"
+#include "motiondb/database_config.h"
+#include "planner/box_model.h"
+#include "scenario/scenario.h"
+#include "support/test_data.h"
+
+namespace mocapnav::scenario {
+namespace {
+
+#define NEED_ACCAD()                                                                     \
+    do {                                                                                 \
+        MOCAPNAV_NEED_SHARED_DATA();                                                     \
+        if (!std::filesystem::exists(testing::SharedCmuDir().parent_path() / "accad")) { \
+            if (testing::DataRequired()) FAIL() << "shared ACCAD data missing";          \
+            GTEST_SKIP() << "ACCAD clips not found beside the CMU folder";               \
+        }                                                                                \
+    } while (false)
+
+const SharedResources& Shared() {
+    static const std::unique_ptr<SharedResources> shared = [] {
+        DataOptions data;
+        data.mocap = testing::SharedCmuDir().string();
+        return BuildSharedResources(data, motiondb::DatabaseConfig{});
+    }();
+    return *shared;
+}
+
+ScenarioResult RunScene(const std::string& name) {
+    const scene::Scene scene = scene::LoadScene(core::SourceDir() / "scenes" / (name + ".yaml"));
+    ScenarioSettings settings;
+    settings.render = false;
+    ScenarioResult r = RunScenario(Shared(), scene, settings, testing::ScratchDir("crawl_" + name));
+    EXPECT_EQ(r.status, "ok") << name << ": " << r.error;
+    EXPECT_EQ(r.labels(), scene.expected_behaviours) << name;
+    const auto& q = r.synthesis_metrics["quality"];
+    EXPECT_EQ(q["penetrating_frames"].get<int>(), 0) << name;
+    return r;
+}
+
+// Median of each point's height over the frames where `keep` holds.
+std::array<double, 5> MedianHeights(const Eigen::MatrixXd& h,
+                                    const std::function<bool(int)>& keep) {
+    std::array<double, 5> out{};
+    for (int p = 0; p < 5; ++p) {
+        std::vector<double> v;
+        for (int f = 0; f < h.cols(); ++f)
+            if (keep(f)) v.push_back(h(p, f));
+        std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
+        out[static_cast<size_t>(p)] = v[v.size() / 2];
+    }
+    return out;
+}
+
+TEST(CrawlPosture, TheBoxModelLiesDownAsTheCrawlClipDoes) {
+    NEED_ACCAD();
+    const auto dir = testing::SharedCmuDir().parent_path() / "accad";
+    auto heights = [&](const char* name) {
+        const auto path = dir / name;
+        return motiondb::AnalyseClip(mocap::LoadClipAnywhere(path, 0), path.string()).heights;
+    };
+    const Eigen::MatrixXd crawl = heights("accad_female1_a11_crawl_forward.bvh");
+    const Eigen::MatrixXd walk = heights("accad_female1_b03_walk1.bvh");
+    // Crawling frames: the pelvis above the middle of its lying and median heights.
+    const double low = crawl.row(2).minCoeff();
+    const auto all = MedianHeights(crawl, [](int) { return true; });
+    const double off_floor = 0.5 * (low + all[2]);
+    const auto crawling = MedianHeights(crawl, [&](int f) { return crawl(2, f) > off_floor; });
+    const auto walking = MedianHeights(walk, [](int) { return true; });
+    const planner::BoxModelParams p = planner::BoxModelParams::FromStature(1.57);
+    for (int i = 1; i < 5; ++i) {
+        const auto k = static_cast<size_t>(i);
+        EXPECT_NEAR(p.boxes[k].crawl_m / p.boxes[k].neutral_m, crawling[k] / walking[k], 0.02)
+            << "point " << i;
+    }
+    // The feet stay at their walking height (the crawl's toes rest on the floor).
+    EXPECT_NEAR(crawling[0] / walking[0], 1.0, 0.1);
+    EXPECT_EQ(p.boxes[0].crawl_m, p.boxes[0].neutral_m);
+}
+
+TEST(CrawlScenes, SlabTooLowToBendUnderIsCrawledUnderOnKneesAndForearms) {
+    NEED_ACCAD();
+    const ScenarioResult r = RunScene("walk-crawl-walk");
+    ASSERT_EQ(r.motion.segments.size(), 3u);
+    const synthesis::SegmentSynthesis& crawl = r.motion.segments[1];
+    // Every step of the chain is a real clip: down to the floor, crawl, up again.
+    for (const char* clip : {"accad_female1_b24_walk_to_crouch", "accad_female1_a08_crouch_to_lie",
+                             "accad_female1_a11_crawl_forward", "accad_female1_a10_lie_to_crouch",
+                             "accad_female1_b25_crouch_to_walk"})
+        EXPECT_EQ(crawl.report.clips.count(clip), 1u) << clip;
+    // Under the slab (x in [-0.8, 0.8] m) the pelvis is low in every frame: nobody walks there.
+    const synthesis::CharacterRig& rig = Shared().library->rig;
+    int under = 0;
+    for (const synthesis::SynthFrame& f : r.motion.frames) {
+        const Eigen::Vector3d root = f.pose.root_position * rig.unit_to_m;  // file frame: x, y up
+        if (std::abs(root.x()) > 0.8) continue;
+        ++under;
+        EXPECT_LT(root.y(), 0.45) << "pelvis up under the slab";
+    }
+    EXPECT_GT(under, 60);  // 1.6 m at a crawl takes seconds, not a few frames
+    const auto& behaviours = r.synthesis_metrics["behaviours"];
+    EXPECT_GE(behaviours["crawl"]["clearance_min_m"].get<double>(), 0.0);
+    const auto& support = behaviours["crawl"]["support"][0];
+    const int frames = support["crawling_frames"].get<int>();
+    EXPECT_GT(frames, 300);
+    EXPECT_GE(support["knees_on_floor_frames"].get<int>(), frames * 8 / 10);
+    EXPECT_GE(support["forearms_or_hands_on_floor_frames"].get<int>(), frames * 95 / 100);
+    // The supporting limbs slide no more than the feet do in walking (walk-around, same metric).
+    const double walking = RunScene("walk-around").synthesis_metrics["quality"]["foot_skating_mps"];
+    EXPECT_LE(support["knee_slide_mps"].get<double>(), walking);
+    EXPECT_LE(support["forearm_or_hand_slide_mps"].get<double>(), walking);
+}
+
+TEST(CrawlScenes, TableAtOneMetreIsBentUnderNotCrawled) {
+    NEED_ACCAD();
+    const ScenarioResult r = RunScene("bend-under-table");
+    EXPECT_EQ(r.synthesis_metrics["behaviours"].count("crawl"), 0u);
+}
+
+TEST(CrawlScenes, CompositeJumpsBendsAndCrawls) {
+    NEED_ACCAD();
+    const ScenarioResult r = RunScene("composite-crawl");
+    for (const char* label : {"jump", "bend", "crawl"})
+        EXPECT_GE(r.synthesis_metrics["behaviours"][label]["clearance_min_m"].get<double>(), 0.0)
+            << label;
+}
+
+}  // namespace
+}  // namespace mocapnav::scenario
