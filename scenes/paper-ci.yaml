@@ -11,6 +11,7 @@ render:
   frame_step: 10
   video: false
   strobe: 0
+  contact_sheets: false
 scenarios:
   - scene: walk-around.yaml
   - scene: walk-jump-walk.yaml

@@ -5,7 +5,9 @@
 namespace mocapnav::app {
 
 void AddRenderOptions(CLI::App& cmd, RenderCli& o) {
-    cmd.add_option("--camera", o.camera, "side (the paper's view), follow, top or three-quarter");
+    cmd.add_option("--camera", o.camera,
+                   "side (the paper's view), follow, top, three-quarter or demo (a smoothed "
+                   "three-quarter follow)");
     cmd.add_option("--size", o.size, "image size WxH (default: the scene's, else 1280x720)");
     cmd.add_option("--spp", o.spp, "camera samples a pixel (default: the scene's, else 4)");
     cmd.add_option("--frames", o.frames, "frames A:B to render (either may be empty)");
@@ -24,6 +26,8 @@ void AddRenderOptions(CLI::App& cmd, RenderCli& o) {
     cmd.add_flag("--show-roadmap", o.show_roadmap, "draw the roadmap's edges on the floor");
     cmd.add_flag("--show-boxes", o.show_boxes, "draw the reduced model's five boxes as wireframes");
     cmd.add_flag("--no-frames", o.no_frames, "write no frame images (video and strobe only)");
+    cmd.add_flag("--no-contact-sheets", o.no_contact_sheets,
+                 "write no contact sheets of the transitions (transitions/*.png)");
 }
 
 scenario::RenderOptions RenderCli::Resolve(bool video, int strobe) const {
@@ -45,6 +49,7 @@ scenario::RenderOptions RenderCli::Resolve(bool video, int strobe) const {
     r.roadmap = show_roadmap;
     r.boxes = show_boxes;
     r.frames = !no_frames;
+    r.contact_sheets = !no_contact_sheets;
     r.video = video;
     r.strobe = strobe;
     return r;

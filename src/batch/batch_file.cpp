@@ -16,7 +16,8 @@ namespace {
 // Reads a 'render' map into `o` (only the keys present change it).
 void ReadRender(const core::YamlValue& v, scenario::RenderOptions& o) {
     v.ExpectKeys({"camera", "size", "spp", "video", "strobe", "frames", "frame_step", "variance",
-                  "format", "color", "show_boxes", "show_roadmap", "sun_angle_deg", "seed"});
+                  "format", "color", "show_boxes", "show_roadmap", "sun_angle_deg", "seed",
+                  "contact_sheets"});
     if (v.Has("camera")) o.camera = v["camera"].AsString();
     if (v.Has("size")) {
         const auto s = v["size"].AsDoubles(2);
@@ -34,6 +35,7 @@ void ReadRender(const core::YamlValue& v, scenario::RenderOptions& o) {
     v.Read("strobe", o.strobe);
     if (o.strobe < 0) v["strobe"].Fail("must not be negative");
     v.Read("frames", o.frames);
+    v.Read("contact_sheets", o.contact_sheets);
     v.Read("frame_step", o.frame_step);
     if (o.frame_step < 1) v["frame_step"].Fail("expected 1 or more");
     v.Read("variance", o.variance);

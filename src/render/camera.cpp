@@ -53,6 +53,64 @@ Eigen::Vector3f SideForward(const Eigen::Vector2f& travel, float pitch_deg) {
     return Eigen::Vector3f(across.x() * std::cos(p), across.y() * std::cos(p), -std::sin(p));
 }
 
+// A critically damped spring (Kirmse, Game Programming Gems 4, 2004): follows `goal` with
+// time constant 1 / omega, without overshoot, whatever the frame rate.
+struct DampedValue {
+    Eigen::Vector2f x = Eigen::Vector2f::Zero(), v = Eigen::Vector2f::Zero();
+    void Step(const Eigen::Vector2f& goal, float omega, float dt) {
+        const float k = omega * dt;
+        const float decay = 1 / (1 + k + 0.48f * k * k + 0.235f * k * k * k);
+        const Eigen::Vector2f change = x - goal;
+        const Eigen::Vector2f temp = (v + omega * change) * dt;
+        v = (v - omega * temp) * decay;
+        x = goal + (change + temp) * decay;
+    }
+};
+
+Camera DemoCamera(const Framing& f, float aspect, int frame) {
+    const int n = static_cast<int>(f.trajectory.size());
+    const Eigen::Vector2f travel =
+        f.travel.norm() > 1e-6f ? f.travel.normalized() : Eigen::Vector2f(1, 0);
+    if (n == 0)
+        return Framed(SideForward(travel, 18), Eigen::Vector3f::UnitZ(), f.bounds, f.vfov_deg,
+                      aspect);
+    const int lead = static_cast<int>(std::lround(1.5f * f.fps));  // aim 1.5 s ahead ...
+    const int half = static_cast<int>(std::lround(1.0f * f.fps));  // ... heading over 2 s
+    auto at = [&](int k) { return f.trajectory[static_cast<size_t>(std::clamp(k, 0, n - 1))]; };
+    auto aim = [&](int k) -> Eigen::Vector2f {
+        return (0.65f * at(k) + 0.35f * at(k + lead)).head<2>();
+    };
+    Eigen::Vector2f heading = travel;
+    auto heading_goal = [&](int k) {
+        const Eigen::Vector2f d = (at(k + half) - at(k - half)).head<2>();
+        if (d.norm() > 0.2f) heading = d.normalized();  // standing still keeps the last one
+        return heading;
+    };
+    // Replayed from the first frame, so any frame is rendered the same on its own.
+    DampedValue target{aim(0), Eigen::Vector2f::Zero()},
+        dir{heading_goal(0), Eigen::Vector2f::Zero()};
+    const float dt = 1 / f.fps;
+    const int last = std::clamp(frame, 0, n - 1);
+    for (int k = 1; k <= last; ++k) {
+        target.Step(aim(k), 2.5f, dt);        // about 0.4 s behind its goal
+        dir.Step(heading_goal(k), 1.2f, dt);  // turns take about a second to follow
+    }
+    const Eigen::Vector2f h = dir.x.norm() > 1e-6f ? dir.x.normalized() : travel;
+    // From behind and to the side (the three-quarter view's diagonal), 24 degrees down.
+    const Eigen::Vector3f side = SideForward(h, 0);
+    const Eigen::Vector2f diagonal = (Eigen::Vector2f(side.x(), side.y()) + 1.1f * h).normalized();
+    const float pitch = 24 * kDegToRad;
+    const Eigen::Vector3f forward(diagonal.x() * std::cos(pitch), diagonal.y() * std::cos(pitch),
+                                  -std::sin(pitch));
+    Camera c = Oriented(forward, Eigen::Vector3f::UnitZ(), f.vfov_deg, aspect);
+    const float height = std::max(1.9f, f.bounds.max().z());
+    const Eigen::Vector3f centre(target.x.x(), target.x.y(), 0.45f * height);
+    const Eigen::AlignedBox3f window(centre - Eigen::Vector3f(2.4f, 2.4f, 0.45f * height),
+                                     centre + Eigen::Vector3f(2.4f, 2.4f, 0.55f * height));
+    c.eye = centre - FitDistance(c, centre, window) * c.forward;
+    return c;
+}
+
 }  // namespace
 
 Eigen::Vector3f Camera::Direction(float sx, float sy) const {
@@ -88,13 +146,15 @@ std::string_view CameraKindName(CameraKind kind) {
             return "top";
         case CameraKind::kThreeQuarter:
             return "three-quarter";
+        case CameraKind::kDemo:
+            return "demo";
     }
     return "?";
 }
 
 bool ParseCameraKind(std::string_view name, CameraKind& kind) {
-    for (CameraKind k :
-         {CameraKind::kSide, CameraKind::kFollow, CameraKind::kTop, CameraKind::kThreeQuarter}) {
+    for (CameraKind k : {CameraKind::kSide, CameraKind::kFollow, CameraKind::kTop,
+                         CameraKind::kThreeQuarter, CameraKind::kDemo}) {
         if (CameraKindName(k) == name) {
             kind = k;
             return true;
@@ -124,6 +184,8 @@ Camera FrameCamera(CameraKind kind, const Framing& f, float aspect, int frame) {
                                           h.normalized().y() * std::cos(p), -std::sin(p));
             return Framed(forward, Eigen::Vector3f::UnitZ(), f.bounds, f.vfov_deg, aspect);
         }
+        case CameraKind::kDemo:
+            return DemoCamera(f, aspect, frame);
         case CameraKind::kFollow: {
             // The root smoothed over about a second, so the camera glides instead of bobbing
             // with every step; the window keeps 2 m either side and the whole body in view.

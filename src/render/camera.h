@@ -30,20 +30,24 @@ struct Camera {
 Camera LookAt(const Eigen::Vector3f& eye, const Eigen::Vector3f& target, float vfov_deg,
               float aspect, const Eigen::Vector3f& up_hint = Eigen::Vector3f::UnitZ());
 
-enum class CameraKind { kSide, kFollow, kTop, kThreeQuarter };
+// demo: a three-quarter view from behind that follows the character, critically damped so it
+// glides rather than swings with each step, its heading from the path travelled (not the
+// pelvis) and its aim led ahead so the next obstacle comes into view before it is reached.
+enum class CameraKind { kSide, kFollow, kTop, kThreeQuarter, kDemo };
 std::string_view CameraKindName(CameraKind kind);
-// Parses "side", "follow", "top" or "three-quarter"; false when it is none.
+// Parses "side", "follow", "top", "three-quarter" or "demo"; false when it is none.
 bool ParseCameraKind(std::string_view name, CameraKind& kind);
 
 // What a framing must keep in view.
 struct Framing {
     Eigen::AlignedBox3f bounds;               // the path with the character's height, obstacles
     Eigen::Vector2f travel = {1, 0};          // main direction of travel (start to goal)
-    std::vector<Eigen::Vector3f> trajectory;  // the character's root, per frame (follow only)
+    std::vector<Eigen::Vector3f> trajectory;  // the character's root, per frame (follow, demo)
+    float fps = 30;                           // frames a second of the trajectory
     float vfov_deg = 40;
 };
 
-// The camera of `kind` for frame `frame` (only `follow` depends on the frame).
+// The camera of `kind` for frame `frame` (only `follow` and `demo` depend on the frame).
 Camera FrameCamera(CameraKind kind, const Framing& framing, float aspect, int frame);
 
 }  // namespace mocapnav::render

@@ -172,7 +172,12 @@ nlohmann::json SequenceReport::ToJson() const {
             {"video", video.filename().string()},
             {"webm", webm.filename().string()},
             {"preview", preview.filename().string()},
-            {"strobe", strobe.filename().string()}};
+            {"strobe", strobe.filename().string()},
+            {"contact_sheets", [&] {
+                 nlohmann::json a = nlohmann::json::array();
+                 for (const auto& c : contact_sheets) a.push_back(c.generic_string());
+                 return a;
+             }()}};
 }
 
 SequenceReport RenderSequence(RenderWorld& world, const CharacterMotion& motion,
@@ -190,6 +195,7 @@ SequenceReport RenderSequence(RenderWorld& world, const CharacterMotion& motion,
     if (framing.trajectory.empty()) {
         for (int f = 0; f < n; ++f)
             framing.trajectory.push_back(motion.joints->At(f, 0).cast<float>());
+        framing.fps = static_cast<float>(motion.fps);
     }
     const float aspect =
         static_cast<float>(settings.image.width) / static_cast<float>(settings.image.height);
@@ -234,9 +240,11 @@ SequenceReport RenderSequence(RenderWorld& world, const CharacterMotion& motion,
             PoseAt(motion, settings, f, shapes);
         }
         world.SetDynamic(shapes);
-        // A strobe shows the whole path, so a following camera becomes the side view.
-        const CameraKind kind =
-            settings.camera == CameraKind::kFollow ? CameraKind::kSide : settings.camera;
+        // A strobe shows the whole path, so a following camera becomes the side view (the demo
+        // camera the three-quarter one).
+        const CameraKind kind = settings.camera == CameraKind::kFollow ? CameraKind::kSide
+                                : settings.camera == CameraKind::kDemo ? CameraKind::kThreeQuarter
+                                                                       : settings.camera;
         const Image image =
             RenderFrame(world, FrameCamera(kind, framing, aspect, 0), settings.image, 0);
         report.strobe = dir / "strobe.png";
@@ -245,6 +253,43 @@ SequenceReport RenderSequence(RenderWorld& world, const CharacterMotion& motion,
     }
     report.wall_s = wall.Elapsed();
     return report;
+}
+
+void RenderContactSheet(RenderWorld& world, const CharacterMotion& motion,
+                        const SequenceSettings& settings, int centre,
+                        const std::filesystem::path& png, int tile_width) {
+    constexpr int kColumns = 8;
+    const int n = motion.joints->num_frames();
+    RenderSettings tile = settings.image;
+    tile.width = tile_width;
+    tile.height = tile_width * 9 / 16;
+    Framing framing = settings.framing;
+    if (framing.trajectory.empty()) {
+        for (int f = 0; f < n; ++f)
+            framing.trajectory.push_back(motion.joints->At(f, 0).cast<float>());
+        framing.fps = static_cast<float>(motion.fps);
+    }
+    const float aspect = static_cast<float>(tile.width) / static_cast<float>(tile.height);
+    Image sheet(kColumns * tile.width, 2 * tile.height);
+    for (int i = 0; i < kColumns; ++i) {
+        core::ThrowIfInterrupted();
+        const int f = std::clamp(centre + static_cast<int>(std::lround((i - 3) * 0.2 * motion.fps)),
+                                 0, n - 1);
+        DynamicShapes shapes;
+        PoseAt(motion, settings, f, shapes);
+        if (motion.overlays) motion.overlays(f, shapes);
+        world.SetDynamic(shapes);
+        int row = 0;
+        for (CameraKind kind : {CameraKind::kFollow, CameraKind::kDemo}) {
+            const Image image = RenderFrame(world, FrameCamera(kind, framing, aspect, f), tile, f);
+            for (int y = 0; y < tile.height; ++y) {
+                std::copy(image.Pixel(0, y), image.Pixel(0, y) + 3 * tile.width,
+                          sheet.Pixel(i * tile.width, row * tile.height + y));
+            }
+            ++row;
+        }
+    }
+    WriteImage(png, sheet);
 }
 
 }  // namespace mocapnav::render

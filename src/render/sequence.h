@@ -53,6 +53,7 @@ struct SequenceReport {
     std::string embree_isa;  // the kernels that traced the rays ("avx2", ...)
     std::filesystem::path video, strobe;
     std::filesystem::path webm, preview;  // video.webm (VP9), preview.webp (animated, small)
+    std::vector<std::filesystem::path> contact_sheets;  // relative to the output folder
     nlohmann::json ToJson() const;
 };
 
@@ -65,5 +66,12 @@ using ProgressFn = std::function<void(int done, int total)>;
 SequenceReport RenderSequence(RenderWorld& world, const CharacterMotion& motion,
                               const SequenceSettings& settings, const std::filesystem::path& dir,
                               const ProgressFn& progress = {});
+
+// A contact sheet of the frames around `centre` (a transition): 8 frames from 0.6 s before to
+// 0.8 s after it, a row from the side (follow camera) over a row from three-quarters behind
+// (demo camera), each `tile_width` pixels wide, written to `png` atomically.
+void RenderContactSheet(RenderWorld& world, const CharacterMotion& motion,
+                        const SequenceSettings& settings, int centre,
+                        const std::filesystem::path& png, int tile_width = 320);
 
 }  // namespace mocapnav::render

@@ -172,12 +172,27 @@ std::string ScenarioSection(const ScenarioRecord& s, const fs::path& out_dir) {
               "top view: roadmap, searched, shortcut and smoothed paths (Fig. 14a/16a)"},
              {"box_heights", "box heights along the path (Fig. 14b/16b/18a)"},
              {"segments_pca",
-              "classified segments among the database in PCA space (Fig. 15a/17a/18b)"}}) {
+              "classified segments among the database in PCA space (Fig. 15a/17a/18b)"},
+             {"contacts", "feet and hands over time, contacts marked below zero"}}) {
         if (const std::string f = file(key); !f.empty())
             media += fmt::format("<div><img alt=\"{0}\" src=\"{1}\"><p class=muted>{0}</p></div>\n",
                                  caption, f);
     }
     if (!media.empty()) h += "<div class=grid>\n" + media + "</div>\n";
+    if (outputs.contains("transitions") && outputs["transitions"].is_array()) {
+        // One sheet per transition: 8 frames from 0.6 s before to 0.8 s after it, from the
+        // side over three-quarters behind.
+        std::string sheets;
+        for (const json& t : outputs["transitions"]) {
+            const fs::path f = s.dir / t.get<std::string>();
+            if (!fs::exists(f)) continue;
+            sheets += fmt::format(
+                "<div><img alt=\"transition {0}\" src=\"{1}\" style=\"width:100%\"><p "
+                "class=muted>{0}: 0.2 s apart, side over three-quarter view</p></div>\n",
+                Html(f.stem().string()), Link(f, out_dir));
+        }
+        if (!sheets.empty()) h += "<h4>transitions</h4>\n" + sheets;
+    }
     if (m.contains("quality") && m["quality"].is_object()) {
         const json& q = m["quality"];
         struct Row {

@@ -95,6 +95,22 @@ render::Rgb BoxColor(int box) {
     return kColors[box];
 }
 
+// A contact sheet for every change of behaviour label: transitions/NN_from-to.png.
+void RenderTransitions(render::RenderWorld& world, const render::CharacterMotion& motion,
+                       const render::SequenceSettings& s, const std::vector<std::string>& labels,
+                       const std::filesystem::path& dir, render::SequenceReport& report) {
+    int k = 0;
+    for (size_t f = 1; f < labels.size(); ++f) {
+        if (labels[f] == labels[f - 1]) continue;
+        const std::filesystem::path name =
+            std::filesystem::path("transitions") /
+            fmt::format("{:02d}_{}-{}.png", ++k, labels[f - 1], labels[f]);
+        std::filesystem::create_directories(dir / "transitions");
+        render::RenderContactSheet(world, motion, s, static_cast<int>(f), dir / name);
+        report.contact_sheets.push_back(name);
+    }
+}
+
 }  // namespace
 
 RenderInputs LoadRenderInputs(const fs::path& motion_bvh, double unit_to_m) {
@@ -200,7 +216,7 @@ render::SequenceReport RenderScenario(const scene::Scene& scene, const RenderInp
     if (!render::ParseCameraKind(camera, s.camera)) {
         const std::string where = o.camera ? "--camera" : scene.file.string() + ": render.camera";
         throw core::InputError(
-            fmt::format("{} {}: expected side, follow, top or three-quarter", where, camera));
+            fmt::format("{} {}: expected side, follow, top, three-quarter or demo", where, camera));
     }
     const std::array<int, 2> size =
         o.size.value_or(scene.render.size.value_or(std::array<int, 2>{1280, 720}));
@@ -297,6 +313,7 @@ render::SequenceReport RenderScenario(const scene::Scene& scene, const RenderInp
     }
     render::SequenceReport report = render::RenderSequence(world, motion, s, dir, progress);
     report.embree_isa = render::IsaName(isa);
+    if (o.contact_sheets) RenderTransitions(world, motion, s, in.frame_labels, dir, report);
     return report;
 }
 

@@ -43,6 +43,7 @@ struct RenderOptions {
     bool frames = true, video = true;
     std::string format = "png";
     int strobe = 8;
+    bool contact_sheets = true;  // transitions/*.png: 8 frames around every transition
     bool roadmap = false, boxes = false;
     std::string color = "behaviour";  // or "side"
     double sun_angle_deg = 0;         // angular radius of the sun: 0 hard shadows, ~2 soft
@@ -55,7 +56,8 @@ void ParseFrameRange(const std::string& text, int& first, int& last);
 // Parses "WxH"; throws InputError.
 std::array<int, 2> ParseImageSize(const std::string& text);
 
-// Renders into `dir`: frames/, video.mp4, strobe.png. Throws InputError for bad settings.
+// Renders into `dir`: frames/, video.mp4, strobe.png and a contact sheet per transition
+// (where the behaviour label changes) in transitions/. Throws InputError for bad settings.
 render::SequenceReport RenderScenario(const scene::Scene& scene, const RenderInputs& inputs,
                                       const RenderOptions& options,
                                       const std::filesystem::path& dir,

@@ -10,6 +10,7 @@
 #include "motiondb/behaviour_classifier.h"
 #include "retarget/retargeter.h"
 #include "scenario/db_figures.h"
+#include "scenario/motion_figures.h"
 #include "scenario/motion_output.h"
 #include "scenario/pipeline.h"
 #include "scenario/plan_outputs.h"
@@ -215,6 +216,9 @@ ScenarioResult RunScenario(const SharedResources& shared, const scene::Scene& sc
                                          settings.synthesis);
     }
     r.synthesis_metrics = SynthesisMetrics(shared, r, scene, settings);
+    DrawContactFigure(shared.library->rig, r.motion,
+                      fmt::format("{}: feet and hands, contacts marked below zero", scene.name),
+                      dir / "fig_contacts.png");
     mocap::Clip character_motion = mocap::ClipFromDocument(
         synthesis::ToBvh(*shared.library, r.motion), "motion", shared.library->rig.unit_to_m);
     nlohmann::json retarget;

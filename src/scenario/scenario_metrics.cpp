@@ -110,11 +110,18 @@ nlohmann::json ScenarioMetrics(const ScenarioResult& r, const scene::Scene& scen
         outputs["motion_json"] = "motion.json";
         outputs["synthesis"] = "synthesis.json";
         outputs["segments_pca"] = "fig_segments_pca.png";
+        outputs["contacts"] = "fig_contacts.png";
     }
     if (r.render) {
         j["render"] = r.render->ToJson();
         if (!r.render->video.empty()) outputs["video"] = r.render->video.filename().string();
         if (!r.render->strobe.empty()) outputs["strobe"] = r.render->strobe.filename().string();
+        if (!r.render->contact_sheets.empty()) {
+            nlohmann::json sheets = nlohmann::json::array();
+            for (const auto& sheet : r.render->contact_sheets)
+                sheets.push_back(sheet.generic_string());
+            outputs["transitions"] = sheets;
+        }
         if (r.render->frames > 0) outputs["frames"] = "frames";
     }
     j["outputs"] = outputs;
