@@ -4,7 +4,7 @@
 name: beyond
 description: "Crawl under a slab, bend under a table, and a composite with a jump, a bend and a crawl"
 render:
-  camera: three-quarter
+  camera: demo
   size: [960, 540]
   spp: 4
   video: true

@@ -1,11 +1,9 @@
-# The paper's four scenes (Sec. 7, Fig. 14-20), rendered by the demo camera (a smoothed
-# three-quarter follow: the walls and the beam read as walls, not posts); `--camera side`
-# gives the paper's own view.
+# The paper's four scenes (Sec. 7, Fig. 14-20), rendered from the side as the paper shows them.
 # ci/demo runs this batch: mocapnav batch scenes/paper.yaml -o renders
 name: paper
 description: "Arenas-Mena, Hayet and Esteves, Sec. 7: walk-around, walk-jump-walk, walk-bend-walk, composite"
 render:
-  camera: demo
+  camera: side
   size: [960, 540]
   spp: 4
   video: true
