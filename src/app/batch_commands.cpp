@@ -88,10 +88,11 @@ void RunBatchCommand(const BatchCli& c) {
         spec.name.c_str(), r.outcomes.size(), r.jobs, r.threads_per_job, r.wall_s,
         r.shared_build_s);
     for (const auto& s : r.outcomes) {
-        std::printf("  %-18s %-12s %s\n", s.name.c_str(),
+        std::printf("  %-18s %-12s %s%s\n", s.name.c_str(),
                     s.skipped ? "up to date" : s.status.c_str(),
-                    s.skipped ? "" : fmt::format("{:.1f} s", s.wall_s).c_str());
-        if (s.status != "ok") {
+                    s.skipped ? "" : fmt::format("{:.1f} s", s.wall_s).c_str(),
+                    s.expected_refusal ? " (refused as expected)" : "");
+        if (s.status != "ok" && !s.expected_refusal) {
             std::printf("      %s\n      reproduce: %s\n", s.error.c_str(), s.repro.c_str());
         }
     }

@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
     app::AddRunCommand(app);
     app::AddRenderCommand(app);
     app::AddBatchCommands(app);
+    app::AddScenesCommands(app);
     app::AddCompareCommand(app);
     core::InstallInterruptHandler();
     try {

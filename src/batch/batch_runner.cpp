@@ -90,6 +90,7 @@ void RecordExit(const BatchSpec& batch, const BatchOptions& o, const Job& job, i
         const auto m = nlohmann::json::parse(core::ReadFile(metrics_file));
         out.status = m.value("status", "failed");
         out.error = m.value("error", "");
+        out.expected_refusal = out.status != "ok" && out.status == m.value("expected_status", "");
         return;
     }
     const std::string tail = FileTail(out.dir / kWorkerLog);
@@ -123,8 +124,9 @@ void WidenRunning(const fs::path& output, const std::vector<Job>& jobs,
 }  // namespace
 
 int BatchResult::Failed() const {
-    return static_cast<int>(std::count_if(outcomes.begin(), outcomes.end(),
-                                          [](const auto& o) { return o.status != "ok"; }));
+    return static_cast<int>(std::count_if(outcomes.begin(), outcomes.end(), [](const auto& o) {
+        return o.status != "ok" && !o.expected_refusal;
+    }));
 }
 
 BatchResult RunBatch(const BatchSpec& batch, const BatchOptions& options) {

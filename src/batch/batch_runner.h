@@ -34,7 +34,8 @@ struct BatchOptions {
 
 struct ScenarioOutcome {
     std::string name, status, error, repro;
-    bool skipped = false;  // up to date: not rerun
+    bool skipped = false;           // up to date: not rerun
+    bool expected_refusal = false;  // refused as its scene expects (a generated refusal)
     double wall_s = 0;
     std::filesystem::path dir;
 };

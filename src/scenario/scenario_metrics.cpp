@@ -62,8 +62,12 @@ nlohmann::json ScenarioMetrics(const ScenarioResult& r, const scene::Scene& scen
     j["description"] = scene.description;
     j["labels"] = r.labels();
     j["expected_labels"] = scene.expected_behaviours;
+    j["expected_status"] = scene.expected_status;
+    // A scene expecting a refusal matches when the planner refuses it that way.
     j["matches_paper"] =
-        !scene.expected_behaviours.empty() && r.labels() == scene.expected_behaviours;
+        !scene.expected_status.empty()
+            ? r.status == scene.expected_status
+            : !scene.expected_behaviours.empty() && r.labels() == scene.expected_behaviours;
     j["stages_s"] = Stages(r.times);
     const planner::PlanResult& p = r.plan;
     j["planning"] = {{"planner", std::string(planner::PlannerKindName(p.kind))},

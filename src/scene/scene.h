@@ -82,6 +82,7 @@ struct Scene {
     RenderSection render;
     // The behaviour sequence the paper reports for this scene, for comparison (optional).
     std::vector<std::string> expected_behaviours;
+    std::string expected_status;  // a refusal the scene expects ("start_blocked", ...), or ""
     std::string ToString() const;
 };
 

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -134,8 +135,16 @@ Scene LoadScene(const std::filesystem::path& path) {
     if (auto p = root.Find("planner")) ReadPlanner(*p, s.planner);
     if (auto r = root.Find("render")) ReadRender(*r, s.render);
     if (auto e = root.Find("expected")) {
-        e->ExpectKeys({"behaviours"});
-        s.expected_behaviours = (*e)["behaviours"].AsStrings();
+        e->ExpectKeys({"behaviours", "status"});
+        if (e->Has("behaviours")) s.expected_behaviours = (*e)["behaviours"].AsStrings();
+        if (e->Has("status")) {
+            s.expected_status = (*e)["status"].AsString();
+            static const char* kStatuses[] = {"start_blocked", "goal_blocked", "no_connection"};
+            if (std::find(std::begin(kStatuses), std::end(kStatuses), s.expected_status) ==
+                std::end(kStatuses))
+                (*e)["status"].Fail("expected start_blocked, goal_blocked or no_connection");
+            if (e->Has("behaviours")) e->Fail("expects either behaviours or a status, not both");
+        }
     }
     return s;
 }

@@ -13,6 +13,7 @@
 #include "motiondb/database_config.h"
 #include "planner/box_model.h"
 #include "scenario/scenario.h"
+#include "scenegen/scene_families.h"
 #include "support/test_data.h"
 
 namespace mocapnav::scenario {
@@ -133,6 +134,30 @@ TEST(CrawlScenes, CompositeJumpsBendsAndCrawls) {
     for (const char* label : {"jump", "bend", "crawl"})
         EXPECT_GE(r.synthesis_metrics["behaviours"][label]["clearance_min_m"].get<double>(), 0.0)
             << label;
+}
+
+// Two generated scenes of every family, planned, classified and synthesized: each matches the
+// expectation its geometry implies (the behaviours, or the refusal).
+TEST(GeneratedScenes, EveryFamilyMatchesWhatItsGeometryImplies) {
+    NEED_ACCAD();
+    const auto dir = testing::ScratchDir("generated_scenes");
+    for (const std::string& family : scenegen::FamilyNames()) {
+        const auto specs = scenegen::GenerateFamily(family, 2, 5, Shared().character.box_model);
+        scenegen::WriteFamily(specs, family, dir / family);
+        for (const scenegen::SceneSpec& spec : specs) {
+            const scene::Scene scene = scene::LoadScene(dir / family / (spec.name + ".yaml"));
+            ScenarioSettings settings;
+            settings.render = false;
+            const ScenarioResult r =
+                RunScenario(Shared(), scene, settings, dir / "out" / spec.name);
+            if (!spec.expected_status.empty()) {
+                EXPECT_EQ(r.status, spec.expected_status) << spec.name;
+            } else {
+                EXPECT_EQ(r.status, "ok") << spec.name << ": " << r.error;
+                EXPECT_EQ(r.labels(), spec.expected_behaviours) << spec.name;
+            }
+        }
+    }
 }
 
 }  // namespace

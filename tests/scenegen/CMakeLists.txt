@@ -1,0 +1,2 @@
+mocapnav_test(scenegen scene_families_test.cpp)
+target_link_libraries(scenegen_tests PRIVATE mocapnav::scene)

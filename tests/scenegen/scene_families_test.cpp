@@ -1,0 +1,115 @@
+// Generated scene families: every file is a valid scene, the same seed gives the same files,
+// and each expectation follows from the geometry by the box model's limits.
+
+#include <gtest/gtest.h>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "scene/scene.h"
+#include "scenegen/scene_families.h"
+#include "support/test_data.h"
+
+namespace mocapnav::scenegen {
+namespace {
+
+const planner::BoxModelParams& Box() {
+    static const planner::BoxModelParams b = planner::BoxModelParams::FromStature(1.57);
+    return b;
+}
+
+// One obstacle across the 6 m wide floor at x = 0 (or a shorter one), start and goal at -4, 4.
+SceneSpec With(std::vector<BoxSpec> obstacles) {
+    SceneSpec s;
+    s.obstacles = std::move(obstacles);
+    DeriveExpectation(Box(), s);
+    return s;
+}
+BoxSpec Across(double bottom, double height, double depth = 0.3, double width = 7) {
+    return {{0, 0, bottom + 0.5 * height}, {depth, width, height}, 0};
+}
+
+using Labels = std::vector<std::string>;
+
+TEST(DeriveExpectation, HeightsAndClearancesDecideTheBehaviour) {
+    EXPECT_EQ(With({Across(0, 0.25)}).expected_behaviours, Labels({"walk", "jump", "walk"}));
+    EXPECT_EQ(With({Across(1.15, 0.3)}).expected_behaviours, Labels({"walk", "bend", "walk"}));
+    EXPECT_EQ(With({Across(0.70, 0.2, 1.6)}).expected_behaviours,
+              Labels({"walk", "crawl", "walk"}));
+    EXPECT_EQ(With({Across(1.8, 0.3)}).expected_behaviours, Labels({"walk"}));  // above the head
+    // Not across the whole floor: walked around, whatever its height.
+    EXPECT_EQ(With({Across(0, 2.0, 1.0, 3.0)}).expected_behaviours, Labels({"walk"}));
+    // Several: in the order met.
+    SceneSpec s;
+    s.floor_min = {-9, -3};
+    s.floor_max = {9, 3};
+    s.start = {-8, 0, 0};
+    s.goal = {8, 0, 0};
+    s.obstacles = {Across(1.15, 0.3), Across(0, 0.2)};
+    s.obstacles[0].center.x() = 3;
+    s.obstacles[1].center.x() = -3;
+    DeriveExpectation(Box(), s);
+    EXPECT_EQ(s.expected_behaviours, Labels({"walk", "jump", "walk", "bend", "walk"}));
+}
+
+TEST(DeriveExpectation, RefusalsFromTheGeometry) {
+    // Too low to crawl under, too high to jump: no way across.
+    const SceneSpec low = With({Across(0.3, 0.2, 1.6)});
+    EXPECT_EQ(low.expected_status, "no_connection");
+    EXPECT_TRUE(low.expected_behaviours.empty());
+    EXPECT_EQ(With({Across(0, 1.0)}).expected_status, "no_connection");  // a tall wall
+    SceneSpec inside;
+    inside.obstacles = {{{-4, 0, 1}, {1, 1, 2}, 0}};
+    DeriveExpectation(Box(), inside);
+    EXPECT_EQ(inside.expected_status, "start_blocked");
+}
+
+TEST(SceneFamilies, EveryFamilyWritesValidScenesReproducibly) {
+    for (const std::string& family : FamilyNames()) {
+        const auto scenes = GenerateFamily(family, 6, 11, Box());
+        ASSERT_EQ(scenes.size(), 6u) << family;
+        const auto dir = testing::ScratchDir("scenegen_" + family);
+        WriteFamily(scenes, family, dir);
+        for (const SceneSpec& s : scenes) {
+            const scene::Scene loaded = scene::LoadScene(dir / (s.name + ".yaml"));
+            EXPECT_EQ(loaded.expected_behaviours, s.expected_behaviours) << s.name;
+            EXPECT_EQ(loaded.expected_status, s.expected_status) << s.name;
+            EXPECT_EQ(loaded.obstacles.size(), s.obstacles.size()) << s.name;
+            EXPECT_TRUE(!s.expected_behaviours.empty() || !s.expected_status.empty()) << s.name;
+        }
+        EXPECT_TRUE(std::filesystem::exists(dir / "batch.yaml"));
+        // Same seed, same scenes; another seed, others.
+        const auto again = GenerateFamily(family, 6, 11, Box());
+        const auto other = GenerateFamily(family, 6, 12, Box());
+        for (size_t i = 0; i < scenes.size(); ++i) EXPECT_EQ(ToYaml(scenes[i]), ToYaml(again[i]));
+        EXPECT_NE(ToYaml(scenes[1]), ToYaml(other[1])) << family;
+    }
+    // Each family expects what it is made of.
+    for (const SceneSpec& s : GenerateFamily("walls", 5, 3, Box()))
+        EXPECT_EQ(s.expected_behaviours, Labels({"walk", "jump", "walk"})) << ToYaml(s);
+    for (const SceneSpec& s : GenerateFamily("slabs", 5, 3, Box()))
+        EXPECT_EQ(s.expected_behaviours, Labels({"walk", "crawl", "walk"})) << ToYaml(s);
+    for (const SceneSpec& s : GenerateFamily("mazes", 5, 3, Box()))
+        EXPECT_EQ(s.expected_behaviours, Labels({"walk"})) << ToYaml(s);
+    for (const SceneSpec& s : GenerateFamily("refused", 4, 3, Box()))
+        EXPECT_FALSE(s.expected_status.empty());
+}
+
+TEST(SceneFamilies, UnknownFamiliesAndBadExpectationsAreClearErrors) {
+    EXPECT_THROW(GenerateFamily("forest", 3, 1, Box()), core::InputError);
+    EXPECT_THROW(GenerateFamily("walls", 0, 1, Box()), core::InputError);
+    const auto dir = testing::ScratchDir("scenegen_bad");
+    SceneSpec s = GenerateFamily("walls", 1, 1, Box())[0];
+    std::string yaml = ToYaml(s);
+    yaml = yaml.substr(0, yaml.find("expected:")) + "expected: {status: exploded}\n";
+    core::WriteFileAtomic(dir / "bad.yaml", yaml);
+    try {
+        scene::LoadScene(dir / "bad.yaml");
+        FAIL() << "accepted an unknown status";
+    } catch (const core::InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("bad.yaml:"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("start_blocked"), std::string::npos) << e.what();
+    }
+}
+
+}  // namespace
+}  // namespace mocapnav::scenegen
