@@ -257,7 +257,8 @@ SequenceReport RenderSequence(RenderWorld& world, const CharacterMotion& motion,
 
 void RenderContactSheet(RenderWorld& world, const CharacterMotion& motion,
                         const SequenceSettings& settings, int centre,
-                        const std::filesystem::path& png, int tile_width) {
+                        const std::filesystem::path& png) {
+    const int tile_width = std::max(64, settings.image.width / 4);
     constexpr int kColumns = 8;
     const int n = motion.joints->num_frames();
     RenderSettings tile = settings.image;

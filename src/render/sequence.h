@@ -69,9 +69,10 @@ SequenceReport RenderSequence(RenderWorld& world, const CharacterMotion& motion,
 
 // A contact sheet of the frames around `centre` (a transition): 8 frames from 0.6 s before to
 // 0.8 s after it, a row from the side (follow camera) over a row from three-quarters behind
-// (demo camera), each `tile_width` pixels wide, written to `png` atomically.
+// (demo camera), each a quarter of the frame size (at least 64 pixels wide), so that a sheet
+// costs about one frame; written to `png` atomically.
 void RenderContactSheet(RenderWorld& world, const CharacterMotion& motion,
                         const SequenceSettings& settings, int centre,
-                        const std::filesystem::path& png, int tile_width = 320);
+                        const std::filesystem::path& png);
 
 }  // namespace mocapnav::render
