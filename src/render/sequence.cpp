@@ -180,6 +180,20 @@ nlohmann::json SequenceReport::ToJson() const {
              }()}};
 }
 
+namespace {
+
+// The framing with the motion's root trajectory, unless it has one (follow and demo cameras).
+Framing WithTrajectory(Framing framing, const CharacterMotion& motion) {
+    if (framing.trajectory.empty()) {
+        for (int f = 0; f < motion.joints->num_frames(); ++f)
+            framing.trajectory.push_back(motion.joints->At(f, 0).cast<float>());
+        framing.fps = static_cast<float>(motion.fps);
+    }
+    return framing;
+}
+
+}  // namespace
+
 SequenceReport RenderSequence(RenderWorld& world, const CharacterMotion& motion,
                               const SequenceSettings& settings, const std::filesystem::path& dir,
                               const ProgressFn& progress) {
@@ -191,12 +205,7 @@ SequenceReport RenderSequence(RenderWorld& world, const CharacterMotion& motion,
     const int n = motion.joints->num_frames();
     const int first = std::clamp(settings.first, 0, n - 1);
     const int last = settings.last < 0 ? n - 1 : std::clamp(settings.last, first, n - 1);
-    Framing framing = settings.framing;
-    if (framing.trajectory.empty()) {
-        for (int f = 0; f < n; ++f)
-            framing.trajectory.push_back(motion.joints->At(f, 0).cast<float>());
-        framing.fps = static_cast<float>(motion.fps);
-    }
+    const Framing framing = WithTrajectory(settings.framing, motion);
     const float aspect =
         static_cast<float>(settings.image.width) / static_cast<float>(settings.image.height);
     const int step = std::max(1, settings.step);
@@ -264,12 +273,7 @@ void RenderContactSheet(RenderWorld& world, const CharacterMotion& motion,
     RenderSettings tile = settings.image;
     tile.width = tile_width;
     tile.height = tile_width * 9 / 16;
-    Framing framing = settings.framing;
-    if (framing.trajectory.empty()) {
-        for (int f = 0; f < n; ++f)
-            framing.trajectory.push_back(motion.joints->At(f, 0).cast<float>());
-        framing.fps = static_cast<float>(motion.fps);
-    }
+    const Framing framing = WithTrajectory(settings.framing, motion);
     const float aspect = static_cast<float>(tile.width) / static_cast<float>(tile.height);
     Image sheet(kColumns * tile.width, 2 * tile.height);
     for (int i = 0; i < kColumns; ++i) {

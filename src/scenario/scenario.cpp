@@ -35,8 +35,10 @@ const char* FailpointStage(core::Stage st) {
     }
 }
 
-// 4. The motion library of the character's clip, from every clip and the database.
-void BuildLibrary(SharedResources& shared, const std::vector<mocap::LibraryClip>& clips) {
+// 4. The motion library of the character's clip, from every clip and the database. The crawl
+// chain's clips come from other subjects and skeletons: retargeted onto the character (in
+// place), they drive it as its own clips do.
+void BuildLibrary(SharedResources& shared, std::vector<mocap::LibraryClip> clips) {
     const auto character =
         std::find_if(clips.begin(), clips.end(), [&](const mocap::LibraryClip& c) {
             return c.collection == "cmu" && c.clip.name == shared.character.clip;
@@ -44,33 +46,22 @@ void BuildLibrary(SharedResources& shared, const std::vector<mocap::LibraryClip>
     if (character == clips.end())
         throw core::InputError(
             fmt::format("the character clip {} is not in the data", shared.character.clip));
-    // The crawl chain's clips come from other subjects and skeletons: retargeted onto the
-    // character, they drive it as its own clips do.
     const synthesis::CharacterRig rig =
         synthesis::MakeRig(character->clip, character->path.string());
-    const synthesis::CrawlChainClips chain;
     const retarget::HumanoidSkeleton target =
         retarget::SkeletonOfClip(character->clip, character->path.string());
-    std::vector<mocap::LibraryClip> on_character;
-    for (const mocap::LibraryClip& c : clips) {
-        const bool in_chain = c.clip.name == chain.walk_to_crouch ||
-                              c.clip.name == chain.crouch_to_lie || c.clip.name == chain.crawl ||
-                              c.clip.name == chain.lie_to_crouch ||
-                              c.clip.name == chain.crouch_to_walk;
-        if (!in_chain || synthesis::CanDrive(rig, *c.clip.skeleton, nullptr)) continue;
-        mocap::LibraryClip r = c;
-        r.clip = retarget::Retargeter(retarget::SkeletonOfClip(c.clip, c.path.string()), target)
+    const auto chain = synthesis::CrawlChainClips{}.Names();
+    for (mocap::LibraryClip& c : clips) {
+        if (std::find(chain.begin(), chain.end(), c.clip.name) == chain.end() ||
+            synthesis::CanDrive(rig, *c.clip.skeleton, nullptr))
+            continue;
+        const std::string name = c.clip.name;
+        c.clip = retarget::Retargeter(retarget::SkeletonOfClip(c.clip, c.path.string()), target)
                      .Retarget(c.clip);
-        r.clip.name = c.clip.name;
-        on_character.push_back(std::move(r));
-    }
-    std::vector<mocap::LibraryClip> all = clips;
-    for (auto& r : on_character) {
-        for (auto& c : all)
-            if (c.clip.name == r.clip.name && c.collection == r.collection) c = std::move(r);
+        c.clip.name = name;
     }
     shared.library = std::make_unique<synthesis::MotionLibrary>(
-        synthesis::BuildMotionLibrary(character->clip, character->path.string(), all, shared.db));
+        synthesis::BuildMotionLibrary(character->clip, character->path.string(), clips, shared.db));
 }
 
 }  // namespace
@@ -106,7 +97,7 @@ std::unique_ptr<SharedResources> BuildSharedResources(const DataOptions& data,
             motiondb::MotionDatabase::Build(std::move(examples), config, shared->data_description);
     }
     shared->character = LoadCharacter(data);
-    BuildLibrary(*shared, clips);
+    BuildLibrary(*shared, std::move(clips));
     return shared;
 }
 

@@ -49,7 +49,7 @@ struct ScenarioSettings {
     long seed = -1;  // < 0: the scene's
     segment::SegmentationParams segmentation;
     synthesis::SynthesisParams synthesis;
-    std::string roadmap;  // load it when it exists, else save the learned one there
+    std::string roadmap;             // load it when it exists, else save the learned one there
     std::filesystem::path skeleton;  // motion.bvh retargeted onto this BVH's skeleton ("" : none)
     bool render = true;
     RenderOptions render_options;

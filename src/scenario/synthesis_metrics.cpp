@@ -39,14 +39,12 @@ nlohmann::json Comparisons(const SharedResources& shared, const ScenarioResult& 
 }  // namespace
 
 nlohmann::json BehaviourMetrics(const synthesis::CharacterRig& rig, const ScenarioResult& r,
-                                const scene::Scene& scene, double fps) {
-    const std::vector<double> clearance =
-        synthesis::FrameClearances(rig, r.motion.frames, scene, 2.0);
+                                const std::vector<double>& clearance, double fps) {
     std::map<std::string, double> closest;
     nlohmann::json crawls = nlohmann::json::array();
     for (const synthesis::SegmentSynthesis& s : r.motion.segments) {
         if (s.last_frame < s.first_frame) continue;
-        double& c = closest.emplace(s.label, 2.0).first->second;
+        double& c = closest.emplace(s.label, synthesis::kClearanceReachM).first->second;
         for (int f = s.first_frame; f <= s.last_frame; ++f)
             c = std::min(c, clearance[static_cast<size_t>(f)]);
         if (s.label == "crawl")
@@ -86,7 +84,8 @@ nlohmann::json SynthesisMetrics(const SharedResources& shared, const ScenarioRes
           {"penetrating_frames", 0},
           {"foot_skating_reduction", 0.5}}}};
     m["comparisons"] = Comparisons(shared, r, settings, quality.foot_skating_mps);
-    m["behaviours"] = BehaviourMetrics(shared.library->rig, r, scene, settings.synthesis.fps);
+    m["behaviours"] =
+        BehaviourMetrics(shared.library->rig, r, quality.frame_clearance_m, settings.synthesis.fps);
     return m;
 }
 

@@ -13,9 +13,9 @@ namespace mocapnav::scenario {
 nlohmann::json SynthesisMetrics(const SharedResources& shared, const ScenarioResult& result,
                                 const scene::Scene& scene, const ScenarioSettings& settings);
 
-// {label: {clearance_min_m}} (at most 2 m), and crawl.support: a list of CrawlSupport, one
-// per crawl segment.
+// {label: {clearance_min_m}} from the per-frame clearances (QualityMetrics, at most
+// kClearanceReachM), and crawl.support: a list of CrawlSupport, one per crawl segment.
 nlohmann::json BehaviourMetrics(const synthesis::CharacterRig& rig, const ScenarioResult& result,
-                                const scene::Scene& scene, double fps);
+                                const std::vector<double>& frame_clearance_m, double fps);
 
 }  // namespace mocapnav::scenario

@@ -219,7 +219,8 @@ SceneSpec Make(const std::string& family, int i, std::uint64_t seed, core::RngSt
         return s;
     }
     if (family == "mazes") {
-        for (;;) {  // until the floor connects start and goal (most draws do)
+        for (int attempt = 0; attempt < 1000;
+             ++attempt) {  // until the floor connects start and goal
             SceneSpec s = Base(family, i, seed, r, 5);
             const int boxes = 4 + static_cast<int>(r.Below(6));
             for (int k = 0; k < boxes; ++k) {
@@ -235,6 +236,7 @@ SceneSpec Make(const std::string& family, int i, std::uint64_t seed, core::RngSt
                 });
             if (clear && GoalReachable(s, limits)) return s;
         }
+        throw core::InputError(fmt::format("{}: no connected maze in 1000 draws", family));
     }
     if (family == "refused") {
         SceneSpec s = Base(family, i, seed, r, 5);

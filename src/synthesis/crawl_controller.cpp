@@ -60,9 +60,10 @@ PlacedStretch Place(const CharacterRig& rig, const ClipStretch& s, double yaw, d
 }
 
 // How far ahead of (`ahead`) or behind the stretch's start any part of the body above
-// `height_m` reaches over the stretches `group` (placed one after another from 0).
+// `height_m` reaches over the stretches `group` (placed one after another from 0); -inf
+// (ahead) or +inf (behind) when no part is that high.
 double HighReach(const CharacterRig& rig, const std::vector<PlacedStretch>& group, double height_m,
-                 bool ahead, bool finite = true) {
+                 bool ahead) {
     double reach =
         ahead ? -std::numeric_limits<double>::infinity() : std::numeric_limits<double>::infinity();
     double offset = 0;
@@ -84,8 +85,10 @@ double HighReach(const CharacterRig& rig, const std::vector<PlacedStretch>& grou
         }
         offset += g.length_m;
     }
-    return std::isfinite(reach) || !finite ? reach : 0.0;
+    return reach;
 }
+
+double ZeroIfNone(double reach) { return std::isfinite(reach) ? reach : 0.0; }
 
 // The first frame in [from, to) (stepping by `step`) where `pred` holds, else `to - step`.
 template <class Pred>
@@ -151,6 +154,20 @@ CrawlSources MakeCrawlSources(const CharacterRig& rig,
         c.crawl_from = FirstWhere(0, n, 1, [&](int f) { return pelvis(m, f) > off_floor; });
         c.crawl_to = FirstWhere(n - 1, -1, -1, [&](int f) { return pelvis(m, f) > off_floor; });
         c.crawl = {m, std::max(0, c.crawl_from - lying), std::min(n - 1, c.crawl_to + lying)};
+        // Pose distances between crawling frames (every other one, 0.5 s in from either end),
+        // once per library: where the crawl may be cut to loop or shorten it.
+        const int fps = static_cast<int>(std::lround(m->fps));
+        c.match_from = c.crawl_from + fps / 2;
+        c.match_count = std::max(0, (c.crawl_to - fps / 2 - c.match_from) / 2 + 1);
+        const auto k = static_cast<size_t>(c.match_count);
+        c.match.assign(k * k, 0.0);
+        for (size_t i = 0; i < k; ++i) {
+            for (size_t j = i + 1; j < k; ++j) {
+                const double d = PoseDistance(rig, m->poses[static_cast<size_t>(c.MatchFrame(i))],
+                                              m->poses[static_cast<size_t>(c.MatchFrame(j))]);
+                c.match[i * k + j] = c.match[j * k + i] = d;
+            }
+        }
     }
     {  // Lie to crouch: from 0.3 s before the push-up until 0.2 s after the crouch is reached.
         const SourceMotion* m = motions[3];
@@ -185,49 +202,44 @@ std::vector<PlacedStretch> CrawlStretches(const CharacterRig& rig, const CrawlSo
     const int fps = static_cast<int>(std::lround(m.fps));
     auto d = [&](int f) { return AlongM(rig, m, in, f, yaw); };
     const double available = d(out);
-    const int lo = c.crawl_from + fps / 2, hi = c.crawl_to - fps / 2;
     int best_x = -1, best_y = -1;
-    double best = std::numeric_limits<double>::infinity(), step_m = 0;
+    double best = std::numeric_limits<double>::infinity(), step_m = 0, best_pose = 0;
     const bool shorter = length_m < available;
-    if (shorter && available - length_m < 0.1) {
-        PlacedStretch whole = Place(rig, c.crawl, yaw, 0);
-        whole.rate = kCrawlRate;
-        return {whole};
-    }
-    for (int x = lo; x <= hi; x += 2) {
-        for (int y = lo; y <= hi; y += 2) {
-            const double gap = d(y) - d(x);  // skipped (> 0) or repeated (< 0) distance
-            if (shorter ? (y <= x || gap > available - length_m) : (x - y < fps || gap > -0.25))
-                continue;
-            const double cost = PoseDistance(rig, m.poses[static_cast<size_t>(x)],
-                                             m.poses[static_cast<size_t>(y)]) +
-                                (shorter ? 4 * (available - length_m - gap) : 0.0);
-            if (cost < best) {
-                best = cost;
-                best_x = x;
-                best_y = y;
-                step_m = gap;
+    const auto k = static_cast<size_t>(c.match_count);
+    if (!shorter || available - length_m >= 0.1) {
+        for (size_t i = 0; i < k; ++i) {
+            for (size_t j = 0; j < k; ++j) {
+                const int x = c.MatchFrame(i), y = c.MatchFrame(j);
+                const double gap = d(y) - d(x);  // skipped (> 0) or repeated (< 0) distance
+                if (shorter ? (y <= x || gap > available - length_m) : (x - y < fps || gap > -0.25))
+                    continue;
+                const double pose = c.match[i * k + j];
+                const double cost = pose + (shorter ? 4 * (available - length_m - gap) : 0.0);
+                if (cost < best) {
+                    best = cost;
+                    best_x = x;
+                    best_y = y;
+                    step_m = gap;
+                    best_pose = pose;
+                }
             }
         }
+        if (best_x < 0)
+            notes.push_back("no pair of crawl frames to cut at: the whole crawl is played");
     }
-    if (best_x < 0) {
-        notes.push_back("no pair of crawl frames to cut at: the whole crawl is played");
-        PlacedStretch whole = Place(rig, c.crawl, yaw, 0);
-        whole.rate = kCrawlRate;
-        return {whole};
+    std::vector<ClipStretch> parts = {c.crawl};
+    if (best_x >= 0) {
+        parts = {{&m, in, best_x}};
+        const int repeats =
+            shorter ? 0 : static_cast<int>(std::ceil((length_m - available) / -step_m)) - 1;
+        for (int r = 0; r < repeats; ++r) parts.push_back({&m, best_y, best_x});
+        parts.push_back({&m, best_y, out});
+        notes.push_back(fmt::format(
+            "crawl clip {} frames {}-{}, {} {:.2f} m between frames {} and {} (pose distance "
+            "{:.2f} rad){}",
+            m.clip, in, out, shorter ? "skipping" : "repeating", std::abs(step_m), best_x, best_y,
+            best_pose, repeats > 0 ? fmt::format(", {} times", repeats + 1) : ""));
     }
-    std::vector<ClipStretch> parts = {{&m, in, best_x}};
-    const int repeats =
-        shorter ? 0 : static_cast<int>(std::ceil((length_m - available) / -step_m)) - 1;
-    for (int k = 0; k < repeats; ++k) parts.push_back({&m, best_y, best_x});
-    parts.push_back({&m, best_y, out});
-    notes.push_back(fmt::format(
-        "crawl clip {} frames {}-{}, {} {:.2f} m between frames {} and {} (pose distance "
-        "{:.2f} rad){}",
-        m.clip, in, out, shorter ? "skipping" : "repeating", std::abs(step_m), best_x, best_y,
-        PoseDistance(rig, m.poses[static_cast<size_t>(best_x)],
-                     m.poses[static_cast<size_t>(best_y)]),
-        repeats > 0 ? fmt::format(", {} times", repeats + 1) : ""));
     std::vector<PlacedStretch> placed;
     double s = 0;
     for (const ClipStretch& p : parts) {
@@ -253,9 +265,11 @@ CrawlPlan PlanCrawl(const CharacterRig& rig, const CrawlSources& c, const CrawlR
     exit[1].s_m = exit[0].length_m;
     // Everything above the clearance stays before the obstacle on the way down, after it on
     // the way up.
-    const double entry_s = req.under_from_m - kMarginM - HighReach(rig, entry, high, true);
+    const double entry_s =
+        req.under_from_m - kMarginM - ZeroIfNone(HighReach(rig, entry, high, true));
     const double crawl_s = entry_s + entry[0].length_m + entry[1].length_m;
-    const double exit_min = req.under_to_m + kMarginM - HighReach(rig, exit, high, false);
+    const double exit_min =
+        req.under_to_m + kMarginM - ZeroIfNone(HighReach(rig, exit, high, false));
     const double crawl_yaw = StretchYaw(rig, {c.crawl.motion, c.crawl_from, c.crawl_to});
     std::vector<PlacedStretch> crawl =
         CrawlStretches(rig, c, crawl_yaw, std::max(0.3, exit_min - crawl_s), plan.notes);
@@ -275,7 +289,7 @@ CrawlPlan PlanCrawl(const CharacterRig& rig, const CrawlSources& c, const CrawlR
     }
     plan.s_from = entry_s;
     plan.s_to = exit_s + exit[0].length_m + exit[1].length_m;
-    if (std::isfinite(HighReach(rig, crawl, req.clearance_m, true, false))) {
+    if (std::isfinite(HighReach(rig, crawl, req.clearance_m, true))) {
         plan.notes.push_back(fmt::format(
             "the crawl clip reaches above the {:.2f} m the planner kept free", req.clearance_m));
     }

@@ -6,6 +6,7 @@
 // repeating, or shortened by skipping, a stretch between its two best-matching frames, and it
 // is placed so that no part of the body above the clearance is ever under the obstacle.
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,10 @@ struct CrawlChainClips {
     std::string crawl = "accad_female1_a11_crawl_forward";
     std::string lie_to_crouch = "accad_female1_a10_lie_to_crouch";
     std::string crouch_to_walk = "accad_female1_b25_crouch_to_walk";
+    // In chain order.
+    std::array<std::string, 5> Names() const {
+        return {walk_to_crouch, crouch_to_lie, crawl, lie_to_crouch, crouch_to_walk};
+    }
 };
 
 // Frames [first, last] of a clip on the character.
@@ -33,6 +38,11 @@ struct ClipStretch {
 struct CrawlSources {
     ClipStretch walk_to_crouch, crouch_to_lie, crawl, lie_to_crouch, crouch_to_walk;
     int crawl_from = 0, crawl_to = 0;  // the crawl clip's crawling frames (pelvis off the floor)
+    // Pose distances (rad) between the crawl frames a cut may join, match_count x match_count:
+    // frame MatchFrame(i) against MatchFrame(j).
+    int match_from = 0, match_count = 0;
+    std::vector<double> match;
+    int MatchFrame(size_t i) const { return match_from + 2 * static_cast<int>(i); }
     bool complete() const;
     std::string missing;  // what is missing when not complete
 };

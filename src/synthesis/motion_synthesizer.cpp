@@ -76,10 +76,10 @@ MotionLibrary BuildMotionLibrary(const mocap::Clip& character, const std::string
         });
         return it == clips.end() ? nullptr : source(*it);
     };
-    lib.crawl = MakeCrawlSources(
-        lib.rig, {named(crawl_clips.walk_to_crouch), named(crawl_clips.crouch_to_lie),
-                  named(crawl_clips.crawl), named(crawl_clips.lie_to_crouch),
-                  named(crawl_clips.crouch_to_walk)});
+    std::array<const SourceMotion*, 5> chain{};
+    const auto names = crawl_clips.Names();
+    for (size_t i = 0; i < names.size(); ++i) chain[i] = named(names[i]);
+    lib.crawl = MakeCrawlSources(lib.rig, chain);
     return lib;
 }
 
@@ -128,16 +128,17 @@ std::vector<PieceExtent> PlaceEvents(const MotionLibrary& lib,
     };
     auto is_jump = [&](size_t i) { return segments[i].label == "jump" && !lib.jumps.empty(); };
     crawls.assign(segments.size(), false);
-    for (size_t i = 0; i < segments.size(); ++i) {
-        crawls[i] = segments[i].label == "crawl" && lib.crawl.complete() &&
-                    CrawlRequestOf(path, segments[i], box).under_to_m >= 0;
-    }
     std::vector<PieceExtent> ext(segments.size());
     double cursor = path.front().s_m;
     for (size_t i = 0; i < segments.size(); ++i) {
         const segment::ClassifiedSegment& seg = segments[i];
         ext[i].s_from = path[static_cast<size_t>(seg.range.first)].s_m;
         ext[i].s_to = nominal_end(i);
+        CrawlRequest crawl;
+        if (seg.label == "crawl" && lib.crawl.complete()) {
+            crawl = CrawlRequestOf(path, seg, box);
+            crawls[i] = crawl.under_to_m >= crawl.under_from_m;  // the planner lay down
+        }
         if (is_jump(i)) {
             JumpRequest& req = ext[i].jump_request;
             req.obstacle_s_m = seg.params.obstacle_s_m;
@@ -152,7 +153,7 @@ std::vector<PieceExtent> PlaceEvents(const MotionLibrary& lib,
         } else if (crawls[i]) {
             // The chain is placed by the obstacle; a walk before it that is too short is
             // shortened to nothing.
-            ext[i].crawl = PlanCrawl(lib.rig, lib.crawl, CrawlRequestOf(path, seg, box));
+            ext[i].crawl = PlanCrawl(lib.rig, lib.crawl, crawl);
             StartNoEarlierThan(lib.rig, cursor, ext[i].crawl);
             ext[i].s_from = ext[i].crawl.s_from;
             ext[i].s_to = ext[i].crawl.s_to;

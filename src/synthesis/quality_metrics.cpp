@@ -101,35 +101,49 @@ std::vector<BodyCapsule> BodyCapsules(const CharacterRig& rig) {
     return out;
 }
 
-double FootSkating(const CharacterRig& rig, const std::vector<SynthFrame>& frames, double fps) {
+namespace {
+
+// One point's skating (Zhang et al. 2018): the mean over frame pairs of its horizontal speed
+// while within H of its planted height (its 5th-percentile height), weighted by
+// 2 - 2^(h / H). `height` in metres, `ground` its horizontal position in metres.
+struct Slide {
+    double planted_m = 0, mps = 0;
+};
+Slide WeightedSlide(const std::vector<double>& height, const std::vector<Eigen::Vector2d>& ground,
+                    double fps) {
     constexpr double kH = 0.025;
-    const int n = static_cast<int>(frames.size());
+    const size_t n = height.size();
+    if (n < 2) return {};
+    std::vector<double> sorted = height;
+    std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(n / 20), sorted.end());
+    Slide out{sorted[n / 20], 0};
+    for (size_t f = 1; f < n; ++f) {
+        const double h = height[f] - out.planted_m;
+        if (h >= kH) continue;
+        out.mps +=
+            (ground[f] - ground[f - 1]).norm() * fps * (2 - std::pow(2.0, std::max(0.0, h) / kH));
+    }
+    out.mps /= static_cast<double>(n - 1);
+    return out;
+}
+
+}  // namespace
+
+double FootSkating(const CharacterRig& rig, const std::vector<SynthFrame>& frames, double fps) {
+    const size_t n = frames.size();
     if (n < 2) return 0;
     const std::array<int, 4> joints = {rig.ankle[0], rig.ankle[1], rig.toe[0], rig.toe[1]};
-    std::vector<Eigen::Matrix3Xd> p(static_cast<size_t>(n));
-    for (int f = 0; f < n; ++f)
-        PoseJointPositions(*rig.skeleton, frames[static_cast<size_t>(f)].pose,
-                           p[static_cast<size_t>(f)]);
+    std::vector<Eigen::Matrix3Xd> p(n);
+    for (size_t f = 0; f < n; ++f) PoseJointPositions(*rig.skeleton, frames[f].pose, p[f]);
     double total = 0;
+    std::vector<double> h(n);
+    std::vector<Eigen::Vector2d> ground(n);
     for (int j : joints) {
-        std::vector<double> h;
-        for (const auto& q : p) h.push_back(q(1, j) * rig.unit_to_m);
-        std::vector<double> sorted = h;
-        std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(sorted.size() / 20),
-                         sorted.end());
-        const double planted =
-            sorted[sorted.size() / 20];  // 5th percentile: its height on the floor
-        double sum = 0;
-        for (int f = 1; f < n; ++f) {
-            const double height = h[static_cast<size_t>(f)] - planted;
-            if (height >= kH) continue;
-            Eigen::Vector3d v =
-                (p[static_cast<size_t>(f)].col(j) - p[static_cast<size_t>(f - 1)].col(j)) *
-                rig.unit_to_m * fps;
-            v.y() = 0;
-            sum += v.norm() * (2 - std::pow(2.0, std::max(0.0, height) / kH));
+        for (size_t f = 0; f < n; ++f) {
+            h[f] = p[f](1, j) * rig.unit_to_m;
+            ground[f] = Eigen::Vector2d(p[f](0, j), p[f](2, j)) * rig.unit_to_m;  // file x, z
         }
-        total += sum / (n - 1);
+        total += WeightedSlide(h, ground, fps).mps;
     }
     return total / static_cast<double>(joints.size());
 }
@@ -160,20 +174,10 @@ std::vector<double> FrameClearances(const CharacterRig& rig, const std::vector<S
     return out;
 }
 
-void Penetration(const CharacterRig& rig, const std::vector<SynthFrame>& frames,
-                 const scene::Scene& scene, int& frames_over, double& max_depth) {
-    frames_over = 0;
-    max_depth = 0;
-    for (double c : FrameClearances(rig, frames, scene, 0.0)) {
-        max_depth = std::max(max_depth, -c);
-        frames_over += -c > 0.01 ? 1 : 0;
-    }
-}
-
 CrawlSupport MeasureCrawlSupport(const CharacterRig& rig, const std::vector<SynthFrame>& frames,
                                  int first, int last, double fps) {
     CrawlSupport out;
-    constexpr double kOnFloor = 0.03, kH = 0.025;
+    constexpr double kOnFloor = 0.03;
     // Support points: the knees, and the joints of the arms (the upper body's bones of arm
     // radius, not the trunk, neck or head), each with its capsule radius.
     std::vector<std::pair<int, double>> knees, arms;
@@ -210,23 +214,16 @@ CrawlSupport MeasureCrawlSupport(const CharacterRig& rig, const std::vector<Synt
     auto slide = [&](const std::vector<std::pair<int, double>>& points) {
         double total = 0;
         int used = 0;
+        std::vector<double> h(p.size());
+        std::vector<Eigen::Vector2d> ground(p.size());
         for (const auto& j : points) {
-            std::vector<double> h;
-            for (size_t f = 0; f < p.size(); ++f) h.push_back(surface(f, j));
-            if (h.size() < 2) continue;
-            std::vector<double> sorted = h;
-            std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(sorted.size() / 20),
-                             sorted.end());
-            const double planted = sorted[sorted.size() / 20];
-            if (planted > kOnFloor) continue;
-            double sum = 0;
-            for (size_t f = 1; f < p.size(); ++f) {
-                const double height = h[f] - planted;
-                if (height >= kH) continue;
-                const double v = (p[f].col(j.first) - p[f - 1].col(j.first)).head<2>().norm() * fps;
-                sum += v * (2 - std::pow(2.0, std::max(0.0, height) / kH));
+            for (size_t f = 0; f < p.size(); ++f) {
+                h[f] = surface(f, j);
+                ground[f] = p[f].col(j.first).head<2>();
             }
-            total += sum / static_cast<double>(p.size() - 1);
+            const Slide sl = WeightedSlide(h, ground, fps);
+            if (p.size() < 2 || sl.planted_m > kOnFloor) continue;
+            total += sl.mps;
             ++used;
         }
         return used > 0 ? total / used : 0.0;
@@ -249,7 +246,11 @@ QualityMetrics MeasureQuality(const CharacterRig& rig, const std::vector<SynthFr
     }
     q.root_deviation_mean_m = frames.empty() ? 0 : sum / static_cast<double>(frames.size());
     q.foot_skating_mps = FootSkating(rig, frames, fps);
-    Penetration(rig, frames, scene, q.penetrating_frames, q.penetration_max_m);
+    q.frame_clearance_m = FrameClearances(rig, frames, scene, kClearanceReachM);
+    for (double c : q.frame_clearance_m) {
+        q.penetration_max_m = std::max(q.penetration_max_m, -c);
+        q.penetrating_frames += -c > 0.01 ? 1 : 0;
+    }
     q.transition_speed_jump_rps = LargestAngularSpeedJump(frames, boundaries, fps);
     return q;
 }

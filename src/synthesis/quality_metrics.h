@@ -26,6 +26,9 @@ struct QualityMetrics {
     int penetrating_frames = 0;   // frames with a capsule more than 1 cm inside an obstacle
     double penetration_max_m = 0;
     double transition_speed_jump_rps = 0;  // see LargestAngularSpeedJump()
+    // Per frame, the body's smallest clearance from the obstacles (FrameClearances, at most
+    // kClearanceReachM); not in ToJson.
+    std::vector<double> frame_clearance_m;
     nlohmann::json ToJson() const;
 };
 
@@ -33,11 +36,9 @@ struct QualityMetrics {
 // is within H = 2.5 cm of its planted height h0, weighted by (2 - 2^((h - h0)/H)) (Zhang, Starke,
 // Komura and Saito 2018, "Mode-adaptive neural networks for quadruped motion control").
 double FootSkating(const CharacterRig& rig, const std::vector<SynthFrame>& frames, double fps);
-// Frames penetrating more than 1 cm, and the deepest penetration (m).
-void Penetration(const CharacterRig& rig, const std::vector<SynthFrame>& frames,
-                 const scene::Scene& scene, int& frames_over, double& max_depth_m);
 // Per frame, the smallest distance between the body's capsules and the obstacles (negative:
 // inside), at most `reach_m`.
+inline constexpr double kClearanceReachM = 2.0;
 std::vector<double> FrameClearances(const CharacterRig& rig, const std::vector<SynthFrame>& frames,
                                     const scene::Scene& scene, double reach_m);
 
