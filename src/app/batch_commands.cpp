@@ -112,6 +112,45 @@ void RunBatchCommand(const BatchCli& c) {
     }
 }
 
+// mocapnav report DIR... [--batch FILE]: the merge step of a sharded run.
+void RunReportCommand(const std::vector<std::string>& dirs, const std::string& out,
+                      const std::string& batch_file) {
+    std::vector<fs::path> paths;
+    for (const std::string& d : dirs) {
+        if (fs::is_directory(d)) {
+            paths.emplace_back(d);
+        } else if (batch_file.empty()) {
+            throw core::InputError({d}, "no such folder");
+        } else {
+            std::fprintf(stderr, "warning: %s does not exist (a shard that never started?)\n",
+                         d.c_str());
+        }
+    }
+    const fs::path out_dir = out.empty() ? fs::path(dirs.front()) : fs::path(out);
+    auto scenarios = report::FindScenarios(paths);
+    if (!batch_file.empty()) {
+        std::vector<std::string> names;
+        for (const auto& spec : batch::LoadBatch(batch_file).scenarios) names.push_back(spec.name);
+        report::AddMissingScenarios(scenarios, names, out_dir);
+    }
+    report::WriteReport(scenarios, out_dir);
+    std::printf("report: %s (%zu scenarios), report.md, metrics.csv\n",
+                (out_dir / "index.html").string().c_str(), scenarios.size());
+    if (batch_file.empty()) return;
+    int unfinished = 0;
+    for (const auto& s : scenarios) {
+        const std::string status = s.metrics.value("status", "");
+        if (status == "ok" || status == s.metrics.value("expected_status", "")) continue;
+        ++unfinished;
+        std::fprintf(stderr, "  %s: %s\n", s.metrics.value("name", "").c_str(), status.c_str());
+    }
+    if (unfinished > 0) {
+        std::fprintf(stderr, "error: %d of %zu scenarios of %s did not finish\n", unfinished,
+                     scenarios.size(), batch_file.c_str());
+        ExitCode() = 1;
+    }
+}
+
 }  // namespace
 
 int& ExitCode() {
@@ -155,17 +194,17 @@ void AddBatchCommands(CLI::App& app) {
     });
 
     static std::vector<std::string> dirs;
-    static std::string out;
+    static std::string out, batch_file;
     auto* rep = app.add_subcommand("report",
                                    "rebuild the report from scenario folders (e.g. merged shards)");
-    rep->add_option("dirs", dirs, "batch output folders or scenario folders")
-        ->required()
-        ->check(CLI::ExistingDirectory);
+    rep->add_option("dirs", dirs, "batch output folders or scenario folders")->required();
     rep->add_option("-o,--output", out, "where to write index.html (default: the first folder)");
-    rep->callback([] {
-        std::vector<fs::path> paths(dirs.begin(), dirs.end());
-        WriteReportOf(paths, out.empty() ? paths.front() : fs::path(out));
-    });
+    rep->add_option("--batch", batch_file,
+                    "the batch the folders ran: its scenarios that no folder holds are reported "
+                    "as missing, folders that do not exist are skipped, and the exit status is 1 "
+                    "unless every scenario finished")
+        ->check(CLI::ExistingFile);
+    rep->callback([] { RunReportCommand(dirs, out, batch_file); });
 }
 
 }  // namespace mocapnav::app

@@ -2,13 +2,16 @@
 
 #include <algorithm>
 #include <map>
+#include <set>
 
 #include <fmt/format.h>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/markup.h"
-#include "core/palette.h"
+#include "report/batch_summary.h"
+#include "report/report_markup.h"
+#include "report/scenario_section.h"
 
 namespace mocapnav::report {
 namespace {
@@ -16,55 +19,9 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-std::string Html(const std::string& s) { return core::EscapeMarkup(s); }
-
-// A path relative to the report, with URL-unsafe characters escaped.
-std::string Link(const fs::path& file, const fs::path& out_dir) {
-    const std::string rel = fs::relative(file, out_dir).generic_string();
-    std::string out;
-    for (unsigned char c : rel) {
-        if (std::isalnum(c) ||
-            std::string_view("-_./~").find(static_cast<char>(c)) != std::string_view::npos)
-            out += static_cast<char>(c);
-        else
-            out += fmt::format("%{:02X}", c);
-    }
-    return out;
-}
-
-double Num(const json& j, const char* a, const char* b) {
-    if (!j.contains(a) || !j[a].is_object() || !j[a].contains(b) || !j[a][b].is_number()) return 0;
-    return j[a][b].get<double>();
-}
-
-std::string Labels(const json& j, const char* key) {
-    std::vector<std::string> v;
-    if (j.contains(key) && j[key].is_array())
-        for (const auto& l : j[key]) v.push_back(l.get<std::string>());
-    return fmt::format("{}", fmt::join(v, "-"));
-}
-
-std::string Chips(const json& j, const char* key) {
-    std::string out;
-    if (!j.contains(key) || !j[key].is_array()) return "";
-    for (const auto& l : j[key]) {
-        const std::string label = l.get<std::string>();
-        out += fmt::format("<span class=chip style=\"background:{}\">{}</span>",
-                           core::LabelColorHex(label), Html(label));
-    }
-    return out;
-}
-
 double PlanningS(const json& m) {
     return Num(m, "stages_s", "roadmap") + Num(m, "stages_s", "query") +
            Num(m, "stages_s", "smoothing");
-}
-
-std::string Seconds(double s) {
-    if (s == 0) return "0";
-    if (s < 0.001) return fmt::format("{:.1f} µs", 1e6 * s);
-    if (s < 1) return fmt::format("{:.2f} ms", 1e3 * s);
-    return fmt::format("{:.2f} s", s);
 }
 
 struct TimingRow {
@@ -100,149 +57,6 @@ const json& Machine(const std::vector<ScenarioRecord>& s) {
     for (const auto& r : s)
         if (r.metrics.contains("machine")) return r.metrics["machine"];
     return empty;
-}
-
-constexpr const char* kStyle =
-    R"(body{font-family:system-ui,sans-serif;margin:2em auto;max-width:1200px;color:#222;padding:0 1em}
-h1{margin-bottom:.2em}h2{border-top:1px solid #ccc;padding-top:1em}
-table{border-collapse:collapse;margin:1em 0}td,th{border:1px solid #ccc;padding:.3em .6em;text-align:left}
-th{background:#f3f3f3}td.n{text-align:right;font-variant-numeric:tabular-nums}
-.chip{display:inline-block;color:#fff;border-radius:.8em;padding:.05em .6em;margin:0 .1em;font-size:.9em}
-.ok{color:#1a7f37}.bad{color:#c62828;font-weight:bold}.grid{display:grid;grid-template-columns:1fr 1fr;gap:1em}
-.grid img,video{width:100%;border:1px solid #ddd}img.preview{width:128px;display:block}pre{background:#f6f6f6;padding:.6em;overflow-x:auto}
-.muted{color:#666;font-size:.9em})";
-
-// Reports a picture or video that fails to load, on the page and in the console (which is how
-// the browser check in CI sees it): a broken link must not pass for a blank figure.
-constexpr const char* kMissingFileCheck =
-    R"(document.addEventListener('error',function(e){var t=e.target;
-if(t&&(t.tagName==='IMG'||t.tagName==='VIDEO')){var s=t.getAttribute('src');console.error('mocapnav report: cannot load '+s);
-var p=document.createElement('p');p.className='bad';p.textContent='missing or unplayable: '+s;t.insertAdjacentElement('afterend',p);}},true);)";
-
-std::string ScenarioSection(const ScenarioRecord& s, const fs::path& out_dir) {
-    const json& m = s.metrics;
-    const std::string status = m.value("status", "unknown");
-    const bool ok = status == "ok";
-    std::string h = fmt::format("<h2 id=\"{0}\">{0} <span class=\"{1}\">{2}</span></h2>\n",
-                                Html(m.value("name", "")), ok ? "ok" : "bad", Html(status));
-    if (m.contains("description"))
-        h += fmt::format("<p>{}</p>\n", Html(m.value("description", "")));
-    if (!ok) {
-        h += fmt::format("<p class=bad>{}</p>\n<p>Reproduce with:</p><pre>{}</pre>\n",
-                         Html(m.value("error", "")), Html(m.value("repro", "")));
-        // A worker that crashed or was killed: the end of what it wrote on stderr.
-        if (m.contains("failure") && !m["failure"].value("stderr_tail", "").empty())
-            h += fmt::format("<p>The end of its stderr (worker.log):</p><pre>{}</pre>\n",
-                             Html(m["failure"].value("stderr_tail", "")));
-    }
-    if (m.contains("labels")) {
-        const bool match = m.value("matches_paper", false);
-        h += fmt::format(
-            "<table><tr><th>behaviour sequence "
-            "found</th><td>{}</td></tr><tr><th>paper</th><td>{}</td></tr>"
-            "<tr><th>same</th><td class=\"{}\">{}</td></tr></table>\n",
-            Chips(m, "labels"), Chips(m, "expected_labels"), match ? "ok" : "bad",
-            match ? "yes" : "no");
-    }
-    const json outputs = m.value("outputs", json::object());
-    auto file = [&](const char* key) -> std::string {
-        if (!outputs.contains(key)) return "";
-        const fs::path f = s.dir / outputs[key].get<std::string>();
-        return fs::exists(f) ? Link(f, out_dir) : "";
-    };
-    std::string media;
-    if (const std::string v = file("video"); !v.empty()) {
-        // VP9 in WebM first (any browser), H.264 in MP4 as well.
-        const fs::path webm = s.dir / "video.webm";
-        media += fmt::format(
-            "<div><video controls muted loop preload=metadata>{}<source src=\"{}\" "
-            "type=\"video/mp4\"></video><p class=muted>video</p></div>\n",
-            fs::exists(webm)
-                ? fmt::format("<source src=\"{}\" type=\"video/webm\">", Link(webm, out_dir))
-                : "",
-            v);
-    }
-    if (const std::string st = file("strobe"); !st.empty())
-        media += fmt::format(
-            "<div><img alt=\"strobe\" src=\"{}\"><p class=muted>strobe: the character at evenly "
-            "spaced instants</p></div>\n",
-            st);
-    for (const auto& [key, caption] : std::vector<std::pair<const char*, const char*>>{
-             {"top_view",
-              "top view: roadmap, searched, shortcut and smoothed paths (Fig. 14a/16a)"},
-             {"box_heights", "box heights along the path (Fig. 14b/16b/18a)"},
-             {"segments_pca",
-              "classified segments among the database in PCA space (Fig. 15a/17a/18b)"},
-             {"contacts", "feet and hands over time, contacts marked below zero"}}) {
-        if (const std::string f = file(key); !f.empty())
-            media += fmt::format("<div><img alt=\"{0}\" src=\"{1}\"><p class=muted>{0}</p></div>\n",
-                                 caption, f);
-    }
-    if (!media.empty()) h += "<div class=grid>\n" + media + "</div>\n";
-    if (outputs.contains("transitions") && outputs["transitions"].is_array()) {
-        // One sheet per transition: 8 frames from 0.6 s before to 0.8 s after it, from the
-        // side over three-quarters behind.
-        std::string sheets;
-        for (const json& t : outputs["transitions"]) {
-            const fs::path f = s.dir / t.get<std::string>();
-            if (!fs::exists(f)) continue;
-            sheets += fmt::format(
-                "<div><img alt=\"transition {0}\" src=\"{1}\" style=\"width:100%\"><p "
-                "class=muted>{0}: 0.2 s apart, side over three-quarter view</p></div>\n",
-                Html(f.stem().string()), Link(f, out_dir));
-        }
-        if (!sheets.empty()) h += "<h4>transitions</h4>\n" + sheets;
-    }
-    if (m.contains("quality") && m["quality"].is_object()) {
-        const json& q = m["quality"];
-        struct Row {
-            const char* what;
-            std::string value;
-            const char* target;
-        };
-        const Row rows[] = {
-            {"root deviation from the path, max",
-             fmt::format("{:.3f} m", q.value("root_deviation_max_m", 0.0)), "&le; 0.15 m"},
-            {"frames with a body capsule &gt; 1 cm inside an obstacle",
-             fmt::format("{}", q.value("penetrating_frames", 0)), "0"},
-            {"foot skating (Zhang et al. 2018)",
-             fmt::format("{:.4f} m/s", q.value("foot_skating_mps", 0.0)), ""},
-            {"foot skating reduction by the IK pass",
-             fmt::format("{:.0f}%", 100 * Num(m, "comparisons", "foot_skating_reduction")),
-             "&ge; 50%"},
-            {"largest angular speed jump at a transition",
-             fmt::format("{:.2f} rad/s", q.value("transition_speed_jump_rad_per_s", 0.0)), ""},
-        };
-        h += "<table><tr><th>quality</th><th>value</th><th>target</th></tr>\n";
-        for (const Row& row : rows)
-            h += fmt::format("<tr><td>{}</td><td class=n>{}</td><td>{}</td></tr>\n", row.what,
-                             row.value, row.target);
-        h += "</table>\n";
-    }
-    if (m.contains("render")) {
-        const json& r = m["render"];
-        h += fmt::format(
-            "<p class=muted>{} frames rendered, {:.0f} ms a frame, {:.1f} Mrays/s (Embree ISA "
-            "{}), character update {:.3f} ms a frame; "
-            "scenario wall time {}; seed {}.</p>\n",
-            r.value("frames", 0), r.value("render_ms_per_frame", 0.0), r.value("mrays_per_s", 0.0),
-            r.value("embree_isa", "?"), r.value("update_ms_per_frame", 0.0),
-            Seconds(m.value("wall_s", 0.0)), m.value("seed", 0L));
-    }
-    const std::vector<std::pair<const char*, const char*>> files = {
-        {"plan", "plan.json"},      {"path", "path.csv"},
-        {"motion", "motion.bvh"},   {"synthesis", "synthesis.json"},
-        {"roadmap", "roadmap.vtp"}, {"ompl_log", "OMPL benchmark log"}};
-    std::string links;
-    for (const auto& [key, title] : files) {
-        if (const std::string f = file(key); !f.empty())
-            links += fmt::format(" <a href=\"{}\">{}</a>", f, title);
-    }
-    if (fs::exists(s.dir / "metrics.json"))
-        links +=
-            fmt::format(" <a href=\"{}\">metrics.json</a>", Link(s.dir / "metrics.json", out_dir));
-    if (!links.empty()) h += "<p class=muted>files:" + links + "</p>\n";
-    return h;
 }
 
 }  // namespace
@@ -383,88 +197,150 @@ std::pair<std::string, std::string> RegressionSection(const fs::path& dir) {
     return {h + "</table>\n", md};
 }
 
-void WriteReport(const std::vector<ScenarioRecord>& scenarios, const fs::path& out_dir) {
-    fs::create_directories(out_dir);
-    const fs::path dir = fs::absolute(out_dir).lexically_normal();
-    const json& machine = Machine(scenarios);
-    const std::string machine_line =
-        fmt::format("{} ({} hardware threads), {} build, mocapnav {}",
-                    machine.value("cpu", "unknown CPU"), machine.value("hardware_threads", 0),
-                    machine.value("build_type", "?"), machine.value("git_revision", "?"));
-    std::string data;
-    for (const auto& s : scenarios) {
-        if (!s.metrics.value("data", "").empty()) data = s.metrics.value("data", "");
-    }
-    const auto timings = Timings(scenarios);
-    const auto [regression_html, regression_md] = RegressionSection(dir);
-    int ok = 0, matching = 0;
-    for (const auto& s : scenarios) {
-        ok += s.metrics.value("status", "") == "ok" ? 1 : 0;
-        matching += s.metrics.value("matches_paper", false) ? 1 : 0;
-    }
+namespace {
 
-    // index.html
-    std::string h = fmt::format(
-        "<!DOCTYPE html>\n<html lang=en><head><meta charset=utf-8><title>mocapnav: reproduction "
-        "report</title>\n<style>{}</style>\n<script>{}</script></head><body>\n",
-        kStyle, kMissingFileCheck);
-    h += "<h1>mocapnav reproduction report</h1>\n";
-    h += "<p>Arenas-Mena, Hayet and Esteves: motion planning and synthesis for virtual characters "
-         "from motion capture, "
-         "reproduced. Behaviour sequences, timings and quality of every scenario.</p>\n";
-    h +=
-        fmt::format("<p class=muted>Machine: {}<br>Data: {}</p>\n", Html(machine_line), Html(data));
-    h += fmt::format("<p>{} of {} scenarios ran; {} found the paper's behaviour sequence.</p>\n",
-                     ok, scenarios.size(), matching);
-    h += "<table><tr><th>scenario</th><th>status</th><th>sequence found</th><th>paper</th><th>wall "
-         "time</th><th>preview</th></tr>\n";
+// Above this many scenarios the index shows a summary by family and each scenario's section
+// goes to a page of its own (scenarios/NAME.html): one page of 1,000 sections is unusable.
+constexpr size_t kInlineSections = 24;
+
+struct Page {
+    fs::path dir;
+    bool paged = false;
+    std::string machine_line, data;
+};
+
+std::string ScenarioHref(const ScenarioRecord& s, const Page& p) {
+    const std::string name = s.metrics.value("name", "");
+    if (p.paged) return Link(p.dir / "scenarios" / (name + ".html"), p.dir);
+    return fmt::format("#{}", Html(name));
+}
+
+std::string SummaryTableHtml(const std::vector<ScenarioRecord>& scenarios, const Page& p) {
+    std::string h =
+        "<table class=sortable><tr><th>scenario</th><th>status</th><th>sequence "
+        "found</th><th>expected</th><th>wall time</th><th>preview</th></tr>\n";
     for (const auto& s : scenarios) {
         const json& m = s.metrics;
         const fs::path preview = s.dir / "preview.webp";  // the looping preview of the video
         h += fmt::format(
-            "<tr><td><a href=\"#{0}\">{0}</a></td><td "
-            "class=\"{1}\">{2}</td><td>{3}</td><td>{4}</td><td class=n>{5}</td><td>{6}</td></tr>\n",
-            Html(m.value("name", "")), m.value("status", "") == "ok" ? "ok" : "bad",
-            Html(m.value("status", "")), Chips(m, "labels"), Chips(m, "expected_labels"),
-            Seconds(m.value("wall_s", 0.0)),
-            fs::exists(preview)
-                ? fmt::format("<img class=preview alt=\"preview\" src=\"{}\">", Link(preview, dir))
-                : "");
+            "<tr><td><a href=\"{0}\">{1}</a></td><td class=\"{2}\">{3}</td><td>{4}</td><td>{5}</td>"
+            "<td class=n>{6}</td><td>{7}</td></tr>\n",
+            ScenarioHref(s, p), Html(m.value("name", "")),
+            m.value("status", "") == "ok" ? "ok" : "bad", Html(m.value("status", "")),
+            Chips(m, "labels"), Chips(m, "expected_labels"), Seconds(m.value("wall_s", 0.0)),
+            fs::exists(preview) ? fmt::format("<img class=preview alt=\"preview\" loading=lazy "
+                                              "src=\"{}\">",
+                                              Link(preview, p.dir))
+                                : "");
     }
-    h += "</table>\n" + regression_html + "<h2>Timings beside the paper's</h2>\n";
+    return h + "</table>\n";
+}
+
+// The scenarios that did not find what their scenes expect, linked.
+std::string MismatchesHtml(const std::vector<ScenarioRecord>& scenarios, const Page& p) {
+    std::string items;
+    int n = 0;
+    for (const auto& s : scenarios) {
+        if (MatchesExpectation(s.metrics)) continue;
+        ++n;
+        items += fmt::format(
+            "<li><a href=\"{}\">{}</a> ({}): found {}, expected {}</li>\n", ScenarioHref(s, p),
+            Html(s.metrics.value("name", "")), Html(s.metrics.value("status", "")),
+            Labels(s.metrics, "labels").empty() ? "nothing" : Labels(s.metrics, "labels"),
+            Labels(s.metrics, "expected_labels").empty()
+                ? Html(s.metrics.value("expected_status", "a refusal"))
+                : Labels(s.metrics, "expected_labels"));
+    }
+    if (n == 0) return "";
+    return fmt::format("<h2 id=\"mismatches\">{} scenarios not as expected</h2>\n<ul>\n{}</ul>\n",
+                       n, items);
+}
+
+std::string TimingsHtml(const std::vector<TimingRow>& timings, const Page& p) {
+    std::string h = "<h2>Timings beside the paper's</h2>\n";
     h += "<table><tr><th>scenario</th><th>stage</th><th>ours</th><th>paper (standard PC, "
          "2012)</th><th>speed-up</th></tr>\n";
     for (const auto& r : timings) {
+        if (p.paged && r.paper <= 0) continue;  // a thousand rows of nothing to compare
         h += fmt::format(
             "<tr><td>{}</td><td>{}</td><td class=n>{}</td><td class=n>{}</td><td "
             "class=n>{}</td></tr>\n",
             Html(r.name), Html(r.stage), Seconds(r.ours),
             r.paper > 0 ? Seconds(r.paper) : "&ndash;", Speedup(r));
     }
-    h += "</table>\n<p class=muted>Planning is the roadmap's learning plus the query plus "
-         "shortcutting and smoothing, one "
-         "scenario per thread. The paper gives timings for the walk-around and composite scenes "
-         "only.</p>\n";
-    for (const auto& s : scenarios) h += ScenarioSection(s, dir);
-    h += "<p class=muted>Also: <a href=\"report.md\">report.md</a>, <a "
-         "href=\"metrics.csv\">metrics.csv</a>.</p>\n</body></html>\n";
-    core::WriteFileAtomic(dir / "index.html", h);
+    return h +
+           "</table>\n<p class=muted>Planning is the roadmap's learning plus the query plus "
+           "shortcutting and smoothing, one scenario per thread. The paper gives timings for the "
+           "walk-around and composite scenes only.</p>\n";
+}
 
-    // report.md
+std::string IndexHtml(const std::vector<ScenarioRecord>& scenarios, const Page& p,
+                      const std::string& regression_html) {
+    int ok = 0, refused = 0, matching = 0;
+    for (const auto& s : scenarios) {
+        const std::string status = s.metrics.value("status", "");
+        ok += status == "ok" ? 1 : 0;
+        refused += status != "ok" && status == s.metrics.value("expected_status", "") ? 1 : 0;
+        matching += MatchesExpectation(s.metrics) ? 1 : 0;
+    }
+    std::string h = PageHead("mocapnav: reproduction report");
+    h += "<h1>mocapnav reproduction report</h1>\n";
+    h += "<p>Arenas-Mena, Hayet and Esteves: motion planning and synthesis for virtual characters "
+         "from motion capture, reproduced. Behaviour sequences, timings and quality of every "
+         "scenario.</p>\n";
+    h += fmt::format("<p class=muted>Machine: {}<br>Data: {}</p>\n", Html(p.machine_line),
+                     Html(p.data));
+    h += fmt::format(
+        "<p>{} of {} scenarios ran{}; {} found what their scenes expect (the paper's behaviour "
+        "sequence, or a refusal).</p>\n",
+        ok, scenarios.size(),
+        refused > 0 ? fmt::format(" and {} were refused as their scenes expect", refused) : "",
+        matching);
+    const auto families = SummariseFamilies(scenarios);
+    if (families.size() < scenarios.size())
+        h += "<h2 id=\"families\">By family</h2>\n" + FamilyTableHtml(families);
+    h += MismatchesHtml(scenarios, p);
+    h += SummaryTableHtml(scenarios, p) + regression_html + TimingsHtml(Timings(scenarios), p);
+    if (!p.paged)
+        for (const auto& s : scenarios) h += ScenarioSection(s, p.dir);
+    return h +
+           "<p class=muted>Also: <a href=\"report.md\">report.md</a>, <a "
+           "href=\"metrics.csv\">metrics.csv</a>.</p>\n</body></html>\n";
+}
+
+// scenarios/NAME.html: one scenario's section on a page of its own.
+void WriteScenarioPages(const std::vector<ScenarioRecord>& scenarios, const Page& p) {
+    const fs::path pages = p.dir / "scenarios";
+    fs::create_directories(pages);
+    for (const auto& s : scenarios) {
+        const std::string name = s.metrics.value("name", "");
+        core::WriteFileAtomic(pages / (name + ".html"),
+                              PageHead("mocapnav: " + name) +
+                                  "<p><a href=\"../index.html\">&larr; the report</a></p>\n" +
+                                  ScenarioSection(s, pages) + "</body></html>\n");
+    }
+}
+
+std::string ReportMd(const std::vector<ScenarioRecord>& scenarios, const Page& p,
+                     const std::string& regression_md) {
     std::string md = "# mocapnav reproduction report\n\n";
-    md += fmt::format("Machine: {}  \nData: {}\n\n", machine_line, data);
-    md += "| scenario | status | sequence found | paper | same |\n|---|---|---|---|---|\n";
+    md += fmt::format("Machine: {}  \nData: {}\n\n", p.machine_line, p.data);
+    const auto families = SummariseFamilies(scenarios);
+    if (families.size() < scenarios.size())
+        md += "## By family\n\n" + FamilyTableMd(families) + "\n";
+    md += "| scenario | status | sequence found | expected | same |\n|---|---|---|---|---|\n";
     for (const auto& s : scenarios) {
         const json& m = s.metrics;
         md += fmt::format("| {} | {} | {} | {} | {} |\n", m.value("name", ""),
                           m.value("status", ""), Labels(m, "labels"), Labels(m, "expected_labels"),
-                          m.value("matches_paper", false) ? "yes" : "no");
+                          MatchesExpectation(m) ? "yes" : "no");
     }
     md += regression_md;
     md +=
         "\n## Timings beside the paper's\n\n| scenario | stage | ours | paper | speed-up "
         "|\n|---|---|---|---|---|\n";
-    for (const auto& r : timings) {
+    for (const auto& r : Timings(scenarios)) {
+        if (p.paged && r.paper <= 0) continue;
         md += fmt::format("| {} | {} | {} | {} | {} |\n", r.name, r.stage, Seconds(r.ours),
                           r.paper > 0 ? Seconds(r.paper) : "-", Speedup(r));
     }
@@ -487,8 +363,51 @@ void WriteReport(const std::vector<ScenarioRecord>& scenarios, const fs::path& o
                           s.metrics.value("status", ""), s.metrics.value("error", ""),
                           s.metrics.value("repro", ""));
     }
-    core::WriteFileAtomic(dir / "report.md", md);
-    core::WriteFileAtomic(dir / "metrics.csv", MetricsCsv(scenarios));
+    return md;
+}
+
+}  // namespace
+
+void WriteReport(const std::vector<ScenarioRecord>& scenarios, const fs::path& out_dir) {
+    fs::create_directories(out_dir);
+    Page p;
+    p.dir = fs::absolute(out_dir).lexically_normal();
+    p.paged = scenarios.size() > kInlineSections;
+    const json& machine = Machine(scenarios);
+    p.machine_line =
+        fmt::format("{} ({} hardware threads), {} build, mocapnav {}",
+                    machine.value("cpu", "unknown CPU"), machine.value("hardware_threads", 0),
+                    machine.value("build_type", "?"), machine.value("git_revision", "?"));
+    for (const auto& s : scenarios) {
+        if (!s.metrics.value("data", "").empty()) p.data = s.metrics.value("data", "");
+    }
+    const auto [regression_html, regression_md] = RegressionSection(p.dir);
+    if (p.paged) WriteScenarioPages(scenarios, p);
+    core::WriteFileAtomic(p.dir / "index.html", IndexHtml(scenarios, p, regression_html));
+    core::WriteFileAtomic(p.dir / "report.md", ReportMd(scenarios, p, regression_md));
+    core::WriteFileAtomic(p.dir / "metrics.csv", MetricsCsv(scenarios));
+}
+
+void AddMissingScenarios(std::vector<ScenarioRecord>& scenarios,
+                         const std::vector<std::string>& expected, const fs::path& where) {
+    std::set<std::string> found;
+    for (const auto& s : scenarios) found.insert(s.metrics.value("name", ""));
+    for (size_t i = 0; i < expected.size(); ++i) {
+        if (found.count(expected[i])) continue;
+        ScenarioRecord r;
+        r.dir = fs::absolute(where).lexically_normal();
+        r.metrics = {{"format", "mocapnav-scenario-metrics/1"},
+                     {"name", expected[i]},
+                     {"status", "missing"},
+                     {"batch_index", static_cast<int>(i)},
+                     {"error",
+                      "no folder holds its metrics.json: its shard did not run, was cancelled or "
+                      "was killed before the scenario finished"}};
+        scenarios.push_back(std::move(r));
+    }
+    std::stable_sort(scenarios.begin(), scenarios.end(), [](const auto& a, const auto& b) {
+        return a.metrics.value("batch_index", 0) < b.metrics.value("batch_index", 0);
+    });
 }
 
 std::vector<std::string> ReferencedFiles(const std::string& html) {

@@ -22,13 +22,22 @@ struct ScenarioRecord {
 // InputError naming both folders. Throws InputError when a metrics file cannot be read.
 std::vector<ScenarioRecord> FindScenarios(const std::vector<std::filesystem::path>& dirs);
 
+// Adds a record with status "missing" for every name in `expected` (a batch's scenarios, in
+// its order) that no record has, as when a shard never ran or was killed; `where` is the
+// folder its links resolve against. Keeps the batch's order.
+void AddMissingScenarios(std::vector<ScenarioRecord>& scenarios,
+                         const std::vector<std::string>& expected,
+                         const std::filesystem::path& where);
+
 // The paper's timings (Sec. 7) for a scene name, when it gives them.
 struct PaperTimes {
     double planning_s = 0, segmentation_s = 0, classification_s = 0;
 };
 bool PaperTimesFor(const std::string& scene, PaperTimes& out);
 
-// Writes index.html, report.md and metrics.csv into `out_dir` (each atomically).
+// Writes index.html, report.md and metrics.csv into `out_dir` (each atomically). Beyond 24
+// scenarios, index.html summarises them by family (name less its "-NNNN") with the ones not
+// as expected linked, and each scenario's section goes to out_dir/scenarios/NAME.html.
 void WriteReport(const std::vector<ScenarioRecord>& scenarios,
                  const std::filesystem::path& out_dir);
 

@@ -1,0 +1,140 @@
+#include "report/scenario_section.h"
+
+#include <utility>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "report/report_markup.h"
+
+namespace mocapnav::report {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+std::string ScenarioSection(const ScenarioRecord& s, const fs::path& page_dir) {
+    const json& m = s.metrics;
+    const std::string status = m.value("status", "unknown");
+    const bool ok = status == "ok";
+    std::string h = fmt::format("<h2 id=\"{0}\">{0} <span class=\"{1}\">{2}</span></h2>\n",
+                                Html(m.value("name", "")), ok ? "ok" : "bad", Html(status));
+    if (m.contains("description"))
+        h += fmt::format("<p>{}</p>\n", Html(m.value("description", "")));
+    if (!ok) {
+        h += fmt::format("<p class=bad>{}</p>\n<p>Reproduce with:</p><pre>{}</pre>\n",
+                         Html(m.value("error", "")), Html(m.value("repro", "")));
+        // A worker that crashed or was killed: the end of what it wrote on stderr.
+        if (m.contains("failure") && !m["failure"].value("stderr_tail", "").empty())
+            h += fmt::format("<p>The end of its stderr (worker.log):</p><pre>{}</pre>\n",
+                             Html(m["failure"].value("stderr_tail", "")));
+    }
+    if (m.contains("labels")) {
+        const bool match = m.value("matches_paper", false);
+        h += fmt::format(
+            "<table><tr><th>behaviour sequence "
+            "found</th><td>{}</td></tr><tr><th>paper</th><td>{}</td></tr>"
+            "<tr><th>same</th><td class=\"{}\">{}</td></tr></table>\n",
+            Chips(m, "labels"), Chips(m, "expected_labels"), match ? "ok" : "bad",
+            match ? "yes" : "no");
+    }
+    const json outputs = m.value("outputs", json::object());
+    auto file = [&](const char* key) -> std::string {
+        if (!outputs.contains(key)) return "";
+        const fs::path f = s.dir / outputs[key].get<std::string>();
+        return fs::exists(f) ? Link(f, page_dir) : "";
+    };
+    std::string media;
+    if (const std::string v = file("video"); !v.empty()) {
+        // VP9 in WebM first (any browser), H.264 in MP4 as well.
+        const fs::path webm = s.dir / "video.webm";
+        media += fmt::format(
+            "<div><video controls muted loop preload=metadata>{}<source src=\"{}\" "
+            "type=\"video/mp4\"></video><p class=muted>video</p></div>\n",
+            fs::exists(webm)
+                ? fmt::format("<source src=\"{}\" type=\"video/webm\">", Link(webm, page_dir))
+                : "",
+            v);
+    }
+    if (const std::string st = file("strobe"); !st.empty())
+        media += fmt::format(
+            "<div><img alt=\"strobe\" src=\"{}\"><p class=muted>strobe: the character at evenly "
+            "spaced instants</p></div>\n",
+            st);
+    for (const auto& [key, caption] : std::vector<std::pair<const char*, const char*>>{
+             {"top_view",
+              "top view: roadmap, searched, shortcut and smoothed paths (Fig. 14a/16a)"},
+             {"box_heights", "box heights along the path (Fig. 14b/16b/18a)"},
+             {"segments_pca",
+              "classified segments among the database in PCA space (Fig. 15a/17a/18b)"},
+             {"contacts", "feet and hands over time, contacts marked below zero"}}) {
+        if (const std::string f = file(key); !f.empty())
+            media += fmt::format("<div><img alt=\"{0}\" src=\"{1}\"><p class=muted>{0}</p></div>\n",
+                                 caption, f);
+    }
+    if (!media.empty()) h += "<div class=grid>\n" + media + "</div>\n";
+    if (outputs.contains("transitions") && outputs["transitions"].is_array()) {
+        // One sheet per transition: 8 frames from 0.6 s before to 0.8 s after it, from the
+        // side over three-quarters behind.
+        std::string sheets;
+        for (const json& t : outputs["transitions"]) {
+            const fs::path f = s.dir / t.get<std::string>();
+            if (!fs::exists(f)) continue;
+            sheets += fmt::format(
+                "<div><img alt=\"transition {0}\" src=\"{1}\" style=\"width:100%\"><p "
+                "class=muted>{0}: 0.2 s apart, side over three-quarter view</p></div>\n",
+                Html(f.stem().string()), Link(f, page_dir));
+        }
+        if (!sheets.empty()) h += "<h4>transitions</h4>\n" + sheets;
+    }
+    if (m.contains("quality") && m["quality"].is_object()) {
+        const json& q = m["quality"];
+        struct Row {
+            const char* what;
+            std::string value;
+            const char* target;
+        };
+        const Row rows[] = {
+            {"root deviation from the path, max",
+             fmt::format("{:.3f} m", q.value("root_deviation_max_m", 0.0)), "&le; 0.15 m"},
+            {"frames with a body capsule &gt; 1 cm inside an obstacle",
+             fmt::format("{}", q.value("penetrating_frames", 0)), "0"},
+            {"foot skating (Zhang et al. 2018)",
+             fmt::format("{:.4f} m/s", q.value("foot_skating_mps", 0.0)), ""},
+            {"foot skating reduction by the IK pass",
+             fmt::format("{:.0f}%", 100 * Num(m, "comparisons", "foot_skating_reduction")),
+             "&ge; 50%"},
+            {"largest angular speed jump at a transition",
+             fmt::format("{:.2f} rad/s", q.value("transition_speed_jump_rad_per_s", 0.0)), ""},
+        };
+        h += "<table><tr><th>quality</th><th>value</th><th>target</th></tr>\n";
+        for (const Row& row : rows)
+            h += fmt::format("<tr><td>{}</td><td class=n>{}</td><td>{}</td></tr>\n", row.what,
+                             row.value, row.target);
+        h += "</table>\n";
+    }
+    if (m.contains("render")) {
+        const json& r = m["render"];
+        h += fmt::format(
+            "<p class=muted>{} frames rendered, {:.0f} ms a frame, {:.1f} Mrays/s (Embree ISA "
+            "{}), character update {:.3f} ms a frame; "
+            "scenario wall time {}; seed {}.</p>\n",
+            r.value("frames", 0), r.value("render_ms_per_frame", 0.0), r.value("mrays_per_s", 0.0),
+            r.value("embree_isa", "?"), r.value("update_ms_per_frame", 0.0),
+            Seconds(m.value("wall_s", 0.0)), m.value("seed", 0L));
+    }
+    const std::vector<std::pair<const char*, const char*>> files = {
+        {"plan", "plan.json"},      {"path", "path.csv"},
+        {"motion", "motion.bvh"},   {"synthesis", "synthesis.json"},
+        {"roadmap", "roadmap.vtp"}, {"ompl_log", "OMPL benchmark log"}};
+    std::string links;
+    for (const auto& [key, title] : files) {
+        if (const std::string f = file(key); !f.empty())
+            links += fmt::format(" <a href=\"{}\">{}</a>", f, title);
+    }
+    if (fs::exists(s.dir / "metrics.json"))
+        links +=
+            fmt::format(" <a href=\"{}\">metrics.json</a>", Link(s.dir / "metrics.json", page_dir));
+    if (!links.empty()) h += "<p class=muted>files:" + links + "</p>\n";
+    return h;
+}
+}  // namespace mocapnav::report

@@ -1,0 +1,1 @@
+mocapnav_test(report report_test.cpp)
