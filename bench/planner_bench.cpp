@@ -89,7 +89,7 @@ void BM_RrtConnect(benchmark::State& state) {
     long states = 0;
     for (auto _ : state) {
         const planner::PlanResult r =
-            planner::PlanRrtConnect(s, Params(), Settings(s, planner::PlannerKind::kRrtConnect));
+            planner::PlanOmplBaseline(s, Params(), Settings(s, planner::PlannerKind::kRrtConnect));
         solved = r.solved();
         states = r.rrt_states;
     }

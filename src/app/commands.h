@@ -24,6 +24,7 @@ void AddRenderCommand(CLI::App& app);
 void AddCompareCommand(CLI::App& app);
 void AddBatchCommands(CLI::App& app);
 void AddScenesCommands(CLI::App& app);
+void AddBenchCommands(CLI::App& app);
 
 // Compares a batch's output with a baseline (mocapnav batch --baseline): writes
 // OUTPUT/compare/{compare.json,junit.xml,index.html}, prints the summary, and returns the

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
     app::AddRenderCommand(app);
     app::AddBatchCommands(app);
     app::AddScenesCommands(app);
+    app::AddBenchCommands(app);
     app::AddCompareCommand(app);
     core::InstallInterruptHandler();
     try {

@@ -30,7 +30,9 @@ void RunPlan(const PlanOptions& o) {
     planner::PlannerSettings settings = PlannerSettingsFor(scene);
     if (!planner::ParsePlannerKind(o.planner, settings.kind)) {
         throw core::InputError(
-            fmt::format("--planner {}: expected chainmail-prm, prm2d or rrtconnect", o.planner));
+            fmt::format("--planner {}: expected chainmail-prm, prm2d, rrtconnect, rrt, rrtstar, "
+                        "bitstar or lazyprm",
+                        o.planner));
     }
     if (o.seed >= 0) settings.seed = static_cast<std::uint64_t>(o.seed);
     if (o.milestones > 0) settings.milestones = o.milestones;
@@ -38,8 +40,8 @@ void RunPlan(const PlanOptions& o) {
         o.stature > 0 ? CharacterFromStature(o.stature) : ResolveCharacter(o.data);
     planner::PlanResult result;
     std::optional<planner::Planner> planner;
-    if (settings.kind == planner::PlannerKind::kRrtConnect) {
-        result = planner::PlanRrtConnect(scene, character.box_model, settings);
+    if (planner::IsOmplBaseline(settings.kind)) {
+        result = planner::PlanOmplBaseline(scene, character.box_model, settings);
     } else {
         planner.emplace(scene, character.box_model, settings);
         const bool reuse = !o.roadmap.empty() && std::filesystem::exists(o.roadmap);
@@ -88,9 +90,9 @@ void AddPlanCommand(CLI::App& app) {
     cmd->add_option("--seed", o.seed, "random seed (default: the scene's)");
     cmd->add_option("--roadmap", o.roadmap,
                     "roadmap file: loaded when it exists, else learned and saved there");
-    cmd->add_option(
-        "--planner", o.planner,
-        "chainmail-prm (the paper's), prm2d (no Chainmail) or rrtconnect (OMPL, 8 DOF)");
+    cmd->add_option("--planner", o.planner,
+                    "chainmail-prm (the paper's), prm2d (no Chainmail), or OMPL's rrtconnect, "
+                    "lazyprm, bitstar (8 DOF)");
     cmd->add_option("--milestones", o.milestones, "roadmap size (default: the scene's, else 250)");
     cmd->add_option("--stature", o.stature,
                     "size the box model for this stature instead of the character clip");

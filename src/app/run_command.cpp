@@ -32,7 +32,9 @@ void RunRun(const RunOptions& o) {
     ScenarioSettings s;
     if (!planner::ParsePlannerKind(o.planner, s.planner)) {
         throw core::InputError(
-            fmt::format("--planner {}: expected chainmail-prm, prm2d or rrtconnect", o.planner));
+            fmt::format("--planner {}: expected chainmail-prm, prm2d, rrtconnect, rrt, rrtstar, "
+                        "bitstar or lazyprm",
+                        o.planner));
     }
     if (!synthesis::ParseTransitionMode(o.transition, s.synthesis.transition)) {
         throw core::InputError(fmt::format(
@@ -90,7 +92,8 @@ void AddRunCommand(CLI::App& app) {
     cmd->add_option("scene", o.scene, "scene file")->required()->check(CLI::ExistingFile);
     cmd->add_option("-o,--output", o.output, "output folder");
     cmd->add_option("--seed", o.seed, "random seed (default: the scene's)");
-    cmd->add_option("--planner", o.planner, "chainmail-prm, prm2d or rrtconnect");
+    cmd->add_option("--planner", o.planner,
+                    "chainmail-prm, prm2d, rrtconnect, rrt, rrtstar, bitstar or lazyprm");
     cmd->add_option("--roadmap", o.roadmap,
                     "roadmap file: loaded when it exists, else learned and saved there");
     cmd->add_option("--transition", o.transition,

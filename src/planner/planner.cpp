@@ -10,8 +10,8 @@ namespace mocapnav::planner {
 Planner::Planner(const scene::Scene& scene, const BoxModelParams& params,
                  const PlannerSettings& settings)
     : context_(scene, params, settings) {
-    MOCAPNAV_CHECK(settings.kind != PlannerKind::kRrtConnect,
-                   "RRT-Connect has no roadmap: use PlanRrtConnect");
+    MOCAPNAV_CHECK(!IsOmplBaseline(settings.kind),
+                   "an OMPL baseline has no roadmap of ours: use PlanOmplBaseline");
 }
 
 const Roadmap& Planner::Learn() {

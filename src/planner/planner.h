@@ -57,9 +57,10 @@ class Planner {
     bool loaded_ = false;
 };
 
-// OMPL's RRT-Connect over all 8 DOF (heights sampled within their limits like x, y and the
-// heading), with a seeded sampler and an iteration cap, so it is deterministic too.
-PlanResult PlanRrtConnect(const scene::Scene& scene, const BoxModelParams& params,
-                          const PlannerSettings& settings);
+// One of OMPL's planners over all 8 DOF (settings.kind: RRT-Connect, LazyPRM or BIT*; heights
+// sampled within their limits like x, y and the heading), with a seeded sampler and a cap on
+// termination checks, so it is deterministic too; stopped at the first exact solution.
+PlanResult PlanOmplBaseline(const scene::Scene& scene, const BoxModelParams& params,
+                            const PlannerSettings& settings);
 
 }  // namespace mocapnav::planner

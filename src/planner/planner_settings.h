@@ -13,7 +13,14 @@ enum class PlannerKind {
     kChainmailPrm,  // the paper's planner: PRM whose colliding samples Chainmail repairs
     kPrm2d,         // the same PRM without Chainmail: it must walk around everything
     kRrtConnect,    // OMPL's RRT-Connect over all 8 DOF, heights sampled like the rest
+    kLazyPrm,       // OMPL's LazyPRM over all 8 DOF: edges checked only on a candidate path
+    kBitStar,       // OMPL's BIT* over all 8 DOF, stopped at its first solution (not
+                    // reproducible: its GNAT draws from OMPL's process-wide random stream)
+    kRrtStar,       // OMPL's RRT* over all 8 DOF, stopped at its first solution
+    kRrt,           // OMPL's RRT (one tree, goal bias 5%) over all 8 DOF
 };
+// The planners that are OMPL's own over all 8 DOF (straight-line motions, no Chainmail).
+bool IsOmplBaseline(PlannerKind kind);
 std::string_view PlannerKindName(PlannerKind kind);
 bool ParsePlannerKind(std::string_view name, PlannerKind& kind);
 
@@ -31,7 +38,8 @@ struct PlannerSettings {
     double fps = 30;              // path samples per second (the animation's frame rate)
     double dense_check_m = 0.01;  // final re-check of the path
     int smoothing_passes = 6;
-    long rrt_max_iterations = 20000;
+    long rrt_max_iterations = 20000;  // termination checks of an OMPL baseline (deterministic)
+    double ompl_max_time_s = 30;      // and a wall-clock guard behind it
     double rrt_range_m = 0.6;
     std::uint64_t seed = 1;
     std::string ToString() const;

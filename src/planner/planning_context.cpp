@@ -15,13 +15,28 @@ std::string_view PlannerKindName(PlannerKind kind) {
             return "prm2d";
         case PlannerKind::kRrtConnect:
             return "rrtconnect";
+        case PlannerKind::kLazyPrm:
+            return "lazyprm";
+        case PlannerKind::kBitStar:
+            return "bitstar";
+        case PlannerKind::kRrtStar:
+            return "rrtstar";
+        case PlannerKind::kRrt:
+            return "rrt";
     }
     return "?";
 }
 
+bool IsOmplBaseline(PlannerKind kind) {
+    return kind == PlannerKind::kRrtConnect || kind == PlannerKind::kLazyPrm ||
+           kind == PlannerKind::kBitStar || kind == PlannerKind::kRrtStar ||
+           kind == PlannerKind::kRrt;
+}
+
 bool ParsePlannerKind(std::string_view name, PlannerKind& kind) {
     for (PlannerKind k :
-         {PlannerKind::kChainmailPrm, PlannerKind::kPrm2d, PlannerKind::kRrtConnect}) {
+         {PlannerKind::kChainmailPrm, PlannerKind::kPrm2d, PlannerKind::kRrtConnect,
+          PlannerKind::kLazyPrm, PlannerKind::kBitStar, PlannerKind::kRrtStar, PlannerKind::kRrt}) {
         if (PlannerKindName(k) == name) {
             kind = k;
             return true;
@@ -51,10 +66,10 @@ PlanningContext::PlanningContext(const scene::Scene& scene, const BoxModelParams
                                                   settings.limits);
     si_ = std::make_shared<ompl::base::SpaceInformation>(space_);
     si_->setStateValidityChecker(std::make_shared<BoxModelValidityChecker>(si_, checker_));
-    if (settings.kind != PlannerKind::kRrtConnect) {
+    if (!IsOmplBaseline(settings.kind)) {
         si_->setMotionValidator(std::make_shared<BezierMotionValidator>(si_, curves_));
     }
-    // OMPL checks RRT-Connect's motions at this fraction of the space's extent.
+    // OMPL checks the baselines' motions at this fraction of the space's extent.
     si_->setStateValidityCheckingResolution(settings.resolution_m / space_->getMaximumExtent());
     const std::uint64_t seed = settings.seed;
     si_->setValidStateSamplerAllocator([this, seed](const ompl::base::SpaceInformation* si) {

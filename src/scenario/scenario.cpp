@@ -159,9 +159,9 @@ ScenarioResult RunScenario(const SharedResources& shared, const scene::Scene& sc
     // 1. Plan.
     stage(core::Stage::kRoadmap);
     std::optional<planner::Planner> planner;
-    if (ps.kind == planner::PlannerKind::kRrtConnect) {
+    if (planner::IsOmplBaseline(ps.kind)) {
         core::ScopedStageTimer t(&r.times, core::Stage::kRoadmap);
-        r.plan = planner::PlanRrtConnect(scene, box, ps);
+        r.plan = planner::PlanOmplBaseline(scene, box, ps);
     } else {
         planner.emplace(scene, box, ps);
         const bool reuse = !settings.roadmap.empty() && std::filesystem::exists(settings.roadmap);

@@ -1,1 +1,1 @@
-mocapnav_test(planner chainmail_test.cpp planner_scenes_test.cpp)
+mocapnav_test(planner chainmail_test.cpp planner_scenes_test.cpp path_clearance_test.cpp)

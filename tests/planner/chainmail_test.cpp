@@ -6,6 +6,7 @@
 #include "planner/box_model.h"
 #include "planner/box_model_checker.h"
 #include "planner/curve_checker.h"
+#include "planner/one_obstacle.h"
 #include "scene/scene.h"
 
 namespace mocapnav::planner {
@@ -104,15 +105,7 @@ TEST_F(Chainmail, FailsAtTheJointLimits) {
 
 // ---- repair against obstacles ---------------------------------------------------------
 
-scene::Scene OneObstacle(const Eigen::Vector3d& center, const Eigen::Vector3d& size) {
-    scene::Scene s;
-    scene::Obstacle o;
-    o.center = center;
-    o.size = size;
-    o.mesh = scene::BoxMesh(center, size, 0);
-    s.obstacles.push_back(o);
-    return s;
-}
+using testing::OneObstacle;
 
 TEST(ChainmailRepair, LowWallRaisesTheBoxesOverIt) {
     const scene::Scene s = OneObstacle({0, 0, 0.125}, {0.2, 6, 0.25});

@@ -1,0 +1,3 @@
+mocapnav_test(planbench planner_benchmark_test.cpp)
+target_compile_definitions(planbench_tests PRIVATE MOCAPNAV_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_link_libraries(planbench_tests PRIVATE mocapnav::report)
