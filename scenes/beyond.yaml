@@ -9,6 +9,7 @@ render:
   spp: 4
   video: true
   strobe: 8
+  overlays: [timeline, name, label]  # the behaviour bar, the scene name and the current label
 scenarios:
   - scene: walk-crawl-walk.yaml
   - scene: bend-under-table.yaml

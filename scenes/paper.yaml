@@ -8,6 +8,7 @@ render:
   spp: 4
   video: true
   strobe: 8
+  overlays: [timeline, name, label]  # the behaviour bar, the scene name and the current label
 scenarios:
   - scene: walk-around.yaml
   - scene: walk-jump-walk.yaml

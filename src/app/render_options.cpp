@@ -26,6 +26,10 @@ void AddRenderOptions(CLI::App& cmd, RenderCli& o) {
     cmd.add_flag("--show-roadmap", o.show_roadmap, "draw the roadmap's edges on the floor");
     cmd.add_flag("--show-boxes", o.show_boxes, "draw the reduced model's five boxes as wireframes");
     cmd.add_flag("--no-frames", o.no_frames, "write no frame images (video and strobe only)");
+    cmd.add_option("--overlay", o.overlays,
+                   "draw on the frames and videos: timeline (behaviour bar), name, label, all "
+                   "or none (comma-separated; default none)")
+        ->delimiter(',');
     cmd.add_flag("--no-contact-sheets", o.no_contact_sheets,
                  "write no contact sheets of the transitions (transitions/*.png)");
 }
@@ -50,6 +54,7 @@ scenario::RenderOptions RenderCli::Resolve(bool video, int strobe) const {
     r.boxes = show_boxes;
     r.frames = !no_frames;
     r.contact_sheets = !no_contact_sheets;
+    r.overlays = overlays;
     r.video = video;
     r.strobe = strobe;
     return r;

@@ -14,6 +14,7 @@ struct RenderCli {
     int spp = 0, frame_step = 1;
     double sun_angle_deg = 0;
     long seed = -1;
+    std::vector<std::string> overlays;
     bool variance = false, show_roadmap = false, show_boxes = false, no_frames = false,
          no_contact_sheets = false;
     scenario::RenderOptions Resolve(bool video, int strobe) const;

@@ -7,7 +7,9 @@
 #include <fmt/format.h>
 
 #include "core/atomic_file.h"
+#include "core/error.h"
 #include "core/strict_yaml.h"
+#include "render/frame_annotations.h"
 #include "scene/scene.h"
 
 namespace mocapnav::batch {
@@ -17,7 +19,7 @@ namespace {
 void ReadRender(const core::YamlValue& v, scenario::RenderOptions& o) {
     v.ExpectKeys({"camera", "size", "spp", "video", "strobe", "frames", "frame_step", "variance",
                   "format", "color", "show_boxes", "show_roadmap", "sun_angle_deg", "seed",
-                  "contact_sheets"});
+                  "contact_sheets", "overlays"});
     if (v.Has("camera")) o.camera = v["camera"].AsString();
     if (v.Has("size")) {
         const auto s = v["size"].AsDoubles(2);
@@ -36,6 +38,14 @@ void ReadRender(const core::YamlValue& v, scenario::RenderOptions& o) {
     if (o.strobe < 0) v["strobe"].Fail("must not be negative");
     v.Read("frames", o.frames);
     v.Read("contact_sheets", o.contact_sheets);
+    if (v.Has("overlays")) {
+        o.overlays = v["overlays"].AsStrings();
+        try {
+            render::ParseAnnotations(o.overlays, "", "overlays");
+        } catch (const core::InputError& e) {
+            v["overlays"].Fail(e.what());
+        }
+    }
     v.Read("frame_step", o.frame_step);
     if (o.frame_step < 1) v["frame_step"].Fail("expected 1 or more");
     v.Read("variance", o.variance);

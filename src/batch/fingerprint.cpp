@@ -1,6 +1,7 @@
 // When a scenario is up to date: a fingerprint of everything it was made from.
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 
 #include "batch/batch_runner.h"
@@ -18,11 +19,12 @@ namespace fs = std::filesystem;
 std::string RenderKey(const scenario::RenderOptions& r) {
     return fmt::format(
         "camera={} size={}x{} spp={} frames={}:{} write={} video={} format={} "
-        "strobe={} roadmap={} boxes={} color={} seed={} sun={} step={} variance={} sheets={}",
+        "strobe={} roadmap={} boxes={} color={} seed={} sun={} step={} variance={} sheets={} "
+        "overlays={}",
         r.camera.value_or("-"), r.size ? (*r.size)[0] : 0, r.size ? (*r.size)[1] : 0,
         r.spp.value_or(0), r.first, r.last, r.frames, r.video, r.format, r.strobe, r.roadmap,
         r.boxes, r.color, r.seed ? static_cast<long>(*r.seed) : -1L, r.sun_angle_deg, r.frame_step,
-        r.variance, r.contact_sheets);
+        r.variance, r.contact_sheets, fmt::join(r.overlays, "+"));
 }
 
 }  // namespace

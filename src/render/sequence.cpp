@@ -235,6 +235,8 @@ SequenceReport RenderSequence(RenderWorld& world, const CharacterMotion& motion,
             report.rays.ao_rays += stats.ao_rays;
             report.rays.seconds += stats.seconds;
             ++report.frames;
+            if (settings.annotations.Any())
+                AnnotateFrame(image, settings.annotations, f, motion.frame_labels);
             writer.Push(f, std::move(image), std::move(standard_error));
             if (progress) progress(++done, total);
         }

@@ -14,6 +14,7 @@
 
 #include "mocap/forward_kinematics.h"
 #include "render/camera.h"
+#include "render/frame_annotations.h"
 #include "render/mannequin.h"
 #include "render/renderer.h"
 #include "render/video.h"
@@ -42,6 +43,7 @@ struct SequenceSettings {
     VideoSettings video_settings;
     int strobe = 0;  // poses in the strobe picture, 0 for none
     bool color_by_behaviour = true;
+    FrameAnnotations annotations;  // timeline bar, name, label on the frames and videos
 };
 
 struct SequenceReport {

@@ -239,6 +239,8 @@ render::SequenceReport RenderScenario(const scene::Scene& scene, const RenderInp
     if (o.variance && s.image.spp < 2)
         throw core::InputError(
             fmt::format("variance images need 2 or more samples a pixel (spp is {})", s.image.spp));
+    s.annotations = render::ParseAnnotations(o.overlays, scene.name, "overlays");
+    if (s.annotations.name || s.annotations.label) render::CaptionFont();  // fails before rendering
     s.write_frames = o.frames;
     s.video = o.video;
     s.strobe = o.strobe;

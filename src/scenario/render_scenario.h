@@ -43,7 +43,8 @@ struct RenderOptions {
     bool frames = true, video = true;
     std::string format = "png";
     int strobe = 8;
-    bool contact_sheets = true;  // transitions/*.png: 8 frames around every transition
+    bool contact_sheets = true;         // transitions/*.png: 8 frames around every transition
+    std::vector<std::string> overlays;  // timeline, name, label (all, none) on frames and videos
     bool roadmap = false, boxes = false;
     std::string color = "behaviour";  // or "side"
     double sun_angle_deg = 0;         // angular radius of the sun: 0 hard shadows, ~2 soft

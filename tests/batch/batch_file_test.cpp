@@ -67,6 +67,18 @@ TEST(BatchFile, BadInputNamesTheFileLineAndKey) {
               std::string::npos);
     EXPECT_NE(ErrorOf(Batch("batch_empty", "scenarios: []\n")).find("no scenario"),
               std::string::npos);
+    const std::string overlay = ErrorOf(Batch(
+        "batch_overlay", "render: {overlays: [timeline, clock]}\nscenarios:\n  - scene: a.yaml\n"));
+    EXPECT_NE(overlay.find("batch.yaml:1:"), std::string::npos) << overlay;
+    EXPECT_NE(overlay.find("clock"), std::string::npos) << overlay;
+}
+
+TEST(BatchFile, OverlaysForAllOrPerScenario) {
+    const auto b = LoadBatch(Batch("batch_overlays",
+                                   "render: {overlays: [timeline, name]}\nscenarios:\n  - scene: "
+                                   "a.yaml\n  - {scene: b.yaml, render: {overlays: [none]}}\n"));
+    EXPECT_EQ(b.scenarios[0].render.overlays, (std::vector<std::string>{"timeline", "name"}));
+    EXPECT_EQ(b.scenarios[1].render.overlays, (std::vector<std::string>{"none"}));
 }
 
 TEST(BatchFile, ASkeletonForAllOrPerScenarioRelativeToTheFile) {

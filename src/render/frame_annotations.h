@@ -1,0 +1,33 @@
+#pragma once
+// What a demo video shows beside the scene, each optional: a behaviour timeline bar along
+// the bottom of the frame (the report's segment colours, a marker at the current frame), the
+// scenario's name and the current behaviour's label. Drawn onto the linear frame after
+// rendering, so the renderer and the stills are untouched.
+
+#include <string>
+#include <vector>
+
+#include "render/image.h"
+
+namespace mocapnav::render {
+
+struct FrameAnnotations {
+    bool timeline = false, name = false, label = false;
+    std::string title;  // the scenario's name
+    bool Any() const { return timeline || name || label; }
+};
+
+// From a list of "timeline", "name", "label", "all" or "none"; an unknown item is an
+// InputError naming it and `where` (the option or the batch file's key).
+FrameAnnotations ParseAnnotations(const std::vector<std::string>& items, const std::string& title,
+                                  const std::string& where);
+
+// The TrueType font the captions use: MOCAPNAV_FONT, else DejaVu Sans (Debian's
+// fonts-dejavu-core). Throws InputError saying what to install when neither exists.
+std::string CaptionFont();
+
+// Draws the annotations onto `image` for motion frame `frame` of `frame_labels.size()`.
+void AnnotateFrame(Image& image, const FrameAnnotations& a, int frame,
+                   const std::vector<std::string>& frame_labels);
+
+}  // namespace mocapnav::render
