@@ -78,14 +78,27 @@ std::vector<PathSegment> SegmentPath(const std::vector<planner::PathSample>& pat
             merged.push_back(e);
         }
     }
-    // 3. Locomotion fills the gaps.
+    // 3. Locomotion fills the gaps. A gap of one frame is no piece (a piece is resampled into
+    //    a height vector, which needs two frames): the event before takes it, or at the start
+    //    the event after.
+    constexpr int kMinPiece = 2;
     int next = 0;
-    for (const PathSegment& e : merged) {
-        if (e.first > next) out.push_back({next, e.first - 1, false, -1});
+    for (PathSegment e : merged) {
+        if (e.first - next >= kMinPiece) {
+            out.push_back({next, e.first - 1, false, -1});
+        } else if (!out.empty()) {
+            out.back().last = e.first - 1;
+        } else {
+            e.first = next;
+        }
         out.push_back(e);
         next = e.last + 1;
     }
-    if (next < n) out.push_back({next, n - 1, false, -1});
+    if (n - next >= kMinPiece || out.empty()) {
+        out.push_back({next, n - 1, false, -1});
+    } else if (next < n) {
+        out.back().last = n - 1;
+    }
     return out;
 }
 

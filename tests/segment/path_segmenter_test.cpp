@@ -86,6 +86,29 @@ TEST(SegmentPath, CloseEventsMergeAndAFlatPathIsOneSegment) {
     EXPECT_TRUE(SegmentPath({}, kNeutral, 30, p).empty());
 }
 
+// Margins that leave one frame between two events, and one at the end of the path: no piece
+// of one frame (it could not be resampled for the classifier); the neighbours take it.
+TEST(SegmentPath, NoPieceOfOneFrame) {
+    SegmentationParams p;
+    p.margin_s = 0.5;  // 15 frames: the jump ends at 100 with its margin, the bend starts at 102
+    const auto segs = SegmentPath(Synthetic(162, 60, 80, 0.3, 122, 140, 0.4, 5), kNeutral, 30, p);
+    ASSERT_EQ(segs.size(), 3u);
+    EXPECT_FALSE(segs[0].event);
+    EXPECT_TRUE(segs[1].event);
+    EXPECT_TRUE(segs[2].event);
+    EXPECT_EQ(segs[1].first, 40);
+    EXPECT_EQ(segs[1].last, 101);  // took frame 101
+    EXPECT_EQ(segs[2].first, 102);
+    EXPECT_EQ(segs[2].last, 161);  // took the path's last frame
+    int next = 0;
+    for (const PathSegment& s : segs) {
+        EXPECT_EQ(s.first, next);
+        EXPECT_GE(s.last - s.first + 1, 2);
+        next = s.last + 1;
+    }
+    EXPECT_EQ(next, 162);
+}
+
 TEST(SegmentPath, SlowDriftIsNotAStrongChange) {
     auto path = Synthetic(200, -100, -90, 0, -100, -90, 0, 5);
     for (int f = 0; f < 200; ++f) path[static_cast<size_t>(f)].heights[2] += 0.001 * f;  // 0.03 m/s
