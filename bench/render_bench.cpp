@@ -73,6 +73,7 @@ Setup& Data(render::EmbreeIsa isa = render::ResolveIsa("auto")) {
         x.camera = render::FrameCamera(render::CameraKind::kSide, framing, 16.0f / 9, 0);
         x.settings.width = kWidth;
         x.settings.height = kHeight;
+        x.settings.mode = render::RenderMode::kFull;  // rays/s against the bare loop: every ray
         x.settings.spp = 1;
         x.settings.ao_per_sample = 4;
         return x;
@@ -275,7 +276,10 @@ void CompareEncoders() {
     fs::remove_all(dir);
 }
 
+int RunSideBySide(int argc, char** argv);  // render_side_by_side.cpp
+
 int main(int argc, char** argv) {
+    if (argc > 1 && std::string(argv[1]) == "--side-by-side") return RunSideBySide(argc, argv);
     // The renderer and the bare loop side by side, under each ISA in turn.
     for (render::EmbreeIsa isa : render::SupportedIsas()) {
         const std::string name = render::IsaName(isa);

@@ -11,6 +11,7 @@
 #include "batch/batch_runner.h"
 #include "core/error.h"
 #include "render/embree_isa.h"
+#include "render/renderer.h"
 #include "report/reproduction_report.h"
 
 namespace mocapnav::app {
@@ -20,7 +21,7 @@ namespace fs = std::filesystem;
 
 struct BatchCli {
     std::string file = "scenes/paper.yaml", output = "renders", shard = "1/1", config, embree_isa,
-                skeleton;
+                skeleton, render_mode;
     int jobs = 0;
     double timeout_s = 7200;
     std::vector<std::string> only;
@@ -47,6 +48,11 @@ batch::BatchOptions BatchCli::Options() const {
         render::ResolveIsa(embree_isa);  // an ISA the CPU lacks fails here, not in a worker
         o.embree_isa = embree_isa;
     }
+    if (render::RenderMode mode;
+        !render_mode.empty() && !render::ParseRenderMode(render_mode, mode))
+        throw core::InputError(
+            fmt::format("--render-mode {}: expected cached or full", render_mode));
+    o.render_mode = render_mode;
     if (timeout_s < 0)
         throw core::InputError(fmt::format("--timeout {}: expected 0 (none) or more", timeout_s));
     o.timeout_s = timeout_s;
@@ -64,6 +70,8 @@ void AddSharedOptions(CLI::App& cmd, BatchCli& c) {
                    "Embree kernels for every scenario: sse4.2, avx, avx2, avx512 or auto "
                    "(default: MOCAPNAV_EMBREE_ISA, else auto)");
     cmd.add_flag("--no-render", c.no_render, "stop every scenario after synthesis");
+    cmd.add_option("--render-mode", c.render_mode,
+                   "cached or full, for every scenario (default: the batch file's, else cached)");
     cmd.add_option("--skeleton", c.skeleton,
                    "write every scenario's motion.bvh on this BVH file's humanoid skeleton "
                    "(over the batch file's 'skeleton' keys)")

@@ -18,7 +18,10 @@ void AddRenderOptions(CLI::App& cmd, RenderCli& o) {
     cmd.add_option("--format", o.format, "frame files: png (8-bit sRGB) or exr (linear half)");
     cmd.add_option("--color", o.color, "colour the body by behaviour (default) or by side");
     cmd.add_option("--soft-shadows", o.sun_angle_deg,
-                   "sun's angular radius in degrees for soft shadows (default 0: hard)");
+                   "sun's angular radius in degrees (default 1.5: soft shadows; 0: hard ones)");
+    cmd.add_option("--render-mode", o.render_mode,
+                   "cached (default: static lighting cached once, per frame only the rays that "
+                   "can meet the character) or full (every ray against everything)");
     cmd.add_option("--render-seed", o.seed, "seed of the pixel sampling (default: the scene's)");
     cmd.add_option("--embree-isa", o.embree_isa,
                    "Embree kernels: sse4.2, avx, avx2, avx512 or auto (default: "
@@ -45,7 +48,8 @@ scenario::RenderOptions RenderCli::Resolve(bool video, int strobe) const {
     r.format = format;
     r.color = color;
     if (seed >= 0) r.seed = static_cast<std::uint64_t>(seed);
-    r.sun_angle_deg = sun_angle_deg;
+    if (sun_angle_deg >= 0) r.sun_angle_deg = sun_angle_deg;
+    if (!render_mode.empty()) r.render_mode = render_mode;
     if (!embree_isa.empty()) {
         render::ResolveIsa(embree_isa);  // refused before anything is planned or written
         r.embree_isa = embree_isa;

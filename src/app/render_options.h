@@ -12,7 +12,8 @@ namespace mocapnav::app {
 struct RenderCli {
     std::string camera, size, frames, format = "png", color = "behaviour", embree_isa;
     int spp = 0, frame_step = 1;
-    double sun_angle_deg = 0;
+    double sun_angle_deg = -1;  // unset: the default (soft)
+    std::string render_mode;    // empty: the scene's or batch's, else cached
     long seed = -1;
     std::vector<std::string> overlays;
     bool variance = false, show_roadmap = false, show_boxes = false, no_frames = false,

@@ -10,6 +10,7 @@
 #include "core/error.h"
 #include "core/strict_yaml.h"
 #include "render/frame_annotations.h"
+#include "render/renderer.h"
 #include "scene/scene.h"
 
 namespace mocapnav::batch {
@@ -19,7 +20,7 @@ namespace {
 void ReadRender(const core::YamlValue& v, scenario::RenderOptions& o) {
     v.ExpectKeys({"camera", "size", "spp", "video", "strobe", "frames", "frame_step", "variance",
                   "format", "color", "show_boxes", "show_roadmap", "sun_angle_deg", "seed",
-                  "contact_sheets", "overlays"});
+                  "contact_sheets", "overlays", "render_mode"});
     if (v.Has("camera")) o.camera = v["camera"].AsString();
     if (v.Has("size")) {
         const auto s = v["size"].AsDoubles(2);
@@ -60,6 +61,9 @@ void ReadRender(const core::YamlValue& v, scenario::RenderOptions& o) {
     if (o.color != "behaviour" && o.color != "side") v["color"].Fail("expected behaviour or side");
     v.Read("show_boxes", o.boxes);
     v.Read("show_roadmap", o.roadmap);
+    v.Read("render_mode", o.render_mode);
+    if (render::RenderMode mode; !render::ParseRenderMode(o.render_mode, mode))
+        v["render_mode"].Fail("expected cached or full");
     v.Read("sun_angle_deg", o.sun_angle_deg);
     if (o.sun_angle_deg < 0 || o.sun_angle_deg > 20)
         v["sun_angle_deg"].Fail("expected 0 to 20 degrees");

@@ -25,6 +25,7 @@ struct BatchOptions {
     bool force = false;  // rerun even what is up to date
     scenario::DataOptions data;
     std::string config;              // database config YAML ("" for the paper's)
+    std::string render_mode;         // over the batch file's: cached or full ("" : the file's)
     std::string embree_isa;          // passed to every worker ("" : MOCAPNAV_EMBREE_ISA or auto)
     std::filesystem::path skeleton;  // retarget every scenario onto it ("": each its own, or none)
     double timeout_s = 7200;         // per scenario; 0: none

@@ -22,6 +22,7 @@ std::vector<std::string> CommonArgs(const BatchOptions& o) {
     if (!o.data.extra.empty()) a.insert(a.end(), {"--extra", o.data.extra});
     if (!o.config.empty()) a.insert(a.end(), {"--config", o.config});
     if (!o.embree_isa.empty()) a.insert(a.end(), {"--embree-isa", o.embree_isa});
+    if (!o.render_mode.empty()) a.insert(a.end(), {"--render-mode", o.render_mode});
     if (!o.skeleton.empty()) a.insert(a.end(), {"--skeleton", o.skeleton.string()});
     return a;
 }

@@ -93,6 +93,7 @@ int RunScenarioWorker(const BatchSpec& batch, const BatchOptions& o, const Worke
         settings.render = o.render;
         settings.render_options = spec.render;
         if (!o.embree_isa.empty()) settings.render_options.embree_isa = o.embree_isa;
+        if (!o.render_mode.empty()) settings.render_options.render_mode = o.render_mode;
         settings.skeleton = o.skeleton.empty() ? spec.skeleton : o.skeleton;
         settings.on_stage = [&share](core::Stage st) {
             share.Poll();

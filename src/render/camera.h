@@ -47,6 +47,11 @@ struct Framing {
     float vfov_deg = 40;
 };
 
+// Whether the camera of `kind` is the same in every frame (all but `follow` and `demo`).
+inline bool IsFixedCamera(CameraKind kind) {
+    return kind != CameraKind::kFollow && kind != CameraKind::kDemo;
+}
+
 // The camera of `kind` for frame `frame` (only `follow` and `demo` depend on the frame).
 Camera FrameCamera(CameraKind kind, const Framing& framing, float aspect, int frame);
 

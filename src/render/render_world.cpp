@@ -1,5 +1,6 @@
 #include "render/render_world.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/error.h"
@@ -122,6 +123,18 @@ double RenderWorld::SetDynamic(const DynamicShapes& shapes) {
             throw core::InputError("the character's pose holds a NaN or infinite sphere");
     }
     const size_t nc = shapes.capsules.size(), ns = shapes.spheres.size();
+    dynamic_bounds_.setEmpty();
+    for (const auto& c : shapes.capsules) {
+        const float r = std::max(c.radius_a, c.radius_b);
+        dynamic_bounds_.extend(c.a - Eigen::Vector3f::Constant(r));
+        dynamic_bounds_.extend(c.a + Eigen::Vector3f::Constant(r));
+        dynamic_bounds_.extend(c.b - Eigen::Vector3f::Constant(r));
+        dynamic_bounds_.extend(c.b + Eigen::Vector3f::Constant(r));
+    }
+    for (const auto& s : shapes.spheres) {
+        dynamic_bounds_.extend(s.center - Eigen::Vector3f::Constant(s.radius));
+        dynamic_bounds_.extend(s.center + Eigen::Vector3f::Constant(s.radius));
+    }
     // Empty kinds are detached: Embree geometries may not have zero primitives.
     if (nc == 0 && capsules_.get()) {
         rtcDetachGeometry(dynamic_.get(), kCapsuleGeometry);

@@ -10,6 +10,7 @@
 #include <Eigen/Geometry>
 
 #include "render/embree_device.h"
+#include "render/render_cache.h"
 #include "render/shapes.h"
 
 namespace mocapnav::render {
@@ -25,6 +26,15 @@ class RenderWorld {
     double SetDynamic(const DynamicShapes& shapes);
 
     RTCScene scene() const { return top_.get(); }
+    // The two parts alone: the cached renderer traces the character's rays against the
+    // moving part only and checks the static part where both could occlude.
+    RTCScene static_scene() const { return static_.get(); }
+    RTCScene dynamic_scene() const { return dynamic_.get(); }
+    // Bounds of everything that moves this frame (empty when nothing does).
+    const Eigen::AlignedBox3f& dynamic_bounds() const { return dynamic_bounds_; }
+    const StaticWorld& static_world() const { return world_; }
+    // What the cached renderer keeps between frames of this world (its static lighting).
+    RenderCache& cache() const { return cache_; }
     const EmbreeDevice& device() const { return *device_; }
 
     // Albedo at a hit: instance (0 static, 1 dynamic), geometry, primitive and hit point.
@@ -49,8 +59,9 @@ class RenderWorld {
     size_t capsule_capacity_ = 0, sphere_capacity_ = 0;
     bool capsules_attached_ = false, spheres_attached_ = false;
     std::vector<Rgb> capsule_colors_, sphere_colors_;
-    Eigen::AlignedBox3f static_bounds_;
+    Eigen::AlignedBox3f static_bounds_, dynamic_bounds_;
     double static_build_s_ = 0;
+    mutable RenderCache cache_;
 };
 
 }  // namespace mocapnav::render

@@ -6,6 +6,7 @@
 // identical whatever the thread count or the order tiles finish.
 
 #include <cstdint>
+#include <string_view>
 
 #include "render/camera.h"
 #include "render/image.h"
@@ -23,21 +24,47 @@ struct Lighting {
     float sky = 1;            // scale of the sky's light (0: sun only)
     float ao_distance_m = 2;  // occluders farther than this do not darken the sky light
     Rgb background_zenith{0.50f, 0.62f, 0.80f}, background_horizon{0.84f, 0.87f, 0.90f};
+    // The sun as the camera sees it: a bright disc of angular radius max(sun_angle_deg, 0.5)
+    // with a glow around it, over the background gradient (0: none).
+    float sun_disc = 4, sun_glow = 0.35f;
 };
 
+// full: every ray against the whole scene, every frame. cached: the static surfaces' sun and
+// sky light from a cache built once per world (lighting_cache.h), and per frame only the rays
+// that can meet the moving shapes (culled by their bounds), traced against them alone.
+enum class RenderMode { kCached, kFull };
+std::string_view RenderModeName(RenderMode mode);
+// Parses "cached" or "full"; false when it is neither.
+bool ParseRenderMode(std::string_view name, RenderMode& mode);
+
 struct RenderSettings {
+    RenderMode mode = RenderMode::kCached;
     int width = 1280, height = 720;
     int spp = 4;            // camera samples a pixel (stratified)
     int ao_per_sample = 1;  // sky (AO) rays per camera sample
     bool shadows = true;
     std::uint64_t seed = 1;
     Lighting lighting;
+    // Cached mode, a camera that stays put over a sequence's frames (side, top,
+    // three-quarter): what it sees of the static world is rendered once (with frame 0's
+    // samples), and later frames copy every pixel nothing moving can have changed.
+    bool fixed_camera = false;
+    float cache_texel_m = 0.02f;  // cached mode: texel spacing of the static lighting
+    int cache_samples = 64;       // cached mode: rays a texel for each of sun and sky
 };
 
 struct RenderStats {
-    std::uint64_t primary_rays = 0, shadow_rays = 0, ao_rays = 0;
-    double seconds = 0;
-    std::uint64_t rays() const { return primary_rays + shadow_rays + ao_rays; }
+    // character_rays: the cached mode's rays against the moving shapes (and the static
+    // checks they need); cache_rays: those that built the static lighting cache.
+    std::uint64_t primary_rays = 0, shadow_rays = 0, ao_rays = 0, character_rays = 0,
+                  cache_rays = 0;
+    double seconds = 0;  // the frame's wall time, cache build included
+    // Where it went: wall seconds split by the share of thread time each phase took
+    // (primary: camera rays and shading; shadow: sun rays; sky: sky rays; character: the
+    // cached mode's rays against the moving shapes), and the cache build.
+    double primary_s = 0, shadow_s = 0, sky_s = 0, character_s = 0, cache_build_s = 0;
+    std::uint64_t rays() const { return primary_rays + shadow_rays + ao_rays + character_rays; }
+    void Add(const RenderStats& o);
     double rays_per_second() const {
         return seconds > 0 ? static_cast<double>(rays()) / seconds : 0;
     }

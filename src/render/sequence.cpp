@@ -168,6 +168,14 @@ nlohmann::json SequenceReport::ToJson() const {
             {"wall_s", wall_s},
             {"rays", rays.rays()},
             {"mrays_per_s", rays.seconds > 0 ? 1e-6 * rays.rays_per_second() : 0.0},
+            {"render_mode", render_mode},
+            {"split_ms_per_frame",
+             {{"primary", 1e3 * rays.primary_s / n},
+              {"shadow", 1e3 * rays.shadow_s / n},
+              {"sky", 1e3 * rays.sky_s / n},
+              {"character", 1e3 * rays.character_s / n},
+              {"cache_build", 1e3 * rays.cache_build_s / n}}},
+            {"cache_build_s", rays.cache_build_s},
             {"embree_isa", embree_isa},
             {"video", video.filename().string()},
             {"webm", webm.filename().string()},
@@ -202,6 +210,7 @@ SequenceReport RenderSequence(RenderWorld& world, const CharacterMotion& motion,
     const core::Stopwatch wall;
     SequenceReport report;
     report.static_build_s = world.static_build_s();
+    report.render_mode = std::string(RenderModeName(settings.image.mode));
     const int n = motion.joints->num_frames();
     const int first = std::clamp(settings.first, 0, n - 1);
     const int last = settings.last < 0 ? n - 1 : std::clamp(settings.last, first, n - 1);
@@ -212,6 +221,8 @@ SequenceReport RenderSequence(RenderWorld& world, const CharacterMotion& motion,
     const int total = (settings.write_frames || settings.video ? (last - first) / step + 1 : 0) +
                       (settings.strobe > 0 ? 1 : 0);
     int done = 0;
+    RenderSettings image_settings = settings.image;
+    image_settings.fixed_camera = IsFixedCamera(settings.camera);
     if (settings.write_frames || settings.video) {
         FrameWriter writer(settings, dir);
         DynamicShapes shapes;
@@ -227,13 +238,10 @@ SequenceReport RenderSequence(RenderWorld& world, const CharacterMotion& motion,
             RenderStats stats;
             Image standard_error;
             Image image =
-                RenderFrame(world, FrameCamera(settings.camera, framing, aspect, f), settings.image,
+                RenderFrame(world, FrameCamera(settings.camera, framing, aspect, f), image_settings,
                             f, &stats, settings.variance ? &standard_error : nullptr);
             report.render_s += stats.seconds;
-            report.rays.primary_rays += stats.primary_rays;
-            report.rays.shadow_rays += stats.shadow_rays;
-            report.rays.ao_rays += stats.ao_rays;
-            report.rays.seconds += stats.seconds;
+            report.rays.Add(stats);
             ++report.frames;
             if (settings.annotations.Any())
                 AnnotateFrame(image, settings.annotations, f, motion.frame_labels);
@@ -257,7 +265,7 @@ SequenceReport RenderSequence(RenderWorld& world, const CharacterMotion& motion,
                                 : settings.camera == CameraKind::kDemo ? CameraKind::kThreeQuarter
                                                                        : settings.camera;
         const Image image =
-            RenderFrame(world, FrameCamera(kind, framing, aspect, 0), settings.image, 0);
+            RenderFrame(world, FrameCamera(kind, framing, aspect, 0), image_settings, 0);
         report.strobe = dir / "strobe.png";
         WriteImage(report.strobe, image);
         if (progress) progress(++done, total);

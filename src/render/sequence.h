@@ -51,8 +51,9 @@ struct SequenceReport {
     double static_build_s = 0;
     double update_s = 0, update_max_s = 0;  // per-frame character updates, total and worst
     double render_s = 0, write_s = 0, encode_s = 0, wall_s = 0;
-    RenderStats rays;        // summed over frames
-    std::string embree_isa;  // the kernels that traced the rays ("avx2", ...)
+    RenderStats rays;         // summed over frames
+    std::string embree_isa;   // the kernels that traced the rays ("avx2", ...)
+    std::string render_mode;  // cached or full
     std::filesystem::path video, strobe;
     std::filesystem::path webm, preview;  // video.webm (VP9), preview.webp (animated, small)
     std::vector<std::filesystem::path> contact_sheets;  // relative to the output folder

@@ -227,6 +227,9 @@ render::SequenceReport RenderScenario(const scene::Scene& scene, const RenderInp
         throw core::InputError(
             fmt::format("spp {}: expected 1 to {}", s.image.spp, scene::kMaxSamplesPerPixel));
     s.image.seed = o.seed.value_or(scene.seed);
+    if (!render::ParseRenderMode(o.render_mode, s.image.mode))
+        throw core::InputError(
+            fmt::format("--render-mode {}: expected cached or full", o.render_mode));
     if (o.sun_angle_deg < 0 || o.sun_angle_deg > 20)
         throw core::InputError(fmt::format("sun angle {} deg: expected 0 to 20", o.sun_angle_deg));
     s.image.lighting.sun_angle_deg = static_cast<float>(o.sun_angle_deg);

@@ -47,9 +47,10 @@ struct RenderOptions {
     std::vector<std::string> overlays;  // timeline, name, label (all, none) on frames and videos
     bool roadmap = false, boxes = false;
     std::string color = "behaviour";  // or "side"
-    double sun_angle_deg = 0;         // angular radius of the sun: 0 hard shadows, ~2 soft
+    double sun_angle_deg = 1.5;       // angular radius of the sun: soft shadows, 0 hard ones
     std::optional<std::uint64_t> seed;
     std::string embree_isa;  // sse4.2, avx, avx2, avx512, auto; empty: MOCAPNAV_EMBREE_ISA
+    std::string render_mode = "cached";  // or "full" (render::RenderMode)
 };
 
 // Parses "A:B" (either side may be empty) into first/last frames; throws InputError.

@@ -29,7 +29,8 @@ bool Regenerate() {
     return v && std::string(v) == "1";
 }
 
-fs::path RenderGolden(const std::string& name, float box_shift_m, const fs::path& dir) {
+fs::path RenderGolden(const std::string& name, float box_shift_m, const fs::path& dir,
+                      RenderMode mode = RenderMode::kFull) {
     RenderWorld world(testing::TestDevice(), testing::GoldenWorld(box_shift_m));
     world.SetDynamic(testing::GoldenFigure());
     RenderSettings s;
@@ -37,6 +38,7 @@ fs::path RenderGolden(const std::string& name, float box_shift_m, const fs::path
     s.height = 72;
     s.spp = 4;
     s.seed = 3;
+    s.mode = mode;
     const Camera cam = LookAt({0.3f, -4.2f, 1.6f}, {0, 0, 0.6f}, 40, 128.0f / 72);
     const fs::path out = dir / (name + ".png");
     WriteImage(out, RenderFrame(world, cam, s, 0));
@@ -52,6 +54,26 @@ TEST(Golden, SceneMatchesItsGolden) {
     ASSERT_TRUE(fs::exists(golden))
         << "missing golden; regenerate with MOCAPNAV_REGENERATE_GOLDENS=1";
     const fs::path now = RenderGolden("render_scene", 0, testing::ScratchDir("golden"));
+    const ImageComparison c = CompareImages(golden, now, kChannelTolerance);
+    ASSERT_TRUE(c.same_size);
+    EXPECT_LE(c.failing_fraction, kFailingFraction)
+        << c.failing_pixels << " pixels differ (mean error " << c.mean_error << "); compare " << now
+        << " with " << golden;
+}
+
+// The cached renderer has a golden of its own: its 4-sample image differs from the full
+// renderer's by the full renderer's noise, beyond this tolerance (cached_render_test.cpp
+// shows the two agree where both have converged).
+TEST(Golden, CachedSceneMatchesItsGolden) {
+    const fs::path golden = GoldenDir() / "render_scene_cached.png";
+    if (Regenerate()) {
+        RenderGolden("render_scene_cached", 0, GoldenDir(), RenderMode::kCached);
+        GTEST_SKIP() << "regenerated " << golden;
+    }
+    ASSERT_TRUE(fs::exists(golden))
+        << "missing golden; regenerate with MOCAPNAV_REGENERATE_GOLDENS=1";
+    const fs::path now = RenderGolden("render_scene_cached", 0,
+                                      testing::ScratchDir("golden_cached"), RenderMode::kCached);
     const ImageComparison c = CompareImages(golden, now, kChannelTolerance);
     ASSERT_TRUE(c.same_size);
     EXPECT_LE(c.failing_fraction, kFailingFraction)

@@ -67,6 +67,7 @@ render::Lighting SunOnly(const Eigen::Vector3f& to_sun, float sun) {
     l.sun = sun;
     l.sky = 0;
     l.background_horizon = l.background_zenith = render::Rgb::Zero();
+    l.sun_disc = l.sun_glow = 0;
     return l;
 }
 

@@ -1,0 +1,405 @@
+#include "render/lighting_cache.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include "core/rng.h"
+#include "core/stage.h"
+#include "render/render_cache.h"
+#include "render/render_world.h"
+#include "render/sampling.h"
+#include "render/static_frame.h"
+
+namespace mocapnav::render {
+namespace {
+
+using namespace sampling;
+
+constexpr int kMaxTexelsASide = 1024;
+constexpr float kMaxFloorTexels = 4e6f;
+constexpr int kProbe = 16;  // first-pass rays of each kind: all agreeing settles a texel
+
+bool Occluded(RTCScene scene, const Eigen::Vector3f& o, const Eigen::Vector3f& d, float tfar) {
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    RTCRay ray{};
+    ray.org_x = o.x(), ray.org_y = o.y(), ray.org_z = o.z();
+    ray.dir_x = d.x(), ray.dir_y = d.y(), ray.dir_z = d.z();
+    ray.tnear = 0;
+    ray.tfar = tfar;
+    ray.mask = ~0u;
+    rtcOccluded1(scene, &context, &ray);
+    return ray.tfar < 0;
+}
+
+// Distance to the first static surface along d within tfar, or tfar when there is none.
+float HitDistance(RTCScene scene, const Eigen::Vector3f& o, const Eigen::Vector3f& d, float tfar) {
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    RTCRayHit rh{};
+    rh.ray.org_x = o.x(), rh.ray.org_y = o.y(), rh.ray.org_z = o.z();
+    rh.ray.dir_x = d.x(), rh.ray.dir_y = d.y(), rh.ray.dir_z = d.z();
+    rh.ray.tnear = 0;
+    rh.ray.tfar = tfar;
+    rh.ray.mask = ~0u;
+    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rtcIntersect1(scene, &context, &rh);
+    return rh.hit.geomID == RTC_INVALID_GEOMETRY_ID ? tfar : rh.ray.tfar;
+}
+
+// The point of triangle t nearest p (Ericson, Real-Time Collision Detection, 5.1.5).
+Eigen::Vector3f ClosestPointOnTriangle(const Eigen::Vector3f& p, const Eigen::Vector3f* t) {
+    const Eigen::Vector3f &a = t[0], &b = t[1], &c = t[2];
+    const Eigen::Vector3f ab = b - a, ac = c - a, ap = p - a;
+    const float d1 = ab.dot(ap), d2 = ac.dot(ap);
+    if (d1 <= 0 && d2 <= 0) return a;
+    const Eigen::Vector3f bp = p - b;
+    const float d3 = ab.dot(bp), d4 = ac.dot(bp);
+    if (d3 >= 0 && d4 <= d3) return b;
+    const float vc = d1 * d4 - d3 * d2;
+    if (vc <= 0 && d1 >= 0 && d3 <= 0) return a + (d1 / (d1 - d3)) * ab;
+    const Eigen::Vector3f cp = p - c;
+    const float d5 = ab.dot(cp), d6 = ac.dot(cp);
+    if (d6 >= 0 && d5 <= d6) return c;
+    const float vb = d5 * d2 - d1 * d6;
+    if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + (d2 / (d2 - d6)) * ac;
+    const float va = d3 * d6 - d5 * d4;
+    if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
+        return b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b);
+    const float denom = 1 / (va + vb + vc);
+    return a + ab * (vb * denom) + ac * (vc * denom);
+}
+
+bool SameLighting(const Lighting& a, const Lighting& b) {
+    return a.to_sun == b.to_sun && a.sun == b.sun && a.sun_angle_deg == b.sun_angle_deg &&
+           a.sky_zenith == b.sky_zenith && a.sky_horizon == b.sky_horizon && a.sky == b.sky &&
+           a.ao_distance_m == b.ao_distance_m;
+}
+
+}  // namespace
+
+StaticLightingCache::StaticLightingCache(const RenderWorld& world, const RenderSettings& settings)
+    : settings_(settings) {
+    const core::Stopwatch watch;
+    const StaticWorld& w = world.static_world();
+    const Lighting& L = settings.lighting;
+    const float texel = std::max(0.002f, settings.cache_texel_m);
+    to_sun_ = L.to_sun.normalized();
+    Basis(to_sun_, sun_t_, sun_b_);
+    sun_radius_ = std::tan(L.sun_angle_deg * kPi / 180.0f);
+    grid_ =
+        std::max(2, static_cast<int>(std::lround(std::sqrt(std::max(4, settings.cache_samples)))));
+    samples_ = grid_ * grid_;
+    open_floor_ = OpenSky(Eigen::Vector3f::UnitZ());
+
+    for (const Mesh& m : w.meshes) {
+        Eigen::AlignedBox3f bounds;
+        for (const auto& v : m.vertices) bounds.extend(v);
+        if (!bounds.isEmpty()) AddFloorChart(w, bounds, texel);
+    }
+    for (const Mesh& m : w.meshes) {
+        mesh_chart_.push_back(charts_.size());
+        for (const auto& tri : m.triangles)
+            AddChart(m.vertices[static_cast<size_t>(tri[0])],
+                     m.vertices[static_cast<size_t>(tri[1])],
+                     m.vertices[static_cast<size_t>(tri[2])], true, 2, texel);
+    }
+    Build(world);
+    build_s_ = watch.Elapsed();
+}
+
+// The floor needs texels only where a mesh can shade it: within its sky occlusion range
+// (an occluder h high darkens the floor r away by about sin^2(atan(h / r)) of the sky, under
+// a quarter of a percent beyond 20 h), and where its shadow falls. One chart a mesh: where
+// two overlap either holds the light of both, as every texel sees the whole static scene.
+void StaticLightingCache::AddFloorChart(const StaticWorld& w, const Eigen::AlignedBox3f& mesh,
+                                        float texel) {
+    const Eigen::Vector2f ground_lo = w.floor_min.array() - w.ground_margin_m,
+                          ground_hi = w.floor_max.array() + w.ground_margin_m;
+    const float height = std::max(0.0f, mesh.max().z());
+    const float reach = std::min(settings_.lighting.ao_distance_m, 20 * height) + 2 * texel;
+    Eigen::AlignedBox2f region(mesh.min().head<2>().array() - reach,
+                               mesh.max().head<2>().array() + reach);
+    if (settings_.shadows && to_sun_.z() > 0.02f) {
+        for (int k = 0; k < 8; ++k) {
+            const Eigen::Vector3f c = mesh.corner(static_cast<Eigen::AlignedBox3f::CornerType>(k));
+            const float h = std::max(0.0f, c.z());
+            const Eigen::Vector2f foot = c.head<2>() - (h / to_sun_.z()) * to_sun_.head<2>();
+            const float spread = 1.5f * sun_radius_ * h / to_sun_.z() + 2 * texel;
+            region.extend(Eigen::Vector2f(foot.array() - spread));
+            region.extend(Eigen::Vector2f(foot.array() + spread));
+        }
+    } else if (settings_.shadows) {
+        region = Eigen::AlignedBox2f(ground_lo, ground_hi);  // a low sun: shadows reach far
+    }
+    const Eigen::Vector2f lo = region.min().cwiseMax(ground_lo),
+                          hi = region.max().cwiseMin(ground_hi);
+    const Eigen::Vector2f size = hi - lo;
+    if (!(size.x() > 0 && size.y() > 0)) return;
+    const float t = std::max(texel, std::sqrt(size.x() * size.y() / kMaxFloorTexels));
+    AddChart({lo.x(), lo.y(), 0}, {hi.x(), lo.y(), 0}, {lo.x(), hi.y(), 0}, false, 1, t);
+    floor_rects_.emplace_back(lo, hi);
+        std::fprintf(stderr, "floor chart %.2f %.2f .. %.2f %.2f: %d x %d\n", double(lo.x()),
+                     double(lo.y()), double(hi.x()), double(hi.y()), charts_.back().nu,
+                     charts_.back().nv);
+}
+
+void StaticLightingCache::AddChart(const Eigen::Vector3f& a, const Eigen::Vector3f& b,
+                                   const Eigen::Vector3f& c, bool triangle, int sides,
+                                   float texel_m) {
+    Chart ch;
+    const Eigen::Vector3f n = (b - a).cross(c - a);
+    ch.normal = n.norm() > 1e-12f ? Eigen::Vector3f(n.normalized()) : Eigen::Vector3f::UnitZ();
+    ch.origin = a;
+    ch.u = b - a;
+    ch.v = c - a;
+    if (triangle) {
+        // Texels along the longest edge and across the triangle's height, so a long thin
+        // triangle gets a long thin grid rather than a square one.
+        ch.corners[0] = a, ch.corners[1] = b, ch.corners[2] = c;
+        int e = 0;
+        for (int k = 1; k < 3; ++k)
+            if ((ch.corners[(k + 1) % 3] - ch.corners[k]).squaredNorm() >
+                (ch.corners[(e + 1) % 3] - ch.corners[e]).squaredNorm())
+                e = k;
+        ch.origin = ch.corners[e];
+        ch.u = ch.corners[(e + 1) % 3] - ch.origin;
+        const Eigen::Vector3f q = ch.corners[(e + 2) % 3] - ch.origin;
+        const float uu = ch.u.squaredNorm();
+        ch.v = uu > 1e-20f ? Eigen::Vector3f(q - (q.dot(ch.u) / uu) * ch.u) : q;
+    }
+    // The dual basis in the chart's plane: du.u = dv.v = 1, du.v = dv.u = 0.
+    const float uu = ch.u.dot(ch.u), uv = ch.u.dot(ch.v), vv = ch.v.dot(ch.v);
+    const float det = uu * vv - uv * uv;
+    if (det > 1e-16f) {
+        ch.du = (vv * ch.u - uv * ch.v) / det;
+        ch.dv = (uu * ch.v - uv * ch.u) / det;
+    } else {
+        ch.du = ch.dv = Eigen::Vector3f::Zero();
+    }
+    const auto count = [&](const Eigen::Vector3f& e) {
+        return std::clamp(static_cast<int>(std::ceil(e.norm() / texel_m)), 1, kMaxTexelsASide);
+    };
+    ch.nu = count(ch.u);
+    ch.nv = count(ch.v);
+    ch.sides = sides;
+    ch.triangle = triangle;
+    ch.first = charts_.empty() ? 0 : charts_.back().first + charts_.back().size();
+    ch.open[0] = OpenSky(ch.normal);
+    if (sides > 1) ch.open[1] = OpenSky(-ch.normal);
+    charts_.push_back(ch);
+}
+
+StaticLight StaticLightingCache::OpenSky(const Eigen::Vector3f& n) const {
+    // The same integrals with nothing in the way, on a fine midpoint grid.
+    const Lighting& L = settings_.lighting;
+    constexpr int kGrid = 32;
+    StaticLight open;
+    for (int i = 0; i < kGrid; ++i) {
+        for (int j = 0; j < kGrid; ++j) {
+            const float u1 = (static_cast<float>(i) + 0.5f) / kGrid,
+                        u2 = (static_cast<float>(j) + 0.5f) / kGrid;
+            open.sky += Gradient(L.sky_horizon, L.sky_zenith, CosineDirection(n, u1, u2).z());
+            open.sun +=
+                std::max(0.0f, n.dot(SunDirection(to_sun_, sun_t_, sun_b_, sun_radius_, u1, u2)));
+        }
+    }
+    open.sky /= static_cast<float>(kGrid * kGrid);
+    open.sun /= static_cast<float>(kGrid * kGrid);
+    return open;
+}
+
+// One texel: a probe of a few stratified rays of each kind first; when the probe is
+// unanimous (all lit or all shadowed, no sky ray blocked), the texel takes the open value,
+// otherwise a full stratified estimate.
+StaticLightingCache::Texel StaticLightingCache::Estimate(RTCScene scene, const Chart& ch, int side,
+                                                         const Eigen::Vector3f& p, float near_m,
+                                                         std::uint64_t seed,
+                                                         std::uint64_t& traced) const {
+    const Lighting& L = settings_.lighting;
+    const Eigen::Vector3f n = side == 0 ? ch.normal : Eigen::Vector3f(-ch.normal);
+    const StaticLight& open = ch.open[side];
+    PixelRng rng(seed);
+    Texel out;
+    out.sun = open.sun;
+    if (settings_.shadows && open.sun > 0) {
+        const auto pass = [&](int strata, bool& mixed) {
+            float sum = 0;
+            int lit = 0, tried = 0;
+            for (int q = 0; q < strata; ++q) {
+                const float u1 = (static_cast<float>(q) + rng.Next()) / static_cast<float>(strata);
+                const Eigen::Vector3f l =
+                    SunDirection(to_sun_, sun_t_, sun_b_, sun_radius_, u1, rng.Next());
+                const float c = n.dot(l);
+                if (c <= 0) continue;
+                ++tried;
+                ++traced;
+                if (!Occluded(scene, p, l, 1e30f)) {
+                    sum += c;
+                    ++lit;
+                }
+            }
+            mixed = lit > 0 && lit < tried;
+            return std::make_pair(sum / static_cast<float>(strata), lit);
+        };
+        bool mixed = false;
+        const auto [probe, lit] = pass(sun_radius_ > 0 ? kProbe : 1, mixed);
+        if (lit == 0) out.sun = 0;
+        if (mixed) out.sun = pass(samples_, mixed).first;
+        (void)probe;
+    }
+    const auto sky_pass = [&](int grid, int& blocked, int& near) {
+        Rgb sky = Rgb::Zero();
+        blocked = near = 0;
+        for (int a = 0; a < grid; ++a) {
+            for (int b = 0; b < grid; ++b) {
+                const float u1 = (static_cast<float>(a) + rng.Next()) / static_cast<float>(grid);
+                const float u2 = (static_cast<float>(b) + rng.Next()) / static_cast<float>(grid);
+                const Eigen::Vector3f d = CosineDirection(n, u1, u2);
+                ++traced;
+                const float hit = HitDistance(scene, p, d, L.ao_distance_m);
+                if (hit < L.ao_distance_m) {
+                    ++blocked;
+                    near += hit < near_m;
+                } else {
+                    sky += Gradient(L.sky_horizon, L.sky_zenith, d.z());
+                }
+            }
+        }
+        return Rgb(sky / static_cast<float>(grid * grid));
+    };
+    int blocked = 0, near = 0;
+    sky_pass(4, blocked, near);
+    out.sky = open.sky;
+    if (near == 16) {  // every probe met a surface at once: inside or right under geometry
+        out.sky = Rgb::Zero();
+        out.valid = false;
+    } else if (blocked > 0) {
+        out.sky = sky_pass(grid_, blocked, near);
+        // Inside a closed mesh every ray is blocked; right under a floor strip most are
+        // blocked at once. Such texels are never seen, and left out of the interpolation
+        // so their darkness does not bleed into the floor beside a box or a strip.
+        out.valid = 2 * near <= samples_ && blocked < samples_ - 1;
+    }
+    return out;
+}
+
+void StaticLightingCache::Build(const RenderWorld& world) {
+    const std::size_t total = charts_.empty() ? 0 : charts_.back().first + charts_.back().size();
+    texels_.assign(total, Texel{});
+    const std::uint64_t seed = core::HashCombine(settings_.seed, 0x11e7ca5eull);
+    RTCScene scene = world.static_scene();
+    std::atomic<std::uint64_t> rays{0};
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, total, 256), [&](const auto& range) {
+        std::uint64_t traced = 0;
+        for (std::size_t k = range.begin(); k != range.end(); ++k) {
+            const auto it =
+                std::upper_bound(charts_.begin(), charts_.end(), k,
+                                 [](std::size_t v, const Chart& c) { return v < c.first; });
+            const Chart& ch = *(it - 1);
+            const std::size_t local = k - ch.first,
+                              per_side = ch.size() / static_cast<size_t>(ch.sides);
+            const int side = static_cast<int>(local / per_side);
+            const int i = static_cast<int>((local % per_side) % static_cast<size_t>(ch.nu));
+            const int j = static_cast<int>((local % per_side) / static_cast<size_t>(ch.nu));
+            const float s = (static_cast<float>(i) + 0.5f) / static_cast<float>(ch.nu);
+            const float t = (static_cast<float>(j) + 0.5f) / static_cast<float>(ch.nv);
+            Eigen::Vector3f on = ch.origin + s * ch.u + t * ch.v;
+            if (ch.triangle) on = ClosestPointOnTriangle(on, ch.corners);
+            const Eigen::Vector3f n = side == 0 ? ch.normal : Eigen::Vector3f(-ch.normal);
+            const Eigen::Vector3f p = on + kEpsilon * n;
+            const float near_m = 1.5f * std::max(ch.u.norm() / static_cast<float>(ch.nu),
+                                                 ch.v.norm() / static_cast<float>(ch.nv));
+            texels_[k] = Estimate(scene, ch, side, p, near_m, core::HashCombine(seed, k), traced);
+        }
+        rays += traced;
+    });
+    rays_ = rays;
+}
+
+StaticLight StaticLightingCache::Interpolate(const Chart& ch, int side,
+                                             const Eigen::Vector3f& p) const {
+    const Eigen::Vector3f q = p - ch.origin;
+    const float x = std::clamp(ch.du.dot(q) * static_cast<float>(ch.nu) - 0.5f, 0.0f,
+                               static_cast<float>(ch.nu - 1));
+    const float y = std::clamp(ch.dv.dot(q) * static_cast<float>(ch.nv) - 0.5f, 0.0f,
+                               static_cast<float>(ch.nv - 1));
+    const int x0 = static_cast<int>(x), y0 = static_cast<int>(y);
+    const int x1 = std::min(x0 + 1, ch.nu - 1), y1 = std::min(y0 + 1, ch.nv - 1);
+    const float fx = x - static_cast<float>(x0), fy = y - static_cast<float>(y0);
+    const std::size_t base = ch.first + static_cast<size_t>(side) * static_cast<size_t>(ch.nu) *
+                                            static_cast<size_t>(ch.nv);
+    const auto at = [&](int i, int j) -> const Texel& {
+        return texels_[base + static_cast<size_t>(j) * static_cast<size_t>(ch.nu) +
+                       static_cast<size_t>(i)];
+    };
+    const Texel* corner[4] = {&at(x0, y0), &at(x1, y0), &at(x0, y1), &at(x1, y1)};
+    const float weight[4] = {(1 - fx) * (1 - fy), fx * (1 - fy), (1 - fx) * fy, fx * fy};
+    StaticLight light;
+    float total = 0;
+    for (int c = 0; c < 4; ++c) {
+        if (!corner[c]->valid) continue;
+        light.sun += weight[c] * corner[c]->sun;
+        light.sky += weight[c] * corner[c]->sky;
+        total += weight[c];
+    }
+    if (total > 1e-4f) {
+        light.sun /= total;
+        light.sky /= total;
+        return light;
+    }
+    const Texel& nearest = at(fx < 0.5f ? x0 : x1, fy < 0.5f ? y0 : y1);
+    return {nearest.sun, nearest.sky};
+}
+
+StaticLight StaticLightingCache::Lookup(unsigned geometry, unsigned primitive,
+                                        const Eigen::Vector3f& p,
+                                        const Eigen::Vector3f& facing) const {
+    if (geometry == 0) {
+        for (std::size_t c = 0; c < floor_rects_.size(); ++c)
+            if (floor_rects_[c].contains(p.head<2>())) return Interpolate(charts_[c], 0, p);
+        return open_floor_;
+    }
+    const std::size_t mesh = geometry - 1;
+    if (mesh >= mesh_chart_.size()) return open_floor_;
+    const std::size_t c = mesh_chart_[mesh] + primitive;
+    if (c >= charts_.size()) return open_floor_;
+    const Chart& ch = charts_[c];
+    return Interpolate(ch, facing.dot(ch.normal) >= 0 ? 0 : 1, p);
+}
+
+bool StaticLightingCache::Matches(const RenderSettings& s) const {
+    return SameLighting(s.lighting, settings_.lighting) && s.shadows == settings_.shadows &&
+           s.seed == settings_.seed && s.cache_texel_m == settings_.cache_texel_m &&
+           s.cache_samples == settings_.cache_samples;
+}
+
+const StaticFrame* RenderCache::FixedCamera(
+    const std::string& key, const std::function<std::unique_ptr<StaticFrame>()>& build) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    if (frame_ && frame_->key == key) return frame_.get();
+    frame_ = build();
+    frame_->key = key;
+    return frame_.get();
+}
+
+RenderCache::RenderCache() = default;
+RenderCache::~RenderCache() = default;
+
+const StaticLightingCache& RenderCache::Lighting(const RenderWorld& world,
+                                                 const RenderSettings& settings, double* build_s) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    if (!lighting_ || !lighting_->Matches(settings)) {
+        lighting_ = std::make_unique<StaticLightingCache>(world, settings);
+        if (build_s) *build_s += lighting_->build_s();
+            std::fprintf(stderr, "cache: %zu texels %llu rays %.2f s\n", lighting_->texels(),
+                         static_cast<unsigned long long>(lighting_->rays()), lighting_->build_s());
+    }
+    return *lighting_;
+}
+
+}  // namespace mocapnav::render

@@ -1,0 +1,86 @@
+#pragma once
+// The static lighting cache of the cached renderer: for every static surface (the floor near
+// obstacles, every obstacle and overlay triangle, both sides), texels about 2 cm apart holding
+// the sun term (n.l times the sun's visibility, averaged over its disc) and the sky term (the
+// sky's radiance through the static geometry's occlusion, cosine-weighted), each estimated
+// once with many stratified rays against the static scene alone. A lookup interpolates
+// bilinearly between the texels that lie outside geometry (texels under a floor strip or
+// inside a box are left out, so nothing dark bleeds from them). The floor away from every
+// obstacle's shadow and occlusion range needs no texels: there it is the open sky's value.
+
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "render/renderer.h"
+
+namespace mocapnav::render {
+
+struct StaticLight {
+    float sun = 0;          // E[max(0, n.l) * V_static(l)] over the sun's disc
+    Rgb sky = Rgb::Zero();  // E[sky(d) * V_static(d)], d cosine-weighted
+};
+
+class StaticLightingCache {
+  public:
+    StaticLightingCache(const RenderWorld& world, const RenderSettings& settings);
+
+    // The static light at `p` on static geometry `geometry` (0 the floor), triangle
+    // `primitive`, on the side `facing` (the normal towards the viewer) faces.
+    StaticLight Lookup(unsigned geometry, unsigned primitive, const Eigen::Vector3f& p,
+                       const Eigen::Vector3f& facing) const;
+
+    // Whether this cache holds the lighting `settings` asks for.
+    bool Matches(const RenderSettings& settings) const;
+
+    double build_s() const { return build_s_; }
+    std::uint64_t rays() const { return rays_; }
+    std::size_t texels() const { return texels_.size(); }
+
+  private:
+    struct Texel {
+        float sun = 0;
+        Rgb sky = Rgb::Zero();
+        bool valid = true;  // false: inside or right under geometry
+    };
+    // A planar chart: texel (i, j) of side k sits at origin + s u + t v, s = (i + 0.5) / nu,
+    // t = (j + 0.5) / nv (a triangle's texels outside it move to its nearest point).
+    struct Chart {
+        Eigen::Vector3f origin, u, v, normal, du, dv;  // du, dv: s = du.(p - o), t = dv.(p - o)
+        Eigen::Vector3f corners[3];                    // a triangle's vertices
+        int nu = 1, nv = 1, sides = 1;
+        bool triangle = false;
+        std::size_t first = 0;  // its first texel
+        StaticLight open[2];    // each side's light with nothing in the way
+        std::size_t size() const {
+            return static_cast<std::size_t>(nu) * static_cast<std::size_t>(nv) *
+                   static_cast<std::size_t>(sides);
+        }
+    };
+
+    void AddFloorChart(const StaticWorld& w, const Eigen::AlignedBox3f& mesh, float texel);
+    void AddChart(const Eigen::Vector3f& a, const Eigen::Vector3f& b, const Eigen::Vector3f& c,
+                  bool triangle, int sides, float texel_m);
+    void Build(const RenderWorld& world);
+    Texel Estimate(RTCScene scene, const Chart& chart, int side, const Eigen::Vector3f& p,
+                   float near_m, std::uint64_t seed, std::uint64_t& traced) const;
+    StaticLight Interpolate(const Chart& chart, int side, const Eigen::Vector3f& p) const;
+    StaticLight OpenSky(const Eigen::Vector3f& n) const;
+
+    RenderSettings settings_;  // the lighting and sampling it was built for
+    Eigen::Vector3f to_sun_, sun_t_, sun_b_;
+    float sun_radius_ = 0;
+    int grid_ = 8, samples_ = 64;  // the full estimate's strata: grid_ x grid_ sky rays
+    std::vector<Chart> charts_;
+    std::vector<Texel> texels_;
+    std::vector<std::size_t> mesh_chart_;  // per static mesh: the chart of its first triangle
+    // charts_[i] for i < floor_rects_.size(): the floor within floor_rects_[i], near a mesh
+    std::vector<Eigen::AlignedBox2f> floor_rects_;
+    StaticLight open_floor_;  // the floor's light where nothing static is near
+    double build_s_ = 0;
+    std::uint64_t rays_ = 0;
+};
+
+}  // namespace mocapnav::render

@@ -1,0 +1,126 @@
+#pragma once
+// The renderer's integrator (internal to render): one 4x4 block of pixels shaded as packets
+// of 16 rays, one camera sample at a time: camera rays, surfaces, the sun's shadow rays, then
+// the sky's occlusion rays. With a lighting cache (cached mode) a static surface takes its
+// sun and sky light from the cache and traces only the rays that meet the moving shapes'
+// bounds, against the moving shapes alone: where one hits and the static scene leaves that
+// ray open, the character's occlusion is subtracted, so the estimate stays the full
+// render's (E[V_s V_c] = E[V_s] - E[V_s (1 - V_c)]).
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+#include "core/rng.h"
+#include "render/lighting_cache.h"
+#include "render/render_world.h"
+#include "render/renderer.h"
+#include "render/sampling.h"
+#include "render/static_frame.h"
+
+namespace mocapnav::render::detail {
+
+using namespace sampling;
+
+inline constexpr int kLanes = 16;  // a 4x4 block of pixels
+inline constexpr int kMaxSpp = 256;
+
+enum Phase { kPrimary, kShadow, kSky, kCharacter, kPhases };
+
+struct Counters {
+    std::uint64_t primary = 0, shadow = 0, ao = 0, character = 0;
+    std::uint64_t ticks[kPhases] = {};
+};
+
+// What a frame does with a fixed camera's static frame: fills it (the static world alone,
+// no character) or copies from it the pixels the moving shapes cannot have changed.
+struct FrameReuse {
+    const StaticFrame* from = nullptr;
+    StaticFrame* build = nullptr;
+    Eigen::AlignedBox2f screen;  // pixels (x, y) the moving shapes may cover
+    bool whole = false;          // a shape reaches behind the camera: no pixel is clean
+};
+
+// One pixel's sampling plan: Latin-hypercube strata for the lens position, the sun disc and
+// the sky direction, each dimension permuted independently so the pairs are decorrelated.
+struct PixelPlan {
+    PixelRng rng{0};
+    std::uint8_t perm[3][kMaxSpp];
+    void Init(std::uint64_t seed, int spp) {
+        rng = PixelRng(seed);
+        for (auto& p : perm) {
+            for (int i = 0; i < spp; ++i) p[i] = static_cast<std::uint8_t>(i);
+            for (int i = spp - 1; i > 0; --i) std::swap(p[i], p[rng.Below(i + 1)]);
+        }
+    }
+};
+
+// Time-stamp counter ticks: cheap enough to read around every packet's phases.
+std::uint64_t Ticks();
+// Whether the ray o + t d, 0 <= t <= tfar, meets the box (slabs).
+bool RayMeetsBox(const Eigen::Vector3f& o, const Eigen::Vector3f& d, float tfar,
+                 const Eigen::AlignedBox3f& box);
+// d sRGB / d linear at v (clamped to [0, 1], as LinearToSrgb clamps).
+float SrgbSlope(float v);
+// Writes one lane's ray (see renderer.cpp on why unused lanes stay valid).
+void SetRay(RTCRay16& r, int l, const Eigen::Vector3f& org, const Eigen::Vector3f& dir, float tfar);
+// The geometric normal at a hit, facing the viewer (the ray's reverse if degenerate).
+Eigen::Vector3f FacingNormal(const RTCHit16& hit, int l, const Eigen::Vector3f& d);
+
+class PacketIntegrator {
+  public:
+    PacketIntegrator(const RenderWorld& world, const Camera& cam, const RenderSettings& s,
+                     int frame, const StaticLightingCache* cache, const FrameReuse& reuse);
+
+    void RenderBlock(int bx, int by, Image& image, Image* standard_error, Counters& count);
+
+  private:
+    Rgb Background(const Eigen::Vector3f& d) const;
+    static void Lap(Counters& count, Phase phase, std::uint64_t& since) {
+        const std::uint64_t now = Ticks();
+        count.ticks[phase] += now - since;
+        since = now;
+    }
+    void WriteStandardError(int l, const float* mean, float* out) const;
+    float Stratum(int dim, int sample, PixelPlan& p) const {
+        return (static_cast<float>(p.perm[dim][sample]) + p.rng.Next()) / static_cast<float>(spp_);
+    }
+    bool Clean(int x, int y) const;
+    int Begin(int bx, int by, Image& image);
+    int TraceCamera(int sample);
+    int ShadeHits();
+    void CharacterOccludes(int* candidates, float tfar, bool* takes, Counters& count);
+    void TraceSun(int sample, Counters& count);
+    void TraceSky(int sample, Counters& count);
+    size_t Index(int x, int y) const {
+        return static_cast<size_t>(y) * static_cast<size_t>(s_.width) + static_cast<size_t>(x);
+    }
+
+    const RenderWorld& world_;
+    const FrameReuse& reuse_;
+    const Camera& cam_;
+    const RenderSettings& s_;
+    const Lighting& L_;
+    const StaticLightingCache* cache_;
+    const int spp_;
+    const Eigen::Vector3f to_sun_;
+    const float sun_radius_;
+    const std::uint64_t frame_seed_;
+    Eigen::Vector3f sun_t_, sun_b_;
+    float sun_disc_cos_ = 1;
+    Eigen::AlignedBox3f character_;  // the moving shapes' bounds, a hair larger
+
+    RTCIntersectContext context_{};
+    alignas(64) RTCRayHit16 primary_{};
+    alignas(64) RTCRay16 shadow_{};
+    alignas(64) int valid_[kLanes] = {};
+    alignas(64) int shade_[kLanes] = {};
+    bool cached_[kLanes] = {}, near_sky_[kLanes] = {};
+    int bx_ = 0, by_ = 0, shading_ = 0;
+    PixelPlan plan_[kLanes];
+    Rgb sum_[kLanes], sum_sq_[kLanes], before_[kLanes], albedo_[kLanes];
+    Eigen::Vector3f dir_[kLanes], point_[kLanes], normal_[kLanes], ray_dir_[kLanes];
+    Eigen::AlignedBox3f hit_box_[kLanes];
+};
+
+}  // namespace mocapnav::render::detail
