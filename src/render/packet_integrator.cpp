@@ -87,6 +87,7 @@ PacketIntegrator::PacketIntegrator(const RenderWorld& world, const Camera& cam,
     if (!character_.isEmpty()) {
         character_.min().array() -= kEpsilon;
         character_.max().array() += kEpsilon;
+        half_diagonal_ = 0.5f * character_.diagonal().norm();
     }
 }
 
@@ -242,8 +243,17 @@ int PacketIntegrator::ShadeHits() {
             sum_[l] +=
                 albedo_[l].cwiseProduct(L_.sun * light.sun * Rgb::Ones() + L_.sky * light.sky);
             if (character_.isEmpty()) continue;
-            // Within the sky's occlusion range of the moving shapes?
+            // Within the sky's occlusion range of the moving shapes? Could their shadow fall
+            // here (the sun's cone swept from the point, before any direction is drawn)?
             near_sky_[l] = character_.exteriorDistance(point_[l]) < L_.ao_distance_m;
+            near_sun_[l] = false;
+            if (s_.shadows) {
+                const float reach = (character_.center() - point_[l]).norm() + half_diagonal_;
+                Eigen::AlignedBox3f cone = character_;
+                cone.min().array() -= 1.01f * reach * sun_radius_;
+                cone.max().array() += 1.01f * reach * sun_radius_;
+                near_sun_[l] = RayMeetsBox(point_[l], to_sun_, 1e30f, cone);
+            }
         }
         shade_[l] = -1;
         ++shading;
@@ -282,7 +292,7 @@ void PacketIntegrator::TraceSun(int sample, Counters& count) {
     bool lit[kLanes] = {};
     int full = 0, character = 0;
     for (int l = 0; l < kLanes; ++l) {
-        if (!shade_[l]) continue;
+        if (!shade_[l] || (cached_[l] && !near_sun_[l])) continue;
         PixelPlan& p = plan_[l];
         Eigen::Vector3f ls = to_sun_;
         if (sun_radius_ > 0) {

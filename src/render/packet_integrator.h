@@ -109,13 +109,14 @@ class PacketIntegrator {
     Eigen::Vector3f sun_t_, sun_b_;
     float sun_disc_cos_ = 1;
     Eigen::AlignedBox3f character_;  // the moving shapes' bounds, a hair larger
+    float half_diagonal_ = 0;
 
     RTCIntersectContext context_{};
     alignas(64) RTCRayHit16 primary_{};
     alignas(64) RTCRay16 shadow_{};
     alignas(64) int valid_[kLanes] = {};
     alignas(64) int shade_[kLanes] = {};
-    bool cached_[kLanes] = {}, near_sky_[kLanes] = {};
+    bool cached_[kLanes] = {}, near_sky_[kLanes] = {}, near_sun_[kLanes] = {};
     int bx_ = 0, by_ = 0, shading_ = 0;
     PixelPlan plan_[kLanes];
     Rgb sum_[kLanes], sum_sq_[kLanes], before_[kLanes], albedo_[kLanes];
