@@ -143,9 +143,6 @@ void StaticLightingCache::AddFloorChart(const StaticWorld& w, const Eigen::Align
     const float t = std::max(texel, std::sqrt(size.x() * size.y() / kMaxFloorTexels));
     AddChart({lo.x(), lo.y(), 0}, {hi.x(), lo.y(), 0}, {lo.x(), hi.y(), 0}, false, 1, t);
     floor_rects_.emplace_back(lo, hi);
-        std::fprintf(stderr, "floor chart %.2f %.2f .. %.2f %.2f: %d x %d\n", double(lo.x()),
-                     double(lo.y()), double(hi.x()), double(hi.y()), charts_.back().nu,
-                     charts_.back().nv);
 }
 
 void StaticLightingCache::AddChart(const Eigen::Vector3f& a, const Eigen::Vector3f& b,
@@ -396,8 +393,6 @@ const StaticLightingCache& RenderCache::Lighting(const RenderWorld& world,
     if (!lighting_ || !lighting_->Matches(settings)) {
         lighting_ = std::make_unique<StaticLightingCache>(world, settings);
         if (build_s) *build_s += lighting_->build_s();
-            std::fprintf(stderr, "cache: %zu texels %llu rays %.2f s\n", lighting_->texels(),
-                         static_cast<unsigned long long>(lighting_->rays()), lighting_->build_s());
     }
     return *lighting_;
 }
