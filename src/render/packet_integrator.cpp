@@ -82,6 +82,7 @@ PacketIntegrator::PacketIntegrator(const RenderWorld& world, const Camera& cam,
       frame_seed_(core::HashCombine(s.seed, static_cast<std::uint64_t>(frame))) {
     Basis(to_sun_, sun_t_, sun_b_);
     sun_disc_cos_ = std::cos(std::max(L_.sun_angle_deg, 0.5f) * kPi / 180.0f);
+    pixel_angle_ = 2 * cam.tan_half_vfov / static_cast<float>(std::max(1, s.height));
     character_ = world.dynamic_bounds();
     if (reuse.build) character_.setEmpty();  // the static world alone
     if (!character_.isEmpty()) {
@@ -235,7 +236,12 @@ int PacketIntegrator::ShadeHits() {
         if (reuse_.build) hit_box_[l].extend(pt);
         point_[l] = pt + kEpsilon * n;
         normal_[l] = n;
-        albedo_[l] = world_.Albedo(instance, primary_.hit.geomID[l], primary_.hit.primID[l], pt);
+        // One pixel's width of floor here: the cone of the pixel at this distance, stretched
+        // by the grazing angle (at most tenfold).
+        const float t = primary_.ray.tfar[l];
+        const float footprint = t * pixel_angle_ / std::max(0.1f, std::abs(n.dot(d)));
+        albedo_[l] =
+            world_.Albedo(instance, primary_.hit.geomID[l], primary_.hit.primID[l], pt, footprint);
         cached_[l] = cache_ && instance == RenderWorld::kStaticInstance;
         if (cached_[l]) {
             const StaticLight light =

@@ -108,6 +108,7 @@ class PacketIntegrator {
     const std::uint64_t frame_seed_;
     Eigen::Vector3f sun_t_, sun_b_;
     float sun_disc_cos_ = 1;
+    float pixel_angle_ = 0;          // radians a pixel spans
     Eigen::AlignedBox3f character_;  // the moving shapes' bounds, a hair larger
     float half_diagonal_ = 0;
 

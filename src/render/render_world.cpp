@@ -184,8 +184,22 @@ double RenderWorld::SetDynamic(const DynamicShapes& shapes) {
     return watch.Elapsed();
 }
 
+namespace {
+
+// The share of the dark colour in a checkerboard of unit cells box-filtered over a square of
+// side w around (x, y): the integral of the square wave is a triangle wave (after I. Quilez,
+// "filtering the checkerboard pattern").
+float FilteredChecker(float x, float y, float w) {
+    const auto tri = [](float v) { return std::abs(v * 0.5f - std::floor(v * 0.5f) - 0.5f); };
+    const float ix = 2 * (tri(x - 0.5f * w) - tri(x + 0.5f * w)) / w;
+    const float iy = 2 * (tri(y - 0.5f * w) - tri(y + 0.5f * w)) / w;
+    return 0.5f - 0.5f * ix * iy;
+}
+
+}  // namespace
+
 Rgb RenderWorld::Albedo(unsigned instance, unsigned geometry, unsigned primitive,
-                        const Eigen::Vector3f& p) const {
+                        const Eigen::Vector3f& p, float footprint_m) const {
     if (instance == kDynamicInstance) {
         const auto& colors = geometry == kCapsuleGeometry ? capsule_colors_ : sphere_colors_;
         return primitive < colors.size() ? colors[primitive] : Rgb(1, 0, 1);
@@ -194,6 +208,11 @@ Rgb RenderWorld::Albedo(unsigned instance, unsigned geometry, unsigned primitive
         const bool inside = p.x() >= world_.floor_min.x() && p.x() <= world_.floor_max.x() &&
                             p.y() >= world_.floor_min.y() && p.y() <= world_.floor_max.y();
         if (!inside) return world_.ground;
+        if (footprint_m > 1e-3f * world_.checker_m) {
+            const float dark = FilteredChecker(p.x() / world_.checker_m, p.y() / world_.checker_m,
+                                               footprint_m / world_.checker_m);
+            return world_.checker_light + dark * (world_.checker_dark - world_.checker_light);
+        }
         const auto cell = [&](float v) {
             return static_cast<long>(std::floor(v / world_.checker_m));
         };

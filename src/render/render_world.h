@@ -38,8 +38,10 @@ class RenderWorld {
     const EmbreeDevice& device() const { return *device_; }
 
     // Albedo at a hit: instance (0 static, 1 dynamic), geometry, primitive and hit point.
-    Rgb Albedo(unsigned instance, unsigned geometry, unsigned primitive,
-               const Eigen::Vector3f& p) const;
+    // `footprint_m`: the width of floor one pixel covers there; the checkerboard is
+    // box-filtered over it, so it stays readable far away without moire (0: point sampled).
+    Rgb Albedo(unsigned instance, unsigned geometry, unsigned primitive, const Eigen::Vector3f& p,
+               float footprint_m = 0) const;
 
     // Bounds of the obstacles and overlays (not the plain ground around the floor).
     const Eigen::AlignedBox3f& static_bounds() const { return static_bounds_; }
