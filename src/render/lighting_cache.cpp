@@ -244,10 +244,8 @@ StaticLightingCache::Texel StaticLightingCache::Estimate(RTCScene scene, const C
             return std::make_pair(sum / static_cast<float>(strata), lit);
         };
         bool mixed = false;
-        const auto [probe, lit] = pass(sun_radius_ > 0 ? kProbe : 1, mixed);
-        if (lit == 0) out.sun = 0;
+        if (pass(sun_radius_ > 0 ? kProbe : 1, mixed).second == 0) out.sun = 0;
         if (mixed) out.sun = pass(samples_, mixed).first;
-        (void)probe;
     }
     const auto sky_pass = [&](int grid, int& blocked, int& near) {
         Rgb sky = Rgb::Zero();

@@ -78,8 +78,9 @@ std::string FrameKey(const Camera& c, const RenderSettings& s) {
         c.eye.x(), c.eye.y(), c.eye.z(), c.forward.x(), c.forward.y(), c.forward.z(), c.up.x(),
         c.up.y(), c.up.z(), c.tan_half_vfov, c.aspect, s.width, s.height, s.spp, s.ao_per_sample,
         s.shadows, s.seed, L.to_sun.x(), L.to_sun.y(), L.to_sun.z(), L.sun, L.sun_angle_deg, L.sky,
-        L.ao_distance_m, L.sky_zenith.sum(), L.sky_horizon.sum(),
-        L.background_zenith.sum() + L.background_horizon.sum() + L.sun_disc + L.sun_glow,
+        L.ao_distance_m, fmt::join(L.sky_zenith, ","), fmt::join(L.sky_horizon, ","),
+        fmt::format("{} {} {} {}", fmt::join(L.background_zenith, ","),
+                    fmt::join(L.background_horizon, ","), L.sun_disc, L.sun_glow),
         s.cache_texel_m, s.cache_samples);
 }
 

@@ -173,11 +173,14 @@ TEST(StaticLightingCache, OpenFloorShadowAndContact) {
     EXPECT_NEAR(lit.sun, cos_sun, 1e-4f);
     EXPECT_LT(lit.sky.x(), cache.Lookup(0, 0, {1.5f, 0, 0}, up).sky.x());
     // The cube's top sees the whole sky (it is the highest thing) and the sun.
+    int tops = 0;
     for (unsigned t = 0; t < 12; ++t) {
         const StaticLight top = cache.Lookup(1, t, {0.1f, 0.1f, 1.0f}, up);
         if (std::abs(top.sun - cos_sun) > 1e-3f) continue;  // not a top triangle
         EXPECT_NEAR(top.sky.x(), 0.5f, 0.02f);
+        ++tops;
     }
+    EXPECT_EQ(tops, 2);  // the top face's two triangles, and only they, see the sun head-on
     EXPECT_GT(cache.rays(), 0u);
     EXPECT_GT(cache.texels(), 0u);
 }
