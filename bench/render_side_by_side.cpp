@@ -3,12 +3,15 @@
 // frames evenly spread over each motion, rendered
 //   - by the full renderer at 256 samples a pixel: the reference;
 //   - by the full renderer and by the cached one at the demo settings;
-//   - by the cached renderer with as many samples as fit in the full renderer's time.
+//   - by the cached renderer with as many samples as fit in the full renderer's time;
+//   - by the cached renderer with its edge-aware denoiser, at 1 and 2 samples a pixel.
 // Each is compared with the reference by SSIM (FFmpeg's, as `mocapnav compare` reports it),
 // and timed with the per-frame split: primary, shadow, sky, character-only rays, cache build
-// (built once a scene, so shared by all the frames of its video, as when the video renders).
+// (built once a scene, so shared by all the frames of its video, as when the video renders)
+// and denoise.
 //   build/release/bench/render_bench --side-by-side MOTIONS [--frames K] [--camera C]
-//       [--spp N] [--size WxH] [--reference-spp N] [--cached-spp 1,2,4] [-o OUT]
+//       [--spp N] [--size WxH] [--reference-spp N] [--cached-spp 1,2,4]
+//       [--denoised-spp 1,2] [-o OUT]
 // MOTIONS is a paper batch's output (`mocapnav batch scenes/paper.yaml -o MOTIONS
 // --no-render`); OUT (default /tmp/mocapnav_side_by_side) gets the frames and summary.json.
 
@@ -41,13 +44,16 @@ struct Args {
     fs::path motions, out = fs::temp_directory_path() / "mocapnav_side_by_side";
     int frames = 4, spp = 4, reference_spp = 256;
     std::vector<int> cached_spp = {1, 2, 4};  // the cached renderer's sample counts to try
+    std::vector<int> denoised_spp = {1, 2};   // and with the denoiser
     std::string camera = "demo", size = "960x540";
 };
 
 struct Run {
-    Run(std::string n, std::string m, int s) : name(std::move(n)), mode(std::move(m)), spp(s) {}
+    Run(std::string n, std::string m, int s, bool d = false)
+        : name(std::move(n)), mode(std::move(m)), spp(s), denoise(d) {}
     std::string name, mode;
     int spp = 0;
+    bool denoise = false;
     int frames = 0;
     double render_s = 0;
     render::RenderStats split;
@@ -96,6 +102,8 @@ Args Parse(int argc, char** argv) {
             a.size = value();
         else if (k == "--cached-spp")
             a.cached_spp = ParseList(value());
+        else if (k == "--denoised-spp")
+            a.denoised_spp = ParseList(value());
         else if (k == "-o")
             a.out = value();
         else if (a.motions.empty())
@@ -133,6 +141,7 @@ void Render(const Args& a, Run& run) {
         o.strobe = 0;
         o.contact_sheets = false;
         o.render_mode = run.mode;
+        o.denoise = run.denoise;
         const render::SequenceReport r =
             scenario::RenderScenario(scene, inputs, o, a.out / run.name / name);
         run.frames += r.frames;
@@ -160,6 +169,7 @@ nlohmann::json ToJson(const Run& r) {
     return {{"name", r.name},
             {"mode", r.mode},
             {"spp", r.spp},
+            {"denoise", r.denoise},
             {"frames", r.frames},
             {"ms_per_frame", r.MsPerFrame()},
             {"ssim", r.MeanSsim()},
@@ -169,7 +179,7 @@ nlohmann::json ToJson(const Run& r) {
               {"sky", 1e3 * r.split.sky_s / n},
               {"character", 1e3 * r.split.character_s / n},
               {"cache_build", 1e3 * r.split.cache_build_s / std::max(1, r.video_frames)},
-              {"denoise", 0.0}}},
+              {"denoise", 1e3 * r.split.denoise_s / n}}},
             {"rays_per_frame",
              {{"primary", static_cast<double>(r.split.primary_rays) / n},
               {"shadow", static_cast<double>(r.split.shadow_rays) / n},
@@ -205,22 +215,28 @@ int RunSideBySide(int argc, char** argv) {
                        1, 256);
         cached.emplace_back(fmt::format("cached-equal-time-{}spp", equal_spp), "cached", equal_spp);
         Render(a, cached.back());
+        const size_t equal_time = cached.size() - 1;
+        for (int spp : a.denoised_spp) {
+            cached.emplace_back(fmt::format("cached-denoised-{}spp", spp), "cached", spp, true);
+            Render(a, cached.back());
+        }
         Render(a, reference);
         nlohmann::json runs = nlohmann::json::array();
-        std::printf("\n%-24s %-6s %4s %9s %7s %8s %8s %8s %8s %9s %7s\n", "run", "mode", "spp",
-                    "ms/frame", "speedup", "SSIM", "primary", "shadow", "sky", "character",
-                    "cache");
+        std::printf("\n%-24s %-6s %4s %9s %7s %8s %8s %8s %8s %9s %7s %7s\n", "run", "mode", "spp",
+                    "ms/frame", "speedup", "SSIM", "primary", "shadow", "sky", "character", "cache",
+                    "denoise");
         std::vector<Run*> all = {&full};
         for (Run& r : cached) all.push_back(&r);
         for (Run* r : all) {
             Score(a, reference, *r);
             const double n = std::max(1, r->frames);
-            std::printf("%-24s %-6s %4d %9.1f %6.2fx %8.4f %8.1f %8.1f %8.1f %9.1f %7.1f\n",
+            std::printf("%-24s %-6s %4d %9.1f %6.2fx %8.4f %8.1f %8.1f %8.1f %9.1f %7.1f %7.1f\n",
                         r->name.c_str(), r->mode.c_str(), r->spp, r->MsPerFrame(),
                         r->MsPerFrame() > 0 ? full.MsPerFrame() / r->MsPerFrame() : 0.0,
                         r->MeanSsim(), 1e3 * r->split.primary_s / n, 1e3 * r->split.shadow_s / n,
                         1e3 * r->split.sky_s / n, 1e3 * r->split.character_s / n,
-                        1e3 * r->split.cache_build_s / std::max(1, r->video_frames));
+                        1e3 * r->split.cache_build_s / std::max(1, r->video_frames),
+                        1e3 * r->split.denoise_s / n);
             runs.push_back(ToJson(*r));
         }
         runs.push_back(ToJson(reference));
@@ -237,8 +253,9 @@ int RunSideBySide(int argc, char** argv) {
         else
             std::printf("\nequal quality: no cached run reached the full renderer's SSIM %.4f\n",
                         full.MeanSsim());
-        std::printf("equal time: %s SSIM %.4f against full's %.4f\n", cached.back().name.c_str(),
-                    cached.back().MeanSsim(), full.MeanSsim());
+        std::printf("equal time: %s SSIM %.4f against full's %.4f\n",
+                    cached[equal_time].name.c_str(), cached[equal_time].MeanSsim(),
+                    full.MeanSsim());
         const nlohmann::json summary = {{"camera", a.camera},
                                         {"size", a.size},
                                         {"frames_a_scene", a.frames},

@@ -8,7 +8,8 @@ render:
   camera: demo
   render_mode: cached  # static lighting cached once a scene; --render-mode full for every ray
   size: [960, 540]
-  spp: 4
+  spp: 2
+  denoise: true  # edge-aware: 2 spp denoised beat 4 (and 5) undenoised against a 256-spp reference
   video: true
   strobe: 8
   overlays: [timeline, name, label]  # the behaviour bar, the scene name and the current label

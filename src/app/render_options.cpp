@@ -22,6 +22,9 @@ void AddRenderOptions(CLI::App& cmd, RenderCli& o) {
     cmd.add_option("--render-mode", o.render_mode,
                    "cached (default: static lighting cached once, per frame only the rays that "
                    "can meet the character) or full (every ray against everything)");
+    cmd.add_flag("--denoise", o.denoise,
+                 "edge-aware denoising of the noisy pixels, guided by albedo, normal and depth "
+                 "(for videos; not with --variance)");
     cmd.add_option("--render-seed", o.seed, "seed of the pixel sampling (default: the scene's)");
     cmd.add_option("--embree-isa", o.embree_isa,
                    "Embree kernels: sse4.2, avx, avx2, avx512 or auto (default: "
@@ -45,6 +48,7 @@ scenario::RenderOptions RenderCli::Resolve(bool video, int strobe) const {
     if (!frames.empty()) scenario::ParseFrameRange(frames, r.first, r.last);
     r.frame_step = frame_step;
     r.variance = variance;
+    r.denoise = denoise;
     r.format = format;
     r.color = color;
     if (seed >= 0) r.seed = static_cast<std::uint64_t>(seed);

@@ -16,7 +16,7 @@ struct RenderCli {
     std::string render_mode;    // empty: the scene's or batch's, else cached
     long seed = -1;
     std::vector<std::string> overlays;
-    bool variance = false, show_roadmap = false, show_boxes = false, no_frames = false,
+    bool variance = false, denoise = false, show_roadmap = false, show_boxes = false, no_frames = false,
          no_contact_sheets = false;
     scenario::RenderOptions Resolve(bool video, int strobe) const;
 };

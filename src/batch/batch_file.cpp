@@ -20,7 +20,7 @@ namespace {
 void ReadRender(const core::YamlValue& v, scenario::RenderOptions& o) {
     v.ExpectKeys({"camera", "size", "spp", "video", "strobe", "frames", "frame_step", "variance",
                   "format", "color", "show_boxes", "show_roadmap", "sun_angle_deg", "seed",
-                  "contact_sheets", "overlays", "render_mode"});
+                  "contact_sheets", "overlays", "render_mode", "denoise"});
     if (v.Has("camera")) o.camera = v["camera"].AsString();
     if (v.Has("size")) {
         const auto s = v["size"].AsDoubles(2);
@@ -50,6 +50,8 @@ void ReadRender(const core::YamlValue& v, scenario::RenderOptions& o) {
     v.Read("frame_step", o.frame_step);
     if (o.frame_step < 1) v["frame_step"].Fail("expected 1 or more");
     v.Read("variance", o.variance);
+    v.Read("denoise", o.denoise);
+    if (o.variance && o.denoise) v["denoise"].Fail("not with variance: choose one");
     if (v.Has("seed")) {
         const long seed = v["seed"].AsInt();
         if (seed < 0) v["seed"].Fail("expected a render seed of 0 or more");

@@ -20,11 +20,11 @@ std::string RenderKey(const scenario::RenderOptions& r) {
     return fmt::format(
         "camera={} size={}x{} spp={} frames={}:{} write={} video={} format={} "
         "strobe={} roadmap={} boxes={} color={} seed={} sun={} step={} variance={} sheets={} "
-        "overlays={} mode={}",
+        "overlays={} mode={} denoise={}",
         r.camera.value_or("-"), r.size ? (*r.size)[0] : 0, r.size ? (*r.size)[1] : 0,
         r.spp.value_or(0), r.first, r.last, r.frames, r.video, r.format, r.strobe, r.roadmap,
         r.boxes, r.color, r.seed ? static_cast<long>(*r.seed) : -1L, r.sun_angle_deg, r.frame_step,
-        r.variance, r.contact_sheets, fmt::join(r.overlays, "+"), r.render_mode);
+        r.variance, r.contact_sheets, fmt::join(r.overlays, "+"), r.render_mode, r.denoise);
 }
 
 }  // namespace

@@ -92,11 +92,11 @@ PacketIntegrator::PacketIntegrator(const RenderWorld& world, const Camera& cam,
     }
 }
 
-void PacketIntegrator::RenderBlock(int bx, int by, Image& image, Image* standard_error,
-                                   Counters& count) {
-    if (Begin(bx, by, image) == 0) return;  // every pixel copied from the static frame
+void PacketIntegrator::RenderBlock(int bx, int by, const FrameTargets& out, Counters& count) {
+    if (Begin(bx, by, out) == 0) return;  // every pixel copied from the static frame
+    moments_ = out.standard_error || (out.guides && spp_ >= 4);
     for (int sample = 0; sample < spp_; ++sample) {
-        if (standard_error)
+        if (moments_)
             for (int l = 0; l < kLanes; ++l) before_[l] = sum_[l];
         std::uint64_t t0 = Ticks();
         count.primary += static_cast<std::uint64_t>(TraceCamera(sample));
@@ -106,21 +106,45 @@ void PacketIntegrator::RenderBlock(int bx, int by, Image& image, Image* standard
             TraceSun(sample, count);
             TraceSky(sample, count);
         }
-        if (standard_error)
-            for (int l = 0; l < kLanes; ++l) sum_sq_[l] += (sum_[l] - before_[l]).cwiseAbs2();
+        if (!moments_) continue;
+        for (int l = 0; l < kLanes; ++l) {
+            const Rgb d = sum_[l] - before_[l];
+            sum_sq_[l] += d.cwiseAbs2();
+            const float lum = 0.2126f * d.x() + 0.7152f * d.y() + 0.0722f * d.z();
+            lum_sum_[l] += lum;
+            lum_sq_[l] += lum * lum;
+        }
     }
     const float inv_spp = 1.0f / static_cast<float>(spp_);
     for (int l = 0; l < kLanes; ++l) {
         if (!valid_[l]) continue;
         const int x = bx_ + (l & 3), y = by_ + (l >> 2);
-        float* px = image.Pixel(x, y);
+        float* px = out.image->Pixel(x, y);
         for (int c = 0; c < 3; ++c) px[c] = sum_[l][c] * inv_spp;
-        if (standard_error) WriteStandardError(l, px, standard_error->Pixel(x, y));
+        if (out.standard_error) WriteStandardError(l, px, out.standard_error->Pixel(x, y));
+        if (out.guides) WriteGuides(l, Index(x, y), *out.guides);
         if (reuse_.build) {
             reuse_.build->color[Index(x, y)] = sum_[l] * inv_spp;
             reuse_.build->hit_box[Index(x, y)] = hit_box_[l];
         }
     }
+}
+
+// Means of what the samples hit, and the variance of the pixel's mean luminance: 0 when no
+// sample drew a random ray (the cache's light is exact), unknown (-1) below 4 samples.
+void PacketIntegrator::WriteGuides(int l, size_t i, DenoiseGuides& g) const {
+    const float n = static_cast<float>(spp_);
+    g.coverage[i] = static_cast<float>(hits_[l]) / n;
+    const float inv_hits = hits_[l] > 0 ? 1.0f / static_cast<float>(hits_[l]) : 0.0f;
+    g.albedo[i] = albedo_sum_[l] * inv_hits;
+    g.normal[i] = normal_sum_[l] * inv_hits;
+    g.depth[i] = depth_sum_[l] * inv_hits;
+    if (!stochastic_[l])
+        g.variance[i] = 0;
+    else if (!moments_ || spp_ < 4)
+        g.variance[i] = -1;
+    else
+        g.variance[i] = std::max(0.0f, (lum_sq_[l] - lum_sum_[l] * lum_sum_[l] / n) / (n - 1)) / n;
 }
 
 // The background gradient, and the sun: a disc and a glow that falls off away from it.
@@ -169,7 +193,7 @@ bool PacketIntegrator::Clean(int x, int y) const {
 }
 
 // Sets up the block's lanes; returns how many are left to render.
-int PacketIntegrator::Begin(int bx, int by, Image& image) {
+int PacketIntegrator::Begin(int bx, int by, const FrameTargets& out) {
     bx_ = bx;
     by_ = by;
     int active = 0;
@@ -179,11 +203,18 @@ int PacketIntegrator::Begin(int bx, int by, Image& image) {
         sum_[l] = Rgb::Zero();
         sum_sq_[l] = Rgb::Zero();
         hit_box_[l].setEmpty();
+        stochastic_[l] = false;
+        hits_[l] = 0;
+        depth_sum_[l] = lum_sum_[l] = lum_sq_[l] = 0;
+        albedo_sum_[l] = Rgb::Zero();
+        normal_sum_[l] = Eigen::Vector3f::Zero();
         if (!valid_[l]) continue;
         if (reuse_.from && Clean(x, y)) {
-            const Rgb& c = reuse_.from->color[Index(x, y)];
-            float* px = image.Pixel(x, y);
+            const size_t i = Index(x, y);
+            const Rgb& c = reuse_.from->color[i];
+            float* px = out.image->Pixel(x, y);
             for (int k = 0; k < 3; ++k) px[k] = c[k];
+            if (out.guides) reuse_.from->CopyGuides(i, *out.guides);
             valid_[l] = 0;
             continue;
         }
@@ -236,12 +267,16 @@ int PacketIntegrator::ShadeHits() {
         if (reuse_.build) hit_box_[l].extend(pt);
         point_[l] = pt + kEpsilon * n;
         normal_[l] = n;
+        ++hits_[l];
+        normal_sum_[l] += n;
+        depth_sum_[l] += primary_.ray.tfar[l];
         // One pixel's width of floor here: the cone of the pixel at this distance, stretched
         // by the grazing angle (at most tenfold).
         const float t = primary_.ray.tfar[l];
         const float footprint = t * pixel_angle_ / std::max(0.1f, std::abs(n.dot(d)));
         albedo_[l] =
             world_.Albedo(instance, primary_.hit.geomID[l], primary_.hit.primID[l], pt, footprint);
+        albedo_sum_[l] += albedo_[l];
         cached_[l] = cache_ && instance == RenderWorld::kStaticInstance;
         if (cached_[l]) {
             const StaticLight light =
@@ -261,6 +296,7 @@ int PacketIntegrator::ShadeHits() {
                 near_sun_[l] = RayMeetsBox(point_[l], to_sun_, 1e30f, cone);
             }
         }
+        stochastic_[l] = stochastic_[l] || !cached_[l] || near_sky_[l] || near_sun_[l];
         shade_[l] = -1;
         ++shading;
     }

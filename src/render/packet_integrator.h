@@ -12,6 +12,7 @@
 #include <cstdint>
 
 #include "core/rng.h"
+#include "render/denoiser.h"
 #include "render/lighting_cache.h"
 #include "render/render_world.h"
 #include "render/renderer.h"
@@ -39,6 +40,14 @@ struct FrameReuse {
     StaticFrame* build = nullptr;
     Eigen::AlignedBox2f screen;  // pixels (x, y) the moving shapes may cover
     bool whole = false;          // a shape reaches behind the camera: no pixel is clean
+};
+
+// Where a frame's pixels go: the image, and optionally each pixel's standard error and the
+// denoiser's guides.
+struct FrameTargets {
+    Image* image = nullptr;
+    Image* standard_error = nullptr;
+    DenoiseGuides* guides = nullptr;
 };
 
 // One pixel's sampling plan: Latin-hypercube strata for the lens position, the sun disc and
@@ -72,7 +81,7 @@ class PacketIntegrator {
     PacketIntegrator(const RenderWorld& world, const Camera& cam, const RenderSettings& s,
                      int frame, const StaticLightingCache* cache, const FrameReuse& reuse);
 
-    void RenderBlock(int bx, int by, Image& image, Image* standard_error, Counters& count);
+    void RenderBlock(int bx, int by, const FrameTargets& out, Counters& count);
 
   private:
     Rgb Background(const Eigen::Vector3f& d) const;
@@ -86,7 +95,8 @@ class PacketIntegrator {
         return (static_cast<float>(p.perm[dim][sample]) + p.rng.Next()) / static_cast<float>(spp_);
     }
     bool Clean(int x, int y) const;
-    int Begin(int bx, int by, Image& image);
+    int Begin(int bx, int by, const FrameTargets& out);
+    void WriteGuides(int l, size_t i, DenoiseGuides& g) const;
     int TraceCamera(int sample);
     int ShadeHits();
     void CharacterOccludes(int* candidates, float tfar, bool* takes, Counters& count);
@@ -118,6 +128,13 @@ class PacketIntegrator {
     alignas(64) int valid_[kLanes] = {};
     alignas(64) int shade_[kLanes] = {};
     bool cached_[kLanes] = {}, near_sky_[kLanes] = {}, near_sun_[kLanes] = {};
+    // The denoiser's guides, summed over the samples: what they hit, the luminance moments,
+    // and whether any sample drew a random ray (else the pixel has no noise to filter).
+    bool moments_ = false, stochastic_[kLanes] = {};
+    int hits_[kLanes] = {};
+    float depth_sum_[kLanes] = {}, lum_sum_[kLanes] = {}, lum_sq_[kLanes] = {};
+    Rgb albedo_sum_[kLanes];
+    Eigen::Vector3f normal_sum_[kLanes];
     int bx_ = 0, by_ = 0, shading_ = 0;
     PixelPlan plan_[kLanes];
     Rgb sum_[kLanes], sum_sq_[kLanes], before_[kLanes], albedo_[kLanes];

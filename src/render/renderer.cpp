@@ -10,6 +10,7 @@
 
 #include "core/error.h"
 #include "core/stage.h"
+#include "render/denoiser.h"
 #include "render/lighting_cache.h"
 #include "render/packet_integrator.h"
 #include "render/static_frame.h"
@@ -19,17 +20,18 @@ namespace {
 
 using detail::Counters;
 using detail::FrameReuse;
+using detail::FrameTargets;
 using detail::kPhases;
 
 constexpr int kTile = 16;
 
 void RenderTile(const RenderWorld& world, const Camera& cam, const RenderSettings& s, int frame,
                 const StaticLightingCache* cache, const FrameReuse& reuse, int x0, int y0,
-                Image& image, Image* standard_error, Counters& count) {
+                const FrameTargets& out, Counters& count) {
     detail::PacketIntegrator integrator(world, cam, s, frame, cache, reuse);
     for (int by = y0; by < std::min(y0 + kTile, s.height); by += 4)
         for (int bx = x0; bx < std::min(x0 + kTile, s.width); bx += 4)
-            integrator.RenderBlock(bx, by, image, standard_error, count);
+            integrator.RenderBlock(bx, by, out, count);
 }
 
 void CheckInputs(const Camera& camera, const RenderSettings& s, const Image* standard_error) {
@@ -44,28 +46,34 @@ void CheckInputs(const Camera& camera, const RenderSettings& s, const Image* sta
     if (standard_error && s.spp < 2)
         throw core::InputError(
             fmt::format("a variance image needs 2 or more samples a pixel (spp is {})", s.spp));
+    // A denoised pixel's error is no longer its samples' spread, which noise-aware
+    // comparison relies on.
+    if (standard_error && s.denoise)
+        throw core::InputError(
+            "variance images are of undenoised frames: render them without "
+            "--denoise");
 }
 
 // Renders every tile of the image in parallel; adds the work done to `total`.
 void RenderTiles(const RenderWorld& world, const Camera& camera, const RenderSettings& s, int frame,
-                 const StaticLightingCache* cache, const FrameReuse& reuse, Image& image,
-                 Image* standard_error, Counters& total) {
+                 const StaticLightingCache* cache, const FrameReuse& reuse, const FrameTargets& out,
+                 Counters& total) {
     const int tiles_x = (s.width + kTile - 1) / kTile, tiles_y = (s.height + kTile - 1) / kTile;
     std::mutex mutex;
-    tbb::parallel_for(
-        tbb::blocked_range<int>(0, tiles_x * tiles_y), [&](const tbb::blocked_range<int>& r) {
-            Counters c;
-            for (int t = r.begin(); t != r.end(); ++t) {
-                RenderTile(world, camera, s, frame, cache, reuse, (t % tiles_x) * kTile,
-                           (t / tiles_x) * kTile, image, standard_error, c);
-            }
-            const std::lock_guard<std::mutex> lock(mutex);
-            total.primary += c.primary;
-            total.shadow += c.shadow;
-            total.ao += c.ao;
-            total.character += c.character;
-            for (int k = 0; k < kPhases; ++k) total.ticks[k] += c.ticks[k];
-        });
+    tbb::parallel_for(tbb::blocked_range<int>(0, tiles_x * tiles_y),
+                      [&](const tbb::blocked_range<int>& r) {
+                          Counters c;
+                          for (int t = r.begin(); t != r.end(); ++t) {
+                              RenderTile(world, camera, s, frame, cache, reuse,
+                                         (t % tiles_x) * kTile, (t / tiles_x) * kTile, out, c);
+                          }
+                          const std::lock_guard<std::mutex> lock(mutex);
+                          total.primary += c.primary;
+                          total.shadow += c.shadow;
+                          total.ao += c.ao;
+                          total.character += c.character;
+                          for (int k = 0; k < kPhases; ++k) total.ticks[k] += c.ticks[k];
+                      });
 }
 
 // What a fixed camera's static frame depends on: the camera and everything in the settings
@@ -74,14 +82,14 @@ std::string FrameKey(const Camera& c, const RenderSettings& s) {
     const Lighting& L = s.lighting;
     return fmt::format(
         "{} {} {} | {} {} {} | {} {} {} | {} {} | {}x{} {} {} {} {} | {} {} {} {} {} {} {} {} {} "
-        "{} | {} {}",
+        "{} | {} {} {}",
         c.eye.x(), c.eye.y(), c.eye.z(), c.forward.x(), c.forward.y(), c.forward.z(), c.up.x(),
         c.up.y(), c.up.z(), c.tan_half_vfov, c.aspect, s.width, s.height, s.spp, s.ao_per_sample,
         s.shadows, s.seed, L.to_sun.x(), L.to_sun.y(), L.to_sun.z(), L.sun, L.sun_angle_deg, L.sky,
         L.ao_distance_m, fmt::join(L.sky_zenith, ","), fmt::join(L.sky_horizon, ","),
         fmt::format("{} {} {} {}", fmt::join(L.background_zenith, ","),
                     fmt::join(L.background_horizon, ","), L.sun_disc, L.sun_glow),
-        s.cache_texel_m, s.cache_samples);
+        s.cache_texel_m, s.cache_samples, s.denoise);
 }
 
 // The moving shapes' screen rectangle in pixels (a pixel wider each way), or `whole` when
@@ -131,6 +139,7 @@ void RenderStats::Add(const RenderStats& o) {
     sky_s += o.sky_s;
     character_s += o.character_s;
     cache_build_s += o.cache_build_s;
+    denoise_s += o.denoise_s;
 }
 
 Image RenderFrame(const RenderWorld& world, const Camera& camera, const RenderSettings& s,
@@ -153,11 +162,13 @@ Image RenderFrame(const RenderWorld& world, const Camera& camera, const RenderSe
             f->color.assign(static_cast<size_t>(s.width) * static_cast<size_t>(s.height),
                             Rgb::Zero());
             f->hit_box.resize(f->color.size());
+            if (s.denoise) f->guides = DenoiseGuides(s.width, s.height);
             FrameReuse fill;
             fill.build = f.get();
             Image scratch(s.width, s.height);
             Counters ignored;
-            RenderTiles(world, camera, s, 0, cache, fill, scratch, nullptr, ignored);
+            RenderTiles(world, camera, s, 0, cache, fill,
+                        FrameTargets{&scratch, nullptr, s.denoise ? &f->guides : nullptr}, ignored);
             build_s += frame_watch.Elapsed();
             return f;
         });
@@ -166,8 +177,17 @@ Image RenderFrame(const RenderWorld& world, const Camera& camera, const RenderSe
     const core::Stopwatch trace_watch;
     Image image(s.width, s.height);
     if (standard_error) *standard_error = Image(s.width, s.height);
-    RenderTiles(world, camera, s, frame, cache, reuse, image, standard_error, total);
+    // Kept from frame to frame: every pixel's guides are written each frame, and a fresh
+    // 18 MB would cost page faults.
+    thread_local DenoiseGuides guides;
+    if (s.denoise) guides.Resize(s.width, s.height);
+    RenderTiles(world, camera, s, frame, cache, reuse,
+                FrameTargets{&image, standard_error, s.denoise ? &guides : nullptr}, total);
     world.device().Check("rendering a frame");
+    const double trace_s = trace_watch.Elapsed();
+    const core::Stopwatch denoise_watch;
+    if (s.denoise) Denoise(image, guides);
+    const double denoise_s = s.denoise ? denoise_watch.Elapsed() : 0.0;
     if (stats) {
         *stats = RenderStats{};
         stats->primary_rays = total.primary;
@@ -177,8 +197,8 @@ Image RenderFrame(const RenderWorld& world, const Camera& camera, const RenderSe
         stats->cache_rays = lighting_s > 0 ? cache->rays() : 0;
         stats->seconds = watch.Elapsed();
         stats->cache_build_s = build_s;
+        stats->denoise_s = denoise_s;
         // The tracing's wall time shared out as the phases shared the threads' time.
-        const double trace_s = trace_watch.Elapsed();
         double ticks = 0;
         for (auto t : total.ticks) ticks += static_cast<double>(t);
         const auto share = [&](detail::Phase p) {

@@ -51,6 +51,9 @@ struct RenderSettings {
     bool fixed_camera = false;
     float cache_texel_m = 0.02f;  // cached mode: texel spacing of the static lighting
     int cache_samples = 64;       // cached mode: rays a texel for each of sun and sky
+    // Edge-aware denoising of the pixels whose samples drew random rays (denoiser.h),
+    // guided by each pixel's albedo, normal, depth and noise.
+    bool denoise = false;
 };
 
 struct RenderStats {
@@ -62,7 +65,8 @@ struct RenderStats {
     // Where it went: wall seconds split by the share of thread time each phase took
     // (primary: camera rays and shading; shadow: sun rays; sky: sky rays; character: the
     // cached mode's rays against the moving shapes), and the cache build.
-    double primary_s = 0, shadow_s = 0, sky_s = 0, character_s = 0, cache_build_s = 0;
+    double primary_s = 0, shadow_s = 0, sky_s = 0, character_s = 0, cache_build_s = 0,
+           denoise_s = 0;
     std::uint64_t rays() const { return primary_rays + shadow_rays + ao_rays + character_rays; }
     void Add(const RenderStats& o);
     double rays_per_second() const {

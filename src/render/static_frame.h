@@ -10,6 +10,7 @@
 
 #include <Eigen/Geometry>
 
+#include "render/denoiser.h"
 #include "render/shapes.h"
 
 namespace mocapnav::render {
@@ -19,6 +20,16 @@ struct StaticFrame {
     int width = 0, height = 0;
     std::vector<Rgb> color;                    // per pixel, the static world alone
     std::vector<Eigen::AlignedBox3f> hit_box;  // per pixel; empty where it sees only sky
+    DenoiseGuides guides;                      // when the frame is denoised
+    // A copied pixel's guides: what it sees, with no noise to filter.
+    void CopyGuides(size_t i, DenoiseGuides& to) const {
+        if (guides.width == 0) return;
+        to.albedo[i] = guides.albedo[i];
+        to.normal[i] = guides.normal[i];
+        to.depth[i] = guides.depth[i];
+        to.coverage[i] = guides.coverage[i];
+        to.variance[i] = 0;
+    }
 };
 
 }  // namespace mocapnav::render

@@ -239,6 +239,11 @@ render::SequenceReport RenderScenario(const scene::Scene& scene, const RenderInp
         throw core::InputError(fmt::format("frame step {}: expected 1 or more", o.frame_step));
     s.step = o.frame_step;
     s.variance = o.variance;
+    s.image.denoise = o.denoise;
+    if (o.variance && o.denoise)
+        throw core::InputError(
+            "variance images and denoising: a denoised pixel's error is not "
+            "its samples' spread; choose one");
     if (o.variance && s.image.spp < 2)
         throw core::InputError(
             fmt::format("variance images need 2 or more samples a pixel (spp is {})", s.image.spp));

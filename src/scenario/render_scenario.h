@@ -40,6 +40,7 @@ struct RenderOptions {
     int first = 0, last = -1;
     int frame_step = 1;     // every N-th frame (a video then plays at fps / N)
     bool variance = false;  // frames/variance/*.exr for compare's noise-aware mode
+    bool denoise = false;   // edge-aware denoising of the frames (not with variance)
     bool frames = true, video = true;
     std::string format = "png";
     int strobe = 8;

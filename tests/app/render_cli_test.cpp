@@ -102,9 +102,17 @@ TEST(RenderCli, BadSettingsAndMissingInputsAreClearErrors) {
                dir);
     EXPECT_EQ(r.exit_code, 2) << r.output;
     EXPECT_FALSE(fs::exists(dir / "o" / "frames"));
+    // Variance images are of undenoised frames: asking for both is refused before rendering.
+    r = RunCli({"render", Scene("walk-around"), "--motion", "walk.bvh", "--unit-to-m", "0.056444",
+                "-o", "o", "--variance", "--denoise"},
+               dir);
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find("denois"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(dir / "o" / "frames"));
     // A clip from the data renders with the unit given (no path or labels needed).
     r = RunCli({"render", Scene("walk-around"), "--motion", "walk.bvh", "--unit-to-m", "0.056444",
-                "-o", "o", "--size", "48x32", "--spp", "1", "--frames", "0:2", "--color", "side"},
+                "-o", "o", "--size", "48x32", "--spp", "1", "--frames", "0:2", "--color", "side",
+                "--denoise"},
                dir);
     EXPECT_EQ(r.exit_code, 0) << r.output;
     EXPECT_EQ(CountFiles(dir / "o" / "frames"), 3);

@@ -73,6 +73,19 @@ TEST(BatchFile, BadInputNamesTheFileLineAndKey) {
     EXPECT_NE(overlay.find("clock"), std::string::npos) << overlay;
 }
 
+TEST(BatchFile, DenoiseForAllOrPerScenarioButNotWithVariance) {
+    const auto b = LoadBatch(Batch("batch_denoise",
+                                   "render: {denoise: true}\nscenarios:\n  - scene: a.yaml\n"
+                                   "  - {scene: b.yaml, render: {denoise: false}}\n"));
+    EXPECT_TRUE(b.scenarios[0].render.denoise);
+    EXPECT_FALSE(b.scenarios[1].render.denoise);
+    const std::string e = ErrorOf(Batch(
+        "batch_denoise_variance",
+        "render: {variance: true, denoise: true}\nscenarios:\n  - scene: a.yaml\n"));
+    EXPECT_NE(e.find("denoise"), std::string::npos) << e;
+    EXPECT_NE(e.find("variance"), std::string::npos) << e;
+}
+
 TEST(BatchFile, OverlaysForAllOrPerScenario) {
     const auto b = LoadBatch(Batch("batch_overlays",
                                    "render: {overlays: [timeline, name]}\nscenarios:\n  - scene: "

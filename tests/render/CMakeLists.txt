@@ -1,6 +1,6 @@
 mocapnav_test(render renderer_test.cpp image_video_test.cpp mannequin_test.cpp golden_test.cpp
               render_test_scenes.cpp embree_isa_test.cpp camera_test.cpp
-              frame_annotations_test.cpp cached_render_test.cpp)
+              frame_annotations_test.cpp cached_render_test.cpp denoiser_test.cpp)
 target_link_libraries(render_tests PRIVATE mocapnav::report TBB::tbb)
 
 # The renderer and golden tests once more under every Embree ISA (MOCAPNAV_EMBREE_ISA), so a
@@ -8,7 +8,7 @@ target_link_libraries(render_tests PRIVATE mocapnav::report TBB::tbb)
 # lacks an ISA its tests are skipped, and say so.
 foreach(isa sse4.2 avx avx2 avx512)
     gtest_discover_tests(render_tests DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
-                         TEST_PREFIX "isa_${isa}." TEST_FILTER "Renderer*:Golden*:EmbreeIsa*:Cameras/CachedRender*:CachedRenderCheck*"
+                         TEST_PREFIX "isa_${isa}." TEST_FILTER "Renderer*:Golden*:EmbreeIsa*:Cameras/CachedRender*:CachedRenderCheck*:DenoisedRender*"
                          PROPERTIES LABELS "render_isa" SKIP_RETURN_CODE 77
                          ENVIRONMENT "MOCAPNAV_TEST_TMP=${CMAKE_BINARY_DIR}/test_tmp/${isa}"
                          ENVIRONMENT_MODIFICATION "MOCAPNAV_EMBREE_ISA=set:${isa}")
