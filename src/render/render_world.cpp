@@ -63,6 +63,10 @@ RenderWorld::RenderWorld(std::shared_ptr<const EmbreeDevice> device, const Stati
         if (!mesh.triangle_colors.empty() && mesh.triangle_colors.size() != mesh.triangles.size())
             throw core::InternalError("render: a mesh's per-triangle colours do not match it");
         AddTriangles(d, static_.get(), mesh.vertices, mesh.triangles, static_cast<unsigned>(i + 1));
+        if (mesh.material.edge_wear > 0) {
+            creases_.resize(world.meshes.size());
+            creases_[i] = MeshCreases(mesh);
+        }
         for (const auto& v : mesh.vertices) static_bounds_.extend(v);
     }
     rtcCommitScene(static_.get());
@@ -219,7 +223,13 @@ Rgb RenderWorld::Albedo(unsigned instance, unsigned geometry, unsigned primitive
         return ((cell(p.x()) + cell(p.y())) & 1) ? world_.checker_dark : world_.checker_light;
     }
     const Mesh& mesh = world_.meshes[geometry - 1];
-    return primitive < mesh.triangle_colors.size() ? mesh.triangle_colors[primitive] : mesh.color;
+    const Rgb& base =
+        primitive < mesh.triangle_colors.size() ? mesh.triangle_colors[primitive] : mesh.color;
+    const Material& m = mesh.material;
+    if (m.grain <= 0 && m.edge_wear <= 0) return base;
+    static const MeshCreases kNone;
+    const MeshCreases& creases = geometry - 1 < creases_.size() ? creases_[geometry - 1] : kNone;
+    return MaterialAlbedo(base, m, creases, primitive, p, footprint_m);
 }
 
 }  // namespace mocapnav::render

@@ -10,6 +10,7 @@
 #include <Eigen/Geometry>
 
 #include "render/embree_device.h"
+#include "render/material.h"
 #include "render/render_cache.h"
 #include "render/shapes.h"
 
@@ -61,6 +62,7 @@ class RenderWorld {
     size_t capsule_capacity_ = 0, sphere_capacity_ = 0;
     bool capsules_attached_ = false, spheres_attached_ = false;
     std::vector<Rgb> capsule_colors_, sphere_colors_;
+    std::vector<MeshCreases> creases_;  // per mesh (empty for those without edge wear)
     Eigen::AlignedBox3f static_bounds_, dynamic_bounds_;
     double static_build_s_ = 0;
     mutable RenderCache cache_;

@@ -7,6 +7,14 @@ namespace {
 
 Rgb ToRgb(const std::array<float, 3>& c) { return {c[0], c[1], c[2]}; }
 
+// A painted solid: a grain of +-8% and worn creases 20% lighter.
+Material ObstacleMaterial() {
+    Material m;
+    m.grain = 0.08f;
+    m.edge_wear = 0.2f;
+    return m;
+}
+
 }  // namespace
 
 StaticWorld BuildStaticWorld(const scene::Scene& scene, const PathOverlay* path,
@@ -21,6 +29,7 @@ StaticWorld BuildStaticWorld(const scene::Scene& scene, const PathOverlay* path,
         m.color = o.color                                 ? Rgb(o.color->cast<float>())
                   : o.kind == scene::Obstacle::Kind::kBox ? Rgb(0.70f, 0.50f, 0.30f)
                                                           : Rgb(0.55f, 0.48f, 0.40f);
+        m.material = ObstacleMaterial();
         w.meshes.push_back(std::move(m));
     }
     if (roadmap) {

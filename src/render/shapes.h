@@ -32,12 +32,22 @@ struct DynamicShapes {
     void Append(const DynamicShapes& other);
 };
 
+// How a mesh's albedo varies over it (material.h). The default is flat. Obstacles are drawn
+// as painted solids: a fine grain fixed in space, and lighter worn bands along their creases.
+struct Material {
+    float grain = 0;        // relative albedo variation of the grain (0: none)
+    float grain_m = 0.05f;  // the grain's coarsest feature
+    float edge_wear = 0;    // relative lightening on a crease (0: none)
+    float edge_m = 0.012f;  // width of the worn band each side of a crease
+};
+
 struct Mesh {
     std::vector<Eigen::Vector3f> vertices;
     std::vector<Eigen::Vector3i> triangles;
     Rgb color{0.7f, 0.7f, 0.7f};
     // Per-triangle albedo; when empty, `color` for all.
     std::vector<Rgb> triangle_colors;
+    Material material;
 };
 
 // The part of the world that does not move: built once, at high BVH quality.

@@ -1,6 +1,7 @@
 mocapnav_test(render renderer_test.cpp image_video_test.cpp mannequin_test.cpp golden_test.cpp
               render_test_scenes.cpp embree_isa_test.cpp camera_test.cpp
-              frame_annotations_test.cpp cached_render_test.cpp denoiser_test.cpp)
+              frame_annotations_test.cpp cached_render_test.cpp denoiser_test.cpp
+              material_test.cpp)
 target_link_libraries(render_tests PRIVATE mocapnav::report TBB::tbb)
 
 # The renderer and golden tests once more under every Embree ISA (MOCAPNAV_EMBREE_ISA), so a
