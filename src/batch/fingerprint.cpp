@@ -62,8 +62,11 @@ std::string ScenarioFingerprint(const ScenarioSpec& spec, const BatchOptions& o)
     }
     // The Embree ISA changes the pixels within noise only, so it is not an input: a batch
     // rerun under another ISA reuses the frames (the record keeps the ISA that made them).
+    // The renderer is: --render-mode overrides the file's as the worker applies it.
+    scenario::RenderOptions render = spec.render;
+    if (!o.render_mode.empty()) render.render_mode = o.render_mode;
     add(fmt::format("name={} seed={} render={} {}", spec.name, spec.seed.value_or(-1), o.render,
-                    RenderKey(spec.render)));
+                    RenderKey(render)));
     const fs::path skeleton = o.skeleton.empty() ? spec.skeleton : o.skeleton;
     if (!skeleton.empty()) add_file(skeleton);
     add(o.config.empty() ? std::string("<paper database>") : core::ReadFile(o.config));

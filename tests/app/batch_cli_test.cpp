@@ -190,6 +190,11 @@ TEST(BatchCli, ARerunSkipsWhatIsUpToDateAndRedoesWhatChanged) {
     // Other settings (rendering now) make both out of date.
     r = RunCli({"batch", "tiny.yaml", "-o", "out"}, dir);
     EXPECT_EQ(r.output.find("up to date"), std::string::npos) << r.output;
+    // So does the other renderer from the command line, over the file's.
+    r = RunCli({"batch", "tiny.yaml", "-o", "out", "--render-mode", "full"}, dir);
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_EQ(r.output.find("up to date"), std::string::npos) << r.output;
+    EXPECT_EQ(Metrics(dir / "out" / "open-walk")["render"]["render_mode"], "full");
 }
 
 TEST(BatchCli, ShardsCoverTheBatchOnceAndMergeIntoTheSameReport) {
