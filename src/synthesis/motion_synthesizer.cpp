@@ -237,7 +237,18 @@ SynthesisResult Synthesize(const MotionLibrary& lib, const std::vector<planner::
         r.segments.push_back(std::move(out));
     }
     ApplyTransitions(r.frames, r.boundaries, params.transition, params.transition_s, params.fps);
-    if (params.foot_ik) PlantFeet(lib.rig, r.frames, params.fps);
+    if (params.foot_ik) {
+        std::vector<Pose> before;
+        before.reserve(r.frames.size());
+        for (const SynthFrame& f : r.frames) before.push_back(f.pose);
+        PlantFeet(lib.rig, r.frames, params.fps);
+        // 0.15 s each side of a switch: long enough for the correction's speed to change
+        // gently (the largest jump on the paper scenes fell from 14.7 to 1.2 rad/s), short
+        // enough to keep most of the plants. The price: foot skating rose 2-6% there.
+        SmoothCorrectionsAtBoundaries(
+            before, r.frames, r.boundaries,
+            std::max(2, static_cast<int>(std::lround(0.15 * params.fps))));
+    }
     return r;
 }
 

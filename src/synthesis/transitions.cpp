@@ -114,6 +114,52 @@ void ApplyTransitions(std::vector<SynthFrame>& frames, const std::vector<int>& b
     }
 }
 
+void SmoothCorrectionsAtBoundaries(const std::vector<Pose>& before, std::vector<SynthFrame>& frames,
+                                   const std::vector<int>& boundaries, int window) {
+    const int n = static_cast<int>(frames.size());
+    if (before.size() != frames.size() || window < 1) return;
+    // How much of the smoothed correction each frame takes: 1 at the switch, easing to 0
+    // `window` frames away (the nearest boundary's).
+    std::vector<double> weight(static_cast<size_t>(n), 0.0);
+    for (int b : boundaries) {
+        for (int f = std::max(0, b - window); f < std::min(n, b + window); ++f) {
+            const double u = std::clamp(1 - std::abs(f - (b - 0.5)) / (window + 0.5), 0.0,
+                                        1.0);  // b - 0.5: the switch
+            weight[static_cast<size_t>(f)] =
+                std::max(weight[static_cast<size_t>(f)], u * u * (3 - 2 * u));
+        }
+    }
+    // Each joint's correction as a rotation vector, from the unmodified frames.
+    const auto correction = [&](int f, size_t j) {
+        return Log(before[static_cast<size_t>(f)].rotations[j].inverse() *
+                   frames[static_cast<size_t>(f)].pose.rotations[j]);
+    };
+    constexpr int kRadius = 3;
+    constexpr double kSigma = 1.5;
+    std::vector<std::vector<Eigen::Quaterniond>> out(static_cast<size_t>(n));
+    for (int f = 0; f < n; ++f) {
+        const double w = weight[static_cast<size_t>(f)];
+        if (w <= 0) continue;
+        const size_t joints = frames[static_cast<size_t>(f)].pose.rotations.size();
+        out[static_cast<size_t>(f)].resize(joints);
+        for (size_t j = 0; j < joints; ++j) {
+            Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+            double g_sum = 0;
+            for (int k = std::max(0, f - kRadius); k <= std::min(n - 1, f + kRadius); ++k) {
+                const double g = std::exp(-(k - f) * (k - f) / (2 * kSigma * kSigma));
+                sum += g * correction(k, j);
+                g_sum += g;
+            }
+            const Eigen::Vector3d own = correction(f, j);
+            out[static_cast<size_t>(f)][j] =
+                before[static_cast<size_t>(f)].rotations[j] * Exp(own + w * (sum / g_sum - own));
+        }
+    }
+    for (int f = 0; f < n; ++f)
+        if (!out[static_cast<size_t>(f)].empty())
+            frames[static_cast<size_t>(f)].pose.rotations = std::move(out[static_cast<size_t>(f)]);
+}
+
 double LargestAngularSpeedJump(const std::vector<SynthFrame>& frames,
                                const std::vector<int>& boundaries, double fps) {
     double worst = 0;

@@ -20,6 +20,15 @@ bool ParseTransitionMode(std::string_view name, TransitionMode& mode);
 void ApplyTransitions(std::vector<SynthFrame>& frames, const std::vector<int>& boundaries,
                       TransitionMode mode, double blend_s, double fps);
 
+// Smooths what a later pass (the feet's IK) changed in the motion near each boundary. The
+// transitions leave the motion's angular speed continuous at a switch; the IK's correction
+// there can still jump (a plant taken or let go as the new piece starts). Each joint's
+// correction, from `before` to `frames`, is averaged over a Gaussian of 1.5 frames, blended in
+// over `window` frames each side of the switch and out again, so the motion keeps the IK's
+// effect with no kink at the boundary.
+void SmoothCorrectionsAtBoundaries(const std::vector<Pose>& before, std::vector<SynthFrame>& frames,
+                                   const std::vector<int>& boundaries, int window);
+
 // The largest change of any joint's angular speed (rad/s) from the frame pair before a
 // boundary to the pair across it.
 double LargestAngularSpeedJump(const std::vector<SynthFrame>& frames,

@@ -46,6 +46,8 @@ ScenarioResult RunScene(const std::string& name) {
     EXPECT_EQ(r.labels(), scene.expected_behaviours) << name;
     const auto& q = r.synthesis_metrics["quality"];
     EXPECT_EQ(q["penetrating_frames"].get<int>(), 0) << name;
+    // At every switch (walk, crouch, crawl and back), IK included.
+    EXPECT_LE(q["transition_speed_jump_rad_per_s"].get<double>(), 3.0) << name;
     return r;
 }
 
