@@ -90,7 +90,7 @@ TEST(Denoiser, KeepsTheAlbedosTextureSharp) {
     EXPECT_LT(Rmse(out, s.truth), Rmse(s.noisy, s.truth) / 2.5);
     double worst = 0;
     for (int y = 0; y < kH; ++y)
-        for (int x = 7; x < kW; x += 8) {  // the column left of each vertical edge
+        for (int x = 7; x + 1 < kW; x += 8) {  // the column left of each vertical edge
             const float contrast = out.Pixel(x + 1, y)[1] / out.Pixel(x, y)[1];
             const float truth = s.truth.Pixel(x + 1, y)[1] / s.truth.Pixel(x, y)[1];
             worst = std::max(worst, static_cast<double>(std::abs(contrast - truth) / truth));
