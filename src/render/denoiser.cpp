@@ -33,12 +33,6 @@ inline float ExpNeg(float e) {
     return scale * p;
 }
 
-// d sRGB / d linear at v (clamped to [0, 1]).
-float SrgbSlope(float v) {
-    v = std::clamp(v, 0.0f, 1.0f);
-    return v <= 0.0031308f ? 12.92f : (1.055f / 2.4f) * std::pow(v, 1 / 2.4f - 1);
-}
-
 // What the filter reads of a pixel, packed so that a tap touches one cache line: the light
 // it receives (colour over albedo) and its luminance, the unit normal, depth (0: not
 // filtered, the sky shows through), albedo and the luminance's variance.

@@ -38,6 +38,11 @@ void WriteWithOiio(const std::filesystem::path& path, const OIIO::ImageSpec& spe
 
 }  // namespace
 
+float SrgbSlope(float v) {
+    v = std::clamp(v, 0.0f, 1.0f);
+    return v <= 0.0031308f ? 12.92f : (1.055f / 2.4f) * std::pow(v, 1 / 2.4f - 1);
+}
+
 float LinearToSrgb(float v) {
     v = std::clamp(v, 0.0f, 1.0f);
     return v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1 / 2.4f) - 0.055f;

@@ -21,6 +21,8 @@ struct Image {
 
 // sRGB transfer function of one linear value in [0, 1] (clamped).
 float LinearToSrgb(float linear);
+// d sRGB / d linear at v (clamped to [0, 1], as LinearToSrgb clamps).
+float SrgbSlope(float linear);
 // The image as 8-bit sRGB, 3 bytes a pixel.
 std::vector<std::uint8_t> ToSrgb8(const Image& image);
 

@@ -32,11 +32,6 @@ bool RayMeetsBox(const Eigen::Vector3f& o, const Eigen::Vector3f& d, float tfar,
     return true;
 }
 
-float SrgbSlope(float v) {
-    v = std::clamp(v, 0.0f, 1.0f);
-    return v <= 0.0031308f ? 12.92f : (1.055f / 2.4f) * std::pow(v, 1 / 2.4f - 1);
-}
-
 // A lane of a 16-wide packet that carries no ray still has to hold a valid one: on AVX2 CPUs
 // Embree splits the packet into 8-wide halves and asserts on every lane it finds (Debian's
 // build keeps its asserts). Packets are therefore value-initialised (all lanes: origin 0,

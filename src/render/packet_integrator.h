@@ -69,8 +69,6 @@ std::uint64_t Ticks();
 // Whether the ray o + t d, 0 <= t <= tfar, meets the box (slabs).
 bool RayMeetsBox(const Eigen::Vector3f& o, const Eigen::Vector3f& d, float tfar,
                  const Eigen::AlignedBox3f& box);
-// d sRGB / d linear at v (clamped to [0, 1], as LinearToSrgb clamps).
-float SrgbSlope(float v);
 // Writes one lane's ray (see renderer.cpp on why unused lanes stay valid).
 void SetRay(RTCRay16& r, int l, const Eigen::Vector3f& org, const Eigen::Vector3f& dir, float tfar);
 // The geometric normal at a hit, facing the viewer (the ray's reverse if degenerate).
