@@ -12,6 +12,10 @@ endif()
 option(MOCAPNAV_WERROR "Treat compiler warnings as errors" OFF)
 option(MOCAPNAV_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(MOCAPNAV_BUILD_BENCH "Build the benchmarks in bench/" ON)
+# The render, golden and regression tests once more under every Embree ISA. The asan preset
+# turns it off: Embree's kernels are not instrumented, so only the release build can tell
+# the ISAs apart, and under ASan the repeats cost about half the stage.
+option(MOCAPNAV_PER_ISA_TESTS "Register the render and regression tests once per Embree ISA" ON)
 option(MOCAPNAV_FUZZ "Build the libFuzzer harnesses in fuzz/ (clang; the 'fuzz' preset)" OFF)
 
 # Where the shared data is looked for when neither --mocap nor MOCAPNAV_MOCAP says.

@@ -35,8 +35,14 @@ add_subdirectory(fuzz)
 add_subdirectory(ci)
 
 # The committed image-regression baseline (tests/regression/), rendered and compared under
-# every Embree ISA: what ci/test runs as a user's CI would.
-foreach(isa sse4.2 avx avx2 avx512)
+# every Embree ISA: what ci/test runs as a user's CI would. Without MOCAPNAV_PER_ISA_TESTS
+# (the asan preset), once, under the ISA Embree picks.
+if(MOCAPNAV_PER_ISA_TESTS)
+    set(regression_isas sse4.2 avx avx2 avx512)
+else()
+    set(regression_isas auto)
+endif()
+foreach(isa ${regression_isas})
     add_test(NAME regression_baseline_${isa}
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/run.sh ${isa} $<TARGET_FILE:mocapnav>
                      ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/regression/${isa})

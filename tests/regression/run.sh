@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # The project's own CI image regression, as a user's CI would run it: renders the four paper
-# scenes small (scenes/paper-ci.yaml) under one Embree ISA and compares them with the
-# committed baseline (tests/regression/baseline). Exit 0 within tolerance, 1 on a regression
-# (the triage page is OUT/compare/index.html), 77 when this CPU lacks the ISA or there is no
-# mocap data (ctest shows a skip).
+# scenes small (scenes/paper-ci.yaml) under one Embree ISA (auto: the best this CPU runs) and
+# compares them with the committed baseline (tests/regression/baseline). Exit 0 within
+# tolerance, 1 on a regression (the triage page is OUT/compare/index.html), 77 when this CPU
+# lacks the ISA or there is no mocap data (ctest shows a skip).
 #   run.sh ISA MOCAPNAV SOURCE_DIR OUT
 set -euo pipefail
 isa=$1 mocapnav=$2 src=$3 out=$4
@@ -12,6 +12,7 @@ case $isa in
     avx) need=avx ;;
     avx2) need=avx2 ;;
     avx512) need="avx512f avx512dq avx512cd avx512bw avx512vl" ;;
+    auto) need="" ;;
     *) echo "unknown ISA $isa" >&2; exit 2 ;;
 esac
 flags=" $(grep -m1 '^flags' /proc/cpuinfo | cut -d: -f2) "

@@ -7,10 +7,12 @@ target_link_libraries(render_tests PRIVATE mocapnav::report TBB::tbb)
 # The renderer and golden tests once more under every Embree ISA (MOCAPNAV_EMBREE_ISA), so a
 # developer's AVX-512 machine cannot hide an AVX2-only bug, nor the reverse. On a CPU that
 # lacks an ISA its tests are skipped, and say so.
-foreach(isa sse4.2 avx avx2 avx512)
-    gtest_discover_tests(render_tests DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
-                         TEST_PREFIX "isa_${isa}." TEST_FILTER "Renderer*:Golden*:EmbreeIsa*:Cameras/CachedRender*:CachedRenderCheck*:DenoisedRender*"
-                         PROPERTIES LABELS "render_isa" SKIP_RETURN_CODE 77
-                         ENVIRONMENT "MOCAPNAV_TEST_TMP=${CMAKE_BINARY_DIR}/test_tmp/${isa}"
-                         ENVIRONMENT_MODIFICATION "MOCAPNAV_EMBREE_ISA=set:${isa}")
-endforeach()
+if(MOCAPNAV_PER_ISA_TESTS)
+    foreach(isa sse4.2 avx avx2 avx512)
+        gtest_discover_tests(render_tests DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
+                             TEST_PREFIX "isa_${isa}." TEST_FILTER "Renderer*:Golden*:EmbreeIsa*:Cameras/CachedRender*:CachedRenderCheck*:DenoisedRender*"
+                             PROPERTIES LABELS "render_isa" SKIP_RETURN_CODE 77
+                             ENVIRONMENT "MOCAPNAV_TEST_TMP=${CMAKE_BINARY_DIR}/test_tmp/${isa}"
+                             ENVIRONMENT_MODIFICATION "MOCAPNAV_EMBREE_ISA=set:${isa}")
+    endforeach()
+endif()
