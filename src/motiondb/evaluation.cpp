@@ -92,6 +92,18 @@ std::string_view EvalMethodName(EvalMethod m) {
     return "?";
 }
 
+double EvalResult::LocomotionAsOneAccuracy() const {
+    if (!total) return 0;
+    auto index = [&](const char* l) {
+        return static_cast<size_t>(std::find(labels.begin(), labels.end(), l) - labels.begin());
+    };
+    const size_t walk = index("walk"), run = index("run");
+    int right = correct;
+    if (walk < labels.size() && run < labels.size())
+        right += confusion[walk][run] + confusion[run][walk];
+    return static_cast<double>(right) / total;
+}
+
 double EvalResult::Precision(size_t label) const {
     int predicted = 0;
     for (const auto& row : confusion) predicted += row[label];
@@ -154,6 +166,7 @@ nlohmann::json EvalResult::ToJson() const {
     return {{"method", std::string(EvalMethodName(method))},
             {"hold_out", hold_out == HoldOut::kClip ? "clip" : "example"},
             {"accuracy", accuracy()},
+            {"accuracy_walk_run_as_one", LocomotionAsOneAccuracy()},
             {"correct", correct},
             {"total", total},
             {"unlearnable", unlearnable},
@@ -166,8 +179,10 @@ nlohmann::json EvalResult::ToJson() const {
 
 std::string EvalResult::ToString() const {
     std::string s = fmt::format(
-        "{} (leave one {} out): accuracy {:.1f}% ({} of {}), {:.2f} s\n", EvalMethodName(method),
-        hold_out == HoldOut::kClip ? "clip" : "example", 100 * accuracy(), correct, total, seconds);
+        "{} (leave one {} out): accuracy {:.1f}% ({} of {}; {:.1f}% with walk and run as one), "
+        "{:.2f} s\n",
+        EvalMethodName(method), hold_out == HoldOut::kClip ? "clip" : "example", 100 * accuracy(),
+        correct, total, 100 * LocomotionAsOneAccuracy(), seconds);
     if (unlearnable) {
         s +=
             fmt::format("  {} held-out examples had no example of their label left to learn from\n",

@@ -28,6 +28,9 @@ struct EvalResult {
     int total = 0, correct = 0;
     double seconds = 0;  // wall time of the whole evaluation
     double accuracy() const { return total ? static_cast<double>(correct) / total : 0; }
+    // The share right when walk and run count as one behaviour, locomotion: the planner and
+    // the synthesis treat them so (the gait blend covers both speeds).
+    double LocomotionAsOneAccuracy() const;
     double Precision(size_t label) const;
     double Recall(size_t label) const;
     // Examples whose label has no example left in the database when they are held out.

@@ -156,6 +156,17 @@ TEST(SharedDatabaseWithAccad, CrawlsAreToldApartLeavingOneClipOut) {
     // Measured 82.5% (80 of 97): the misses are CMU 02_06's ducks (no bend like them left),
     // ACCAD's run-ins and run-offs of a squat, and turning runs taken for walks.
     EXPECT_GE(r.accuracy(), 0.78);
+    // Walk and run as one behaviour (the walk/run): measured 87.6% (85 of 97), the
+    // five turning runs taken for walks now right. Exactly those walk/run confusions count.
+    const size_t walk =
+        static_cast<size_t>(std::find(r.labels.begin(), r.labels.end(), "walk") - r.labels.begin());
+    const size_t run =
+        static_cast<size_t>(std::find(r.labels.begin(), r.labels.end(), "run") - r.labels.begin());
+    ASSERT_LT(walk, r.labels.size());
+    ASSERT_LT(run, r.labels.size());
+    EXPECT_NEAR(r.LocomotionAsOneAccuracy() * r.total,
+                r.correct + r.confusion[walk][run] + r.confusion[run][walk], 1e-9);
+    EXPECT_GE(r.LocomotionAsOneAccuracy(), 0.85);
 }
 
 TEST_F(SharedDatabase, SaveLoadGivesIdenticalClassification) {
