@@ -99,12 +99,15 @@ std::string ScenarioSection(const ScenarioRecord& s, const fs::path& page_dir) {
             {"frames with a body capsule &gt; 1 cm inside an obstacle",
              fmt::format("{}", q.value("penetrating_frames", 0)), "0"},
             {"foot skating (Zhang et al. 2018)",
-             fmt::format("{:.4f} m/s", q.value("foot_skating_mps", 0.0)), ""},
+             fmt::format("{:.4f} m/s", q.value("foot_skating_mps", 0.0)), "&le; 0.05 m/s"},
             {"foot skating reduction by the IK pass",
              fmt::format("{:.0f}%", 100 * Num(m, "comparisons", "foot_skating_reduction")),
              "&ge; 50%"},
             {"largest angular speed jump at a transition",
-             fmt::format("{:.2f} rad/s", q.value("transition_speed_jump_rad_per_s", 0.0)), ""},
+             fmt::format("{:.2f} rad/s", q.value("transition_speed_jump_rad_per_s", 0.0)),
+             "&le; 3 rad/s"},
+            {"largest one-frame pelvis step",
+             fmt::format("{:.1f} mm", 1000 * q.value("pelvis_step_max_m", 0.0)), "&le; 5 mm"},
         };
         h += "<table><tr><th>quality</th><th>value</th><th>target</th></tr>\n";
         for (const Row& row : rows)

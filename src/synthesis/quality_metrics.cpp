@@ -233,6 +233,31 @@ CrawlSupport MeasureCrawlSupport(const CharacterRig& rig, const std::vector<Synt
     return out;
 }
 
+PelvisStepResult PelvisStep(const CharacterRig& rig, const std::vector<SynthFrame>& frames) {
+    PelvisStepResult out;
+    auto root = [&](size_t f) { return ScenePoint(rig, frames[f].pose.root_position); };
+    // Take-off and landing are left out: their impacts are in the captured jumps too (CMU
+    // 01_01's landing scores 17 mm at 30 fps).
+    std::vector<bool> near_flight(frames.size(), false);
+    for (size_t f = 0; f < frames.size(); ++f) {
+        if (frames[f].contact[0] > 0.5 || frames[f].contact[1] > 0.5) continue;
+        for (size_t g = f > 2 ? f - 2 : 0; g <= std::min(frames.size() - 1, f + 2); ++g)
+            near_flight[g] = true;
+    }
+    for (size_t t = 1; t + 2 < frames.size(); ++t) {
+        if (near_flight[t - 1] || near_flight[t] || near_flight[t + 1] || near_flight[t + 2])
+            continue;
+        const Eigen::Vector3d before = root(t) - root(t - 1), now = root(t + 1) - root(t),
+                              after = root(t + 2) - root(t + 1);
+        const double step = (now - 0.5 * (before + after)).norm();
+        if (step > out.max_m) {
+            out.max_m = step;
+            out.frame = static_cast<int>(t + 1);
+        }
+    }
+    return out;
+}
+
 QualityMetrics MeasureQuality(const CharacterRig& rig, const std::vector<SynthFrame>& frames,
                               double fps, const std::vector<planner::PathSample>& path,
                               const scene::Scene& scene, const std::vector<int>& boundaries) {
@@ -252,6 +277,9 @@ QualityMetrics MeasureQuality(const CharacterRig& rig, const std::vector<SynthFr
         q.penetrating_frames += -c > 0.01 ? 1 : 0;
     }
     q.transition_speed_jump_rps = LargestAngularSpeedJump(frames, boundaries, fps);
+    const PelvisStepResult step = PelvisStep(rig, frames);
+    q.pelvis_step_max_m = step.max_m;
+    q.pelvis_step_frame = step.frame;
     return q;
 }
 
@@ -269,7 +297,9 @@ nlohmann::json QualityMetrics::ToJson() const {
             {"foot_skating_mps", foot_skating_mps},
             {"penetrating_frames", penetrating_frames},
             {"penetration_max_m", penetration_max_m},
-            {"transition_speed_jump_rad_per_s", transition_speed_jump_rps}};
+            {"transition_speed_jump_rad_per_s", transition_speed_jump_rps},
+            {"pelvis_step_max_m", pelvis_step_max_m},
+            {"pelvis_step_frame", pelvis_step_frame}};
 }
 
 }  // namespace mocapnav::synthesis

@@ -26,6 +26,8 @@ struct QualityMetrics {
     int penetrating_frames = 0;   // frames with a capsule more than 1 cm inside an obstacle
     double penetration_max_m = 0;
     double transition_speed_jump_rps = 0;  // see LargestAngularSpeedJump()
+    double pelvis_step_max_m = 0;          // see PelvisStep()
+    int pelvis_step_frame = -1;
     // Per frame, the body's smallest clearance from the obstacles (FrameClearances, at most
     // kClearanceReachM); not in ToJson.
     std::vector<double> frame_clearance_m;
@@ -36,6 +38,17 @@ struct QualityMetrics {
 // is within H = 2.5 cm of its planted height h0, weighted by (2 - 2^((h - h0)/H)) (Zhang, Starke,
 // Komura and Saito 2018, "Mode-adaptive neural networks for quadruped motion control").
 double FootSkating(const CharacterRig& rig, const std::vector<SynthFrame>& frames, double fps);
+// The largest one-frame step of the root (pelvis): over frames t, how far the root's motion
+// from t to t+1 departs from the mean of the motions before and after it,
+// |v_t - (v_{t-1} + v_{t+1}) / 2| with v_t = p_{t+1} - p_t. A smooth motion, however fast it
+// accelerates, scores only its jerk (captured walking: 2-4 mm at 30 fps); a pose that jumps in one
+// frame, as where a gait cycle wraps onto a pose it does not match, scores the jump. Frames
+// within 2 of a flight (no foot planted) are left out: take-off and landing are impacts.
+struct PelvisStepResult {
+    double max_m = 0;
+    int frame = -1;  // t+1, the first frame after the step
+};
+PelvisStepResult PelvisStep(const CharacterRig& rig, const std::vector<SynthFrame>& frames);
 // Per frame, the smallest distance between the body's capsules and the obstacles (negative:
 // inside), at most `reach_m`.
 inline constexpr double kClearanceReachM = 2.0;
