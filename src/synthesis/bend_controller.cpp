@@ -59,6 +59,32 @@ double DropAt(const std::vector<std::pair<double, double>>& profile, double s) {
     const double t = (s - a.first) / std::max(1e-12, b.first - a.first);
     return (1 - t) * a.second + t * b.second;
 }
+// A smooth profile never below `u`: the largest value within kRadius frames, averaged over a
+// Gaussian no wider. The planner's head profile is piecewise linear, and a pelvis that
+// follows its corners changes speed in one frame.
+std::vector<double> SmoothAbove(const std::vector<double>& u) {
+    constexpr int kRadius = 4;
+    constexpr double kSigma = 2.0;
+    const int n = static_cast<int>(u.size());
+    std::vector<double> peak(u.size()), out(u.size());
+    for (int i = 0; i < n; ++i) {
+        double m = 0;
+        for (int j = std::max(0, i - kRadius); j <= std::min(n - 1, i + kRadius); ++j)
+            m = std::max(m, u[static_cast<size_t>(j)]);
+        peak[static_cast<size_t>(i)] = m;
+    }
+    for (int i = 0; i < n; ++i) {
+        double sum = 0, w_sum = 0;
+        for (int j = std::max(0, i - kRadius); j <= std::min(n - 1, i + kRadius); ++j) {
+            const double w = std::exp(-(j - i) * (j - i) / (2 * kSigma * kSigma));
+            sum += w * peak[static_cast<size_t>(j)];
+            w_sum += w;
+        }
+        out[static_cast<size_t>(i)] = sum / w_sum;
+    }
+    return out;
+}
+
 }  // namespace
 
 void RunBend(const CharacterRig& rig, const LocomotionBlender& blender,
@@ -122,12 +148,18 @@ void RunBend(const CharacterRig& rig, const LocomotionBlender& blender,
     const double lead =
         std::max(0.0, (joints.col(rig.parts[mocap::BodyPart::kHead]) - joints.col(0)).dot(forward) *
                           rig.unit_to_m);
+    std::vector<double> depth(static_cast<size_t>(n));
     for (int i = 0; i < n; ++i) {
         const double s = req.s_from + i * step;
         double drop = 0;
         for (double d = 0; d <= lead + 1e-9; d += 0.02)
             drop = std::max(drop, DropAt(req.head_drop_m, s + d));
-        const double u = deepest > 0 ? std::clamp(drop / deepest, 0.0, 1.0) : 0.0;
+        depth[static_cast<size_t>(i)] = deepest > 0 ? std::clamp(drop / deepest, 0.0, 1.0) : 0.0;
+    }
+    depth = SmoothAbove(depth);
+    for (int i = 0; i < n; ++i) {
+        const double s = req.s_from + i * step;
+        const double u = depth[static_cast<size_t>(i)];
         SynthFrame f = walk[static_cast<size_t>(i)];
         f.pose = Compose(rig, f.pose, path.At(s).yaw, bend, bend_rel, alpha_max * u);
         if (crouch * u > 0) {

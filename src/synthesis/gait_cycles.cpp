@@ -45,6 +45,49 @@ Pose PhaseSample(const GaitCycle& c, double phase) {
                        c.poses[static_cast<size_t>((i + 1) % kPhaseSamples)], x - std::floor(x));
 }
 
+// Where a cycle's root track is at `phase`: the circular arc from `from` that leaves along
+// `chord_yaw - turn / 2`, turns by `turn` at a constant rate and ends `chord` further along
+// `chord_yaw`. The pelvis sways about this track; measured from the straight chord instead, a
+// turning cycle's sway would leave its end sideways at a different speed than it started.
+Eigen::Vector3d ArcTrack(const Eigen::Vector3d& from, double chord_yaw, double chord, double turn,
+                         double phase) {
+    if (std::abs(turn) < 1e-6)
+        return from + phase * chord * Eigen::Vector3d(std::sin(chord_yaw), 0, std::cos(chord_yaw));
+    const double h0 = chord_yaw - turn / 2, h = h0 + turn * phase;
+    const double radius = chord / (2 * std::sin(turn / 2));  // arc length / turn
+    return from +
+           radius * Eigen::Vector3d(std::cos(h0) - std::cos(h), 0, std::sin(h) - std::sin(h0));
+}
+
+// The length of that arc.
+double ArcLength(double chord, double turn) {
+    return std::abs(turn) < 1e-6 ? chord : chord * (turn / 2) / std::sin(turn / 2);
+}
+
+// A cycle cut at two heel strikes does not quite repeat (the pelvis ended ~2 cm off its start
+// height). The ends' mismatch is spread over the cycle, so phase 1 is phase 0 again: each
+// joint's rotation and the pelvis height move by the share of the residual their phase has
+// reached, and the root's velocity is made the same at both ends (their mean) by a parabola
+// that is zero at the ends. The pelvis then neither steps nor lurches at the wrap.
+void CloseLoop(std::vector<Pose>& loop, const Pose& end) {
+    const Pose& start = loop.front();
+    const Eigen::Vector3d v_start = loop[1].root_position - start.root_position;
+    const Eigen::Vector3d v_end = end.root_position - loop.back().root_position;
+    const Eigen::Vector3d bow = 0.5 * kPhaseSamples * (v_end - v_start);
+    for (int s = 1; s < kPhaseSamples; ++s) {
+        const double phase = static_cast<double>(s) / kPhaseSamples;
+        Pose& p = loop[static_cast<size_t>(s)];
+        p.root_position.y() -= phase * (end.root_position.y() - start.root_position.y());
+        p.root_position += bow * phase * (1 - phase);
+        for (size_t j = 0; j < p.rotations.size(); ++j) {
+            const Eigen::Quaterniond residual = end.rotations[j].inverse() * start.rotations[j];
+            p.rotations[j] =
+                (p.rotations[j] * Eigen::Quaterniond::Identity().slerp(phase, residual))
+                    .normalized();
+        }
+    }
+}
+
 }  // namespace
 
 std::string GaitCycle::ToString() const {
@@ -61,8 +104,8 @@ std::vector<GaitCycle> ExtractGaitCycles(const CharacterRig& rig, const SourceMo
     }
     std::vector<GaitCycle> cycles;
     for (size_t k = 0; k + 1 < strikes.size(); ++k) {
-        const int a = strikes[k], b = strikes[k + 1];
-        const double duration = (b - a) / m.fps;
+        const int a = strikes[k], b = strikes[k + 1], period = b - a;
+        const double duration = period / m.fps;
         if (duration < 0.5 || duration > 1.8) continue;
         GaitCycle c;
         c.clip = m.clip;
@@ -74,29 +117,35 @@ std::vector<GaitCycle> ExtractGaitCycles(const CharacterRig& rig, const SourceMo
         const Pose& pb = m.poses[static_cast<size_t>(b)];
         Eigen::Vector3d travel = pb.root_position - pa.root_position;
         travel.y() = 0;
-        c.speed_mps = travel.norm() * rig.unit_to_m / duration;
-        if (c.speed_mps < 0.3) continue;  // standing or shuffling, not a gait
         const double turn =
             std::remainder(FacingYaw(pb.rotations[0]) - FacingYaw(pa.rotations[0]), 2 * M_PI);
+        c.speed_mps = ArcLength(travel.norm(), turn) * rig.unit_to_m / duration;
+        if (c.speed_mps < 0.3) continue;  // standing or shuffling, not a gait
         c.turn_rate_rps = turn / duration;
         const double heading_mid = std::atan2(travel.x(), travel.z());
-        for (int s = 0; s < kPhaseSamples; ++s) {
-            const double phase = static_cast<double>(s) / kPhaseSamples;
-            const double x = a + phase * (b - a);
+        // The pose at `phase` of the cycle, in its heading frame.
+        auto local_at = [&](double phase) {
+            const double x = a + phase * period;
             const int f = static_cast<int>(x);
             const Pose p = Interpolate(m.poses[static_cast<size_t>(f)],
                                        m.poses[static_cast<size_t>(std::min(f + 1, b))], x - f);
             const Eigen::Quaterniond heading = YawRotation(heading_mid + turn * (phase - 0.5));
             Pose local = p;
-            Eigen::Vector3d offset = p.root_position - (pa.root_position + phase * travel);
+            Eigen::Vector3d offset = p.root_position - ArcTrack(pa.root_position, heading_mid,
+                                                                travel.norm(), turn, phase);
             offset.y() = 0;
             local.root_position = heading.inverse() * offset;
             local.root_position.y() = p.root_position.y();
             local.rotations[0] = heading.inverse() * p.rotations[0];
-            c.poses.push_back(std::move(local));
-            const auto& contact = m.contacts[static_cast<size_t>(std::lround(x))];
+            return local;
+        };
+        for (int s = 0; s < kPhaseSamples; ++s) {
+            const double phase = static_cast<double>(s) / kPhaseSamples;
+            c.poses.push_back(local_at(phase));
+            const auto& contact = m.contacts[static_cast<size_t>(std::lround(a + phase * period))];
             c.contact.push_back({contact[0] ? 1.0 : 0.0, contact[1] ? 1.0 : 0.0});
         }
+        CloseLoop(c.poses, local_at(1.0));
         cycles.push_back(std::move(c));
     }
     return cycles;
@@ -143,7 +192,7 @@ LocomotionBlender::Weights LocomotionBlender::Query(double speed_mps, double tur
         const double d = (p - q).norm();
         if (d < best - 1e-12) {
             best = d;
-            w.cycle = cyc;
+            w.cycle.assign(cyc.begin(), cyc.end());
             w.weight = {bary[0], bary[1], bary[2]};
             w.speed_mps = p.x();
             w.turn_rate_rps = p.y() / turn_scale_;
@@ -179,38 +228,73 @@ LocomotionBlender::Weights LocomotionBlender::Query(double speed_mps, double tur
     return w;
 }
 
+void LocomotionBlender::EaseToward(Weights& state, const Weights& target, double rate) {
+    Weights out;
+    out.cycle.clear();
+    out.weight.clear();
+    auto add = [&](int cycle, double w) {
+        const auto it = std::find(out.cycle.begin(), out.cycle.end(), cycle);
+        if (it != out.cycle.end()) {
+            out.weight[static_cast<size_t>(it - out.cycle.begin())] += w;
+        } else {
+            out.cycle.push_back(cycle);
+            out.weight.push_back(w);
+        }
+    };
+    for (size_t i = 0; i < state.cycle.size(); ++i)
+        add(state.cycle[i], (1 - rate) * state.weight[i]);
+    for (size_t i = 0; i < target.cycle.size(); ++i) add(target.cycle[i], rate * target.weight[i]);
+    // Cycles faded below 0.1% are dropped; the rest still sum to one.
+    double sum = 0;
+    for (size_t i = out.cycle.size(); i-- > 0;) {
+        if (out.weight[i] < 1e-3) {
+            out.cycle.erase(out.cycle.begin() + static_cast<long>(i));
+            out.weight.erase(out.weight.begin() + static_cast<long>(i));
+        } else {
+            sum += out.weight[i];
+        }
+    }
+    for (double& w : out.weight) w /= sum;
+    out.speed_mps = target.speed_mps;
+    out.turn_rate_rps = target.turn_rate_rps;
+    out.clamped = target.clamped;
+    state = std::move(out);
+}
+
 double LocomotionBlender::Duration(const Weights& w) const {
     double d = 0;
-    for (int i = 0; i < 3; ++i)
-        d += w.weight[static_cast<size_t>(i)] *
-             cycles_[static_cast<size_t>(w.cycle[static_cast<size_t>(i)])].duration_s;
+    for (size_t i = 0; i < w.cycle.size(); ++i)
+        d += w.weight[i] * cycles_[static_cast<size_t>(w.cycle[i])].duration_s;
     return d;
 }
 
 double LocomotionBlender::Stride(const Weights& w) const {
     double d = 0;
-    for (int i = 0; i < 3; ++i) {
-        const GaitCycle& c = cycles_[static_cast<size_t>(w.cycle[static_cast<size_t>(i)])];
-        d += w.weight[static_cast<size_t>(i)] * c.speed_mps * c.duration_s;
+    for (size_t i = 0; i < w.cycle.size(); ++i) {
+        const GaitCycle& c = cycles_[static_cast<size_t>(w.cycle[i])];
+        d += w.weight[i] * c.speed_mps * c.duration_s;
     }
     return d;
 }
 
 Pose LocomotionBlender::Sample(const Weights& w, double phase) const {
-    const Pose a = PhaseSample(cycles_[static_cast<size_t>(w.cycle[0])], phase);
-    const Pose b = PhaseSample(cycles_[static_cast<size_t>(w.cycle[1])], phase);
-    const Pose c = PhaseSample(cycles_[static_cast<size_t>(w.cycle[2])], phase);
-    return Blend({&a, &b, &c}, {w.weight[0] + 1e-12, w.weight[1], w.weight[2]});
+    std::vector<Pose> poses;
+    poses.reserve(w.cycle.size());
+    for (int c : w.cycle) poses.push_back(PhaseSample(cycles_[static_cast<size_t>(c)], phase));
+    std::vector<const Pose*> ptrs;
+    for (const Pose& p : poses) ptrs.push_back(&p);
+    std::vector<double> weights = w.weight;
+    weights[0] += 1e-12;  // a blend whose weights are all zero is the first pose
+    return Blend(ptrs, weights);
 }
 
 std::array<double, 2> LocomotionBlender::Contact(const Weights& w, double phase) const {
     std::array<double, 2> out{0, 0};
     const int i = static_cast<int>((phase - std::floor(phase)) * kPhaseSamples) % kPhaseSamples;
-    for (int k = 0; k < 3; ++k) {
-        const auto& c = cycles_[static_cast<size_t>(w.cycle[static_cast<size_t>(k)])]
-                            .contact[static_cast<size_t>(i)];
-        out[0] += w.weight[static_cast<size_t>(k)] * c[0];
-        out[1] += w.weight[static_cast<size_t>(k)] * c[1];
+    for (size_t k = 0; k < w.cycle.size(); ++k) {
+        const auto& c = cycles_[static_cast<size_t>(w.cycle[k])].contact[static_cast<size_t>(i)];
+        out[0] += w.weight[k] * c[0];
+        out[1] += w.weight[k] * c[1];
     }
     return out;
 }

@@ -39,13 +39,19 @@ class LocomotionBlender {
     // `turn_scale` weighs turning against speed in the triangulation (m/s per rad/s).
     explicit LocomotionBlender(std::vector<GaitCycle> cycles, double turn_scale = 1.0);
 
+    // Cycles and their weights: the three corners of a triangle from Query, any number once
+    // eased over time (EaseToward).
     struct Weights {
-        std::array<int, 3> cycle{};
-        std::array<double, 3> weight{};
+        std::vector<int> cycle = {0, 0, 0};
+        std::vector<double> weight = {0, 0, 0};
         double speed_mps = 0, turn_rate_rps = 0;  // where the query was answered (after clamping)
         bool clamped = false;                     // the query was outside the data
     };
     Weights Query(double speed_mps, double turn_rate_rps) const;
+    // Moves `state` a share `rate` (0-1) of the way to `target`, cycle by cycle. Barycentric
+    // weights are continuous but change steeply across a thin triangle and switch slope at
+    // its edges; a path that turns through them would make the pelvis lurch in one frame.
+    static void EaseToward(Weights& state, const Weights& target, double rate);
     double Duration(const Weights& w) const;
     // The ground distance the blended cycle's feet cover in one cycle: sum of w_i v_i T_i.
     // Advancing the phase by speed / Stride keeps the feet from sliding at any weights.

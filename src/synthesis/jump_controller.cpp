@@ -62,6 +62,40 @@ double LowestFootOver(const CharacterRig& rig, const Pose& pose, const PathPoint
     return lowest;
 }
 
+// Smooths the speed of the progress `s` along the path (a Gaussian of 2 frames over its
+// steps), keeping its ends and, by a bump that is flat at both ends and at the peak, the
+// frame `peak` over the obstacle: the clip's ground steps and the flight's even spread
+// differ at take-off and landing, and a speed that changes in one frame steps the pelvis.
+void SmoothProgress(std::vector<double>& s, size_t peak, double peak_s) {
+    const size_t n = s.size();
+    if (n < 3 || peak == 0 || peak + 1 >= n) return;
+    constexpr int kRadius = 5;
+    constexpr double kSigma = 2.0;
+    std::vector<double> smooth(n, 0.0);
+    double total = 0;
+    for (size_t i = 1; i < n; ++i) {
+        double sum = 0, w_sum = 0;
+        for (int o = -kRadius; o <= kRadius; ++o) {
+            const long j = static_cast<long>(i) + o;
+            if (j < 1 || j >= static_cast<long>(n)) continue;
+            const double w = std::exp(-o * o / (2 * kSigma * kSigma));
+            sum += w * (s[static_cast<size_t>(j)] - s[static_cast<size_t>(j) - 1]);
+            w_sum += w;
+        }
+        smooth[i] = sum / w_sum;
+        total += smooth[i];
+    }
+    const double scale = total > 0 ? (s[n - 1] - s[0]) / total : 1.0;
+    for (size_t i = 1; i < n; ++i) s[i] = s[i - 1] + smooth[i] * scale;
+    const double shift = peak_s - s[peak];
+    for (size_t i = 1; i + 1 < n; ++i) {
+        const double u = i <= peak
+                             ? static_cast<double>(i) / static_cast<double>(peak)
+                             : static_cast<double>(n - 1 - i) / static_cast<double>(n - 1 - peak);
+        s[i] += shift * std::sin(0.5 * M_PI * u) * std::sin(0.5 * M_PI * u);
+    }
+}
+
 }  // namespace
 
 JumpPlan PlanJump(const CharacterRig& rig, const std::vector<EventSource>& jumps,
@@ -146,6 +180,7 @@ void RunJump(const CharacterRig& rig, const JumpPlan& plan, const FilePath& path
     };
     fill(0, k, s_from, req.obstacle_s_m);
     fill(k, static_cast<size_t>(n - 1), req.obstacle_s_m, s_to);
+    SmoothProgress(s, k, req.obstacle_s_m);
     std::vector<SynthFrame> frames(static_cast<size_t>(n));
     for (size_t i = 0; i < frames.size(); ++i) {
         const PathPoint p = path.At(s[i]);

@@ -5,6 +5,9 @@
 #include "synthesis/controllers.h"
 
 namespace mocapnav::synthesis {
+namespace {
+constexpr double kWeightEaseS = 0.15;  // time constant of the blend weights' easing
+}  // namespace
 
 int RunLocomotion(const LocomotionBlender& blender, const FilePath& path, double s_from,
                   double s_to, double speed, double fps, double& phase,
@@ -14,12 +17,19 @@ int RunLocomotion(const LocomotionBlender& blender, const FilePath& path, double
     const double step = (s_to - s_from) / frames;
     int clamped = 0;
     double max_turn = 0;
+    LocomotionBlender::Weights w;
+    const double ease = 1 - std::exp(-dt / kWeightEaseS);
     for (int i = 0; i < frames; ++i) {
         const double s = s_from + i * step;
         const PathPoint p = path.At(s);
         const double turn = (path.At(s + 0.2).yaw - path.At(s - 0.2).yaw) / 0.4 * speed;
         max_turn = std::max(max_turn, std::abs(turn));
-        const LocomotionBlender::Weights w = blender.Query(speed, turn);
+        // The blend eases toward the cycles the (v, w) query names, over about 0.15 s.
+        if (i == 0) {
+            w = blender.Query(speed, turn);
+        } else {
+            LocomotionBlender::EaseToward(w, blender.Query(speed, turn), ease);
+        }
         clamped += w.clamped ? 1 : 0;
         const Pose local = blender.Sample(w, phase);
         SynthFrame frame;
@@ -31,11 +41,9 @@ int RunLocomotion(const LocomotionBlender& blender, const FilePath& path, double
         frame.pose.rotations[0] = heading * local.rotations[0];
         frame.contact = blender.Contact(w, phase);
         out.push_back(std::move(frame));
-        for (int k = 0; k < 3; ++k) {
-            const GaitCycle& c =
-                blender.cycles()[static_cast<size_t>(w.cycle[static_cast<size_t>(k)])];
-            report.clips[c.clip + (c.mirrored ? ":mirrored" : "")] +=
-                w.weight[static_cast<size_t>(k)] / frames;
+        for (size_t k = 0; k < w.cycle.size(); ++k) {
+            const GaitCycle& c = blender.cycles()[static_cast<size_t>(w.cycle[k])];
+            report.clips[c.clip + (c.mirrored ? ":mirrored" : "")] += w.weight[k] / frames;
         }
         phase += dt * speed / std::max(1e-6, blender.Stride(w));  // feet keep step with the path
     }

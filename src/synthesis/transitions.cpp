@@ -66,6 +66,37 @@ void Inertialize(std::vector<SynthFrame>& frames, int b, int n, double fps) {
     }
 }
 
+// The root's ground velocity is carried across the switch too: a piece can start slower than
+// the one before ended (a standing jump after a walk), and taking the speed away in one frame
+// steps the pelvis by the difference. The faster side takes the offset, so the pelvis never
+// overshoots into the slower piece (into the obstacle a jump starts in front of): the piece
+// before slows into a slower one, the piece after speeds up out of one.
+void InertializeGroundVelocity(std::vector<SynthFrame>& frames, int b, int n, double fps) {
+    const int size = static_cast<int>(frames.size());
+    if (b < 2 || b + 1 >= size) return;
+    auto ground = [&](int f) {
+        Eigen::Vector3d p = frames[static_cast<size_t>(f)].pose.root_position;
+        p.y() = 0;
+        return p;
+    };
+    const Eigen::Vector3d v_prev = ground(b - 1) - ground(b - 2);
+    const Eigen::Vector3d v_cur = ground(b + 1) - ground(b);
+    const Eigen::Vector3d v0 = (v_prev - v_cur) * fps;
+    const double T = n / fps;
+    const bool slowing = v_cur.norm() < v_prev.norm();
+    // Old motion extrapolated onto the switch minus the new one (after), or the new motion
+    // extrapolated back onto the last old frame minus the old one (before).
+    const Eigen::Vector3d x0 = slowing ? Eigen::Vector3d(ground(b) - v_cur - ground(b - 1))
+                                       : Eigen::Vector3d(ground(b - 1) + v_prev - ground(b));
+    for (int k = 0; k < n; ++k) {
+        const int f = slowing ? b - 1 - k : b + k;
+        if (f < 0 || f >= size) break;
+        const double u = static_cast<double>(k) / n;
+        frames[static_cast<size_t>(f)].pose.root_position +=
+            x0 * DecayShape(u) + v0 * T * DecayRate(u);
+    }
+}
+
 void Crossfade(std::vector<SynthFrame>& frames, int b, int n) {
     if (b < 1) return;
     const Pose held = frames[static_cast<size_t>(b - 1)].pose;
@@ -109,7 +140,12 @@ void ApplyTransitions(std::vector<SynthFrame>& frames, const std::vector<int>& b
                       TransitionMode mode, double blend_s, double fps) {
     const int n = std::max(1, static_cast<int>(std::lround(blend_s * fps)));
     for (int b : boundaries) {
-        if (mode == TransitionMode::kInertialization) Inertialize(frames, b, n, fps);
+        if (mode == TransitionMode::kInertialization) {
+            Inertialize(frames, b, n, fps);
+            // Over twice the blend: stopping from a walk takes longer than turning a joint
+            // (0.4 s braked at up to 13 m/s^2; composite's IK skating reduction 33% -> 46%).
+            InertializeGroundVelocity(frames, b, 2 * n, fps);
+        }
         if (mode == TransitionMode::kCrossfade) Crossfade(frames, b, n);
     }
 }

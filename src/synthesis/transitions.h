@@ -16,7 +16,8 @@ std::string_view TransitionModeName(TransitionMode mode);
 bool ParseTransitionMode(std::string_view name, TransitionMode& mode);
 
 // Smooths the switches at `boundaries` (the first frame of each new piece) over `blend_s`.
-// The root's horizontal position is left alone: it follows the path in every piece.
+// Inertialization carries the root's ground velocity across the switch and lets it decay to
+// the new piece's; the crossfade leaves the root's horizontal position on the path.
 void ApplyTransitions(std::vector<SynthFrame>& frames, const std::vector<int>& boundaries,
                       TransitionMode mode, double blend_s, double fps);
 

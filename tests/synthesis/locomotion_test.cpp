@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "mocap/clip_library.h"
@@ -124,9 +125,114 @@ TEST(Locomotion, StraightPathAtTheClipsSpeedReproducesItsStride) {
     std::printf(
         "stride %.3f m (clip %.3f m); foot skating: clip %.4f, blend %.4f, after IK %.4f m/s\n",
         stride, clip_stride, clip_skating, skating, planted);
-    // Measured: clip 0.041, blend 0.105, after IK 0.062 m/s (a 41% cut); the floors leave room.
-    EXPECT_LT(planted, 0.7 * skating);
-    EXPECT_LT(planted, 1.8 * clip_skating);
+    // Measured: clip 0.041, blend 0.096, after IK 0.075 m/s (a 22% cut). Before the cycles'
+    // loops were closed it was blend 0.105, after IK 0.062: closing them costs this walk on one
+    // clip some of the IK's cut while it lowers skating on every paper scene (e.g. walk-around
+    // 0.052 -> 0.033 m/s).
+    EXPECT_LT(planted, 0.85 * skating);
+    EXPECT_LT(planted, 2.0 * clip_skating);
+}
+
+// A path that curves at `turn` rad/s (left positive) at `speed`, 30 fps.
+std::vector<planner::PathSample> CurvedPath(double speed, double turn, double seconds) {
+    std::vector<planner::PathSample> path;
+    Eigen::Vector2d at(0, 0);
+    double heading = 0;
+    for (int f = 0; f <= static_cast<int>(seconds * 30); ++f) {
+        planner::PathSample s;
+        s.t_s = f / 30.0;
+        s.s_m = speed * s.t_s;
+        s.position = at;
+        s.heading_rad = heading;
+        path.push_back(s);
+        at += speed / 30 * Eigen::Vector2d(std::cos(heading), std::sin(heading));
+        heading += turn / 30;
+    }
+    return path;
+}
+
+TEST(GaitCycles, EveryCycleLoopsWithoutAStep) {
+    MOCAPNAV_NEED_SHARED_DATA();
+    const Fixture& f = Walk0201();
+    for (const SourceMotion& m : {f.motion, Mirror(f.rig, f.motion)}) {
+        for (const GaitCycle& c : ExtractGaitCycles(f.rig, m)) {
+            // Across the wrap (phase 63/64 -> 0 -> 1/64) the root moves as it does inside the
+            // cycle: its step there differs from the steps on either side by no more than a
+            // step inside the cycle differs from its neighbours.
+            auto root = [&](int s) {
+                return c.poses[static_cast<size_t>((s + kPhaseSamples) % kPhaseSamples)]
+                           .root_position *
+                       f.rig.unit_to_m;
+            };
+            auto kink = [&](int s) {
+                return ((root(s) - root(s - 1)) - (root(s + 1) - root(s))).norm();
+            };
+            double inside = 0;
+            for (int s = 2; s + 2 < kPhaseSamples; ++s) inside = std::max(inside, kink(s));
+            EXPECT_LE(kink(0), inside + 1e-4) << c.ToString();
+            // Every joint turns across the wrap by no more than it does in a phase step inside.
+            double turn_inside = 0, turn_wrap = 0;
+            for (size_t j = 1; j < c.poses[0].rotations.size(); ++j) {
+                for (int s = 1; s < kPhaseSamples; ++s)
+                    turn_inside = std::max(
+                        turn_inside, c.poses[static_cast<size_t>(s)].rotations[j].angularDistance(
+                                         c.poses[static_cast<size_t>(s - 1)].rotations[j]));
+                turn_wrap = std::max(turn_wrap, c.poses.back().rotations[j].angularDistance(
+                                                    c.poses.front().rotations[j]));
+            }
+            EXPECT_LE(turn_wrap, turn_inside) << c.ToString();
+        }
+    }
+}
+
+TEST(LocomotionBlender, EasedWeightsSumToOneAndReachTheTarget) {
+    LocomotionBlender::Weights state, target;
+    state.cycle = {0, 1, 2};
+    state.weight = {0.5, 0.3, 0.2};
+    target.cycle = {2, 3, 4};
+    target.weight = {0.1, 0.6, 0.3};
+    for (int i = 0; i < 200; ++i) {
+        LocomotionBlender::EaseToward(state, target, 0.2);
+        double sum = 0;
+        for (double w : state.weight) sum += w;
+        ASSERT_NEAR(sum, 1.0, 1e-12);
+    }
+    // Cycles 0 and 1 have faded out; 2, 3 and 4 carry the target's weights.
+    ASSERT_EQ(state.cycle.size(), 3u);
+    for (size_t i = 0; i < 3; ++i) {
+        const auto it = std::find(target.cycle.begin(), target.cycle.end(), state.cycle[i]);
+        ASSERT_NE(it, target.cycle.end());
+        EXPECT_NEAR(state.weight[i], target.weight[static_cast<size_t>(it - target.cycle.begin())],
+                    1e-3);
+    }
+}
+
+TEST(Locomotion, WalkingAPathThatTurnsHasNoPelvisStep) {
+    MOCAPNAV_NEED_SHARED_DATA();
+    const Fixture& f = Walk0201();
+    std::vector<GaitCycle> all = ExtractGaitCycles(f.rig, f.motion);
+    for (auto& c : ExtractGaitCycles(f.rig, Mirror(f.rig, f.motion))) all.push_back(c);
+    const LocomotionBlender blender(all);
+    const double speed = all.front().speed_mps;
+    for (double turn : {0.0, 0.3, -0.5}) {
+        const auto path = CurvedPath(speed, turn, 8);
+        const FilePath file_path(f.rig, path);
+        std::vector<SynthFrame> frames;
+        ControllerReport report;
+        double phase = 0;
+        RunLocomotion(blender, file_path, 0, path.back().s_m, speed, 30, phase, frames, report);
+        const PelvisStepResult step = PelvisStep(f.rig, frames);
+        // Several cycle wraps: 5.1 mm at most, where the clip itself scores 7.5 mm at 30 fps
+        // (its heel strikes) and the wrap stepped 2 cm before the loops were closed.
+        EXPECT_LT(step.max_m, 0.006) << "turn " << turn << " at frame " << step.frame;
+        // A 2 cm step in one frame is found where it is.
+        std::vector<SynthFrame> stepped = frames;
+        for (size_t i = 100; i < stepped.size(); ++i)
+            stepped[i].pose.root_position.y() += 0.02 / f.rig.unit_to_m;
+        const PelvisStepResult found = PelvisStep(f.rig, stepped);
+        EXPECT_GT(found.max_m, 0.015);
+        EXPECT_EQ(found.frame, 100);
+    }
 }
 
 }  // namespace

@@ -81,6 +81,10 @@ TEST_P(PaperScene, FollowsThePathWithoutPenetratingAndTransitionsSmoothly) {
     // With the IK, no joint's angular speed jumps by more than 3 rad/s at a switch (the IK's
     // corrections are smoothed across it: 14.7 rad/s on composite before, 1.2 after).
     EXPECT_LE(q.transition_speed_jump_rps, 3.0) << GetParam();
+    // No one-frame pelvis step over 5 mm (take-off and landing left out): cycles loop where
+    // their ends match, with the residue spread over the cycle, and the ground speed is
+    // inertialized at switches (18-44 mm before).
+    EXPECT_LE(q.pelvis_step_max_m, 0.005) << GetParam() << " at frame " << q.pelvis_step_frame;
     // Before the foot IK pass, inertialized switches carry velocity through (measured ~0).
     SynthesisParams no_ik;
     no_ik.foot_ik = false;
@@ -93,8 +97,8 @@ TEST_P(PaperScene, FollowsThePathWithoutPenetratingAndTransitionsSmoothly) {
               0.98 * FootSkating(w.library->rig, raw.frames, 30))
         << GetParam();
     // No foot goes into the floor: the ankles stay near their lowest height in the opening
-    // walk, also when the pelvis sinks to pass under a beam (it once sank them 10 cm). The
-    // 3 cm allow for the ~2 cm a gait cycle's wrap drops the pelvis in one frame.
+    // walk (within 3 cm), also when the pelvis sinks to pass under a beam (it once sank them
+    // 10 cm).
     const mocap::Skeleton& skeleton = *w.library->rig.skeleton;
     auto lowest_ankle = [&](int first, int last) {
         double lowest = 1e300;

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace mocapnav::synthesis {
@@ -44,10 +45,66 @@ TEST(Transitions, InertializationRemovesTheJumpThatACutHas) {
                   1e-9);
     }
     EXPECT_NEAR(inert[b].pose.root_position.y(), 1.0, 1e-9);
-    // The root's horizontal position is never touched.
+    // The root's ground speed is the same in both pieces, so its horizontal position stays.
     for (int f = 0; f < n; ++f)
-        EXPECT_EQ(inert[static_cast<size_t>(f)].pose.root_position.x(),
-                  plain[static_cast<size_t>(f)].pose.root_position.x());
+        EXPECT_NEAR(inert[static_cast<size_t>(f)].pose.root_position.x(),
+                    plain[static_cast<size_t>(f)].pose.root_position.x(), 1e-12);
+}
+
+// A walk at 1.2 m/s along X that ends at x = 3.6 m, then a piece standing there (`stop`), or
+// the reverse (a piece standing at 0 that walks off).
+std::vector<SynthFrame> WalkAndStand(int n, int boundary, bool stop) {
+    std::vector<SynthFrame> frames(static_cast<size_t>(n));
+    for (int f = 0; f < n; ++f) {
+        Pose p;
+        p.rotations.assign(2, Eigen::Quaterniond::Identity());
+        const bool walking = stop ? f < boundary : f >= boundary;
+        const double x = walking ? 1.2 * (f - boundary) / 30.0 : 0.0;
+        p.root_position = Eigen::Vector3d(3.6 + x, 1.0, 0);
+        frames[static_cast<size_t>(f)].pose = p;
+    }
+    return frames;
+}
+
+// The largest change of the root's ground speed from one frame to the next, m/s.
+double LargestSpeedChange(const std::vector<SynthFrame>& frames) {
+    double worst = 0;
+    for (size_t f = 2; f < frames.size(); ++f) {
+        const double v1 = (frames[f].pose.root_position - frames[f - 1].pose.root_position).x();
+        const double v0 = (frames[f - 1].pose.root_position - frames[f - 2].pose.root_position).x();
+        worst = std::max(worst, std::abs(v1 - v0) * 30);
+    }
+    return worst;
+}
+
+TEST(Transitions, TheRootSlowsIntoAStopAndSpeedsUpOutOfOne) {
+    const int n = 60, b = 30;
+    for (bool stop : {true, false}) {
+        const auto plain = WalkAndStand(n, b, stop);
+        auto cut = plain, inert = plain;
+        ApplyTransitions(cut, {b}, TransitionMode::kCut, 0.4, 30);
+        ApplyTransitions(inert, {b}, TransitionMode::kInertialization, 0.4, 30);
+        EXPECT_GT(LargestSpeedChange(cut), 1.1);  // 1.2 m/s gone in a frame
+        EXPECT_LT(LargestSpeedChange(inert), 0.4) << (stop ? "stopping" : "starting");
+        // The faster side takes the change: the standing piece stays where it stands, so a
+        // stop never overshoots into what is ahead of it (the obstacle a jump faces).
+        for (int f = 0; f < n; ++f) {
+            const bool standing = stop ? f >= b : f < b;
+            const auto& got = inert[static_cast<size_t>(f)].pose.root_position;
+            const auto& was = plain[static_cast<size_t>(f)].pose.root_position;
+            if (standing) {
+                EXPECT_EQ(got.x(), was.x()) << f;
+            }
+            if (stop) {
+                EXPECT_LE(got.x(), 3.6 + 1e-9) << f;
+            }
+        }
+        // Beyond the ground speed's blend (twice the 12 frames), both are as they were.
+        for (int f : {0, b - 25, b + 24, n - 1}) {
+            EXPECT_NEAR(inert[static_cast<size_t>(f)].pose.root_position.x(),
+                        plain[static_cast<size_t>(f)].pose.root_position.x(), 1e-9);
+        }
+    }
 }
 
 TEST(Transitions, ModesParseByName) {
