@@ -6,6 +6,7 @@
 #include "core/error.h"
 #include "synthesis/controllers.h"
 #include "synthesis/foot_ik.h"
+#include "synthesis/sequence_smoothing.h"
 
 namespace mocapnav::synthesis {
 namespace {
@@ -66,23 +67,14 @@ std::vector<double> SmoothAbove(const std::vector<double>& u) {
     constexpr int kRadius = 4;
     constexpr double kSigma = 2.0;
     const int n = static_cast<int>(u.size());
-    std::vector<double> peak(u.size()), out(u.size());
+    std::vector<double> peak(u.size());
     for (int i = 0; i < n; ++i) {
         double m = 0;
         for (int j = std::max(0, i - kRadius); j <= std::min(n - 1, i + kRadius); ++j)
             m = std::max(m, u[static_cast<size_t>(j)]);
         peak[static_cast<size_t>(i)] = m;
     }
-    for (int i = 0; i < n; ++i) {
-        double sum = 0, w_sum = 0;
-        for (int j = std::max(0, i - kRadius); j <= std::min(n - 1, i + kRadius); ++j) {
-            const double w = std::exp(-(j - i) * (j - i) / (2 * kSigma * kSigma));
-            sum += w * peak[static_cast<size_t>(j)];
-            w_sum += w;
-        }
-        out[static_cast<size_t>(i)] = sum / w_sum;
-    }
-    return out;
+    return GaussianSmooth(peak, kRadius, kSigma);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 
 #include "core/error.h"
 #include "synthesis/controllers.h"
+#include "synthesis/sequence_smoothing.h"
 
 namespace mocapnav::synthesis {
 namespace {
@@ -71,22 +72,13 @@ void SmoothProgress(std::vector<double>& s, size_t peak, double peak_s) {
     if (n < 3 || peak == 0 || peak + 1 >= n) return;
     constexpr int kRadius = 5;
     constexpr double kSigma = 2.0;
-    std::vector<double> smooth(n, 0.0);
+    std::vector<double> steps(n - 1);
+    for (size_t i = 1; i < n; ++i) steps[i - 1] = s[i] - s[i - 1];
+    const std::vector<double> smooth = GaussianSmooth(steps, kRadius, kSigma);
     double total = 0;
-    for (size_t i = 1; i < n; ++i) {
-        double sum = 0, w_sum = 0;
-        for (int o = -kRadius; o <= kRadius; ++o) {
-            const long j = static_cast<long>(i) + o;
-            if (j < 1 || j >= static_cast<long>(n)) continue;
-            const double w = std::exp(-o * o / (2 * kSigma * kSigma));
-            sum += w * (s[static_cast<size_t>(j)] - s[static_cast<size_t>(j) - 1]);
-            w_sum += w;
-        }
-        smooth[i] = sum / w_sum;
-        total += smooth[i];
-    }
+    for (double d : smooth) total += d;
     const double scale = total > 0 ? (s[n - 1] - s[0]) / total : 1.0;
-    for (size_t i = 1; i < n; ++i) s[i] = s[i - 1] + smooth[i] * scale;
+    for (size_t i = 1; i < n; ++i) s[i] = s[i - 1] + smooth[i - 1] * scale;
     const double shift = peak_s - s[peak];
     for (size_t i = 1; i + 1 < n; ++i) {
         const double u = i <= peak

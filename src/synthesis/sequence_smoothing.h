@@ -1,0 +1,27 @@
+#pragma once
+// A per-frame sequence averaged over a Gaussian of `sigma` frames, cut at `radius` frames and
+// renormalized at the ends (so a constant stays constant there). The jump's progress along the
+// path and the bend's depth profile are smoothed with it.
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace mocapnav::synthesis {
+
+inline std::vector<double> GaussianSmooth(const std::vector<double>& x, int radius, double sigma) {
+    const int n = static_cast<int>(x.size());
+    std::vector<double> out(x.size());
+    for (int i = 0; i < n; ++i) {
+        double sum = 0, w_sum = 0;
+        for (int j = std::max(0, i - radius); j <= std::min(n - 1, i + radius); ++j) {
+            const double w = std::exp(-(j - i) * (j - i) / (2 * sigma * sigma));
+            sum += w * x[static_cast<size_t>(j)];
+            w_sum += w;
+        }
+        out[static_cast<size_t>(i)] = sum / w_sum;
+    }
+    return out;
+}
+
+}  // namespace mocapnav::synthesis
