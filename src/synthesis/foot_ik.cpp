@@ -7,10 +7,16 @@ namespace mocapnav::synthesis {
 
 void SolveLegIk(const CharacterRig& rig, Pose& pose, int side, const Eigen::Vector3d& target,
                 double weight, const Eigen::Quaterniond* foot_world, double softness) {
+    const auto i = static_cast<size_t>(side);
+    SolveTwoBoneIk(*rig.skeleton, pose, {rig.hip[i], rig.knee[i], rig.ankle[i]}, target, weight,
+                   foot_world, softness);
+}
+
+void SolveTwoBoneIk(const mocap::Skeleton& s, Pose& pose, const std::array<int, 3>& chain,
+                    const Eigen::Vector3d& target, double weight,
+                    const Eigen::Quaterniond* end_world, double softness) {
     if (weight <= 0) return;
-    const mocap::Skeleton& s = *rig.skeleton;
-    const int hip = rig.hip[static_cast<size_t>(side)], knee = rig.knee[static_cast<size_t>(side)],
-              ankle = rig.ankle[static_cast<size_t>(side)];
+    const int hip = chain[0], knee = chain[1], ankle = chain[2];
     std::vector<Eigen::Quaterniond> world;
     Eigen::Matrix3Xd p;
     PoseJointRotations(s, pose, world);
@@ -52,7 +58,7 @@ void SolveLegIk(const CharacterRig& rig, Pose& pose, int side, const Eigen::Vect
     const Eigen::Quaterniond knee_local = hip_world.inverse() * knee_world;
     // The foot keeps its world orientation (or takes the one given).
     const Eigen::Quaterniond ankle_local =
-        knee_world.inverse() * (foot_world ? *foot_world : world[static_cast<size_t>(ankle)]);
+        knee_world.inverse() * (end_world ? *end_world : world[static_cast<size_t>(ankle)]);
     auto& r = pose.rotations;
     r[static_cast<size_t>(hip)] = r[static_cast<size_t>(hip)].slerp(weight, hip_local);
     r[static_cast<size_t>(knee)] = r[static_cast<size_t>(knee)].slerp(weight, knee_local);

@@ -20,6 +20,12 @@ void SolveLegIk(const CharacterRig& rig, Pose& pose, int side, const Eigen::Vect
                 double weight, const Eigen::Quaterniond* foot_world = nullptr,
                 double softness = 0.03);
 
+// The same for any chain of two bones: `chain` = {root, middle, end} (hip, knee, ankle or
+// shoulder, elbow, wrist); `end_world` is the end joint's world orientation to take.
+void SolveTwoBoneIk(const mocap::Skeleton& skeleton, Pose& pose, const std::array<int, 3>& chain,
+                    const Eigen::Vector3d& target, double weight,
+                    const Eigen::Quaterniond* end_world = nullptr, double softness = 0.03);
+
 // Plants every contact phase (contact weight above 0.5) of both feet, and lifts swinging feet
 // that would scuff the floor (ankle or toe within 2.5 cm of its planted height). A foot lets
 // go of its plant over at least `fade_frames`, more when it must catch up far.

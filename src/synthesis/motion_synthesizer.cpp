@@ -10,6 +10,7 @@
 #include "core/log.h"
 #include "synthesis/foot_ik.h"
 #include "synthesis/path_frame.h"
+#include "synthesis/support_planting.h"
 
 namespace mocapnav::synthesis {
 
@@ -242,6 +243,11 @@ SynthesisResult Synthesize(const MotionLibrary& lib, const std::vector<planner::
         before.reserve(r.frames.size());
         for (const SynthFrame& f : r.frames) before.push_back(f.pose);
         PlantFeet(lib.rig, r.frames, params.fps);
+        for (size_t i = 0; i < r.segments.size(); ++i) {
+            if (crawls[i])
+                PlantCrawlSupports(lib.rig, r.frames, r.segments[i].first_frame,
+                                   r.segments[i].last_frame, params.fps);
+        }
         // 0.15 s each side of a switch: long enough for the correction's speed to change
         // gently (the largest jump on the paper scenes fell from 14.7 to 1.2 rad/s), short
         // enough to keep most of the plants. The price: foot skating rose 2-6% there.

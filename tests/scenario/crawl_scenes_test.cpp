@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <functional>
 
 #include "core/build_info.h"
@@ -15,6 +16,9 @@
 #include "scenario/scenario.h"
 #include "scenegen/scene_families.h"
 #include "support/test_data.h"
+#include "synthesis/motion_synthesizer.h"
+#include "synthesis/quality_metrics.h"
+#include "synthesis/support_planting.h"
 
 namespace mocapnav::scenario {
 namespace {
@@ -121,14 +125,44 @@ TEST(CrawlScenes, SlabTooLowToBendUnderIsCrawledUnderOnKneesAndForearms) {
     EXPECT_GT(frames, 300);
     EXPECT_GE(support["knees_on_floor_frames"].get<int>(), frames * 8 / 10);
     EXPECT_GE(support["forearms_or_hands_on_floor_frames"].get<int>(), frames * 95 / 100);
-    // The knees slide no more than the feet do in walking (walk-around, same metric).
+    // The knees and the forearms or hands slide no more than the feet do in walking
+    // (walk-around, same metric): PlantCrawlSupports holds each where it rests. Without it
+    // they slid as the clip's placement on the path made them (measured 2026-12-17: knees
+    // 0.030, arms 0.054 m/s without, 0.017 and 0.011 with; walking 0.033).
     const double walking = RunScene("walk-around").synthesis_metrics["quality"]["foot_skating_mps"];
-    EXPECT_LE(support["knee_slide_mps"].get<double>(), walking);
-    // The forearms and hands are not planted by any IK yet: they slide as the clip and its
-    // placement make them, 0.050-0.054 m/s, which was under walking's 0.052 until the gait
-    // cycles' loops were closed (walking is now 0.033). This guards the level they are at;
-    // planting them is what would meet the target.
-    EXPECT_LE(support["forearm_or_hand_slide_mps"].get<double>(), 0.056);
+    const double knees = support["knee_slide_mps"].get<double>(),
+                 arms = support["forearm_or_hand_slide_mps"].get<double>();
+    EXPECT_LE(knees, walking);
+    EXPECT_LE(arms, walking);
+    synthesis::SynthesisParams no_ik;
+    no_ik.foot_ik = false;
+    const synthesis::SynthesisResult loose = synthesis::Synthesize(
+        *Shared().library, r.plan.samples, r.segments, Shared().character.box_model, no_ik);
+    const synthesis::CrawlSupport before =
+        synthesis::MeasureCrawlSupport(rig, loose.frames, crawl.first_frame, crawl.last_frame, 30);
+    EXPECT_LE(knees, 0.6 * before.knee_slide_mps);
+    EXPECT_LE(arms, 0.6 * before.arm_slide_mps);
+    // The wrists rest on the floor, not under it: on this character the performer's arms
+    // reach 7-12 cm under it. Within 1 cm, except beside the crawl's cuts, where the IK's
+    // corrections are smoothed (2.4 cm under at most, frame 204). The elbows and fingers
+    // still go 2-7 cm under.
+    const auto chains = synthesis::CrawlSupportChains(rig);
+    ASSERT_EQ(std::count_if(chains.begin(), chains.end(), [](const auto& c) { return c.arm; }), 2);
+    for (const auto& c : chains) {  // shoulder, elbow, wrist; hip, knee, ankle
+        const std::string end = rig.skeleton->name(c.joints[2]);
+        EXPECT_NE(end.find(c.arm ? "Hand" : "Foot"), std::string::npos) << end;
+    }
+    Eigen::Matrix3Xd p;
+    for (int f = crawl.first_frame; f <= crawl.last_frame; ++f) {
+        PoseJointPositions(*rig.skeleton, r.motion.frames[static_cast<size_t>(f)].pose, p);
+        const bool near_cut = std::any_of(r.motion.boundaries.begin(), r.motion.boundaries.end(),
+                                          [&](int b) { return std::abs(f - b) <= 5; });
+        for (const synthesis::SupportChain& c : chains) {
+            if (!c.arm) continue;
+            EXPECT_GE(p(1, c.joints.back()) * rig.unit_to_m, 0.045 - (near_cut ? 0.025 : 0.01))
+                << "frame " << f;
+        }
+    }
 }
 
 TEST(CrawlScenes, TableAtOneMetreIsBentUnderNotCrawled) {
