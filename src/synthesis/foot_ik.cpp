@@ -65,131 +65,208 @@ void SolveTwoBoneIk(const mocap::Skeleton& s, Pose& pose, const std::array<int, 
     r[static_cast<size_t>(ankle)] = r[static_cast<size_t>(ankle)].slerp(weight, ankle_local);
 }
 
-void PlantFeet(const CharacterRig& rig, std::vector<SynthFrame>& frames, double fps, int fade) {
+namespace {
+
+// One foot's contact phase: frames [first, last], the foot flat (ankle lowest) at `flat`.
+struct ContactPhase {
+    int first = 0, last = 0, flat = 0;
+};
+
+// The phases where the blend's contact weight is above 0.5, widened to when the heel is on the
+// floor and while the toe is: blended contact flags lag a foot that lands (or leaves) by a frame
+// or two.
+std::vector<ContactPhase> FindContactPhases(const CharacterRig& rig,
+                                            const std::vector<SynthFrame>& frames,
+                                            const std::vector<Eigen::Matrix3Xd>& p, int side) {
     const int n = static_cast<int>(frames.size());
+    const int ankle = rig.ankle[static_cast<size_t>(side)],
+              toe = rig.toe[static_cast<size_t>(side)];
+    const double near = 0.02 / rig.unit_to_m, land = 0.025 / rig.unit_to_m;
+    constexpr double kMaxGlide = 0.12;  // m
+    auto y = [&](int f, int joint) { return p[static_cast<size_t>(f)](1, joint); };
+    constexpr double kFlicker = 0.04;  // m
+    double floor = 1e300;
+    for (const auto& q : p) floor = std::min(floor, q(1, ankle));
+    std::vector<ContactPhase> out;
+    for (int f = 0; f < n;) {
+        if (frames[static_cast<size_t>(f)].contact[static_cast<size_t>(side)] <= 0.5) {
+            ++f;
+            continue;
+        }
+        ContactPhase c{f, f, f};
+        while (c.last + 1 < n &&
+               frames[static_cast<size_t>(c.last + 1)].contact[static_cast<size_t>(side)] > 0.5)
+            ++c.last;
+        f = c.last + 1;
+        for (int k = c.first; k <= c.last; ++k) {
+            if (y(k, ankle) < y(c.flat, ankle)) c.flat = k;
+        }
+        // A flicker of the blended flags (cycles that disagree for a frame or two) while the
+        // foot is in the air is no plant.
+        if (c.last - c.first < 3 && y(c.flat, ankle) > floor + kFlicker / rig.unit_to_m) continue;
+        const int floor_before = out.empty() ? 0 : out.back().last + 1;
+        // The landing also starts where the heel glides in within 2.5 cm of the floor, short of
+        // its spot (a blend of cycles that land a frame or two apart): there it comes down.
+        auto gliding = [&](int k) {
+            const Eigen::Vector3d d =
+                p[static_cast<size_t>(k)].col(ankle) - p[static_cast<size_t>(c.flat)].col(ankle);
+            return y(k, ankle) < y(c.flat, ankle) + land &&
+                   std::hypot(d.x(), d.z()) * rig.unit_to_m < kMaxGlide;
+        };
+        // A contact flagged while the foot is still in the air (the blend's flags, after a
+        // transition) starts when the foot is down: held from there, it stopped dead mid-air.
+        while (c.first < c.flat && y(c.first, ankle) > y(c.flat, ankle) + land) ++c.first;
+        for (int k = 0; k < 8 && c.first > floor_before && gliding(c.first - 1); ++k) --c.first;
+        for (int k = 0; k < 4 && c.last + 1 < n && y(c.last + 1, toe) < y(c.flat, toe) + near; ++k)
+            ++c.last;
+        out.push_back(c);
+    }
+    return out;
+}
+
+double SmoothStep(double u) {
+    u = std::clamp(u, 0.0, 1.0);
+    return u * u * (3 - 2 * u);
+}
+
+// One leg's IK targets for the ankle (file frame), where `set` says a frame has one.
+struct LegTargets {
+    std::vector<Eigen::Vector3d> ankle;
+    std::vector<char> set;
+};
+
+// Inside a contact the heel stays where the foot is flat while it is down, then the toe stays
+// there and the foot rolls about it; before the flat frame the foot comes down on its spot.
+void PlantContacts(const std::vector<Eigen::Matrix3Xd>& p, int ankle, int toe, double heel_band,
+                   const std::vector<ContactPhase>& phases, LegTargets& out) {
+    auto raw = [&](int f, int joint) -> Eigen::Vector3d {
+        return p[static_cast<size_t>(f)].col(joint);
+    };
+    for (const ContactPhase& c : phases) {
+        const Eigen::Vector3d ankle_plant = raw(c.flat, ankle), toe_plant = raw(c.flat, toe);
+        for (int k = c.first; k <= c.last; ++k) {
+            const bool heel_down = k <= c.flat || raw(k, ankle).y() <= ankle_plant.y() + heel_band;
+            Eigen::Vector3d& t = out.ankle[static_cast<size_t>(k)];
+            t = heel_down ? ankle_plant
+                          : Eigen::Vector3d(toe_plant - (raw(k, toe) - raw(k, ankle)));
+            if (k < c.flat) t.y() = std::max(t.y(), raw(k, ankle).y());
+            out.set[static_cast<size_t>(k)] = 1;
+        }
+    }
+}
+
+// Between plants the foot carries the correction it left with and eases into the one it lands
+// with. Spread over a step's swing, a foot the plant held back catches up at about stride /
+// swing time; a fade at the ends made it whip ahead (25 cm in a frame after a turn). The
+// position is corrected, not the leg's rotations blended: those swing the ankle on an arc into
+// the floor.
+void CarryAcrossSwings(const CharacterRig& rig, const std::vector<Eigen::Matrix3Xd>& p, int ankle,
+                       const std::vector<ContactPhase>& phases, int fade, int spread,
+                       LegTargets& out) {
+    constexpr double kLanding = 0.025, kLandingReach = 0.10, kStepLift = 0.25;  // m
+    const int n = static_cast<int>(p.size());
+    double floor = 1e300;
+    for (const auto& q : p) floor = std::min(floor, q(1, ankle));
+    auto raw = [&](int f) -> Eigen::Vector3d { return p[static_cast<size_t>(f)].col(ankle); };
+    auto offset = [&](int f) -> Eigen::Vector3d {
+        return out.ankle[static_cast<size_t>(f)] - raw(f);
+    };
+    for (size_t i = 0; i <= phases.size(); ++i) {
+        const int from = i == 0 ? -1 : phases[i - 1].last;
+        const int to = i == phases.size() ? n : phases[i].first;
+        if (to - from < 2) continue;
+        // A flight (a jump: the foot rises higher than a step lifts it) lets go of the
+        // correction and takes the next one late, or the feet would cross the obstacle where
+        // the clip's feet did not.
+        double peak = -1e300;
+        for (int k = from + 1; k < to; ++k) peak = std::max(peak, raw(k).y());
+        const bool flight = (peak - floor) * rig.unit_to_m > kStepLift;
+        const bool joined = !flight && to - from <= spread;  // one step: out turns into in
+        const int len = flight ? fade + 1 : std::min(to - from, spread);
+        const Eigen::Vector3d o_out = from >= 0 ? offset(from) : Eigen::Vector3d::Zero();
+        const Eigen::Vector3d o_in = to < n ? offset(to) : Eigen::Vector3d::Zero();
+        for (int k = from + 1; k < to; ++k) {
+            const double s_out = 1 - SmoothStep(static_cast<double>(k - from) / len);
+            const double s_in = SmoothStep(static_cast<double>(k - (to - len)) / len);
+            if (!joined && s_out <= 0 && s_in <= 0) continue;
+            Eigen::Vector3d o = joined ? Eigen::Vector3d(o_out + s_in * (o_in - o_out))
+                                       : Eigen::Vector3d(s_out * o_out + s_in * o_in);
+            // Heights are corrected near the plants only: carried into the air, a landing lower
+            // than the take-off would lower a jump's feet onto its obstacle.
+            o.y() = (1 - SmoothStep(static_cast<double>(k - from) / (fade + 1))) * o_out.y() +
+                    SmoothStep(static_cast<double>(k - (to - fade - 1)) / (fade + 1)) * o_in.y();
+            Eigen::Vector3d& t = out.ankle[static_cast<size_t>(k)];
+            t = raw(k) + o;
+            out.set[static_cast<size_t>(k)] = 1;
+            if (to < n) {
+                // The blend's heel glides in low and fast (cycles landing a frame apart,
+                // averaged); carried along the floor it would skid into its plant, so short of
+                // its spot it stays kLanding up.
+                const Eigen::Vector3d& plant = out.ankle[static_cast<size_t>(to)];
+                const double d = std::hypot(t.x() - plant.x(), t.z() - plant.z()) * rig.unit_to_m;
+                t.y() = std::max(
+                    t.y(), plant.y() + kLanding / rig.unit_to_m * SmoothStep(d / kLandingReach));
+            }
+        }
+    }
+}
+
+// Swing clearance: a swinging foot whose ankle or toe comes within 2.5 cm of the floor, more
+// than `fade` frames from a plant, is lifted (blending averages swing peaks that are not quite in
+// phase, so a blended foot can scuff the floor where no source foot did).
+void LiftScuffingSwings(const CharacterRig& rig, const std::vector<Eigen::Matrix3Xd>& p, int ankle,
+                        int toe, const std::vector<ContactPhase>& phases, int fade,
+                        LegTargets& out) {
+    const double clearance = 0.025 / rig.unit_to_m;
+    const int n = static_cast<int>(p.size());
+    double floor_ankle = 1e300, floor_toe = 1e300;
+    for (const auto& q : p) {
+        floor_ankle = std::min(floor_ankle, q(1, ankle));
+        floor_toe = std::min(floor_toe, q(1, toe));
+    }
+    for (int f = 0; f < n; ++f) {
+        const bool near_plant = std::any_of(
+            phases.begin(), phases.end(),
+            [&](const ContactPhase& c) { return f >= c.first - fade && f <= c.last + fade; });
+        if (near_plant) continue;
+        const Eigen::Vector3d a = p[static_cast<size_t>(f)].col(ankle);
+        const double dy =
+            out.set[static_cast<size_t>(f)] ? out.ankle[static_cast<size_t>(f)].y() - a.y() : 0.0;
+        const double lift =
+            std::max(floor_ankle + clearance - (a.y() + dy),
+                     floor_toe + clearance - (p[static_cast<size_t>(f)](1, toe) + dy));
+        if (lift <= 0) continue;
+        if (!out.set[static_cast<size_t>(f)]) out.ankle[static_cast<size_t>(f)] = a;
+        out.ankle[static_cast<size_t>(f)].y() += lift;
+        out.set[static_cast<size_t>(f)] = 1;
+    }
+}
+
+}  // namespace
+
+void PlantFeet(const CharacterRig& rig, std::vector<SynthFrame>& frames, double fps, int fade) {
+    const size_t n = frames.size();
     const double heel_band = 0.015 / rig.unit_to_m;  // the heel is down within 1.5 cm of its lowest
-    std::vector<Eigen::Matrix3Xd> p(static_cast<size_t>(n));
-    std::vector<std::vector<Eigen::Quaterniond>> world(static_cast<size_t>(n));
+    // A step's swing carries its correction across; longer gaps (a flight, a crawl) let go of it
+    // and take the next one over at most this long.
+    const int spread = std::max(fade, static_cast<int>(std::lround(0.5 * fps)));
+    // One leg's IK moves nothing of the other's, so both legs' targets come from one FK pass.
+    std::vector<Eigen::Matrix3Xd> p(n);
+    for (size_t f = 0; f < n; ++f) PoseJointPositions(*rig.skeleton, frames[f].pose, p[f]);
+    std::vector<Eigen::Quaterniond> world;
     for (int side = 0; side < 2; ++side) {
         const int ankle = rig.ankle[static_cast<size_t>(side)],
                   toe = rig.toe[static_cast<size_t>(side)];
-        for (int f = 0; f < n; ++f) {
-            PoseJointPositions(*rig.skeleton, frames[static_cast<size_t>(f)].pose,
-                               p[static_cast<size_t>(f)]);
-            PoseJointRotations(*rig.skeleton, frames[static_cast<size_t>(f)].pose,
-                               world[static_cast<size_t>(f)]);
-        }
-        std::vector<Eigen::Vector3d> target(static_cast<size_t>(n));
-        std::vector<Eigen::Quaterniond> foot(static_cast<size_t>(n));
-        std::vector<double> weight(static_cast<size_t>(n), 0.0);
-        for (int f = 0; f < n;) {
-            if (frames[static_cast<size_t>(f)].contact[static_cast<size_t>(side)] <= 0.5) {
-                ++f;
-                continue;
-            }
-            int e = f;
-            while (e + 1 < n &&
-                   frames[static_cast<size_t>(e + 1)].contact[static_cast<size_t>(side)] > 0.5)
-                ++e;
-            const int next = e + 1;
-            // The plant is the frame where the ankle is lowest (flat foot); the heel stays there
-            // while it is down, then the toe stays there and the foot rolls about it.
-            int flat = f;
-            for (int k = f; k <= e; ++k) {
-                if (p[static_cast<size_t>(k)](1, ankle) < p[static_cast<size_t>(flat)](1, ankle))
-                    flat = k;
-            }
-            // The contact starts as soon as the heel is on the floor, and lasts while the toe is:
-            // blended contact flags lag a foot that lands (or leaves) within a frame or two.
-            const double floor_ankle = p[static_cast<size_t>(flat)](1, ankle),
-                         floor_toe = p[static_cast<size_t>(flat)](1, toe);
-            const double near = 0.02 / rig.unit_to_m;
-            for (int k = 0;
-                 k < 4 && f > 0 && p[static_cast<size_t>(f - 1)](1, ankle) < floor_ankle + near;
-                 ++k)
-                --f;
-            for (int k = 0;
-                 k < 4 && e + 1 < n && p[static_cast<size_t>(e + 1)](1, toe) < floor_toe + near;
-                 ++k)
-                ++e;
-            const Eigen::Vector3d ankle_plant = p[static_cast<size_t>(flat)].col(ankle);
-            const Eigen::Vector3d toe_plant = p[static_cast<size_t>(flat)].col(toe);
-            // Inside the contact: the plant. Before it: easing into the plant. After it: the
-            // correction the contact ends with, fading on top of the foot's own lift.
-            auto plant_target = [&](int k, Eigen::Vector3d& t, Eigen::Quaterniond& q) {
-                const auto& pk = p[static_cast<size_t>(k)];
-                q = world[static_cast<size_t>(k)]
-                         [static_cast<size_t>(ankle)];  // the foot keeps its animated roll
-                if (k <= flat || pk(1, ankle) <= ankle_plant.y() + heel_band) {
-                    t = ankle_plant;
-                } else {
-                    t = toe_plant - (pk.col(toe) - pk.col(ankle));
-                }
-            };
-            Eigen::Vector3d t_in, t_out;
-            Eigen::Quaterniond q_in, q_out;
-            plant_target(f, t_in, q_in);
-            plant_target(e, t_out, q_out);
-            const Eigen::Vector3d offset_out = t_out - p[static_cast<size_t>(e)].col(ankle);
-            // A foot that the plant held far from where the blend put it lets go over more
-            // frames, so it never catches up faster than kCatchUp on top of its own motion
-            // (a fixed fade let it jump 25 cm a frame after a turn).
-            constexpr double kCatchUp = 1.0;  // m/s
-            const int fade_out = std::clamp(
-                static_cast<int>(std::ceil(offset_out.norm() * rig.unit_to_m * fps / kCatchUp)),
-                fade, 3 * fade);
-            for (int k = std::max(0, f - fade); k <= std::min(n - 1, e + fade_out); ++k) {
-                const double u = k < f   ? static_cast<double>(k - (f - fade)) / (fade + 1)
-                                 : k > e ? static_cast<double>((e + fade_out) - k) / (fade_out + 1)
-                                         : 1.0;
-                const double w = u * u * (3 - 2 * u);  // ease in and out
-                if (w <= weight[static_cast<size_t>(k)]) continue;
-                const auto& pk = p[static_cast<size_t>(k)];
-                if (k >= f && k <= e) {
-                    weight[static_cast<size_t>(k)] = 1.0;
-                    plant_target(k, target[static_cast<size_t>(k)], foot[static_cast<size_t>(k)]);
-                } else if (k < f) {
-                    // Landing: the heel decelerates into its plant instead of skidding in.
-                    weight[static_cast<size_t>(k)] = w;
-                    target[static_cast<size_t>(k)] = t_in;
-                    foot[static_cast<size_t>(k)] =
-                        world[static_cast<size_t>(k)][static_cast<size_t>(ankle)];
-                } else {
-                    // Leaving: the correction fades on top of the foot's own lift.
-                    weight[static_cast<size_t>(k)] = w;
-                    target[static_cast<size_t>(k)] = pk.col(ankle) + offset_out;
-                    foot[static_cast<size_t>(k)] =
-                        world[static_cast<size_t>(k)][static_cast<size_t>(ankle)];
-                }
-            }
-            f = std::max(next, e + 1);
-        }
-        // Swing clearance: a swinging foot whose ankle or toe comes within kClearance of the
-        // floor is lifted by IK (blending averages swing peaks that are not quite in phase, so a
-        // blended foot can scuff the floor where no source foot did).
-        constexpr double kClearance = 0.025;
-        double floor_ankle = 1e300, floor_toe = 1e300;
-        for (const auto& q : p) {
-            floor_ankle = std::min(floor_ankle, q(1, ankle));
-            floor_toe = std::min(floor_toe, q(1, toe));
-        }
-        for (int f = 0; f < n; ++f) {
-            if (weight[static_cast<size_t>(f)] > 0) continue;
-            const auto& q = p[static_cast<size_t>(f)];
-            const double lift = std::max(floor_ankle + kClearance / rig.unit_to_m - q(1, ankle),
-                                         floor_toe + kClearance / rig.unit_to_m - q(1, toe));
-            if (lift <= 0) continue;
-            target[static_cast<size_t>(f)] = q.col(ankle) + Eigen::Vector3d(0, lift, 0);
-            foot[static_cast<size_t>(f)] =
-                world[static_cast<size_t>(f)][static_cast<size_t>(ankle)];
-            weight[static_cast<size_t>(f)] = 1.0;
-        }
-        for (int f = 0; f < n; ++f) {
-            if (weight[static_cast<size_t>(f)] > 0) {
-                SolveLegIk(rig, frames[static_cast<size_t>(f)].pose, side,
-                           target[static_cast<size_t>(f)], weight[static_cast<size_t>(f)],
-                           &foot[static_cast<size_t>(f)]);
-            }
+        const std::vector<ContactPhase> phases = FindContactPhases(rig, frames, p, side);
+        LegTargets targets{std::vector<Eigen::Vector3d>(n), std::vector<char>(n, 0)};
+        PlantContacts(p, ankle, toe, heel_band, phases, targets);
+        CarryAcrossSwings(rig, p, ankle, phases, fade, spread, targets);
+        LiftScuffingSwings(rig, p, ankle, toe, phases, fade, targets);
+        for (size_t f = 0; f < n; ++f) {
+            if (!targets.set[f]) continue;
+            PoseJointRotations(*rig.skeleton, frames[f].pose, world);
+            const Eigen::Quaterniond keep = world[static_cast<size_t>(ankle)];  // animated roll
+            SolveLegIk(rig, frames[f].pose, side, targets.ankle[f], 1.0, &keep);
         }
     }
 }

@@ -26,9 +26,11 @@ void SolveTwoBoneIk(const mocap::Skeleton& skeleton, Pose& pose, const std::arra
                     const Eigen::Vector3d& target, double weight,
                     const Eigen::Quaterniond* end_world = nullptr, double softness = 0.03);
 
-// Plants every contact phase (contact weight above 0.5) of both feet, and lifts swinging feet
-// that would scuff the floor (ankle or toe within 2.5 cm of its planted height). A foot lets
-// go of its plant over at least `fade_frames`, more when it must catch up far.
+// Plants every contact phase (contact weight above 0.5) of both feet: the heel where the foot
+// is flat, then the toe while the foot rolls. Between plants a step's swing carries the
+// correction from one plant into the next, and a foot comes down on its spot instead of gliding
+// into it. Swinging feet that would scuff the floor (ankle or toe within 2.5 cm of its planted
+// height) are lifted. `fade_frames`: how fast a flight lets go of a correction.
 void PlantFeet(const CharacterRig& rig, std::vector<SynthFrame>& frames, double fps,
                int fade_frames = 4);
 

@@ -122,10 +122,25 @@ std::vector<GaitCycle> ExtractGaitCycles(const CharacterRig& rig, const SourceMo
         c.speed_mps = ArcLength(travel.norm(), turn) * rig.unit_to_m / duration;
         if (c.speed_mps < 0.3) continue;  // standing or shuffling, not a gait
         c.turn_rate_rps = turn / duration;
+        // The right heel strike, registered to phase 0.5: blended cycles then agree on when
+        // each foot lands (cut at the left strikes alone, a turning cycle's right strike came
+        // up to a quarter of a cycle off the others', and the blend's feet slid between them).
+        int r = a + 1;
+        while (r < b && !(m.contacts[static_cast<size_t>(r)][1] &&
+                          !m.contacts[static_cast<size_t>(r - 1)][1]))
+            ++r;
+        if (r >= b || r - a < period / 4 || b - r < period / 4) continue;  // no clean right step
+        // A smooth warp (its rate equal at both ends, so the cycle still loops without a kink):
+        // phase + (rho - 1/2) sin^2(pi phase), monotone while |rho - 1/2| < 1/pi.
+        const double rho = static_cast<double>(r - a) / period;
+        auto warp = [&](double phase) {
+            const double sn = std::sin(M_PI * phase);
+            return a + period * (phase + (rho - 0.5) * sn * sn);
+        };
         const double heading_mid = std::atan2(travel.x(), travel.z());
         // The pose at `phase` of the cycle, in its heading frame.
         auto local_at = [&](double phase) {
-            const double x = a + phase * period;
+            const double x = warp(phase);
             const int f = static_cast<int>(x);
             const Pose p = Interpolate(m.poses[static_cast<size_t>(f)],
                                        m.poses[static_cast<size_t>(std::min(f + 1, b))], x - f);
@@ -142,7 +157,8 @@ std::vector<GaitCycle> ExtractGaitCycles(const CharacterRig& rig, const SourceMo
         for (int s = 0; s < kPhaseSamples; ++s) {
             const double phase = static_cast<double>(s) / kPhaseSamples;
             c.poses.push_back(local_at(phase));
-            const auto& contact = m.contacts[static_cast<size_t>(std::lround(a + phase * period))];
+            const double x = warp(phase);
+            const auto& contact = m.contacts[static_cast<size_t>(std::lround(x))];
             c.contact.push_back({contact[0] ? 1.0 : 0.0, contact[1] ? 1.0 : 0.0});
         }
         CloseLoop(c.poses, local_at(1.0));

@@ -55,6 +55,10 @@ ScenarioResult RunScene(const std::string& name) {
     // One-frame pelvis steps: 7.4 mm where the character lies down, which is the ACCAD
     // crouch-to-lie clip's own (7.3 mm at 30 fps: the body meets the floor); 5 mm elsewhere.
     EXPECT_LE(q["pelvis_step_max_m"].get<double>(), 0.0075) << name;
+    // Foot skating: at most 0.05 m/s, and at least halved by the IK.
+    EXPECT_LE(q["foot_skating_mps"].get<double>(), 0.05) << name;
+    EXPECT_GE(r.synthesis_metrics["comparisons"]["foot_skating_reduction"].get<double>(), 0.5)
+        << name;
     return r;
 }
 
@@ -128,7 +132,7 @@ TEST(CrawlScenes, SlabTooLowToBendUnderIsCrawledUnderOnKneesAndForearms) {
     // The knees and the forearms or hands slide no more than the feet do in walking
     // (walk-around, same metric): PlantCrawlSupports holds each where it rests. Without it
     // they slid as the clip's placement on the path made them (measured 2026-12-17: knees
-    // 0.030, arms 0.054 m/s without, 0.017 and 0.011 with; walking 0.033).
+    // 0.030, arms 0.054 m/s without, 0.012 and 0.011 with; walking 0.015).
     const double walking = RunScene("walk-around").synthesis_metrics["quality"]["foot_skating_mps"];
     const double knees = support["knee_slide_mps"].get<double>(),
                  arms = support["forearm_or_hand_slide_mps"].get<double>();

@@ -31,6 +31,21 @@ const Fixture& Walk0201() {
     return f;
 }
 
+// The fastest horizontal speed of either ankle over the frames (30 fps), m/s.
+double FastestAnkle(const CharacterRig& rig, const std::vector<SynthFrame>& frames) {
+    double fastest = 0;
+    Eigen::Matrix3Xd p, q;
+    for (size_t i = 1; i < frames.size(); ++i) {
+        PoseJointPositions(*rig.skeleton, frames[i - 1].pose, p);
+        PoseJointPositions(*rig.skeleton, frames[i].pose, q);
+        for (int ankle : rig.ankle) {
+            const Eigen::Vector3d d = q.col(ankle) - p.col(ankle);
+            fastest = std::max(fastest, std::hypot(d.x(), d.z()) * rig.unit_to_m * 30);
+        }
+    }
+    return fastest;
+}
+
 // A straight path along +X in the scene at `speed`, 30 fps.
 std::vector<planner::PathSample> StraightPath(double speed, double seconds) {
     std::vector<planner::PathSample> path;
@@ -120,17 +135,22 @@ TEST(Locomotion, StraightPathAtTheClipsSpeedReproducesItsStride) {
     // Blending averages joint angles, not foot positions, so the blend slides some; the IK pass
     // must bring it down to about the clip's own (mocap is never perfectly planted).
     const double skating = FootSkating(f.rig, frames, 30);
+    const double swing_before = FastestAnkle(f.rig, frames);
     PlantFeet(f.rig, frames, 30);
     const double planted = FootSkating(f.rig, frames, 30);
+    const double swing_after = FastestAnkle(f.rig, frames);
     std::printf(
-        "stride %.3f m (clip %.3f m); foot skating: clip %.4f, blend %.4f, after IK %.4f m/s\n",
-        stride, clip_stride, clip_skating, skating, planted);
-    // Measured: clip 0.041, blend 0.096, after IK 0.075 m/s (a 22% cut). Before the cycles'
-    // loops were closed it was blend 0.105, after IK 0.062: closing them costs this walk on one
-    // clip some of the IK's cut while it lowers skating on every paper scene (e.g. walk-around
-    // 0.052 -> 0.033 m/s).
-    EXPECT_LT(planted, 0.85 * skating);
-    EXPECT_LT(planted, 2.0 * clip_skating);
+        "stride %.3f m (clip %.3f m); foot skating: clip %.4f, blend %.4f, after IK %.4f m/s; "
+        "fastest ankle %.2f -> %.2f m/s\n",
+        stride, clip_stride, clip_skating, skating, planted, swing_before, swing_after);
+    // Measured 2026-12-17: clip 0.041, blend 0.103, after IK 0.014 m/s. The blend's heels glide
+    // in low and fast; the IK brings each foot down on its spot, and carries a plant's
+    // correction across the swing (it was 0.075 when it caught up in the last four frames).
+    EXPECT_LT(planted, 0.5 * skating);
+    EXPECT_LT(planted, clip_skating);
+    // The catch-up is spread over the swing: the foot swings faster, but not by half again
+    // (3.7 -> 4.1 m/s here; 23.8 m/s when a foot was caught up in one frame after a turn).
+    EXPECT_LT(swing_after, 1.5 * swing_before);
 }
 
 // A path that curves at `turn` rad/s (left positive) at `speed`, 30 fps.
@@ -182,6 +202,33 @@ TEST(GaitCycles, EveryCycleLoopsWithoutAStep) {
             }
             EXPECT_LE(turn_wrap, turn_inside) << c.ToString();
         }
+    }
+}
+
+TEST(GaitCycles, BothHeelStrikesAreRegisteredSoBlendedCyclesAgreeOnContacts) {
+    MOCAPNAV_NEED_SHARED_DATA();
+    const Fixture& f = Walk0201();
+    for (const SourceMotion& m : {f.motion, Mirror(f.rig, f.motion)}) {
+        const auto cycles = ExtractGaitCycles(f.rig, m);
+        ASSERT_FALSE(cycles.empty());
+        for (const GaitCycle& c : cycles) {
+            // The left heel strikes at phase 0 and the right at phase 1/2, wherever in the
+            // cycle's time it struck: the right foot lands in the middle sample, not before.
+            const size_t half = kPhaseSamples / 2;
+            EXPECT_EQ(c.contact[half][1], 1.0) << c.ToString();
+            EXPECT_EQ(c.contact[half - 2][1], 0.0) << c.ToString();
+            // The warp keeps the cycle looping: time runs as fast at both ends (the wrap's root
+            // step is checked in EveryCycleLoopsWithoutAStep).
+        }
+        // So any two cycles blend with flags that agree at the strikes.
+        const LocomotionBlender blender(cycles);
+        LocomotionBlender::Weights w;
+        for (size_t i = 0; i < std::min<size_t>(cycles.size(), 3); ++i) {
+            w.cycle.push_back(static_cast<int>(i));
+            w.weight.push_back(1.0 / static_cast<double>(std::min<size_t>(cycles.size(), 3)));
+        }
+        EXPECT_EQ(blender.Contact(w, 0.5)[1], 1.0);
+        EXPECT_EQ(blender.Contact(w, 0.0)[0], 1.0);
     }
 }
 

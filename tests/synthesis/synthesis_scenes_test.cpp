@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 
 #include "core/build_info.h"
@@ -90,12 +91,16 @@ TEST_P(PaperScene, FollowsThePathWithoutPenetratingAndTransitionsSmoothly) {
     no_ik.foot_ik = false;
     const SynthesisResult raw = Synthesize(*w.library, r.plan.samples, r.segments, w.box, no_ik);
     EXPECT_LT(LargestAngularSpeedJump(raw.frames, raw.boundaries, 30), 1.0) << GetParam();
-    // The IK pass reduces foot skating (measured 78%, 47%, 4% and 32% over the four scenes;
-    // bent walking swings its feet low, where the measure counts them). Smoothing the IK's
-    // corrections at the switches took walk-bend-walk's from 9% to 4%.
-    EXPECT_LT(FootSkating(w.library->rig, motion.frames, 30),
-              0.98 * FootSkating(w.library->rig, raw.frames, 30))
-        << GetParam();
+    // The IK pass cuts foot skating by at least half, to at most 0.05 m/s (the issue's
+    // targets). Measured on CMU data 2026-12-17: the feet come down on their spots instead of
+    // gliding in, and a step's swing carries the plant's correction (walk-bend-walk's cut was
+    // 4% when the feet caught up with their plants low over the floor).
+    const double planted = FootSkating(w.library->rig, motion.frames, 30),
+                 unplanted = FootSkating(w.library->rig, raw.frames, 30);
+    std::printf("%s: foot skating %.4f m/s without IK, %.4f with\n", GetParam(), unplanted,
+                planted);
+    EXPECT_LE(planted, 0.05) << GetParam();
+    EXPECT_LE(planted, 0.5 * unplanted) << GetParam();
     // No foot goes into the floor: the ankles stay near their lowest height in the opening
     // walk (within 3 cm), also when the pelvis sinks to pass under a beam (it once sank them
     // 10 cm).
