@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "synthesis/sequence_smoothing.h"
+
 namespace mocapnav::synthesis {
 
 void SolveLegIk(const CharacterRig& rig, Pose& pose, int side, const Eigen::Vector3d& target,
@@ -81,10 +83,11 @@ std::vector<ContactPhase> FindContactPhases(const CharacterRig& rig,
     const int n = static_cast<int>(frames.size());
     const int ankle = rig.ankle[static_cast<size_t>(side)],
               toe = rig.toe[static_cast<size_t>(side)];
+    // Within `near` the heel is down (or the toe still is); within `land` a heel glides in,
+    // if its spot is within kMaxGlide; a flagged contact kFlicker up is no plant.
     const double near = 0.02 / rig.unit_to_m, land = 0.025 / rig.unit_to_m;
-    constexpr double kMaxGlide = 0.12;  // m
+    constexpr double kMaxGlide = 0.12, kFlicker = 0.04;  // m
     auto y = [&](int f, int joint) { return p[static_cast<size_t>(f)](1, joint); };
-    constexpr double kFlicker = 0.04;  // m
     double floor = 1e300;
     for (const auto& q : p) floor = std::min(floor, q(1, ankle));
     std::vector<ContactPhase> out;
@@ -122,11 +125,6 @@ std::vector<ContactPhase> FindContactPhases(const CharacterRig& rig,
         out.push_back(c);
     }
     return out;
-}
-
-double SmoothStep(double u) {
-    u = std::clamp(u, 0.0, 1.0);
-    return u * u * (3 - 2 * u);
 }
 
 // One leg's IK targets for the ankle (file frame), where `set` says a frame has one.

@@ -1,13 +1,20 @@
 #pragma once
 // A per-frame sequence averaged over a Gaussian of `sigma` frames, cut at `radius` frames and
 // renormalized at the ends (so a constant stays constant there). The jump's progress along the
-// path and the bend's depth profile are smoothed with it.
+// path and the bend's depth profile are smoothed with it. SmoothStep eases the IK's
+// corrections in and out.
 
 #include <algorithm>
 #include <cmath>
 #include <vector>
 
 namespace mocapnav::synthesis {
+
+// 3u^2 - 2u^3 of u clamped to [0, 1]: 0 and 1 with zero slope at both ends.
+inline double SmoothStep(double u) {
+    u = std::clamp(u, 0.0, 1.0);
+    return u * u * (3 - 2 * u);
+}
 
 inline std::vector<double> GaussianSmooth(const std::vector<double>& x, int radius, double sigma) {
     const int n = static_cast<int>(x.size());

@@ -5,14 +5,10 @@
 
 #include "synthesis/foot_ik.h"
 #include "synthesis/quality_metrics.h"
+#include "synthesis/sequence_smoothing.h"
 
 namespace mocapnav::synthesis {
 namespace {
-
-double SmoothStep(double u) {
-    u = std::clamp(u, 0.0, 1.0);
-    return u * u * (3 - 2 * u);
-}
 
 // Horizontal targets (file frame x, z) of one support point over frames, where `set`.
 struct PointTargets {
