@@ -82,12 +82,30 @@ Classification KnnVote(const Eigen::MatrixXd& points, const std::vector<std::str
     return c;
 }
 
+Classification TwoStageVote(const Eigen::MatrixXd& points, const std::vector<std::string>& labels,
+                            const Eigen::VectorXd& query, int k, double reject_distance, int first,
+                            const std::vector<std::string>& allowed) {
+    if (first <= 0 || first >= query.size())
+        return KnnVote(points, labels, query, k, reject_distance, allowed);
+    const std::string behaviour =
+        KnnVote(points.leftCols(first), labels, query.head(first), k, 0, allowed).label;
+    std::vector<std::string> group = {behaviour};
+    if (behaviour == "walk" || behaviour == "run") group = {"walk", "run"};
+    if (!allowed.empty()) {
+        std::erase_if(group, [&](const std::string& l) {
+            return std::find(allowed.begin(), allowed.end(), l) == allowed.end();
+        });
+    }
+    return KnnVote(points, labels, query, k, reject_distance, group);
+}
+
 Classification BehaviourClassifier::ClassifyAmong(const Eigen::VectorXd& height_vector,
                                                   const std::vector<std::string>& allowed) const {
     if (height_vector.size() != db_.pca().dimension())
         return Classify(height_vector);  // throws the size error
-    return KnnVote(db_.coordinates(), db_.example_labels(), db_.pca().Project(height_vector),
-                   db_.config().neighbours, db_.reject_distance(), allowed);
+    return TwoStageVote(db_.coordinates(), db_.example_labels(), db_.pca().Project(height_vector),
+                        db_.config().neighbours, db_.reject_distance(),
+                        db_.config().behaviour_components, allowed);
 }
 
 Classification BehaviourClassifier::Classify(const Eigen::VectorXd& height_vector) const {
@@ -96,8 +114,9 @@ Classification BehaviourClassifier::Classify(const Eigen::VectorXd& height_vecto
             fmt::format("height vector has {} values, the database expects {} (5 x m = {})",
                         height_vector.size(), db_.pca().dimension(), db_.config().vector.m));
     }
-    return KnnVote(db_.coordinates(), db_.example_labels(), db_.pca().Project(height_vector),
-                   db_.config().neighbours, db_.reject_distance());
+    return TwoStageVote(db_.coordinates(), db_.example_labels(), db_.pca().Project(height_vector),
+                        db_.config().neighbours, db_.reject_distance(),
+                        db_.config().behaviour_components);
 }
 
 Classification BehaviourClassifier::ClassifyHeights(const Eigen::MatrixXd& heights) const {

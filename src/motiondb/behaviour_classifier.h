@@ -31,6 +31,14 @@ Classification KnnVote(const Eigen::MatrixXd& points, const std::vector<std::str
                        const Eigen::VectorXd& query, int k, double reject_distance,
                        const std::vector<std::string>& allowed);
 
+// The two-stage vote (`first` > 0 and below the points' dimension): the behaviour among the
+// k nearest in the first `first` coordinates, then the final vote in all of them among the
+// examples of that behaviour (walk and run together: the gait), which gives the label, the
+// distance, the confidence and the rejection. Otherwise the vote above. `allowed` as above.
+Classification TwoStageVote(const Eigen::MatrixXd& points, const std::vector<std::string>& labels,
+                            const Eigen::VectorXd& query, int k, double reject_distance, int first,
+                            const std::vector<std::string>& allowed = {});
+
 class BehaviourClassifier {
   public:
     // The database must outlive the classifier.

@@ -36,7 +36,8 @@ DatabaseConfig DatabaseConfig::FromYaml(const std::filesystem::path& path) {
     DatabaseConfig c;
     const core::YamlValue root = core::YamlValue::LoadFile(path);
     root.ExpectKeys({"labels", "clips", "all_extra_clips", "m", "centre", "reference", "components",
-                     "variance_share", "neighbours", "reject_factor", "cutting"});
+                     "variance_share", "neighbours", "behaviour_components", "reject_factor",
+                     "cutting"});
     root.Read("labels", c.labels);
     root.Read("clips", c.clips);
     root.Read("all_extra_clips", c.all_extra_clips);
@@ -60,6 +61,9 @@ DatabaseConfig DatabaseConfig::FromYaml(const std::filesystem::path& path) {
         root["variance_share"].Fail("must be between 0 and 1");
     root.Read("neighbours", c.neighbours);
     if (c.neighbours < 1) root["neighbours"].Fail("must be at least 1");
+    root.Read("behaviour_components", c.behaviour_components);
+    if (c.behaviour_components < 0 || c.behaviour_components > kMaxComponents)
+        root["behaviour_components"].Fail(fmt::format("must be 0 to {}", kMaxComponents));
     root.Read("reject_factor", c.reject_factor);
     if (!(c.reject_factor > 0)) root["reject_factor"].Fail("must be above 0");
     if (auto cut = root.Find("cutting")) {
@@ -87,6 +91,7 @@ nlohmann::json DatabaseConfig::ToJson() const {
             {"components", components},
             {"variance_share", variance_share},
             {"neighbours", neighbours},
+            {"behaviour_components", behaviour_components},
             {"reject_factor", reject_factor},
             {"cutting",
              {{"window_s", cutting.window_s},
@@ -106,6 +111,9 @@ std::string DatabaseConfig::Problem() const {
     if (!(variance_share >= 0 && variance_share <= 1))
         return fmt::format("variance_share {}: expected 0 to 1", variance_share);
     if (neighbours < 1) return fmt::format("neighbours {}: expected at least 1", neighbours);
+    if (behaviour_components < 0 || behaviour_components > kMaxComponents)
+        return fmt::format("behaviour_components {}: expected 0 to {}", behaviour_components,
+                           kMaxComponents);
     if (!(reject_factor > 0))
         return fmt::format("reject_factor {}: expected above 0", reject_factor);
     if (labels.empty()) return "labels: expected at least one";
@@ -127,6 +135,8 @@ DatabaseConfig DatabaseConfig::FromJson(const nlohmann::json& j, const std::stri
     c.components = j.at("components").get<int>();
     c.variance_share = j.at("variance_share").get<double>();
     c.neighbours = j.at("neighbours").get<int>();
+    // Databases written before the two-stage vote voted once: they keep doing so.
+    c.behaviour_components = j.value("behaviour_components", 0);
     c.reject_factor = j.at("reject_factor").get<double>();
     const auto& cut = j.at("cutting");
     c.cutting.window_s = cut.at("window_s").get<double>();

@@ -24,6 +24,10 @@ struct DatabaseConfig {
     int components = 3;           // k; ignored when variance_share > 0
     double variance_share = 0.0;  // > 0: the smallest k holding this share (e.g. 0.9)
     int neighbours = 3;           // k of k-nearest neighbours
+    // > 0: the behaviour is voted on in the first this many components, then walk against run
+    // among the gait examples in all of them (beyond the paper: its third component took
+    // held-out bends for runs). 0: one vote in all components, as the paper.
+    int behaviour_components = 2;
     // A query farther than reject_factor x the median nearest-neighbour distance between
     // examples is "unknown".
     double reject_factor = 4.0;

@@ -153,11 +153,24 @@ TEST(SharedDatabaseWithAccad, CrawlsAreToldApartLeavingOneClipOut) {
     EXPECT_GE(r.confusion[crawl][crawl], 4);  // both ACCAD crawls, their rests left out
     EXPECT_DOUBLE_EQ(r.Recall(crawl), 1.0);
     EXPECT_DOUBLE_EQ(r.Precision(crawl), 1.0);
-    // Measured 82.5% (80 of 97): the misses are CMU 02_06's ducks (no bend like them left),
-    // ACCAD's run-ins and run-offs of a squat, and turning runs taken for walks.
-    EXPECT_GE(r.accuracy(), 0.78);
-    // Walk and run as one behaviour (the walk/run): measured 87.6% (85 of 97), the
-    // five turning runs taken for walks now right. Exactly those walk/run confusions count.
+    // Measured 89.7% (87 of 97) with the two-stage vote: the misses are one run-off of a
+    // squat, a hop, a run taken for a jump and turning runs taken for walks (or, turning
+    // around, for bends).
+    EXPECT_GE(r.accuracy(), 0.87);
+    // One vote in all three components (the paper's) took held-out bends for runs: 82.5%,
+    // bend recall 2 of 11 (CMU 02_06's six ducks among the misses). The behaviour voted on
+    // in the first two components tells them apart: bend recall 10 of 11.
+    DatabaseConfig one_vote = config;
+    one_vote.behaviour_components = 0;
+    const EvalResult single = Evaluate(examples, one_vote, EvalMethod::kKernelPca, HoldOut::kClip);
+    EXPECT_GT(r.accuracy(), single.accuracy() + 0.05);
+    const size_t bend =
+        static_cast<size_t>(std::find(r.labels.begin(), r.labels.end(), "bend") - r.labels.begin());
+    ASSERT_LT(bend, r.labels.size());
+    EXPECT_GE(r.Recall(bend), 0.8);
+    EXPECT_LT(single.Recall(bend), 0.5);
+    // Walk and run as one behaviour (the walk/run): measured 94.8% (92 of 97; 87.6%
+    // with one vote). Exactly the walk/run confusions count.
     const size_t walk =
         static_cast<size_t>(std::find(r.labels.begin(), r.labels.end(), "walk") - r.labels.begin());
     const size_t run =
@@ -166,7 +179,7 @@ TEST(SharedDatabaseWithAccad, CrawlsAreToldApartLeavingOneClipOut) {
     ASSERT_LT(run, r.labels.size());
     EXPECT_NEAR(r.LocomotionAsOneAccuracy() * r.total,
                 r.correct + r.confusion[walk][run] + r.confusion[run][walk], 1e-9);
-    EXPECT_GE(r.LocomotionAsOneAccuracy(), 0.85);
+    EXPECT_GE(r.LocomotionAsOneAccuracy(), 0.93);
 }
 
 TEST_F(SharedDatabase, SaveLoadGivesIdenticalClassification) {

@@ -8,6 +8,7 @@ reference: floor
 components: 3
 variance_share: 0
 neighbours: 3
+behaviour_components: 2
 reject_factor: 4
 cutting:
   window_s: 2.0
