@@ -74,12 +74,14 @@ struct ContactPhase {
     int first = 0, last = 0, flat = 0;
 };
 
-// The phases where the blend's contact weight is above 0.5, widened to when the heel is on the
+// The phases where the blend's contact weight is above 0.5 (`floor`: the ankle's lowest height
+// over the frames), widened to when the heel is on the
 // floor and while the toe is: blended contact flags lag a foot that lands (or leaves) by a frame
 // or two.
 std::vector<ContactPhase> FindContactPhases(const CharacterRig& rig,
                                             const std::vector<SynthFrame>& frames,
-                                            const std::vector<Eigen::Matrix3Xd>& p, int side) {
+                                            const std::vector<Eigen::Matrix3Xd>& p, int side,
+                                            double floor) {
     const int n = static_cast<int>(frames.size());
     const int ankle = rig.ankle[static_cast<size_t>(side)],
               toe = rig.toe[static_cast<size_t>(side)];
@@ -88,8 +90,6 @@ std::vector<ContactPhase> FindContactPhases(const CharacterRig& rig,
     const double near = 0.02 / rig.unit_to_m, land = 0.025 / rig.unit_to_m;
     constexpr double kMaxGlide = 0.12, kFlicker = 0.04;  // m
     auto y = [&](int f, int joint) { return p[static_cast<size_t>(f)](1, joint); };
-    double floor = 1e300;
-    for (const auto& q : p) floor = std::min(floor, q(1, ankle));
     std::vector<ContactPhase> out;
     for (int f = 0; f < n;) {
         if (frames[static_cast<size_t>(f)].contact[static_cast<size_t>(side)] <= 0.5) {
@@ -159,12 +159,10 @@ void PlantContacts(const std::vector<Eigen::Matrix3Xd>& p, int ankle, int toe, d
 // position is corrected, not the leg's rotations blended: those swing the ankle on an arc into
 // the floor.
 void CarryAcrossSwings(const CharacterRig& rig, const std::vector<Eigen::Matrix3Xd>& p, int ankle,
-                       const std::vector<ContactPhase>& phases, int fade, int spread,
+                       const std::vector<ContactPhase>& phases, int fade, int spread, double floor,
                        LegTargets& out) {
     constexpr double kLanding = 0.025, kLandingReach = 0.10, kStepLift = 0.25;  // m
     const int n = static_cast<int>(p.size());
-    double floor = 1e300;
-    for (const auto& q : p) floor = std::min(floor, q(1, ankle));
     auto raw = [&](int f) -> Eigen::Vector3d { return p[static_cast<size_t>(f)].col(ankle); };
     auto offset = [&](int f) -> Eigen::Vector3d {
         return out.ankle[static_cast<size_t>(f)] - raw(f);
@@ -255,10 +253,12 @@ void PlantFeet(const CharacterRig& rig, std::vector<SynthFrame>& frames, double 
     for (int side = 0; side < 2; ++side) {
         const int ankle = rig.ankle[static_cast<size_t>(side)],
                   toe = rig.toe[static_cast<size_t>(side)];
-        const std::vector<ContactPhase> phases = FindContactPhases(rig, frames, p, side);
+        double floor = 1e300;  // the ankle's lowest height, where its plants are measured from
+        for (const auto& q : p) floor = std::min(floor, q(1, ankle));
+        const std::vector<ContactPhase> phases = FindContactPhases(rig, frames, p, side, floor);
         LegTargets targets{std::vector<Eigen::Vector3d>(n), std::vector<char>(n, 0)};
         PlantContacts(p, ankle, toe, heel_band, phases, targets);
-        CarryAcrossSwings(rig, p, ankle, phases, fade, spread, targets);
+        CarryAcrossSwings(rig, p, ankle, phases, fade, spread, floor, targets);
         LiftScuffingSwings(rig, p, ankle, toe, phases, fade, targets);
         for (size_t f = 0; f < n; ++f) {
             if (!targets.set[f]) continue;

@@ -158,6 +158,7 @@ void PlantCrawlSupports(const CharacterRig& rig, std::vector<SynthFrame>& frames
         std::vector<Eigen::Quaterniond> world;
         Eigen::Matrix3Xd q;
         for (size_t f = 0; f < n; ++f) {
+            if (!chain.arm && !t.set[f]) continue;  // a knee off the floor: nothing to do
             Pose& pose = frames[static_cast<size_t>(first) + f].pose;
             const int end = chain.joints.back();
             PoseJointRotations(s, pose, world);
@@ -179,7 +180,6 @@ void PlantCrawlSupports(const CharacterRig& rig, std::vector<SynthFrame>& frames
             }
             // A knee: the hip turns it onto its spot (at its own height), then the knee turns
             // the shin back to where the ankle was.
-            if (!t.set[f]) continue;
             PoseJointPositions(s, pose, q);
             const int knee = chain.joints[1];
             Aim(s, pose, chain.joints[0], knee,
