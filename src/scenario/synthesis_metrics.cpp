@@ -77,12 +77,16 @@ nlohmann::json SynthesisMetrics(const SharedResources& shared, const ScenarioRes
         {"synthesis_ms_per_frame", 1e3 * r.times.Seconds(core::Stage::kSynthesis) /
                                        std::max<size_t>(1, r.motion.frames.size())},
         {"quality", quality.ToJson()},
+        {"pelvis_smoothed_frames", r.motion.pelvis_smoothed_frames},
         {"labels", r.labels()},
         {"expected_labels", scene.expected_behaviours},
         {"targets",
          {{"root_deviation_max_m", 0.15},
           {"penetrating_frames", 0},
-          {"foot_skating_reduction", 0.5}}}};
+          {"foot_skating_reduction", 0.5},
+          {"foot_skating_mps", 0.05},
+          {"pelvis_step_max_m", 0.005},
+          {"transition_speed_jump_rad_per_s", 3.0}}}};
     m["comparisons"] = Comparisons(shared, r, settings, quality.foot_skating_mps);
     m["behaviours"] =
         BehaviourMetrics(shared.library->rig, r, quality.frame_clearance_m, settings.synthesis.fps);

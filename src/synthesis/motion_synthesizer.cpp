@@ -10,6 +10,7 @@
 #include "core/log.h"
 #include "synthesis/foot_ik.h"
 #include "synthesis/path_frame.h"
+#include "synthesis/pelvis_smoothing.h"
 #include "synthesis/support_planting.h"
 
 namespace mocapnav::synthesis {
@@ -238,6 +239,8 @@ SynthesisResult Synthesize(const MotionLibrary& lib, const std::vector<planner::
         r.segments.push_back(std::move(out));
     }
     ApplyTransitions(r.frames, r.boundaries, params.transition, params.transition_s, params.fps);
+    // 4 mm: under the 5 mm a step is held to, over captured walking's 2-4 mm jerk.
+    r.pelvis_smoothed_frames = SmoothPelvisJolts(r.frames, lib.rig.unit_to_m, 0.004);
     if (params.foot_ik) {
         std::vector<Pose> before;
         before.reserve(r.frames.size());

@@ -69,6 +69,7 @@ struct SynthesisResult {
     std::vector<int> boundaries;  // first frame of every segment after the first
     std::vector<SegmentSynthesis> segments;
     double fps = 30;
+    int pelvis_smoothed_frames = 0;  // frames whose root SmoothPelvisJolts moved
 };
 
 // Synthesizes the whole motion. `box_model` gives the obstacles' heights from the planned box

@@ -233,9 +233,9 @@ CrawlSupport MeasureCrawlSupport(const CharacterRig& rig, const std::vector<Synt
     return out;
 }
 
-PelvisStepResult PelvisStep(const CharacterRig& rig, const std::vector<SynthFrame>& frames) {
-    PelvisStepResult out;
-    auto root = [&](size_t f) { return ScenePoint(rig, frames[f].pose.root_position); };
+std::vector<double> PelvisSteps(const std::vector<SynthFrame>& frames, double unit_to_m) {
+    std::vector<double> steps(frames.size(), 0.0);
+    auto root = [&](size_t f) { return frames[f].pose.root_position * unit_to_m; };
     // Take-off and landing are left out: their impacts are in the captured jumps too (CMU
     // 01_01's landing scores 17 mm at 30 fps).
     std::vector<bool> near_flight(frames.size(), false);
@@ -249,10 +249,18 @@ PelvisStepResult PelvisStep(const CharacterRig& rig, const std::vector<SynthFram
             continue;
         const Eigen::Vector3d before = root(t) - root(t - 1), now = root(t + 1) - root(t),
                               after = root(t + 2) - root(t + 1);
-        const double step = (now - 0.5 * (before + after)).norm();
-        if (step > out.max_m) {
-            out.max_m = step;
-            out.frame = static_cast<int>(t + 1);
+        steps[t + 1] = (now - 0.5 * (before + after)).norm();
+    }
+    return steps;
+}
+
+PelvisStepResult PelvisStep(const CharacterRig& rig, const std::vector<SynthFrame>& frames) {
+    PelvisStepResult out;
+    const std::vector<double> steps = PelvisSteps(frames, rig.unit_to_m);
+    for (size_t f = 0; f < steps.size(); ++f) {
+        if (steps[f] > out.max_m) {
+            out.max_m = steps[f];
+            out.frame = static_cast<int>(f);
         }
     }
     return out;

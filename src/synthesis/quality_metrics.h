@@ -49,6 +49,9 @@ struct PelvisStepResult {
     int frame = -1;  // t+1, the first frame after the step
 };
 PelvisStepResult PelvisStep(const CharacterRig& rig, const std::vector<SynthFrame>& frames);
+// The step scored at each frame t+1 (0 within 2 frames of a flight), in metres for a root in
+// file units of `unit_to_m` metres.
+std::vector<double> PelvisSteps(const std::vector<SynthFrame>& frames, double unit_to_m);
 // Per frame, the smallest distance between the body's capsules and the obstacles (negative:
 // inside), at most `reach_m`.
 inline constexpr double kClearanceReachM = 2.0;

@@ -52,9 +52,9 @@ ScenarioResult RunScene(const std::string& name) {
     EXPECT_EQ(q["penetrating_frames"].get<int>(), 0) << name;
     // At every switch (walk, crouch, crawl and back), IK included.
     EXPECT_LE(q["transition_speed_jump_rad_per_s"].get<double>(), 3.0) << name;
-    // One-frame pelvis steps: 7.4 mm where the character lies down, which is the ACCAD
-    // crouch-to-lie clip's own (7.3 mm at 30 fps: the body meets the floor); 5 mm elsewhere.
-    EXPECT_LE(q["pelvis_step_max_m"].get<double>(), 0.0075) << name;
+    // One-frame pelvis steps at most 5 mm, where the character crouches and lies down too (the
+    // ACCAD clips' own are 7.3-8.5 mm at 30 fps: SmoothPelvisJolts takes them out).
+    EXPECT_LE(q["pelvis_step_max_m"].get<double>(), 0.005) << name;
     // Foot skating: at most 0.05 m/s, and at least halved by the IK.
     EXPECT_LE(q["foot_skating_mps"].get<double>(), 0.05) << name;
     EXPECT_GE(r.synthesis_metrics["comparisons"]["foot_skating_reduction"].get<double>(), 0.5)
