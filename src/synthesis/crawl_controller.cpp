@@ -98,13 +98,6 @@ int FirstWhere(int from, int to, int step, Pred pred) {
     return to - step;
 }
 
-double PoseDistance(const CharacterRig& rig, const Pose& a, const Pose& b) {
-    double d = 10 * std::abs(a.root_position.y() - b.root_position.y()) * rig.unit_to_m;
-    for (size_t j = 0; j < a.rotations.size(); ++j)
-        d += a.rotations[j].angularDistance(b.rotations[j]);
-    return d;
-}
-
 }  // namespace
 
 bool CrawlSources::complete() const {
@@ -163,8 +156,9 @@ CrawlSources MakeCrawlSources(const CharacterRig& rig,
         c.match.assign(k * k, 0.0);
         for (size_t i = 0; i < k; ++i) {
             for (size_t j = i + 1; j < k; ++j) {
-                const double d = PoseDistance(rig, m->poses[static_cast<size_t>(c.MatchFrame(i))],
-                                              m->poses[static_cast<size_t>(c.MatchFrame(j))]);
+                const double d =
+                    PoseDistance(m->poses[static_cast<size_t>(c.MatchFrame(i))],
+                                 m->poses[static_cast<size_t>(c.MatchFrame(j))], rig.unit_to_m);
                 c.match[i * k + j] = c.match[j * k + i] = d;
             }
         }

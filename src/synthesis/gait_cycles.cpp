@@ -88,6 +88,35 @@ void CloseLoop(std::vector<Pose>& loop, const Pose& end) {
     }
 }
 
+// The pose at frame f with the root's heading taken out.
+Pose HeadingFree(const SourceMotion& m, int f) {
+    Pose p = m.poses[static_cast<size_t>(f)];
+    p.rotations[0] = YawRotation(-FacingYaw(p.rotations[0])) * p.rotations[0];
+    return p;
+}
+
+// The end frame within `reach` of `strike` whose pose and motion best match the cycle's start
+// `a`: the motion-graph transition metric (Kovar et al. 2002), pose distances summed over
+// three frames 1/30 s apart around each (so their velocities match too), headings taken out.
+// A cycle cut there loops with the least residual for CloseLoop to spread over it.
+int BestMatchingEnd(const SourceMotion& m, double unit_to_m, int a, int strike, int reach) {
+    const int dt = std::max(1, static_cast<int>(std::lround(m.fps / 30)));
+    int best = strike;
+    double best_d = std::numeric_limits<double>::infinity();
+    const int from = std::max(a + 2, strike - reach);
+    const int to = std::min(m.num_frames() - 1 - dt, strike + reach);
+    for (int e = from; e <= to && a >= dt; ++e) {
+        double d = 0;
+        for (int o = -dt; o <= dt; o += dt)
+            d += PoseDistance(HeadingFree(m, a + o), HeadingFree(m, e + o), unit_to_m);
+        if (d < best_d) {
+            best_d = d;
+            best = e;
+        }
+    }
+    return best;
+}
+
 }  // namespace
 
 std::string GaitCycle::ToString() const {
@@ -96,15 +125,18 @@ std::string GaitCycle::ToString() const {
                        turn_rate_rps * 180 / M_PI, duration_s);
 }
 
-std::vector<GaitCycle> ExtractGaitCycles(const CharacterRig& rig, const SourceMotion& m) {
+std::vector<GaitCycle> ExtractGaitCycles(const CharacterRig& rig, const SourceMotion& m,
+                                         double match_reach_s) {
     std::vector<int> strikes;
     for (int f = 1; f < m.num_frames(); ++f) {
         if (m.contacts[static_cast<size_t>(f)][0] && !m.contacts[static_cast<size_t>(f - 1)][0])
             strikes.push_back(f);
     }
     std::vector<GaitCycle> cycles;
+    const int reach = static_cast<int>(std::lround(match_reach_s * m.fps));
     for (size_t k = 0; k + 1 < strikes.size(); ++k) {
-        const int a = strikes[k], b = strikes[k + 1], period = b - a;
+        const int a = strikes[k];
+        const int b = BestMatchingEnd(m, rig.unit_to_m, a, strikes[k + 1], reach), period = b - a;
         const double duration = period / m.fps;
         if (duration < 0.5 || duration > 1.8) continue;
         GaitCycle c;
@@ -161,7 +193,9 @@ std::vector<GaitCycle> ExtractGaitCycles(const CharacterRig& rig, const SourceMo
             const auto& contact = m.contacts[static_cast<size_t>(std::lround(x))];
             c.contact.push_back({contact[0] ? 1.0 : 0.0, contact[1] ? 1.0 : 0.0});
         }
-        CloseLoop(c.poses, local_at(1.0));
+        const Pose end = local_at(1.0);
+        c.loop_residual_rad = PoseDistance(c.poses.front(), end, rig.unit_to_m);
+        CloseLoop(c.poses, end);
         cycles.push_back(std::move(c));
     }
     return cycles;

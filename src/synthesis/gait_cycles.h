@@ -1,9 +1,9 @@
 #pragma once
 // The locomotion controller of Pettre and Laumond (2006), as the paper uses it (Sec. 6.3):
-// walking and running clips are annotated into gait cycles (left heel strike to left heel
-// strike), each with its linear and angular velocity (v, w); for the (v, w) a path asks, the
-// three cycles around it in a Delaunay triangulation of the cycles' points are blended with
-// barycentric weights, phase-aligned, joint rotations as quaternions.
+// walking and running clips are annotated into gait cycles (left heel strike to the frame
+// near the next that best matches it), each with its linear and angular velocity (v, w); for the
+// (v, w) a path asks, the three cycles around it in a Delaunay triangulation of the cycles' points
+// are blended with barycentric weights, phase-aligned, joint rotations as quaternions.
 
 #include <array>
 #include <string>
@@ -28,11 +28,16 @@ struct GaitCycle {
     // height above the floor; the root rotation is relative to the heading at that phase.
     std::vector<Pose> poses;
     std::vector<std::array<double, 2>> contact;  // 1 where the left/right foot is planted
+    // PoseDistance between phase 0 and the pose the cut ended on, before CloseLoop spread it.
+    double loop_residual_rad = 0;
     std::string ToString() const;
 };
 
-// Cycles of a walking or running motion (durations 0.5-1.8 s).
-std::vector<GaitCycle> ExtractGaitCycles(const CharacterRig& rig, const SourceMotion& motion);
+// Cycles of a walking or running motion (durations 0.5-1.8 s), from a left heel strike to
+// the frame within `match_reach_s` of the next one that best matches the start (0: the
+// strike itself).
+std::vector<GaitCycle> ExtractGaitCycles(const CharacterRig& rig, const SourceMotion& motion,
+                                         double match_reach_s = 0.1);
 
 class LocomotionBlender {
   public:

@@ -117,6 +117,13 @@ Pose Blend(const std::vector<const Pose*>& poses, const std::vector<double>& wei
     return out;
 }
 
+double PoseDistance(const Pose& a, const Pose& b, double unit_to_m) {
+    double d = 10 * std::abs(a.root_position.y() - b.root_position.y()) * unit_to_m;
+    for (size_t j = 0; j < a.rotations.size(); ++j)
+        d += a.rotations[j].angularDistance(b.rotations[j]);
+    return d;
+}
+
 double FacingYaw(const Eigen::Quaterniond& q) {
     const Eigen::Vector3d f = q * Eigen::Vector3d::UnitZ();
     return std::atan2(f.x(), f.z());

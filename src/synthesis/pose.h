@@ -40,6 +40,11 @@ Pose Interpolate(const Pose& a, const Pose& b, double t);
 // (signs aligned to the first, normalised sum). Weights need not sum to one.
 Pose Blend(const std::vector<const Pose*>& poses, const std::vector<double>& weights);
 
+// How far apart two poses are: the angles (rad) between their joints' local rotations, summed,
+// plus 10 rad a metre of difference in root height (`unit_to_m` metres a file unit). The root's
+// rotation counts whole: take the heading out first where it should not count.
+double PoseDistance(const Pose& a, const Pose& b, double unit_to_m);
+
 // The yaw (about +Y, radians) of a rotation's facing direction: where it takes +Z.
 double FacingYaw(const Eigen::Quaterniond& q);
 Eigen::Quaterniond YawRotation(double yaw);

@@ -10,7 +10,9 @@
 namespace mocapnav::synthesis {
 namespace {
 
-// Horizontal targets (file frame x, z) of one support point over frames, where `set`.
+// Horizontal targets (file frame x, z) of one support point over frames, where `set`: kRest
+// where it rests, kCarried where a rest's correction is carried or faded.
+constexpr char kRest = 1, kCarried = 2;
 struct PointTargets {
     std::vector<Eigen::Vector2d> xz;
     std::vector<char> set;
@@ -43,7 +45,7 @@ PointTargets PlanPoint(const std::vector<double>& surface, const std::vector<Eig
         mean /= b - a + 1;
         for (int k = a; k <= b; ++k) {
             out.xz[static_cast<size_t>(k)] = mean;
-            out.set[static_cast<size_t>(k)] = 1;
+            out.set[static_cast<size_t>(k)] = kRest;
         }
     }
     // Between rests: the correction carries across a lift, or fades out where the point stays
@@ -66,7 +68,7 @@ PointTargets PlanPoint(const std::vector<double>& surface, const std::vector<Eig
                              (1 - SmoothStep(static_cast<double>(k - from) / fade)) * o_out +
                              SmoothStep(static_cast<double>(k - (to - fade)) / fade) * o_in);
             out.xz[static_cast<size_t>(k)] = xz[static_cast<size_t>(k)] + o;
-            out.set[static_cast<size_t>(k)] = 1;
+            out.set[static_cast<size_t>(k)] = kCarried;
         }
     }
     return out;
@@ -181,9 +183,21 @@ void PlantCrawlSupports(const CharacterRig& rig, std::vector<SynthFrame>& frames
             // A knee: the hip turns it onto its spot (at its own height), then the knee turns
             // the shin back to where the ankle was.
             PoseJointPositions(s, pose, q);
-            const int knee = chain.joints[1];
-            Aim(s, pose, chain.joints[0], knee,
-                Eigen::Vector3d(t.xz[f].x(), q(1, knee), t.xz[f].y()));
+            const int hip = chain.joints[0], knee = chain.joints[1];
+            // Resting, on the thigh's sphere about the hip above the spot: aimed at the spot at
+            // its own height instead, the knee falls short of it or overshoots (its slide on
+            // walk-crawl-walk: 0.0123 -> 0.0073 m/s). Not between rests: there the height
+            // change made the largest switch jump 3.2 rad/s, and the knees slid more.
+            const Eigen::Vector3d h = q.col(hip);
+            const double thigh = (q.col(knee) - h).norm();
+            const double across = std::hypot(t.xz[f].x() - h.x(), t.xz[f].y() - h.z());
+            double y = q(1, knee);
+            if (across < thigh && t.set[f] == kRest) {
+                const double down = std::sqrt(thigh * thigh - across * across);
+                y = std::abs(h.y() - down - y) < std::abs(h.y() + down - y) ? h.y() - down
+                                                                            : h.y() + down;
+            }
+            Aim(s, pose, hip, knee, Eigen::Vector3d(t.xz[f].x(), y, t.xz[f].y()));
             Aim(s, pose, knee, end, p[f].col(end));
             PoseJointRotations(s, pose, world);
             pose.rotations[static_cast<size_t>(end)] =

@@ -132,7 +132,7 @@ TEST(CrawlScenes, SlabTooLowToBendUnderIsCrawledUnderOnKneesAndForearms) {
     // The knees and the forearms or hands slide no more than the feet do in walking
     // (walk-around, same metric): PlantCrawlSupports holds each where it rests. Without it
     // they slid as the clip's placement on the path made them (measured 2026-12-17: knees
-    // 0.030, arms 0.054 m/s without, 0.012 and 0.011 with; walking 0.015).
+    // 0.030, arms 0.054 m/s without, 0.0073 and 0.0112 with; walking 0.0118).
     const double walking = RunScene("walk-around").synthesis_metrics["quality"]["foot_skating_mps"];
     const double knees = support["knee_slide_mps"].get<double>(),
                  arms = support["forearm_or_hand_slide_mps"].get<double>();

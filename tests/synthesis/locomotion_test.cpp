@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "mocap/clip_library.h"
 #include "support/test_data.h"
@@ -203,6 +204,45 @@ TEST(GaitCycles, EveryCycleLoopsWithoutAStep) {
             EXPECT_LE(turn_wrap, turn_inside) << c.ToString();
         }
     }
+}
+
+TEST(GaitCycles, CyclesEndOnTheFrameThatBestMatchesTheirStart) {
+    MOCAPNAV_NEED_SHARED_DATA();
+    // Walks, a turning walk and a run of the default motion library, and their mirrors.
+    double strike_sum = 0, matched_sum = 0;
+    int cycles = 0;
+    for (const char* name : {"02_01", "07_01", "08_06", "09_01", "16_11"}) {
+        const mocap::Clip clip =
+            mocap::LoadClipAnywhere(testing::SharedCmuDir() / (std::string(name) + ".bvh"), 0);
+        const CharacterRig rig = MakeRig(clip, name);
+        const SourceMotion walk = Retarget(rig, clip, "walk");
+        for (const SourceMotion& m : {walk, Mirror(rig, walk)}) {
+            const auto at_strikes = ExtractGaitCycles(rig, m, 0.0);
+            const auto matched = ExtractGaitCycles(rig, m);
+            for (const GaitCycle& c : matched) {
+                const auto same = std::find_if(
+                    at_strikes.begin(), at_strikes.end(),
+                    [&](const GaitCycle& s) { return s.first_frame == c.first_frame; });
+                if (same == at_strikes.end()) continue;
+                // The end moves by at most 0.1 s, and not to a worse match (the choice weighs
+                // the frames 1/30 s either side too, so a pose alone may be a little further).
+                EXPECT_LE(std::abs(c.last_frame - same->last_frame), std::lround(0.1 * m.fps))
+                    << c.ToString();
+                EXPECT_LE(c.loop_residual_rad, same->loop_residual_rad + 0.15) << c.ToString();
+                strike_sum += same->loop_residual_rad;
+                matched_sum += c.loop_residual_rad;
+                ++cycles;
+            }
+        }
+    }
+    ASSERT_GE(cycles, 10);
+    // Over the cycles, what the loop closure has to spread shrinks (measured: by 9%; most of
+    // the residual is one stride differing from the next, which no cut frame removes).
+    EXPECT_LT(matched_sum, 0.95 * strike_sum)
+        << "mean residual " << strike_sum / cycles << " -> " << matched_sum / cycles << " rad";
+    std::printf(
+        "[ loop residual ] %d cycles: %.3f rad cut at the strikes, %.3f at the best match\n",
+        cycles, strike_sum / cycles, matched_sum / cycles);
 }
 
 TEST(GaitCycles, BothHeelStrikesAreRegisteredSoBlendedCyclesAgreeOnContacts) {
