@@ -55,6 +55,11 @@ std::vector<int> EventPeaks(const Eigen::VectorXd& signal, double threshold, int
 // Crawling holds the pelvis above this; lying flat (the rests of the ACCAD crawls, pelvis
 // 0.10-0.15 m) does not.
 constexpr double kCrawlPelvisMinM = 0.16;
+// ... and below this: crawling on hands and knees keeps it under 0.45 m (SFU 0007, 0.18-0.41
+// m), a crouch's is 0.5-0.6 m and walking's 0.9 m. The SFU crawl walks and turns for its first
+// 3 s: without this bound those windows were crawl examples (taken for walks and runs
+// leaving that clip out, and CMU 02_06's bends were taken for them).
+constexpr double kCrawlPelvisMaxM = 0.5;
 
 }  // namespace
 
@@ -64,12 +69,13 @@ std::vector<ExampleWindow> CutClip(const Eigen::MatrixXd& heights, double fps,
     const int length = std::max(2, static_cast<int>(std::lround(rule.window_s * fps)));
     std::vector<ExampleWindow> out;
     if (label == "walk" || label == "run" || label == "crawl") {
-        // A crawl clip rests lying flat at its ends: its windows are those of the crawl, the
-        // pelvis up off the floor throughout.
+        // A crawl clip rests lying flat at its ends (or walks before getting down): its windows
+        // are those of the crawl, the pelvis off the floor and low throughout.
         const auto pelvis = static_cast<Eigen::Index>(ObservedPoint::kPelvis);
         const auto moving = [&](int first) {
+            const auto window = heights.row(pelvis).segment(first, length);
             return label != "crawl" ||
-                   heights.row(pelvis).segment(first, length).minCoeff() > kCrawlPelvisMinM;
+                   (window.minCoeff() > kCrawlPelvisMinM && window.maxCoeff() < kCrawlPelvisMaxM);
         };
         const int step = std::max(1, static_cast<int>(std::lround(rule.locomotion_step_s * fps)));
         for (int start = 0; out.size() < static_cast<size_t>(rule.max_locomotion_windows);

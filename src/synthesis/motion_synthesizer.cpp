@@ -62,6 +62,9 @@ MotionLibrary BuildMotionLibrary(const mocap::Clip& character, const std::string
             cycles.push_back(std::move(cycle));
     }
     lib.locomotion = std::make_unique<LocomotionBlender>(std::move(cycles));
+    // Examples of clips that cannot drive the character (the extra folder's SFU and Bandai
+    // skeletons) classify but never drive it: so the SFU vaults, jumps to the classifier, are no
+    // jump sources (a vault's hands need the obstacle under them, which nothing here places).
     for (const motiondb::MotionExample& e : db.examples()) {
         if (e.label != "jump" && e.label != "bend") continue;
         const auto it = std::find_if(clips.begin(), clips.end(), [&](const mocap::LibraryClip& c) {

@@ -182,6 +182,48 @@ TEST(SharedDatabaseWithAccad, CrawlsAreToldApartLeavingOneClipOut) {
     EXPECT_GE(r.LocomotionAsOneAccuracy(), 0.93);
 }
 
+// With the extra clips too (--with-extra): the SFU crawl walks and turns for 3 s before it gets
+// down; only its crawling enters as crawl examples. Its vaults stay jump examples: held out,
+// each is taken for a jump, and leaving them out of the database costs the SFU hops.
+TEST(SharedDatabaseWithExtra, OnlyCrawlingIsACrawlAndVaultsAreJumps) {
+    MOCAPNAV_NEED_SHARED_DATA();
+    const std::filesystem::path accad = testing::SharedCmuDir().parent_path() / "accad";
+    const std::filesystem::path extra = testing::SharedExtraDir();
+    if (!std::filesystem::exists(accad / "MANIFEST.tsv") || extra.empty())
+        GTEST_SKIP() << "no ACCAD or extra folder";
+    const DatabaseConfig config;
+    auto clips = mocap::LoadCollection(testing::SharedCmuDir(), "cmu", config.labels);
+    for (const auto& [dir, name] : {std::pair{accad, "accad"}, std::pair{extra, "extra"}}) {
+        for (auto& c : mocap::LoadCollection(dir, name, config.labels))
+            clips.push_back(std::move(c));
+    }
+    const auto examples = MakeExamples(PrepareSourceClips(clips, config), config);
+    int sfu_crawl = 0, vaults = 0;
+    for (const MotionExample& e : examples) {
+        if (e.clip == "sfu_Crawling001") {
+            ++sfu_crawl;
+            // It is down on hands and knees from 3.5 s (walking and turning before).
+            EXPECT_GT(e.window.first, 3.5 * e.fps) << "a window before the SFU crawler got down";
+        }
+        if (e.clip.find("Vault") != std::string::npos) {
+            ++vaults;
+            EXPECT_EQ(e.label, "jump");
+        }
+    }
+    EXPECT_GE(sfu_crawl, 1);
+    EXPECT_GE(vaults, 2);
+    const EvalResult r = Evaluate(examples, config, EvalMethod::kKernelPca, HoldOut::kClip);
+    std::printf("%s", r.ToString().c_str());
+    for (const std::string& miss : r.misses) {
+        EXPECT_EQ(miss.find("Vault"), std::string::npos) << miss;
+        EXPECT_EQ(miss.find("sfu_Crawling001"), std::string::npos) << miss;
+    }
+    // Measured 91.9% (125 of 136), 94.9% with walk and run as one; 82.4% when the SFU crawl's
+    // walking windows were crawl examples, 88.7% without the vaults.
+    EXPECT_GE(r.accuracy(), 0.90);
+    EXPECT_GE(r.LocomotionAsOneAccuracy(), 0.93);
+}
+
 TEST_F(SharedDatabase, SaveLoadGivesIdenticalClassification) {
     MOCAPNAV_NEED_SHARED_DATA();
     const auto dir = testing::ScratchDir("motiondb_io");
