@@ -90,7 +90,12 @@ Classification TwoStageVote(const Eigen::MatrixXd& points, const std::vector<std
     const std::string behaviour =
         KnnVote(points.leftCols(first), labels, query.head(first), k, 0, allowed).label;
     std::vector<std::string> group = {behaviour};
-    if (behaviour == "walk" || behaviour == "run") group = {"walk", "run"};
+    if (IsGait(behaviour)) {
+        group.clear();
+        for (const std::string& l : labels)
+            if (IsGait(l) && std::find(group.begin(), group.end(), l) == group.end())
+                group.push_back(l);
+    }
     if (!allowed.empty()) {
         std::erase_if(group, [&](const std::string& l) {
             return std::find(allowed.begin(), allowed.end(), l) == allowed.end();

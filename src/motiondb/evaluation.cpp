@@ -94,13 +94,11 @@ std::string_view EvalMethodName(EvalMethod m) {
 
 double EvalResult::LocomotionAsOneAccuracy() const {
     if (!total) return 0;
-    auto index = [&](const char* l) {
-        return static_cast<size_t>(std::find(labels.begin(), labels.end(), l) - labels.begin());
-    };
-    const size_t walk = index("walk"), run = index("run");
     int right = correct;
-    if (walk < labels.size() && run < labels.size())
-        right += confusion[walk][run] + confusion[run][walk];
+    for (size_t t = 0; t < labels.size(); ++t) {
+        for (size_t p = 0; p < labels.size(); ++p)
+            if (t != p && IsGait(labels[t]) && IsGait(labels[p])) right += confusion[t][p];
+    }
     return static_cast<double>(right) / total;
 }
 
