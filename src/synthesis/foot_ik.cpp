@@ -182,11 +182,8 @@ void CarryAcrossSwings(const CharacterRig& rig, const std::vector<Eigen::Matrix3
         const Eigen::Vector3d o_out = from >= 0 ? offset(from) : Eigen::Vector3d::Zero();
         const Eigen::Vector3d o_in = to < n ? offset(to) : Eigen::Vector3d::Zero();
         for (int k = from + 1; k < to; ++k) {
-            const double s_out = 1 - SmoothStep(static_cast<double>(k - from) / len);
-            const double s_in = SmoothStep(static_cast<double>(k - (to - len)) / len);
-            if (!joined && s_out <= 0 && s_in <= 0) continue;
-            Eigen::Vector3d o = joined ? Eigen::Vector3d(o_out + s_in * (o_in - o_out))
-                                       : Eigen::Vector3d(s_out * o_out + s_in * o_in);
+            if (!joined && k - from >= len && k <= to - len) continue;  // neither reaches k
+            Eigen::Vector3d o = CarriedOffset(k, from, to, o_out, o_in, joined, len);
             // Heights are corrected near the plants only: carried into the air, a landing lower
             // than the take-off would lower a jump's feet onto its obstacle.
             o.y() = (1 - SmoothStep(static_cast<double>(k - from) / (fade + 1))) * o_out.y() +

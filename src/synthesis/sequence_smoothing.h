@@ -16,6 +16,20 @@ inline double SmoothStep(double u) {
     return u * u * (3 - 2 * u);
 }
 
+// A correction carried between two rests (a foot's plants, a crawl support's rests) that end
+// at frame `from` with offset `o_out` and start at `to` with `o_in`, at frame k between them:
+// `joined` (a short gap: one step), eased from one to the other across it; else eased out over
+// `ease` frames after `from` and in over `ease` frames before `to`, zero between.
+template <class Offset>
+Offset CarriedOffset(int k, int from, int to, const Offset& o_out, const Offset& o_in, bool joined,
+                     int ease) {
+    if (joined)
+        return Offset(o_out +
+                      SmoothStep(static_cast<double>(k - from) / (to - from)) * (o_in - o_out));
+    return Offset((1 - SmoothStep(static_cast<double>(k - from) / ease)) * o_out +
+                  SmoothStep(static_cast<double>(k - (to - ease)) / ease) * o_in);
+}
+
 inline std::vector<double> GaussianSmooth(const std::vector<double>& x, int radius, double sigma) {
     const int n = static_cast<int>(x.size());
     std::vector<double> out(x.size());

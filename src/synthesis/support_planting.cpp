@@ -61,12 +61,7 @@ PointTargets PlanPoint(const std::vector<double>& surface, const std::vector<Eig
         const bool joined = from >= 0 && to < n && to - from <= carry;
         for (int k = from + 1; k < to; ++k) {
             if (std::isnan(surface[static_cast<size_t>(k)])) continue;
-            const double u = static_cast<double>(k - from) / (to - from);
-            const Eigen::Vector2d o =
-                joined ? Eigen::Vector2d(o_out + SmoothStep(u) * (o_in - o_out))
-                       : Eigen::Vector2d(
-                             (1 - SmoothStep(static_cast<double>(k - from) / fade)) * o_out +
-                             SmoothStep(static_cast<double>(k - (to - fade)) / fade) * o_in);
+            const Eigen::Vector2d o = CarriedOffset(k, from, to, o_out, o_in, joined, fade);
             out.xz[static_cast<size_t>(k)] = xz[static_cast<size_t>(k)] + o;
             out.set[static_cast<size_t>(k)] = kCarried;
         }
