@@ -74,10 +74,9 @@ struct ContactPhase {
     int first = 0, last = 0, flat = 0;
 };
 
-// The phases where the blend's contact weight is above 0.5 (`floor`: the ankle's lowest height
-// over the frames), widened to when the heel is on the
-// floor and while the toe is: blended contact flags lag a foot that lands (or leaves) by a frame
-// or two.
+// The phases where the blend's contact weight is above 0.5, widened to when the heel is on the
+// floor and while the toe is (`floor`: the ankle's lowest height over the frames): blended
+// contact flags lag a foot that lands (or leaves) by a frame or two.
 std::vector<ContactPhase> FindContactPhases(const CharacterRig& rig,
                                             const std::vector<SynthFrame>& frames,
                                             const std::vector<Eigen::Matrix3Xd>& p, int side,

@@ -1,6 +1,7 @@
 #include "synthesis/gait_cycles.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -101,14 +102,21 @@ Pose HeadingFree(const SourceMotion& m, int f) {
 // A cycle cut there loops with the least residual for CloseLoop to spread over it.
 int BestMatchingEnd(const SourceMotion& m, double unit_to_m, int a, int strike, int reach) {
     const int dt = std::max(1, static_cast<int>(std::lround(m.fps / 30)));
-    int best = strike;
-    double best_d = std::numeric_limits<double>::infinity();
     const int from = std::max(a + 2, strike - reach);
     const int to = std::min(m.num_frames() - 1 - dt, strike + reach);
-    for (int e = from; e <= to && a >= dt; ++e) {
+    if (a < dt || from > to) return strike;
+    const std::array<Pose, 3> start = {HeadingFree(m, a - dt), HeadingFree(m, a),
+                                       HeadingFree(m, a + dt)};
+    // Every candidate frame's pose, heading taken out once: the windows overlap.
+    std::vector<Pose> near;
+    for (int f = from - dt; f <= to + dt; ++f) near.push_back(HeadingFree(m, f));
+    auto at = [&](int f) -> const Pose& { return near[static_cast<size_t>(f - (from - dt))]; };
+    int best = strike;
+    double best_d = std::numeric_limits<double>::infinity();
+    for (int e = from; e <= to; ++e) {
         double d = 0;
-        for (int o = -dt; o <= dt; o += dt)
-            d += PoseDistance(HeadingFree(m, a + o), HeadingFree(m, e + o), unit_to_m);
+        for (int o = -1; o <= 1; ++o)
+            d += PoseDistance(start[static_cast<size_t>(o + 1)], at(e + o * dt), unit_to_m);
         if (d < best_d) {
             best_d = d;
             best = e;

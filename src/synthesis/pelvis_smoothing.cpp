@@ -1,9 +1,11 @@
 #include "synthesis/pelvis_smoothing.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "synthesis/quality_metrics.h"
+#include "synthesis/sequence_smoothing.h"
 
 namespace mocapnav::synthesis {
 
@@ -24,23 +26,19 @@ int SmoothPelvisJolts(std::vector<SynthFrame>& frames, double unit_to_m, double 
             }
         }
         if (std::none_of(weight.begin(), weight.end(), [](double w) { return w > 0; })) break;
-        std::vector<Eigen::Vector3d> smoothed(frames.size());
-        for (int f = 0; f < n; ++f) {
-            if (weight[static_cast<size_t>(f)] == 0) continue;
-            Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-            double w_sum = 0;
-            for (int g = std::max(0, f - 3); g <= std::min(n - 1, f + 3); ++g) {
-                const double w = std::exp(-0.5 * (g - f) * (g - f));
-                sum += w * frames[static_cast<size_t>(g)].pose.root_position;
-                w_sum += w;
-            }
-            smoothed[static_cast<size_t>(f)] = sum / w_sum;
+        // The root averaged over a Gaussian of one frame (3 either side), axis by axis.
+        std::array<std::vector<double>, 3> smoothed;
+        for (int axis = 0; axis < 3; ++axis) {
+            std::vector<double> x(frames.size());
+            for (size_t f = 0; f < frames.size(); ++f) x[f] = frames[f].pose.root_position[axis];
+            smoothed[static_cast<size_t>(axis)] = GaussianSmooth(x, 3, 1.0);
         }
         for (int f = 0; f < n; ++f) {
             const double w = weight[static_cast<size_t>(f)];
             if (w == 0) continue;
             Eigen::Vector3d& p = frames[static_cast<size_t>(f)].pose.root_position;
-            p += w * (smoothed[static_cast<size_t>(f)] - p);
+            const auto i = static_cast<size_t>(f);
+            p += w * (Eigen::Vector3d(smoothed[0][i], smoothed[1][i], smoothed[2][i]) - p);
             changed[static_cast<size_t>(f)] = true;
         }
     }

@@ -175,8 +175,8 @@ void PlantCrawlSupports(const CharacterRig& rig, std::vector<SynthFrame>& frames
                     SolveTwoBoneIk(s, pose, chain.joints, target, 1.0, &end_world);
                 continue;
             }
-            // A knee: the hip turns it onto its spot (at its own height), then the knee turns
-            // the shin back to where the ankle was.
+            // A knee: the hip turns it onto its spot, then the knee turns the shin back to where
+            // the ankle was.
             PoseJointPositions(s, pose, q);
             const int hip = chain.joints[0], knee = chain.joints[1];
             // Resting, on the thigh's sphere about the hip above the spot: aimed at the spot at
