@@ -61,6 +61,19 @@ constexpr double kCrawlPelvisMinM = 0.16;
 // leaving that clip out, and CMU 02_06's bends were taken for them).
 constexpr double kCrawlPelvisMaxM = 0.5;
 
+// How far the head is below its clip median, 0 where the feet are up (a bend is the head low
+// with the feet on the floor; a jump's tuck is not one).
+Eigen::VectorXd BendSignal(const Eigen::MatrixXd& heights, const CuttingRule& rule) {
+    const auto feet = static_cast<Eigen::Index>(ObservedPoint::kFeet);
+    const auto head = static_cast<Eigen::Index>(ObservedPoint::kHead);
+    Eigen::VectorXd signal =
+        Median(heights.row(head).transpose()) - heights.row(head).transpose().array();
+    for (Eigen::Index f = 0; f < signal.size(); ++f) {
+        if (heights(feet, f) > rule.bend_feet_max_m) signal[f] = 0;
+    }
+    return signal;
+}
+
 }  // namespace
 
 std::vector<ExampleWindow> CutClip(const Eigen::MatrixXd& heights, double fps,
@@ -71,11 +84,16 @@ std::vector<ExampleWindow> CutClip(const Eigen::MatrixXd& heights, double fps,
     if (label == "walk" || label == "run" || label == "crawl") {
         // A crawl clip rests lying flat at its ends (or walks before getting down): its windows
         // are those of the crawl, the pelvis off the floor and low throughout.
+        // A walk or run window has no bend in it: ACCAD c17 turns round touching the floor
+        // (head 1 m down), which is no example of running.
         const auto pelvis = static_cast<Eigen::Index>(ObservedPoint::kPelvis);
+        const Eigen::VectorXd bend =
+            label == "crawl" ? Eigen::VectorXd() : BendSignal(heights, rule);
         const auto moving = [&](int first) {
+            if (label != "crawl")
+                return bend.segment(first, length).maxCoeff() <= rule.bend_head_drop_m;
             const auto window = heights.row(pelvis).segment(first, length);
-            return label != "crawl" ||
-                   (window.minCoeff() > kCrawlPelvisMinM && window.maxCoeff() < kCrawlPelvisMaxM);
+            return window.minCoeff() > kCrawlPelvisMinM && window.maxCoeff() < kCrawlPelvisMaxM;
         };
         const int step = std::max(1, static_cast<int>(std::lround(rule.locomotion_step_s * fps)));
         for (int start = 0; out.size() < static_cast<size_t>(rule.max_locomotion_windows);
@@ -90,17 +108,13 @@ std::vector<ExampleWindow> CutClip(const Eigen::MatrixXd& heights, double fps,
     }
     if (label != "jump" && label != "bend") return out;
     const auto feet = static_cast<Eigen::Index>(ObservedPoint::kFeet);
-    const auto head = static_cast<Eigen::Index>(ObservedPoint::kHead);
     Eigen::VectorXd signal(frames);
     double threshold = 0;
     if (label == "jump") {
         signal = heights.row(feet).transpose().array() - Median(heights.row(feet).transpose());
         threshold = rule.jump_feet_rise_m;
     } else {
-        signal = Median(heights.row(head).transpose()) - heights.row(head).transpose().array();
-        for (int f = 0; f < frames; ++f) {
-            if (heights(feet, f) > rule.bend_feet_max_m) signal[f] = 0;  // not a bend: feet are up
-        }
+        signal = BendSignal(heights, rule);
         threshold = rule.bend_head_drop_m;
     }
     const int gap = static_cast<int>(std::lround(rule.min_event_gap_s * fps));

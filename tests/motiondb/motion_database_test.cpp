@@ -56,6 +56,24 @@ TEST(CutClip, BendNeedsTheFeetDownAndWalksGetOverlappingWindows) {
     EXPECT_TRUE(CutClip(Standing(600), 120, "other", CuttingRule{}).empty());
 }
 
+// A run that turns round touching the floor (ACCAD c17): the windows over the touch are no
+// examples of running, the ones clear of it are.
+TEST(CutClip, AGaitWindowHasNoBendInIt) {
+    Eigen::MatrixXd h = Standing(300);  // 10 s at 30 Hz
+    for (int f = 140; f < 160; ++f) {
+        h(4, f) -= 0.9;  // the head down to the floor, the feet on it
+        h(3, f) -= 0.7;
+    }
+    CuttingRule rule;
+    rule.max_locomotion_windows = 20;
+    const auto w = CutClip(h, 30, "run", rule);
+    ASSERT_FALSE(w.empty());
+    for (const ExampleWindow& x : w) EXPECT_TRUE(x.last < 140 || x.first >= 160) << x.first;
+    EXPECT_GT(w.back().first, 160);                      // it goes on past the touch
+    for (int f = 140; f < 160; ++f) h(0, f) += 0.5;      // the feet up: a tuck, no bend
+    EXPECT_EQ(CutClip(h, 30, "run", rule).size(), 17u);  // every 0.5 s, 2 s windows in 10 s
+}
+
 TEST(CutClip, ACrawlGivesWindowsOnlyWhereThePelvisIsOffTheFloor) {
     // 2 s lying flat (pelvis 0.11 m), 6 s crawling (pelvis 0.25 m), 2 s lying again, 30 Hz.
     Eigen::MatrixXd h(kNumPoints, 300);
@@ -153,10 +171,10 @@ TEST(SharedDatabaseWithAccad, CrawlsAreToldApartLeavingOneClipOut) {
     EXPECT_GE(r.confusion[crawl][crawl], 4);  // both ACCAD crawls, their rests left out
     EXPECT_DOUBLE_EQ(r.Recall(crawl), 1.0);
     EXPECT_DOUBLE_EQ(r.Precision(crawl), 1.0);
-    // Measured 89.7% (87 of 97) with the two-stage vote: the misses are one run-off of a
-    // squat, a hop, a run taken for a jump and turning runs taken for walks (or, turning
-    // around, for bends).
-    EXPECT_GE(r.accuracy(), 0.87);
+    // Measured 93.7% (89 of 95) with the two-stage vote: the misses are one run-off of a
+    // squat, a hop, a short run taken for a jump and turning runs taken for walks. (89.7% of
+    // 97 when c17's turn-round with a floor touch gave two "run" windows, taken for bends.)
+    EXPECT_GE(r.accuracy(), 0.92);
     // One vote in all three components (the paper's) took held-out bends for runs: 82.5%,
     // bend recall 2 of 11 (CMU 02_06's six ducks among the misses). The behaviour voted on
     // in the first two components tells them apart: bend recall 10 of 11.
@@ -169,7 +187,7 @@ TEST(SharedDatabaseWithAccad, CrawlsAreToldApartLeavingOneClipOut) {
     ASSERT_LT(bend, r.labels.size());
     EXPECT_GE(r.Recall(bend), 0.8);
     EXPECT_LT(single.Recall(bend), 0.5);
-    // Walk and run as one behaviour (the walk/run): measured 94.8% (92 of 97; 87.6%
+    // Walk and run as one behaviour (the walk/run): measured 96.8% (92 of 95; 87.6%
     // with one vote). Exactly the walk/run confusions count.
     const size_t walk =
         static_cast<size_t>(std::find(r.labels.begin(), r.labels.end(), "walk") - r.labels.begin());
@@ -179,7 +197,7 @@ TEST(SharedDatabaseWithAccad, CrawlsAreToldApartLeavingOneClipOut) {
     ASSERT_LT(run, r.labels.size());
     EXPECT_NEAR(r.LocomotionAsOneAccuracy() * r.total,
                 r.correct + r.confusion[walk][run] + r.confusion[run][walk], 1e-9);
-    EXPECT_GE(r.LocomotionAsOneAccuracy(), 0.93);
+    EXPECT_GE(r.LocomotionAsOneAccuracy(), 0.95);
 }
 
 // With the extra clips too (--with-extra): the SFU crawl walks and turns for 3 s before it gets
@@ -218,7 +236,7 @@ TEST(SharedDatabaseWithExtra, OnlyCrawlingIsACrawlAndVaultsAreJumps) {
         EXPECT_EQ(miss.find("Vault"), std::string::npos) << miss;
         EXPECT_EQ(miss.find("sfu_Crawling001"), std::string::npos) << miss;
     }
-    // Measured 91.9% (125 of 136), 94.9% with walk and run as one; 82.4% when the SFU crawl's
+    // Measured 92.5% (124 of 134), 95.5% with walk and run as one; 82.4% when the SFU crawl's
     // walking windows were crawl examples, 88.7% without the vaults.
     EXPECT_GE(r.accuracy(), 0.90);
     EXPECT_GE(r.LocomotionAsOneAccuracy(), 0.93);
