@@ -178,6 +178,7 @@ CrawlSupport MeasureCrawlSupport(const CharacterRig& rig, const std::vector<Synt
                                  int first, int last, double fps) {
     CrawlSupport out;
     constexpr double kOnFloor = 0.03;
+    constexpr double kUnderFloor = 0.01;  // as an obstacle's penetration counts
     // Support points: the knees, and the joints of the arms (the upper body's bones of arm
     // radius, not the trunk, neck or head), each with its capsule radius.
     std::vector<std::pair<int, double>> knees, arms;
@@ -193,6 +194,9 @@ CrawlSupport MeasureCrawlSupport(const CharacterRig& rig, const std::vector<Synt
     for (int f = std::max(0, first); f <= last && f < static_cast<int>(frames.size()); ++f) {
         PoseJointPositions(*rig.skeleton, frames[static_cast<size_t>(f)].pose, q);
         if (q(1, 0) * rig.unit_to_m > 0.45) continue;  // crouched or standing, not crawling
+        // Nor squatting with the pelvis that low (the ACCAD squat on this character, head 0.22-
+        // 0.27 m above the pelvis; crawling or lying, at most 0.18 m).
+        if ((q(1, rig.parts[mocap::BodyPart::kHead]) - q(1, 0)) * rig.unit_to_m > 0.2) continue;
         Eigen::Matrix3Xd m(3, q.cols());
         for (Eigen::Index j = 0; j < q.cols(); ++j) m.col(j) = ScenePoint(rig, q.col(j));
         p.push_back(std::move(m));
@@ -203,11 +207,16 @@ CrawlSupport MeasureCrawlSupport(const CharacterRig& rig, const std::vector<Synt
     };
     auto any_down = [&](size_t f, const std::vector<std::pair<int, double>>& points) {
         return std::any_of(points.begin(), points.end(),
-                           [&](const auto& j) { return surface(f, j) <= kOnFloor; });
+                           [&](const auto& j) { return std::abs(surface(f, j)) <= kOnFloor; });
     };
     for (size_t f = 0; f < p.size(); ++f) {
         out.knees_on_floor += any_down(f, knees) ? 1 : 0;
         out.arms_on_floor += any_down(f, arms) ? 1 : 0;
+        double lowest = 1e300;
+        for (const auto* points : {&knees, &arms})
+            for (const auto& j : *points) lowest = std::min(lowest, surface(f, j));
+        out.under_floor_max_m = std::max(out.under_floor_max_m, -lowest);
+        out.under_floor_frames += -lowest > kUnderFloor ? 1 : 0;
     }
     // Sliding as foot skating is measured (FootSkating), over the points that rest on the
     // floor at all (their 5th-percentile surface height within 3 cm of it).
@@ -296,7 +305,9 @@ nlohmann::json CrawlSupport::ToJson() const {
             {"knees_on_floor_frames", knees_on_floor},
             {"forearms_or_hands_on_floor_frames", arms_on_floor},
             {"knee_slide_mps", knee_slide_mps},
-            {"forearm_or_hand_slide_mps", arm_slide_mps}};
+            {"forearm_or_hand_slide_mps", arm_slide_mps},
+            {"under_floor_max_m", under_floor_max_m},
+            {"under_floor_frames", under_floor_frames}};
 }
 
 nlohmann::json QualityMetrics::ToJson() const {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 
 #include "synthesis/foot_ik.h"
 #include "synthesis/quality_metrics.h"
@@ -84,6 +85,159 @@ void Aim(const mocap::Skeleton& s, Pose& pose, int pivot, int point,
         (parent.inverse() * turn * world[static_cast<size_t>(pivot)]).normalized();
 }
 
+// Where one support point rests over the frames (`p`: joint positions, file units): empty
+// when no frame is crawling (pelvis below `crawl_pelvis_m`).
+PointTargets PlanSupport(const CharacterRig& rig, const std::vector<Eigen::Matrix3Xd>& p, int j,
+                         bool arm, double radius_m, double fps, double crawl_pelvis_m) {
+    const size_t n = p.size();
+    const int carry = static_cast<int>(std::lround(1.0 * fps));  // a crawl's lift, at most
+    const int fade = std::max(2, static_cast<int>(std::lround(0.2 * fps)));
+    std::vector<double> surface(n);
+    std::vector<Eigen::Vector2d> xz(n);
+    std::vector<double> sorted;
+    for (size_t f = 0; f < n; ++f) {
+        const bool crawling = p[f](1, 0) * rig.unit_to_m < crawl_pelvis_m;
+        // A wrist or knee under the floor is lifted onto it (PlantWrist, PlantKnee), so rests
+        // wherever it is under or on it.
+        const double h = p[f](1, j) * rig.unit_to_m - radius_m;
+        surface[f] = !crawling ? std::nan("") : std::max(0.0, h);
+        xz[f] = Eigen::Vector2d(p[f](0, j), p[f](2, j));
+        if (crawling) sorted.push_back(surface[f]);
+    }
+    if (sorted.size() < 3) return {};
+    std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(sorted.size() / 20),
+                     sorted.end());
+    const double rest = sorted[sorted.size() / 20];
+    if (rest > 0.03) return {std::vector<Eigen::Vector2d>(n), std::vector<char>(n, 0)};
+    for (double& h : surface) h -= rest;  // else never on the floor: nothing to hold
+    // Nor does a point rest that sweeps past faster than this under or near the floor (a knee
+    // drawn up while lying, the performer's knee under the character's floor).
+    constexpr double kRestMaxMps = 0.5;
+    for (size_t f = 0; !arm && f + 1 < n; ++f) {
+        if ((xz[f + 1] - xz[f]).norm() * rig.unit_to_m * fps <= kRestMaxMps) continue;
+        for (size_t k : {f, f + 1})
+            if (!std::isnan(surface[k])) surface[k] = std::max(surface[k], 1.0);
+    }
+    return PlanPoint(surface, xz, carry, fade);
+}
+
+// The hips raised where a resting knee, held on its spot, would go under the floor: the
+// performer's thighs are shorter for the height of their hips than this character's. The
+// lift is the most any frame within 0.2 s needs, smoothed over 0.1 s, so it rises and falls
+// in time with the knees' rests, not in a frame.
+void LiftHipsOverRestingKnees(const CharacterRig& rig, const std::vector<SupportChain>& chains,
+                              const std::vector<PointTargets>& targets,
+                              const std::vector<double>& radius, double fps,
+                              const std::vector<Eigen::Matrix3Xd>& p,
+                              std::span<SynthFrame> frames) {
+    const size_t n = p.size();
+    std::vector<double> need(n, 0.0);
+    for (size_t c = 0; c < chains.size(); ++c) {
+        if (chains[c].arm) continue;
+        const int hip = chains[c].joints[0], knee = chains[c].joints[1];
+        const double floor_y = radius[static_cast<size_t>(knee)] / rig.unit_to_m;
+        for (size_t f = 0; f < n; ++f) {
+            if (targets[c].set[f] != kRest) continue;
+            const Eigen::Vector3d h = p[f].col(hip);
+            const double thigh = (p[f].col(knee) - h).norm();
+            const double across =
+                std::hypot(targets[c].xz[f].x() - h.x(), targets[c].xz[f].y() - h.z());
+            if (across >= thigh) continue;
+            const double down = std::sqrt(thigh * thigh - across * across);
+            need[f] = std::max(need[f], floor_y + down - h.y());
+        }
+    }
+    const int reach = std::max(1, static_cast<int>(std::lround(0.2 * fps)));
+    std::vector<double> envelope(n, 0.0);
+    for (size_t f = 0; f < n; ++f) {
+        const size_t a = f >= static_cast<size_t>(reach) ? f - static_cast<size_t>(reach) : 0;
+        const size_t b = std::min(n - 1, f + static_cast<size_t>(reach));
+        envelope[f] = *std::max_element(need.begin() + static_cast<long>(a),
+                                        need.begin() + static_cast<long>(b) + 1);
+    }
+    const double sigma = std::max(1.0, 0.1 * fps);
+    const std::vector<double> lift =
+        GaussianSmooth(envelope, static_cast<int>(std::ceil(3 * sigma)), sigma);
+    for (size_t f = 0; f < n; ++f)
+        if (lift[f] > 0) frames[f].pose.root_position.y() += lift[f];
+}
+
+// How far above the floor a knee keeps while it sweeps along (as a swinging foot
+// does, FootIk's swing clearance): 0 up to 0.25 m/s, 2.5 cm from 0.75 m/s. The performer drew
+// the knee up under the character's floor while lying; on the floor it would drag.
+double SweepClearance(const CharacterRig& rig, const std::vector<Eigen::Matrix3Xd>& p, int j,
+                      size_t f, double fps) {
+    const size_t a = f > 0 ? f - 1 : f, b = std::min(p.size() - 1, f + 1);
+    if (a == b) return 0;
+    const Eigen::Vector3d d = p[b].col(j) - p[a].col(j);
+    const double mps = std::hypot(d.x(), d.z()) * rig.unit_to_m * fps / static_cast<double>(b - a);
+    return 0.025 * std::clamp((mps - 0.25) / 0.5, 0.0, 1.0);
+}
+
+void PlantWrist(const CharacterRig& rig, const SupportChain& chain, const PointTargets& t, size_t f,
+                const std::vector<double>& radius, const Eigen::Matrix3Xd& before, Pose& pose) {
+    const mocap::Skeleton& s = *rig.skeleton;
+    const int end = chain.joints.back();
+    std::vector<Eigen::Quaterniond> world;
+    Eigen::Matrix3Xd q;
+    PoseJointRotations(s, pose, world);
+    const Eigen::Quaterniond end_world = world[static_cast<size_t>(end)];
+    PoseJointPositions(s, pose, q);
+    Eigen::Vector3d target = before.col(end);  // where the clip had it, the hips' lift undone
+    target.y() = std::max(target.y(), radius[static_cast<size_t>(end)] / rig.unit_to_m);
+    if (t.set[f]) {
+        target.x() = t.xz[f].x();
+        target.z() = t.xz[f].y();
+    }
+    if ((target - q.col(end)).norm() > 1e-9)
+        SolveTwoBoneIk(s, pose, chain.joints, target, 1.0, &end_world);
+}
+
+// A knee: the hip turns it onto its spot, then the knee turns the shin back to where the
+// ankle was (`before`: the frame's joints before any turn), the foot keeping its orientation.
+void PlantKnee(const CharacterRig& rig, const SupportChain& chain, const PointTargets& t, size_t f,
+               const std::vector<double>& radius, const Eigen::Matrix3Xd& before,
+               double clearance_m, Pose& pose) {
+    const mocap::Skeleton& s = *rig.skeleton;
+    const int hip = chain.joints[0], knee = chain.joints[1], end = chain.joints[2];
+    std::vector<Eigen::Quaterniond> world;
+    Eigen::Matrix3Xd q;
+    PoseJointRotations(s, pose, world);
+    const Eigen::Quaterniond end_world = world[static_cast<size_t>(end)];
+    PoseJointPositions(s, pose, q);
+    // Resting, on the thigh's sphere about the hip above the spot: aimed at the spot at its
+    // own height instead, the knee falls short of it or overshoots (its slide on
+    // walk-crawl-walk: 0.0123 -> 0.0073 m/s). Not between rests: there the height change made
+    // the largest switch jump 3.2 rad/s, and the knees slid more. Never under the floor
+    // (LiftHipsOverRestingKnees raised the hips for that).
+    const Eigen::Vector3d h = q.col(hip);
+    const double thigh = (q.col(knee) - h).norm();
+    Eigen::Vector3d aim = q.col(knee);
+    if (t.set[f] == kRest ||
+        (t.set[f] && aim.y() * rig.unit_to_m >= radius[static_cast<size_t>(knee)]))
+        aim = Eigen::Vector3d(t.xz[f].x(), aim.y(), t.xz[f].y());
+    const double across = std::hypot(aim.x() - h.x(), aim.z() - h.z());
+    if (across < thigh && t.set[f] == kRest) {
+        const double down = std::sqrt(thigh * thigh - across * across);
+        aim.y() = std::abs(h.y() - down - aim.y()) < std::abs(h.y() + down - aim.y())
+                      ? h.y() - down
+                      : h.y() + down;
+    }
+    // Under the floor (or within `clearance_m` of it): the point of the thigh's sphere at
+    // that height toward the aim instead.
+    const double floor_y = (radius[static_cast<size_t>(knee)] + clearance_m) / rig.unit_to_m;
+    if (aim.y() < floor_y && h.y() - floor_y < thigh && across > 1e-9) {
+        const double reach = std::sqrt(thigh * thigh - (h.y() - floor_y) * (h.y() - floor_y));
+        aim = Eigen::Vector3d(h.x() + (aim.x() - h.x()) * reach / across, floor_y,
+                              h.z() + (aim.z() - h.z()) * reach / across);
+    }
+    if ((aim - q.col(knee)).norm() > 1e-9) Aim(s, pose, hip, knee, aim);
+    Aim(s, pose, knee, end, before.col(end));
+    PoseJointRotations(s, pose, world);
+    pose.rotations[static_cast<size_t>(end)] =
+        (world[static_cast<size_t>(s.parent(end))].inverse() * end_world).normalized();
+}
+
 }  // namespace
 
 std::vector<SupportChain> CrawlSupportChains(const CharacterRig& rig) {
@@ -127,76 +281,26 @@ void PlantCrawlSupports(const CharacterRig& rig, std::vector<SynthFrame>& frames
     // Each point's capsule radius, as the support metric and the renderer see it.
     std::vector<double> radius(static_cast<size_t>(s.num_joints()), 0.045);
     for (const BodyCapsule& c : BodyCapsules(rig)) radius[static_cast<size_t>(c.to)] = c.radius_m;
-    const int carry = static_cast<int>(std::lround(1.0 * fps));  // a crawl's lift, at most
-    const int fade = std::max(2, static_cast<int>(std::lround(0.2 * fps)));
-    for (const SupportChain& chain : CrawlSupportChains(rig)) {
-        const int j = chain.support();
-        std::vector<double> surface(n);
-        std::vector<Eigen::Vector2d> xz(n);
-        std::vector<double> sorted;
+    const std::vector<SupportChain> chains = CrawlSupportChains(rig);
+    std::vector<PointTargets> targets;
+    for (const SupportChain& chain : chains) {
+        targets.push_back(PlanSupport(rig, p, chain.support(), chain.arm,
+                                      radius[static_cast<size_t>(chain.support())], fps,
+                                      crawl_pelvis_m));
+        if (targets.back().xz.empty()) return;  // nothing in the stretch is crawling
+    }
+    // The hands and feet stay where the clip put them (`p`, before the lift); the trunk rises.
+    LiftHipsOverRestingKnees(rig, chains, targets, radius, fps, p,
+                             std::span(frames).subspan(static_cast<size_t>(first), n));
+    for (size_t c = 0; c < chains.size(); ++c) {
         for (size_t f = 0; f < n; ++f) {
-            const bool crawling = p[f](1, 0) * rig.unit_to_m < crawl_pelvis_m;
-            // A wrist under the floor is lifted onto it (below), so rests wherever it is under
-            // or on it.
-            const double h = p[f](1, j) * rig.unit_to_m - radius[static_cast<size_t>(j)];
-            surface[f] = !crawling ? std::nan("") : chain.arm ? std::max(0.0, h) : h;
-            xz[f] = Eigen::Vector2d(p[f](0, j), p[f](2, j));
-            if (crawling) sorted.push_back(surface[f]);
-        }
-        if (sorted.size() < 3) return;  // nothing in the stretch is crawling
-        std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(sorted.size() / 20),
-                         sorted.end());
-        const double rest = sorted[sorted.size() / 20];
-        PointTargets t{std::vector<Eigen::Vector2d>(n), std::vector<char>(n, 0)};
-        if (rest <= 0.03) {  // else never on the floor: nothing to hold
-            for (double& h : surface) h -= rest;
-            t = PlanPoint(surface, xz, carry, fade);
-        }
-        std::vector<Eigen::Quaterniond> world;
-        Eigen::Matrix3Xd q;
-        for (size_t f = 0; f < n; ++f) {
-            if (!chain.arm && !t.set[f]) continue;  // a knee off the floor: nothing to do
             Pose& pose = frames[static_cast<size_t>(first) + f].pose;
-            const int end = chain.joints.back();
-            PoseJointRotations(s, pose, world);
-            const Eigen::Quaterniond end_world = world[static_cast<size_t>(end)];
-            if (chain.arm) {
-                // An arm: the wrist onto its spot by two-bone IK, and up onto the floor where
-                // the clip's arm, longer on this character than on its performer, reached under
-                // it; the hand keeps its orientation.
-                PoseJointPositions(s, pose, q);
-                Eigen::Vector3d target = q.col(end);
-                target.y() = std::max(target.y(), radius[static_cast<size_t>(end)] / rig.unit_to_m);
-                if (t.set[f]) {
-                    target.x() = t.xz[f].x();
-                    target.z() = t.xz[f].y();
-                }
-                if ((target - q.col(end)).norm() > 1e-9)
-                    SolveTwoBoneIk(s, pose, chain.joints, target, 1.0, &end_world);
-                continue;
+            if (chains[c].arm) {
+                PlantWrist(rig, chains[c], targets[c], f, radius, p[f], pose);
+            } else {
+                PlantKnee(rig, chains[c], targets[c], f, radius, p[f],
+                          SweepClearance(rig, p, chains[c].support(), f, fps), pose);
             }
-            // A knee: the hip turns it onto its spot, then the knee turns the shin back to where
-            // the ankle was.
-            PoseJointPositions(s, pose, q);
-            const int hip = chain.joints[0], knee = chain.joints[1];
-            // Resting, on the thigh's sphere about the hip above the spot: aimed at the spot at
-            // its own height instead, the knee falls short of it or overshoots (its slide on
-            // walk-crawl-walk: 0.0123 -> 0.0073 m/s). Not between rests: there the height
-            // change made the largest switch jump 3.2 rad/s, and the knees slid more.
-            const Eigen::Vector3d h = q.col(hip);
-            const double thigh = (q.col(knee) - h).norm();
-            const double across = std::hypot(t.xz[f].x() - h.x(), t.xz[f].y() - h.z());
-            double y = q(1, knee);
-            if (across < thigh && t.set[f] == kRest) {
-                const double down = std::sqrt(thigh * thigh - across * across);
-                y = std::abs(h.y() - down - y) < std::abs(h.y() + down - y) ? h.y() - down
-                                                                            : h.y() + down;
-            }
-            Aim(s, pose, hip, knee, Eigen::Vector3d(t.xz[f].x(), y, t.xz[f].y()));
-            Aim(s, pose, knee, end, p[f].col(end));
-            PoseJointRotations(s, pose, world);
-            pose.rotations[static_cast<size_t>(end)] =
-                (world[static_cast<size_t>(s.parent(end))].inverse() * end_world).normalized();
         }
     }
 }

@@ -4,6 +4,8 @@
 // crawl onto the path, which slides them). A knee is turned onto its spot by the hip, the shin
 // then turned back to where the ankle was; a wrist is put on its spot by two-bone IK on the arm,
 // and onto the floor where the performer's arm, longer on the character, reached under it.
+// Neither goes under the floor: where a resting knee would (this character's thighs are longer
+// for the height of the performer's hips), the hips are raised, the hands and feet staying put.
 
 #include <array>
 
@@ -27,7 +29,8 @@ std::vector<SupportChain> CrawlSupportChains(const CharacterRig& rig);
 
 // Plants the supports over frames [first, last] where the pelvis is below `crawl_pelvis_m`
 // (crawling, not crouching): a support is down while its capsule's surface is within 3 cm of
-// its resting height, and stays at the mean of where it was over that time. Corrections carry
+// its resting height (and, a knee, moving under 0.5 m/s), and stays at the mean of where it was
+// over that time; a knee sweeping faster keeps up to 2.5 cm above the floor. Corrections carry
 // across its lifts between two rests (up to 1 s) and fade out over 0.2 s otherwise.
 void PlantCrawlSupports(const CharacterRig& rig, std::vector<SynthFrame>& frames, int first,
                         int last, double fps, double crawl_pelvis_m = 0.45);
