@@ -6,6 +6,8 @@
 
 #include <fmt/format.h>
 
+#include "synthesis/sequence_smoothing.h"
+
 namespace mocapnav::synthesis {
 namespace {
 
@@ -56,7 +58,7 @@ double AlongM(const CharacterRig& rig, const SourceMotion& m, int from, int f, d
 }
 
 PlacedStretch Place(const CharacterRig& rig, const ClipStretch& s, double yaw, double s_m) {
-    return {s, yaw, s_m, AlongM(rig, *s.motion, s.first, s.last, yaw)};
+    return {s, yaw, s_m, AlongM(rig, *s.motion, s.first, s.last, yaw), 1.0, nullptr};
 }
 
 // How far ahead of (`ahead`) or behind the stretch's start any part of the body above
@@ -184,7 +186,31 @@ CrawlSources MakeCrawlSources(const CharacterRig& rig,
     return c;
 }
 
+double CrawlSway::Weight(double c) const {
+    const double u = std::clamp(std::min(c - in, out - c) / ramp, 0.0, 1.0);
+    return u * u * (3 - 2 * u);
+}
+
 namespace {
+
+// The sway of the crawl clip's root across `yaw` about its track smoothed over 1.5 s (longer
+// than a crawl cycle, 3 s with the sway's two sides).
+std::shared_ptr<const CrawlSway> MakeSway(const SourceMotion& m, int in, int out, double yaw) {
+    auto sway = std::make_shared<CrawlSway>();
+    const Eigen::Vector3d side = Side(yaw);
+    std::vector<double> across(m.poses.size());
+    for (size_t f = 0; f < m.poses.size(); ++f)
+        across[f] = Flat(m.poses[f].root_position).dot(side);
+    const double sigma = 1.5 * m.fps;
+    const std::vector<double> track =
+        GaussianSmooth(across, static_cast<int>(std::ceil(3 * sigma)), sigma);
+    sway->offset.resize(across.size());
+    for (size_t f = 0; f < across.size(); ++f) sway->offset[f] = across[f] - track[f];
+    sway->in = in;
+    sway->out = out;
+    sway->ramp = std::max(1, static_cast<int>(std::lround(m.fps)));
+    return sway;
+}
 
 // The crawl covering at least `length_m`: its stretch from lying to lying, with the part
 // between two well-matching crawling frames skipped (shorter) or repeated (longer).
@@ -240,7 +266,11 @@ std::vector<PlacedStretch> CrawlStretches(const CharacterRig& rig, const CrawlSo
         placed.push_back(Place(rig, p, yaw, s));
         s += placed.back().length_m;
     }
-    for (PlacedStretch& p : placed) p.rate = kCrawlRate;
+    const std::shared_ptr<const CrawlSway> sway = MakeSway(m, in, out, yaw);
+    for (PlacedStretch& p : placed) {
+        p.rate = kCrawlRate;
+        p.sway = sway;
+    }
     return placed;
 }
 
@@ -336,8 +366,17 @@ void RunCrawl(const CharacterRig& rig, const CrawlPlan& plan, const FilePath& pa
             SynthFrame f;
             f.pose = Interpolate(a, m.poses[static_cast<size_t>(i + 1)], c - i);
             const Eigen::Vector3d rel = Flat(f.pose.root_position - origin);
-            // Sideways drift is kept inside the stretch but not across its ends.
-            const double side = rel.dot(Side(p.yaw)) - end_side * (c - p.stretch.first) / span;
+            // Sideways drift is kept inside the stretch but not across its ends; in a crawl,
+            // only the sway about the clip's track is.
+            double side = rel.dot(Side(p.yaw)) - end_side * (c - p.stretch.first) / span;
+            if (p.sway) {
+                const double w = p.sway->Weight(c);
+                const auto& o = p.sway->offset;
+                const double at =
+                    o[static_cast<size_t>(i)] +
+                    (c - i) * (o[static_cast<size_t>(i) + 1] - o[static_cast<size_t>(i)]);
+                side = (1 - w) * side + w * at;
+            }
             const PathPoint pt = path.At(p.s_m + rel.dot(Dir(p.yaw)) * rig.unit_to_m);
             const double height = f.pose.root_position.y();
             f.pose.root_position = pt.position + side * Side(pt.yaw);

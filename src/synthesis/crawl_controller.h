@@ -7,6 +7,7 @@
 // is placed so that no part of the body above the clearance is ever under the obstacle.
 
 #include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -55,6 +56,15 @@ struct CrawlRequest {
     double clearance_m = 0;  // above the floor: nothing higher may be under the obstacle
 };
 
+// The crawl clip's sideways sway about its own smoothed track, per clip frame (file units,
+// across `yaw`), and how much of it replaces the stretch's own sideways drift: all of it
+// from 1 s inside the crawl, none at its lying ends (`in`, `out`).
+struct CrawlSway {
+    std::vector<double> offset;
+    int in = 0, out = 0, ramp = 1;
+    double Weight(double c) const;
+};
+
 // A stretch placed on the path: its root starts at arc length `s_m`, its travel along `yaw`
 // in the clip's frame maps onto the path's heading.
 struct PlacedStretch {
@@ -63,6 +73,9 @@ struct PlacedStretch {
     double s_m = 0;
     double length_m = 0;  // how far its root travels along `yaw`
     double rate = 1;      // played this many times faster than captured
+    // A crawl stretch: its root keeps to the path but for its sway (the performer drifted up
+    // to 24 cm sideways within a stretch).
+    std::shared_ptr<const CrawlSway> sway;
 };
 
 struct CrawlPlan {

@@ -174,14 +174,76 @@ double SweepClearance(const CharacterRig& rig, const std::vector<Eigen::Matrix3X
     return 0.025 * std::clamp((mps - 0.25) / 0.5, 0.0, 1.0);
 }
 
+// The hand turned up about the wrist, just enough that none of its joints (fingers, thumb) is
+// under the floor; its new world orientation. Kept at the clip's orientation on this
+// character's longer hand, the fingertips went 5-8 cm into the floor.
+Eigen::Quaterniond LiftFingersOntoFloor(const CharacterRig& rig, int wrist,
+                                        const std::vector<double>& radius, Pose& pose) {
+    const mocap::Skeleton& s = *rig.skeleton;
+    Eigen::Matrix3Xd q;
+    PoseJointPositions(s, pose, q);
+    std::vector<Eigen::Quaterniond> world;
+    PoseJointRotations(s, pose, world);
+    int lowest = -1;
+    double depth = 0;  // file units under the floor
+    std::vector<int> stack = s.Children(wrist);
+    while (!stack.empty()) {
+        const int j = stack.back();
+        stack.pop_back();
+        for (int c : s.Children(j)) stack.push_back(c);
+        const double d = radius[static_cast<size_t>(j)] / rig.unit_to_m - q(1, j);
+        if (d > depth) {
+            depth = d;
+            lowest = j;
+        }
+    }
+    if (lowest < 0) return world[static_cast<size_t>(wrist)];
+    // The lowest joint on its circle about the wrist, raised by `depth`.
+    const Eigen::Vector3d from = q.col(lowest) - q.col(wrist);
+    const Eigen::Vector3d to = (from + Eigen::Vector3d(0, depth, 0)).normalized() * from.norm();
+    const Eigen::Quaterniond hand =
+        (Eigen::Quaterniond::FromTwoVectors(from, to) * world[static_cast<size_t>(wrist)])
+            .normalized();
+    pose.rotations[static_cast<size_t>(wrist)] =
+        (world[static_cast<size_t>(s.parent(wrist))].inverse() * hand).normalized();
+    return hand;
+}
+
+// A resting hand's orientation, held from its first resting frame (the clip's hand turns on
+// the floor, sweeping the fingers along it) and eased back to the clip's over `fade` frames
+// once it lifts.
+struct HandHold {
+    Eigen::Quaterniond world = Eigen::Quaterniond::Identity();
+    int since_rest = -1;    // frames since the rest ended; -1: nothing held
+    bool captured = false;  // `world` is the clip's, its fingers not yet lifted
+    Eigen::Quaterniond Next(const Eigen::Quaterniond& clip, bool resting, int fade) {
+        if (resting) {
+            if (since_rest != 0) {
+                world = clip;
+                captured = true;
+            }
+            since_rest = 0;
+            return world;
+        }
+        if (since_rest < 0) return clip;
+        ++since_rest;
+        const Eigen::Quaterniond out =
+            world.slerp(std::min(1.0, since_rest / static_cast<double>(fade)), clip);
+        if (since_rest >= fade) since_rest = -1;
+        return out;
+    }
+};
+
 void PlantWrist(const CharacterRig& rig, const SupportChain& chain, const PointTargets& t, size_t f,
-                const std::vector<double>& radius, const Eigen::Matrix3Xd& before, Pose& pose) {
+                const std::vector<double>& radius, const Eigen::Matrix3Xd& before, int fade,
+                HandHold& hold, Pose& pose) {
     const mocap::Skeleton& s = *rig.skeleton;
     const int end = chain.joints.back();
     std::vector<Eigen::Quaterniond> world;
     Eigen::Matrix3Xd q;
     PoseJointRotations(s, pose, world);
-    const Eigen::Quaterniond end_world = world[static_cast<size_t>(end)];
+    const Eigen::Quaterniond end_world =
+        hold.Next(world[static_cast<size_t>(end)], t.set[f] == kRest, fade);
     PoseJointPositions(s, pose, q);
     Eigen::Vector3d target = before.col(end);  // where the clip had it, the hips' lift undone
     target.y() = std::max(target.y(), radius[static_cast<size_t>(end)] / rig.unit_to_m);
@@ -189,8 +251,16 @@ void PlantWrist(const CharacterRig& rig, const SupportChain& chain, const PointT
         target.x() = t.xz[f].x();
         target.z() = t.xz[f].y();
     }
-    if ((target - q.col(end)).norm() > 1e-9)
+    if ((target - q.col(end)).norm() > 1e-9 ||
+        end_world.angularDistance(world[static_cast<size_t>(end)]) > 1e-9)
         SolveTwoBoneIk(s, pose, chain.joints, target, 1.0, &end_world);
+    // A resting hand lies on the floor, its fingers too, from its first resting frame on.
+    // (Lifting them every frame, and a moving hand's too, put the fingers on the floor where
+    // they swept along it as the hand turned: the arms' slide 0.010 -> 0.026 m/s.)
+    if (t.set[f] == kRest && hold.captured) {
+        hold.world = LiftFingersOntoFloor(rig, end, radius, pose);
+        hold.captured = false;
+    }
 }
 
 // A knee: the hip turns it onto its spot, then the knee turns the shin back to where the
@@ -292,11 +362,13 @@ void PlantCrawlSupports(const CharacterRig& rig, std::vector<SynthFrame>& frames
     // The hands and feet stay where the clip put them (`p`, before the lift); the trunk rises.
     LiftHipsOverRestingKnees(rig, chains, targets, radius, fps, p,
                              std::span(frames).subspan(static_cast<size_t>(first), n));
+    const int fade = std::max(2, static_cast<int>(std::lround(0.2 * fps)));
     for (size_t c = 0; c < chains.size(); ++c) {
+        HandHold hold;
         for (size_t f = 0; f < n; ++f) {
             Pose& pose = frames[static_cast<size_t>(first) + f].pose;
             if (chains[c].arm) {
-                PlantWrist(rig, chains[c], targets[c], f, radius, p[f], pose);
+                PlantWrist(rig, chains[c], targets[c], f, radius, p[f], fade, hold, pose);
             } else {
                 PlantKnee(rig, chains[c], targets[c], f, radius, p[f],
                           SweepClearance(rig, p, chains[c].support(), f, fps), pose);

@@ -122,6 +122,19 @@ TEST(CrawlScenes, SlabTooLowToBendUnderIsCrawledUnderOnKneesAndForearms) {
         EXPECT_LT(root.y(), 0.45) << "pelvis up under the slab";
     }
     EXPECT_GT(under, 60);  // 1.6 m at a crawl takes seconds, not a few frames
+    // Under the slab the crawl sways about the path, not beside it: the performer drifted up to
+    // 24 cm sideways within a stretch of the clip, which only its sway about its own smoothed
+    // track now follows (the path runs along x at z = 0).
+    double side_sum = 0, side_max = 0;
+    for (const synthesis::SynthFrame& f : r.motion.frames) {
+        const Eigen::Vector3d root = f.pose.root_position * rig.unit_to_m;
+        if (std::abs(root.x()) > 0.8) continue;
+        side_sum += root.z();
+        side_max = std::max(side_max, std::abs(root.z()));
+    }
+    EXPECT_LT(std::abs(side_sum / under), 0.03);
+    EXPECT_LT(side_max, 0.15);
+    EXPECT_LE(r.synthesis_metrics["quality"]["root_deviation_max_m"].get<double>(), 0.15);
     const auto& behaviours = r.synthesis_metrics["behaviours"];
     EXPECT_GE(behaviours["crawl"]["clearance_min_m"].get<double>(), 0.0);
     const auto& support = behaviours["crawl"]["support"][0];
@@ -129,17 +142,17 @@ TEST(CrawlScenes, SlabTooLowToBendUnderIsCrawledUnderOnKneesAndForearms) {
     EXPECT_GT(frames, 300);
     EXPECT_GE(support["knees_on_floor_frames"].get<int>(), frames * 8 / 10);
     EXPECT_GE(support["forearms_or_hands_on_floor_frames"].get<int>(), frames * 95 / 100);
-    // The knees slide no more than the feet do in walking (walk-around, same metric):
-    // PlantCrawlSupports holds each where it rests. Without it they slid as the clip's
-    // placement on the path made them. The forearms and hands do not meet that yet: with the
-    // elbows on the floor rather than 3-5 cm under it, their lift-off sweeps count (measured
-    // 2026-12-17 over the crawling frames, the squat left out: knees 0.0062, arms 0.0156 m/s;
-    // walking 0.0118; the arms 0.0138 when the elbows went under the floor).
+    // The knees and the forearms or hands slide no more than the feet do in walking
+    // (walk-around, same metric): PlantCrawlSupports holds each where it rests, a resting
+    // hand's orientation too. Without it they slid as the clip's placement on the path made
+    // them (measured 2026-12-17 over the crawling frames, the squat left out: knees 0.0074,
+    // arms 0.0099 m/s; walking 0.0118; the arms 0.0156 when the hands turned as the clip's
+    // did, sweeping the fingers).
     const double walking = RunScene("walk-around").synthesis_metrics["quality"]["foot_skating_mps"];
     const double knees = support["knee_slide_mps"].get<double>(),
                  arms = support["forearm_or_hand_slide_mps"].get<double>();
     EXPECT_LE(knees, walking);
-    EXPECT_LE(arms, 1.5 * walking);
+    EXPECT_LE(arms, walking);
     // No knee goes under the floor (below: the performer's went 14 cm under while drawn up
     // lying down); a fingertip still goes 7.4 cm under at its deepest, an elbow 5 cm.
     EXPECT_LE(support["under_floor_max_m"].get<double>(), 0.08);
