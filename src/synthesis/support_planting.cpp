@@ -283,6 +283,7 @@ void PlantKnee(const CharacterRig& rig, const SupportChain& chain, const PointTa
     const Eigen::Vector3d h = q.col(hip);
     const double thigh = (q.col(knee) - h).norm();
     Eigen::Vector3d aim = q.col(knee);
+    // A carried correction is not pushed under the floor: there the knee keeps its own place.
     if (t.set[f] == kRest ||
         (t.set[f] && aim.y() * rig.unit_to_m >= radius[static_cast<size_t>(knee)]))
         aim = Eigen::Vector3d(t.xz[f].x(), aim.y(), t.xz[f].y());
