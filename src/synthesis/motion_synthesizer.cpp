@@ -125,7 +125,7 @@ CrawlRequest CrawlRequestOf(const std::vector<planner::PathSample>& path,
 std::vector<PieceExtent> PlaceEvents(const MotionLibrary& lib,
                                      const std::vector<planner::PathSample>& path,
                                      const std::vector<segment::ClassifiedSegment>& segments,
-                                     const planner::BoxModelParams& box,
+                                     const planner::BoxModelParams& box, double min_walk_m,
                                      std::vector<bool>& crawls) {
     auto nominal_end = [&](size_t i) {
         return i + 1 < segments.size() ? path[static_cast<size_t>(segments[i + 1].range.first)].s_m
@@ -175,6 +175,12 @@ std::vector<PieceExtent> PlaceEvents(const MotionLibrary& lib,
             ext[i].s_to = std::max(ext[i].s_from, ext[i + 1].s_from);
         if (i + 1 == segments.size()) ext[i].s_to = std::max(ext[i].s_from, path.back().s_m);
     }
+    // A last walk shorter than a transition is left out: the piece before reaches the goal,
+    // or nearly (a crawl's walk out of the crouch ended 1 cm short of one, and the walk's one
+    // frame jumped 30 rad/s).
+    if (ext.size() > 1 && !segments.back().range.event &&
+        ext.back().s_to - ext.back().s_from < min_walk_m)
+        ext.back().s_to = ext.back().s_from;
     return ext;
 }
 
@@ -189,7 +195,8 @@ SynthesisResult Synthesize(const MotionLibrary& lib, const std::vector<planner::
     const double speed =
         path.size() > 1 && path.back().t_s > 0 ? path.back().s_m / path.back().t_s : 1.2;
     std::vector<bool> crawls;
-    const std::vector<PieceExtent> ext = PlaceEvents(lib, path, segments, box, crawls);
+    const std::vector<PieceExtent> ext =
+        PlaceEvents(lib, path, segments, box, params.transition_s * speed, crawls);
     auto is_jump = [&](size_t i) { return segments[i].label == "jump" && !lib.jumps.empty(); };
     // 2. Pieces.
     double phase = 0;

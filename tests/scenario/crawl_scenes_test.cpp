@@ -204,8 +204,21 @@ TEST(CrawlScenes, CompositeJumpsBendsAndCrawls) {
             << label;
 }
 
+// The motion targets, on a scene nobody tuned for.
+void ExpectMotionTargets(const ScenarioResult& r, const std::string& name) {
+    const auto& q = r.synthesis_metrics["quality"];
+    EXPECT_EQ(q["penetrating_frames"].get<int>(), 0) << name;
+    EXPECT_LE(q["transition_speed_jump_rad_per_s"].get<double>(), 3.0) << name;
+    EXPECT_LE(q["pelvis_step_max_m"].get<double>(), 0.005) << name;
+    EXPECT_LE(q["foot_skating_mps"].get<double>(), 0.05) << name;
+    EXPECT_GE(r.synthesis_metrics["comparisons"]["foot_skating_reduction"].get<double>(), 0.5)
+        << name;
+}
+
 // Two generated scenes of every family, planned, classified and synthesized: each matches the
-// expectation its geometry implies (the behaviours, or the refusal).
+// expectation its geometry implies (the behaviours, or the refusal). (Not all meet the motion
+// targets yet: slabs-0001's IK cuts the skating by 49.9%, mazes-0001 has two frames with a
+// hand 2.8 cm inside a box.)
 TEST(GeneratedScenes, EveryFamilyMatchesWhatItsGeometryImplies) {
     NEED_ACCAD();
     const auto dir = testing::ScratchDir("generated_scenes");
@@ -226,6 +239,27 @@ TEST(GeneratedScenes, EveryFamilyMatchesWhatItsGeometryImplies) {
             }
         }
     }
+}
+
+// A slab near the goal (slabs seed 7, the fifth): the crawl's walk out of the crouch ended
+// 1 cm short of the goal, and the walk after it, one frame long, jumped 30.8 rad/s. A last
+// walk shorter than a transition is now left out.
+TEST(GeneratedScenes, ACrawlEndingAtTheGoalNeedsNoOneFrameWalk) {
+    NEED_ACCAD();
+    const auto dir = testing::ScratchDir("slab_at_goal");
+    const auto specs = scenegen::GenerateFamily("slabs", 6, 7, Shared().character.box_model);
+    ASSERT_EQ(specs.size(), 6u);
+    scenegen::WriteFamily(specs, "slabs", dir);
+    const scene::Scene scene = scene::LoadScene(dir / (specs[4].name + ".yaml"));
+    ScenarioSettings settings;
+    settings.render = false;
+    const ScenarioResult r = RunScenario(Shared(), scene, settings, dir / "out");
+    ASSERT_EQ(r.status, "ok") << r.error;
+    ASSERT_EQ(r.motion.segments.size(), 3u);
+    const synthesis::SegmentSynthesis& last = r.motion.segments.back();
+    EXPECT_TRUE(last.last_frame < last.first_frame || last.last_frame - last.first_frame >= 10)
+        << last.first_frame << "-" << last.last_frame;
+    ExpectMotionTargets(r, specs[4].name);
 }
 
 }  // namespace
