@@ -12,6 +12,42 @@ namespace mocapnav::report {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
+namespace {
+
+// How each crawl rests on the floor (synthesis.json's behaviours.crawl.support), against the
+// issue's targets: the supports down within 3 cm, sliding no more than walking feet skate.
+std::string CrawlSupportTable(const json& m) {
+    if (!m.contains("crawl_support") || !m["crawl_support"].is_array()) return "";
+    std::string h = "<table><tr><th>crawl supports</th><th>value</th><th>target</th></tr>\n";
+    for (const json& c : m["crawl_support"]) {
+        const int frames = c.value("crawling_frames", 0);
+        auto share = [&](const char* key) {
+            return fmt::format("{} of {} frames", c.value(key, 0), frames);
+        };
+        const std::pair<const char*, std::string> rows[] = {
+            {"a knee within 3 cm of the floor", share("knees_on_floor_frames")},
+            {"a forearm or hand within 3 cm of the floor",
+             share("forearms_or_hands_on_floor_frames")},
+            {"knee slide", fmt::format("{:.4f} m/s", c.value("knee_slide_mps", 0.0))},
+            {"forearm or hand slide",
+             fmt::format("{:.4f} m/s", c.value("forearm_or_hand_slide_mps", 0.0))},
+            {"deepest under the floor (knee, forearm or hand)",
+             fmt::format("{:.3f} m, {} frames over 1 cm", c.value("under_floor_max_m", 0.0),
+                         c.value("under_floor_frames", 0))},
+        };
+        for (size_t i = 0; i < std::size(rows); ++i) {
+            const char* target = i < 2   ? "in contact frames"
+                                 : i < 4 ? "&le; the feet's skating in walking"
+                                         : "0";
+            h += fmt::format("<tr><td>{}</td><td class=n>{}</td><td>{}</td></tr>\n", rows[i].first,
+                             rows[i].second, target);
+        }
+    }
+    return h + "</table>\n";
+}
+
+}  // namespace
+
 std::string ScenarioSection(const ScenarioRecord& s, const fs::path& page_dir) {
     const json& m = s.metrics;
     const std::string status = m.value("status", "unknown");
@@ -115,6 +151,7 @@ std::string ScenarioSection(const ScenarioRecord& s, const fs::path& page_dir) {
                              row.value, row.target);
         h += "</table>\n";
     }
+    h += CrawlSupportTable(m);
     if (m.contains("render")) {
         const json& r = m["render"];
         h += fmt::format(

@@ -101,6 +101,10 @@ nlohmann::json ScenarioMetrics(const ScenarioResult& r, const scene::Scene& scen
     if (!r.synthesis_metrics.is_null()) {
         j["quality"] = r.synthesis_metrics.value("quality", nlohmann::json::object());
         j["comparisons"] = r.synthesis_metrics.value("comparisons", nlohmann::json::object());
+        // How the crawl rests on the floor, for the report.
+        const auto& b = r.synthesis_metrics.value("behaviours", nlohmann::json::object());
+        if (b.contains("crawl") && b["crawl"].contains("support"))
+            j["crawl_support"] = b["crawl"]["support"];
     }
     nlohmann::json outputs = {{"plan", "plan.json"},
                               {"path", "path.csv"},

@@ -116,6 +116,32 @@ TEST(Report, SmallBatchInlinesEveryScenario) {
     EXPECT_FALSE(fs::exists(root / "scenarios"));
 }
 
+// A crawl's supports are shown beside its quality: how often a knee and a forearm or hand are
+// down, how fast they slide, how far they go under the floor.
+TEST(Report, ACrawlShowsHowItsSupportsRestOnTheFloor) {
+    const fs::path root = testing::ScratchDir("report_crawl");
+    const json crawl = {"walk", "crawl", "walk"};
+    std::vector<ScenarioRecord> v = {Record(root, "walk-crawl-walk", 0, crawl, crawl),
+                                     Record(root, "walk-around", 1, {"walk"}, {"walk"})};
+    v[0].metrics["crawl_support"] = json::array({{{"crawling_frames", 606},
+                                                  {"knees_on_floor_frames", 508},
+                                                  {"forearms_or_hands_on_floor_frames", 600},
+                                                  {"knee_slide_mps", 0.0074},
+                                                  {"forearm_or_hand_slide_mps", 0.0099},
+                                                  {"under_floor_max_m", 0.075},
+                                                  {"under_floor_frames", 12}}});
+    WriteReport(v, root);
+    const std::string index = Read(root / "index.html");
+    const size_t table = index.find("<th>crawl supports</th>");
+    ASSERT_NE(table, std::string::npos);
+    EXPECT_LT(index.find("<h2 id=\"walk-crawl-walk\""), table);
+    EXPECT_GT(index.find("<h2 id=\"walk-around\""), table);  // in the crawl's section only
+    for (const char* value : {"508 of 606 frames", "600 of 606 frames", "0.0074 m/s", "0.0099 m/s",
+                              "0.075 m, 12 frames over 1 cm"})
+        EXPECT_NE(index.find(value, table), std::string::npos) << value;
+    EXPECT_EQ(index.find("<th>crawl supports</th>", table + 1), std::string::npos);
+}
+
 TEST(Report, ScenariosNoFolderHoldsAreMissingInTheBatchOrder) {
     const fs::path root = testing::ScratchDir("report_missing");
     const json walk = {"walk"};
