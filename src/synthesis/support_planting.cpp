@@ -124,12 +124,13 @@ PointTargets PlanSupport(const CharacterRig& rig, const std::vector<Eigen::Matri
 // The hips raised where a resting knee, held on its spot, would go under the floor: the
 // performer's thighs are shorter for the height of their hips than this character's. The
 // lift is the most any frame within 0.2 s needs, smoothed over 0.1 s, so it rises and falls
-// in time with the knees' rests, not in a frame.
-void LiftHipsOverRestingKnees(const CharacterRig& rig, const std::vector<SupportChain>& chains,
-                              const std::vector<PointTargets>& targets,
-                              const std::vector<double>& radius, double fps,
-                              const std::vector<Eigen::Matrix3Xd>& p,
-                              std::span<SynthFrame> frames) {
+// in time with the knees' rests, not in a frame. Returns the lift per frame (file units).
+std::vector<double> LiftHipsOverRestingKnees(const CharacterRig& rig,
+                                             const std::vector<SupportChain>& chains,
+                                             const std::vector<PointTargets>& targets,
+                                             const std::vector<double>& radius, double fps,
+                                             const std::vector<Eigen::Matrix3Xd>& p,
+                                             std::span<SynthFrame> frames) {
     const size_t n = p.size();
     std::vector<double> need(n, 0.0);
     for (size_t c = 0; c < chains.size(); ++c) {
@@ -160,6 +161,7 @@ void LiftHipsOverRestingKnees(const CharacterRig& rig, const std::vector<Support
         GaussianSmooth(envelope, static_cast<int>(std::ceil(3 * sigma)), sigma);
     for (size_t f = 0; f < n; ++f)
         if (lift[f] > 0) frames[f].pose.root_position.y() += lift[f];
+    return lift;
 }
 
 // How far above the floor a knee keeps while it sweeps along (as a swinging foot
@@ -361,8 +363,9 @@ void PlantCrawlSupports(const CharacterRig& rig, std::vector<SynthFrame>& frames
         if (targets.back().xz.empty()) return;  // nothing in the stretch is crawling
     }
     // The hands and feet stay where the clip put them (`p`, before the lift); the trunk rises.
-    LiftHipsOverRestingKnees(rig, chains, targets, radius, fps, p,
-                             std::span(frames).subspan(static_cast<size_t>(first), n));
+    const std::vector<double> lift =
+        LiftHipsOverRestingKnees(rig, chains, targets, radius, fps, p,
+                                 std::span(frames).subspan(static_cast<size_t>(first), n));
     const int fade = std::max(2, static_cast<int>(std::lround(0.2 * fps)));
     for (size_t c = 0; c < chains.size(); ++c) {
         HandHold hold;
@@ -371,8 +374,14 @@ void PlantCrawlSupports(const CharacterRig& rig, std::vector<SynthFrame>& frames
             if (chains[c].arm) {
                 PlantWrist(rig, chains[c], targets[c], f, radius, p[f], fade, hold, pose);
             } else {
-                PlantKnee(rig, chains[c], targets[c], f, radius, p[f],
-                          SweepClearance(rig, p, chains[c].support(), f, fps), pose);
+                // Nothing to do for a knee that neither rests nor carries a correction, is
+                // clear of the floor and whose hips were not lifted.
+                const double clearance = SweepClearance(rig, p, chains[c].support(), f, fps);
+                const double knee_m = p[f](1, chains[c].support()) * rig.unit_to_m;
+                if (!targets[c].set[f] && lift[f] <= 0 &&
+                    knee_m >= radius[static_cast<size_t>(chains[c].support())] + clearance)
+                    continue;
+                PlantKnee(rig, chains[c], targets[c], f, radius, p[f], clearance, pose);
             }
         }
     }

@@ -41,6 +41,21 @@ const SharedResources& Shared() {
     return *shared;
 }
 
+// The motion targets: no body capsule over 1 cm inside an obstacle; at every switch
+// (walk, crouch, crawl and back), IK included, an angular-speed jump of at most 3 rad/s;
+// one-frame pelvis steps of at most 5 mm, where the character crouches and lies down too (the
+// ACCAD clips' own are 7.3-8.5 mm at 30 fps: SmoothPelvisJolts takes them out); foot skating
+// at most 0.05 m/s, and at least halved by the IK.
+void ExpectMotionTargets(const ScenarioResult& r, const std::string& name) {
+    const auto& q = r.synthesis_metrics["quality"];
+    EXPECT_EQ(q["penetrating_frames"].get<int>(), 0) << name;
+    EXPECT_LE(q["transition_speed_jump_rad_per_s"].get<double>(), 3.0) << name;
+    EXPECT_LE(q["pelvis_step_max_m"].get<double>(), 0.005) << name;
+    EXPECT_LE(q["foot_skating_mps"].get<double>(), 0.05) << name;
+    EXPECT_GE(r.synthesis_metrics["comparisons"]["foot_skating_reduction"].get<double>(), 0.5)
+        << name;
+}
+
 ScenarioResult RunScene(const std::string& name) {
     const scene::Scene scene = scene::LoadScene(core::SourceDir() / "scenes" / (name + ".yaml"));
     ScenarioSettings settings;
@@ -48,17 +63,7 @@ ScenarioResult RunScene(const std::string& name) {
     ScenarioResult r = RunScenario(Shared(), scene, settings, testing::ScratchDir("crawl_" + name));
     EXPECT_EQ(r.status, "ok") << name << ": " << r.error;
     EXPECT_EQ(r.labels(), scene.expected_behaviours) << name;
-    const auto& q = r.synthesis_metrics["quality"];
-    EXPECT_EQ(q["penetrating_frames"].get<int>(), 0) << name;
-    // At every switch (walk, crouch, crawl and back), IK included.
-    EXPECT_LE(q["transition_speed_jump_rad_per_s"].get<double>(), 3.0) << name;
-    // One-frame pelvis steps at most 5 mm, where the character crouches and lies down too (the
-    // ACCAD clips' own are 7.3-8.5 mm at 30 fps: SmoothPelvisJolts takes them out).
-    EXPECT_LE(q["pelvis_step_max_m"].get<double>(), 0.005) << name;
-    // Foot skating: at most 0.05 m/s, and at least halved by the IK.
-    EXPECT_LE(q["foot_skating_mps"].get<double>(), 0.05) << name;
-    EXPECT_GE(r.synthesis_metrics["comparisons"]["foot_skating_reduction"].get<double>(), 0.5)
-        << name;
+    ExpectMotionTargets(r, name);
     return r;
 }
 
@@ -202,17 +207,6 @@ TEST(CrawlScenes, CompositeJumpsBendsAndCrawls) {
     for (const char* label : {"jump", "bend", "crawl"})
         EXPECT_GE(r.synthesis_metrics["behaviours"][label]["clearance_min_m"].get<double>(), 0.0)
             << label;
-}
-
-// The motion targets, on a scene nobody tuned for.
-void ExpectMotionTargets(const ScenarioResult& r, const std::string& name) {
-    const auto& q = r.synthesis_metrics["quality"];
-    EXPECT_EQ(q["penetrating_frames"].get<int>(), 0) << name;
-    EXPECT_LE(q["transition_speed_jump_rad_per_s"].get<double>(), 3.0) << name;
-    EXPECT_LE(q["pelvis_step_max_m"].get<double>(), 0.005) << name;
-    EXPECT_LE(q["foot_skating_mps"].get<double>(), 0.05) << name;
-    EXPECT_GE(r.synthesis_metrics["comparisons"]["foot_skating_reduction"].get<double>(), 0.5)
-        << name;
 }
 
 // Two generated scenes of every family, planned, classified and synthesized: each matches the
