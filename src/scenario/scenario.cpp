@@ -203,8 +203,9 @@ ScenarioResult RunScenario(const SharedResources& shared, const scene::Scene& sc
     stage(core::Stage::kSynthesis);
     {
         core::ScopedStageTimer t(&r.times, core::Stage::kSynthesis);
-        r.motion = synthesis::Synthesize(*shared.library, r.plan.samples, r.segments, box,
-                                         settings.synthesis);
+        synthesis::SynthesisParams params = settings.synthesis;
+        params.scene = &scene;
+        r.motion = synthesis::Synthesize(*shared.library, r.plan.samples, r.segments, box, params);
     }
     r.synthesis_metrics = SynthesisMetrics(shared, r, scene, settings);
     DrawContactFigure(shared.library->rig, r.motion,

@@ -267,6 +267,10 @@ SynthesisResult Synthesize(const MotionLibrary& lib, const std::vector<planner::
         SmoothCorrectionsAtBoundaries(
             before, r.frames, r.boundaries,
             std::max(2, static_cast<int>(std::lround(0.15 * params.fps))));
+        // Last, so that nothing moves the arms after; a turn is eased over its own 0.3 s.
+        if (params.scene)
+            r.arm_clearance =
+                KeepArmsClear(lib.rig, *params.scene, r.frames, params.fps, params.arm_clearance);
     }
     return r;
 }

@@ -15,7 +15,9 @@
 #include "mocap/clip_library.h"
 #include "motiondb/motion_database.h"
 #include "planner/box_model.h"
+#include "scene/scene.h"
 #include "segment/path_segmenter.h"
+#include "synthesis/arm_clearance.h"
 #include "synthesis/controllers.h"
 #include "synthesis/crawl_controller.h"
 #include "synthesis/gait_cycles.h"
@@ -55,6 +57,10 @@ struct SynthesisParams {
     double transition_s = 0.4;
     bool foot_ik = true;
     double fps = 30;
+    // The scene the motion passes through (not owned; may be null): with the IK, the arms are
+    // then kept out of its obstacles' sides (KeepArmsClear).
+    const scene::Scene* scene = nullptr;
+    ArmClearanceParams arm_clearance;
 };
 
 struct SegmentSynthesis {
@@ -70,6 +76,7 @@ struct SynthesisResult {
     std::vector<SegmentSynthesis> segments;
     double fps = 30;
     int pelvis_smoothed_frames = 0;  // frames whose root SmoothPelvisJolts moved
+    ArmClearanceReport arm_clearance;
 };
 
 // Synthesizes the whole motion. `box_model` gives the obstacles' heights from the planned box

@@ -5,61 +5,12 @@
 
 #include <nlohmann/json.hpp>
 
+#include "synthesis/obstacle_distance.h"
 #include "synthesis/path_frame.h"
 #include "synthesis/transitions.h"
 
 namespace mocapnav::synthesis {
 namespace {
-
-Eigen::Vector3d ScenePoint(const CharacterRig& rig, const Eigen::Vector3d& file) {
-    return Eigen::Vector3d(file.x(), -file.z(), file.y()) * rig.unit_to_m;
-}
-
-// Signed distance from a point to a box obstacle (negative inside).
-double BoxDistance(const scene::Obstacle& o, const Eigen::Vector3d& p) {
-    const double c = std::cos(o.yaw_rad), s = std::sin(o.yaw_rad);
-    const Eigen::Vector3d d = p - o.center;
-    const Eigen::Vector3d local(c * d.x() + s * d.y(), -s * d.x() + c * d.y(), d.z());
-    const Eigen::Vector3d q = local.cwiseAbs() - 0.5 * o.size;
-    return q.cwiseMax(0.0).norm() + std::min(q.maxCoeff(), 0.0);
-}
-
-double TriangleDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
-                        const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
-    // Ericson, Real-Time Collision Detection, closest point on a triangle.
-    const Eigen::Vector3d ab = b - a, ac = c - a, ap = p - a;
-    const double d1 = ab.dot(ap), d2 = ac.dot(ap);
-    if (d1 <= 0 && d2 <= 0) return (p - a).norm();
-    const Eigen::Vector3d bp = p - b;
-    const double d3 = ab.dot(bp), d4 = ac.dot(bp);
-    if (d3 >= 0 && d4 <= d3) return (p - b).norm();
-    const double vc = d1 * d4 - d3 * d2;
-    if (vc <= 0 && d1 >= 0 && d3 <= 0) return (p - (a + ab * (d1 / (d1 - d3)))).norm();
-    const Eigen::Vector3d cp = p - c;
-    const double d5 = ab.dot(cp), d6 = ac.dot(cp);
-    if (d6 >= 0 && d5 <= d6) return (p - c).norm();
-    const double vb = d5 * d2 - d1 * d6;
-    if (vb <= 0 && d2 >= 0 && d6 <= 0) return (p - (a + ac * (d2 / (d2 - d6)))).norm();
-    const double va = d3 * d6 - d5 * d4;
-    if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
-        return (p - (b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6))))).norm();
-    const double den = 1.0 / (va + vb + vc);
-    return (p - (a + ab * (vb * den) + ac * (vc * den))).norm();
-}
-
-double ObstacleDistance(const scene::Obstacle& o, const Eigen::Vector3d& p, double reach) {
-    if (o.kind == scene::Obstacle::Kind::kBox) return BoxDistance(o, p);
-    const Eigen::Vector3d lo = o.mesh.Min(), hi = o.mesh.Max();
-    if ((p.array() < lo.array() - reach).any() || (p.array() > hi.array() + reach).any())
-        return 1e300;
-    double best = 1e300;
-    for (const auto& t : o.mesh.triangles) {
-        best = std::min(best, TriangleDistance(p, o.mesh.vertices[static_cast<size_t>(t[0])],
-                                               o.mesh.vertices[static_cast<size_t>(t[1])],
-                                               o.mesh.vertices[static_cast<size_t>(t[2])]));
-    }
-    return best;
-}
 
 double DistanceToPolyline(const Eigen::Vector2d& p, const std::vector<planner::PathSample>& path) {
     double best = 1e300;

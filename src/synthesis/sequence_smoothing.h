@@ -1,7 +1,8 @@
 #pragma once
 // A per-frame sequence averaged over a Gaussian of `sigma` frames, cut at `radius` frames and
 // renormalized at the ends (so a constant stays constant there). The jump's progress along the
-// path and the bend's depth profile are smoothed with it. SmoothStep eases the IK's
+// path and the bend's depth profile are smoothed with it, and the running maxima of needs
+// (the crawl's hip lift, the arms' turns away from obstacles). SmoothStep eases the IK's
 // corrections in and out.
 
 #include <algorithm>
@@ -41,6 +42,19 @@ inline std::vector<double> GaussianSmooth(const std::vector<double>& x, int radi
             w_sum += w;
         }
         out[static_cast<size_t>(i)] = sum / w_sum;
+    }
+    return out;
+}
+
+// The largest of x over [i - radius, i + radius] at each i: a need held around where it arises,
+// so that smoothing it afterwards still meets it there.
+inline std::vector<double> RunningMax(const std::vector<double>& x, int radius) {
+    const int n = static_cast<int>(x.size());
+    std::vector<double> out(x.size());
+    for (int i = 0; i < n; ++i) {
+        const auto from = x.begin() + std::max(0, i - radius);
+        const auto to = x.begin() + std::min(n - 1, i + radius) + 1;
+        out[static_cast<size_t>(i)] = *std::max_element(from, to);
     }
     return out;
 }

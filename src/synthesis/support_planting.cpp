@@ -149,13 +149,7 @@ std::vector<double> LiftHipsOverRestingKnees(const CharacterRig& rig,
         }
     }
     const int reach = std::max(1, static_cast<int>(std::lround(0.2 * fps)));
-    std::vector<double> envelope(n, 0.0);
-    for (size_t f = 0; f < n; ++f) {
-        const size_t a = f >= static_cast<size_t>(reach) ? f - static_cast<size_t>(reach) : 0;
-        const size_t b = std::min(n - 1, f + static_cast<size_t>(reach));
-        envelope[f] = *std::max_element(need.begin() + static_cast<long>(a),
-                                        need.begin() + static_cast<long>(b) + 1);
-    }
+    const std::vector<double> envelope = RunningMax(need, reach);
     const double sigma = std::max(1.0, 0.1 * fps);
     const std::vector<double> lift =
         GaussianSmooth(envelope, static_cast<int>(std::ceil(3 * sigma)), sigma);

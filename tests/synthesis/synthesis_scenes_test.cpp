@@ -153,5 +153,94 @@ TEST(SynthesizedBvh, ReadsBackWithTheSameFrames) {
     }
 }
 
+// A box beside a straight walk that the right hand swings 2.5 cm into (the generated maze's
+// box: 2.8 cm): KeepArmsClear turns the shoulder away, a few degrees eased in and out, and moves
+// nothing but the arms.
+TEST(ArmClearance, AHandSwingingIntoABoxBesideThePathIsTurnedAway) {
+    MOCAPNAV_NEED_SHARED_DATA();
+    const World& w = Shared();
+    const CharacterRig& rig = w.library->rig;
+    const Result r = Prepare("walk-jump-walk");  // it walks straight along +x to the wall
+    ASSERT_TRUE(r.plan.solved());
+    const SynthesisResult motion = Synthesize(*w.library, r.plan.samples, r.segments, w.box, {});
+    const int f0 = 30, reach = 12;
+    ASSERT_GT(motion.segments[0].last_frame, f0 + reach);
+    // How far right (-y) each joint gets over frames f0 +- reach, and how far along x.
+    Eigen::Matrix3Xd p;
+    std::vector<double> right(static_cast<size_t>(rig.skeleton->num_joints()), -1e300);
+    double x_from = 1e300, x_to = -1e300;
+    for (int f = f0 - reach; f <= f0 + reach; ++f) {
+        PoseJointPositions(*rig.skeleton, motion.frames[static_cast<size_t>(f)].pose, p);
+        for (int j = 0; j < p.cols(); ++j) {
+            const Eigen::Vector3d q = rig.SceneFromFile() * Eigen::Vector3d(p.col(j));
+            right[static_cast<size_t>(j)] = std::max(right[static_cast<size_t>(j)], -q.y());
+            if (j == 0) x_from = std::min(x_from, q.x()), x_to = std::max(x_to, q.x());
+        }
+    }
+    double hand = -1e300, body = -1e300;  // the arms' and the rest's rightmost capsule surface
+    for (const BodyCapsule& c : BodyCapsules(rig)) {
+        const double out =
+            std::max(right[static_cast<size_t>(c.from)], right[static_cast<size_t>(c.to)]) +
+            c.radius_m;
+        // The right forearm and hand: joints of arm radius reaching 15 cm right of the pelvis.
+        const bool arm = c.radius_m < 0.05 && right[static_cast<size_t>(c.to)] > right[0] + 0.15;
+        double& side = arm ? hand : body;
+        side = std::max(side, out);
+    }
+    ASSERT_GT(hand, body + 0.06);  // the hand swings clear of the body by more than the margins
+    scene::Scene beside;
+    scene::Obstacle box;
+    box.size = {x_to - x_from, 0.4, 2.0};
+    box.center = {0.5 * (x_from + x_to), -(hand - 0.025) - 0.2, 1.0};
+    beside.obstacles.push_back(box);
+    const auto before = FrameClearances(rig, motion.frames, beside, 2.0);
+    ASSERT_LT(*std::min_element(before.begin(), before.end()), -0.02);
+
+    std::vector<SynthFrame> frames = motion.frames;
+    const ArmClearanceReport report = KeepArmsClear(rig, beside, frames, 30);
+    const auto after = FrameClearances(rig, frames, beside, 2.0);
+    EXPECT_GT(*std::min_element(after.begin(), after.end()), 0.0);
+    EXPECT_GT(report.frames_turned, 0);
+    EXPECT_LT(report.largest_turn_rad, 8 * M_PI / 180);
+    // Only the arms moved: the root, the legs and the spine keep their poses; far from the box
+    // (a second either side) nothing moved.
+    for (size_t f = 0; f < frames.size(); ++f) {
+        const Pose &a = motion.frames[f].pose, &b = frames[f].pose;
+        EXPECT_EQ(a.root_position, b.root_position);
+        int changed = 0;
+        for (size_t j = 0; j < a.rotations.size(); ++j)
+            changed += a.rotations[j].coeffs() != b.rotations[j].coeffs() ? 1 : 0;
+        EXPECT_LE(changed, 2) << "frame " << f;  // the two shoulders at most
+        if (std::abs(static_cast<int>(f) - f0) > 30 + reach) {
+            EXPECT_EQ(changed, 0) << "frame " << f;
+        }
+    }
+    // The turn is eased: the arms' angular speeds change gently (a turn switched on in one
+    // frame would jump by its few degrees times 30 fps, over 1 rad/s).
+    std::vector<int> every_frame(frames.size() - 2);
+    for (size_t i = 0; i < every_frame.size(); ++i) every_frame[i] = static_cast<int>(i) + 2;
+    EXPECT_LT(LargestAngularSpeedJump(frames, every_frame, 30),
+              LargestAngularSpeedJump(motion.frames, every_frame, 30) + 0.3);
+
+    // The same box lowered onto the hand from above (its bottom 2.5 cm into the hand's capsule)
+    // is no side: turning the arm away from it would push it down. Left alone.
+    scene::Scene above = beside;
+    above.obstacles[0].size.y() = 0.4;
+    above.obstacles[0].center.y() = -(hand - 0.08 + 0.2);  // over the last 8 cm of the swing
+    double top = -1e300;
+    for (int f = f0 - reach; f <= f0 + reach; ++f) {
+        PoseJointPositions(*rig.skeleton, motion.frames[static_cast<size_t>(f)].pose, p);
+        for (const BodyCapsule& c : BodyCapsules(rig)) {
+            const Eigen::Vector3d q = rig.SceneFromFile() * Eigen::Vector3d(p.col(c.to));
+            if (-q.y() + c.radius_m > hand - 0.08) top = std::max(top, q.z() + c.radius_m);
+        }
+    }
+    above.obstacles[0].center.z() = top - 0.025 + 1.0;
+    std::vector<SynthFrame> under = motion.frames;
+    const auto touching = FrameClearances(rig, under, above, 2.0);
+    ASSERT_LT(*std::min_element(touching.begin(), touching.end()), -0.01);
+    EXPECT_EQ(KeepArmsClear(rig, above, under, 30).frames_turned, 0);
+}
+
 }  // namespace
 }  // namespace mocapnav::synthesis
