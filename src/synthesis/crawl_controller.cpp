@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "synthesis/gait_cycles.h"
 #include "synthesis/sequence_smoothing.h"
 
 namespace mocapnav::synthesis {
@@ -344,9 +345,17 @@ void StartNoEarlierThan(const CharacterRig& rig, double s_m, CrawlPlan& plan) {
     }
 }
 
+std::optional<double> CrawlEntryPhase(const CrawlPlan& plan) {
+    if (plan.stretches.empty()) return std::nullopt;
+    const ClipStretch& first = plan.stretches.front().stretch;
+    return GaitPhaseAt(*first.motion, first.first);
+}
+
 void RunCrawl(const CharacterRig& rig, const CrawlPlan& plan, const FilePath& path, double fps,
-              std::vector<SynthFrame>& out, std::vector<int>& cuts, ControllerReport& report) {
+              std::vector<SynthFrame>& out, std::vector<int>& cuts, ControllerReport& report,
+              double& phase) {
     const size_t start = out.size();
+    phase = 0;
     for (const PlacedStretch& p : plan.stretches) {
         const SourceMotion& m = *p.stretch.motion;
         if (out.size() > start) cuts.push_back(static_cast<int>(out.size()));
@@ -387,6 +396,8 @@ void RunCrawl(const CharacterRig& rig, const CrawlPlan& plan, const FilePath& pa
             out.push_back(std::move(f));
         }
         report.clips[m.clip] += static_cast<double>(frames);
+        if (&p == &plan.stretches.back())
+            phase = GaitPhaseAt(m, p.stretch.first + frames * clip_frames_per_frame).value_or(0.0);
     }
     const double total = static_cast<double>(out.size() - start);
     for (auto& [clip, w] : report.clips) w /= std::max(1.0, total);

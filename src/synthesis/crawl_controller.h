@@ -8,6 +8,7 @@
 
 #include <array>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -90,9 +91,16 @@ CrawlPlan PlanCrawl(const CharacterRig& rig, const CrawlSources& sources, const 
 // (its first steps are walking, which the piece before already does); only what that cannot
 // absorb moves the whole chain on, with a note.
 void StartNoEarlierThan(const CharacterRig& rig, double s_m, CrawlPlan& plan);
+// The gait phase (GaitPhaseAt) of the walk into the crouch at the chain's first frame: a walk
+// before it that ends at this phase steps into it with the same foot. Nothing when its clip's
+// contacts name no step there.
+std::optional<double> CrawlEntryPhase(const CrawlPlan& plan);
 // Writes the frames; `cuts` receives the indices in `out` where a new stretch starts after
-// the first (for the transitions).
+// the first (for the transitions). `phase` becomes the gait phase the walk out of the crouch
+// reached, for the walk after to go on from (0, a left heel strike, when its contacts name
+// no step).
 void RunCrawl(const CharacterRig& rig, const CrawlPlan& plan, const FilePath& path, double fps,
-              std::vector<SynthFrame>& out, std::vector<int>& cuts, ControllerReport& report);
+              std::vector<SynthFrame>& out, std::vector<int>& cuts, ControllerReport& report,
+              double& phase);
 
 }  // namespace mocapnav::synthesis

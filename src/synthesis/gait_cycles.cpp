@@ -133,6 +133,35 @@ std::string GaitCycle::ToString() const {
                        turn_rate_rps * 180 / M_PI, duration_s);
 }
 
+std::optional<double> GaitPhaseAt(const SourceMotion& m, double frame) {
+    struct Strike {
+        int frame, side;
+    };
+    std::vector<Strike> strikes;
+    for (int f = 1; f < m.num_frames(); ++f) {
+        for (int side = 0; side < 2; ++side) {
+            const auto& now = m.contacts[static_cast<size_t>(f)];
+            const auto& before = m.contacts[static_cast<size_t>(f - 1)];
+            if (now[static_cast<size_t>(side)] && !before[static_cast<size_t>(side)])
+                strikes.push_back({f, side});
+        }
+    }
+    // The last strike at or before the frame, and the other foot's next (or, at the clip's end,
+    // the step before as the measure of this one).
+    const auto last = std::find_if(strikes.rbegin(), strikes.rend(),
+                                   [&](const Strike& s) { return s.frame <= frame; });
+    if (last == strikes.rend()) return std::nullopt;
+    const auto other = [&](const Strike& s) { return s.side != last->side; };
+    double step = 0;
+    if (const auto next = std::find_if(last.base(), strikes.end(), other); next != strikes.end())
+        step = next->frame - last->frame;
+    else if (const auto prev = std::find_if(last + 1, strikes.rend(), other);
+             prev != strikes.rend())
+        step = last->frame - prev->frame;
+    if (step < 0.2 * m.fps || step > 1.0 * m.fps || frame - last->frame > step) return std::nullopt;
+    return 0.5 * last->side + 0.5 * (frame - last->frame) / step;
+}
+
 std::vector<GaitCycle> ExtractGaitCycles(const CharacterRig& rig, const SourceMotion& m,
                                          double match_reach_s) {
     std::vector<int> strikes;

@@ -6,6 +6,7 @@
 // are blended with barycentric weights, phase-aligned, joint rotations as quaternions.
 
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,12 @@ struct GaitCycle {
 // strike itself).
 std::vector<GaitCycle> ExtractGaitCycles(const CharacterRig& rig, const SourceMotion& motion,
                                          double match_reach_s = 0.1);
+
+// The gait phase of a walking clip at (fractional) `frame`, as the cycles count it: 0 at a left
+// heel strike, 0.5 at the right one, linear between (after the clip's last step, at the pace
+// of the step before). Nothing before the first step, once the steps have stopped (a step's
+// time past the last), or where steps are not 0.2-1 s apart.
+std::optional<double> GaitPhaseAt(const SourceMotion& motion, double frame);
 
 class LocomotionBlender {
   public:

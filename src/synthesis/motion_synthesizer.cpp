@@ -184,6 +184,22 @@ std::vector<PieceExtent> PlaceEvents(const MotionLibrary& lib,
     return ext;
 }
 
+// The phase a first walk starts at (it may start at any) so that it ends at the phase of the
+// walk into the crouch after it: the clip then steps on with the same foot. Started at
+// another, the switch blended a planted foot into a swinging one, which skidded 20 cm a frame
+// along the floor. The phase advances by the same amount from any start (the blend's weights
+// do not depend on it), so one scratch walk from 0 measures it.
+double PhaseIntoCrawl(const LocomotionBlender& blender, const FilePath& path,
+                      const PieceExtent& walk, const PieceExtent& crawl, double speed, double fps) {
+    const std::optional<double> entry = CrawlEntryPhase(crawl.crawl);
+    if (!entry) return 0;
+    std::vector<SynthFrame> scratch;
+    ControllerReport report;
+    double advance = 0;
+    RunLocomotion(blender, path, walk.s_from, walk.s_to, speed, fps, advance, scratch, report);
+    return *entry - advance - std::floor(*entry - advance);
+}
+
 }  // namespace
 
 SynthesisResult Synthesize(const MotionLibrary& lib, const std::vector<planner::PathSample>& path,
@@ -220,8 +236,7 @@ SynthesisResult Synthesize(const MotionLibrary& lib, const std::vector<planner::
             phase = 0;  // the next walk starts from a left heel strike
         } else if (crawls[i]) {
             RunCrawl(lib.rig, ext[i].crawl, file_path, params.fps, r.frames, r.boundaries,
-                     out.report);
-            phase = 0;
+                     out.report, phase);
         } else if ((seg.label == "bend" || seg.label == "crawl") && !lib.bends.empty()) {
             BendRequest req;
             req.s_from = ext[i].s_from;
@@ -242,6 +257,9 @@ SynthesisResult Synthesize(const MotionLibrary& lib, const std::vector<planner::
                 out.report.notes.push_back(fmt::format(
                     "no {} example can drive the character: walked instead", seg.label));
             }
+            if (r.frames.empty() && i + 1 < segments.size() && crawls[i + 1])
+                phase = PhaseIntoCrawl(*lib.locomotion, file_path, ext[i], ext[i + 1], speed,
+                                       params.fps);
             RunLocomotion(*lib.locomotion, file_path, ext[i].s_from, ext[i].s_to, speed, params.fps,
                           phase, r.frames, out.report);
         }

@@ -195,6 +195,46 @@ TEST(CrawlScenes, SlabTooLowToBendUnderIsCrawledUnderOnKneesAndForearms) {
     }
 }
 
+// The fastest an ankle moves (m/s, horizontally) over frames [from, to] while within 2 cm of
+// its planted height (its lowest in the first walk): a foot sliding along the floor.
+double FastestSkid(const synthesis::CharacterRig& rig, const synthesis::SynthesisResult& m,
+                   int from, int to) {
+    Eigen::Matrix3Xd p, q;
+    std::array<double, 2> planted = {1e300, 1e300};
+    for (int f = m.segments[0].first_frame; f <= m.segments[0].last_frame; ++f) {
+        PoseJointPositions(*rig.skeleton, m.frames[static_cast<size_t>(f)].pose, p);
+        for (size_t side = 0; side < 2; ++side)
+            planted[side] = std::min(planted[side], p(1, rig.ankle[side]) * rig.unit_to_m);
+    }
+    double fastest = 0;
+    for (int f = std::max(1, from); f <= to; ++f) {
+        PoseJointPositions(*rig.skeleton, m.frames[static_cast<size_t>(f - 1)].pose, p);
+        PoseJointPositions(*rig.skeleton, m.frames[static_cast<size_t>(f)].pose, q);
+        for (size_t side = 0; side < 2; ++side) {
+            const int a = rig.ankle[side];
+            if (q(1, a) * rig.unit_to_m > planted[side] + 0.02) continue;
+            const Eigen::Vector3d d = q.col(a) - p.col(a);
+            fastest = std::max(fastest, std::hypot(d.x(), d.z()) * rig.unit_to_m * 30);
+        }
+    }
+    return fastest;
+}
+
+// The walks either side of the crawl keep step with the chain's walking clips: the first walk
+// starts at the phase that ends on the walk-into-the-crouch clip's, the last goes on from the
+// phase the walk out of it reached. Out of step, the switch blended a planted foot into a
+// swinging one, which slid along the floor (measured 2026-12-18: 6.7 m/s into the crouch, 3.9
+// out of it; now 0.13 and 0.88).
+TEST(CrawlScenes, TheWalksKeepStepWithTheCrouchClips) {
+    NEED_ACCAD();
+    const ScenarioResult r = RunScene("walk-crawl-walk");
+    ASSERT_EQ(r.motion.segments.size(), 3u);
+    const synthesis::CharacterRig& rig = Shared().library->rig;
+    const int in = r.motion.segments[1].first_frame, out = r.motion.segments[2].first_frame;
+    EXPECT_LT(FastestSkid(rig, r.motion, in - 6, in + 12), 1.0);
+    EXPECT_LT(FastestSkid(rig, r.motion, out, out + 12), 1.0);
+}
+
 TEST(CrawlScenes, TableAtOneMetreIsBentUnderNotCrawled) {
     NEED_ACCAD();
     const ScenarioResult r = RunScene("bend-under-table");
@@ -210,9 +250,9 @@ TEST(CrawlScenes, CompositeJumpsBendsAndCrawls) {
 }
 
 // Two generated scenes of every family, planned, classified and synthesized: each matches the
-// expectation its geometry implies (the behaviours, or the refusal). (Not all meet the motion
-// targets yet: slabs-0001's IK cuts the skating by 49.9%, mazes-0001 has two frames with a
-// hand 2.8 cm inside a box.)
+// expectation its geometry implies (the behaviours, or the refusal), and meets the motion
+// targets. (Two missed them: slabs-0001's IK cut the skating by 49.9%, its walk skidding into
+// the crouch; mazes-0001 had two frames with a hand 2.8 cm inside a box.)
 TEST(GeneratedScenes, EveryFamilyMatchesWhatItsGeometryImplies) {
     NEED_ACCAD();
     const auto dir = testing::ScratchDir("generated_scenes");
@@ -230,6 +270,7 @@ TEST(GeneratedScenes, EveryFamilyMatchesWhatItsGeometryImplies) {
             } else {
                 EXPECT_EQ(r.status, "ok") << spec.name << ": " << r.error;
                 EXPECT_EQ(r.labels(), spec.expected_behaviours) << spec.name;
+                ExpectMotionTargets(r, spec.name);
             }
         }
     }

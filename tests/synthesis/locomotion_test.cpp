@@ -322,6 +322,47 @@ TEST(Locomotion, WalkingAPathThatTurnsHasNoPelvisStep) {
     }
 }
 
+// The gait phase of a clip frame counts steps as the cycles do: 0 at a left heel strike, 0.5
+// at the right one. Contacts made up: left down on frames 10-24 and 40-54, right on 25-39 and
+// from 55 on, at 30 fps (a step every 0.5 s): the steps stop at frame 55.
+TEST(GaitPhaseAt, CountsStepsFromTheHeelStrikes) {
+    SourceMotion m;
+    m.fps = 30;
+    m.poses.resize(200);
+    m.contacts.assign(200, {false, true});
+    for (int f = 10; f < 55; ++f) {
+        const bool left = ((f - 10) / 15) % 2 == 0;
+        m.contacts[static_cast<size_t>(f)] = {left, !left};
+    }
+    EXPECT_FALSE(GaitPhaseAt(m, 5).has_value());  // before the first step
+    EXPECT_NEAR(*GaitPhaseAt(m, 10), 0.0, 1e-12);
+    EXPECT_NEAR(*GaitPhaseAt(m, 17.5), 0.25, 1e-12);
+    EXPECT_NEAR(*GaitPhaseAt(m, 25), 0.5, 1e-12);
+    EXPECT_NEAR(*GaitPhaseAt(m, 32.5), 0.75, 1e-12);
+    EXPECT_NEAR(*GaitPhaseAt(m, 40), 0.0, 1e-12);
+    // The last step, at frame 55, measured by the one before it, until the next would have come.
+    EXPECT_NEAR(*GaitPhaseAt(m, 62.5), 0.75, 1e-12);
+    EXPECT_NEAR(*GaitPhaseAt(m, 70), 1.0, 1e-12);
+    EXPECT_FALSE(GaitPhaseAt(m, 71).has_value());  // standing
+
+    // On CMU 02_01: 0 at every left strike the contacts show, 0.5 at every right one.
+    MOCAPNAV_NEED_SHARED_DATA();
+    const SourceMotion& walk = Walk0201().motion;
+    int strikes = 0;
+    for (int f = 1; f < walk.num_frames(); ++f) {
+        for (int side = 0; side < 2; ++side) {
+            if (!walk.contacts[static_cast<size_t>(f)][static_cast<size_t>(side)] ||
+                walk.contacts[static_cast<size_t>(f - 1)][static_cast<size_t>(side)])
+                continue;
+            const std::optional<double> phase = GaitPhaseAt(walk, f);
+            if (!phase) continue;
+            EXPECT_NEAR(*phase, 0.5 * side, 1e-12) << "frame " << f;
+            ++strikes;
+        }
+    }
+    EXPECT_GE(strikes, 3);
+}
+
 }  // namespace
 }  // namespace mocapnav::synthesis
 
