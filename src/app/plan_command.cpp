@@ -60,9 +60,14 @@ void RunPlan(const PlanOptions& o) {
                     std::string(planner::PlanStatusName(result.status)).c_str(),
                     result.reason.empty() ? "" : ": ", result.reason.c_str());
         std::printf(
-            "  %s: %s %ld milestones, %ld edges in %.1f ms; query %.2f ms; smoothing %.2f ms\n",
+            "  %s: %s %ld milestones%s, %ld edges in %.1f ms; query %.2f ms; smoothing %.2f ms\n",
             std::string(planner::PlannerKindName(result.kind)).c_str(),
             result.roadmap_loaded ? "loaded" : "learned", result.learning.milestones,
+            result.grown_from_milestones > 0
+                ? fmt::format(" (grown from {}: no connection on those)",
+                              result.grown_from_milestones)
+                      .c_str()
+                : "",
             result.learning.edges, 1e3 * result.learning.seconds, 1e3 * result.query.seconds,
             1e3 * result.smoothing.seconds);
         std::printf(

@@ -4,6 +4,7 @@
 
 #include "core/error.h"
 #include "core/stage.h"
+#include "planner/roadmap.h"
 
 namespace mocapnav::planner {
 
@@ -41,7 +42,30 @@ PlanResult Planner::Plan(const scene::FloorPose& start, const scene::FloorPose& 
     r.kind = context_.settings().kind;
     r.learning = roadmap_->stats;
     r.roadmap_loaded = loaded_;
-    const QueryResult q = QueryRoadmap(context_, *roadmap_, adjacency_, start, goal);
+    QueryResult q = QueryRoadmap(context_, *roadmap_, adjacency_, start, goal);
+    const int base = context_.settings().milestones;
+    for (int m = 2 * base; q.status == PlanStatus::kNoConnection && !loaded_ &&
+                           m <= base * context_.settings().grow_factor;
+         m *= 2) {
+        PlannerSettings grown = context_.settings();
+        grown.milestones = m;
+        PlanningContext bigger(context_.scene(), context_.params(), grown);
+        Roadmap map = LearnRoadmap(bigger);
+        map.fingerprint = RoadmapFingerprint(context_);
+        std::vector<std::vector<int>> adjacency = map.Adjacency();
+        QueryResult again = QueryRoadmap(context_, map, adjacency, start, goal);
+        again.stats.seconds += q.stats.seconds;
+        if (r.grown_from_milestones == 0) r.grown_from_milestones = base;
+        roadmap_ = std::move(map);
+        adjacency_ = std::move(adjacency);
+        const double learned_s = r.learning.seconds;
+        r.learning = roadmap_->stats;
+        r.learning.seconds += learned_s;
+        q = std::move(again);
+    }
+    if (r.grown_from_milestones > 0 && q.status == PlanStatus::kNoConnection)
+        q.reason += fmt::format(" (nor when grown from {} to {} milestones)", base,
+                                roadmap_->milestones.size());
     r.query = q.stats;
     r.status = q.status;
     r.reason = q.reason;

@@ -26,6 +26,7 @@ struct PlanResult {
     std::vector<PathSample> samples;  // at the animation frame rate
     LearningStats learning;
     bool roadmap_loaded = false;
+    int grown_from_milestones = 0;  // the milestones the roadmap had before a query grew it
     QueryStats query;
     SmoothingStats smoothing;
     long rrt_states = 0;  // RRT-Connect tree sizes
@@ -47,7 +48,9 @@ class Planner {
     const Roadmap& roadmap() const { return *roadmap_; }
     const PlanningContext& context() const { return context_; }
 
-    // A query on the roadmap (learning first if needed).
+    // A query on the roadmap (learning first if needed). Where it finds no connection, the
+    // roadmap is learned again with twice the milestones (up to settings.grow_factor times) and
+    // kept: it is the same scene's, box model's and settings' roadmap, grown.
     PlanResult Plan(const scene::FloorPose& start, const scene::FloorPose& goal);
 
   private:

@@ -26,7 +26,11 @@ bool ParsePlannerKind(std::string_view name, PlannerKind& kind);
 
 struct PlannerSettings {
     PlannerKind kind = PlannerKind::kChainmailPrm;
-    int milestones = 250;       // the roadmap grows to this count, not for a time (deterministic)
+    int milestones = 250;  // the roadmap grows to this count, not for a time (deterministic)
+    // A query that finds start and goal in different components learns the roadmap again with
+    // twice the milestones, up to this many times `milestones`, before it gives up (a maze's
+    // narrow passage: 250 missed it, 2000 found it). 1: never.
+    int grow_factor = 16;
     int neighbours = 10;        // PRM connects each milestone to its k nearest
     int query_neighbours = 30;  // milestones tried when connecting a start or goal
     // Arc length between checks along a local path. Every box footprint is at least 0.24 m

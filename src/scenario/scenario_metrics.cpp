@@ -74,6 +74,7 @@ nlohmann::json ScenarioMetrics(const ScenarioResult& r, const scene::Scene& scen
                      {"status", std::string(planner::PlanStatusName(p.status))},
                      {"solved", p.solved()},
                      {"roadmap_loaded", p.roadmap_loaded},
+                     {"grown_from_milestones", p.grown_from_milestones},
                      {"learning_s", p.learning.seconds},
                      {"query_s", p.query.seconds},
                      {"smoothing_s", p.smoothing.seconds},

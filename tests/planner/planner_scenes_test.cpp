@@ -164,6 +164,39 @@ obstacles:
     EXPECT_TRUE(r.samples.empty());
 }
 
+// A generated maze (`scenes generate --family all --count 20 --seed 11`, mazes-0001) whose way
+// through is a passage the 250-milestone roadmap misses: the query grows the roadmap (250 ->
+// 500 -> 1000 -> 2000 milestones) until it connects, as a PRM does that keeps sampling until a
+// query is answered.
+TEST(PlannerGrowth, AQueryWithNoConnectionGrowsTheRoadmapUntilItConnects) {
+    const scene::Scene s = FromText("maze", R"(
+floor: {min: [-5.000, -3.000], max: [5.000, 3.000]}
+start: {x: -4.200, y: 0.779, heading_deg: -9.50}
+goal:  {x: 4.200, y: -0.627, heading_deg: -9.50}
+obstacles:
+  - box: {center: [0.525, -0.260, 1.000], size: [0.770, 1.166, 2.000], yaw_deg: 47.87}
+  - box: {center: [1.379, -1.609, 1.000], size: [0.412, 1.190, 2.000], yaw_deg: 2.05}
+  - box: {center: [1.631, -0.757, 1.000], size: [0.570, 1.199, 2.000], yaw_deg: 64.58}
+  - box: {center: [1.227, 0.808, 1.000], size: [0.717, 0.695, 2.000], yaw_deg: 48.86}
+  - box: {center: [1.627, 0.414, 1.000], size: [0.896, 1.107, 2.000], yaw_deg: 58.49}
+  - box: {center: [-1.468, 2.171, 1.000], size: [0.810, 0.773, 2.000], yaw_deg: 11.51}
+  - box: {center: [-0.345, 0.856, 1.000], size: [0.612, 0.523, 2.000], yaw_deg: 71.78}
+  - box: {center: [0.175, 1.879, 1.000], size: [0.641, 1.065, 2.000], yaw_deg: 11.75}
+seed: 494732
+)");
+    PlannerSettings settings = Settings(s);
+    settings.grow_factor = 1;
+    const PlanResult fixed = PlanScene(s, settings);
+    EXPECT_EQ(fixed.status, PlanStatus::kNoConnection);
+    EXPECT_EQ(fixed.grown_from_milestones, 0);
+    const PlanResult grown = PlanScene(s, Settings(s));
+    ASSERT_TRUE(grown.solved()) << grown.reason;
+    EXPECT_EQ(grown.grown_from_milestones, 250);
+    EXPECT_GT(grown.learning.milestones, 250);
+    EXPECT_LE(grown.learning.milestones, 250 * 16);
+    ExpectDenselyFree(s, grown);
+}
+
 TEST(PlannerFailures, BlockedStartAndGoalAreNamed) {
     const std::string base =
         "floor: {min: [-5, -3], max: [5, 3]}\nobstacles:\n  - box: {center: [0, 0, 1], size: [1, "
