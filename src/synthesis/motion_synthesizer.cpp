@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -98,6 +99,7 @@ struct PieceExtent {
     JumpPlan jump;
     JumpRequest jump_request;
     CrawlPlan crawl;
+    CrawlRequest crawl_request;
 };
 
 // Where the planner lay the model down into the crawl posture along a segment, and the
@@ -158,6 +160,7 @@ std::vector<PieceExtent> PlaceEvents(const MotionLibrary& lib,
         } else if (crawls[i]) {
             // The chain is placed by the obstacle; a walk before it that is too short is
             // shortened to nothing.
+            ext[i].crawl_request = crawl;
             ext[i].crawl = PlanCrawl(lib.rig, lib.crawl, crawl);
             StartNoEarlierThan(lib.rig, cursor, ext[i].crawl);
             ext[i].s_from = ext[i].crawl.s_from;
@@ -200,6 +203,40 @@ double PhaseIntoCrawl(const LocomotionBlender& blender, const FilePath& path,
     return *entry - advance - std::floor(*entry - advance);
 }
 
+// A walk after another piece starts at the phase that piece left it, so it cannot be started
+// in step with the walk into the crouch after it. Instead the chain moves back along the path
+// by the distance that puts the clip's step where the walk's is (less than a stride; the crawl
+// gets longer by as much), if the walk keeps a transition's length and the piece after the
+// chain keeps its room. `pieces`: the walk, the chain and what follows.
+void MoveCrawlIntoStep(const MotionLibrary& lib, const FilePath& path, double speed, double fps,
+                       double phase, double min_walk_m, std::span<PieceExtent> pieces) {
+    PieceExtent &walk = pieces[0], &chain = pieces[1];
+    const std::optional<double> entry = CrawlEntryPhase(chain.crawl);
+    if (!entry) return;
+    std::vector<SynthFrame> scratch;
+    ControllerReport report;
+    double end = phase;
+    RunLocomotion(*lib.locomotion, path, walk.s_from, walk.s_to, speed, fps, end, scratch, report);
+    const double stride = lib.locomotion->Stride(lib.locomotion->Query(speed, 0));
+    const double back = stride * (end - *entry - std::floor(end - *entry));
+    if (back < 0.01 || walk.s_to - back - walk.s_from < min_walk_m) return;
+    CrawlRequest req = chain.crawl_request;
+    req.under_from_m -= back;
+    CrawlPlan moved = PlanCrawl(lib.rig, lib.crawl, req);
+    // Trimmed as the chain was (StartNoEarlierThan), where it starts is moved back too; what
+    // follows the chain must still fit.
+    StartNoEarlierThan(lib.rig, chain.s_from - back, moved);
+    if (std::abs(moved.s_from - (chain.s_from - back)) > 1e-6) return;
+    if (pieces.size() < 3 || pieces[2].s_to - moved.s_to < min_walk_m) return;
+    moved.notes.push_back(
+        fmt::format("moved back {:.2f} m so that the walk steps into the crouch in step", back));
+    walk.s_to = moved.s_from;
+    chain.s_from = moved.s_from;
+    chain.s_to = moved.s_to;
+    chain.crawl = std::move(moved);
+    pieces[2].s_from = chain.s_to;
+}
+
 }  // namespace
 
 SynthesisResult Synthesize(const MotionLibrary& lib, const std::vector<planner::PathSample>& path,
@@ -211,8 +248,8 @@ SynthesisResult Synthesize(const MotionLibrary& lib, const std::vector<planner::
     const double speed =
         path.size() > 1 && path.back().t_s > 0 ? path.back().s_m / path.back().t_s : 1.2;
     std::vector<bool> crawls;
-    const std::vector<PieceExtent> ext =
-        PlaceEvents(lib, path, segments, box, params.transition_s * speed, crawls);
+    const double min_walk_m = params.transition_s * speed;
+    std::vector<PieceExtent> ext = PlaceEvents(lib, path, segments, box, min_walk_m, crawls);
     auto is_jump = [&](size_t i) { return segments[i].label == "jump" && !lib.jumps.empty(); };
     // 2. Pieces.
     double phase = 0;
@@ -257,9 +294,13 @@ SynthesisResult Synthesize(const MotionLibrary& lib, const std::vector<planner::
                 out.report.notes.push_back(fmt::format(
                     "no {} example can drive the character: walked instead", seg.label));
             }
-            if (r.frames.empty() && i + 1 < segments.size() && crawls[i + 1])
+            if (r.frames.empty() && i + 1 < segments.size() && crawls[i + 1]) {
                 phase = PhaseIntoCrawl(*lib.locomotion, file_path, ext[i], ext[i + 1], speed,
                                        params.fps);
+            } else if (i + 1 < segments.size() && crawls[i + 1]) {
+                MoveCrawlIntoStep(lib, file_path, speed, params.fps, phase, min_walk_m,
+                                  std::span(ext).subspan(i));
+            }
             RunLocomotion(*lib.locomotion, file_path, ext[i].s_from, ext[i].s_to, speed, params.fps,
                           phase, r.frames, out.report);
         }

@@ -247,6 +247,16 @@ TEST(CrawlScenes, CompositeJumpsBendsAndCrawls) {
     for (const char* label : {"jump", "bend", "crawl"})
         EXPECT_GE(r.synthesis_metrics["behaviours"][label]["clearance_min_m"].get<double>(), 0.0)
             << label;
+    // The walk into the crawl follows the bend, so it starts at the phase the bend left: the
+    // chain moves back along the path (0.37 m) until the walk steps into the crouch in step.
+    // Out of step, a foot slid 3.55 m/s along the floor into the switch; 0.61 now.
+    const auto& segs = r.motion.segments;
+    const auto crawl =
+        std::find_if(segs.begin(), segs.end(), [](const auto& s) { return s.label == "crawl"; });
+    ASSERT_NE(crawl, segs.end());
+    EXPECT_LT(FastestSkid(Shared().library->rig, r.motion, crawl->first_frame - 12,
+                          crawl->first_frame + 12),
+              1.0);
 }
 
 // Two generated scenes of every family, planned, classified and synthesized: each matches the
