@@ -187,36 +187,28 @@ std::vector<PieceExtent> PlaceEvents(const MotionLibrary& lib,
     return ext;
 }
 
-// The phase a first walk starts at (it may start at any) so that it ends at the phase of the
-// walk into the crouch after it: the clip then steps on with the same foot. Started at
-// another, the switch blended a planted foot into a swinging one, which skidded 20 cm a frame
-// along the floor. The phase advances by the same amount from any start (the blend's weights
-// do not depend on it), so one scratch walk from 0 measures it.
-double PhaseIntoCrawl(const LocomotionBlender& blender, const FilePath& path,
-                      const PieceExtent& walk, const PieceExtent& crawl, double speed, double fps) {
-    const std::optional<double> entry = CrawlEntryPhase(crawl.crawl);
-    if (!entry) return 0;
-    std::vector<SynthFrame> scratch;
-    ControllerReport report;
-    double advance = 0;
-    RunLocomotion(blender, path, walk.s_from, walk.s_to, speed, fps, advance, scratch, report);
-    return *entry - advance - std::floor(*entry - advance);
-}
-
-// A walk after another piece starts at the phase that piece left it, so it cannot be started
-// in step with the walk into the crouch after it. Instead the chain moves back along the path
-// by the distance that puts the clip's step where the walk's is (less than a stride; the crawl
-// gets longer by as much), if the walk keeps a transition's length and the piece after the
-// chain keeps its room. `pieces`: the walk, the chain and what follows.
-void MoveCrawlIntoStep(const MotionLibrary& lib, const FilePath& path, double speed, double fps,
-                       double phase, double min_walk_m, std::span<PieceExtent> pieces) {
+// A walk into a crawl ends at the phase of the walk into the crouch at the chain's start, so the
+// clip steps on with the same foot: out of step, the switch blended a planted foot into a
+// swinging one, which skidded 20 cm a frame along the floor. A `first` walk may start at any
+// phase: `phase` becomes the one that ends there. A walk after another piece starts at the phase
+// that piece left it: the chain moves back along the path instead, by the distance (less than a
+// stride; the crawl gets longer by as much) that puts the clip's step where the walk's is, if the
+// walk keeps a transition's length and the piece after the chain keeps its room. The phase
+// advances by the same amount from any start (the blend's weights do not depend on it), so one
+// scratch walk measures it. `pieces`: the walk, the chain and what follows.
+void StepIntoCrawl(const MotionLibrary& lib, const FilePath& path, double speed, double fps,
+                   bool first, double min_walk_m, double& phase, std::span<PieceExtent> pieces) {
     PieceExtent &walk = pieces[0], &chain = pieces[1];
     const std::optional<double> entry = CrawlEntryPhase(chain.crawl);
-    if (!entry) return;
+    if (!entry || (!first && pieces.size() < 3)) return;
     std::vector<SynthFrame> scratch;
     ControllerReport report;
-    double end = phase;
+    double end = first ? 0.0 : phase;
     RunLocomotion(*lib.locomotion, path, walk.s_from, walk.s_to, speed, fps, end, scratch, report);
+    if (first) {
+        phase = *entry - end - std::floor(*entry - end);
+        return;
+    }
     const double stride = lib.locomotion->Stride(lib.locomotion->Query(speed, 0));
     const double back = stride * (end - *entry - std::floor(end - *entry));
     if (back < 0.01 || walk.s_to - back - walk.s_from < min_walk_m) return;
@@ -227,7 +219,7 @@ void MoveCrawlIntoStep(const MotionLibrary& lib, const FilePath& path, double sp
     // follows the chain must still fit.
     StartNoEarlierThan(lib.rig, chain.s_from - back, moved);
     if (std::abs(moved.s_from - (chain.s_from - back)) > 1e-6) return;
-    if (pieces.size() < 3 || pieces[2].s_to - moved.s_to < min_walk_m) return;
+    if (pieces[2].s_to - moved.s_to < min_walk_m) return;
     moved.notes.push_back(
         fmt::format("moved back {:.2f} m so that the walk steps into the crouch in step", back));
     walk.s_to = moved.s_from;
@@ -294,13 +286,9 @@ SynthesisResult Synthesize(const MotionLibrary& lib, const std::vector<planner::
                 out.report.notes.push_back(fmt::format(
                     "no {} example can drive the character: walked instead", seg.label));
             }
-            if (r.frames.empty() && i + 1 < segments.size() && crawls[i + 1]) {
-                phase = PhaseIntoCrawl(*lib.locomotion, file_path, ext[i], ext[i + 1], speed,
-                                       params.fps);
-            } else if (i + 1 < segments.size() && crawls[i + 1]) {
-                MoveCrawlIntoStep(lib, file_path, speed, params.fps, phase, min_walk_m,
-                                  std::span(ext).subspan(i));
-            }
+            if (i + 1 < segments.size() && crawls[i + 1])
+                StepIntoCrawl(lib, file_path, speed, params.fps, r.frames.empty(), min_walk_m,
+                              phase, std::span(ext).subspan(i));
             RunLocomotion(*lib.locomotion, file_path, ext[i].s_from, ext[i].s_to, speed, params.fps,
                           phase, r.frames, out.report);
         }
