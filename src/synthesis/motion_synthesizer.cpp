@@ -303,17 +303,20 @@ SynthesisResult Synthesize(const MotionLibrary& lib, const std::vector<planner::
         before.reserve(r.frames.size());
         for (const SynthFrame& f : r.frames) before.push_back(f.pose);
         PlantFeet(lib.rig, r.frames, params.fps);
-        for (size_t i = 0; i < r.segments.size(); ++i) {
-            if (crawls[i])
-                PlantCrawlSupports(lib.rig, r.frames, r.segments[i].first_frame,
-                                   r.segments[i].last_frame, params.fps);
-        }
         // 0.15 s each side of a switch: long enough for the correction's speed to change
         // gently (the largest jump on the paper scenes fell from 14.7 to 1.2 rad/s), short
         // enough to keep most of the plants. The price: foot skating rose 2-6% there.
         SmoothCorrectionsAtBoundaries(
             before, r.frames, r.boundaries,
             std::max(2, static_cast<int>(std::lround(0.15 * params.fps))));
+        // After the smoothing: the crawl's supports are held and eased on their own (smoothed
+        // at the crawl's cuts, a hand held on its spot drifted off it and its lift to the next
+        // flattened into a 4 m/s sweep along the floor: the arms' slide 0.0072 -> 0.0113 m/s).
+        for (size_t i = 0; i < r.segments.size(); ++i) {
+            if (crawls[i])
+                PlantCrawlSupports(lib.rig, r.frames, r.segments[i].first_frame,
+                                   r.segments[i].last_frame, params.fps);
+        }
         // Last, so that nothing moves the arms after; a turn is eased over its own 0.3 s.
         if (params.scene)
             r.arm_clearance =

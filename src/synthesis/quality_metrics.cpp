@@ -56,25 +56,30 @@ namespace {
 
 // One point's skating (Zhang et al. 2018): the mean over frame pairs of its horizontal speed
 // while within H of its planted height (its 5th-percentile height), weighted by
-// 2 - 2^(h / H). `height` in metres, `ground` its horizontal position in metres.
+// 2 - 2^(h / H). `height` in metres, `ground` its horizontal position in metres; `frame`
+// (if given) each entry's frame number: only pairs of successive frames are counted (a crawl's
+// frames with a squat left out between them moved the hands 0.7 m in one "frame").
 struct Slide {
     double planted_m = 0, mps = 0;
 };
 Slide WeightedSlide(const std::vector<double>& height, const std::vector<Eigen::Vector2d>& ground,
-                    double fps) {
+                    double fps, const std::vector<int>* frame = nullptr) {
     constexpr double kH = 0.025;
     const size_t n = height.size();
     if (n < 2) return {};
     std::vector<double> sorted = height;
     std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(n / 20), sorted.end());
     Slide out{sorted[n / 20], 0};
+    size_t pairs = 0;
     for (size_t f = 1; f < n; ++f) {
+        if (frame && (*frame)[f] != (*frame)[f - 1] + 1) continue;
+        ++pairs;
         const double h = height[f] - out.planted_m;
         if (h >= kH) continue;
         out.mps +=
             (ground[f] - ground[f - 1]).norm() * fps * (2 - std::pow(2.0, std::max(0.0, h) / kH));
     }
-    out.mps /= static_cast<double>(n - 1);
+    out.mps /= static_cast<double>(std::max<size_t>(1, pairs));
     return out;
 }
 
@@ -141,6 +146,7 @@ CrawlSupport MeasureCrawlSupport(const CharacterRig& rig, const std::vector<Synt
         if (upper && c.radius_m < 0.05) arms.push_back({c.to, c.radius_m});
     }
     std::vector<Eigen::Matrix3Xd> p;  // the crawling frames' joints, scene metres
+    std::vector<int> frame;           // and their frame numbers
     Eigen::Matrix3Xd q;
     for (int f = std::max(0, first); f <= last && f < static_cast<int>(frames.size()); ++f) {
         PoseJointPositions(*rig.skeleton, frames[static_cast<size_t>(f)].pose, q);
@@ -151,6 +157,7 @@ CrawlSupport MeasureCrawlSupport(const CharacterRig& rig, const std::vector<Synt
         Eigen::Matrix3Xd m(3, q.cols());
         for (Eigen::Index j = 0; j < q.cols(); ++j) m.col(j) = ScenePoint(rig, q.col(j));
         p.push_back(std::move(m));
+        frame.push_back(f);
     }
     out.frames = static_cast<int>(p.size());
     auto surface = [&](size_t f, const std::pair<int, double>& j) {
@@ -181,7 +188,7 @@ CrawlSupport MeasureCrawlSupport(const CharacterRig& rig, const std::vector<Synt
                 h[f] = surface(f, j);
                 ground[f] = p[f].col(j.first).head<2>();
             }
-            const Slide sl = WeightedSlide(h, ground, fps);
+            const Slide sl = WeightedSlide(h, ground, fps, &frame);
             if (p.size() < 2 || sl.planted_m > kOnFloor) continue;
             total += sl.mps;
             ++used;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <span>
 
 #include "synthesis/foot_ik.h"
@@ -11,23 +12,26 @@
 namespace mocapnav::synthesis {
 namespace {
 
-// Horizontal targets (file frame x, z) of one support point over frames, where `set`: kRest
-// where it rests, kCarried where a rest's correction is carried or faded.
+// Targets (file frame) of one support point over frames, where `set`: kRest where it rests,
+// kCarried where a rest's correction is carried or faded. A knee takes only x and z.
 constexpr char kRest = 1, kCarried = 2;
 struct PointTargets {
-    std::vector<Eigen::Vector2d> xz;
+    std::vector<Eigen::Vector3d> at;
     std::vector<char> set;
 };
 
 // `surface[f]`: the point's capsule surface height above its resting height (NaN where the
-// frame is not crawling); `xz[f]` its horizontal position.
-PointTargets PlanPoint(const std::vector<double>& surface, const std::vector<Eigen::Vector2d>& xz,
+// frame is not crawling); `at[f]` its position. A rest holds the point at its mean x, z; its
+// height stays the frame's (a wrist settling onto the floor; held at its lowest from the
+// start, the wrist swept along the floor as it left and arrived: the arms' slide 0.010 ->
+// 0.056 m/s).
+PointTargets PlanPoint(const std::vector<double>& surface, const std::vector<Eigen::Vector3d>& at,
                        int carry, int fade) {
     // A point rests within 3 cm of its resting height: a little above the 2.5 cm within which
     // foot skating counts it, so it is held through every frame the measure counts.
     constexpr double kDown = 0.03;  // m
     const int n = static_cast<int>(surface.size());
-    PointTargets out{std::vector<Eigen::Vector2d>(surface.size(), Eigen::Vector2d::Zero()),
+    PointTargets out{std::vector<Eigen::Vector3d>(surface.size(), Eigen::Vector3d::Zero()),
                      std::vector<char>(surface.size(), 0)};
     std::vector<std::pair<int, int>> rests;
     for (int f = 0; f < n;) {
@@ -41,29 +45,30 @@ PointTargets PlanPoint(const std::vector<double>& surface, const std::vector<Eig
         f = e + 1;
     }
     for (const auto& [a, b] : rests) {
-        Eigen::Vector2d mean = Eigen::Vector2d::Zero();
-        for (int k = a; k <= b; ++k) mean += xz[static_cast<size_t>(k)];
+        Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+        for (int k = a; k <= b; ++k) mean += at[static_cast<size_t>(k)];
         mean /= b - a + 1;
         for (int k = a; k <= b; ++k) {
-            out.xz[static_cast<size_t>(k)] = mean;
+            out.at[static_cast<size_t>(k)] = mean;
+            out.at[static_cast<size_t>(k)].y() = at[static_cast<size_t>(k)].y();
             out.set[static_cast<size_t>(k)] = kRest;
         }
     }
     // Between rests: the correction carries across a lift, or fades out where the point stays
     // up longer (or the crawl ends).
-    auto offset = [&](int k) -> Eigen::Vector2d {
-        return out.xz[static_cast<size_t>(k)] - xz[static_cast<size_t>(k)];
+    auto offset = [&](int k) -> Eigen::Vector3d {
+        return out.at[static_cast<size_t>(k)] - at[static_cast<size_t>(k)];
     };
     for (size_t i = 0; i <= rests.size(); ++i) {
         const int from = i == 0 ? -1 : rests[i - 1].second;
         const int to = i == rests.size() ? n : rests[i].first;
-        const Eigen::Vector2d o_out = from >= 0 ? offset(from) : Eigen::Vector2d::Zero();
-        const Eigen::Vector2d o_in = to < n ? offset(to) : Eigen::Vector2d::Zero();
+        const Eigen::Vector3d o_out = from >= 0 ? offset(from) : Eigen::Vector3d::Zero();
+        const Eigen::Vector3d o_in = to < n ? offset(to) : Eigen::Vector3d::Zero();
         const bool joined = from >= 0 && to < n && to - from <= carry;
         for (int k = from + 1; k < to; ++k) {
             if (std::isnan(surface[static_cast<size_t>(k)])) continue;
-            const Eigen::Vector2d o = CarriedOffset(k, from, to, o_out, o_in, joined, fade);
-            out.xz[static_cast<size_t>(k)] = xz[static_cast<size_t>(k)] + o;
+            const Eigen::Vector3d o = CarriedOffset(k, from, to, o_out, o_in, joined, fade);
+            out.at[static_cast<size_t>(k)] = at[static_cast<size_t>(k)] + o;
             out.set[static_cast<size_t>(k)] = kCarried;
         }
     }
@@ -93,7 +98,7 @@ PointTargets PlanSupport(const CharacterRig& rig, const std::vector<Eigen::Matri
     const int carry = static_cast<int>(std::lround(1.0 * fps));  // a crawl's lift, at most
     const int fade = std::max(2, static_cast<int>(std::lround(0.2 * fps)));
     std::vector<double> surface(n);
-    std::vector<Eigen::Vector2d> xz(n);
+    std::vector<Eigen::Vector3d> at(n);
     std::vector<double> sorted;
     for (size_t f = 0; f < n; ++f) {
         const bool crawling = p[f](1, 0) * rig.unit_to_m < crawl_pelvis_m;
@@ -101,24 +106,26 @@ PointTargets PlanSupport(const CharacterRig& rig, const std::vector<Eigen::Matri
         // wherever it is under or on it.
         const double h = p[f](1, j) * rig.unit_to_m - radius_m;
         surface[f] = !crawling ? std::nan("") : std::max(0.0, h);
-        xz[f] = Eigen::Vector2d(p[f](0, j), p[f](2, j));
+        at[f] = p[f].col(j);  // a wrist under the floor is put on it
+        if (arm) at[f].y() = std::max(at[f].y(), radius_m / rig.unit_to_m);
         if (crawling) sorted.push_back(surface[f]);
     }
     if (sorted.size() < 3) return {};
     std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(sorted.size() / 20),
                      sorted.end());
     const double rest = sorted[sorted.size() / 20];
-    if (rest > 0.03) return {std::vector<Eigen::Vector2d>(n), std::vector<char>(n, 0)};
+    if (rest > 0.03) return {std::vector<Eigen::Vector3d>(n), std::vector<char>(n, 0)};
     for (double& h : surface) h -= rest;  // else never on the floor: nothing to hold
     // Nor does a point rest that sweeps past faster than this under or near the floor (a knee
     // drawn up while lying, the performer's knee under the character's floor).
     constexpr double kRestMaxMps = 0.5;
     for (size_t f = 0; !arm && f + 1 < n; ++f) {
-        if ((xz[f + 1] - xz[f]).norm() * rig.unit_to_m * fps <= kRestMaxMps) continue;
+        const Eigen::Vector3d d = at[f + 1] - at[f];
+        if (std::hypot(d.x(), d.z()) * rig.unit_to_m * fps <= kRestMaxMps) continue;
         for (size_t k : {f, f + 1})
             if (!std::isnan(surface[k])) surface[k] = std::max(surface[k], 1.0);
     }
-    return PlanPoint(surface, xz, carry, fade);
+    return PlanPoint(surface, at, carry, fade);
 }
 
 // The hips raised where a resting knee, held on its spot, would go under the floor: the
@@ -142,7 +149,7 @@ std::vector<double> LiftHipsOverRestingKnees(const CharacterRig& rig,
             const Eigen::Vector3d h = p[f].col(hip);
             const double thigh = (p[f].col(knee) - h).norm();
             const double across =
-                std::hypot(targets[c].xz[f].x() - h.x(), targets[c].xz[f].y() - h.z());
+                std::hypot(targets[c].at[f].x() - h.x(), targets[c].at[f].z() - h.z());
             if (across >= thigh) continue;
             const double down = std::sqrt(thigh * thigh - across * across);
             need[f] = std::max(need[f], floor_y + down - h.y());
@@ -158,105 +165,208 @@ std::vector<double> LiftHipsOverRestingKnees(const CharacterRig& rig,
     return lift;
 }
 
-// How far above the floor a knee keeps while it sweeps along (as a swinging foot
-// does, FootIk's swing clearance): 0 up to 0.25 m/s, 2.5 cm from 0.75 m/s. The performer drew
-// the knee up under the character's floor while lying; on the floor it would drag.
-double SweepClearance(const CharacterRig& rig, const std::vector<Eigen::Matrix3Xd>& p, int j,
-                      size_t f, double fps) {
+// How far above the floor a support point keeps while it sweeps along (as a swinging foot
+// does, FootIk's swing clearance): 0 up to 0.25 m/s, 2.5 cm from 0.75 m/s, at the speed it
+// moves once planted (`t`'s targets where set, else the clip's `p`: a point carried from one
+// rest to the next moves faster than the clip's; at the clip's speed the knees slid 0.0068
+// m/s on walk-crawl-walk, 0.0059 at this one). The performer drew the knee up under the
+// character's floor while lying; on the floor it would drag.
+double SweepClearance(const CharacterRig& rig, const std::vector<Eigen::Matrix3Xd>& p,
+                      const PointTargets& t, int j, size_t f, double fps) {
     const size_t a = f > 0 ? f - 1 : f, b = std::min(p.size() - 1, f + 1);
     if (a == b) return 0;
-    const Eigen::Vector3d d = p[b].col(j) - p[a].col(j);
+    auto at = [&](size_t k) -> Eigen::Vector3d { return t.set[k] ? t.at[k] : p[k].col(j); };
+    const Eigen::Vector3d d = at(b) - at(a);
     const double mps = std::hypot(d.x(), d.z()) * rig.unit_to_m * fps / static_cast<double>(b - a);
     return 0.025 * std::clamp((mps - 0.25) / 0.5, 0.0, 1.0);
 }
 
 // The hand turned up about the wrist, just enough that none of its joints (fingers, thumb) is
-// under the floor; its new world orientation. Kept at the clip's orientation on this
-// character's longer hand, the fingertips went 5-8 cm into the floor.
+// under the floor, or within `clearance_m` of it; its new world orientation. Kept at the
+// clip's orientation on this character's longer forearm, the fingertips went 5-8 cm into the
+// floor.
 Eigen::Quaterniond LiftFingersOntoFloor(const CharacterRig& rig, int wrist,
-                                        const std::vector<double>& radius, Pose& pose) {
+                                        const std::vector<double>& radius, double clearance_m,
+                                        Pose& pose) {
     const mocap::Skeleton& s = *rig.skeleton;
     Eigen::Matrix3Xd q;
-    PoseJointPositions(s, pose, q);
     std::vector<Eigen::Quaterniond> world;
-    PoseJointRotations(s, pose, world);
-    int lowest = -1;
-    double depth = 0;  // file units under the floor
-    std::vector<int> stack = s.Children(wrist);
-    while (!stack.empty()) {
-        const int j = stack.back();
-        stack.pop_back();
-        for (int c : s.Children(j)) stack.push_back(c);
-        const double d = radius[static_cast<size_t>(j)] / rig.unit_to_m - q(1, j);
-        if (d > depth) {
-            depth = d;
-            lowest = j;
+    // Each turn puts the lowest joint exactly on the floor; another may then be lowest.
+    for (int pass = 0; pass < 3; ++pass) {
+        PoseJointPositions(s, pose, q);
+        PoseJointRotations(s, pose, world);
+        int lowest = -1;
+        double depth = 1e-9;  // file units under the floor
+        std::vector<int> stack = s.Children(wrist);
+        while (!stack.empty()) {
+            const int j = stack.back();
+            stack.pop_back();
+            for (int c : s.Children(j)) stack.push_back(c);
+            const double d =
+                (radius[static_cast<size_t>(j)] + clearance_m) / rig.unit_to_m - q(1, j);
+            if (d > depth) {
+                depth = d;
+                lowest = j;
+            }
         }
+        if (lowest < 0) break;
+        // The lowest joint on its circle about the wrist, in the vertical plane through it,
+        // raised to the floor (or as far as the circle reaches).
+        const Eigen::Vector3d from = q.col(lowest) - q.col(wrist);
+        const Eigen::Vector3d across(from.x(), 0, from.z());
+        const double length = from.norm(), y = std::min(from.y() + depth, length);
+        if (across.norm() < 1e-9 * length) break;
+        const Eigen::Vector3d to =
+            across.normalized() * std::sqrt(length * length - y * y) + Eigen::Vector3d(0, y, 0);
+        const Eigen::Quaterniond hand =
+            (Eigen::Quaterniond::FromTwoVectors(from, to) * world[static_cast<size_t>(wrist)])
+                .normalized();
+        pose.rotations[static_cast<size_t>(wrist)] =
+            (world[static_cast<size_t>(s.parent(wrist))].inverse() * hand).normalized();
     }
-    if (lowest < 0) return world[static_cast<size_t>(wrist)];
-    // The lowest joint on its circle about the wrist, raised by `depth`.
-    const Eigen::Vector3d from = q.col(lowest) - q.col(wrist);
-    const Eigen::Vector3d to = (from + Eigen::Vector3d(0, depth, 0)).normalized() * from.norm();
-    const Eigen::Quaterniond hand =
-        (Eigen::Quaterniond::FromTwoVectors(from, to) * world[static_cast<size_t>(wrist)])
-            .normalized();
-    pose.rotations[static_cast<size_t>(wrist)] =
-        (world[static_cast<size_t>(s.parent(wrist))].inverse() * hand).normalized();
-    return hand;
+    PoseJointRotations(s, pose, world);
+    return world[static_cast<size_t>(wrist)];
 }
 
-// A resting hand's orientation, held from its first resting frame (the clip's hand turns on
-// the floor, sweeping the fingers along it) and eased back to the clip's over `fade` frames
-// once it lifts.
-struct HandHold {
-    Eigen::Quaterniond world = Eigen::Quaterniond::Identity();
-    int since_rest = -1;    // frames since the rest ended; -1: nothing held
-    bool captured = false;  // `world` is the clip's, its fingers not yet lifted
-    Eigen::Quaterniond Next(const Eigen::Quaterniond& clip, bool resting, int fade) {
-        if (resting) {
-            if (since_rest != 0) {
-                world = clip;
-                captured = true;
-            }
-            since_rest = 0;
-            return world;
-        }
-        if (since_rest < 0) return clip;
-        ++since_rest;
-        const Eigen::Quaterniond out =
-            world.slerp(std::min(1.0, since_rest / static_cast<double>(fade)), clip);
-        if (since_rest >= fade) since_rest = -1;
-        return out;
-    }
-};
+// Rotation vector (axis * angle) of q, the short way round, and back.
+Eigen::Vector3d RotationVector(Eigen::Quaterniond q) {
+    if (q.w() < 0) q.coeffs() = -q.coeffs();
+    const Eigen::AngleAxisd aa(q);
+    return aa.axis() * aa.angle();
+}
+Eigen::Quaterniond FromRotationVector(const Eigen::Vector3d& v) {
+    const double angle = v.norm();
+    return angle < 1e-12 ? Eigen::Quaterniond::Identity()
+                         : Eigen::Quaterniond(Eigen::AngleAxisd(angle, v / angle));
+}
 
+// The hand's world orientation over the frames. Through each rest it is held (the clip's hand
+// turns on the floor, sweeping the fingers along it) at the clip's orientation on the rest's
+// first frame, turned up so that the fingers lie on the floor with the wrist on its spot where
+// it gets lowest (turned up on the first frame, the wrist still 15 cm up as the body went
+// down, the fingers then sank 1-7 cm into the floor with it).
+// Between rests the turn is carried across a lift or eased out and in over `fade` frames, as
+// the spot's correction is (turned up only once the rest began, in one frame, the hand
+// snapped by up to 60 degrees).
+std::vector<Eigen::Quaterniond> PlanHandTurns(const CharacterRig& rig, const SupportChain& chain,
+                                              const PointTargets& t,
+                                              const std::vector<double>& radius,
+                                              std::span<const SynthFrame> frames, int carry,
+                                              int fade) {
+    const mocap::Skeleton& s = *rig.skeleton;
+    const int wrist = chain.joints[2];
+    const int n = static_cast<int>(frames.size());
+    std::vector<Eigen::Quaterniond> clip(frames.size()), world;
+    for (size_t f = 0; f < frames.size(); ++f) {
+        PoseJointRotations(s, frames[f].pose, world);
+        clip[f] = world[static_cast<size_t>(wrist)];
+    }
+    std::vector<Eigen::Quaterniond> out = clip, held;
+    std::vector<std::pair<int, int>> rests;
+    for (int f = 0; f < n; ++f) {
+        if (t.set[static_cast<size_t>(f)] != kRest) continue;
+        int e = f;
+        while (e + 1 < n && t.set[static_cast<size_t>(e + 1)] == kRest) ++e;
+        rests.emplace_back(f, e);
+        // Turned up where the wrist gets lowest: where the arm cannot yet reach the spot (the
+        // body still going down), the held hand would sink with the wrist.
+        Pose lowest;
+        double lowest_y = 1e300;
+        for (int k = f; k <= e; ++k) {
+            Pose pose = frames[static_cast<size_t>(k)].pose;
+            Eigen::Vector3d spot = t.at[static_cast<size_t>(k)];
+            spot.y() = std::max(spot.y(), radius[static_cast<size_t>(wrist)] / rig.unit_to_m);
+            SolveTwoBoneIk(s, pose, chain.joints, spot, 1.0, &clip[static_cast<size_t>(f)],
+                           0.0);  // as PlantWrist
+            Eigen::Matrix3Xd q;
+            PoseJointPositions(s, pose, q);
+            if (q(1, wrist) < lowest_y - 1e-9) {
+                lowest_y = q(1, wrist);
+                lowest = std::move(pose);
+            }
+        }
+        held.push_back(LiftFingersOntoFloor(rig, wrist, radius, 0.0, lowest));
+        for (int k = f; k <= e; ++k) out[static_cast<size_t>(k)] = held.back();
+        f = e;
+    }
+    for (size_t i = 0; i <= rests.size(); ++i) {
+        const int from = i == 0 ? -1 : rests[i - 1].second;
+        const int to = i == rests.size() ? n : rests[i].first;
+        const Eigen::Vector3d o_out =
+            from >= 0 ? RotationVector(held[i - 1] * clip[static_cast<size_t>(from)].inverse())
+                      : Eigen::Vector3d::Zero();
+        const Eigen::Vector3d o_in =
+            to < n ? RotationVector(held[i] * clip[static_cast<size_t>(to)].inverse())
+                   : Eigen::Vector3d::Zero();
+        const bool joined = from >= 0 && to < n && to - from <= carry;
+        for (int k = from + 1; k < to; ++k) {
+            out[static_cast<size_t>(k)] =
+                (FromRotationVector(CarriedOffset(k, from, to, o_out, o_in, joined, fade)) *
+                 clip[static_cast<size_t>(k)])
+                    .normalized();
+        }
+    }
+    return out;
+}
+
+// The arm swung about the line from the shoulder to the wrist, the least that puts the elbow
+// on the floor, the wrist and hand staying where they are. Both ends low, the two-bone IK (and
+// the clip) left the elbow up to 5 cm under the floor. Where that line is upright (lying flat,
+// the hand under the shoulder) every swing leaves the elbow as low: it is left there.
+void SwivelElbowOffFloor(const CharacterRig& rig, const SupportChain& chain,
+                         const std::vector<double>& radius, Pose& pose) {
+    const mocap::Skeleton& s = *rig.skeleton;
+    const auto [shoulder, elbow, wrist] = chain.joints;
+    Eigen::Matrix3Xd q;
+    PoseJointPositions(s, pose, q);
+    const double floor_y = radius[static_cast<size_t>(elbow)] / rig.unit_to_m;
+    if (q(1, elbow) >= floor_y) return;
+    const Eigen::Vector3d a = (q.col(wrist) - q.col(shoulder)).normalized();
+    const Eigen::Vector3d e = q.col(elbow) - q.col(shoulder);
+    const Eigen::Vector3d u = e - a * a.dot(e), v = a.cross(u);
+    // The elbow's height over the swing: k + amp cos(angle - phase).
+    const double k = q(1, shoulder) + a.y() * a.dot(e), amp = std::hypot(u.y(), v.y());
+    if (amp < 1e-9) return;
+    const double phase = std::atan2(v.y(), u.y());
+    const double reach = std::acos(std::clamp((floor_y - k) / amp, -1.0, 1.0));
+    auto wrap = [](double x) { return std::remainder(x, 2 * std::numbers::pi); };
+    const double a1 = wrap(phase - reach), a2 = wrap(phase + reach);
+    const double angle = std::abs(a1) < std::abs(a2) ? a1 : a2;
+    std::vector<Eigen::Quaterniond> world;
+    PoseJointRotations(s, pose, world);
+    const Eigen::Quaterniond hand = world[static_cast<size_t>(wrist)];
+    const Eigen::Quaterniond turned =
+        Eigen::Quaterniond(Eigen::AngleAxisd(angle, a)) * world[static_cast<size_t>(shoulder)];
+    pose.rotations[static_cast<size_t>(shoulder)] =
+        (world[static_cast<size_t>(s.parent(shoulder))].inverse() * turned).normalized();
+    PoseJointRotations(s, pose, world);
+    pose.rotations[static_cast<size_t>(wrist)] =
+        (world[static_cast<size_t>(elbow)].inverse() * hand).normalized();
+}
+
+// A wrist put on its spot (or where the clip had it, `before`: the frame's joints before the
+// hips' lift), never under the floor, the hand turned to `hand_world`; a hand not resting
+// keeps its fingers `clearance_m` over the floor as it sweeps along.
 void PlantWrist(const CharacterRig& rig, const SupportChain& chain, const PointTargets& t, size_t f,
-                const std::vector<double>& radius, const Eigen::Matrix3Xd& before, int fade,
-                HandHold& hold, Pose& pose) {
+                const std::vector<double>& radius, const Eigen::Matrix3Xd& before,
+                const Eigen::Quaterniond& hand_world, double clearance_m, Pose& pose) {
     const mocap::Skeleton& s = *rig.skeleton;
     const int end = chain.joints.back();
     std::vector<Eigen::Quaterniond> world;
     Eigen::Matrix3Xd q;
     PoseJointRotations(s, pose, world);
-    const Eigen::Quaterniond end_world =
-        hold.Next(world[static_cast<size_t>(end)], t.set[f] == kRest, fade);
     PoseJointPositions(s, pose, q);
-    Eigen::Vector3d target = before.col(end);  // where the clip had it, the hips' lift undone
+    Eigen::Vector3d target = t.set[f] ? t.at[f] : Eigen::Vector3d(before.col(end));
     target.y() = std::max(target.y(), radius[static_cast<size_t>(end)] / rig.unit_to_m);
-    if (t.set[f]) {
-        target.x() = t.xz[f].x();
-        target.z() = t.xz[f].y();
-    }
+    // No soft reach (a leg's, keeping the knee from popping straight): it bent a straight arm
+    // even where the target was the wrist's own place, then let go in one frame (8 rad/s at
+    // the crawl's end).
     if ((target - q.col(end)).norm() > 1e-9 ||
-        end_world.angularDistance(world[static_cast<size_t>(end)]) > 1e-9)
-        SolveTwoBoneIk(s, pose, chain.joints, target, 1.0, &end_world);
-    // A resting hand lies on the floor, its fingers too, from its first resting frame on.
-    // (Lifting them every frame, and a moving hand's too, put the fingers on the floor where
-    // they swept along it as the hand turned: the arms' slide 0.010 -> 0.026 m/s.)
-    if (t.set[f] == kRest && hold.captured) {
-        hold.world = LiftFingersOntoFloor(rig, end, radius, pose);
-        hold.captured = false;
+        hand_world.angularDistance(world[static_cast<size_t>(end)]) > 1e-9) {
+        SolveTwoBoneIk(s, pose, chain.joints, target, 1.0, &hand_world, 0.0);
     }
+    SwivelElbowOffFloor(rig, chain, radius, pose);
+    if (t.set[f] != kRest) LiftFingersOntoFloor(rig, end, radius, clearance_m, pose);
 }
 
 // A knee: the hip turns it onto its spot, then the knee turns the shin back to where the
@@ -282,7 +392,7 @@ void PlantKnee(const CharacterRig& rig, const SupportChain& chain, const PointTa
     // A carried correction is not pushed under the floor: there the knee keeps its own place.
     if (t.set[f] == kRest ||
         (t.set[f] && aim.y() * rig.unit_to_m >= radius[static_cast<size_t>(knee)]))
-        aim = Eigen::Vector3d(t.xz[f].x(), aim.y(), t.xz[f].y());
+        aim = Eigen::Vector3d(t.at[f].x(), aim.y(), t.at[f].z());
     const double across = std::hypot(aim.x() - h.x(), aim.z() - h.z());
     if (across < thigh && t.set[f] == kRest) {
         const double down = std::sqrt(thigh * thigh - across * across);
@@ -354,23 +464,34 @@ void PlantCrawlSupports(const CharacterRig& rig, std::vector<SynthFrame>& frames
         targets.push_back(PlanSupport(rig, p, chain.support(), chain.arm,
                                       radius[static_cast<size_t>(chain.support())], fps,
                                       crawl_pelvis_m));
-        if (targets.back().xz.empty()) return;  // nothing in the stretch is crawling
+        if (targets.back().at.empty()) return;  // nothing in the stretch is crawling
     }
     // The hands and feet stay where the clip put them (`p`, before the lift); the trunk rises.
     const std::vector<double> lift =
         LiftHipsOverRestingKnees(rig, chains, targets, radius, fps, p,
                                  std::span(frames).subspan(static_cast<size_t>(first), n));
     const int fade = std::max(2, static_cast<int>(std::lround(0.2 * fps)));
+    const int carry = static_cast<int>(std::lround(1.0 * fps));  // as PlanSupport's
     for (size_t c = 0; c < chains.size(); ++c) {
-        HandHold hold;
+        const std::vector<Eigen::Quaterniond> hand =
+            chains[c].arm ? PlanHandTurns(rig, chains[c], targets[c], radius,
+                                          std::span(frames).subspan(static_cast<size_t>(first), n),
+                                          carry, fade)
+                          : std::vector<Eigen::Quaterniond>();
         for (size_t f = 0; f < n; ++f) {
             Pose& pose = frames[static_cast<size_t>(first) + f].pose;
+            const double clearance =
+                SweepClearance(rig, p, targets[c], chains[c].support(), f, fps);
             if (chains[c].arm) {
-                PlantWrist(rig, chains[c], targets[c], f, radius, p[f], fade, hold, pose);
+                // Lifted clear of the floor while crawling only: rising out of the crawl
+                // (the hands nearing the floor as it falls away), the lift let go at the
+                // stand-up's cut in one frame (2.5 rad/s).
+                const bool crawling = p[f](1, 0) * rig.unit_to_m < crawl_pelvis_m;
+                PlantWrist(rig, chains[c], targets[c], f, radius, p[f], hand[f],
+                           crawling ? clearance : 0.0, pose);
             } else {
                 // Nothing to do for a knee that neither rests nor carries a correction, is
                 // clear of the floor and whose hips were not lifted.
-                const double clearance = SweepClearance(rig, p, chains[c].support(), f, fps);
                 const double knee_m = p[f](1, chains[c].support()) * rig.unit_to_m;
                 if (!targets[c].set[f] && lift[f] <= 0 &&
                     knee_m >= radius[static_cast<size_t>(chains[c].support())] + clearance)

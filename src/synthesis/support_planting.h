@@ -6,6 +6,9 @@
 // and onto the floor where the performer's arm, longer on the character, reached under it.
 // Neither goes under the floor: where a resting knee would (this character's thighs are longer
 // for the height of the performer's hips), the hips are raised, the hands and feet staying put.
+// Nor do the fingers (the hand turned up about the wrist, held so through a rest) or the elbow
+// (the arm swung about the line from the shoulder to the wrist). Run after the boundary
+// smoothing: it eases its own corrections in and out.
 
 #include <array>
 

@@ -150,17 +150,20 @@ TEST(CrawlScenes, SlabTooLowToBendUnderIsCrawledUnderOnKneesAndForearms) {
     // The knees and the forearms or hands slide no more than the feet do in walking
     // (walk-around, same metric): PlantCrawlSupports holds each where it rests, a resting
     // hand's orientation too. Without it they slid as the clip's placement on the path made
-    // them (measured 2026-12-17 over the crawling frames, the squat left out: knees 0.0074,
-    // arms 0.0099 m/s; walking 0.0118; the arms 0.0156 when the hands turned as the clip's
-    // did, sweeping the fingers).
+    // them (measured 2026-12-21 over the crawling frames, the squat left out: knees 0.0059,
+    // arms 0.0090 m/s, the hands 0.005 and the elbows, on the floor and not in it, 0.02-0.03;
+    // walking 0.0118; the arms 0.0113 when the boundary smoothing blurred the held hands).
     const double walking = RunScene("walk-around").synthesis_metrics["quality"]["foot_skating_mps"];
     const double knees = support["knee_slide_mps"].get<double>(),
                  arms = support["forearm_or_hand_slide_mps"].get<double>();
     EXPECT_LE(knees, walking);
     EXPECT_LE(arms, walking);
-    // No knee goes under the floor (below: the performer's went 14 cm under while drawn up
-    // lying down); a fingertip still goes 7.4 cm under at its deepest, an elbow 5 cm.
-    EXPECT_LE(support["under_floor_max_m"].get<double>(), 0.08);
+    // Nothing goes under the floor by more than the 1 cm an obstacle's penetration counts: no
+    // knee (the performer's went 14 cm under while drawn up lying down), no finger (7.4 cm
+    // under, the hand held at the clip's turn while the wrist sank onto the floor), no elbow
+    // (5 cm, both ends of the arm low).
+    EXPECT_EQ(support["under_floor_frames"].get<int>(), 0);
+    EXPECT_LE(support["under_floor_max_m"].get<double>(), 0.01);
     synthesis::SynthesisParams no_ik;
     no_ik.foot_ik = false;
     const synthesis::SynthesisResult loose = synthesis::Synthesize(
@@ -170,9 +173,9 @@ TEST(CrawlScenes, SlabTooLowToBendUnderIsCrawledUnderOnKneesAndForearms) {
     EXPECT_LE(knees, 0.6 * before.knee_slide_mps);
     EXPECT_LE(arms, 0.6 * before.arm_slide_mps);
     // The wrists rest on the floor, not under it: on this character the performer's arms
-    // reach 7-12 cm under it. Within 1 cm, except beside the crawl's cuts, where the IK's
-    // corrections are smoothed (2.4 cm under at most, frame 204). The knees are never under it
-    // by more than 1 cm. The fingers still go 1-7 cm under, an elbow up to 5 cm.
+    // reach 7-12 cm under it. Within 1 cm, beside the crawl's cuts too (2.4 cm under there
+    // while the boundary smoothing came after the planting). The knees are never under it by
+    // more than 1 cm.
     const auto chains = synthesis::CrawlSupportChains(rig);
     ASSERT_EQ(std::count_if(chains.begin(), chains.end(), [](const auto& c) { return c.arm; }), 2);
     for (const auto& c : chains) {  // shoulder, elbow, wrist; hip, knee, ankle
@@ -182,15 +185,12 @@ TEST(CrawlScenes, SlabTooLowToBendUnderIsCrawledUnderOnKneesAndForearms) {
     Eigen::Matrix3Xd p;
     for (int f = crawl.first_frame; f <= crawl.last_frame; ++f) {
         PoseJointPositions(*rig.skeleton, r.motion.frames[static_cast<size_t>(f)].pose, p);
-        const bool near_cut = std::any_of(r.motion.boundaries.begin(), r.motion.boundaries.end(),
-                                          [&](int b) { return std::abs(f - b) <= 5; });
         for (const synthesis::SupportChain& c : chains) {
             if (!c.arm) {
                 EXPECT_GE(p(1, c.joints[1]) * rig.unit_to_m, 0.055 - 0.01) << "knee, frame " << f;
                 continue;
             }
-            EXPECT_GE(p(1, c.joints.back()) * rig.unit_to_m, 0.045 - (near_cut ? 0.025 : 0.01))
-                << "frame " << f;
+            EXPECT_GE(p(1, c.joints.back()) * rig.unit_to_m, 0.045 - 0.01) << "frame " << f;
         }
     }
 }
