@@ -33,7 +33,7 @@ std::vector<double> PooledVariance(const StandardErrorImage& a, const StandardEr
             double row = 0;
             for (int x = 0; x < w; ++x) {
                 const size_t i = 3 * at(x, y) + static_cast<size_t>(c);
-                const double sa = a.se[i], sb = b.se[i];
+                const double sa = static_cast<double>(a.se[i]), sb = static_cast<double>(b.se[i]);
                 row += sa * sa + sb * sb;
                 s(x + 1, y + 1) = s(x + 1, y) + row;
             }

@@ -48,13 +48,13 @@ double PathDistance(const std::vector<Eigen::Vector2d>& a, const std::vector<Eig
     const auto one_way = [](const auto& p, const auto& q) {
         double worst = 0;
         for (const auto& u : p) {
-            double best = INFINITY;
+            double best = HUGE_VAL;
             for (const auto& v : q) best = std::min(best, (u - v).squaredNorm());
             worst = std::max(worst, best);
         }
         return std::sqrt(worst);
     };
-    if (a.empty() || b.empty()) return a.empty() && b.empty() ? 0 : INFINITY;
+    if (a.empty() || b.empty()) return a.empty() && b.empty() ? 0 : HUGE_VAL;
     return std::max(one_way(a, b), one_way(b, a));
 }
 

@@ -455,7 +455,8 @@ void PlantCrawlSupports(const CharacterRig& rig, std::vector<SynthFrame>& frames
     std::vector<Eigen::Matrix3Xd> p(n);
     for (size_t f = 0; f < n; ++f)
         PoseJointPositions(s, frames[static_cast<size_t>(first) + f].pose, p[f]);
-    // Each point's capsule radius, as the support metric and the renderer see it.
+    // Each point's capsule radius, as the support metric sees it (BodyCapsules; the renderer's
+    // mannequin is slimmer, its hand 2.6 cm against 4.5).
     std::vector<double> radius(static_cast<size_t>(s.num_joints()), 0.045);
     for (const BodyCapsule& c : BodyCapsules(rig)) radius[static_cast<size_t>(c.to)] = c.radius_m;
     const std::vector<SupportChain> chains = CrawlSupportChains(rig);
