@@ -311,7 +311,8 @@ SynthesisResult Synthesize(const MotionLibrary& lib, const std::vector<planner::
             std::max(2, static_cast<int>(std::lround(0.15 * params.fps))));
         // After the smoothing: the crawl's supports are held and eased on their own (smoothed
         // at the crawl's cuts, a hand held on its spot drifted off it and its lift to the next
-        // flattened into a 4 m/s sweep along the floor: the arms' slide 0.0072 -> 0.0113 m/s).
+        // flattened into a 4 m/s sweep along the floor: the hands slid 0.009-0.013 m/s, 0.005
+        // planted after it).
         for (size_t i = 0; i < r.segments.size(); ++i) {
             if (crawls[i])
                 PlantCrawlSupports(lib.rig, r.frames, r.segments[i].first_frame,

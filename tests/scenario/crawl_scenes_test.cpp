@@ -152,7 +152,7 @@ TEST(CrawlScenes, SlabTooLowToBendUnderIsCrawledUnderOnKneesAndForearms) {
     // hand's orientation too. Without it they slid as the clip's placement on the path made
     // them (measured 2026-12-21 over the crawling frames, the squat left out: knees 0.0059,
     // arms 0.0090 m/s, the hands 0.005 and the elbows, on the floor and not in it, 0.02-0.03;
-    // walking 0.0118; the arms 0.0113 when the boundary smoothing blurred the held hands).
+    // walking 0.0118; the hands 0.009-0.013 when the boundary smoothing blurred them).
     const double walking = RunScene("walk-around").synthesis_metrics["quality"]["foot_skating_mps"];
     const double knees = support["knee_slide_mps"].get<double>(),
                  arms = support["forearm_or_hand_slide_mps"].get<double>();
