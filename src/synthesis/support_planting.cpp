@@ -7,6 +7,7 @@
 
 #include "synthesis/foot_ik.h"
 #include "synthesis/quality_metrics.h"
+#include "synthesis/rotation_vector.h"
 #include "synthesis/sequence_smoothing.h"
 
 namespace mocapnav::synthesis {
@@ -228,18 +229,6 @@ Eigen::Quaterniond LiftFingersOntoFloor(const CharacterRig& rig, int wrist,
     return world[static_cast<size_t>(wrist)];
 }
 
-// Rotation vector (axis * angle) of q, the short way round, and back.
-Eigen::Vector3d RotationVector(Eigen::Quaterniond q) {
-    if (q.w() < 0) q.coeffs() = -q.coeffs();
-    const Eigen::AngleAxisd aa(q);
-    return aa.axis() * aa.angle();
-}
-Eigen::Quaterniond FromRotationVector(const Eigen::Vector3d& v) {
-    const double angle = v.norm();
-    return angle < 1e-12 ? Eigen::Quaterniond::Identity()
-                         : Eigen::Quaterniond(Eigen::AngleAxisd(angle, v / angle));
-}
-
 // The hand's world orientation over the frames. Through each rest it is held (the clip's hand
 // turns on the floor, sweeping the fingers along it) at the clip's orientation on the rest's
 // first frame, turned up so that the fingers lie on the floor with the wrist on its spot where
@@ -293,15 +282,14 @@ std::vector<Eigen::Quaterniond> PlanHandTurns(const CharacterRig& rig, const Sup
         const int from = i == 0 ? -1 : rests[i - 1].second;
         const int to = i == rests.size() ? n : rests[i].first;
         const Eigen::Vector3d o_out =
-            from >= 0 ? RotationVector(held[i - 1] * clip[static_cast<size_t>(from)].inverse())
+            from >= 0 ? Log(held[i - 1] * clip[static_cast<size_t>(from)].inverse())
                       : Eigen::Vector3d::Zero();
-        const Eigen::Vector3d o_in =
-            to < n ? RotationVector(held[i] * clip[static_cast<size_t>(to)].inverse())
-                   : Eigen::Vector3d::Zero();
+        const Eigen::Vector3d o_in = to < n ? Log(held[i] * clip[static_cast<size_t>(to)].inverse())
+                                            : Eigen::Vector3d::Zero();
         const bool joined = from >= 0 && to < n && to - from <= carry;
         for (int k = from + 1; k < to; ++k) {
             out[static_cast<size_t>(k)] =
-                (FromRotationVector(CarriedOffset(k, from, to, o_out, o_in, joined, fade)) *
+                (Exp(CarriedOffset(k, from, to, o_out, o_in, joined, fade)) *
                  clip[static_cast<size_t>(k)])
                     .normalized();
         }

@@ -3,21 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "synthesis/rotation_vector.h"
+
 namespace mocapnav::synthesis {
 namespace {
-
-// Rotation vector (axis * angle) of q, taking the short way round.
-Eigen::Vector3d Log(Eigen::Quaterniond q) {
-    if (q.w() < 0) q.coeffs() = -q.coeffs();
-    const Eigen::AngleAxisd aa(q);
-    return aa.axis() * aa.angle();
-}
-
-Eigen::Quaterniond Exp(const Eigen::Vector3d& v) {
-    const double angle = v.norm();
-    return angle < 1e-12 ? Eigen::Quaterniond::Identity()
-                         : Eigen::Quaterniond(Eigen::AngleAxisd(angle, v / angle));
-}
 
 // Quintic decay of an offset x0 with rate v0 to zero (value, rate and acceleration) at u = 1.
 double DecayShape(double u) {
