@@ -24,13 +24,16 @@ std::string CrawlSupportTable(const json& m) {
         auto share = [&](const char* key) {
             return fmt::format("{} of {} frames", c.value(key, 0), frames);
         };
+        auto slide = [&](const std::string& key) {
+            return fmt::format("{:.4f}; {:.4f} m/s", c.value(key + "_mps", 0.0),
+                               c.value(key + "_max_mps", 0.0));
+        };
         const std::pair<const char*, std::string> rows[] = {
             {"a knee within 3 cm of the floor", share("knees_on_floor_frames")},
             {"a forearm or hand within 3 cm of the floor",
              share("forearms_or_hands_on_floor_frames")},
-            {"knee slide", fmt::format("{:.4f} m/s", c.value("knee_slide_mps", 0.0))},
-            {"forearm or hand slide",
-             fmt::format("{:.4f} m/s", c.value("forearm_or_hand_slide_mps", 0.0))},
+            {"knee slide (mean; the worst knee)", slide("knee_slide")},
+            {"forearm or hand slide (mean; the worst joint)", slide("forearm_or_hand_slide")},
             {"deepest under the floor (knee, forearm or hand)",
              fmt::format("{:.3f} m, {} frames over 1 cm", c.value("under_floor_max_m", 0.0),
                          c.value("under_floor_frames", 0))},

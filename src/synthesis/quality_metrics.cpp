@@ -178,7 +178,8 @@ CrawlSupport MeasureCrawlSupport(const CharacterRig& rig, const std::vector<Synt
     }
     // Sliding as foot skating is measured (FootSkating), over the points that rest on the
     // floor at all (their 5th-percentile surface height within 3 cm of it).
-    auto slide = [&](const std::vector<std::pair<int, double>>& points) {
+    // Their mean, and the worst of them in `worst` (an elbow may slide while the hand holds).
+    auto slide = [&](const std::vector<std::pair<int, double>>& points, double& worst) {
         double total = 0;
         int used = 0;
         std::vector<double> h(p.size());
@@ -191,12 +192,13 @@ CrawlSupport MeasureCrawlSupport(const CharacterRig& rig, const std::vector<Synt
             const Slide sl = WeightedSlide(h, ground, fps, &frame);
             if (p.size() < 2 || sl.planted_m > kOnFloor) continue;
             total += sl.mps;
+            worst = std::max(worst, sl.mps);
             ++used;
         }
         return used > 0 ? total / used : 0.0;
     };
-    out.knee_slide_mps = slide(knees);
-    out.arm_slide_mps = slide(arms);
+    out.knee_slide_mps = slide(knees, out.knee_slide_max_mps);
+    out.arm_slide_mps = slide(arms, out.arm_slide_max_mps);
     return out;
 }
 
@@ -264,6 +266,8 @@ nlohmann::json CrawlSupport::ToJson() const {
             {"forearms_or_hands_on_floor_frames", arms_on_floor},
             {"knee_slide_mps", knee_slide_mps},
             {"forearm_or_hand_slide_mps", arm_slide_mps},
+            {"knee_slide_max_mps", knee_slide_max_mps},
+            {"forearm_or_hand_slide_max_mps", arm_slide_max_mps},
             {"under_floor_max_m", under_floor_max_m},
             {"under_floor_frames", under_floor_frames}};
 }

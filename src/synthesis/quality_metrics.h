@@ -59,12 +59,14 @@ std::vector<double> FrameClearances(const CharacterRig& rig, const std::vector<S
                                     const scene::Scene& scene, double reach_m);
 
 // How a crawl rests on the floor over frames [first, last]: of the crawling frames (pelvis
-// below 0.45 m, the head less than 0.2 m above it), those with a knee and those with a forearm or hand within 3 cm of the floor
-// (capsule surfaces, above or below it), how fast a supporting knee or arm slides while it
-// stays down, and how far a knee or arm goes under the floor (the frames more than 1 cm).
+// below 0.45 m, the head less than 0.2 m above it), those with a knee and those with a forearm or
+// hand within 3 cm of the floor (capsule surfaces, above or below it), how fast a supporting knee
+// or arm slides while it stays down (the mean of the points, and the worst point's), and how far a
+// knee or arm goes under the floor (the frames more than 1 cm).
 struct CrawlSupport {
     int frames = 0, knees_on_floor = 0, arms_on_floor = 0, under_floor_frames = 0;
     double knee_slide_mps = 0, arm_slide_mps = 0, under_floor_max_m = 0;
+    double knee_slide_max_mps = 0, arm_slide_max_mps = 0;  // the worst single point's
     nlohmann::json ToJson() const;
 };
 CrawlSupport MeasureCrawlSupport(const CharacterRig& rig, const std::vector<SynthFrame>& frames,

@@ -297,17 +297,38 @@ std::vector<Eigen::Quaterniond> PlanHandTurns(const CharacterRig& rig, const Sup
     return out;
 }
 
+// The arm turned by `angle` about the line from the shoulder to the wrist, the wrist and hand
+// staying where they are.
+void SwivelArm(const mocap::Skeleton& s, const SupportChain& chain, double angle, Pose& pose) {
+    const auto [shoulder, elbow, wrist] = chain.joints;
+    if (std::abs(angle) < 1e-12) return;
+    Eigen::Matrix3Xd q;
+    PoseJointPositions(s, pose, q);
+    const Eigen::Vector3d a = q.col(wrist) - q.col(shoulder);
+    if (a.norm() < 1e-9) return;
+    std::vector<Eigen::Quaterniond> world;
+    PoseJointRotations(s, pose, world);
+    const Eigen::Quaterniond hand = world[static_cast<size_t>(wrist)];
+    const Eigen::Quaterniond turned = Eigen::Quaterniond(Eigen::AngleAxisd(angle, a.normalized())) *
+                                      world[static_cast<size_t>(shoulder)];
+    pose.rotations[static_cast<size_t>(shoulder)] =
+        (world[static_cast<size_t>(s.parent(shoulder))].inverse() * turned).normalized();
+    PoseJointRotations(s, pose, world);
+    pose.rotations[static_cast<size_t>(wrist)] =
+        (world[static_cast<size_t>(elbow)].inverse() * hand).normalized();
+}
+
 // The arm swung about the line from the shoulder to the wrist, the least that puts the elbow
 // on the floor, the wrist and hand staying where they are. Both ends low, the two-bone IK (and
 // the clip) left the elbow up to 5 cm under the floor. Where that line is upright (lying flat,
 // the hand under the shoulder) every swing leaves the elbow as low: it is left there.
 void SwivelElbowOffFloor(const CharacterRig& rig, const SupportChain& chain,
-                         const std::vector<double>& radius, Pose& pose) {
+                         const std::vector<double>& radius, double clearance_m, Pose& pose) {
     const mocap::Skeleton& s = *rig.skeleton;
     const auto [shoulder, elbow, wrist] = chain.joints;
     Eigen::Matrix3Xd q;
     PoseJointPositions(s, pose, q);
-    const double floor_y = radius[static_cast<size_t>(elbow)] / rig.unit_to_m;
+    const double floor_y = (radius[static_cast<size_t>(elbow)] + clearance_m) / rig.unit_to_m;
     if (q(1, elbow) >= floor_y) return;
     const Eigen::Vector3d a = (q.col(wrist) - q.col(shoulder)).normalized();
     const Eigen::Vector3d e = q.col(elbow) - q.col(shoulder);
@@ -319,42 +340,190 @@ void SwivelElbowOffFloor(const CharacterRig& rig, const SupportChain& chain,
     const double reach = std::acos(std::clamp((floor_y - k) / amp, -1.0, 1.0));
     auto wrap = [](double x) { return std::remainder(x, 2 * std::numbers::pi); };
     const double a1 = wrap(phase - reach), a2 = wrap(phase + reach);
-    const double angle = std::abs(a1) < std::abs(a2) ? a1 : a2;
-    std::vector<Eigen::Quaterniond> world;
-    PoseJointRotations(s, pose, world);
-    const Eigen::Quaterniond hand = world[static_cast<size_t>(wrist)];
-    const Eigen::Quaterniond turned =
-        Eigen::Quaterniond(Eigen::AngleAxisd(angle, a)) * world[static_cast<size_t>(shoulder)];
-    pose.rotations[static_cast<size_t>(shoulder)] =
-        (world[static_cast<size_t>(s.parent(shoulder))].inverse() * turned).normalized();
-    PoseJointRotations(s, pose, world);
-    pose.rotations[static_cast<size_t>(wrist)] =
-        (world[static_cast<size_t>(elbow)].inverse() * hand).normalized();
+    SwivelArm(s, chain, std::abs(a1) < std::abs(a2) ? a1 : a2, pose);
 }
 
-// A wrist put on its spot (or where the clip had it, `before`: the frame's joints before the
-// hips' lift), never under the floor, the hand turned to `hand_world`; a hand not resting
-// keeps its fingers `clearance_m` over the floor as it sweeps along.
-void PlantWrist(const CharacterRig& rig, const SupportChain& chain, const PointTargets& t, size_t f,
-                const std::vector<double>& radius, const Eigen::Matrix3Xd& before,
-                const Eigen::Quaterniond& hand_world, double clearance_m, Pose& pose) {
-    const mocap::Skeleton& s = *rig.skeleton;
+// Where a wrist goes at frame f: its spot, or where the clip had it (`before`), never under
+// the floor.
+Eigen::Vector3d WristTarget(const CharacterRig& rig, const SupportChain& chain,
+                            const PointTargets& t, size_t f, const std::vector<double>& radius,
+                            const Eigen::Matrix3Xd& before) {
+    const int end = chain.joints.back();
+    Eigen::Vector3d target = t.set[f] ? t.at[f] : Eigen::Vector3d(before.col(end));
+    target.y() = std::max(target.y(), radius[static_cast<size_t>(end)] / rig.unit_to_m);
+    return target;
+}
+
+// The wrist on `target`, the hand turned to `hand_world`, by two-bone IK on the arm. No soft
+// reach (a leg's, keeping the knee from popping straight): it bent a straight arm even where
+// the target was the wrist's own place, then let go in one frame (8 rad/s at the crawl's end).
+void ReachWrist(const mocap::Skeleton& s, const SupportChain& chain, const Eigen::Vector3d& target,
+                const Eigen::Quaterniond& hand_world, Pose& pose) {
     const int end = chain.joints.back();
     std::vector<Eigen::Quaterniond> world;
     Eigen::Matrix3Xd q;
     PoseJointRotations(s, pose, world);
     PoseJointPositions(s, pose, q);
-    Eigen::Vector3d target = t.set[f] ? t.at[f] : Eigen::Vector3d(before.col(end));
-    target.y() = std::max(target.y(), radius[static_cast<size_t>(end)] / rig.unit_to_m);
-    // No soft reach (a leg's, keeping the knee from popping straight): it bent a straight arm
-    // even where the target was the wrist's own place, then let go in one frame (8 rad/s at
-    // the crawl's end).
     if ((target - q.col(end)).norm() > 1e-9 ||
         hand_world.angularDistance(world[static_cast<size_t>(end)]) > 1e-9) {
         SolveTwoBoneIk(s, pose, chain.joints, target, 1.0, &hand_world, 0.0);
     }
-    SwivelElbowOffFloor(rig, chain, radius, pose);
-    if (t.set[f] != kRest) LiftFingersOntoFloor(rig, end, radius, clearance_m, pose);
+}
+
+// How a resting elbow is held on its spot: the shoulder girdle (the clavicle, the shoulder's
+// parent) turned, a world rotation vector, and then the arm swung about the shoulder-to-wrist
+// line. With the wrist held the elbow can only be on a circle about that line, and the trunk
+// carries the shoulder along (the elbows slid 0.02-0.04 m/s, 0.13 m/s while down); the
+// upper arm near upright, the girdle moves the shoulder the centimetre or two that puts the
+// spot on the circle.
+struct ElbowHold {
+    Eigen::Vector3d girdle = Eigen::Vector3d::Zero();
+    double swivel = 0;
+    double clearance_m = 0;  // over the floor, sweeping along (SweepClearance)
+};
+
+// The clavicle turning the shoulder, or -1 where the arm hangs from the trunk itself.
+int Girdle(const mocap::Skeleton& s, const SupportChain& chain) {
+    const int g = s.parent(chain.joints[0]);
+    return g > 0 && s.Children(g).size() == 1 ? g : -1;
+}
+
+void TurnGirdle(const mocap::Skeleton& s, int girdle, const Eigen::Vector3d& turn, Pose& pose) {
+    if (girdle < 0 || turn.norm() < 1e-12) return;
+    std::vector<Eigen::Quaterniond> world;
+    PoseJointRotations(s, pose, world);
+    pose.rotations[static_cast<size_t>(girdle)] =
+        (world[static_cast<size_t>(s.parent(girdle))].inverse() * Exp(turn) *
+         world[static_cast<size_t>(girdle)])
+            .normalized();
+}
+
+// The hold that puts the elbow on `spot` with the wrist on `wrist` (`pose` the frame's, the
+// wrist not yet planted). The girdle turns at most 15 degrees.
+ElbowHold HoldElbow(const mocap::Skeleton& s, const SupportChain& chain, int girdle,
+                    const Eigen::Vector3d& wrist, const Eigen::Quaterniond& hand_world,
+                    Eigen::Vector3d spot, const Pose& pose) {
+    constexpr double kMaxGirdleTurn = 15 * std::numbers::pi / 180;
+    const auto [shoulder, elbow, end] = chain.joints;
+    ElbowHold hold;
+    Pose p = pose;
+    ReachWrist(s, chain, wrist, hand_world, p);
+    Eigen::Matrix3Xd q;
+    PoseJointPositions(s, p, q);
+    const double upper = (q.col(elbow) - q.col(shoulder)).norm();
+    const double fore = (q.col(end) - q.col(elbow)).norm();
+    // The spot where the forearm reaches it from the wrist.
+    if ((spot - q.col(end)).norm() > 1e-9)
+        spot = q.col(end) + (spot - q.col(end)).normalized() * fore;
+    if (girdle >= 0) {
+        // The shoulder on its sphere about the girdle, at the upper arm's length from the spot:
+        // the nearest point of the two spheres' circle.
+        const Eigen::Vector3d c = q.col(girdle), sh = q.col(shoulder);
+        const double r = (sh - c).norm(), d = (spot - c).norm();
+        if (r > 1e-9 && d > 1e-9) {
+            const Eigen::Vector3d axis = (spot - c) / d;
+            const double along = std::clamp((d * d + r * r - upper * upper) / (2 * d), -r, r);
+            const Eigen::Vector3d centre = c + axis * along;
+            Eigen::Vector3d out = (sh - c) - axis * axis.dot(sh - c);
+            if (out.norm() < 1e-9) out = axis.unitOrthogonal();
+            const Eigen::Vector3d to =
+                centre + out.normalized() * std::sqrt(std::max(0.0, r * r - along * along));
+            Eigen::AngleAxisd turn(Eigen::Quaterniond::FromTwoVectors(sh - c, to - c));
+            turn.angle() = std::min(turn.angle(), kMaxGirdleTurn);
+            hold.girdle = turn.axis() * turn.angle();
+            p = pose;
+            TurnGirdle(s, girdle, hold.girdle, p);
+            ReachWrist(s, chain, wrist, hand_world, p);
+            PoseJointPositions(s, p, q);
+        }
+    }
+    // The swing about the shoulder-to-wrist line nearest the spot.
+    const Eigen::Vector3d a = (q.col(end) - q.col(shoulder)).normalized();
+    const Eigen::Vector3d e = q.col(elbow) - q.col(shoulder), t = spot - q.col(shoulder);
+    const Eigen::Vector3d u = e - a * a.dot(e), v = t - a * a.dot(t);
+    if (u.norm() > 1e-9 && v.norm() > 1e-9) hold.swivel = std::atan2(a.dot(u.cross(v)), u.dot(v));
+    return hold;
+}
+
+// The elbow's holds over the frames: at each rest's frames, then carried across a lift or
+// eased out and in over `fade` frames, as the spot's correction is.
+std::vector<ElbowHold> PlanElbowHolds(const CharacterRig& rig, const SupportChain& chain,
+                                      const PointTargets& wrists,
+                                      const std::vector<Eigen::Quaterniond>& hand,
+                                      const std::vector<double>& radius,
+                                      const std::vector<Eigen::Matrix3Xd>& p,
+                                      std::span<const SynthFrame> frames, double crawl_pelvis_m,
+                                      double fps) {
+    const mocap::Skeleton& s = *rig.skeleton;
+    const int n = static_cast<int>(frames.size()), girdle = Girdle(s, chain);
+    const int elbow = chain.joints[1];
+    const int carry = static_cast<int>(std::lround(1.0 * fps));  // as PlanSupport's
+    const int fade = std::max(2, static_cast<int>(std::lround(0.2 * fps)));
+    std::vector<ElbowHold> out(frames.size());
+    // The elbow rests where it is down once the wrist is planted (the clip's elbow is often
+    // higher, or lower, than the planted arm puts it).
+    std::vector<Eigen::Matrix3Xd> planted = p;
+    for (size_t f = 0; f < frames.size(); ++f) {
+        Pose pose = frames[f].pose;
+        ReachWrist(s, chain, WristTarget(rig, chain, wrists, f, radius, p[f]), hand[f], pose);
+        SwivelElbowOffFloor(rig, chain, radius, 0.0, pose);
+        Eigen::Matrix3Xd q;
+        PoseJointPositions(s, pose, q);
+        planted[f].col(elbow) = q.col(elbow);
+    }
+    const PointTargets elbows = PlanSupport(
+        rig, planted, elbow, true, radius[static_cast<size_t>(elbow)], fps, crawl_pelvis_m);
+    if (elbows.at.empty()) return out;
+    std::vector<std::pair<int, int>> rests;
+    for (int f = 0; f < n; ++f) {
+        if (elbows.set[static_cast<size_t>(f)] != kRest) continue;
+        int e = f;
+        while (e + 1 < n && elbows.set[static_cast<size_t>(e + 1)] == kRest) ++e;
+        rests.emplace_back(f, e);
+        for (int k = f; k <= e; ++k) {
+            const size_t i = static_cast<size_t>(k);
+            Eigen::Vector3d spot = elbows.at[i];
+            spot.y() =
+                std::max(spot.y(), radius[static_cast<size_t>(chain.joints[1])] / rig.unit_to_m);
+            out[i] = HoldElbow(s, chain, girdle, WristTarget(rig, chain, wrists, i, radius, p[i]),
+                               hand[i], spot, frames[i].pose);
+        }
+        f = e;
+    }
+    for (size_t i = 0; i <= rests.size(); ++i) {
+        const int from = i == 0 ? -1 : rests[i - 1].second;
+        const int to = i == rests.size() ? n : rests[i].first;
+        const ElbowHold none, o_out = from >= 0 ? out[static_cast<size_t>(from)] : none,
+                              o_in = to < n ? out[static_cast<size_t>(to)] : none;
+        const bool joined = from >= 0 && to < n && to - from <= carry;
+        for (int k = from + 1; k < to; ++k) {
+            out[static_cast<size_t>(k)].girdle =
+                CarriedOffset(k, from, to, o_out.girdle, o_in.girdle, joined, fade);
+            out[static_cast<size_t>(k)].swivel =
+                CarriedOffset(k, from, to, o_out.swivel, o_in.swivel, joined, fade);
+        }
+    }
+    // A moving elbow keeps clear of the floor, as a sweeping knee does (it swept along the
+    // floor at up to 3 m/s where the arm reached forward low).
+    for (size_t f = 0; f < frames.size(); ++f)
+        out[f].clearance_m = SweepClearance(rig, planted, elbows, elbow, f, fps);
+    return out;
+}
+
+// A wrist put on its spot (or where the clip had it, `before`: the frame's joints before the
+// hips' lift), never under the floor, the hand turned to `hand_world` and the elbow held by
+// `hold`; a hand not resting keeps its fingers `clearance_m` over the floor as it sweeps along.
+void PlantWrist(const CharacterRig& rig, const SupportChain& chain, const PointTargets& t, size_t f,
+                const std::vector<double>& radius, const Eigen::Matrix3Xd& before,
+                const Eigen::Quaterniond& hand_world, const ElbowHold& hold, double clearance_m,
+                Pose& pose) {
+    const mocap::Skeleton& s = *rig.skeleton;
+    TurnGirdle(s, Girdle(s, chain), hold.girdle, pose);
+    ReachWrist(s, chain, WristTarget(rig, chain, t, f, radius, before), hand_world, pose);
+    SwivelArm(s, chain, hold.swivel, pose);
+    SwivelElbowOffFloor(rig, chain, radius, hold.clearance_m, pose);
+    if (t.set[f] != kRest)
+        LiftFingersOntoFloor(rig, chain.joints.back(), radius, clearance_m, pose);
 }
 
 // A knee: the hip turns it onto its spot, then the knee turns the shin back to where the
@@ -467,6 +636,11 @@ void PlantCrawlSupports(const CharacterRig& rig, std::vector<SynthFrame>& frames
                                           std::span(frames).subspan(static_cast<size_t>(first), n),
                                           carry, fade)
                           : std::vector<Eigen::Quaterniond>();
+        const std::vector<ElbowHold> hold =
+            chains[c].arm ? PlanElbowHolds(rig, chains[c], targets[c], hand, radius, p,
+                                           std::span(frames).subspan(static_cast<size_t>(first), n),
+                                           crawl_pelvis_m, fps)
+                          : std::vector<ElbowHold>();
         for (size_t f = 0; f < n; ++f) {
             Pose& pose = frames[static_cast<size_t>(first) + f].pose;
             const double clearance =
@@ -476,7 +650,7 @@ void PlantCrawlSupports(const CharacterRig& rig, std::vector<SynthFrame>& frames
                 // (the hands nearing the floor as it falls away), the lift let go at the
                 // stand-up's cut in one frame (2.5 rad/s).
                 const bool crawling = p[f](1, 0) * rig.unit_to_m < crawl_pelvis_m;
-                PlantWrist(rig, chains[c], targets[c], f, radius, p[f], hand[f],
+                PlantWrist(rig, chains[c], targets[c], f, radius, p[f], hand[f], hold[f],
                            crawling ? clearance : 0.0, pose);
             } else {
                 // Nothing to do for a knee that neither rests nor carries a correction, is

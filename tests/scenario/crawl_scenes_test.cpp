@@ -148,16 +148,18 @@ TEST(CrawlScenes, SlabTooLowToBendUnderIsCrawledUnderOnKneesAndForearms) {
     EXPECT_GE(support["knees_on_floor_frames"].get<int>(), frames * 8 / 10);
     EXPECT_GE(support["forearms_or_hands_on_floor_frames"].get<int>(), frames * 95 / 100);
     // The knees and the forearms or hands slide no more than the feet do in walking
-    // (walk-around, same metric): PlantCrawlSupports holds each where it rests, a resting
-    // hand's orientation too. Without it they slid as the clip's placement on the path made
-    // them (measured 2026-12-21 over the crawling frames, the squat left out: knees 0.0059,
-    // arms 0.0090 m/s, the hands 0.005 and the elbows, on the floor and not in it, 0.02-0.03;
-    // walking 0.0118; the hands 0.009-0.013 when the boundary smoothing blurred them).
+    // (walk-around, same metric), nor does any one of them: PlantCrawlSupports holds each
+    // where it rests, a resting hand's orientation and elbow too. Without it they slid as the
+    // clip's placement on the path made them (measured 2026-12-21 over the crawling frames,
+    // the squat left out: knees 0.0059, arms 0.0041 m/s, the worst arm joint 0.005; walking
+    // 0.0118; the elbows 0.02-0.03 while only the wrists were held).
     const double walking = RunScene("walk-around").synthesis_metrics["quality"]["foot_skating_mps"];
     const double knees = support["knee_slide_mps"].get<double>(),
                  arms = support["forearm_or_hand_slide_mps"].get<double>();
     EXPECT_LE(knees, walking);
     EXPECT_LE(arms, walking);
+    EXPECT_LE(support["knee_slide_max_mps"].get<double>(), walking);
+    EXPECT_LE(support["forearm_or_hand_slide_max_mps"].get<double>(), walking);
     // Nothing goes under the floor by more than the 1 cm an obstacle's penetration counts: no
     // knee (the performer's went 14 cm under while drawn up lying down), no finger (7.4 cm
     // under, the hand held at the clip's turn while the wrist sank onto the floor), no elbow
