@@ -28,23 +28,31 @@ std::string CrawlSupportTable(const json& m) {
             return fmt::format("{:.4f}; {:.4f} m/s", c.value(key + "_mps", 0.0),
                                c.value(key + "_max_mps", 0.0));
         };
-        const std::pair<const char*, std::string> rows[] = {
-            {"a knee within 3 cm of the floor", share("knees_on_floor_frames")},
+        const char* in_contact = "in contact frames";
+        const char* walking = "&le; the feet's skating in walking";
+        struct Row {
+            const char* what;
+            std::string value;
+            const char* target;
+        };
+        const Row rows[] = {
+            {"a knee within 3 cm of the floor", share("knees_on_floor_frames"), in_contact},
             {"a forearm or hand within 3 cm of the floor",
-             share("forearms_or_hands_on_floor_frames")},
-            {"knee slide (mean; the worst knee)", slide("knee_slide")},
-            {"forearm or hand slide (mean; the worst joint)", slide("forearm_or_hand_slide")},
+             share("forearms_or_hands_on_floor_frames"), in_contact},
+            {"knee slide (mean; the worst knee)", slide("knee_slide"), walking},
+            {"forearm or hand slide (mean; the worst joint)", slide("forearm_or_hand_slide"),
+             walking},
+            {"fastest arm joint about the pelvis",
+             fmt::format("{:.1f} m/s", c.value("arm_speed_max_mps", 0.0)),
+             "&lt; 5 m/s: no jump in a frame"},
             {"deepest under the floor (knee, forearm or hand)",
              fmt::format("{:.3f} m, {} frames over 1 cm", c.value("under_floor_max_m", 0.0),
-                         c.value("under_floor_frames", 0))},
+                         c.value("under_floor_frames", 0)),
+             "0"},
         };
-        for (size_t i = 0; i < std::size(rows); ++i) {
-            const char* target = i < 2   ? "in contact frames"
-                                 : i < 4 ? "&le; the feet's skating in walking"
-                                         : "0";
-            h += fmt::format("<tr><td>{}</td><td class=n>{}</td><td>{}</td></tr>\n", rows[i].first,
-                             rows[i].second, target);
-        }
+        for (const Row& r : rows)
+            h += fmt::format("<tr><td>{}</td><td class=n>{}</td><td>{}</td></tr>\n", r.what,
+                             r.value, r.target);
     }
     return h + "</table>\n";
 }

@@ -199,6 +199,17 @@ CrawlSupport MeasureCrawlSupport(const CharacterRig& rig, const std::vector<Synt
     };
     out.knee_slide_mps = slide(knees, out.knee_slide_max_mps);
     out.arm_slide_mps = slide(arms, out.arm_slide_max_mps);
+    // The fastest an arm joint moves about the pelvis from one crawling frame to the next: a
+    // hand let go of a spot it was held on 0.9 m away moved at 14 m/s in a frame; the ACCAD
+    // crawl's own arms at most 3.3 m/s.
+    for (size_t f = 1; f < p.size(); ++f) {
+        if (frame[f] != frame[f - 1] + 1) continue;
+        for (const auto& j : arms) {
+            const Eigen::Vector3d d =
+                (p[f].col(j.first) - p[f].col(0)) - (p[f - 1].col(j.first) - p[f - 1].col(0));
+            out.arm_speed_max_mps = std::max(out.arm_speed_max_mps, d.norm() * fps);
+        }
+    }
     return out;
 }
 
@@ -268,6 +279,7 @@ nlohmann::json CrawlSupport::ToJson() const {
             {"forearm_or_hand_slide_mps", arm_slide_mps},
             {"knee_slide_max_mps", knee_slide_max_mps},
             {"forearm_or_hand_slide_max_mps", arm_slide_max_mps},
+            {"arm_speed_max_mps", arm_speed_max_mps},
             {"under_floor_max_m", under_floor_max_m},
             {"under_floor_frames", under_floor_frames}};
 }

@@ -61,12 +61,14 @@ std::vector<double> FrameClearances(const CharacterRig& rig, const std::vector<S
 // How a crawl rests on the floor over frames [first, last]: of the crawling frames (pelvis
 // below 0.45 m, the head less than 0.2 m above it), those with a knee and those with a forearm or
 // hand within 3 cm of the floor (capsule surfaces, above or below it), how fast a supporting knee
-// or arm slides while it stays down (the mean of the points, and the worst point's), and how far a
-// knee or arm goes under the floor (the frames more than 1 cm).
+// or arm slides while it stays down (the mean of the points, and the worst point's), how far a
+// knee or arm goes under the floor (the frames more than 1 cm), and the fastest an arm joint
+// moves about the pelvis from one crawling frame to the next.
 struct CrawlSupport {
     int frames = 0, knees_on_floor = 0, arms_on_floor = 0, under_floor_frames = 0;
     double knee_slide_mps = 0, arm_slide_mps = 0, under_floor_max_m = 0;
     double knee_slide_max_mps = 0, arm_slide_max_mps = 0;  // the worst single point's
+    double arm_speed_max_mps = 0;  // the fastest an arm joint moves about the pelvis
     nlohmann::json ToJson() const;
 };
 CrawlSupport MeasureCrawlSupport(const CharacterRig& rig, const std::vector<SynthFrame>& frames,

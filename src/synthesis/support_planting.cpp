@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <numbers>
 #include <span>
 
@@ -19,6 +20,7 @@ constexpr char kRest = 1, kCarried = 2;
 struct PointTargets {
     std::vector<Eigen::Vector3d> at;
     std::vector<char> set;
+    std::vector<double> lift_m;  // over the floor, stepping from one rest to the next
 };
 
 // `surface[f]`: the point's capsule surface height above its resting height (NaN where the
@@ -26,14 +28,20 @@ struct PointTargets {
 // height stays the frame's (a wrist settling onto the floor; held at its lowest from the
 // start, the wrist swept along the floor as it left and arrived: the arms' slide 0.010 ->
 // 0.056 m/s).
+// With `step` (a hand), a lift of a second or less goes from one spot to the next as a swing
+// foot does, over the floor (`lift_m`), not along it: the performer's hands dragged along the
+// floor between rests, and, carried with the clip, so did the character's (0.02 m/s).
+// `place`, where given, moves a rest's spot (frames a..b, at the mean) where it must be.
+using PlaceRest = std::function<Eigen::Vector3d(int a, int b, const Eigen::Vector3d& mean)>;
 PointTargets PlanPoint(const std::vector<double>& surface, const std::vector<Eigen::Vector3d>& at,
-                       int carry, int fade) {
+                       int carry, int fade, bool step, const PlaceRest& place) {
+    constexpr double kStepLiftM = 0.08;
     // A point rests within 3 cm of its resting height: a little above the 2.5 cm within which
     // foot skating counts it, so it is held through every frame the measure counts.
     constexpr double kDown = 0.03;  // m
     const int n = static_cast<int>(surface.size());
     PointTargets out{std::vector<Eigen::Vector3d>(surface.size(), Eigen::Vector3d::Zero()),
-                     std::vector<char>(surface.size(), 0)};
+                     std::vector<char>(surface.size(), 0), std::vector<double>(surface.size(), 0)};
     std::vector<std::pair<int, int>> rests;
     for (int f = 0; f < n;) {
         if (!(surface[static_cast<size_t>(f)] < kDown)) {
@@ -49,6 +57,7 @@ PointTargets PlanPoint(const std::vector<double>& surface, const std::vector<Eig
         Eigen::Vector3d mean = Eigen::Vector3d::Zero();
         for (int k = a; k <= b; ++k) mean += at[static_cast<size_t>(k)];
         mean /= b - a + 1;
+        if (place) mean = place(a, b, mean);
         for (int k = a; k <= b; ++k) {
             out.at[static_cast<size_t>(k)] = mean;
             out.at[static_cast<size_t>(k)].y() = at[static_cast<size_t>(k)].y();
@@ -67,10 +76,19 @@ PointTargets PlanPoint(const std::vector<double>& surface, const std::vector<Eig
         const Eigen::Vector3d o_in = to < n ? offset(to) : Eigen::Vector3d::Zero();
         const bool joined = from >= 0 && to < n && to - from <= carry;
         for (int k = from + 1; k < to; ++k) {
-            if (std::isnan(surface[static_cast<size_t>(k)])) continue;
-            const Eigen::Vector3d o = CarriedOffset(k, from, to, o_out, o_in, joined, fade);
-            out.at[static_cast<size_t>(k)] = at[static_cast<size_t>(k)] + o;
-            out.set[static_cast<size_t>(k)] = kCarried;
+            const size_t j = static_cast<size_t>(k);
+            out.set[j] = kCarried;
+            if (step && joined) {
+                const double u = static_cast<double>(k - from) / (to - from);
+                const double along = u * u * u * (u * (6 * u - 15) + 10);  // no speed at either end
+                out.at[j] =
+                    out.at[static_cast<size_t>(from)] +
+                    along * (out.at[static_cast<size_t>(to)] - out.at[static_cast<size_t>(from)]);
+                out.at[j].y() = at[j].y();
+                out.lift_m[j] = kStepLiftM * std::sin(std::numbers::pi * u);
+                continue;
+            }
+            out.at[j] = at[j] + CarriedOffset(k, from, to, o_out, o_in, joined, fade);
         }
     }
     return out;
@@ -94,7 +112,8 @@ void Aim(const mocap::Skeleton& s, Pose& pose, int pivot, int point,
 // Where one support point rests over the frames (`p`: joint positions, file units): empty
 // when no frame is crawling (pelvis below `crawl_pelvis_m`).
 PointTargets PlanSupport(const CharacterRig& rig, const std::vector<Eigen::Matrix3Xd>& p, int j,
-                         bool arm, double radius_m, double fps, double crawl_pelvis_m) {
+                         bool arm, double radius_m, double fps, double crawl_pelvis_m,
+                         const PlaceRest& place = {}) {
     const size_t n = p.size();
     const int carry = static_cast<int>(std::lround(1.0 * fps));  // a crawl's lift, at most
     const int fade = std::max(2, static_cast<int>(std::lround(0.2 * fps)));
@@ -115,18 +134,83 @@ PointTargets PlanSupport(const CharacterRig& rig, const std::vector<Eigen::Matri
     std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(sorted.size() / 20),
                      sorted.end());
     const double rest = sorted[sorted.size() / 20];
-    if (rest > 0.03) return {std::vector<Eigen::Vector3d>(n), std::vector<char>(n, 0)};
+    if (rest > 0.03)
+        return {std::vector<Eigen::Vector3d>(n), std::vector<char>(n, 0),
+                std::vector<double>(n, 0)};
     for (double& h : surface) h -= rest;  // else never on the floor: nothing to hold
     // Nor does a point rest that sweeps past faster than this under or near the floor (a knee
-    // drawn up while lying, the performer's knee under the character's floor).
-    constexpr double kRestMaxMps = 0.5;
-    for (size_t f = 0; !arm && f + 1 < n; ++f) {
+    // drawn up while lying, the performer's knee under the character's floor), nor a hand
+    // over a run of such frames that carries it on more than 5 cm (the performer dragged a
+    // hand 0.5 m forward along the floor: held through it as one rest, it stayed 0.5 m behind
+    // for 2.5 s, then let go in a frame). A hand's shorter flicks stay in its rest.
+    constexpr double kRestMaxMps = 0.5, kHandMoveM = 0.05;
+    auto fast = [&](size_t f) {
         const Eigen::Vector3d d = at[f + 1] - at[f];
-        if (std::hypot(d.x(), d.z()) * rig.unit_to_m * fps <= kRestMaxMps) continue;
-        for (size_t k : {f, f + 1})
-            if (!std::isnan(surface[k])) surface[k] = std::max(surface[k], 1.0);
+        return std::hypot(d.x(), d.z()) * rig.unit_to_m * fps > kRestMaxMps;
+    };
+    for (size_t f = 0; f + 1 < n;) {
+        if (!fast(f)) {
+            ++f;
+            continue;
+        }
+        size_t e = f;  // the run of fast steps f..e, and how far it carries the point
+        double moved = 0;
+        for (; e + 1 < n && fast(e); ++e) {
+            const Eigen::Vector3d d = at[e + 1] - at[e];
+            moved += std::hypot(d.x(), d.z()) * rig.unit_to_m;
+        }
+        if (!arm || moved > kHandMoveM) {
+            for (size_t k = f; k <= e; ++k)
+                if (!std::isnan(surface[k])) surface[k] = std::max(surface[k], 1.0);
+        }
+        f = e + 1;
     }
-    return PlanPoint(surface, at, carry, fade);
+    return PlanPoint(surface, at, carry, fade, arm, place);
+}
+
+// A hand's rest spot moved out from under the shoulder, as little as lets the elbow stay on
+// the floor through the rest: lying flat (the shoulder 16 cm up), the character's arm, longer
+// than the performer's, cannot fold between the shoulder and a hand under it, and the elbow
+// went 4 cm under the floor.
+PlaceRest RoomToFoldTheArm(const CharacterRig& rig, const SupportChain& chain,
+                           const std::vector<Eigen::Matrix3Xd>& p,
+                           const std::vector<double>& radius) {
+    const auto [shoulder, elbow, wrist] = chain.joints;
+    const double upper = (p[0].col(elbow) - p[0].col(shoulder)).norm();
+    const double fore = (p[0].col(wrist) - p[0].col(elbow)).norm();
+    const double wrist_y = radius[static_cast<size_t>(wrist)] / rig.unit_to_m;
+    const double elbow_y = radius[static_cast<size_t>(elbow)] / rig.unit_to_m;
+    // Whether some elbow on the circle the two bones allow is over the floor, with room to
+    // spare (else the swing onto the floor is half a turn).
+    constexpr double kFoldMarginM = 0.03;
+    auto folds = [&](const Eigen::Vector3d& s, const Eigen::Vector3d& w) {
+        const Eigen::Vector3d sw = w - s;
+        const double d = sw.norm();
+        if (d >= upper + fore || d < 1e-9) return true;  // straight: the IK reaches as it can
+        const Eigen::Vector3d a = sw / d;
+        const double along = (d * d + upper * upper - fore * fore) / (2 * d);
+        const double r = std::sqrt(std::max(0.0, upper * upper - along * along));
+        return s.y() + a.y() * along + r * std::sqrt(std::max(0.0, 1 - a.y() * a.y())) >=
+               elbow_y + kFoldMarginM / rig.unit_to_m;
+    };
+    return [=, &p](int a, int b, const Eigen::Vector3d& mean) {
+        constexpr double kStepM = 0.01, kMostM = 0.25;
+        Eigen::Vector3d spot = mean;
+        for (double moved = 0; moved <= kMostM; moved += kStepM) {
+            int stuck = -1;
+            for (int k = a; k <= b && stuck < 0; ++k) {
+                Eigen::Vector3d w = spot;
+                w.y() = std::max(p[static_cast<size_t>(k)](1, wrist), wrist_y);
+                if (!folds(p[static_cast<size_t>(k)].col(shoulder), w)) stuck = k;
+            }
+            if (stuck < 0) return spot;
+            Eigen::Vector3d out = spot - p[static_cast<size_t>(stuck)].col(shoulder);
+            out.y() = 0;
+            if (out.norm() < 1e-9) return spot;
+            spot += out.normalized() * (kStepM / rig.unit_to_m);
+        }
+        return spot;
+    };
 }
 
 // The hips raised where a resting knee, held on its spot, would go under the floor: the
@@ -318,39 +402,53 @@ void SwivelArm(const mocap::Skeleton& s, const SupportChain& chain, double angle
         (world[static_cast<size_t>(elbow)].inverse() * hand).normalized();
 }
 
-// The arm swung about the line from the shoulder to the wrist, the least that puts the elbow
-// on the floor, the wrist and hand staying where they are. Both ends low, the two-bone IK (and
-// the clip) left the elbow up to 5 cm under the floor. Where that line is upright (lying flat,
-// the hand under the shoulder) every swing leaves the elbow as low: it is left there.
-void SwivelElbowOffFloor(const CharacterRig& rig, const SupportChain& chain,
-                         const std::vector<double>& radius, double clearance_m, Pose& pose) {
+// The swing about the line from the shoulder to the wrist, the least that puts the elbow on
+// the floor (or `clearance_m` over it), the wrist and hand staying where they are. Both ends
+// low, the two-bone IK (and the clip) left the elbow up to 5 cm under the floor. Where that
+// line is upright (lying flat, the hand under the shoulder) every swing leaves the elbow as
+// low: 0.
+double FloorSwing(const CharacterRig& rig, const SupportChain& chain,
+                  const std::vector<double>& radius, double clearance_m, const Pose& pose) {
     const mocap::Skeleton& s = *rig.skeleton;
     const auto [shoulder, elbow, wrist] = chain.joints;
     Eigen::Matrix3Xd q;
     PoseJointPositions(s, pose, q);
     const double floor_y = (radius[static_cast<size_t>(elbow)] + clearance_m) / rig.unit_to_m;
-    if (q(1, elbow) >= floor_y) return;
+    if (q(1, elbow) >= floor_y) return 0;
     const Eigen::Vector3d a = (q.col(wrist) - q.col(shoulder)).normalized();
     const Eigen::Vector3d e = q.col(elbow) - q.col(shoulder);
     const Eigen::Vector3d u = e - a * a.dot(e), v = a.cross(u);
     // The elbow's height over the swing: k + amp cos(angle - phase).
     const double k = q(1, shoulder) + a.y() * a.dot(e), amp = std::hypot(u.y(), v.y());
-    if (amp < 1e-9) return;
+    if (amp < 1e-9) return 0;
     const double phase = std::atan2(v.y(), u.y());
     const double reach = std::acos(std::clamp((floor_y - k) / amp, -1.0, 1.0));
     auto wrap = [](double x) { return std::remainder(x, 2 * std::numbers::pi); };
     const double a1 = wrap(phase - reach), a2 = wrap(phase + reach);
-    SwivelArm(s, chain, std::abs(a1) < std::abs(a2) ? a1 : a2, pose);
+    return std::abs(a1) < std::abs(a2) ? a1 : a2;
+}
+
+void SwivelElbowOffFloor(const CharacterRig& rig, const SupportChain& chain,
+                         const std::vector<double>& radius, double clearance_m, Pose& pose) {
+    // A swing of more than 45 degrees is given up gradually, none from 90: the line nearly
+    // upright, a few millimetres of lift took the elbow half round the wrist, and back (at
+    // 9 m/s). From 30 degrees, an elbow passing under a low shoulder went 3 cm under the floor.
+    constexpr double kGiveUpFrom = std::numbers::pi / 4;
+    const double angle = FloorSwing(rig, chain, radius, clearance_m, pose);
+    const double give_up = std::clamp((std::abs(angle) - kGiveUpFrom) / kGiveUpFrom, 0.0, 1.0);
+    SwivelArm(*rig.skeleton, chain, angle * (1 - SmoothStep(give_up)), pose);
 }
 
 // Where a wrist goes at frame f: its spot, or where the clip had it (`before`), never under
-// the floor.
+// the floor, and `clearance_m` over it where it does not rest (a hand moved on along the
+// floor is lifted, as a sweeping knee is).
 Eigen::Vector3d WristTarget(const CharacterRig& rig, const SupportChain& chain,
                             const PointTargets& t, size_t f, const std::vector<double>& radius,
-                            const Eigen::Matrix3Xd& before) {
+                            const Eigen::Matrix3Xd& before, double clearance_m = 0) {
     const int end = chain.joints.back();
     Eigen::Vector3d target = t.set[f] ? t.at[f] : Eigen::Vector3d(before.col(end));
-    target.y() = std::max(target.y(), radius[static_cast<size_t>(end)] / rig.unit_to_m);
+    const double above = t.set[f] == kRest ? 0.0 : std::max(clearance_m, t.lift_m[f]);
+    target.y() = std::max(target.y(), (radius[static_cast<size_t>(end)] + above) / rig.unit_to_m);
     return target;
 }
 
@@ -378,9 +476,26 @@ void ReachWrist(const mocap::Skeleton& s, const SupportChain& chain, const Eigen
 // spot on the circle.
 struct ElbowHold {
     Eigen::Vector3d girdle = Eigen::Vector3d::Zero();
-    double swivel = 0;
+    // From where the planted arm puts the elbow to where it goes (file units). Carried between
+    // rests as an offset, not as a swing angle: the arm upright, the swing from one rest's
+    // angle to the next took the elbow round the wrist at 9 m/s.
+    Eigen::Vector3d offset = Eigen::Vector3d::Zero();
     double clearance_m = 0;  // over the floor, sweeping along (SweepClearance)
+    double swing = 0;        // out from under a low shoulder, begun early (PlanElbowHolds)
 };
+
+// The arm swung about the shoulder-to-wrist line to bring the elbow nearest `target`.
+void SwingElbowToward(const mocap::Skeleton& s, const SupportChain& chain,
+                      const Eigen::Vector3d& target, Pose& pose) {
+    const auto [shoulder, elbow, end] = chain.joints;
+    Eigen::Matrix3Xd q;
+    PoseJointPositions(s, pose, q);
+    const Eigen::Vector3d a = (q.col(end) - q.col(shoulder)).normalized();
+    const Eigen::Vector3d e = q.col(elbow) - q.col(shoulder), t = target - q.col(shoulder);
+    const Eigen::Vector3d u = e - a * a.dot(e), v = t - a * a.dot(t);
+    if (u.norm() > 1e-9 && v.norm() > 1e-9)
+        SwivelArm(s, chain, std::atan2(a.dot(u.cross(v)), u.dot(v)), pose);
+}
 
 // The clavicle turning the shoulder, or -1 where the arm hangs from the trunk itself.
 int Girdle(const mocap::Skeleton& s, const SupportChain& chain) {
@@ -437,12 +552,18 @@ ElbowHold HoldElbow(const mocap::Skeleton& s, const SupportChain& chain, int gir
             PoseJointPositions(s, p, q);
         }
     }
-    // The swing about the shoulder-to-wrist line nearest the spot.
-    const Eigen::Vector3d a = (q.col(end) - q.col(shoulder)).normalized();
-    const Eigen::Vector3d e = q.col(elbow) - q.col(shoulder), t = spot - q.col(shoulder);
-    const Eigen::Vector3d u = e - a * a.dot(e), v = t - a * a.dot(t);
-    if (u.norm() > 1e-9 && v.norm() > 1e-9) hold.swivel = std::atan2(a.dot(u.cross(v)), u.dot(v));
+    hold.offset = spot - q.col(elbow);
     return hold;
+}
+
+// How far over the floor a hand keeps as it sweeps along (SweepClearance), while crawling
+// only: rising out of the crawl (the hands nearing the floor as it falls away), the lift let
+// go at the stand-up's cut in one frame (2.5 rad/s).
+double WristClearance(const CharacterRig& rig, const std::vector<Eigen::Matrix3Xd>& p,
+                      const PointTargets& t, const SupportChain& chain, size_t f, double fps,
+                      double crawl_pelvis_m) {
+    if (p[f](1, 0) * rig.unit_to_m >= crawl_pelvis_m) return 0;
+    return SweepClearance(rig, p, t, chain.support(), f, fps);
 }
 
 // The elbow's holds over the frames: at each rest's frames, then carried across a lift or
@@ -499,14 +620,58 @@ std::vector<ElbowHold> PlanElbowHolds(const CharacterRig& rig, const SupportChai
         for (int k = from + 1; k < to; ++k) {
             out[static_cast<size_t>(k)].girdle =
                 CarriedOffset(k, from, to, o_out.girdle, o_in.girdle, joined, fade);
-            out[static_cast<size_t>(k)].swivel =
-                CarriedOffset(k, from, to, o_out.swivel, o_in.swivel, joined, fade);
+            out[static_cast<size_t>(k)].offset =
+                CarriedOffset(k, from, to, o_out.offset, o_in.offset, joined, fade);
         }
     }
     // A moving elbow keeps clear of the floor, as a sweeping knee does (it swept along the
-    // floor at up to 3 m/s where the arm reached forward low).
+    // floor at up to 3 m/s where the arm reached forward low), at the speed the planted arm
+    // moves it (a rest's spot is held at no speed; the stepped spots between rests start and
+    // stop at none, where the elbow carried with the arm already moved at 0.8 m/s).
+    const PointTargets unset{{}, std::vector<char>(frames.size(), 0), {}};
+    for (size_t f = 0; f < frames.size(); ++f) {
+        if (elbows.set[f] != kRest)
+            out[f].clearance_m = SweepClearance(rig, planted, unset, elbow, f, fps);
+    }
+    // An elbow that must swing far out to pass under a low shoulder (the arm reaching forward
+    // from lying flat: the character's arm is longer than the performer's) begins the swing
+    // 0.2 s early and ends it as late, the most any frame that near needs: swung in the frame
+    // that needs it, it went 4 m/s along the floor, or past 45 degrees flicked out at 5.6 m/s.
+    std::vector<double> need(frames.size(), 0.0);
+    for (size_t f = 0; f < frames.size(); ++f) {
+        Pose pose = frames[f].pose;
+        TurnGirdle(s, girdle, out[f].girdle, pose);
+        ReachWrist(s, chain,
+                   WristTarget(rig, chain, wrists, f, radius, p[f],
+                               WristClearance(rig, p, wrists, chain, f, fps, crawl_pelvis_m)),
+                   hand[f], pose);
+        if (out[f].offset.norm() > 1e-9) {
+            Eigen::Matrix3Xd q;
+            PoseJointPositions(s, pose, q);
+            SwingElbowToward(s, chain, q.col(elbow) + out[f].offset, pose);
+        }
+        // Not resting, 2.5 cm clear (as a hand sweeping at speed): swung out only to the
+        // floor, the elbow went along it at 3 m/s as it passed under the shoulder.
+        constexpr double kPassClearanceM = 0.025;
+        need[f] =
+            FloorSwing(rig, chain, radius, elbows.set[f] == kRest ? 0.0 : kPassClearanceM, pose);
+    }
+    const int early = std::max(2, static_cast<int>(std::lround(0.2 * fps)));
+    std::vector<double> need_most(frames.size(), 0.0);
+    for (int f = 0; f < n; ++f) {
+        double most = 0;
+        for (int g = std::max(0, f - early); g <= std::min(n - 1, f + early); ++g) {
+            const double w = 1 - static_cast<double>(std::abs(g - f)) / (early + 1);
+            const double x = need[static_cast<size_t>(g)] * SmoothStep(w);
+            if (std::abs(x) > std::abs(most)) most = x;
+        }
+        need_most[static_cast<size_t>(f)] = most;
+    }
+    // Smoothed too (the most of a moving window turns sharply where another frame takes
+    // over: 2.9 rad/s at a cut), but never below that most.
+    const std::vector<double> swing = GaussianSmooth(need_most, early / 2, early / 4.0);
     for (size_t f = 0; f < frames.size(); ++f)
-        out[f].clearance_m = SweepClearance(rig, planted, elbows, elbow, f, fps);
+        out[f].swing = std::abs(swing[f]) > std::abs(need_most[f]) ? swing[f] : need_most[f];
     return out;
 }
 
@@ -519,8 +684,14 @@ void PlantWrist(const CharacterRig& rig, const SupportChain& chain, const PointT
                 Pose& pose) {
     const mocap::Skeleton& s = *rig.skeleton;
     TurnGirdle(s, Girdle(s, chain), hold.girdle, pose);
-    ReachWrist(s, chain, WristTarget(rig, chain, t, f, radius, before), hand_world, pose);
-    SwivelArm(s, chain, hold.swivel, pose);
+    ReachWrist(s, chain, WristTarget(rig, chain, t, f, radius, before, clearance_m), hand_world,
+               pose);
+    if (hold.offset.norm() > 1e-9) {
+        Eigen::Matrix3Xd q;
+        PoseJointPositions(s, pose, q);
+        SwingElbowToward(s, chain, q.col(chain.joints[1]) + hold.offset, pose);
+    }
+    SwivelArm(s, chain, hold.swing, pose);
     SwivelElbowOffFloor(rig, chain, radius, hold.clearance_m, pose);
     if (t.set[f] != kRest)
         LiftFingersOntoFloor(rig, chain.joints.back(), radius, clearance_m, pose);
@@ -619,9 +790,9 @@ void PlantCrawlSupports(const CharacterRig& rig, std::vector<SynthFrame>& frames
     const std::vector<SupportChain> chains = CrawlSupportChains(rig);
     std::vector<PointTargets> targets;
     for (const SupportChain& chain : chains) {
-        targets.push_back(PlanSupport(rig, p, chain.support(), chain.arm,
-                                      radius[static_cast<size_t>(chain.support())], fps,
-                                      crawl_pelvis_m));
+        targets.push_back(PlanSupport(
+            rig, p, chain.support(), chain.arm, radius[static_cast<size_t>(chain.support())], fps,
+            crawl_pelvis_m, chain.arm ? RoomToFoldTheArm(rig, chain, p, radius) : PlaceRest()));
         if (targets.back().at.empty()) return;  // nothing in the stretch is crawling
     }
     // The hands and feet stay where the clip put them (`p`, before the lift); the trunk rises.
@@ -646,12 +817,9 @@ void PlantCrawlSupports(const CharacterRig& rig, std::vector<SynthFrame>& frames
             const double clearance =
                 SweepClearance(rig, p, targets[c], chains[c].support(), f, fps);
             if (chains[c].arm) {
-                // Lifted clear of the floor while crawling only: rising out of the crawl
-                // (the hands nearing the floor as it falls away), the lift let go at the
-                // stand-up's cut in one frame (2.5 rad/s).
-                const bool crawling = p[f](1, 0) * rig.unit_to_m < crawl_pelvis_m;
                 PlantWrist(rig, chains[c], targets[c], f, radius, p[f], hand[f], hold[f],
-                           crawling ? clearance : 0.0, pose);
+                           WristClearance(rig, p, targets[c], chains[c], f, fps, crawl_pelvis_m),
+                           pose);
             } else {
                 // Nothing to do for a knee that neither rests nor carries a correction, is
                 // clear of the floor and whose hips were not lifted.

@@ -130,6 +130,7 @@ TEST(Report, ACrawlShowsHowItsSupportsRestOnTheFloor) {
                                                   {"forearm_or_hand_slide_mps", 0.0099},
                                                   {"knee_slide_max_mps", 0.0081},
                                                   {"forearm_or_hand_slide_max_mps", 0.0335},
+                                                  {"arm_speed_max_mps", 14.5},
                                                   {"under_floor_max_m", 0.075},
                                                   {"under_floor_frames", 12}}});
     WriteReport(v, root);
@@ -139,7 +140,7 @@ TEST(Report, ACrawlShowsHowItsSupportsRestOnTheFloor) {
     EXPECT_LT(index.find("<h2 id=\"walk-crawl-walk\""), table);
     EXPECT_GT(index.find("<h2 id=\"walk-around\""), table);  // in the crawl's section only
     for (const char* value : {"508 of 606 frames", "600 of 606 frames", "0.0074; 0.0081 m/s",
-                              "0.0099; 0.0335 m/s", "0.075 m, 12 frames over 1 cm"})
+                              "0.0099; 0.0335 m/s", "14.5 m/s", "0.075 m, 12 frames over 1 cm"})
         EXPECT_NE(index.find(value, table), std::string::npos) << value;
     EXPECT_EQ(index.find("<th>crawl supports</th>", table + 1), std::string::npos);
 }

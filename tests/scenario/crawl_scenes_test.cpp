@@ -151,8 +151,8 @@ TEST(CrawlScenes, SlabTooLowToBendUnderIsCrawledUnderOnKneesAndForearms) {
     // (walk-around, same metric), nor does any one of them: PlantCrawlSupports holds each
     // where it rests, a resting hand's orientation and elbow too. Without it they slid as the
     // clip's placement on the path made them (measured 2026-12-21 over the crawling frames,
-    // the squat left out: knees 0.0059, arms 0.0041 m/s, the worst arm joint 0.005; walking
-    // 0.0118; the elbows 0.02-0.03 while only the wrists were held).
+    // the squat left out: knees 0.0059, arms 0.0045 m/s, the worst knee 0.0083 and arm joint
+    // 0.0062; walking 0.0118; the elbows 0.02-0.03 while only the wrists were held).
     const double walking = RunScene("walk-around").synthesis_metrics["quality"]["foot_skating_mps"];
     const double knees = support["knee_slide_mps"].get<double>(),
                  arms = support["forearm_or_hand_slide_mps"].get<double>();
@@ -160,6 +160,11 @@ TEST(CrawlScenes, SlabTooLowToBendUnderIsCrawledUnderOnKneesAndForearms) {
     EXPECT_LE(arms, walking);
     EXPECT_LE(support["knee_slide_max_mps"].get<double>(), walking);
     EXPECT_LE(support["forearm_or_hand_slide_max_mps"].get<double>(), walking);
+    // No arm jumps in a frame: the ACCAD crawl's own arms move at most 3.3 m/s about the
+    // pelvis, 3.4 planted (2026-12-21). A hand held through a drag along the floor, 0.9 m
+    // from the clip's when let go, moved at 14.5 m/s; planting began where the pelvis came
+    // under the crawl's height, no easing in, 12 m/s.
+    EXPECT_LT(support["arm_speed_max_mps"].get<double>(), 5.0);
     // Nothing goes under the floor by more than the 1 cm an obstacle's penetration counts: no
     // knee (the performer's went 14 cm under while drawn up lying down), no finger (7.4 cm
     // under, the hand held at the clip's turn while the wrist sank onto the floor), no elbow
