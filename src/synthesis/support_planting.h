@@ -7,8 +7,9 @@
 // Neither goes under the floor: where a resting knee would (this character's thighs are longer
 // for the height of the performer's hips), the hips are raised, the hands and feet staying put.
 // Nor do the fingers (the hand turned up about the wrist, held so through a rest) or the elbow
-// (the arm swung about the line from the shoulder to the wrist). Run after the boundary
-// smoothing: it eases its own corrections in and out.
+// (the arm swung about the line from the shoulder to the wrist). A resting elbow is held too;
+// between rests a hand steps over the floor from one spot to the next (arm_planting.h). Run
+// after the boundary smoothing: it eases its own corrections in and out.
 
 #include <array>
 
