@@ -89,8 +89,15 @@ Eigen::Quaterniond LiftFingersOntoFloor(const CharacterRig& rig, int wrist,
         // The lowest joint on its circle about the wrist, in the vertical plane through it,
         // raised to the floor (or as far as the circle reaches).
         const Eigen::Vector3d from = q.col(lowest) - q.col(wrist);
-        const Eigen::Vector3d across(from.x(), 0, from.z());
+        Eigen::Vector3d across(from.x(), 0, from.z());
         const double length = from.norm(), y = std::min(from.y() + depth, length);
+        // Pointing nearly straight down, the joint's own way across is noise (the fingers
+        // flicked half round, 17 cm in a frame, as the hands left the floor): leaned toward
+        // the forearm's way, as a hand put flat on the floor points.
+        Eigen::Vector3d fore = q.col(wrist) - q.col(s.parent(wrist));
+        fore.y() = 0;
+        const double lean = std::clamp(1 - across.norm() / (0.5 * length), 0.0, 1.0);
+        if (lean > 0 && fore.norm() > 1e-9) across += lean * 0.5 * length * fore.normalized();
         if (across.norm() < 1e-9 * length) break;
         const Eigen::Vector3d to =
             across.normalized() * std::sqrt(length * length - y * y) + Eigen::Vector3d(0, y, 0);
