@@ -7,22 +7,69 @@
 
 namespace mocapnav::synthesis {
 
+namespace {
+
+// Where joint j is with every rotation the identity (file units).
+Eigen::Vector3d BindPosition(const mocap::Skeleton& s, int j) {
+    Eigen::Vector3d at = Eigen::Vector3d::Zero();
+    for (; j >= 0; j = s.parent(j)) at += s.offset(j);
+    return at;
+}
+
+}  // namespace
+
 void SolveLegIk(const CharacterRig& rig, Pose& pose, int side, const Eigen::Vector3d& target,
                 double weight, const Eigen::Quaterniond* foot_world, double softness) {
+    const mocap::Skeleton& s = *rig.skeleton;
     const auto i = static_cast<size_t>(side);
-    SolveTwoBoneIk(*rig.skeleton, pose, {rig.hip[i], rig.knee[i], rig.ankle[i]}, target, weight,
-                   foot_world, softness);
+    // The knee bends to the body's front: the hips' line crossed with up, turned the way the
+    // toes point in the bind pose. Bent as the pose had it, a knee the performer had just past
+    // straight (3 cm, a heel strike) was bent 9 cm further back, then flipped forward in a
+    // frame (5 m/s).
+    const Eigen::Vector3d up = Eigen::Vector3d::UnitY();
+    auto front_of = [&](const Eigen::Vector3d& across) { return across.cross(up); };
+    const Eigen::Vector3d bind_toe = BindPosition(s, rig.toe[i]) - BindPosition(s, rig.ankle[i]);
+    const double sign =
+        front_of(BindPosition(s, rig.hip[0]) - BindPosition(s, rig.hip[1])).dot(bind_toe) < 0 ? -1.0
+                                                                                              : 1.0;
+    Eigen::Matrix3Xd p;
+    PoseJointPositions(s, pose, p);
+    const Eigen::Vector3d front = sign * front_of(p.col(rig.hip[0]) - p.col(rig.hip[1]));
+    SolveTwoBoneIk(s, pose, {rig.hip[i], rig.knee[i], rig.ankle[i]}, target, weight, foot_world,
+                   softness, &front);
 }
 
 void SolveTwoBoneIk(const mocap::Skeleton& s, Pose& pose, const std::array<int, 3>& chain,
                     const Eigen::Vector3d& target, double weight,
-                    const Eigen::Quaterniond* end_world, double softness) {
+                    const Eigen::Quaterniond* end_world, double softness,
+                    const Eigen::Vector3d* bend_toward) {
     if (weight <= 0) return;
     const int hip = chain[0], knee = chain[1], ankle = chain[2];
     std::vector<Eigen::Quaterniond> world;
     Eigen::Matrix3Xd p;
     PoseJointRotations(s, pose, world);
     PoseJointPositions(s, pose, p);
+    const Eigen::Quaterniond end_now = world[static_cast<size_t>(ankle)];
+    if (bend_toward) {
+        // Bent past straight the wrong way: first bent as far the right way (the middle
+        // joint's rotation mirrored through straight), so the solve below bends it on.
+        const Eigen::Vector3d u = p.col(knee) - p.col(hip), v = p.col(ankle) - p.col(knee);
+        const Eigen::Vector3d axis = (u + v).normalized();
+        const Eigen::Vector3d side = u - axis * axis.dot(u);
+        const Eigen::Vector3d n = u.cross(v);
+        // Only where that side is clear: along the leg (lying, the legs out behind) it is not.
+        const Eigen::Vector3d want = *bend_toward - axis * axis.dot(*bend_toward);
+        if (want.norm() > 0.5 * bend_toward->norm() && side.dot(want) < 0 && n.norm() > 1e-9) {
+            const double bent =
+                std::acos(std::clamp(u.normalized().dot(v.normalized()), -1.0, 1.0));
+            const Eigen::Quaterniond mirror(Eigen::AngleAxisd(-2 * bent, n.normalized()));
+            pose.rotations[static_cast<size_t>(knee)] = (world[static_cast<size_t>(hip)].inverse() *
+                                                         mirror * world[static_cast<size_t>(knee)])
+                                                            .normalized();
+            PoseJointRotations(s, pose, world);
+            PoseJointPositions(s, pose, p);
+        }
+    }
     const Eigen::Vector3d H = p.col(hip), K = p.col(knee), A = p.col(ankle);
     const double l1 = (K - H).norm(), l2 = (A - K).norm();
     Eigen::Vector3d to_target = target - H;
@@ -60,7 +107,7 @@ void SolveTwoBoneIk(const mocap::Skeleton& s, Pose& pose, const std::array<int, 
     const Eigen::Quaterniond knee_local = hip_world.inverse() * knee_world;
     // The foot keeps its world orientation (or takes the one given).
     const Eigen::Quaterniond ankle_local =
-        knee_world.inverse() * (end_world ? *end_world : world[static_cast<size_t>(ankle)]);
+        knee_world.inverse() * (end_world ? *end_world : end_now);
     auto& r = pose.rotations;
     r[static_cast<size_t>(hip)] = r[static_cast<size_t>(hip)].slerp(weight, hip_local);
     r[static_cast<size_t>(knee)] = r[static_cast<size_t>(knee)].slerp(weight, knee_local);

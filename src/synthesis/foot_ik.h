@@ -21,10 +21,13 @@ void SolveLegIk(const CharacterRig& rig, Pose& pose, int side, const Eigen::Vect
                 double softness = 0.03);
 
 // The same for any chain of two bones: `chain` = {root, middle, end} (hip, knee, ankle or
-// shoulder, elbow, wrist); `end_world` is the end joint's world orientation to take.
+// shoulder, elbow, wrist); `end_world` is the end joint's world orientation to take. The middle
+// joint bends on the side it bends to in `pose`, or, given `bend_toward`, on that side of the
+// root-to-end line (a knee bent past straight is bent forward).
 void SolveTwoBoneIk(const mocap::Skeleton& skeleton, Pose& pose, const std::array<int, 3>& chain,
                     const Eigen::Vector3d& target, double weight,
-                    const Eigen::Quaterniond* end_world = nullptr, double softness = 0.03);
+                    const Eigen::Quaterniond* end_world = nullptr, double softness = 0.03,
+                    const Eigen::Vector3d* bend_toward = nullptr);
 
 // Plants every contact phase (contact weight above 0.5) of both feet: the heel where the foot
 // is flat, then the toe while the foot rolls. Between plants a step's swing carries the

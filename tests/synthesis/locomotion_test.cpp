@@ -394,5 +394,50 @@ TEST(FootIk, AnkleReachesAReachableTargetAndTheFootKeepsItsOrientation) {
         }
     }
 }
+// A knee the pose has just past straight, the wrong way (the performer's at a heel strike,
+// 3 cm), is bent forward by the leg IK, to the front of the walk: bent on as the pose had it,
+// it went 9 cm back and then flipped forward in a frame.
+TEST(FootIk, AKneePastStraightIsBentToTheFront) {
+    MOCAPNAV_NEED_SHARED_DATA();
+    const Fixture& f = Walk0201();
+    const mocap::Skeleton& s = *f.rig.skeleton;
+    for (int frame : {10, 60, 120}) {
+        const Eigen::Vector3d travel =
+            f.motion.poses[static_cast<size_t>(frame + 5)].root_position -
+            f.motion.poses[static_cast<size_t>(frame - 5)].root_position;
+        const Eigen::Vector3d front = Eigen::Vector3d(travel.x(), 0, travel.z()).normalized();
+        for (int side = 0; side < 2; ++side) {
+            const int hip = f.rig.hip[static_cast<size_t>(side)],
+                      knee = f.rig.knee[static_cast<size_t>(side)],
+                      ankle = f.rig.ankle[static_cast<size_t>(side)];
+            Pose pose = f.motion.poses[static_cast<size_t>(frame)];
+            Eigen::Matrix3Xd p;
+            std::vector<Eigen::Quaterniond> world;
+            // Which side of the hip-to-ankle line the knee is on, along the walk.
+            auto knee_front = [&] {
+                PoseJointPositions(s, pose, p);
+                const Eigen::Vector3d axis = (p.col(ankle) - p.col(hip)).normalized();
+                const Eigen::Vector3d u = p.col(knee) - p.col(hip);
+                return (u - axis * axis.dot(u)).dot(front) * f.rig.unit_to_m;
+            };
+            ASSERT_GT(knee_front(), 0.0) << "frame " << frame << " side " << side;
+            // Mirrored through straight: as far past it as it was bent.
+            PoseJointPositions(s, pose, p);
+            PoseJointRotations(s, pose, world);
+            const Eigen::Vector3d u = p.col(knee) - p.col(hip), v = p.col(ankle) - p.col(knee);
+            const double bent = std::acos(u.normalized().dot(v.normalized()));
+            pose.rotations[static_cast<size_t>(knee)] =
+                world[static_cast<size_t>(hip)].inverse() *
+                Eigen::Quaterniond(Eigen::AngleAxisd(-2 * bent, u.cross(v).normalized())) *
+                world[static_cast<size_t>(knee)];
+            ASSERT_LT(knee_front(), 0.0);
+            PoseJointPositions(s, pose, p);
+            const Eigen::Vector3d target = p.col(ankle) + 0.05 * (p.col(hip) - p.col(ankle));
+            SolveLegIk(f.rig, pose, side, target, 1.0);
+            EXPECT_GT(knee_front(), 0.02) << "frame " << frame << " side " << side;
+            EXPECT_LT((p.col(ankle) - target).norm() * f.rig.unit_to_m, 1e-3);
+        }
+    }
+}
 }  // namespace
 }  // namespace mocapnav::synthesis
