@@ -29,12 +29,11 @@ void SolveLegIk(const CharacterRig& rig, Pose& pose, int side, const Eigen::Vect
     const Eigen::Vector3d up = Eigen::Vector3d::UnitY();
     auto front_of = [&](const Eigen::Vector3d& across) { return across.cross(up); };
     const Eigen::Vector3d bind_toe = BindPosition(s, rig.toe[i]) - BindPosition(s, rig.ankle[i]);
-    const double sign =
-        front_of(BindPosition(s, rig.hip[0]) - BindPosition(s, rig.hip[1])).dot(bind_toe) < 0 ? -1.0
-                                                                                              : 1.0;
-    Eigen::Matrix3Xd p;
-    PoseJointPositions(s, pose, p);
-    const Eigen::Vector3d front = sign * front_of(p.col(rig.hip[0]) - p.col(rig.hip[1]));
+    const Eigen::Vector3d bind_across = BindPosition(s, rig.hip[0]) - BindPosition(s, rig.hip[1]);
+    const double sign = front_of(bind_across).dot(bind_toe) < 0 ? -1.0 : 1.0;
+    // The hips' line turned with the pelvis (the root's rotation), not by forward kinematics:
+    // this runs per foot and frame, and the side needs only to be clear.
+    const Eigen::Vector3d front = sign * front_of(pose.rotations[0] * bind_across);
     SolveTwoBoneIk(s, pose, {rig.hip[i], rig.knee[i], rig.ankle[i]}, target, weight, foot_world,
                    softness, &front);
 }
