@@ -17,25 +17,28 @@ namespace mocapnav::synthesis {
 PlaceRest RoomToFoldTheArm(const CharacterRig& rig, const SupportChain& chain,
                            const std::vector<Eigen::Matrix3Xd>& p,
                            const std::vector<double>& radius) {
-    const auto [shoulder, elbow, wrist] = chain.joints;
+    // Not a structured binding: a lambda below captures them (Clang 14 cannot).
+    const int shoulder = chain.joints[0], elbow = chain.joints[1], wrist = chain.joints[2];
     const double upper = (p[0].col(elbow) - p[0].col(shoulder)).norm();
     const double fore = (p[0].col(wrist) - p[0].col(elbow)).norm();
-    const double wrist_y = radius[static_cast<size_t>(wrist)] / rig.unit_to_m;
-    const double elbow_y = radius[static_cast<size_t>(elbow)] / rig.unit_to_m;
+    const double unit = rig.unit_to_m;
+    const double wrist_y = radius[static_cast<size_t>(wrist)] / unit;
     // Whether some elbow on the circle the two bones allow is over the floor, with room to
     // spare (else the swing onto the floor is half a turn).
     constexpr double kFoldMarginM = 0.03;
-    auto folds = [&](const Eigen::Vector3d& s, const Eigen::Vector3d& w) {
+    const double elbow_y = (radius[static_cast<size_t>(elbow)] + kFoldMarginM) / unit;
+    // By value: the returned placement outlives this call.
+    auto folds = [upper, fore, elbow_y](const Eigen::Vector3d& s, const Eigen::Vector3d& w) {
         const Eigen::Vector3d sw = w - s;
         const double d = sw.norm();
         if (d >= upper + fore || d < 1e-9) return true;  // straight: the IK reaches as it can
         const Eigen::Vector3d a = sw / d;
         const double along = (d * d + upper * upper - fore * fore) / (2 * d);
         const double r = std::sqrt(std::max(0.0, upper * upper - along * along));
-        return s.y() + a.y() * along + r * std::sqrt(std::max(0.0, 1 - a.y() * a.y())) >=
-               elbow_y + kFoldMarginM / rig.unit_to_m;
+        return s.y() + a.y() * along + r * std::sqrt(std::max(0.0, 1 - a.y() * a.y())) >= elbow_y;
     };
-    return [=, &p](int a, int b, const Eigen::Vector3d& mean) {
+    // `p` by reference: the caller's joints, alive while the rests are planned.
+    return [folds, shoulder, wrist, wrist_y, unit, &p](int a, int b, const Eigen::Vector3d& mean) {
         constexpr double kStepM = 0.01, kMostM = 0.25;
         Eigen::Vector3d spot = mean;
         for (double moved = 0; moved <= kMostM; moved += kStepM) {
@@ -49,7 +52,7 @@ PlaceRest RoomToFoldTheArm(const CharacterRig& rig, const SupportChain& chain,
             Eigen::Vector3d out = spot - p[static_cast<size_t>(stuck)].col(shoulder);
             out.y() = 0;
             if (out.norm() < 1e-9) return spot;
-            spot += out.normalized() * (kStepM / rig.unit_to_m);
+            spot += out.normalized() * (kStepM / unit);
         }
         return spot;
     };
