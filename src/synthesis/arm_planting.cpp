@@ -137,13 +137,9 @@ std::vector<Eigen::Quaterniond> PlanHandTurns(const CharacterRig& rig, const Sup
         PoseJointRotations(s, frames[f].pose, world);
         clip[f] = world[static_cast<size_t>(wrist)];
     }
-    std::vector<Eigen::Quaterniond> out = clip, held;
-    std::vector<std::pair<int, int>> rests;
-    for (int f = 0; f < n; ++f) {
-        if (t.set[static_cast<size_t>(f)] != kRest) continue;
-        int e = f;
-        while (e + 1 < n && t.set[static_cast<size_t>(e + 1)] == kRest) ++e;
-        rests.emplace_back(f, e);
+    std::vector<Eigen::Quaterniond> out = clip;
+    const std::vector<std::pair<int, int>> rests = RestRuns(t.set);
+    for (const auto& [f, e] : rests) {
         // Turned up where the wrist gets lowest: where the arm cannot yet reach the spot (the
         // body still going down), the held hand would sink with the wrist.
         Pose lowest;
@@ -161,26 +157,20 @@ std::vector<Eigen::Quaterniond> PlanHandTurns(const CharacterRig& rig, const Sup
                 lowest = std::move(pose);
             }
         }
-        held.push_back(LiftFingersOntoFloor(rig, wrist, radius, 0.0, lowest));
-        for (int k = f; k <= e; ++k) out[static_cast<size_t>(k)] = held.back();
-        f = e;
+        const Eigen::Quaterniond held = LiftFingersOntoFloor(rig, wrist, radius, 0.0, lowest);
+        for (int k = f; k <= e; ++k) out[static_cast<size_t>(k)] = held;
     }
-    for (size_t i = 0; i <= rests.size(); ++i) {
-        const int from = i == 0 ? -1 : rests[i - 1].second;
-        const int to = i == rests.size() ? n : rests[i].first;
-        const Eigen::Vector3d o_out =
-            from >= 0 ? Log(held[i - 1] * clip[static_cast<size_t>(from)].inverse())
-                      : Eigen::Vector3d::Zero();
-        const Eigen::Vector3d o_in = to < n ? Log(held[i] * clip[static_cast<size_t>(to)].inverse())
-                                            : Eigen::Vector3d::Zero();
-        const bool joined = from >= 0 && to < n && to - from <= carry;
-        for (int k = from + 1; k < to; ++k) {
-            out[static_cast<size_t>(k)] =
-                (Exp(CarriedOffset(k, from, to, o_out, o_in, joined, fade)) *
-                 clip[static_cast<size_t>(k)])
-                    .normalized();
-        }
-    }
+    // The turn at a rest's end frame k, read before the gaps are written.
+    auto turn = [&](int k) -> Eigen::Vector3d {
+        if (k < 0 || k >= n) return Eigen::Vector3d::Zero();
+        return Log(out[static_cast<size_t>(k)] * clip[static_cast<size_t>(k)].inverse());
+    };
+    ForEachGap(rests, n, carry, [&](int k, int from, int to, bool joined) {
+        out[static_cast<size_t>(k)] =
+            (Exp(CarriedOffset(k, from, to, turn(from), turn(to), joined, fade)) *
+             clip[static_cast<size_t>(k)])
+                .normalized();
+    });
     return out;
 }
 
@@ -345,6 +335,23 @@ ElbowHold HoldElbow(const mocap::Skeleton& s, const SupportChain& chain, int gir
     return hold;
 }
 
+// The arm at frame f before any swing off the floor: the girdle turned, the wrist on its
+// target, the elbow toward its held place (PlantWrist; PlanElbowHolds looks ahead at it).
+void PlaceArm(const CharacterRig& rig, const SupportChain& chain, const PointTargets& t, size_t f,
+              const std::vector<double>& radius, const Eigen::Matrix3Xd& before,
+              const Eigen::Quaterniond& hand_world, const ElbowHold& hold, double clearance_m,
+              Pose& pose) {
+    const mocap::Skeleton& s = *rig.skeleton;
+    TurnGirdle(s, Girdle(s, chain), hold.girdle, pose);
+    ReachWrist(s, chain, WristTarget(rig, chain, t, f, radius, before, clearance_m), hand_world,
+               pose);
+    if (hold.offset.norm() > 1e-9) {
+        Eigen::Matrix3Xd q;
+        PoseJointPositions(s, pose, q);
+        SwingElbowToward(s, chain, q.col(chain.joints[1]) + hold.offset, pose);
+    }
+}
+
 }  // namespace
 
 // How far over the floor a hand keeps as it sweeps along (SweepClearance), while crawling
@@ -369,8 +376,7 @@ std::vector<ElbowHold> PlanElbowHolds(const CharacterRig& rig, const SupportChai
     const mocap::Skeleton& s = *rig.skeleton;
     const int n = static_cast<int>(frames.size()), girdle = Girdle(s, chain);
     const int elbow = chain.joints[1];
-    const int carry = static_cast<int>(std::lround(1.0 * fps));  // as PlanSupport's
-    const int fade = std::max(2, static_cast<int>(std::lround(0.2 * fps)));
+    const int carry = CarryFrames(fps), fade = FadeFrames(fps);
     std::vector<ElbowHold> out(frames.size());
     // The elbow rests where it is down once the wrist is planted (the clip's elbow is often
     // higher, or lower, than the planted arm puts it).
@@ -386,12 +392,8 @@ std::vector<ElbowHold> PlanElbowHolds(const CharacterRig& rig, const SupportChai
     const PointTargets elbows = PlanSupport(
         rig, planted, elbow, true, radius[static_cast<size_t>(elbow)], fps, crawl_pelvis_m);
     if (elbows.at.empty()) return out;
-    std::vector<std::pair<int, int>> rests;
-    for (int f = 0; f < n; ++f) {
-        if (elbows.set[static_cast<size_t>(f)] != kRest) continue;
-        int e = f;
-        while (e + 1 < n && elbows.set[static_cast<size_t>(e + 1)] == kRest) ++e;
-        rests.emplace_back(f, e);
+    const std::vector<std::pair<int, int>> rests = RestRuns(elbows.set);
+    for (const auto& [f, e] : rests) {
         for (int k = f; k <= e; ++k) {
             const size_t i = static_cast<size_t>(k);
             Eigen::Vector3d spot = elbows.at[i];
@@ -400,29 +402,20 @@ std::vector<ElbowHold> PlanElbowHolds(const CharacterRig& rig, const SupportChai
             out[i] = HoldElbow(s, chain, girdle, WristTarget(rig, chain, wrists, i, radius, p[i]),
                                hand[i], spot, frames[i].pose);
         }
-        f = e;
     }
-    for (size_t i = 0; i <= rests.size(); ++i) {
-        const int from = i == 0 ? -1 : rests[i - 1].second;
-        const int to = i == rests.size() ? n : rests[i].first;
-        const ElbowHold none, o_out = from >= 0 ? out[static_cast<size_t>(from)] : none,
-                              o_in = to < n ? out[static_cast<size_t>(to)] : none;
-        const bool joined = from >= 0 && to < n && to - from <= carry;
-        for (int k = from + 1; k < to; ++k) {
-            out[static_cast<size_t>(k)].girdle =
-                CarriedOffset(k, from, to, o_out.girdle, o_in.girdle, joined, fade);
-            out[static_cast<size_t>(k)].offset =
-                CarriedOffset(k, from, to, o_out.offset, o_in.offset, joined, fade);
-        }
-    }
+    auto at = [&](int k) { return k < 0 || k >= n ? ElbowHold() : out[static_cast<size_t>(k)]; };
+    ForEachGap(rests, n, carry, [&](int k, int from, int to, bool joined) {
+        ElbowHold& h = out[static_cast<size_t>(k)];
+        h.girdle = CarriedOffset(k, from, to, at(from).girdle, at(to).girdle, joined, fade);
+        h.offset = CarriedOffset(k, from, to, at(from).offset, at(to).offset, joined, fade);
+    });
     // A moving elbow keeps clear of the floor, as a sweeping knee does (it swept along the
     // floor at up to 3 m/s where the arm reached forward low), at the speed the planted arm
     // moves it (a rest's spot is held at no speed; the stepped spots between rests start and
     // stop at none, where the elbow carried with the arm already moved at 0.8 m/s).
-    const PointTargets unset{{}, std::vector<char>(frames.size(), 0), {}};
     for (size_t f = 0; f < frames.size(); ++f) {
         if (elbows.set[f] != kRest)
-            out[f].clearance_m = SweepClearance(rig, planted, unset, elbow, f, fps);
+            out[f].clearance_m = SweepClearance(rig, planted, PointTargets(), elbow, f, fps);
     }
     // An elbow that must swing far out to pass under a low shoulder (the arm reaching forward
     // from lying flat: the character's arm is longer than the performer's) begins the swing
@@ -431,16 +424,8 @@ std::vector<ElbowHold> PlanElbowHolds(const CharacterRig& rig, const SupportChai
     std::vector<double> need(frames.size(), 0.0);
     for (size_t f = 0; f < frames.size(); ++f) {
         Pose pose = frames[f].pose;
-        TurnGirdle(s, girdle, out[f].girdle, pose);
-        ReachWrist(s, chain,
-                   WristTarget(rig, chain, wrists, f, radius, p[f],
-                               WristClearance(rig, p, wrists, chain, f, fps, crawl_pelvis_m)),
-                   hand[f], pose);
-        if (out[f].offset.norm() > 1e-9) {
-            Eigen::Matrix3Xd q;
-            PoseJointPositions(s, pose, q);
-            SwingElbowToward(s, chain, q.col(elbow) + out[f].offset, pose);
-        }
+        PlaceArm(rig, chain, wrists, f, radius, p[f], hand[f], out[f],
+                 WristClearance(rig, p, wrists, chain, f, fps, crawl_pelvis_m), pose);
         // Not resting, 2.5 cm clear (as a hand sweeping at speed): swung out only to the
         // floor, the elbow went along it at 3 m/s as it passed under the shoulder.
         constexpr double kPassClearanceM = 0.025;
@@ -474,14 +459,7 @@ void PlantWrist(const CharacterRig& rig, const SupportChain& chain, const PointT
                 const Eigen::Quaterniond& hand_world, const ElbowHold& hold, double clearance_m,
                 Pose& pose) {
     const mocap::Skeleton& s = *rig.skeleton;
-    TurnGirdle(s, Girdle(s, chain), hold.girdle, pose);
-    ReachWrist(s, chain, WristTarget(rig, chain, t, f, radius, before, clearance_m), hand_world,
-               pose);
-    if (hold.offset.norm() > 1e-9) {
-        Eigen::Matrix3Xd q;
-        PoseJointPositions(s, pose, q);
-        SwingElbowToward(s, chain, q.col(chain.joints[1]) + hold.offset, pose);
-    }
+    PlaceArm(rig, chain, t, f, radius, before, hand_world, hold, clearance_m, pose);
     SwivelArm(s, chain, hold.swing, pose);
     SwivelElbowOffFloor(rig, chain, radius, hold.clearance_m, pose);
     if (t.set[f] != kRest)

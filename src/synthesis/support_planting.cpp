@@ -166,8 +166,7 @@ void PlantCrawlSupports(const CharacterRig& rig, std::vector<SynthFrame>& frames
     const std::vector<double> lift =
         LiftHipsOverRestingKnees(rig, chains, targets, radius, fps, p,
                                  std::span(frames).subspan(static_cast<size_t>(first), n));
-    const int fade = std::max(2, static_cast<int>(std::lround(0.2 * fps)));
-    const int carry = static_cast<int>(std::lround(1.0 * fps));  // as PlanSupport's
+    const int fade = FadeFrames(fps), carry = CarryFrames(fps);
     for (size_t c = 0; c < chains.size(); ++c) {
         const std::vector<Eigen::Quaterniond> hand =
             chains[c].arm ? PlanHandTurns(rig, chains[c], targets[c], radius,

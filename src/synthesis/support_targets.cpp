@@ -51,31 +51,26 @@ PointTargets PlanPoint(const std::vector<double>& surface, const std::vector<Eig
     }
     // Between rests: the correction carries across a lift, or fades out where the point stays
     // up longer (or the crawl ends).
+    // The offsets at the rests' ends, read before the gaps are written.
     auto offset = [&](int k) -> Eigen::Vector3d {
+        if (k < 0 || k >= n) return Eigen::Vector3d::Zero();
         return out.at[static_cast<size_t>(k)] - at[static_cast<size_t>(k)];
     };
-    for (size_t i = 0; i <= rests.size(); ++i) {
-        const int from = i == 0 ? -1 : rests[i - 1].second;
-        const int to = i == rests.size() ? n : rests[i].first;
-        const Eigen::Vector3d o_out = from >= 0 ? offset(from) : Eigen::Vector3d::Zero();
-        const Eigen::Vector3d o_in = to < n ? offset(to) : Eigen::Vector3d::Zero();
-        const bool joined = from >= 0 && to < n && to - from <= carry;
-        for (int k = from + 1; k < to; ++k) {
-            const size_t j = static_cast<size_t>(k);
-            out.set[j] = kCarried;
-            if (step && joined) {
-                const double u = static_cast<double>(k - from) / (to - from);
-                const double along = u * u * u * (u * (6 * u - 15) + 10);  // no speed at either end
-                out.at[j] =
-                    out.at[static_cast<size_t>(from)] +
-                    along * (out.at[static_cast<size_t>(to)] - out.at[static_cast<size_t>(from)]);
-                out.at[j].y() = at[j].y();
-                out.lift_m[j] = kStepLiftM * std::sin(std::numbers::pi * u);
-                continue;
-            }
-            out.at[j] = at[j] + CarriedOffset(k, from, to, o_out, o_in, joined, fade);
+    ForEachGap(rests, n, carry, [&](int k, int from, int to, bool joined) {
+        const size_t j = static_cast<size_t>(k);
+        out.set[j] = kCarried;
+        if (step && joined) {
+            const double u = static_cast<double>(k - from) / (to - from);
+            const double along = u * u * u * (u * (6 * u - 15) + 10);  // no speed at either end
+            out.at[j] =
+                out.at[static_cast<size_t>(from)] +
+                along * (out.at[static_cast<size_t>(to)] - out.at[static_cast<size_t>(from)]);
+            out.at[j].y() = at[j].y();
+            out.lift_m[j] = kStepLiftM * std::sin(std::numbers::pi * u);
+            return;
         }
-    }
+        out.at[j] = at[j] + CarriedOffset(k, from, to, offset(from), offset(to), joined, fade);
+    });
     return out;
 }
 
@@ -87,8 +82,7 @@ PointTargets PlanSupport(const CharacterRig& rig, const std::vector<Eigen::Matri
                          bool arm, double radius_m, double fps, double crawl_pelvis_m,
                          const PlaceRest& place) {
     const size_t n = p.size();
-    const int carry = static_cast<int>(std::lround(1.0 * fps));  // a crawl's lift, at most
-    const int fade = std::max(2, static_cast<int>(std::lround(0.2 * fps)));
+    const int carry = CarryFrames(fps), fade = FadeFrames(fps);
     std::vector<double> surface(n);
     std::vector<Eigen::Vector3d> at(n);
     std::vector<double> sorted;
@@ -150,10 +144,25 @@ double SweepClearance(const CharacterRig& rig, const std::vector<Eigen::Matrix3X
                       const PointTargets& t, int j, size_t f, double fps) {
     const size_t a = f > 0 ? f - 1 : f, b = std::min(p.size() - 1, f + 1);
     if (a == b) return 0;
-    auto at = [&](size_t k) -> Eigen::Vector3d { return t.set[k] ? t.at[k] : p[k].col(j); };
+    auto at = [&](size_t k) -> Eigen::Vector3d {
+        return !t.set.empty() && t.set[k] ? t.at[k] : p[k].col(j);
+    };
     const Eigen::Vector3d d = at(b) - at(a);
     const double mps = std::hypot(d.x(), d.z()) * rig.unit_to_m * fps / static_cast<double>(b - a);
     return 0.025 * std::clamp((mps - 0.25) / 0.5, 0.0, 1.0);
+}
+
+std::vector<std::pair<int, int>> RestRuns(const std::vector<char>& set) {
+    std::vector<std::pair<int, int>> runs;
+    const int n = static_cast<int>(set.size());
+    for (int f = 0; f < n; ++f) {
+        if (set[static_cast<size_t>(f)] != kRest) continue;
+        int e = f;
+        while (e + 1 < n && set[static_cast<size_t>(e + 1)] == kRest) ++e;
+        runs.emplace_back(f, e);
+        f = e;
+    }
+    return runs;
 }
 
 }  // namespace mocapnav::synthesis
