@@ -66,6 +66,11 @@ std::vector<double> LiftHipsOverRestingKnees(const CharacterRig& rig,
 
 // A knee: the hip turns it onto its spot, then the knee turns the shin back to where the
 // ankle was (`before`: the frame's joints before any turn), the foot keeping its orientation.
+// A resting knee is not lifted or lowered more than this onto the thigh's sphere: with the
+// hips sat back low over folded legs (the SFU crawl) the sphere is steep, and a spot a
+// centimetre further out put the knee 14 cm up for a frame.
+constexpr double kMostSphereLiftM = 0.06;
+
 void PlantKnee(const CharacterRig& rig, const SupportChain& chain, const PointTargets& t, size_t f,
                const std::vector<double>& radius, const Eigen::Matrix3Xd& before,
                double clearance_m, Pose& pose) {
@@ -91,9 +96,10 @@ void PlantKnee(const CharacterRig& rig, const SupportChain& chain, const PointTa
     const double across = std::hypot(aim.x() - h.x(), aim.z() - h.z());
     if (across < thigh && t.set[f] == kRest) {
         const double down = std::sqrt(thigh * thigh - across * across);
-        aim.y() = std::abs(h.y() - down - aim.y()) < std::abs(h.y() + down - aim.y())
-                      ? h.y() - down
-                      : h.y() + down;
+        const double on_sphere = std::abs(h.y() - down - aim.y()) < std::abs(h.y() + down - aim.y())
+                                     ? h.y() - down
+                                     : h.y() + down;
+        if (std::abs(on_sphere - aim.y()) * rig.unit_to_m < kMostSphereLiftM) aim.y() = on_sphere;
     }
     // Under the floor (or within `clearance_m` of it): the point of the thigh's sphere at
     // that height toward the aim instead.
