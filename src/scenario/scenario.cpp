@@ -50,7 +50,16 @@ void BuildLibrary(SharedResources& shared, std::vector<mocap::LibraryClip> clips
         synthesis::MakeRig(character->clip, character->path.string());
     const retarget::HumanoidSkeleton target =
         retarget::SkeletonOfClip(character->clip, character->path.string());
-    const auto chain = synthesis::CrawlChainClips{}.Names();
+    // The crawl on hands and knees when the extra clips are in (the SFU one), beside the prone.
+    std::optional<synthesis::CrawlChainClips> on_hands;
+    const synthesis::CrawlChainClips hands_and_knees = synthesis::CrawlChainClips::HandsAndKnees();
+    if (std::any_of(clips.begin(), clips.end(), [&](const mocap::LibraryClip& c) {
+            return c.collection == "extra" && c.clip.name == hands_and_knees.crawl;
+        }))
+        on_hands = hands_and_knees;
+    std::vector<std::string> chain;
+    for (const auto& names : {synthesis::CrawlChainClips{}.Names(), hands_and_knees.Names()})
+        chain.insert(chain.end(), names.begin(), names.end());
     for (mocap::LibraryClip& c : clips) {
         if (std::find(chain.begin(), chain.end(), c.clip.name) == chain.end() ||
             synthesis::CanDrive(rig, *c.clip.skeleton, nullptr))
@@ -61,7 +70,8 @@ void BuildLibrary(SharedResources& shared, std::vector<mocap::LibraryClip> clips
         c.clip.name = name;
     }
     shared.library = std::make_unique<synthesis::MotionLibrary>(
-        synthesis::BuildMotionLibrary(character->clip, character->path.string(), clips, shared.db));
+        synthesis::BuildMotionLibrary(character->clip, character->path.string(), clips, shared.db,
+                                      synthesis::DefaultLocomotionClips(), {}, on_hands));
 }
 
 }  // namespace

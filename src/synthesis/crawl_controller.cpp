@@ -3,11 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 #include <fmt/format.h>
 
+#include "synthesis/foot_ik.h"
 #include "synthesis/gait_cycles.h"
 #include "synthesis/sequence_smoothing.h"
+#include "synthesis/support_planting.h"
 
 namespace mocapnav::synthesis {
 namespace {
@@ -59,7 +62,39 @@ double AlongM(const CharacterRig& rig, const SourceMotion& m, int from, int f, d
 }
 
 PlacedStretch Place(const CharacterRig& rig, const ClipStretch& s, double yaw, double s_m) {
-    return {s, yaw, s_m, AlongM(rig, *s.motion, s.first, s.last, yaw), 1.0, nullptr};
+    PlacedStretch p;
+    p.stretch = s;
+    p.yaw = yaw;
+    p.s_m = s_m;
+    p.length_m = AlongM(rig, *s.motion, s.first, s.last, yaw);
+    return p;
+}
+
+// The mean of the toes' positions along `yaw` from the root (m).
+double ToesAlongM(const CharacterRig& rig, const SourceMotion& m, int f, double yaw) {
+    Eigen::Matrix3Xd p;
+    PoseJointPositions(*rig.skeleton, m.poses[static_cast<size_t>(f)], p);
+    const Eigen::Vector3d toes = 0.5 * (p.col(rig.toe[0]) + p.col(rig.toe[1])) - p.col(0);
+    return toes.dot(Dir(yaw)) * rig.unit_to_m;
+}
+
+// The bridge from `from`'s last frame to `to`'s first (PlacedStretch::bridge): the root travels
+// what keeps the toes where they were (the feet stay put; the body goes over them), at most
+// 0.6 m either way.
+PlacedStretch Bridge(const CharacterRig& rig, const ClipStretch& from, double from_yaw,
+                     const ClipStretch& to, double to_yaw, bool arms_first) {
+    constexpr double kBridgeS = 1.0, kMostM = 0.6;
+    PlacedStretch b;
+    b.stretch = {from.motion, from.last, from.last};
+    b.yaw = from_yaw;
+    b.length_m = std::clamp(ToesAlongM(rig, *from.motion, from.last, from_yaw) -
+                                ToesAlongM(rig, *to.motion, to.first, to_yaw),
+                            -kMostM, kMostM);
+    b.bridge_to = {to.motion, to.first, to.first};
+    b.bridge_yaw = to_yaw;
+    b.bridge_s = kBridgeS;
+    b.arms_first = arms_first;
+    return b;
 }
 
 // How far ahead of (`ahead`) or behind the stretch's start any part of the body above
@@ -72,19 +107,30 @@ double HighReach(const CharacterRig& rig, const std::vector<PlacedStretch>& grou
     double offset = 0;
     Eigen::Matrix3Xd p;
     const int head = rig.parts[mocap::BodyPart::kHead];
+    // A pose of `m` at `f`, its root at `at` along the path.
+    auto reach_of = [&](const SourceMotion& m, int f, double yaw, double at) {
+        const Pose& pose = m.poses[static_cast<size_t>(f)];
+        PoseJointPositions(*rig.skeleton, pose, p);
+        const double head_top = HeadTopHeight(rig, pose) * rig.unit_to_m;
+        for (Eigen::Index j = 0; j < p.cols(); ++j) {
+            const double h = j == head ? head_top : p(1, j) * rig.unit_to_m;
+            if (h <= height_m) continue;
+            const double a = at + (p.col(j) - p.col(0)).dot(Dir(yaw)) * rig.unit_to_m;
+            reach = ahead ? std::max(reach, a) : std::min(reach, a);
+        }
+    };
     for (const PlacedStretch& g : group) {
         const SourceMotion& m = *g.stretch.motion;
-        const Eigen::Vector3d origin = m.poses[static_cast<size_t>(g.stretch.first)].root_position;
-        for (int f = g.stretch.first; f <= g.stretch.last; ++f) {
-            const Pose& pose = m.poses[static_cast<size_t>(f)];
-            PoseJointPositions(*rig.skeleton, pose, p);
-            const double head_top = HeadTopHeight(rig, pose) * rig.unit_to_m;
-            for (Eigen::Index j = 0; j < p.cols(); ++j) {
-                const double h = j == head ? head_top : p(1, j) * rig.unit_to_m;
-                if (h <= height_m) continue;
-                const double a = offset + (p.col(j) - origin).dot(Dir(g.yaw)) * rig.unit_to_m;
-                reach = ahead ? std::max(reach, a) : std::min(reach, a);
+        if (g.bridge()) {
+            // Either end's pose anywhere along the bridge's travel: its poses in between are
+            // no higher than the higher end's.
+            for (const double at : {offset, offset + g.length_m}) {
+                reach_of(m, g.stretch.first, g.yaw, at);
+                reach_of(*g.bridge_to.motion, g.bridge_to.first, g.bridge_yaw, at);
             }
+        } else {
+            for (int f = g.stretch.first; f <= g.stretch.last; ++f)
+                reach_of(m, f, g.yaw, offset + AlongM(rig, m, g.stretch.first, f, g.yaw));
         }
         offset += g.length_m;
     }
@@ -101,19 +147,110 @@ int FirstWhere(int from, int to, int step, Pred pred) {
     return to - step;
 }
 
+// Writes a bridge's frames (PlacedStretch::bridge), neither end included: the root travels on
+// the path and eases between the ends' heights and tilts; each joint turns from the one pose
+// to the other over 70% of the time, the leading part (`upper` joints or the rest) first.
+// The ankles and wrists go straight from the one end's spot to the other's (a hand lifted
+// over the floor on the way), by IK: turned joint by joint, a squat's leg folding to a kneel
+// swept the toes 14 cm under the floor, and the hands went 30 cm up.
+void RunBridge(const CharacterRig& rig, const PlacedStretch& p, const FilePath& path, double fps,
+               const std::vector<bool>& upper, std::vector<SynthFrame>& out) {
+    constexpr double kHandLiftM = 0.06;
+    const mocap::Skeleton& skeleton = *rig.skeleton;
+    const SourceMotion &ma = *p.stretch.motion, &mb = *p.bridge_to.motion;
+    const Pose& a = ma.poses[static_cast<size_t>(p.stretch.first)];
+    const Pose& b = mb.poses[static_cast<size_t>(p.bridge_to.first)];
+    const Eigen::Quaterniond root_a = YawRotation(-p.yaw) * a.rotations[0];
+    const Eigen::Quaterniond root_b = YawRotation(-p.bridge_yaw) * b.rotations[0];
+    // Either end as it stands on the path, for its ankles' and wrists' spots.
+    auto placed = [&](const Pose& pose, const Eigen::Quaterniond& root, double s_m) {
+        Pose w = pose;
+        const PathPoint pt = path.At(s_m);
+        w.root_position = {pt.position.x(), pose.root_position.y(), pt.position.z()};
+        w.rotations[0] = YawRotation(pt.yaw) * root;
+        return w;
+    };
+    Eigen::Matrix3Xd pa, pb;
+    std::vector<Eigen::Quaterniond> ra, rb;
+    PoseJointPositions(skeleton, placed(a, root_a, p.s_m), pa);
+    PoseJointRotations(skeleton, placed(a, root_a, p.s_m), ra);
+    PoseJointPositions(skeleton, placed(b, root_b, p.s_m + p.length_m), pb);
+    PoseJointRotations(skeleton, placed(b, root_b, p.s_m + p.length_m), rb);
+    const std::vector<SupportChain> chains = CrawlSupportChains(rig);
+    double kneel = std::numeric_limits<double>::infinity();
+    for (const int knee : rig.knee) kneel = std::min({kneel, pa(1, knee), pb(1, knee)});
+    Eigen::Matrix3Xd q;
+    const auto& ca = ma.contacts[static_cast<size_t>(p.stretch.first)];
+    const auto& cb = mb.contacts[static_cast<size_t>(p.bridge_to.first)];
+    const int frames = std::max(1, static_cast<int>(std::lround(p.bridge_s * fps)));
+    for (int t = 1; t <= frames; ++t) {
+        const double u = static_cast<double>(t) / (frames + 1);
+        const double early = SmoothStep(std::min(1.0, u / 0.7));
+        const double late = SmoothStep(std::max(0.0, (u - 0.3) / 0.7));
+        const double w_arms = p.arms_first ? early : late, w_legs = p.arms_first ? late : early;
+        SynthFrame f;
+        f.pose = a;
+        for (size_t j = 1; j < a.rotations.size(); ++j)
+            f.pose.rotations[j] = a.rotations[j].slerp(upper[j] ? w_arms : w_legs, b.rotations[j]);
+        const PathPoint pt = path.At(p.s_m + w_legs * p.length_m);
+        f.pose.root_position = pt.position;
+        f.pose.root_position.y() =
+            (1 - w_legs) * a.root_position.y() + w_legs * b.root_position.y();
+        f.pose.rotations[0] = YawRotation(pt.yaw) * root_a.slerp(w_arms, root_b);
+        // The legs, and the hips raised where that leaves a knee under the height it kneels
+        // at: the knee comes down to the floor, not through it.
+        const Pose unlifted = f.pose;
+        for (double lift = 0, pass = 0; pass < 3; ++pass) {
+            f.pose = unlifted;
+            f.pose.root_position.y() += lift;
+            for (int side = 0; side < 2; ++side) {
+                const auto i = static_cast<size_t>(side);
+                const auto j = static_cast<Eigen::Index>(rig.ankle[i]);
+                const auto toe = static_cast<Eigen::Index>(rig.toe[i]);
+                Eigen::Vector3d target = (1 - w_legs) * pa.col(j) + w_legs * pb.col(j);
+                const Eigen::Quaterniond foot =
+                    ra[static_cast<size_t>(j)].slerp(w_legs, rb[static_cast<size_t>(j)]);
+                // The foot turning between its ends swings the toe through an arc: where
+                // that goes under the floor (2.7 cm getting up), the ankle is raised.
+                const Eigen::Vector3d toe_at =
+                    target + foot * skeleton.offset(static_cast<int>(toe));
+                target.y() += std::max(0.0, std::min(pa(1, toe), pb(1, toe)) - toe_at.y());
+                SolveLegIk(rig, f.pose, side, target, 1.0, &foot);
+            }
+            PoseJointPositions(skeleton, f.pose, q);
+            // The knee rises by less than the hips (the ankle holds it): three passes.
+            lift += std::max(0.0, kneel - std::min(q(1, rig.knee[0]), q(1, rig.knee[1])));
+        }
+        for (const SupportChain& chain : chains) {
+            if (!chain.arm) continue;
+            const auto j = static_cast<Eigen::Index>(chain.joints[2]);
+            Eigen::Vector3d target = (1 - w_arms) * pa.col(j) + w_arms * pb.col(j);
+            target.y() += kHandLiftM / rig.unit_to_m * std::sin(std::numbers::pi * w_arms);
+            const Eigen::Quaterniond hand =
+                ra[static_cast<size_t>(j)].slerp(w_arms, rb[static_cast<size_t>(j)]);
+            SolveTwoBoneIk(skeleton, f.pose, chain.joints, target, 1.0, &hand);
+        }
+        const auto& contact = u < 0.5 ? ca : cb;
+        f.contact = {contact[0] ? 1.0 : 0.0, contact[1] ? 1.0 : 0.0};
+        out.push_back(std::move(f));
+    }
+}
+
 }  // namespace
 
 bool CrawlSources::complete() const {
-    return walk_to_crouch.motion && crouch_to_lie.motion && crawl.motion && lie_to_crouch.motion &&
-           crouch_to_walk.motion && crawl_to > crawl_from;
+    return walk_to_crouch.motion && (!lies || (crouch_to_lie.motion && lie_to_crouch.motion)) &&
+           crawl.motion && crouch_to_walk.motion && crawl_to > crawl_from;
 }
 
 CrawlSources MakeCrawlSources(const CharacterRig& rig,
-                              const std::array<const SourceMotion*, 5>& motions) {
+                              const std::array<const SourceMotion*, 5>& motions, bool lie) {
     CrawlSources c;
+    c.lies = lie;
     static const char* kSteps[5] = {"walk to crouch", "crouch to lie", "crawl", "lie to crouch",
                                     "crouch to walk"};
     for (size_t i = 0; i < motions.size(); ++i) {
+        if (!lie && (i == 1 || i == 3)) continue;
         if (!motions[i]) c.missing += (c.missing.empty() ? "" : ", ") + std::string(kSteps[i]);
     }
     if (!c.missing.empty()) return c;
@@ -131,7 +268,7 @@ CrawlSources MakeCrawlSources(const CharacterRig& rig,
         c.walk_to_crouch = {m, std::max(0, squat + fps / 5 - 9 * fps / 5),
                             std::min(n - 1, squat + fps / 5)};
     }
-    {  // Crouch to lie: from its start until 0.3 s after the pelvis reaches the floor.
+    if (lie) {  // Crouch to lie: from its start until 0.3 s after the pelvis reaches the floor.
         const SourceMotion* m = motions[1];
         const int n = m->num_frames(), fps = static_cast<int>(std::lround(m->fps));
         const double low = lowest(m, 0, n - 1);
@@ -147,9 +284,67 @@ CrawlSources MakeCrawlSources(const CharacterRig& rig,
         const double low = *std::min_element(h.begin(), h.end());
         std::nth_element(h.begin(), h.begin() + n / 2, h.end());
         const double off_floor = 0.5 * (low + h[static_cast<size_t>(n / 2)]);
-        c.crawl_from = FirstWhere(0, n, 1, [&](int f) { return pelvis(m, f) > off_floor; });
+        // After the crawler is first down (the ACCAD crawl starts lying, the SFU one standing).
+        const int down = FirstWhere(0, n, 1, [&](int f) { return pelvis(m, f) <= off_floor; });
+        c.crawl_from = FirstWhere(down, n, 1, [&](int f) { return pelvis(m, f) > off_floor; });
         c.crawl_to = FirstWhere(n - 1, -1, -1, [&](int f) { return pelvis(m, f) > off_floor; });
-        c.crawl = {m, std::max(0, c.crawl_from - lying), std::min(n - 1, c.crawl_to + lying)};
+        if (!lie) {
+            // On all fours from end to end, no lying either side: the longest run of frames
+            // with both hands below the hips (the SFU crawler waves a hand at 11.3 s), 0.5 s in
+            // from either end.
+            const std::vector<SupportChain> chains = CrawlSupportChains(rig);
+            std::vector<int> wrists;
+            for (const SupportChain& chain : chains)
+                if (chain.arm) wrists.push_back(chain.joints[2]);
+            Eigen::Matrix3Xd q;
+            int run = 0, best = 0, best_end = c.crawl_from;
+            for (int f = c.crawl_from; f <= c.crawl_to; ++f) {
+                PoseJointPositions(*rig.skeleton, m->poses[static_cast<size_t>(f)], q);
+                const bool fours = std::all_of(wrists.begin(), wrists.end(),
+                                               [&](int w) { return q(1, w) < q(1, 0); });
+                run = fours ? run + 1 : 0;
+                if (run > best) {
+                    best = run;
+                    best_end = f;
+                }
+            }
+            // The ends are bridged from the crouch and back (PlacedStretch::bridge): each is
+            // the frame, 0.5-1.5 s inside the run, with the knees and hands lowest (all four
+            // down, not one mid-step: the SFU crawl's first frames swing a hand 19 cm up).
+            auto supports_height = [&](int f) {
+                PoseJointPositions(*rig.skeleton, m->poses[static_cast<size_t>(f)], q);
+                double sum = 0;
+                for (const SupportChain& chain : chains) sum += q(1, chain.support());
+                return sum;
+            };
+            auto lowest_supports = [&](int from, int to) {
+                int best_f = from;
+                double lowest_sum = std::numeric_limits<double>::infinity();
+                for (int f = from; f <= to; ++f) {
+                    const double here = supports_height(f);
+                    if (here < lowest_sum) {
+                        lowest_sum = here;
+                        best_f = f;
+                    }
+                }
+                return best_f;
+            };
+            const int run_from = best_end - best + 1, span = 2 * lying;
+            c.crawl_from = lowest_supports(std::min(n - 1, run_from + lying),
+                                           std::min(n - 1, run_from + lying + span));
+            c.crawl_to = lowest_supports(std::max(c.crawl_from, best_end - lying - span),
+                                         std::max(c.crawl_from, best_end - lying));
+        }
+        c.crawl = lie ? ClipStretch{m, std::max(0, c.crawl_from - lying),
+                                    std::min(n - 1, c.crawl_to + lying)}
+                      : ClipStretch{m, c.crawl_from, c.crawl_to};
+        Eigen::Matrix3Xd p;
+        for (int f = c.crawl.first; f <= c.crawl.last; ++f) {
+            const Pose& pose = m->poses[static_cast<size_t>(f)];
+            PoseJointPositions(*rig.skeleton, pose, p);
+            c.crawl_top_m = std::max({c.crawl_top_m, HeadTopHeight(rig, pose) * rig.unit_to_m,
+                                      p.row(1).maxCoeff() * rig.unit_to_m});
+        }
         // Pose distances between crawling frames (every other one, 0.5 s in from either end),
         // once per library: where the crawl may be cut to loop or shorten it.
         const int fps = static_cast<int>(std::lround(m->fps));
@@ -166,7 +361,7 @@ CrawlSources MakeCrawlSources(const CharacterRig& rig,
             }
         }
     }
-    {  // Lie to crouch: from 0.3 s before the push-up until 0.2 s after the crouch is reached.
+    if (lie) {  // Lie to crouch: from 0.3 s before the push-up until 0.2 s after the crouch.
         const SourceMotion* m = motions[3];
         const int n = m->num_frames(), fps = static_cast<int>(std::lround(m->fps));
         const double rest = pelvis(m, 0);
@@ -280,22 +475,42 @@ std::vector<PlacedStretch> CrawlStretches(const CharacterRig& rig, const CrawlSo
 CrawlPlan PlanCrawl(const CharacterRig& rig, const CrawlSources& c, const CrawlRequest& req) {
     CrawlPlan plan;
     const double high = req.clearance_m - kMarginM;
-    std::vector<PlacedStretch> entry = {
-        Place(rig, c.walk_to_crouch, StretchYaw(rig, c.walk_to_crouch), 0),
-        Place(rig, c.crouch_to_lie, StretchYaw(rig, c.crouch_to_lie), 0)};
-    entry[1].s_m = entry[0].length_m;
-    std::vector<PlacedStretch> exit = {
-        Place(rig, c.lie_to_crouch, StretchYaw(rig, c.lie_to_crouch), 0),
-        Place(rig, c.crouch_to_walk, StretchYaw(rig, c.crouch_to_walk), 0)};
-    exit[1].s_m = exit[0].length_m;
+    // One after another from 0: down to the crouch and lying (or a bridge onto all fours),
+    // and up again.
+    auto group = [&](std::vector<PlacedStretch> steps) {
+        double s = 0;
+        for (PlacedStretch& step : steps) {
+            step.s_m = s;
+            s += step.length_m;
+        }
+        return steps;
+    };
+    auto placed = [&](const ClipStretch& step) {
+        return Place(rig, step, StretchYaw(rig, step), 0);
+    };
+    auto length = [](const std::vector<PlacedStretch>& g) {
+        double l = 0;
+        for (const PlacedStretch& p : g) l += p.length_m;
+        return l;
+    };
+    const ClipStretch crawling{c.crawl.motion, c.crawl_from, c.crawl_to};
+    const double crawl_yaw = StretchYaw(rig, crawling);
+    std::vector<PlacedStretch> entry, exit;
+    if (c.lies) {
+        entry = group({placed(c.walk_to_crouch), placed(c.crouch_to_lie)});
+        exit = group({placed(c.lie_to_crouch), placed(c.crouch_to_walk)});
+    } else {
+        const PlacedStretch down = placed(c.walk_to_crouch), up = placed(c.crouch_to_walk);
+        entry = group({down, Bridge(rig, c.walk_to_crouch, down.yaw, c.crawl, crawl_yaw, true)});
+        exit = group({Bridge(rig, c.crawl, crawl_yaw, c.crouch_to_walk, up.yaw, false), up});
+    }
     // Everything above the clearance stays before the obstacle on the way down, after it on
     // the way up.
     const double entry_s =
         req.under_from_m - kMarginM - ZeroIfNone(HighReach(rig, entry, high, true));
-    const double crawl_s = entry_s + entry[0].length_m + entry[1].length_m;
+    const double crawl_s = entry_s + length(entry);
     const double exit_min =
         req.under_to_m + kMarginM - ZeroIfNone(HighReach(rig, exit, high, false));
-    const double crawl_yaw = StretchYaw(rig, {c.crawl.motion, c.crawl_from, c.crawl_to});
     std::vector<PlacedStretch> crawl =
         CrawlStretches(rig, c, crawl_yaw, std::max(0.3, exit_min - crawl_s), plan.notes);
     for (PlacedStretch& p : entry) {
@@ -313,7 +528,7 @@ CrawlPlan PlanCrawl(const CharacterRig& rig, const CrawlSources& c, const CrawlR
         plan.stretches.push_back(p);
     }
     plan.s_from = entry_s;
-    plan.s_to = exit_s + exit[0].length_m + exit[1].length_m;
+    plan.s_to = exit_s + length(exit);
     if (std::isfinite(HighReach(rig, crawl, req.clearance_m, true))) {
         plan.notes.push_back(fmt::format(
             "the crawl clip reaches above the {:.2f} m the planner kept free", req.clearance_m));
@@ -356,9 +571,15 @@ void RunCrawl(const CharacterRig& rig, const CrawlPlan& plan, const FilePath& pa
               double& phase) {
     const size_t start = out.size();
     phase = 0;
+    std::vector<bool> upper(static_cast<size_t>(rig.skeleton->num_joints()), false);
+    for (int j : rig.upper_body) upper[static_cast<size_t>(j)] = true;
     for (const PlacedStretch& p : plan.stretches) {
         const SourceMotion& m = *p.stretch.motion;
         if (out.size() > start) cuts.push_back(static_cast<int>(out.size()));
+        if (p.bridge()) {
+            RunBridge(rig, p, path, fps, upper, out);
+            continue;
+        }
         const Eigen::Vector3d origin = m.poses[static_cast<size_t>(p.stretch.first)].root_position;
         const double span = std::max(1, p.stretch.last - p.stretch.first);
         const double end_side =
@@ -402,9 +623,13 @@ void RunCrawl(const CharacterRig& rig, const CrawlPlan& plan, const FilePath& pa
     const double total = static_cast<double>(out.size() - start);
     for (auto& [clip, w] : report.clips) w /= std::max(1.0, total);
     for (const std::string& n : plan.notes) report.notes.push_back(n);
-    report.notes.push_back(fmt::format(
-        "walk to crouch, lie down, crawl {:.2f} m, get up and walk: {} stretches of {} frames",
-        plan.crawl_m, plan.stretches.size(), out.size() - start));
+    const bool on_all_fours = std::any_of(plan.stretches.begin(), plan.stretches.end(),
+                                          [](const PlacedStretch& p) { return p.bridge(); });
+    report.notes.push_back(
+        fmt::format("walk to crouch, {} {:.2f} m, {} and walk: {} stretches of {} frames",
+                    on_all_fours ? "onto all fours (bridged), crawl" : "lie down, crawl",
+                    plan.crawl_m, on_all_fours ? "back onto the feet (bridged)" : "get up",
+                    plan.stretches.size(), out.size() - start));
 }
 
 }  // namespace mocapnav::synthesis

@@ -27,6 +27,17 @@ struct CrawlChainClips {
     std::array<std::string, 5> Names() const {
         return {walk_to_crouch, crouch_to_lie, crawl, lie_to_crouch, crouch_to_walk};
     }
+    // Whether the chain lies down before crawling and after (the prone crawl does; a crawl on
+    // hands and knees goes from the crouch onto all fours and back, with no lying steps).
+    bool lies() const { return !crouch_to_lie.empty(); }
+    // The SFU crawl on hands and knees (research use only: the extra clips), between the ACCAD
+    // walk into the crouch and out of it.
+    static CrawlChainClips HandsAndKnees() {
+        CrawlChainClips c;
+        c.crouch_to_lie = c.lie_to_crouch = "";
+        c.crawl = "sfu_Crawling001";
+        return c;
+    }
 };
 
 // Frames [first, last] of a clip on the character.
@@ -45,12 +56,17 @@ struct CrawlSources {
     int match_from = 0, match_count = 0;
     std::vector<double> match;
     int MatchFrame(size_t i) const { return match_from + 2 * static_cast<int>(i); }
+    bool lies = true;  // the chain has its lying steps (CrawlChainClips::lies)
     bool complete() const;
     std::string missing;  // what is missing when not complete
+    // The highest the crawl stretch reaches (m): the head's top, or any joint.
+    double crawl_top_m = 0;
 };
-// `motions[i]` is the clip of the i-th chain step or null when it is not in the data.
+// `motions[i]` is the clip of the i-th chain step or null when it is not in the data; a chain
+// that does not `lie` has no clips for its lying steps (1 and 3). Its crawl starts 0.5 s after
+// the crawler is first down on all fours and ends 0.5 s before it is last.
 CrawlSources MakeCrawlSources(const CharacterRig& rig,
-                              const std::array<const SourceMotion*, 5>& motions);
+                              const std::array<const SourceMotion*, 5>& motions, bool lie = true);
 
 struct CrawlRequest {
     double under_from_m = 0, under_to_m = 0;  // arc length where the planner lay down
@@ -77,6 +93,14 @@ struct PlacedStretch {
     // A crawl stretch: its root keeps to the path but for its sway (the performer drifted up
     // to 24 cm sideways within a stretch).
     std::shared_ptr<const CrawlSway> sway;
+    // A bridge, where no clip has the step (from the crouch onto all fours and back): not
+    // played, the pose eases from `stretch`'s one frame to `bridge_to`'s (mapped along
+    // `bridge_yaw`) over `bridge_s` seconds while the root travels `length_m`. Going down the
+    // upper body leads (hands to the floor, then the knees); coming up the legs do.
+    ClipStretch bridge_to;
+    double bridge_yaw = 0, bridge_s = 0;
+    bool arms_first = true;
+    bool bridge() const { return bridge_to.motion != nullptr; }
 };
 
 struct CrawlPlan {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <span>
 
 #include <fmt/format.h>
@@ -23,11 +24,19 @@ std::vector<std::string> DefaultLocomotionClips() {
 }
 
 std::string MotionLibrary::ToString() const {
+    auto of = [](const CrawlSources& c) {
+        return c.complete() ? fmt::format("from {} frames {}-{}", c.crawl.motion->clip,
+                                          c.crawl.first, c.crawl.last)
+                            : "missing " + c.missing;
+    };
     return fmt::format(
-        "MotionLibrary(character {}: {} gait cycles, {} jump and {} bend examples, crawl {}, {} "
+        "MotionLibrary(character {}: {} gait cycles, {} jump and {} bend examples, crawl {}{}, {} "
         "clips skipped)",
         character_clip, locomotion ? locomotion->cycles().size() : 0, jumps.size(), bends.size(),
-        crawl.complete() ? "from " + crawl.crawl.motion->clip : "missing " + crawl.missing,
+        of(crawl),
+        crawl_on_hands.crawl.motion || !crawl_on_hands.missing.empty()
+            ? ", on hands and knees " + of(crawl_on_hands)
+            : "",
         skipped.size());
 }
 
@@ -35,7 +44,8 @@ MotionLibrary BuildMotionLibrary(const mocap::Clip& character, const std::string
                                  const std::vector<mocap::LibraryClip>& clips,
                                  const motiondb::MotionDatabase& db,
                                  const std::vector<std::string>& locomotion_clips,
-                                 const CrawlChainClips& crawl_clips) {
+                                 const CrawlChainClips& crawl_clips,
+                                 const std::optional<CrawlChainClips>& crawl_on_hands_clips) {
     MotionLibrary lib;
     lib.rig = MakeRig(character, character_source);
     lib.character_clip = character.name;
@@ -82,10 +92,15 @@ MotionLibrary BuildMotionLibrary(const mocap::Clip& character, const std::string
         });
         return it == clips.end() ? nullptr : source(*it);
     };
-    std::array<const SourceMotion*, 5> chain{};
-    const auto names = crawl_clips.Names();
-    for (size_t i = 0; i < names.size(); ++i) chain[i] = named(names[i]);
-    lib.crawl = MakeCrawlSources(lib.rig, chain);
+    auto crawl_of = [&](const CrawlChainClips& clips_of_chain) {
+        std::array<const SourceMotion*, 5> chain{};
+        const auto names = clips_of_chain.Names();
+        for (size_t i = 0; i < names.size(); ++i)
+            chain[i] = names[i].empty() ? nullptr : named(names[i]);
+        return MakeCrawlSources(lib.rig, chain, clips_of_chain.lies());
+    };
+    lib.crawl = crawl_of(crawl_clips);
+    if (crawl_on_hands_clips) lib.crawl_on_hands = crawl_of(*crawl_on_hands_clips);
     return lib;
 }
 
@@ -100,6 +115,7 @@ struct PieceExtent {
     JumpRequest jump_request;
     CrawlPlan crawl;
     CrawlRequest crawl_request;
+    const CrawlSources* crawl_sources = nullptr;  // the crawl chain the plan is of
 };
 
 // Where the planner lay the model down into the crawl posture along a segment, and the
@@ -123,12 +139,59 @@ CrawlRequest CrawlRequestOf(const std::vector<planner::PathSample>& path,
     return req;
 }
 
+// The lowest underside of an obstacle over the path between arc lengths `from` and `to` (m
+// above the floor), within 0.3 m of it (the body's half width); +inf where nothing is over it.
+// Obstacles standing on the floor (walls, boxes) are no roof.
+double FreeHeightOver(const scene::Scene& scene, const std::vector<planner::PathSample>& path,
+                      double from, double to) {
+    constexpr double kBeside = 0.3, kOnFloor = 0.05;
+    double free = std::numeric_limits<double>::infinity();
+    for (const planner::PathSample& p : path) {
+        if (p.s_m < from || p.s_m > to) continue;
+        for (const scene::Obstacle& o : scene.obstacles) {
+            Eigen::Vector3d lo, hi;
+            Eigen::Vector2d at = p.position;
+            if (o.kind == scene::Obstacle::Kind::kBox) {
+                const double c = std::cos(o.yaw_rad), sn = std::sin(o.yaw_rad);
+                const Eigen::Vector2d d = p.position - o.center.head<2>();
+                at = {c * d.x() + sn * d.y(), -sn * d.x() + c * d.y()};
+                lo = Eigen::Vector3d(0, 0, o.center.z()) - 0.5 * o.size;
+                hi = Eigen::Vector3d(0, 0, o.center.z()) + 0.5 * o.size;
+            } else {
+                lo = o.mesh.Min();
+                hi = o.mesh.Max();
+            }
+            if (lo.z() <= kOnFloor || (at.array() < lo.head<2>().array() - kBeside).any() ||
+                (at.array() > hi.head<2>().array() + kBeside).any())
+                continue;
+            free = std::min(free, lo.z());
+        }
+    }
+    return free;
+}
+
+// The crawl a segment uses: on hands and knees where the obstacle over it leaves room for
+// that crawl's highest point and a margin, else prone (and prone without the scene).
+const CrawlSources& ChooseCrawl(const MotionLibrary& lib, const scene::Scene* scene,
+                                const std::vector<planner::PathSample>& path,
+                                const CrawlRequest& req, std::vector<std::string>& notes) {
+    constexpr double kMargin = 0.05;  // as the crawl keeps above the body
+    if (!lib.crawl_on_hands.complete() || !scene) return lib.crawl;
+    const double free = FreeHeightOver(*scene, path, req.under_from_m, req.under_to_m);
+    const double top = lib.crawl_on_hands.crawl_top_m;
+    const bool room = free >= top + kMargin;
+    notes.push_back(fmt::format(
+        "{}: the obstacle leaves {:.2f} m, the crawl on hands and knees ({}) reaches {:.2f} m",
+        room ? "on hands and knees" : "prone", free, lib.crawl_on_hands.crawl.motion->clip, top));
+    return room ? lib.crawl_on_hands : lib.crawl;
+}
+
 // 1. Where each piece runs along the path; `crawls[i]` says whether segment i crawls.
 std::vector<PieceExtent> PlaceEvents(const MotionLibrary& lib,
                                      const std::vector<planner::PathSample>& path,
                                      const std::vector<segment::ClassifiedSegment>& segments,
                                      const planner::BoxModelParams& box, double min_walk_m,
-                                     std::vector<bool>& crawls) {
+                                     const scene::Scene* scene, std::vector<bool>& crawls) {
     auto nominal_end = [&](size_t i) {
         return i + 1 < segments.size() ? path[static_cast<size_t>(segments[i + 1].range.first)].s_m
                                        : path.back().s_m;
@@ -161,7 +224,10 @@ std::vector<PieceExtent> PlaceEvents(const MotionLibrary& lib,
             // The chain is placed by the obstacle; a walk before it that is too short is
             // shortened to nothing.
             ext[i].crawl_request = crawl;
-            ext[i].crawl = PlanCrawl(lib.rig, lib.crawl, crawl);
+            std::vector<std::string> notes;
+            ext[i].crawl_sources = &ChooseCrawl(lib, scene, path, crawl, notes);
+            ext[i].crawl = PlanCrawl(lib.rig, *ext[i].crawl_sources, crawl);
+            ext[i].crawl.notes.insert(ext[i].crawl.notes.begin(), notes.begin(), notes.end());
             StartNoEarlierThan(lib.rig, cursor, ext[i].crawl);
             ext[i].s_from = ext[i].crawl.s_from;
             ext[i].s_to = ext[i].crawl.s_to;
@@ -214,7 +280,7 @@ void StepIntoCrawl(const MotionLibrary& lib, const FilePath& path, double speed,
     if (back < 0.01 || walk.s_to - back - walk.s_from < min_walk_m) return;
     CrawlRequest req = chain.crawl_request;
     req.under_from_m -= back;
-    CrawlPlan moved = PlanCrawl(lib.rig, lib.crawl, req);
+    CrawlPlan moved = PlanCrawl(lib.rig, *chain.crawl_sources, req);
     // Trimmed as the chain was (StartNoEarlierThan), where it starts is moved back too; what
     // follows the chain must still fit.
     StartNoEarlierThan(lib.rig, chain.s_from - back, moved);
@@ -241,7 +307,8 @@ SynthesisResult Synthesize(const MotionLibrary& lib, const std::vector<planner::
         path.size() > 1 && path.back().t_s > 0 ? path.back().s_m / path.back().t_s : 1.2;
     std::vector<bool> crawls;
     const double min_walk_m = params.transition_s * speed;
-    std::vector<PieceExtent> ext = PlaceEvents(lib, path, segments, box, min_walk_m, crawls);
+    std::vector<PieceExtent> ext =
+        PlaceEvents(lib, path, segments, box, min_walk_m, params.scene, crawls);
     auto is_jump = [&](size_t i) { return segments[i].label == "jump" && !lib.jumps.empty(); };
     // 2. Pieces.
     double phase = 0;

@@ -6,6 +6,7 @@
 
 #include <deque>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,9 @@ struct MotionLibrary {
     std::unique_ptr<LocomotionBlender> locomotion;
     std::vector<EventSource> jumps, bends;
     CrawlSources crawl;  // complete when every clip of the crawl chain drives the character
+    // A crawl on hands and knees (the SFU one, with the extra clips): used under an obstacle
+    // that leaves room for it, the prone `crawl` under a lower one.
+    CrawlSources crawl_on_hands;
     std::vector<std::string> skipped;  // clips that cannot drive the character, and why
     std::string ToString() const;
 };
@@ -45,12 +49,14 @@ struct MotionLibrary {
 // Builds the library from the loaded clips: `character` is the clip whose skeleton is
 // animated; locomotion cycles come from `locomotion_clips` (and their mirror images), jump
 // and bend examples from the database's examples whose clips can drive the character, the
-// crawl from the clips of `crawl_clips`.
+// crawl from the clips of `crawl_clips` (and `crawl_on_hands_clips`, when given, the crawl on
+// hands and knees).
 MotionLibrary BuildMotionLibrary(
     const mocap::Clip& character, const std::string& character_source,
     const std::vector<mocap::LibraryClip>& clips, const motiondb::MotionDatabase& db,
     const std::vector<std::string>& locomotion_clips = DefaultLocomotionClips(),
-    const CrawlChainClips& crawl_clips = {});
+    const CrawlChainClips& crawl_clips = {},
+    const std::optional<CrawlChainClips>& crawl_on_hands_clips = std::nullopt);
 
 struct SynthesisParams {
     TransitionMode transition = TransitionMode::kInertialization;

@@ -151,8 +151,9 @@ TEST(CrawlScenes, SlabTooLowToBendUnderIsCrawledUnderOnKneesAndForearms) {
     // (walk-around, same metric), nor does any one of them: PlantCrawlSupports holds each
     // where it rests, a resting hand's orientation and elbow too. Without it they slid as the
     // clip's placement on the path made them (measured 2026-12-21 over the crawling frames,
-    // the squat left out: knees 0.0059, arms 0.0045 m/s, the worst knee 0.0083 and arm joint
-    // 0.0062; walking 0.0118; the elbows 0.02-0.03 while only the wrists were held).
+    // the squat left out: knees 0.0037, arms 0.0046 m/s, the worst knee 0.0055 and arm joint
+    // 0.0062; walking 0.0118; the elbows 0.02-0.03 while only the wrists were held, the knees
+    // 0.0059 and 0.0083 while a resting knee was put anywhere on the thigh's sphere).
     const double walking = RunScene("walk-around").synthesis_metrics["quality"]["foot_skating_mps"];
     const double knees = support["knee_slide_mps"].get<double>(),
                  arms = support["forearm_or_hand_slide_mps"].get<double>();
@@ -240,6 +241,62 @@ TEST(CrawlScenes, TheWalksKeepStepWithTheCrouchClips) {
     const int in = r.motion.segments[1].first_frame, out = r.motion.segments[2].first_frame;
     EXPECT_LT(FastestSkid(rig, r.motion, in - 6, in + 12), 1.0);
     EXPECT_LT(FastestSkid(rig, r.motion, out, out + 12), 1.0);
+}
+
+// With the extra clips, a slab at 0.75 m (room for the SFU crawl, 0.65 m at its highest) is
+// crawled under on hands and knees: the ACCAD walk into the crouch, a bridge onto all fours
+// (no clip has that step: PlacedStretch::bridge), the SFU crawl, a bridge back onto the feet,
+// the ACCAD crouch to walk. Switched by inertialization alone, squat to all fours put the
+// feet 10-27 cm under the floor and skidded them at 8.8 m/s: foot skating 0.059 m/s, more
+// with the IK than without.
+TEST(CrawlScenes, WithTheExtraClipsALowSlabIsCrawledUnderOnHandsAndKnees) {
+    NEED_ACCAD();
+    const std::filesystem::path extra = testing::SharedExtraDir();
+    if (extra.empty() || !std::filesystem::exists(extra / "sfu_Crawling001.bvh")) {
+        if (testing::DataRequired()) FAIL() << "shared extra data missing";
+        GTEST_SKIP() << "the SFU crawl (extra clips) not found";
+    }
+    DataOptions data;
+    data.mocap = testing::SharedCmuDir().string();
+    data.with_extra = true;
+    data.extra = extra.string();
+    const std::unique_ptr<SharedResources> shared =
+        BuildSharedResources(data, motiondb::DatabaseConfig{});
+    const scene::Scene scene =
+        scene::LoadScene(core::SourceDir() / "scenes" / "crawl-on-hands.yaml");
+    ScenarioSettings settings;
+    settings.render = false;
+    const ScenarioResult r =
+        RunScenario(*shared, scene, settings, testing::ScratchDir("crawl_on_hands"));
+    ASSERT_EQ(r.status, "ok") << r.error;
+    EXPECT_EQ(r.labels(), scene.expected_behaviours);
+    ASSERT_EQ(r.motion.segments.size(), 3u);
+    const synthesis::SegmentSynthesis& crawl = r.motion.segments[1];
+    for (const char* clip : {"accad_female1_b24_walk_to_crouch", "sfu_Crawling001",
+                             "accad_female1_b25_crouch_to_walk"})
+        EXPECT_EQ(crawl.report.clips.count(clip), 1u) << clip;
+    EXPECT_EQ(crawl.report.clips.count("accad_female1_a08_crouch_to_lie"), 0u);
+    // The motion targets (foot skating 0.0150 m/s, cut 57% by the IK, 2026-12-21).
+    const auto& q = r.synthesis_metrics["quality"];
+    EXPECT_EQ(q["penetrating_frames"].get<int>(), 0);
+    EXPECT_LE(q["transition_speed_jump_rad_per_s"].get<double>(), 3.0);
+    EXPECT_LE(q["pelvis_step_max_m"].get<double>(), 0.005);
+    EXPECT_LE(q["foot_skating_mps"].get<double>(), 0.05);
+    EXPECT_GE(r.synthesis_metrics["comparisons"]["foot_skating_reduction"].get<double>(), 0.5);
+    // No leg joint under the floor anywhere in the chain by more than 2 cm (the foot IK holds
+    // the squat's toe 1.2 cm under as the bridge begins).
+    const synthesis::CharacterRig& rig = shared->library->rig;
+    Eigen::Matrix3Xd p;
+    double lowest = 0;
+    for (int f = crawl.first_frame; f <= crawl.last_frame; ++f) {
+        PoseJointPositions(*rig.skeleton, r.motion.frames[static_cast<size_t>(f)].pose, p);
+        for (int side = 0; side < 2; ++side)
+            for (const int j :
+                 {rig.knee[static_cast<size_t>(side)], rig.ankle[static_cast<size_t>(side)],
+                  rig.toe[static_cast<size_t>(side)]})
+                lowest = std::min(lowest, p(1, j) * rig.unit_to_m);
+    }
+    EXPECT_GE(lowest, -0.02);
 }
 
 TEST(CrawlScenes, TableAtOneMetreIsBentUnderNotCrawled) {
