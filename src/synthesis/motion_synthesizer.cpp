@@ -116,6 +116,7 @@ struct PieceExtent {
     CrawlPlan crawl;
     CrawlRequest crawl_request;
     const CrawlSources* crawl_sources = nullptr;  // the crawl chain the plan is of
+    std::vector<std::string> crawl_choice;        // why that chain (ChooseCrawl)
 };
 
 // Where the planner lay the model down into the crawl posture along a segment, and the
@@ -224,10 +225,8 @@ std::vector<PieceExtent> PlaceEvents(const MotionLibrary& lib,
             // The chain is placed by the obstacle; a walk before it that is too short is
             // shortened to nothing.
             ext[i].crawl_request = crawl;
-            std::vector<std::string> notes;
-            ext[i].crawl_sources = &ChooseCrawl(lib, scene, path, crawl, notes);
+            ext[i].crawl_sources = &ChooseCrawl(lib, scene, path, crawl, ext[i].crawl_choice);
             ext[i].crawl = PlanCrawl(lib.rig, *ext[i].crawl_sources, crawl);
-            ext[i].crawl.notes.insert(ext[i].crawl.notes.begin(), notes.begin(), notes.end());
             StartNoEarlierThan(lib.rig, cursor, ext[i].crawl);
             ext[i].s_from = ext[i].crawl.s_from;
             ext[i].s_to = ext[i].crawl.s_to;
@@ -331,6 +330,7 @@ SynthesisResult Synthesize(const MotionLibrary& lib, const std::vector<planner::
                     ext[i].s_to, params.fps, r.frames, out.report);
             phase = 0;  // the next walk starts from a left heel strike
         } else if (crawls[i]) {
+            out.report.notes = ext[i].crawl_choice;
             RunCrawl(lib.rig, ext[i].crawl, file_path, params.fps, r.frames, r.boundaries,
                      out.report, phase);
         } else if ((seg.label == "bend" || seg.label == "crawl") && !lib.bends.empty()) {

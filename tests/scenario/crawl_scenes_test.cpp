@@ -67,6 +67,43 @@ ScenarioResult RunScene(const std::string& name) {
     return r;
 }
 
+#define NEED_SFU_CRAWL()                                                                   \
+    do {                                                                                   \
+        NEED_ACCAD();                                                                      \
+        if (!std::filesystem::exists(testing::SharedExtraDir() / "sfu_Crawling001.bvh")) { \
+            if (testing::DataRequired()) FAIL() << "shared extra data missing";            \
+            GTEST_SKIP() << "the SFU crawl (extra clips) not found";                       \
+        }                                                                                  \
+    } while (false)
+
+// The default data and the extra clips (--with-extra).
+const SharedResources& SharedWithExtra() {
+    static const std::unique_ptr<SharedResources> shared = [] {
+        DataOptions data;
+        data.mocap = testing::SharedCmuDir().string();
+        data.with_extra = true;
+        data.extra = testing::SharedExtraDir().string();
+        return BuildSharedResources(data, motiondb::DatabaseConfig{});
+    }();
+    return *shared;
+}
+
+ScenarioResult RunSceneWithExtra(const std::string& name) {
+    const scene::Scene scene = scene::LoadScene(core::SourceDir() / "scenes" / (name + ".yaml"));
+    ScenarioSettings settings;
+    settings.render = false;
+    ScenarioResult r =
+        RunScenario(SharedWithExtra(), scene, settings, testing::ScratchDir("extra_" + name));
+    EXPECT_EQ(r.status, "ok") << name << ": " << r.error;
+    EXPECT_EQ(r.labels(), scene.expected_behaviours) << name;
+    return r;
+}
+
+bool HasNoteStartingWith(const synthesis::SegmentSynthesis& s, const std::string& start) {
+    return std::any_of(s.report.notes.begin(), s.report.notes.end(),
+                       [&](const std::string& n) { return n.rfind(start, 0) == 0; });
+}
+
 // Median of each point's height over the frames where `keep` holds.
 std::array<double, 5> MedianHeights(const Eigen::MatrixXd& h,
                                     const std::function<bool(int)>& keep) {
@@ -245,58 +282,57 @@ TEST(CrawlScenes, TheWalksKeepStepWithTheCrouchClips) {
 
 // With the extra clips, a slab at 0.75 m (room for the SFU crawl, 0.65 m at its highest) is
 // crawled under on hands and knees: the ACCAD walk into the crouch, a bridge onto all fours
-// (no clip has that step: PlacedStretch::bridge), the SFU crawl, a bridge back onto the feet,
-// the ACCAD crouch to walk. Switched by inertialization alone, squat to all fours put the
-// feet 10-27 cm under the floor and skidded them at 8.8 m/s: foot skating 0.059 m/s, more
-// with the IK than without.
+// (no clip has that step: crawl_bridge.h), the SFU crawl, a bridge back onto the feet, the
+// ACCAD crouch to walk. Switched by inertialization alone, squat to all fours put the feet
+// 10-27 cm under the floor and skidded them at 8.8 m/s: foot skating 0.059 m/s, more with the
+// IK than without.
 TEST(CrawlScenes, WithTheExtraClipsALowSlabIsCrawledUnderOnHandsAndKnees) {
-    NEED_ACCAD();
-    const std::filesystem::path extra = testing::SharedExtraDir();
-    if (extra.empty() || !std::filesystem::exists(extra / "sfu_Crawling001.bvh")) {
-        if (testing::DataRequired()) FAIL() << "shared extra data missing";
-        GTEST_SKIP() << "the SFU crawl (extra clips) not found";
-    }
-    DataOptions data;
-    data.mocap = testing::SharedCmuDir().string();
-    data.with_extra = true;
-    data.extra = extra.string();
-    const std::unique_ptr<SharedResources> shared =
-        BuildSharedResources(data, motiondb::DatabaseConfig{});
-    const scene::Scene scene =
-        scene::LoadScene(core::SourceDir() / "scenes" / "crawl-on-hands.yaml");
-    ScenarioSettings settings;
-    settings.render = false;
-    const ScenarioResult r =
-        RunScenario(*shared, scene, settings, testing::ScratchDir("crawl_on_hands"));
-    ASSERT_EQ(r.status, "ok") << r.error;
-    EXPECT_EQ(r.labels(), scene.expected_behaviours);
+    NEED_SFU_CRAWL();
+    const ScenarioResult r = RunSceneWithExtra("crawl-on-hands");
     ASSERT_EQ(r.motion.segments.size(), 3u);
     const synthesis::SegmentSynthesis& crawl = r.motion.segments[1];
+    EXPECT_TRUE(HasNoteStartingWith(crawl, "on hands and knees: the obstacle leaves 0.75 m"));
     for (const char* clip : {"accad_female1_b24_walk_to_crouch", "sfu_Crawling001",
                              "accad_female1_b25_crouch_to_walk"})
         EXPECT_EQ(crawl.report.clips.count(clip), 1u) << clip;
     EXPECT_EQ(crawl.report.clips.count("accad_female1_a08_crouch_to_lie"), 0u);
     // The motion targets (foot skating 0.0150 m/s, cut 57% by the IK, 2026-12-21).
-    const auto& q = r.synthesis_metrics["quality"];
-    EXPECT_EQ(q["penetrating_frames"].get<int>(), 0);
-    EXPECT_LE(q["transition_speed_jump_rad_per_s"].get<double>(), 3.0);
-    EXPECT_LE(q["pelvis_step_max_m"].get<double>(), 0.005);
-    EXPECT_LE(q["foot_skating_mps"].get<double>(), 0.05);
-    EXPECT_GE(r.synthesis_metrics["comparisons"]["foot_skating_reduction"].get<double>(), 0.5);
+    ExpectMotionTargets(r, "crawl-on-hands");
     // No leg joint under the floor anywhere in the chain by more than 2 cm (the foot IK holds
     // the squat's toe 1.2 cm under as the bridge begins).
-    const synthesis::CharacterRig& rig = shared->library->rig;
+    const synthesis::CharacterRig& rig = SharedWithExtra().library->rig;
     Eigen::Matrix3Xd p;
     double lowest = 0;
     for (int f = crawl.first_frame; f <= crawl.last_frame; ++f) {
         PoseJointPositions(*rig.skeleton, r.motion.frames[static_cast<size_t>(f)].pose, p);
-        for (int side = 0; side < 2; ++side)
-            for (const int j :
-                 {rig.knee[static_cast<size_t>(side)], rig.ankle[static_cast<size_t>(side)],
-                  rig.toe[static_cast<size_t>(side)]})
+        for (size_t side = 0; side < 2; ++side)
+            for (const int j : {rig.knee[side], rig.ankle[side], rig.toe[side]})
                 lowest = std::min(lowest, p(1, j) * rig.unit_to_m);
     }
     EXPECT_GE(lowest, -0.02);
+}
+
+// Under walk-crawl-walk's slab lowered to 0.65 m there is no room for the crawl on hands and
+// knees (0.65 m and 5 cm): it is crawled prone on the forearms, as without the extra clips,
+// and the report says why. (At 0.70 m, as the scene has it, it goes on hands and knees.)
+TEST(CrawlScenes, WithTheExtraClipsASlabTooLowForHandsAndKneesIsCrawledProne) {
+    NEED_SFU_CRAWL();
+    scene::Scene scene = scene::LoadScene(core::SourceDir() / "scenes" / "walk-crawl-walk.yaml");
+    ASSERT_FALSE(scene.obstacles.empty());
+    scene::Obstacle& slab = scene.obstacles[0];
+    slab.center.z() -= 0.05;  // underside 0.70 -> 0.65 m
+    slab.mesh = scene::BoxMesh(slab.center, slab.size, slab.yaw_rad);
+    ScenarioSettings settings;
+    settings.render = false;
+    const ScenarioResult r =
+        RunScenario(SharedWithExtra(), scene, settings, testing::ScratchDir("extra_slab_065"));
+    ASSERT_EQ(r.status, "ok") << r.error;
+    ASSERT_EQ(r.labels(), scene.expected_behaviours);
+    const synthesis::SegmentSynthesis& crawl = r.motion.segments[1];
+    EXPECT_TRUE(HasNoteStartingWith(crawl, "prone: the obstacle leaves 0.65 m"));
+    EXPECT_EQ(crawl.report.clips.count("accad_female1_a11_crawl_forward"), 1u);
+    EXPECT_EQ(crawl.report.clips.count("sfu_Crawling001"), 0u);
+    ExpectMotionTargets(r, "walk-crawl-walk at 0.65 m");
 }
 
 TEST(CrawlScenes, TableAtOneMetreIsBentUnderNotCrawled) {
