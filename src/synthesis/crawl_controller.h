@@ -2,7 +2,9 @@
 // The crawl (beyond the paper): under an obstacle too low to bend under, the character goes
 // walk -> crouch -> lie -> crawl -> lie -> crouch -> walk, each step a stretch of a real clip
 // (by default the ACCAD chain: walk to crouch, crouch to lie, the prone crawl on forearms and
-// knees, lie to crouch, crouch to walk) played along the path. The crawl is lengthened by
+// knees, lie to crouch, crouch to walk) played along the path; on hands and knees (the SFU
+// crawl, with the extra clips) it goes walk -> crouch -> all fours -> crouch -> walk, the
+// steps onto all fours and back bridged (crawl_bridge.h). The crawl is lengthened by
 // repeating, or shortened by skipping, a stretch between its two best-matching frames, and it
 // is placed so that no part of the body above the clearance is ever under the obstacle.
 
@@ -63,8 +65,9 @@ struct CrawlSources {
     double crawl_top_m = 0;
 };
 // `motions[i]` is the clip of the i-th chain step or null when it is not in the data; a chain
-// that does not `lie` has no clips for its lying steps (1 and 3). Its crawl starts 0.5 s after
-// the crawler is first down on all fours and ends 0.5 s before it is last.
+// that does not `lie` has no clips for its lying steps (1 and 3): its crawl begins and ends
+// at the frames, 0.5-1.5 s inside the clip's longest run on all fours, with the knees and
+// hands lowest, bridged from the crouch and back (crawl_bridge.h).
 CrawlSources MakeCrawlSources(const CharacterRig& rig,
                               const std::array<const SourceMotion*, 5>& motions, bool lie = true);
 
@@ -93,10 +96,9 @@ struct PlacedStretch {
     // A crawl stretch: its root keeps to the path but for its sway (the performer drifted up
     // to 24 cm sideways within a stretch).
     std::shared_ptr<const CrawlSway> sway;
-    // A bridge, where no clip has the step (from the crouch onto all fours and back): not
-    // played, the pose eases from `stretch`'s one frame to `bridge_to`'s (mapped along
-    // `bridge_yaw`) over `bridge_s` seconds while the root travels `length_m`. Going down the
-    // upper body leads (hands to the floor, then the knees); coming up the legs do.
+    // A bridge, where no clip has the step (from the crouch onto all fours and back;
+    // crawl_bridge.h): not played, the pose goes from `stretch`'s one frame to `bridge_to`'s
+    // (mapped along `bridge_yaw`) over `bridge_s` seconds while the root travels `length_m`.
     ClipStretch bridge_to;
     double bridge_yaw = 0, bridge_s = 0;
     bool arms_first = true;
