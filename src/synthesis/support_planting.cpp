@@ -73,7 +73,7 @@ constexpr double kMostSphereLiftM = 0.06;
 
 void PlantKnee(const CharacterRig& rig, const SupportChain& chain, const PointTargets& t, size_t f,
                const std::vector<double>& radius, const Eigen::Matrix3Xd& before,
-               double clearance_m, Pose& pose) {
+               double clearance_m, int ease, Pose& pose) {
     const mocap::Skeleton& s = *rig.skeleton;
     const int hip = chain.joints[0], knee = chain.joints[1], end = chain.joints[2];
     std::vector<Eigen::Quaterniond> world;
@@ -99,7 +99,16 @@ void PlantKnee(const CharacterRig& rig, const SupportChain& chain, const PointTa
         const double on_sphere = std::abs(h.y() - down - aim.y()) < std::abs(h.y() + down - aim.y())
                                      ? h.y() - down
                                      : h.y() + down;
-        if (std::abs(on_sphere - aim.y()) * rig.unit_to_m < kMostSphereLiftM) aim.y() = on_sphere;
+        // Eased onto the sphere over the rest's first and last `ease` frames: at once, a knee
+        // rose 3.5 cm in its rest's first frame (the SFU crawl out of its bridge, 6.2 rad/s).
+        size_t into = 0, left = 0;
+        while (into < static_cast<size_t>(ease) && into < f && t.set[f - into - 1] == kRest) ++into;
+        while (left < static_cast<size_t>(ease) && f + left + 1 < t.set.size() &&
+               t.set[f + left + 1] == kRest)
+            ++left;
+        const double w = SmoothStep(static_cast<double>(std::min(into, left) + 1) / (ease + 1));
+        if (std::abs(on_sphere - aim.y()) * rig.unit_to_m < kMostSphereLiftM)
+            aim.y() += w * (on_sphere - aim.y());
     }
     // Under the floor (or within `clearance_m` of it): the point of the thigh's sphere at
     // that height toward the aim instead.
@@ -199,7 +208,7 @@ void PlantCrawlSupports(const CharacterRig& rig, std::vector<SynthFrame>& frames
                 if (!targets[c].set[f] && lift[f] <= 0 &&
                     knee_m >= radius[static_cast<size_t>(chains[c].support())] + clearance)
                     continue;
-                PlantKnee(rig, chains[c], targets[c], f, radius, p[f], clearance, pose);
+                PlantKnee(rig, chains[c], targets[c], f, radius, p[f], clearance, fade / 2, pose);
             }
         }
     }
