@@ -79,7 +79,7 @@ void RunBridge(const CharacterRig& rig, const PlacedStretch& p, const FilePath& 
         f.pose = a;
         for (size_t j = 1; j < a.rotations.size(); ++j)
             f.pose.rotations[j] = a.rotations[j].slerp(upper[j] ? w_arms : w_legs, b.rotations[j]);
-        const PathPoint pt = path.At(p.s_m + w_legs * p.length_m);
+        const PathPoint pt = path.At(p.s_m + w_arms * p.length_m);
         f.pose.root_position = pt.position;
         f.pose.root_position.y() =
             (1 - w_legs) * a.root_position.y() + w_legs * b.root_position.y();

@@ -21,7 +21,9 @@ PlacedStretch Bridge(const CharacterRig& rig, const ClipStretch& from, double fr
 
 // Writes a bridge's frames, neither end included. Each joint turns from the one pose to the
 // other over 70% of the time, the leading part first (the upper body going down, the legs
-// coming up); the pelvis tilts with the upper body, travels and sinks with the legs. The
+// coming up); the pelvis tilts and travels with the upper body (going down, the hips go
+// forward over the hands before the knees come down: travelling with the legs, a knee came
+// down early and slid 11 cm along the floor into the crawl), and sinks with the legs. The
 // ankles and wrists go straight from the one end's spot to the other's (a hand lifted 6 cm
 // over the floor on the way) by IK: turned joint by joint, a squat's leg folding to a kneel
 // swept the toes 14 cm under the floor. The hips are raised where a knee would go under the
