@@ -296,8 +296,16 @@ TEST(CrawlScenes, WithTheExtraClipsALowSlabIsCrawledUnderOnHandsAndKnees) {
                              "accad_female1_b25_crouch_to_walk"})
         EXPECT_EQ(crawl.report.clips.count(clip), 1u) << clip;
     EXPECT_EQ(crawl.report.clips.count("accad_female1_a08_crouch_to_lie"), 0u);
-    // The motion targets (foot skating 0.0150 m/s, cut 57% by the IK, 2026-12-21).
+    // The motion targets (foot skating 0.0116 m/s, cut 67% by the IK; largest switch jump 2.89
+    // rad/s; 2026-12-21), and the supports slide no more than walking's feet skate (hands
+    // 0.0023, worst 0.0115; knees 0.0094, worst 0.0109; walking 0.0118).
     ExpectMotionTargets(r, "crawl-on-hands");
+    const double walking = RunScene("walk-around").synthesis_metrics["quality"]["foot_skating_mps"];
+    const auto& support = r.synthesis_metrics["behaviours"]["crawl"]["support"][0];
+    for (const char* slide : {"knee_slide_mps", "forearm_or_hand_slide_mps", "knee_slide_max_mps",
+                              "forearm_or_hand_slide_max_mps"})
+        EXPECT_LE(support[slide].get<double>(), walking) << slide;
+    EXPECT_EQ(support["under_floor_frames"].get<int>(), 0);
     // No leg joint under the floor anywhere in the chain by more than 2 cm (the foot IK holds
     // the squat's toe 1.2 cm under as the bridge begins).
     const synthesis::CharacterRig& rig = SharedWithExtra().library->rig;
