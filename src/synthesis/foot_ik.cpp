@@ -126,7 +126,7 @@ struct ContactPhase {
 std::vector<ContactPhase> FindContactPhases(const CharacterRig& rig,
                                             const std::vector<SynthFrame>& frames,
                                             const std::vector<Eigen::Matrix3Xd>& p, int side,
-                                            double floor) {
+                                            double floor, double fps) {
     const int n = static_cast<int>(frames.size());
     const int ankle = rig.ankle[static_cast<size_t>(side)],
               toe = rig.toe[static_cast<size_t>(side)];
@@ -146,6 +146,22 @@ std::vector<ContactPhase> FindContactPhases(const CharacterRig& rig,
                frames[static_cast<size_t>(c.last + 1)].contact[static_cast<size_t>(side)] > 0.5)
             ++c.last;
         f = c.last + 1;
+        // Crawling (the pelvis low), a foot flagged down while it drags along the floor on its
+        // top, faster than a planted foot slides, is not planted there: held from where it lay
+        // flat, a foot drawn up with the knee swept in 4 frames at 5.4 m/s where the clip
+        // takes 8 at 4 (walk-crawl-walk frames 207-210), the knee with it.
+        auto dragged = [&](int k) {
+            constexpr double kCrawlingPelvisM = 0.45, kDragMps = 1.0;
+            if (p[static_cast<size_t>(k)](1, 0) * rig.unit_to_m >= kCrawlingPelvisM) return false;
+            const int a = std::max(0, k - 1), b = std::min(n - 1, k + 1);
+            const Eigen::Vector3d d =
+                p[static_cast<size_t>(b)].col(ankle) - p[static_cast<size_t>(a)].col(ankle);
+            return std::hypot(d.x(), d.z()) * rig.unit_to_m * fps / std::max(1, b - a) > kDragMps;
+        };
+        while (c.first <= c.last && dragged(c.first)) ++c.first;
+        while (c.last >= c.first && dragged(c.last)) --c.last;
+        if (c.first > c.last) continue;
+        c.flat = c.first;
         for (int k = c.first; k <= c.last; ++k) {
             if (y(k, ankle) < y(c.flat, ankle)) c.flat = k;
         }
@@ -297,7 +313,8 @@ void PlantFeet(const CharacterRig& rig, std::vector<SynthFrame>& frames, double 
                   toe = rig.toe[static_cast<size_t>(side)];
         double floor = 1e300;  // the ankle's lowest height, where its plants are measured from
         for (const auto& q : p) floor = std::min(floor, q(1, ankle));
-        const std::vector<ContactPhase> phases = FindContactPhases(rig, frames, p, side, floor);
+        const std::vector<ContactPhase> phases =
+            FindContactPhases(rig, frames, p, side, floor, fps);
         LegTargets targets{std::vector<Eigen::Vector3d>(n), std::vector<char>(n, 0)};
         PlantContacts(p, ankle, toe, heel_band, phases, targets);
         CarryAcrossSwings(rig, p, ankle, phases, fade, spread, floor, targets);

@@ -188,8 +188,8 @@ TEST(CrawlScenes, SlabTooLowToBendUnderIsCrawledUnderOnKneesAndForearms) {
     // (walk-around, same metric), nor does any one of them: PlantCrawlSupports holds each
     // where it rests, a resting hand's orientation and elbow too. Without it they slid as the
     // clip's placement on the path made them (measured 2026-12-21 over the crawling frames,
-    // the squat left out: knees 0.0037, arms 0.0046 m/s, the worst knee 0.0055 and arm joint
-    // 0.0062; walking 0.0118; the elbows 0.02-0.03 while only the wrists were held, the knees
+    // the squat left out: knees 0.0050, arms 0.0045 m/s, the worst knee 0.0081 and arm joint
+    // 0.0056; walking 0.0118; the elbows 0.02-0.03 while only the wrists were held, the knees
     // 0.0059 and 0.0083 while a resting knee was put anywhere on the thigh's sphere).
     const double walking = RunScene("walk-around").synthesis_metrics["quality"]["foot_skating_mps"];
     const double knees = support["knee_slide_mps"].get<double>(),
@@ -203,6 +203,23 @@ TEST(CrawlScenes, SlabTooLowToBendUnderIsCrawledUnderOnKneesAndForearms) {
     // from the clip's when let go, moved at 14.5 m/s; planting began where the pelvis came
     // under the crawl's height, no easing in, 12 m/s.
     EXPECT_LT(support["arm_speed_max_mps"].get<double>(), 5.0);
+    // Nor a leg: while crawling (the pelvis under 0.45 m) no knee, ankle or toe moves faster
+    // than 5 m/s about the pelvis (the clip's own at most 4.3, 4.45 planted). A foot dragged
+    // on its top, planted where it lay flat, swept in 4 frames at 6.6 m/s where the clip takes
+    // 8 (frames 207-210), the knee with it.
+    double leg_speed = 0;
+    Eigen::Matrix3Xd q0, q1;
+    for (size_t f = 1; f < r.motion.frames.size(); ++f) {
+        PoseJointPositions(*rig.skeleton, r.motion.frames[f - 1].pose, q0);
+        PoseJointPositions(*rig.skeleton, r.motion.frames[f].pose, q1);
+        if (q0(1, 0) * rig.unit_to_m >= 0.45 || q1(1, 0) * rig.unit_to_m >= 0.45) continue;
+        for (size_t side = 0; side < 2; ++side)
+            for (const int j : {rig.knee[side], rig.ankle[side], rig.toe[side]})
+                leg_speed =
+                    std::max(leg_speed, ((q1.col(j) - q1.col(0)) - (q0.col(j) - q0.col(0))).norm() *
+                                            rig.unit_to_m * r.motion.fps);
+    }
+    EXPECT_LT(leg_speed, 5.0);
     // Nothing goes under the floor by more than the 1 cm an obstacle's penetration counts: no
     // knee (the performer's went 14 cm under while drawn up lying down), no finger (7.4 cm
     // under, the hand held at the clip's turn while the wrist sank onto the floor), no elbow
