@@ -151,7 +151,7 @@ std::vector<ContactPhase> FindContactPhases(const CharacterRig& rig,
         // flat, a foot drawn up with the knee swept in 4 frames at 5.4 m/s where the clip
         // takes 8 at 4 (walk-crawl-walk frames 207-210), the knee with it.
         auto dragged = [&](int k) {
-            constexpr double kCrawlingPelvisM = 0.45, kDragMps = 1.0;
+            constexpr double kDragMps = 1.0;
             if (p[static_cast<size_t>(k)](1, 0) * rig.unit_to_m >= kCrawlingPelvisM) return false;
             const int a = std::max(0, k - 1), b = std::min(n - 1, k + 1);
             const Eigen::Vector3d d =

@@ -150,7 +150,7 @@ CrawlSupport MeasureCrawlSupport(const CharacterRig& rig, const std::vector<Synt
     Eigen::Matrix3Xd q;
     for (int f = std::max(0, first); f <= last && f < static_cast<int>(frames.size()); ++f) {
         PoseJointPositions(*rig.skeleton, frames[static_cast<size_t>(f)].pose, q);
-        if (q(1, 0) * rig.unit_to_m > 0.45) continue;  // crouched or standing, not crawling
+        if (q(1, 0) * rig.unit_to_m > kCrawlingPelvisM) continue;  // crouched or standing
         // Nor squatting with the pelvis that low (the ACCAD squat on this character, head 0.22-
         // 0.27 m above the pelvis; crawling or lying, at most 0.18 m).
         if ((q(1, rig.parts[mocap::BodyPart::kHead]) - q(1, 0)) * rig.unit_to_m > 0.2) continue;

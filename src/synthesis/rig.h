@@ -16,6 +16,10 @@
 
 namespace mocapnav::synthesis {
 
+// A pelvis below this height (m) is crawling (or lying), not crouched or standing: the crawl's
+// support planting, the foot IK's dragged feet and the crawl metrics go by it.
+inline constexpr double kCrawlingPelvisM = 0.45;
+
 struct CharacterRig {
     std::shared_ptr<const mocap::Skeleton> skeleton;
     mocap::BodyPartMap parts;

@@ -37,6 +37,6 @@ std::vector<SupportChain> CrawlSupportChains(const CharacterRig& rig);
 // over that time; a knee sweeping faster keeps up to 2.5 cm above the floor. Corrections carry
 // across its lifts between two rests (up to 1 s) and fade out over 0.2 s otherwise.
 void PlantCrawlSupports(const CharacterRig& rig, std::vector<SynthFrame>& frames, int first,
-                        int last, double fps, double crawl_pelvis_m = 0.45);
+                        int last, double fps, double crawl_pelvis_m = kCrawlingPelvisM);
 
 }  // namespace mocapnav::synthesis
