@@ -94,14 +94,15 @@ void RunBridge(const CharacterRig& rig, const PlacedStretch& p, const FilePath& 
                 const auto i = static_cast<size_t>(side);
                 const auto j = static_cast<Eigen::Index>(rig.ankle[i]);
                 const auto toe = static_cast<Eigen::Index>(rig.toe[i]);
-                Eigen::Vector3d target = (1 - w_legs) * pa.col(j) + w_legs * pb.col(j);
+                // The foot pivots on its toes: they go straight from the one end's spot to the
+                // other's (the bridge's travel keeps them nearly still), the ankle rolling
+                // about them. With the ankle carried straight instead, the toes slid 9 cm
+                // back and swung through an arc under the floor (2.7 cm getting up).
                 const Eigen::Quaterniond foot =
                     ra[static_cast<size_t>(j)].slerp(w_legs, rb[static_cast<size_t>(j)]);
-                // The foot turning between its ends swings the toe through an arc: where
-                // that goes under the floor (2.7 cm getting up), the ankle is raised.
-                const Eigen::Vector3d toe_at =
-                    target + foot * skeleton.offset(static_cast<int>(toe));
-                target.y() += std::max(0.0, std::min(pa(1, toe), pb(1, toe)) - toe_at.y());
+                const Eigen::Vector3d toe_at = (1 - w_legs) * pa.col(toe) + w_legs * pb.col(toe);
+                const Eigen::Vector3d target =
+                    toe_at - foot * skeleton.offset(static_cast<int>(toe));
                 SolveLegIk(rig, f.pose, side, target, 1.0, &foot);
             }
             PoseJointPositions(skeleton, f.pose, q);

@@ -2,7 +2,7 @@
 // The crawl's bridges (beyond the paper): where the crawl chain has a step no clip has, from
 // the crouch onto all fours and back for a crawl on hands and knees (ACCAD's transition clips
 // go between the squat and lying prone), the pose is carried from the one clip's frame to the
-// next's: the hands go forward onto the floor, then the knees come down, the ankles and wrists
+// next's: the hands go forward onto the floor, then the knees come down, the toes and wrists
 // carried between the two poses' spots by IK. Switched by inertialization alone, squat to all
 // fours put the feet 10-27 cm under the floor.
 
@@ -24,10 +24,10 @@ PlacedStretch Bridge(const CharacterRig& rig, const ClipStretch& from, double fr
 // coming up); the pelvis tilts and travels with the upper body (going down, the hips go
 // forward over the hands before the knees come down: travelling with the legs, a knee came
 // down early and slid 11 cm along the floor into the crawl), and sinks with the legs. The
-// ankles and wrists go straight from the one end's spot to the other's (a hand lifted 6 cm
-// over the floor on the way) by IK: turned joint by joint, a squat's leg folding to a kneel
-// swept the toes 14 cm under the floor. The hips are raised where a knee would go under the
-// height it kneels at, an ankle where its toe would swing under the floor.
+// toes and wrists go straight from the one end's spot to the other's by IK, the foot rolling
+// about its toes and a hand lifted 6 cm over the floor on the way: turned joint by joint, a
+// squat's leg folding to a kneel swept the toes 14 cm under the floor. The hips are raised
+// where a knee would go under the height it kneels at.
 void RunBridge(const CharacterRig& rig, const PlacedStretch& p, const FilePath& path, double fps,
                std::vector<SynthFrame>& out);
 

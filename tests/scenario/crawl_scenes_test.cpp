@@ -104,6 +104,28 @@ bool HasNoteStartingWith(const synthesis::SegmentSynthesis& s, const std::string
                        [&](const std::string& n) { return n.rfind(start, 0) == 0; });
 }
 
+// The fastest any knee, ankle or toe moves about the pelvis (m/s) from one frame to the next
+// in frames [first, last], over steps where the pelvis is under `pelvis_under_m`.
+double FastestLegAboutPelvis(const synthesis::CharacterRig& rig,
+                             const synthesis::SynthesisResult& m, int first, int last,
+                             double pelvis_under_m) {
+    double fastest = 0;
+    Eigen::Matrix3Xd q0, q1;
+    for (int f = std::max(1, first + 1); f <= last; ++f) {
+        PoseJointPositions(*rig.skeleton, m.frames[static_cast<size_t>(f - 1)].pose, q0);
+        PoseJointPositions(*rig.skeleton, m.frames[static_cast<size_t>(f)].pose, q1);
+        if (q0(1, 0) * rig.unit_to_m >= pelvis_under_m ||
+            q1(1, 0) * rig.unit_to_m >= pelvis_under_m)
+            continue;
+        for (size_t side = 0; side < 2; ++side)
+            for (const int j : {rig.knee[side], rig.ankle[side], rig.toe[side]})
+                fastest =
+                    std::max(fastest, ((q1.col(j) - q1.col(0)) - (q0.col(j) - q0.col(0))).norm() *
+                                          rig.unit_to_m * m.fps);
+    }
+    return fastest;
+}
+
 // Median of each point's height over the frames where `keep` holds.
 std::array<double, 5> MedianHeights(const Eigen::MatrixXd& h,
                                     const std::function<bool(int)>& keep) {
@@ -207,18 +229,9 @@ TEST(CrawlScenes, SlabTooLowToBendUnderIsCrawledUnderOnKneesAndForearms) {
     // than 5 m/s about the pelvis (the clip's own at most 4.3, 4.45 planted). A foot dragged
     // on its top, planted where it lay flat, swept in 4 frames at 6.6 m/s where the clip takes
     // 8 (frames 207-210), the knee with it.
-    double leg_speed = 0;
-    Eigen::Matrix3Xd q0, q1;
-    for (size_t f = 1; f < r.motion.frames.size(); ++f) {
-        PoseJointPositions(*rig.skeleton, r.motion.frames[f - 1].pose, q0);
-        PoseJointPositions(*rig.skeleton, r.motion.frames[f].pose, q1);
-        if (q0(1, 0) * rig.unit_to_m >= 0.45 || q1(1, 0) * rig.unit_to_m >= 0.45) continue;
-        for (size_t side = 0; side < 2; ++side)
-            for (const int j : {rig.knee[side], rig.ankle[side], rig.toe[side]})
-                leg_speed =
-                    std::max(leg_speed, ((q1.col(j) - q1.col(0)) - (q0.col(j) - q0.col(0))).norm() *
-                                            rig.unit_to_m * r.motion.fps);
-    }
+    const double leg_speed =
+        FastestLegAboutPelvis(rig, r.motion, 0, static_cast<int>(r.motion.frames.size()) - 1,
+                              synthesis::kCrawlingPelvisM);
     EXPECT_LT(leg_speed, 5.0);
     // Nothing goes under the floor by more than the 1 cm an obstacle's penetration counts: no
     // knee (the performer's went 14 cm under while drawn up lying down), no finger (7.4 cm
@@ -313,9 +326,9 @@ TEST(CrawlScenes, WithTheExtraClipsALowSlabIsCrawledUnderOnHandsAndKnees) {
                              "accad_female1_b25_crouch_to_walk"})
         EXPECT_EQ(crawl.report.clips.count(clip), 1u) << clip;
     EXPECT_EQ(crawl.report.clips.count("accad_female1_a08_crouch_to_lie"), 0u);
-    // The motion targets (foot skating 0.0116 m/s, cut 67% by the IK; largest switch jump 2.89
+    // The motion targets (foot skating 0.0108 m/s, cut 69% by the IK; largest switch jump 1.30
     // rad/s; 2026-12-21), and the supports slide no more than walking's feet skate (hands
-    // 0.0023, worst 0.0115; knees 0.0094, worst 0.0109; walking 0.0118).
+    // 0.0023, worst 0.0114; knees 0.0094, worst 0.0109; walking 0.0118).
     ExpectMotionTargets(r, "crawl-on-hands");
     const double walking = RunScene("walk-around").synthesis_metrics["quality"]["foot_skating_mps"];
     const auto& support = r.synthesis_metrics["behaviours"]["crawl"]["support"][0];
@@ -335,6 +348,10 @@ TEST(CrawlScenes, WithTheExtraClipsALowSlabIsCrawledUnderOnHandsAndKnees) {
                 lowest = std::min(lowest, p(1, j) * rig.unit_to_m);
     }
     EXPECT_GE(lowest, -0.02);
+    // No leg joint jumps, in the bridges either: at most 3.7 m/s about the pelvis (2026-12-21).
+    // Carrying the ankle straight between the bridge's ends, not the toes, the foot IK let a
+    // foot go 13 cm in a frame where the contacts switched (5.2 m/s).
+    EXPECT_LT(FastestLegAboutPelvis(rig, r.motion, crawl.first_frame, crawl.last_frame, 10.0), 5.0);
 }
 
 // Under walk-crawl-walk's slab lowered to 0.65 m there is no room for the crawl on hands and
