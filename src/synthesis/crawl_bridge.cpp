@@ -49,7 +49,7 @@ void RunBridge(const CharacterRig& rig, const PlacedStretch& p, const FilePath& 
     const Pose& b = mb.poses[static_cast<size_t>(p.bridge_to.first)];
     const Eigen::Quaterniond root_a = YawRotation(-p.yaw) * a.rotations[0];
     const Eigen::Quaterniond root_b = YawRotation(-p.bridge_yaw) * b.rotations[0];
-    // Either end as it stands on the path, for its ankles' and wrists' spots.
+    // Either end as it stands on the path, for its toes' and wrists' spots.
     auto placed = [&](const Pose& pose, const Eigen::Quaterniond& root, double s_m) {
         Pose w = pose;
         const PathPoint pt = path.At(s_m);
@@ -87,7 +87,8 @@ void RunBridge(const CharacterRig& rig, const PlacedStretch& p, const FilePath& 
         // The legs, and the hips raised where that leaves a knee under the height it kneels
         // at: the knee comes down to the floor, not through it.
         const Pose unlifted = f.pose;
-        for (double lift = 0, pass = 0; pass < 3; ++pass) {
+        double lift = 0;
+        for (int pass = 0; pass < 3; ++pass) {
             f.pose = unlifted;
             f.pose.root_position.y() += lift;
             for (int side = 0; side < 2; ++side) {
