@@ -59,10 +59,12 @@ void RunBridge(const CharacterRig& rig, const PlacedStretch& p, const FilePath& 
     };
     Eigen::Matrix3Xd pa, pb;
     std::vector<Eigen::Quaterniond> ra, rb;
-    PoseJointPositions(skeleton, placed(a, root_a, p.s_m), pa);
-    PoseJointRotations(skeleton, placed(a, root_a, p.s_m), ra);
-    PoseJointPositions(skeleton, placed(b, root_b, p.s_m + p.length_m), pb);
-    PoseJointRotations(skeleton, placed(b, root_b, p.s_m + p.length_m), rb);
+    const Pose a_placed = placed(a, root_a, p.s_m),
+               b_placed = placed(b, root_b, p.s_m + p.length_m);
+    PoseJointPositions(skeleton, a_placed, pa);
+    PoseJointRotations(skeleton, a_placed, ra);
+    PoseJointPositions(skeleton, b_placed, pb);
+    PoseJointRotations(skeleton, b_placed, rb);
     const std::vector<SupportChain> chains = CrawlSupportChains(rig);
     double kneel = std::numeric_limits<double>::infinity();
     for (const int knee : rig.knee) kneel = std::min({kneel, pa(1, knee), pb(1, knee)});

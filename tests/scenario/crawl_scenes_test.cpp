@@ -32,12 +32,22 @@ namespace {
         }                                                                                \
     } while (false)
 
+// The default data (CMU and ACCAD), and with the extra clips (--with-extra).
+std::unique_ptr<SharedResources> BuildShared(bool with_extra) {
+    DataOptions data;
+    data.mocap = testing::SharedCmuDir().string();
+    if (with_extra) {
+        data.with_extra = true;
+        data.extra = testing::SharedExtraDir().string();
+    }
+    return BuildSharedResources(data, motiondb::DatabaseConfig{});
+}
 const SharedResources& Shared() {
-    static const std::unique_ptr<SharedResources> shared = [] {
-        DataOptions data;
-        data.mocap = testing::SharedCmuDir().string();
-        return BuildSharedResources(data, motiondb::DatabaseConfig{});
-    }();
+    static const std::unique_ptr<SharedResources> shared = BuildShared(false);
+    return *shared;
+}
+const SharedResources& SharedWithExtra() {
+    static const std::unique_ptr<SharedResources> shared = BuildShared(true);
     return *shared;
 }
 
@@ -56,13 +66,24 @@ void ExpectMotionTargets(const ScenarioResult& r, const std::string& name) {
         << name;
 }
 
-ScenarioResult RunScene(const std::string& name) {
-    const scene::Scene scene = scene::LoadScene(core::SourceDir() / "scenes" / (name + ".yaml"));
+scene::Scene LoadSceneNamed(const std::string& name) {
+    return scene::LoadScene(core::SourceDir() / "scenes" / (name + ".yaml"));
+}
+
+// Plans and synthesizes `scene` (no rendering) in scratch folder `dir`: it plans, and its
+// behaviours are the ones it expects.
+ScenarioResult RunSceneOn(const SharedResources& shared, const scene::Scene& scene,
+                          const std::string& dir) {
     ScenarioSettings settings;
     settings.render = false;
-    ScenarioResult r = RunScenario(Shared(), scene, settings, testing::ScratchDir("crawl_" + name));
-    EXPECT_EQ(r.status, "ok") << name << ": " << r.error;
-    EXPECT_EQ(r.labels(), scene.expected_behaviours) << name;
+    ScenarioResult r = RunScenario(shared, scene, settings, testing::ScratchDir(dir));
+    EXPECT_EQ(r.status, "ok") << scene.name << ": " << r.error;
+    EXPECT_EQ(r.labels(), scene.expected_behaviours) << scene.name;
+    return r;
+}
+
+ScenarioResult RunScene(const std::string& name) {
+    ScenarioResult r = RunSceneOn(Shared(), LoadSceneNamed(name), "crawl_" + name);
     ExpectMotionTargets(r, name);
     return r;
 }
@@ -76,29 +97,6 @@ ScenarioResult RunScene(const std::string& name) {
         }                                                                                  \
     } while (false)
 
-// The default data and the extra clips (--with-extra).
-const SharedResources& SharedWithExtra() {
-    static const std::unique_ptr<SharedResources> shared = [] {
-        DataOptions data;
-        data.mocap = testing::SharedCmuDir().string();
-        data.with_extra = true;
-        data.extra = testing::SharedExtraDir().string();
-        return BuildSharedResources(data, motiondb::DatabaseConfig{});
-    }();
-    return *shared;
-}
-
-ScenarioResult RunSceneWithExtra(const std::string& name) {
-    const scene::Scene scene = scene::LoadScene(core::SourceDir() / "scenes" / (name + ".yaml"));
-    ScenarioSettings settings;
-    settings.render = false;
-    ScenarioResult r =
-        RunScenario(SharedWithExtra(), scene, settings, testing::ScratchDir("extra_" + name));
-    EXPECT_EQ(r.status, "ok") << name << ": " << r.error;
-    EXPECT_EQ(r.labels(), scene.expected_behaviours) << name;
-    return r;
-}
-
 bool HasNoteStartingWith(const synthesis::SegmentSynthesis& s, const std::string& start) {
     return std::any_of(s.report.notes.begin(), s.report.notes.end(),
                        [&](const std::string& n) { return n.rfind(start, 0) == 0; });
@@ -111,8 +109,11 @@ double FastestLegAboutPelvis(const synthesis::CharacterRig& rig,
                              double pelvis_under_m) {
     double fastest = 0;
     Eigen::Matrix3Xd q0, q1;
-    for (int f = std::max(1, first + 1); f <= last; ++f) {
-        PoseJointPositions(*rig.skeleton, m.frames[static_cast<size_t>(f - 1)].pose, q0);
+    const int from = std::max(1, first + 1);
+    if (from > last) return 0;
+    PoseJointPositions(*rig.skeleton, m.frames[static_cast<size_t>(from - 1)].pose, q1);
+    for (int f = from; f <= last; ++f) {
+        std::swap(q0, q1);  // the frame before's joints
         PoseJointPositions(*rig.skeleton, m.frames[static_cast<size_t>(f)].pose, q1);
         if (q0(1, 0) * rig.unit_to_m >= pelvis_under_m ||
             q1(1, 0) * rig.unit_to_m >= pelvis_under_m)
@@ -318,7 +319,8 @@ TEST(CrawlScenes, TheWalksKeepStepWithTheCrouchClips) {
 // IK than without.
 TEST(CrawlScenes, WithTheExtraClipsALowSlabIsCrawledUnderOnHandsAndKnees) {
     NEED_SFU_CRAWL();
-    const ScenarioResult r = RunSceneWithExtra("crawl-on-hands");
+    const ScenarioResult r =
+        RunSceneOn(SharedWithExtra(), LoadSceneNamed("crawl-on-hands"), "extra_crawl-on-hands");
     ASSERT_EQ(r.motion.segments.size(), 3u);
     const synthesis::SegmentSynthesis& crawl = r.motion.segments[1];
     EXPECT_TRUE(HasNoteStartingWith(crawl, "on hands and knees: the obstacle leaves 0.75 m"));
@@ -359,17 +361,13 @@ TEST(CrawlScenes, WithTheExtraClipsALowSlabIsCrawledUnderOnHandsAndKnees) {
 // and the report says why. (At 0.70 m, as the scene has it, it goes on hands and knees.)
 TEST(CrawlScenes, WithTheExtraClipsASlabTooLowForHandsAndKneesIsCrawledProne) {
     NEED_SFU_CRAWL();
-    scene::Scene scene = scene::LoadScene(core::SourceDir() / "scenes" / "walk-crawl-walk.yaml");
+    scene::Scene scene = LoadSceneNamed("walk-crawl-walk");
     ASSERT_FALSE(scene.obstacles.empty());
     scene::Obstacle& slab = scene.obstacles[0];
     slab.center.z() -= 0.05;  // underside 0.70 -> 0.65 m
     slab.mesh = scene::BoxMesh(slab.center, slab.size, slab.yaw_rad);
-    ScenarioSettings settings;
-    settings.render = false;
-    const ScenarioResult r =
-        RunScenario(SharedWithExtra(), scene, settings, testing::ScratchDir("extra_slab_065"));
-    ASSERT_EQ(r.status, "ok") << r.error;
-    ASSERT_EQ(r.labels(), scene.expected_behaviours);
+    const ScenarioResult r = RunSceneOn(SharedWithExtra(), scene, "extra_slab_065");
+    ASSERT_EQ(r.motion.segments.size(), 3u);
     const synthesis::SegmentSynthesis& crawl = r.motion.segments[1];
     EXPECT_TRUE(HasNoteStartingWith(crawl, "prone: the obstacle leaves 0.65 m"));
     EXPECT_EQ(crawl.report.clips.count("accad_female1_a11_crawl_forward"), 1u);
