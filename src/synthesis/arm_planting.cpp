@@ -197,13 +197,14 @@ void SwivelArm(const mocap::Skeleton& s, const SupportChain& chain, double angle
         (world[static_cast<size_t>(elbow)].inverse() * hand).normalized();
 }
 
-// The swing about the line from the shoulder to the wrist, the least that puts the elbow on
-// the floor (or `clearance_m` over it), the wrist and hand staying where they are. Both ends
-// low, the two-bone IK (and the clip) left the elbow up to 5 cm under the floor. Where that
-// line is upright (lying flat, the hand under the shoulder) every swing leaves the elbow as
-// low: 0.
+// The swing about the line from the shoulder to the wrist that puts the elbow on the floor (or
+// `clearance_m` over it), the wrist and hand staying where they are: of the two ways round,
+// the one nearer `prefer` (by default the smaller). Both ends low, the two-bone IK (and the
+// clip) left the elbow up to 5 cm under the floor. Where that line is upright (lying flat, the
+// hand under the shoulder) every swing leaves the elbow as low: 0.
 double FloorSwing(const CharacterRig& rig, const SupportChain& chain,
-                  const std::vector<double>& radius, double clearance_m, const Pose& pose) {
+                  const std::vector<double>& radius, double clearance_m, const Pose& pose,
+                  double prefer = 0) {
     const mocap::Skeleton& s = *rig.skeleton;
     const auto [shoulder, elbow, wrist] = chain.joints;
     Eigen::Matrix3Xd q;
@@ -220,7 +221,7 @@ double FloorSwing(const CharacterRig& rig, const SupportChain& chain,
     const double reach = std::acos(std::clamp((floor_y - k) / amp, -1.0, 1.0));
     auto wrap = [](double x) { return std::remainder(x, 2 * std::numbers::pi); };
     const double a1 = wrap(phase - reach), a2 = wrap(phase + reach);
-    return std::abs(a1) < std::abs(a2) ? a1 : a2;
+    return std::abs(a1 - prefer) < std::abs(a2 - prefer) ? a1 : a2;
 }
 
 void SwivelElbowOffFloor(const CharacterRig& rig, const SupportChain& chain,
@@ -427,10 +428,13 @@ std::vector<ElbowHold> PlanElbowHolds(const CharacterRig& rig, const SupportChai
         PlaceArm(rig, chain, wrists, f, radius, p[f], hand[f], out[f],
                  WristClearance(rig, p, wrists, chain, f, fps, crawl_pelvis_m), pose);
         // Not resting, 2.5 cm clear (as a hand sweeping at speed): swung out only to the
-        // floor, the elbow went along it at 3 m/s as it passed under the shoulder.
+        // floor, the elbow went along it at 3 m/s as it passed under the shoulder. It goes
+        // round the way the frame before's went: the smaller swing switched from one way to
+        // the other at 80 degrees either way (the elbow 37 cm across in a frame, 11 m/s, in a
+        // blended crawl).
         constexpr double kPassClearanceM = 0.025;
-        need[f] =
-            FloorSwing(rig, chain, radius, elbows.set[f] == kRest ? 0.0 : kPassClearanceM, pose);
+        need[f] = FloorSwing(rig, chain, radius, elbows.set[f] == kRest ? 0.0 : kPassClearanceM,
+                             pose, f > 0 ? need[f - 1] : 0.0);
     }
     const int early = std::max(2, static_cast<int>(std::lround(0.2 * fps)));
     std::vector<double> need_most(frames.size(), 0.0);
