@@ -40,10 +40,11 @@ double SegmentParameter(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
 }
 
 Pose PhaseSample(const GaitCycle& c, double phase) {
-    const double x = (phase - std::floor(phase)) * kPhaseSamples;
-    const int i = static_cast<int>(x) % kPhaseSamples;
+    const int samples = static_cast<int>(c.poses.size());
+    const double x = (phase - std::floor(phase)) * samples;
+    const int i = static_cast<int>(x) % samples;
     return Interpolate(c.poses[static_cast<size_t>(i)],
-                       c.poses[static_cast<size_t>((i + 1) % kPhaseSamples)], x - std::floor(x));
+                       c.poses[static_cast<size_t>((i + 1) % samples)], x - std::floor(x));
 }
 
 // Where a cycle's root track is at `phase`: the circular arc from `from` that leaves along
@@ -74,9 +75,10 @@ void CloseLoop(std::vector<Pose>& loop, const Pose& end) {
     const Pose& start = loop.front();
     const Eigen::Vector3d v_start = loop[1].root_position - start.root_position;
     const Eigen::Vector3d v_end = end.root_position - loop.back().root_position;
-    const Eigen::Vector3d bow = 0.5 * kPhaseSamples * (v_end - v_start);
-    for (int s = 1; s < kPhaseSamples; ++s) {
-        const double phase = static_cast<double>(s) / kPhaseSamples;
+    const int samples = static_cast<int>(loop.size());
+    const Eigen::Vector3d bow = 0.5 * samples * (v_end - v_start);
+    for (int s = 1; s < samples; ++s) {
+        const double phase = static_cast<double>(s) / samples;
         Pose& p = loop[static_cast<size_t>(s)];
         p.root_position.y() -= phase * (end.root_position.y() - start.root_position.y());
         p.root_position += bow * phase * (1 - phase);
@@ -89,29 +91,28 @@ void CloseLoop(std::vector<Pose>& loop, const Pose& end) {
     }
 }
 
-// The pose at frame f with the root's heading taken out.
-Pose HeadingFree(const SourceMotion& m, int f) {
+}  // namespace
+
+Pose HeadingFree(const SourceMotion& m, int f, YawOf yaw_of) {
     Pose p = m.poses[static_cast<size_t>(f)];
-    p.rotations[0] = YawRotation(-FacingYaw(p.rotations[0])) * p.rotations[0];
+    p.rotations[0] = YawRotation(-yaw_of(p.rotations[0])) * p.rotations[0];
     return p;
 }
 
-// The end frame within `reach` of `strike` whose pose and motion best match the cycle's start
-// `a`: the motion-graph transition metric (Kovar et al. 2002), pose distances summed over
-// three frames 1/30 s apart around each (so their velocities match too), headings taken out.
-// A cycle cut there loops with the least residual for CloseLoop to spread over it.
-int BestMatchingEnd(const SourceMotion& m, double unit_to_m, int a, int strike, int reach) {
+int BestMatchingFrame(const SourceMotion& ref, int a, const SourceMotion& m, int from, int to,
+                      double unit_to_m, YawOf yaw_of) {
     const int dt = std::max(1, static_cast<int>(std::lround(m.fps / 30)));
-    const int from = std::max(a + 2, strike - reach);
-    const int to = std::min(m.num_frames() - 1 - dt, strike + reach);
-    if (a < dt || from > to) return strike;
-    const std::array<Pose, 3> start = {HeadingFree(m, a - dt), HeadingFree(m, a),
-                                       HeadingFree(m, a + dt)};
+    from = std::max(from, dt);
+    to = std::min(to, m.num_frames() - 1 - dt);
+    if (a < dt || a + dt >= ref.num_frames() || from > to) return -1;
+    const std::array<Pose, 3> start = {HeadingFree(ref, a - dt, yaw_of),
+                                       HeadingFree(ref, a, yaw_of),
+                                       HeadingFree(ref, a + dt, yaw_of)};
     // Every candidate frame's pose, heading taken out once: the windows overlap.
     std::vector<Pose> near;
-    for (int f = from - dt; f <= to + dt; ++f) near.push_back(HeadingFree(m, f));
+    for (int f = from - dt; f <= to + dt; ++f) near.push_back(HeadingFree(m, f, yaw_of));
     auto at = [&](int f) -> const Pose& { return near[static_cast<size_t>(f - (from - dt))]; };
-    int best = strike;
+    int best = -1;
     double best_d = std::numeric_limits<double>::infinity();
     for (int e = from; e <= to; ++e) {
         double d = 0;
@@ -123,6 +124,19 @@ int BestMatchingEnd(const SourceMotion& m, double unit_to_m, int a, int strike, 
         }
     }
     return best;
+}
+
+namespace {
+
+// The end frame within `reach` of `strike` that best matches the cycle's start `a`
+// (BestMatchingFrame); the strike itself where there is nothing to search. A cycle cut there
+// loops with the least residual for CloseLoop to spread over it.
+int BestMatchingEnd(const SourceMotion& m, double unit_to_m, int a, int strike, int reach) {
+    const int dt = std::max(1, static_cast<int>(std::lround(m.fps / 30)));
+    const int from = std::max(a + 2, strike - reach);
+    const int to = std::min(m.num_frames() - 1 - dt, strike + reach);
+    if (a < dt || from > to) return strike;
+    return BestMatchingFrame(m, a, m, from, to, unit_to_m);
 }
 
 }  // namespace
@@ -162,6 +176,53 @@ std::optional<double> GaitPhaseAt(const SourceMotion& m, double frame) {
     return 0.5 * last->side + 0.5 * (frame - last->frame) / step;
 }
 
+GaitCycle CutCycle(const CharacterRig& rig, const SourceMotion& m, int a, int b,
+                   const std::function<double(double)>& warp, std::optional<double> turn_rad,
+                   int samples) {
+    GaitCycle c;
+    c.clip = m.clip;
+    c.mirrored = m.mirrored;
+    c.first_frame = a;
+    c.last_frame = b;
+    c.duration_s = (b - a) / m.fps;
+    const Pose& pa = m.poses[static_cast<size_t>(a)];
+    const Pose& pb = m.poses[static_cast<size_t>(b)];
+    Eigen::Vector3d travel = pb.root_position - pa.root_position;
+    travel.y() = 0;
+    const double turn = turn_rad.value_or(
+        std::remainder(FacingYaw(pb.rotations[0]) - FacingYaw(pa.rotations[0]), 2 * M_PI));
+    c.speed_mps = ArcLength(travel.norm(), turn) * rig.unit_to_m / c.duration_s;
+    c.turn_rate_rps = turn / c.duration_s;
+    const double heading_mid = std::atan2(travel.x(), travel.z());
+    // The pose at `phase` of the cycle, in its heading frame.
+    auto local_at = [&](double phase) {
+        const double x = warp(phase);
+        const int f = static_cast<int>(x);
+        const Pose p = Interpolate(m.poses[static_cast<size_t>(f)],
+                                   m.poses[static_cast<size_t>(std::min(f + 1, b))], x - f);
+        const Eigen::Quaterniond heading = YawRotation(heading_mid + turn * (phase - 0.5));
+        Pose local = p;
+        Eigen::Vector3d offset =
+            p.root_position - ArcTrack(pa.root_position, heading_mid, travel.norm(), turn, phase);
+        offset.y() = 0;
+        local.root_position = heading.inverse() * offset;
+        local.root_position.y() = p.root_position.y();
+        local.rotations[0] = heading.inverse() * p.rotations[0];
+        return local;
+    };
+    for (int s = 0; s < samples; ++s) {
+        const double phase = static_cast<double>(s) / samples;
+        c.poses.push_back(local_at(phase));
+        const double x = warp(phase);
+        const auto& contact = m.contacts[static_cast<size_t>(std::lround(x))];
+        c.contact.push_back({contact[0] ? 1.0 : 0.0, contact[1] ? 1.0 : 0.0});
+    }
+    const Pose end = local_at(1.0);
+    c.loop_residual_rad = PoseDistance(c.poses.front(), end, rig.unit_to_m);
+    CloseLoop(c.poses, end);
+    return c;
+}
+
 std::vector<GaitCycle> ExtractGaitCycles(const CharacterRig& rig, const SourceMotion& m,
                                          double match_reach_s) {
     std::vector<int> strikes;
@@ -176,21 +237,6 @@ std::vector<GaitCycle> ExtractGaitCycles(const CharacterRig& rig, const SourceMo
         const int b = BestMatchingEnd(m, rig.unit_to_m, a, strikes[k + 1], reach), period = b - a;
         const double duration = period / m.fps;
         if (duration < 0.5 || duration > 1.8) continue;
-        GaitCycle c;
-        c.clip = m.clip;
-        c.mirrored = m.mirrored;
-        c.first_frame = a;
-        c.last_frame = b;
-        c.duration_s = duration;
-        const Pose& pa = m.poses[static_cast<size_t>(a)];
-        const Pose& pb = m.poses[static_cast<size_t>(b)];
-        Eigen::Vector3d travel = pb.root_position - pa.root_position;
-        travel.y() = 0;
-        const double turn =
-            std::remainder(FacingYaw(pb.rotations[0]) - FacingYaw(pa.rotations[0]), 2 * M_PI);
-        c.speed_mps = ArcLength(travel.norm(), turn) * rig.unit_to_m / duration;
-        if (c.speed_mps < 0.3) continue;  // standing or shuffling, not a gait
-        c.turn_rate_rps = turn / duration;
         // The right heel strike, registered to phase 0.5: blended cycles then agree on when
         // each foot lands (cut at the left strikes alone, a turning cycle's right strike came
         // up to a quarter of a cycle off the others', and the blend's feet slid between them).
@@ -206,33 +252,8 @@ std::vector<GaitCycle> ExtractGaitCycles(const CharacterRig& rig, const SourceMo
             const double sn = std::sin(M_PI * phase);
             return a + period * (phase + (rho - 0.5) * sn * sn);
         };
-        const double heading_mid = std::atan2(travel.x(), travel.z());
-        // The pose at `phase` of the cycle, in its heading frame.
-        auto local_at = [&](double phase) {
-            const double x = warp(phase);
-            const int f = static_cast<int>(x);
-            const Pose p = Interpolate(m.poses[static_cast<size_t>(f)],
-                                       m.poses[static_cast<size_t>(std::min(f + 1, b))], x - f);
-            const Eigen::Quaterniond heading = YawRotation(heading_mid + turn * (phase - 0.5));
-            Pose local = p;
-            Eigen::Vector3d offset = p.root_position - ArcTrack(pa.root_position, heading_mid,
-                                                                travel.norm(), turn, phase);
-            offset.y() = 0;
-            local.root_position = heading.inverse() * offset;
-            local.root_position.y() = p.root_position.y();
-            local.rotations[0] = heading.inverse() * p.rotations[0];
-            return local;
-        };
-        for (int s = 0; s < kPhaseSamples; ++s) {
-            const double phase = static_cast<double>(s) / kPhaseSamples;
-            c.poses.push_back(local_at(phase));
-            const double x = warp(phase);
-            const auto& contact = m.contacts[static_cast<size_t>(std::lround(x))];
-            c.contact.push_back({contact[0] ? 1.0 : 0.0, contact[1] ? 1.0 : 0.0});
-        }
-        const Pose end = local_at(1.0);
-        c.loop_residual_rad = PoseDistance(c.poses.front(), end, rig.unit_to_m);
-        CloseLoop(c.poses, end);
+        GaitCycle c = CutCycle(rig, m, a, b, warp);
+        if (c.speed_mps < 0.3) continue;  // standing or shuffling, not a gait
         cycles.push_back(std::move(c));
     }
     return cycles;
@@ -377,9 +398,11 @@ Pose LocomotionBlender::Sample(const Weights& w, double phase) const {
 
 std::array<double, 2> LocomotionBlender::Contact(const Weights& w, double phase) const {
     std::array<double, 2> out{0, 0};
-    const int i = static_cast<int>((phase - std::floor(phase)) * kPhaseSamples) % kPhaseSamples;
     for (size_t k = 0; k < w.cycle.size(); ++k) {
-        const auto& c = cycles_[static_cast<size_t>(w.cycle[k])].contact[static_cast<size_t>(i)];
+        const GaitCycle& cycle = cycles_[static_cast<size_t>(w.cycle[k])];
+        const auto samples = static_cast<int>(cycle.contact.size());
+        const int i = static_cast<int>((phase - std::floor(phase)) * samples) % samples;
+        const auto& c = cycle.contact[static_cast<size_t>(i)];
         out[0] += w.weight[k] * c[0];
         out[1] += w.weight[k] * c[1];
     }

@@ -6,6 +6,7 @@
 // are blended with barycentric weights, phase-aligned, joint rotations as quaternions.
 
 #include <array>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -24,7 +25,8 @@ struct GaitCycle {
     double speed_mps = 0;                 // ground speed of the root over the cycle
     double turn_rate_rps = 0;             // heading change per second, left positive
     double duration_s = 0;
-    // Cycle-local poses at kPhaseSamples phases: the root position is its offset from the
+    // Cycle-local poses at evenly spaced phases (kPhaseSamples of them in a gait cycle, more in
+    // a longer crawl cycle), from phase 0: the root position is its offset from the
     // cycle's straight travel track in the heading frame (x lateral, z forward) with y the
     // height above the floor; the root rotation is relative to the heading at that phase.
     std::vector<Pose> poses;
@@ -39,6 +41,27 @@ struct GaitCycle {
 // strike itself).
 std::vector<GaitCycle> ExtractGaitCycles(const CharacterRig& rig, const SourceMotion& motion,
                                          double match_reach_s = 0.1);
+
+// The cycle of `motion` from frame `a` to `b`, sampled at `samples` phases and closed into a
+// loop; `warp` takes a phase in [0, 1] to the (fractional) frame in [a, b] it samples, so
+// that cycles blended together reach the same events at the same phase. The cycle turns by
+// `turn_rad`, by default the change in the root's facing (FacingYaw), which a body lying prone
+// does not show.
+GaitCycle CutCycle(const CharacterRig& rig, const SourceMotion& motion, int a, int b,
+                   const std::function<double(double)>& warp,
+                   std::optional<double> turn_rad = std::nullopt, int samples = kPhaseSamples);
+
+// The pose at frame `f` with the root's heading taken out: its yaw by `yaw_of` (FacingYaw, or
+// TwistYaw for a body that lies or crawls).
+using YawOf = double (*)(const Eigen::Quaterniond&);
+Pose HeadingFree(const SourceMotion& m, int f, YawOf yaw_of = FacingYaw);
+
+// The frame of `m` in [from, to] whose pose and motion best match `ref`'s frame `a`: the
+// motion-graph transition metric (Kovar et al. 2002), pose distances summed over three frames
+// 1/30 s apart around each (so their velocities match too), headings taken out. -1 when there
+// is nothing to compare.
+int BestMatchingFrame(const SourceMotion& ref, int a, const SourceMotion& m, int from, int to,
+                      double unit_to_m, YawOf yaw_of = FacingYaw);
 
 // The gait phase of a walking clip at (fractional) `frame`, as the cycles count it: 0 at a left
 // heel strike, 0.5 at the right one, linear between (after the clip's last step, at the pace

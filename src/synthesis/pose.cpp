@@ -129,6 +129,8 @@ double FacingYaw(const Eigen::Quaterniond& q) {
     return std::atan2(f.x(), f.z());
 }
 
+double TwistYaw(const Eigen::Quaterniond& q) { return 2 * std::atan2(q.y(), q.w()); }
+
 Eigen::Quaterniond YawRotation(double yaw) {
     return Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitY()));
 }

@@ -48,5 +48,9 @@ double PoseDistance(const Pose& a, const Pose& b, double unit_to_m);
 // The yaw (about +Y, radians) of a rotation's facing direction: where it takes +Z.
 double FacingYaw(const Eigen::Quaterniond& q);
 Eigen::Quaterniond YawRotation(double yaw);
+// The yaw of a rotation's twist about +Y (swing-twist): `yaw` for YawRotation(yaw) times any
+// rotation about a horizontal axis, so it stays defined where the facing direction points
+// down (a body lying prone), where FacingYaw does not.
+double TwistYaw(const Eigen::Quaterniond& q);
 
 }  // namespace mocapnav::synthesis
