@@ -4,6 +4,7 @@
 
 #include <array>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -33,11 +34,19 @@ struct EventSource {
     motiondb::ExampleParams params;
 };
 
+// Cycles the blend starts with, and eases onto over its last second, instead of what the
+// path asks (the crawl's: the cycles that go on from the clip's frames before and into those
+// after).
+struct BlendEnds {
+    std::optional<int> first_cycle, last_cycle;
+};
+
 // Locomotion from arc length `s_from` to `s_to` at `speed_mps`; `phase` carries the gait phase
 // across pieces. Returns the number of frames written.
 int RunLocomotion(const LocomotionBlender& blender, const FilePath& path, double s_from,
                   double s_to, double speed_mps, double fps, double& phase,
-                  std::vector<SynthFrame>& out, ControllerReport& report);
+                  std::vector<SynthFrame>& out, ControllerReport& report,
+                  const BlendEnds& ends = {});
 
 // A jump example prepared for one obstacle: trimmed to its flight and the steps around it,
 // and how far along the path it reaches before and after its peak.

@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <span>
 
 #include <fmt/format.h>
 
 #include "synthesis/crawl_bridge.h"
+#include "synthesis/crawl_length.h"
 #include "synthesis/gait_cycles.h"
 #include "synthesis/sequence_smoothing.h"
 #include "synthesis/support_planting.h"
@@ -14,22 +16,12 @@
 namespace mocapnav::synthesis {
 namespace {
 
-constexpr double kMarginM = 0.05;  // kept between the obstacle and anything above it
-constexpr double kLyingS = 0.5;    // lying frames kept before and after the crawl
-// The ACCAD crawl is slow (0.19 m/s) but played faster its dragging toes slide: at 1.5 times
-// walk-crawl-walk's foot skating rose from 0.013 to 0.039 m/s. It is played as captured.
-constexpr double kCrawlRate = 1.0;
-
-Eigen::Vector3d Dir(double yaw) { return {std::sin(yaw), 0, std::cos(yaw)}; }
-Eigen::Vector3d Side(double yaw) { return {std::cos(yaw), 0, -std::sin(yaw)}; }
+constexpr double kMarginM = 0.05;         // kept between the obstacle and anything above it
+constexpr double kLyingS = 0.5;           // lying frames kept before and after the crawl
+constexpr double kKeepToPathEaseS = 2.0;  // KeepToPath
 
 double PelvisM(const CharacterRig& rig, const SourceMotion& m, int f) {
     return m.poses[static_cast<size_t>(f)].root_position.y() * rig.unit_to_m;
-}
-
-Eigen::Vector3d Flat(Eigen::Vector3d v) {
-    v.y() = 0;
-    return v;
 }
 
 // The direction a stretch maps onto the path: where its root travels, or, for a stretch done
@@ -51,22 +43,6 @@ double StretchYaw(const CharacterRig& rig, const ClipStretch& s) {
         }
     }
     return std::atan2(best.x(), best.z());
-}
-
-double AlongM(const CharacterRig& rig, const SourceMotion& m, int from, int f, double yaw) {
-    return (m.poses[static_cast<size_t>(f)].root_position -
-            m.poses[static_cast<size_t>(from)].root_position)
-               .dot(Dir(yaw)) *
-           rig.unit_to_m;
-}
-
-PlacedStretch Place(const CharacterRig& rig, const ClipStretch& s, double yaw, double s_m) {
-    PlacedStretch p;
-    p.stretch = s;
-    p.yaw = yaw;
-    p.s_m = s_m;
-    p.length_m = AlongM(rig, *s.motion, s.first, s.last, yaw);
-    return p;
 }
 
 // How far ahead of (`ahead`) or behind the stretch's start any part of the body above
@@ -100,6 +76,11 @@ double HighReach(const CharacterRig& rig, const std::vector<PlacedStretch>& grou
                 reach_of(m, g.stretch.first, g.yaw, at);
                 reach_of(*g.bridge_to.motion, g.bridge_to.first, g.bridge_yaw, at);
             }
+        } else if (g.blended()) {
+            // The frames the cycles were cut from, spread over the blend's travel.
+            const double span = std::max(1, g.stretch.last - g.stretch.first);
+            for (int f = g.stretch.first; f <= g.stretch.last; ++f)
+                reach_of(m, f, g.yaw, offset + (f - g.stretch.first) / span * g.length_m);
         } else {
             for (int f = g.stretch.first; f <= g.stretch.last; ++f)
                 reach_of(m, f, g.yaw, offset + AlongM(rig, m, g.stretch.first, f, g.yaw));
@@ -228,21 +209,10 @@ CrawlSources MakeCrawlSources(const CharacterRig& rig,
             c.crawl_top_m = std::max({c.crawl_top_m, HeadTopHeight(rig, pose) * rig.unit_to_m,
                                       p.row(1).maxCoeff() * rig.unit_to_m});
         }
-        // Pose distances between crawling frames (every other one, 0.5 s in from either end),
-        // once per library: where the crawl may be cut to loop or shorten it.
-        const int fps = static_cast<int>(std::lround(m->fps));
-        c.match_from = c.crawl_from + fps / 2;
-        c.match_count = std::max(0, (c.crawl_to - fps / 2 - c.match_from) / 2 + 1);
-        const auto k = static_cast<size_t>(c.match_count);
-        c.match.assign(k * k, 0.0);
-        for (size_t i = 0; i < k; ++i) {
-            for (size_t j = i + 1; j < k; ++j) {
-                const double d =
-                    PoseDistance(m->poses[static_cast<size_t>(c.MatchFrame(i))],
-                                 m->poses[static_cast<size_t>(c.MatchFrame(j))], rig.unit_to_m);
-                c.match[i * k + j] = c.match[j * k + i] = d;
-            }
-        }
+        // Its cycles, 0.5 s in from the lying ends, once per library.
+        const int in = lie ? static_cast<int>(std::lround(m->fps / 2)) : 0;
+        c.cycles = ExtractCrawlCycles(rig, *m, Mirror(rig, *m), c.crawl_from + in, c.crawl_to - in);
+        if (!c.cycles.blender) MatchCrawlFrames(rig, c);
     }
     if (lie) {  // Lie to crouch: from 0.3 s before the push-up until 0.2 s after the crouch.
         const SourceMotion* m = motions[3];
@@ -265,92 +235,45 @@ CrawlSources MakeCrawlSources(const CharacterRig& rig,
     return c;
 }
 
-double CrawlSway::Weight(double c) const {
-    const double u = std::clamp(std::min(c - in, out - c) / ramp, 0.0, 1.0);
-    return u * u * (3 - 2 * u);
-}
-
 namespace {
 
-// The sway of the crawl clip's root across `yaw` about its track smoothed over 1.5 s (longer
-// than a crawl cycle, 3 s with the sway's two sides).
-std::shared_ptr<const CrawlSway> MakeSway(const SourceMotion& m, int in, int out, double yaw) {
-    auto sway = std::make_shared<CrawlSway>();
-    const Eigen::Vector3d side = Side(yaw);
-    std::vector<double> across(m.poses.size());
-    for (size_t f = 0; f < m.poses.size(); ++f)
-        across[f] = Flat(m.poses[f].root_position).dot(side);
-    const double sigma = 1.5 * m.fps;
-    const std::vector<double> track =
-        GaussianSmooth(across, static_cast<int>(std::ceil(3 * sigma)), sigma);
-    sway->offset.resize(across.size());
-    for (size_t f = 0; f < across.size(); ++f) sway->offset[f] = across[f] - track[f];
-    sway->in = in;
-    sway->out = out;
-    sway->ramp = std::max(1, static_cast<int>(std::lround(m.fps)));
-    return sway;
+// The clip's own cycles that go on from its frame `s.first` and into its frame `s.last`: the
+// blend starts as the one and ends as the other, so the clip's frames played before and after
+// join it with no jump.
+BlendEnds ClipCycleEnds(const LocomotionBlender& cycles, const ClipStretch& s) {
+    BlendEnds ends;
+    for (size_t i = 0; i < cycles.cycles().size(); ++i) {
+        const GaitCycle& c = cycles.cycles()[i];
+        if (c.mirrored || c.clip != s.motion->clip) continue;
+        if (c.first_frame == s.first) ends.first_cycle = static_cast<int>(i);
+        if (c.last_frame == s.last) ends.last_cycle = static_cast<int>(i);
+    }
+    return ends;
 }
 
-// The crawl covering at least `length_m`: its stretch from lying to lying, with the part
-// between two well-matching crawling frames skipped (shorter) or repeated (longer).
-std::vector<PlacedStretch> CrawlStretches(const CharacterRig& rig, const CrawlSources& c,
-                                          double yaw, double length_m,
-                                          std::vector<std::string>& notes) {
-    const SourceMotion& m = *c.crawl.motion;
-    const int in = c.crawl.first, out = c.crawl.last;
-    const int fps = static_cast<int>(std::lround(m.fps));
-    auto d = [&](int f) { return AlongM(rig, m, in, f, yaw); };
-    const double available = d(out);
-    int best_x = -1, best_y = -1;
-    double best = std::numeric_limits<double>::infinity(), step_m = 0, best_pose = 0;
-    const bool shorter = length_m < available;
-    const auto k = static_cast<size_t>(c.match_count);
-    if (!shorter || available - length_m >= 0.1) {
-        for (size_t i = 0; i < k; ++i) {
-            for (size_t j = 0; j < k; ++j) {
-                const int x = c.MatchFrame(i), y = c.MatchFrame(j);
-                const double gap = d(y) - d(x);  // skipped (> 0) or repeated (< 0) distance
-                if (shorter ? (y <= x || gap > available - length_m) : (x - y < fps || gap > -0.25))
-                    continue;
-                const double pose = c.match[i * k + j];
-                const double cost = pose + (shorter ? 4 * (available - length_m - gap) : 0.0);
-                if (cost < best) {
-                    best = cost;
-                    best_x = x;
-                    best_y = y;
-                    step_m = gap;
-                    best_pose = pose;
-                }
-            }
-        }
-        if (best_x < 0)
-            notes.push_back("no pair of crawl frames to cut at: the whole crawl is played");
+// The blended cycles' frames `frames` (of stretch `p`) moved sideways onto the path on
+// average: each cycle sways about the line from its first frame to its last, and the
+// crawler's pelvis keeps up to 8 cm to one side of it (walk-crawl-walk's root 16.5 cm off the
+// path). Eased in and out over 2 s at either end, where the clip's own frames join: over 1 s
+// the legs' planting jumped 4.9 rad/s at the cut, with every cycle centred on its own line
+// instead the elbows slid 3 cm/s.
+void KeepToPath(const FilePath& path, const PlacedStretch& p, double fps,
+                std::span<SynthFrame> frames) {
+    const auto n = static_cast<int>(frames.size());
+    if (n < 2) return;
+    const double step = p.length_m / n;
+    double mean = 0;
+    for (int i = 0; i < n; ++i) {
+        const PathPoint pt = path.At(p.s_m + i * step);
+        mean += (frames[static_cast<size_t>(i)].pose.root_position - pt.position).dot(Side(pt.yaw));
     }
-    std::vector<ClipStretch> parts = {c.crawl};
-    if (best_x >= 0) {
-        parts = {{&m, in, best_x}};
-        const int repeats =
-            shorter ? 0 : static_cast<int>(std::ceil((length_m - available) / -step_m)) - 1;
-        for (int r = 0; r < repeats; ++r) parts.push_back({&m, best_y, best_x});
-        parts.push_back({&m, best_y, out});
-        notes.push_back(fmt::format(
-            "crawl clip {} frames {}-{}, {} {:.2f} m between frames {} and {} (pose distance "
-            "{:.2f} rad){}",
-            m.clip, in, out, shorter ? "skipping" : "repeating", std::abs(step_m), best_x, best_y,
-            best_pose, repeats > 0 ? fmt::format(", {} times", repeats + 1) : ""));
+    mean /= n;
+    const double ease = std::max(1.0, kKeepToPathEaseS * fps);
+    for (int i = 0; i < n; ++i) {
+        const PathPoint pt = path.At(p.s_m + i * step);
+        const double w = SmoothStep(std::min(i, n - 1 - i) / ease);
+        frames[static_cast<size_t>(i)].pose.root_position -= w * mean * Side(pt.yaw);
     }
-    std::vector<PlacedStretch> placed;
-    double s = 0;
-    for (const ClipStretch& p : parts) {
-        placed.push_back(Place(rig, p, yaw, s));
-        s += placed.back().length_m;
-    }
-    const std::shared_ptr<const CrawlSway> sway = MakeSway(m, in, out, yaw);
-    for (PlacedStretch& p : placed) {
-        p.rate = kCrawlRate;
-        p.sway = sway;
-    }
-    return placed;
 }
 
 }  // namespace
@@ -459,6 +382,19 @@ void RunCrawl(const CharacterRig& rig, const CrawlPlan& plan, const FilePath& pa
         if (out.size() > start) cuts.push_back(static_cast<int>(out.size()));
         if (p.bridge()) {
             RunBridge(rig, p, path, fps, out);
+            continue;
+        }
+        if (p.blended()) {
+            // As the locomotion blends its gait cycles, from the cycles' first phase (the
+            // clip's frame just played) to the whole cycles' end (the frame played next).
+            ControllerReport blend;
+            double cycle_phase = 0;
+            const int frames =
+                RunLocomotion(*p.cycles, path, p.s_m, p.s_m + p.length_m, p.speed_mps, fps,
+                              cycle_phase, out, blend, ClipCycleEnds(*p.cycles, p.stretch));
+            KeepToPath(path, p, fps, std::span(out).last(static_cast<size_t>(frames)));
+            for (const auto& [clip, w] : blend.clips) report.clips[clip] += w * frames;
+            for (const std::string& n : blend.notes) report.notes.push_back("crawl: " + n);
             continue;
         }
         const Eigen::Vector3d origin = m.poses[static_cast<size_t>(p.stretch.first)].root_position;

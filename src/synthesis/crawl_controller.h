@@ -4,9 +4,11 @@
 // (by default the ACCAD chain: walk to crouch, crouch to lie, the prone crawl on forearms and
 // knees, lie to crouch, crouch to walk) played along the path; on hands and knees (the SFU
 // crawl, with the extra clips) it goes walk -> crouch -> all fours -> crouch -> walk, the
-// steps onto all fours and back bridged (crawl_bridge.h). The crawl is lengthened by
-// repeating, or shortened by skipping, a stretch between its two best-matching frames, and it
-// is placed so that no part of the body above the clearance is ever under the obstacle.
+// steps onto all fours and back bridged (crawl_bridge.h). Between the crawl clip's first and
+// last frames of crawling, its cycles (and its mirror image's) are blended for the path's
+// speed and turning as the locomotion's are (crawl_cycles.h), as many cycles as the crawl's
+// length needs (crawl_length.h), and the chain is placed so that no part of the body above
+// the clearance is ever under the obstacle.
 
 #include <array>
 #include <memory>
@@ -15,6 +17,7 @@
 #include <vector>
 
 #include "synthesis/controllers.h"
+#include "synthesis/crawl_cycles.h"
 
 namespace mocapnav::synthesis {
 
@@ -53,8 +56,11 @@ struct ClipStretch {
 struct CrawlSources {
     ClipStretch walk_to_crouch, crouch_to_lie, crawl, lie_to_crouch, crouch_to_walk;
     int crawl_from = 0, crawl_to = 0;  // the crawl clip's crawling frames (pelvis off the floor)
-    // Pose distances (rad) between the crawl frames a cut may join, match_count x match_count:
-    // frame MatchFrame(i) against MatchFrame(j).
+    // The crawl's cycles, from 0.5 s after crawl_from (the ends of a chain with no lying
+    // steps: from crawl_from) to as late as a whole cycle ends before crawl_to.
+    CrawlCycles cycles;
+    // Without cycles to blend, the pose distances (rad) between the crawl frames a loop's cut
+    // may join, match_count x match_count: frame MatchFrame(i) against MatchFrame(j).
     int match_from = 0, match_count = 0;
     std::vector<double> match;
     int MatchFrame(size_t i) const { return match_from + 2 * static_cast<int>(i); }
@@ -103,6 +109,12 @@ struct PlacedStretch {
     double bridge_yaw = 0, bridge_s = 0;
     bool arms_first = true;
     bool bridge() const { return bridge_to.motion != nullptr; }
+    // The crawl's cycles blended (crawl_cycles.h): not played either, `cycles`' blend at
+    // `speed_mps` and the path's turning over `length_m` (whole cycles of the straight blend);
+    // `stretch` is the clip's frames they were cut from, for where the body reaches.
+    std::shared_ptr<const LocomotionBlender> cycles;
+    double speed_mps = 0;
+    bool blended() const { return cycles != nullptr; }
 };
 
 struct CrawlPlan {

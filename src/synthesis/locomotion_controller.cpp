@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "synthesis/controllers.h"
+#include "synthesis/sequence_smoothing.h"
 
 namespace mocapnav::synthesis {
 namespace {
@@ -11,7 +12,7 @@ constexpr double kWeightEaseS = 0.15;  // time constant of the blend weights' ea
 
 int RunLocomotion(const LocomotionBlender& blender, const FilePath& path, double s_from,
                   double s_to, double speed, double fps, double& phase,
-                  std::vector<SynthFrame>& out, ControllerReport& report) {
+                  std::vector<SynthFrame>& out, ControllerReport& report, const BlendEnds& ends) {
     const double dt = 1.0 / fps;
     const int frames = std::max(1, static_cast<int>(std::lround((s_to - s_from) / (speed * dt))));
     const double step = (s_to - s_from) / frames;
@@ -19,16 +20,31 @@ int RunLocomotion(const LocomotionBlender& blender, const FilePath& path, double
     double max_turn = 0;
     LocomotionBlender::Weights w;
     const double ease = 1 - std::exp(-dt / kWeightEaseS);
+    auto only = [](int cycle) {
+        LocomotionBlender::Weights one;
+        one.cycle = {cycle};
+        one.weight = {1.0};
+        return one;
+    };
+    const int last_second = static_cast<int>(std::lround(fps));
     for (int i = 0; i < frames; ++i) {
         const double s = s_from + i * step;
         const PathPoint p = path.At(s);
         const double turn = (path.At(s + 0.2).yaw - path.At(s - 0.2).yaw) / 0.4 * speed;
         max_turn = std::max(max_turn, std::abs(turn));
         // The blend eases toward the cycles the (v, w) query names, over about 0.15 s.
+        LocomotionBlender::Weights target = blender.Query(speed, turn);
+        // Onto the last cycle over the last second, smoothly (eased onto it at once, the
+        // blend's feet slid as its poses changed: walk-crawl-walk's skating 0.0143 against
+        // 0.0119 m/s).
+        if (ends.last_cycle && frames - i <= last_second) {
+            const double u = std::min(1.0, (last_second - (frames - i) + 1.0) / last_second);
+            LocomotionBlender::EaseToward(target, only(*ends.last_cycle), SmoothStep(u));
+        }
         if (i == 0) {
-            w = blender.Query(speed, turn);
+            w = ends.first_cycle ? only(*ends.first_cycle) : target;
         } else {
-            LocomotionBlender::EaseToward(w, blender.Query(speed, turn), ease);
+            LocomotionBlender::EaseToward(w, target, ease);
         }
         clamped += w.clamped ? 1 : 0;
         const Pose local = blender.Sample(w, phase);

@@ -167,6 +167,148 @@ TEST(CrawlPosture, TheBoxModelLiesDownAsTheCrawlClipDoes) {
     EXPECT_EQ(p.boxes[0].crawl_m, p.boxes[0].neutral_m);
 }
 
+// The ACCAD crawl cut into cycles as the locomotion's gait cycles are, to blend for speed and
+// turning (crawl_cycles.h), on the character the library drives.
+TEST(CrawlCycles, TheAccadCrawlIsCutIntoPhaseAlignedCyclesThatTurnBothWays) {
+    NEED_ACCAD();
+    const synthesis::CrawlSources& crawl = Shared().library->crawl;
+    const synthesis::CrawlCycles& cc = crawl.cycles;
+    // Its period: the clip's Euler channels, autocorrelated over 3-16.7 s by a separate script,
+    // repeat best at a lag of 2.90 s (the next best 2.87 and 2.93).
+    EXPECT_NEAR(cc.period_s, 2.9, 0.2);
+    ASSERT_NE(cc.blender, nullptr);
+    const auto& cycles = cc.blender->cycles();
+    const auto mirrored = std::count_if(cycles.begin(), cycles.end(),
+                                        [](const synthesis::GaitCycle& c) { return c.mirrored; });
+    EXPECT_GE(cycles.size() - static_cast<size_t>(mirrored), 3u);
+    EXPECT_GE(mirrored, 3);
+    for (const synthesis::GaitCycle& c : cycles) {
+        EXPECT_NEAR(c.duration_s, cc.period_s, 0.2 * cc.period_s + 1e-9) << c.ToString();
+        EXPECT_GE(c.first_frame, crawl.crawl_from) << c.ToString();
+        EXPECT_LE(c.last_frame, crawl.crawl_to) << c.ToString();
+        // The manifest: ~0.19 m/s, 2.7 m in 14.5 s.
+        EXPECT_GT(c.speed_mps, 0.12) << c.ToString();
+        EXPECT_LT(c.speed_mps, 0.28) << c.ToString();
+        // More phases than a gait cycle's 64: at least 60 a second.
+        EXPECT_GE(static_cast<double>(c.poses.size()), 60 * c.duration_s - 1) << c.ToString();
+    }
+    // The blend replaces the clip's own frames between its first cycle's start and its last's
+    // end, both frames of the clip itself.
+    int first = crawl.crawl_to, last = crawl.crawl_from;
+    for (const synthesis::GaitCycle& c : cycles) {
+        if (c.mirrored) continue;
+        first = std::min(first, c.first_frame);
+        last = std::max(last, c.last_frame);
+    }
+    EXPECT_EQ(cc.first, first);
+    EXPECT_EQ(cc.last, last);
+    // Phase-aligned, the mirror images too: every cycle's pose at each phase is nearer the
+    // others' at that phase than their poses half a cycle on.
+    const double unit = Shared().library->rig.unit_to_m;
+    double same = 0, half = 0;
+    int pairs = 0;
+    for (size_t i = 0; i < cycles.size(); ++i) {
+        for (size_t j = i + 1; j < cycles.size(); ++j) {
+            for (double phase : {0.0, 0.25, 0.5, 0.75}) {
+                auto at = [](const synthesis::GaitCycle& c, double ph) -> const synthesis::Pose& {
+                    const double x = ph - std::floor(ph);
+                    return c.poses[static_cast<size_t>(x * static_cast<double>(c.poses.size()))];
+                };
+                same += synthesis::PoseDistance(at(cycles[i], phase), at(cycles[j], phase), unit);
+                half +=
+                    synthesis::PoseDistance(at(cycles[i], phase), at(cycles[j], phase + 0.5), unit);
+                ++pairs;
+            }
+        }
+    }
+    // (Measured 2026-12-22: 6.1 against 9.9 rad; with the mirror image's cycles cut from the
+    // reference frame's number instead of the frame matching it, 7.1 against 9.5.)
+    EXPECT_LT(same / pairs, 0.7 * half / pairs) << same / pairs << " vs " << half / pairs;
+    // Turning either way, and going straight within the data (unclamped): the blend follows a
+    // path that bends under the obstacle, as the walk does.
+    double left = 0, right = 0;
+    for (const synthesis::GaitCycle& c : cycles) {
+        left = std::max(left, c.turn_rate_rps);
+        right = std::min(right, c.turn_rate_rps);
+    }
+    EXPECT_GT(left, 0.01);
+    EXPECT_LT(right, -0.01);
+    const double speed = 0.5 * (cc.blender->min_speed() + cc.blender->max_speed());
+    bool straight = false;
+    for (int i = 0; i <= 20; ++i) {
+        const double v =
+            cc.blender->min_speed() + i * (cc.blender->max_speed() - cc.blender->min_speed()) / 20;
+        straight = straight || !cc.blender->Query(v, 0).clamped;
+    }
+    EXPECT_TRUE(straight) << "no speed is blended going straight; the middle speed " << speed;
+    // Nothing to cut loops at: that is for a crawl with too few cycles.
+    EXPECT_EQ(crawl.match_count, 0);
+}
+
+// The crawl's blend follows a path that bends: the cycles that turn the path's way weigh
+// more, as far as the data turns, and beyond that the report says the turning was clamped.
+TEST(CrawlCycles, TheBlendTurnsWithThePathAsFarAsTheCrawlerDid) {
+    NEED_ACCAD();
+    const synthesis::MotionLibrary& lib = *Shared().library;
+    const synthesis::LocomotionBlender& blender = *lib.crawl.cycles.blender;
+    // The speed it is crawled at going straight (unclamped), and how far either way it turns
+    // there within the data: the crawler's speed and turning go together, so not far (0.7
+    // deg/s left and 2.3 right at 0.19 m/s, 2026-12-22; the cycles, the clip's and its mirror
+    // image's, turn -3.1 to +1.2 deg/s).
+    auto inside = [&](double v, double rate) { return !blender.Query(v, rate).clamped; };
+    double lo = 1e9, hi = -1;  // the straight speeds; the crawl goes at their middle
+    for (int i = 0; i <= 200; ++i) {
+        const double v =
+            blender.min_speed() + i * (blender.max_speed() - blender.min_speed()) / 200;
+        if (!inside(v, 0)) continue;
+        lo = std::min(lo, v);
+        hi = std::max(hi, v);
+    }
+    const double speed = 0.5 * (lo + hi);
+    ASSERT_GT(speed, 0);
+    double left = 0, right = 0;
+    while (inside(speed, left + 0.0005)) left += 0.0005;
+    while (inside(speed, right - 0.0005)) right -= 0.0005;
+    EXPECT_GT(left, 0.002) << "at " << speed << " m/s";
+    EXPECT_LT(right, -0.002) << "at " << speed << " m/s";
+    // The blend's own turning rate (rad/s) where the path turns at `rate`: its cycles' rates,
+    // weighted.
+    auto blended_turn = [&](double rate) {
+        const synthesis::LocomotionBlender::Weights w = blender.Query(speed, rate);
+        double turn = 0;
+        for (size_t k = 0; k < w.cycle.size(); ++k)
+            turn += w.weight[k] * blender.cycles()[static_cast<size_t>(w.cycle[k])].turn_rate_rps;
+        return turn;
+    };
+    // Whether crawling 1.4 m of a circle turning at `rate` (left positive) is reported clamped.
+    auto clamped_round = [&](double rate) {
+        std::vector<planner::PathSample> path;
+        for (int i = 0; i <= 200; ++i) {
+            planner::PathSample p;
+            p.s_m = 0.01 * i;
+            p.t_s = p.s_m / speed;
+            p.heading_rad = rate / speed * p.s_m;
+            p.position = std::abs(rate) < 1e-12 ? Eigen::Vector2d(p.s_m, 0)
+                                                : Eigen::Vector2d(std::sin(p.heading_rad),
+                                                                  1 - std::cos(p.heading_rad)) *
+                                                      (speed / rate);
+            path.push_back(p);
+        }
+        const synthesis::FilePath file_path(lib.rig, path);
+        std::vector<synthesis::SynthFrame> frames;
+        synthesis::ControllerReport report;
+        double phase = 0;
+        synthesis::RunLocomotion(blender, file_path, 0.3, 1.7, speed, 30, phase, frames, report);
+        return !report.notes.empty();
+    };
+    const double straight = blended_turn(0);
+    EXPECT_GT(blended_turn(left), straight + 0.5 * left);
+    EXPECT_LT(blended_turn(right), straight + 0.5 * right);
+    for (double rate : {0.0, 0.5 * left, 0.5 * right}) EXPECT_FALSE(clamped_round(rate)) << rate;
+    // Five times the most the crawler turned is clamped, and said.
+    EXPECT_TRUE(clamped_round(5 * blender.max_turn_rate()));
+}
+
 TEST(CrawlScenes, SlabTooLowToBendUnderIsCrawledUnderOnKneesAndForearms) {
     NEED_ACCAD();
     const ScenarioResult r = RunScene("walk-crawl-walk");
@@ -177,6 +319,9 @@ TEST(CrawlScenes, SlabTooLowToBendUnderIsCrawledUnderOnKneesAndForearms) {
                              "accad_female1_a11_crawl_forward", "accad_female1_a10_lie_to_crouch",
                              "accad_female1_b25_crouch_to_walk"})
         EXPECT_EQ(crawl.report.clips.count(clip), 1u) << clip;
+    // The crawl's cycles blended, the clip's and its mirror image's, as the walk's are.
+    EXPECT_TRUE(HasNoteStartingWith(crawl, "crawl 4 cycles blended from 6"));
+    EXPECT_GT(crawl.report.clips.at("accad_female1_a11_crawl_forward:mirrored"), 0.05);
     // Under the slab (x in [-0.8, 0.8] m) the pelvis is low in every frame: nobody walks there.
     const synthesis::CharacterRig& rig = Shared().library->rig;
     int under = 0;
@@ -210,10 +355,11 @@ TEST(CrawlScenes, SlabTooLowToBendUnderIsCrawledUnderOnKneesAndForearms) {
     // The knees and the forearms or hands slide no more than the feet do in walking
     // (walk-around, same metric), nor does any one of them: PlantCrawlSupports holds each
     // where it rests, a resting hand's orientation and elbow too. Without it they slid as the
-    // clip's placement on the path made them (measured 2026-12-21 over the crawling frames,
-    // the squat left out: knees 0.0050, arms 0.0045 m/s, the worst knee 0.0081 and arm joint
-    // 0.0056; walking 0.0118; the elbows 0.02-0.03 while only the wrists were held, the knees
-    // 0.0059 and 0.0083 while a resting knee was put anywhere on the thigh's sphere).
+    // clip's placement on the path made them (measured 2026-12-22 over the crawling frames,
+    // the squat left out: knees 0.0037, arms 0.0039 m/s, the worst knee 0.0054 and arm joint
+    // 0.0052; walking 0.0118; the elbows 0.02-0.03 while only the wrists were held, the knees
+    // 0.0059 and 0.0083 while a resting knee was put anywhere on the thigh's sphere, the worst
+    // arm joint 0.034 with the blended cycles each centred on its own line).
     const double walking = RunScene("walk-around").synthesis_metrics["quality"]["foot_skating_mps"];
     const double knees = support["knee_slide_mps"].get<double>(),
                  arms = support["forearm_or_hand_slide_mps"].get<double>();
@@ -224,7 +370,8 @@ TEST(CrawlScenes, SlabTooLowToBendUnderIsCrawledUnderOnKneesAndForearms) {
     // No arm jumps in a frame: the ACCAD crawl's own arms move at most 3.3 m/s about the
     // pelvis, 3.4 planted (2026-12-21). A hand held through a drag along the floor, 0.9 m
     // from the clip's when let go, moved at 14.5 m/s; planting began where the pelvis came
-    // under the crawl's height, no easing in, 12 m/s.
+    // under the crawl's height, no easing in, 12 m/s; an elbow swung under a low shoulder the
+    // other way round from the frame before, 11.4 m/s (the blended cycles, 2026-12-22).
     EXPECT_LT(support["arm_speed_max_mps"].get<double>(), 5.0);
     // Nor a leg: while crawling (the pelvis under 0.45 m) no knee, ankle or toe moves faster
     // than 5 m/s about the pelvis (the clip's own at most 4.3, 4.45 planted). A foot dragged
@@ -328,6 +475,9 @@ TEST(CrawlScenes, WithTheExtraClipsALowSlabIsCrawledUnderOnHandsAndKnees) {
                              "accad_female1_b25_crouch_to_walk"})
         EXPECT_EQ(crawl.report.clips.count(clip), 1u) << clip;
     EXPECT_EQ(crawl.report.clips.count("accad_female1_a08_crouch_to_lie"), 0u);
+    // Its run on all fours holds one whole cycle (2.7 s) from the frame where it loops best:
+    // nothing to blend, so it is looped between its best-matching frames.
+    EXPECT_TRUE(HasNoteStartingWith(crawl, "1 cycle of sfu_Crawling001 loops well enough"));
     // The motion targets (foot skating 0.0108 m/s, cut 69% by the IK; largest switch jump 1.30
     // rad/s; 2026-12-21), and the supports slide no more than walking's feet skate (hands
     // 0.0023, worst 0.0114; knees 0.0094, worst 0.0109; walking 0.0118).
