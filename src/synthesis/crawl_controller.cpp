@@ -381,7 +381,13 @@ void RunCrawl(const CharacterRig& rig, const CrawlPlan& plan, const FilePath& pa
         const SourceMotion& m = *p.stretch.motion;
         if (out.size() > start) cuts.push_back(static_cast<int>(out.size()));
         if (p.bridge()) {
+            // Its frames count half to each end's clip: it goes from the one's pose to the
+            // other's.
+            const size_t before = out.size();
             RunBridge(rig, p, path, fps, out);
+            const double half = 0.5 * static_cast<double>(out.size() - before);
+            report.clips[m.clip] += half;
+            report.clips[p.bridge_to.motion->clip] += half;
             continue;
         }
         if (p.blended()) {

@@ -322,6 +322,9 @@ TEST(CrawlScenes, SlabTooLowToBendUnderIsCrawledUnderOnKneesAndForearms) {
     // The crawl's cycles blended, the clip's and its mirror image's, as the walk's are.
     EXPECT_TRUE(HasNoteStartingWith(crawl, "crawl 4 cycles blended from 6"));
     EXPECT_GT(crawl.report.clips.at("accad_female1_a11_crawl_forward:mirrored"), 0.05);
+    double weights = 0;
+    for (const auto& [clip, w] : crawl.report.clips) weights += w;
+    EXPECT_NEAR(weights, 1.0, 1e-9);
     // Under the slab (x in [-0.8, 0.8] m) the pelvis is low in every frame: nobody walks there.
     const synthesis::CharacterRig& rig = Shared().library->rig;
     int under = 0;
@@ -475,6 +478,10 @@ TEST(CrawlScenes, WithTheExtraClipsALowSlabIsCrawledUnderOnHandsAndKnees) {
                              "accad_female1_b25_crouch_to_walk"})
         EXPECT_EQ(crawl.report.clips.count(clip), 1u) << clip;
     EXPECT_EQ(crawl.report.clips.count("accad_female1_a08_crouch_to_lie"), 0u);
+    // Every frame is some clip's, the bridges' too (half to each end's): the weights sum to 1.
+    double weights = 0;
+    for (const auto& [clip, w] : crawl.report.clips) weights += w;
+    EXPECT_NEAR(weights, 1.0, 1e-9);
     // Its run on all fours holds one whole cycle (2.7 s) from the frame where it loops best:
     // nothing to blend, so it is looped between its best-matching frames.
     EXPECT_TRUE(HasNoteStartingWith(crawl, "1 cycle of sfu_Crawling001 loops well enough"));
