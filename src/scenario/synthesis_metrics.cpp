@@ -10,9 +10,12 @@ namespace mocapnav::scenario {
 namespace {
 
 nlohmann::json Comparisons(const SharedResources& shared, const ScenarioResult& r,
-                           const ScenarioSettings& settings, double skating_with) {
+                           const scene::Scene& scene, const ScenarioSettings& settings,
+                           double skating_with) {
     // The same motion without IK, with each transition mode, measured the same way; the one in
-    // the scenario's own mode is also the no-IK reference for foot skating.
+    // the scenario's own mode is also the no-IK reference for foot skating. In the same scene:
+    // without it a crawl under a slab with room for hands and knees went prone, and the
+    // hands-and-knees crawl's IK was measured against the prone crawl's skating.
     const auto& lib = *shared.library;
     const double fps = settings.synthesis.fps;
     nlohmann::json modes = nlohmann::json::object();
@@ -23,6 +26,7 @@ nlohmann::json Comparisons(const SharedResources& shared, const ScenarioResult& 
         synthesis::SynthesisParams p = settings.synthesis;
         p.transition = m;
         p.foot_ik = false;  // the IK pass would blur what the transitions did
+        p.scene = &scene;
         const auto motion =
             synthesis::Synthesize(lib, r.plan.samples, r.segments, shared.character.box_model, p);
         modes[std::string(synthesis::TransitionModeName(m))] =
@@ -90,7 +94,7 @@ nlohmann::json SynthesisMetrics(const SharedResources& shared, const ScenarioRes
           {"foot_skating_mps", 0.05},
           {"pelvis_step_max_m", 0.005},
           {"transition_speed_jump_rad_per_s", 3.0}}}};
-    m["comparisons"] = Comparisons(shared, r, settings, quality.foot_skating_mps);
+    m["comparisons"] = Comparisons(shared, r, scene, settings, quality.foot_skating_mps);
     m["behaviours"] =
         BehaviourMetrics(shared.library->rig, r, quality.frame_clearance_m, settings.synthesis.fps);
     return m;

@@ -485,10 +485,21 @@ TEST(CrawlScenes, WithTheExtraClipsALowSlabIsCrawledUnderOnHandsAndKnees) {
     // Its run on all fours holds one whole cycle (2.7 s) from the frame where it loops best:
     // nothing to blend, so it is looped between its best-matching frames.
     EXPECT_TRUE(HasNoteStartingWith(crawl, "1 cycle of sfu_Crawling001 loops well enough"));
-    // The motion targets (foot skating 0.0108 m/s, cut 69% by the IK; largest switch jump 1.30
-    // rad/s; 2026-12-21), and the supports slide no more than walking's feet skate (hands
+    // The motion targets (foot skating 0.0108 m/s, cut 66% by the IK; largest switch jump 1.30
+    // rad/s; 2026-12-22), and the supports slide no more than walking's feet skate (hands
     // 0.0023, worst 0.0114; knees 0.0094, worst 0.0109; walking 0.0118).
     ExpectMotionTargets(r, "crawl-on-hands");
+    // The IK's cut is measured against this scene's own motion without the IK (0.0316 m/s),
+    // on hands and knees too: it was against the prone crawl's (0.0348, a cut of 69%, and
+    // 0.0404 once the prone crawl was blended), the comparison run having no scene to choose by.
+    ScenarioSettings no_ik;
+    no_ik.render = false;
+    no_ik.synthesis.foot_ik = false;
+    const ScenarioResult without =
+        RunScenario(SharedWithExtra(), LoadSceneNamed("crawl-on-hands"), no_ik,
+                    testing::ScratchDir("extra_crawl-on-hands_no_ik"));
+    EXPECT_NEAR(r.synthesis_metrics["comparisons"]["foot_skating_without_ik_mps"].get<double>(),
+                without.synthesis_metrics["quality"]["foot_skating_mps"].get<double>(), 1e-12);
     const double walking = RunScene("walk-around").synthesis_metrics["quality"]["foot_skating_mps"];
     const auto& support = r.synthesis_metrics["behaviours"]["crawl"]["support"][0];
     for (const char* slide : {"knee_slide_mps", "forearm_or_hand_slide_mps", "knee_slide_max_mps",
