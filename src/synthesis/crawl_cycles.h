@@ -16,8 +16,8 @@ namespace mocapnav::synthesis {
 
 struct CrawlCycles {
     std::vector<GaitCycle> cycles;  // the clip's, then its mirror image's
-    // The clip's frames where its first cycle starts and its last ends (both match the
-    // reference frame, `first`); no cycles when first == last.
+    // The clip's frames where its first kept cycle starts and its last ends (both match the
+    // reference frame); no cycles when first == last.
     int first = 0, last = 0;
     double period_s = 0;  // the lag at which the clip's poses best repeat
     // The cycles' blender; null with fewer than three cycles, nothing to blend between (the

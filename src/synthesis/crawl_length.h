@@ -5,6 +5,7 @@
 // (crawl_cycles.h), or, in a clip with too few cycles to blend, the clip lengthened by
 // repeating, or shortened by skipping, the stretch between two of its best-matching frames.
 
+#include <cmath>
 #include <string>
 #include <vector>
 
