@@ -262,17 +262,19 @@ void KeepToPath(const FilePath& path, const PlacedStretch& p, double fps,
     const auto n = static_cast<int>(frames.size());
     if (n < 2) return;
     const double step = p.length_m / n;
+    std::vector<Eigen::Vector3d> side(static_cast<size_t>(n));  // across the path, per frame
     double mean = 0;
     for (int i = 0; i < n; ++i) {
+        const auto k = static_cast<size_t>(i);
         const PathPoint pt = path.At(p.s_m + i * step);
-        mean += (frames[static_cast<size_t>(i)].pose.root_position - pt.position).dot(Side(pt.yaw));
+        side[k] = Side(pt.yaw);
+        mean += (frames[k].pose.root_position - pt.position).dot(side[k]);
     }
     mean /= n;
     const double ease = std::max(1.0, kKeepToPathEaseS * fps);
     for (int i = 0; i < n; ++i) {
-        const PathPoint pt = path.At(p.s_m + i * step);
-        const double w = SmoothStep(std::min(i, n - 1 - i) / ease);
-        frames[static_cast<size_t>(i)].pose.root_position -= w * mean * Side(pt.yaw);
+        const auto k = static_cast<size_t>(i);
+        frames[k].pose.root_position -= SmoothStep(std::min(i, n - 1 - i) / ease) * mean * side[k];
     }
 }
 

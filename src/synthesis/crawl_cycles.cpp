@@ -82,6 +82,26 @@ void CutSpans(const CharacterRig& rig, const SourceMotion& ref, int ref_frame,
     }
 }
 
+// The speed (m/s) the cycles are blended at going straight: the middle of the speeds they
+// blend to unclamped (LocomotionBlender::Query), else where a straight query at their median
+// speed is answered. A crawl clip's speed and turning go together, so going straight leaves a
+// narrow range of speeds, or none.
+double StraightSpeed(const LocomotionBlender& cycles) {
+    double lo = cycles.max_speed(), hi = cycles.min_speed();
+    for (int i = 0; i <= 200; ++i) {
+        const double v = cycles.min_speed() + i * (cycles.max_speed() - cycles.min_speed()) / 200;
+        if (cycles.Query(v, 0).clamped) continue;
+        lo = std::min(lo, v);
+        hi = std::max(hi, v);
+    }
+    if (lo <= hi) return 0.5 * (lo + hi);
+    std::vector<double> speeds;
+    for (const GaitCycle& g : cycles.cycles()) speeds.push_back(g.speed_mps);
+    std::nth_element(speeds.begin(), speeds.begin() + static_cast<long>(speeds.size() / 2),
+                     speeds.end());
+    return cycles.Query(speeds[speeds.size() / 2], 0).speed_mps;
+}
+
 }  // namespace
 
 CrawlCycles ExtractCrawlCycles(const CharacterRig& rig, const SourceMotion& m,
@@ -128,7 +148,10 @@ CrawlCycles ExtractCrawlCycles(const CharacterRig& rig, const SourceMotion& m,
             rig, sm, s.a, s.b, [&](double phase) { return s.a + phase * (s.b - s.a); }, turn,
             phases));
     }
-    if (c.cycles.size() >= kMinCycles) c.blender = std::make_shared<LocomotionBlender>(c.cycles);
+    if (c.cycles.size() >= kMinCycles) {
+        c.blender = std::make_shared<LocomotionBlender>(c.cycles);
+        c.straight_speed_mps = StraightSpeed(*c.blender);
+    }
     return c;
 }
 

@@ -23,6 +23,9 @@ struct CrawlCycles {
     // The cycles' blender; null with fewer than three cycles, nothing to blend between (the
     // SFU crawl on hands and knees has one that loops well).
     std::shared_ptr<const LocomotionBlender> blender;
+    // The speed (m/s) the blend crawls at going straight: the middle of the speeds it blends
+    // to unclamped.
+    double straight_speed_mps = 0;
 };
 
 // The cycles of `motion`'s frames [from, to] and of its `mirrored` image's same frames: the

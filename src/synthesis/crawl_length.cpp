@@ -45,10 +45,7 @@ void MatchCrawlFrames(const CharacterRig& rig, CrawlSources& c) {
     }
 }
 
-double CrawlSway::Weight(double c) const {
-    const double u = std::clamp(std::min(c - in, out - c) / ramp, 0.0, 1.0);
-    return u * u * (3 - 2 * u);
-}
+double CrawlSway::Weight(double c) const { return SmoothStep(std::min(c - in, out - c) / ramp); }
 
 namespace {
 
@@ -80,26 +77,6 @@ double StrideAt(const LocomotionBlender& cycles, double speed_mps) {
     return cycles.Stride(cycles.Query(speed_mps, 0));
 }
 
-// The speed (m/s) the cycles are blended at going straight: the middle of the speeds they
-// blend to unclamped (LocomotionBlender::Query), else where a straight query at their median
-// speed is answered. A crawl clip's speed and turning go together, so going straight leaves a
-// narrow range of speeds, or none.
-double StraightSpeed(const LocomotionBlender& cycles) {
-    double lo = cycles.max_speed(), hi = cycles.min_speed();
-    for (int i = 0; i <= 200; ++i) {
-        const double v = cycles.min_speed() + i * (cycles.max_speed() - cycles.min_speed()) / 200;
-        if (cycles.Query(v, 0).clamped) continue;
-        lo = std::min(lo, v);
-        hi = std::max(hi, v);
-    }
-    if (lo <= hi) return 0.5 * (lo + hi);
-    std::vector<double> speeds;
-    for (const GaitCycle& g : cycles.cycles()) speeds.push_back(g.speed_mps);
-    std::nth_element(speeds.begin(), speeds.begin() + static_cast<long>(speeds.size() / 2),
-                     speeds.end());
-    return cycles.Query(speeds[speeds.size() / 2], 0).speed_mps;
-}
-
 // The crawl covering at least `length_m`: the clip's frames from lying (or the bridge) to its
 // first cycle, as many whole cycles blended as the rest needs (up to one more than exactly),
 // and the clip's frames from its last cycle on.
@@ -120,7 +97,7 @@ std::vector<PlacedStretch> BlendedCrawl(const CharacterRig& rig, const CrawlSour
     const double ends = AlongM(rig, m, in, cc.first, yaw) + AlongM(rig, m, cc.last, out, yaw);
     const double rest = length_m - ends;
     const LocomotionBlender& blender = *cc.blender;
-    const double speed = StraightSpeed(blender);
+    const double speed = cc.straight_speed_mps;
     const double stride = StrideAt(blender, speed);
     const int count = rest > 0 ? static_cast<int>(std::ceil(rest / stride)) : 0;
     if (count > 0) {

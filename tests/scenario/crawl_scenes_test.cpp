@@ -233,14 +233,9 @@ TEST(CrawlCycles, TheAccadCrawlIsCutIntoPhaseAlignedCyclesThatTurnBothWays) {
     }
     EXPECT_GT(left, 0.01);
     EXPECT_LT(right, -0.01);
-    const double speed = 0.5 * (cc.blender->min_speed() + cc.blender->max_speed());
-    bool straight = false;
-    for (int i = 0; i <= 20; ++i) {
-        const double v =
-            cc.blender->min_speed() + i * (cc.blender->max_speed() - cc.blender->min_speed()) / 20;
-        straight = straight || !cc.blender->Query(v, 0).clamped;
-    }
-    EXPECT_TRUE(straight) << "no speed is blended going straight; the middle speed " << speed;
+    EXPECT_GE(cc.straight_speed_mps, cc.blender->min_speed());
+    EXPECT_LE(cc.straight_speed_mps, cc.blender->max_speed());
+    EXPECT_FALSE(cc.blender->Query(cc.straight_speed_mps, 0).clamped) << cc.straight_speed_mps;
     // Nothing to cut loops at: that is for a crawl with too few cycles.
     EXPECT_EQ(crawl.match_count, 0);
 }
@@ -256,16 +251,8 @@ TEST(CrawlCycles, TheBlendTurnsWithThePathAsFarAsTheCrawlerDid) {
     // deg/s left and 2.3 right at 0.19 m/s, 2026-12-22; the cycles, the clip's and its mirror
     // image's, turn -3.1 to +1.2 deg/s).
     auto inside = [&](double v, double rate) { return !blender.Query(v, rate).clamped; };
-    double lo = 1e9, hi = -1;  // the straight speeds; the crawl goes at their middle
-    for (int i = 0; i <= 200; ++i) {
-        const double v =
-            blender.min_speed() + i * (blender.max_speed() - blender.min_speed()) / 200;
-        if (!inside(v, 0)) continue;
-        lo = std::min(lo, v);
-        hi = std::max(hi, v);
-    }
-    const double speed = 0.5 * (lo + hi);
-    ASSERT_GT(speed, 0);
+    const double speed = lib.crawl.cycles.straight_speed_mps;
+    ASSERT_TRUE(inside(speed, 0)) << speed;
     double left = 0, right = 0;
     while (inside(speed, left + 0.0005)) left += 0.0005;
     while (inside(speed, right - 0.0005)) right -= 0.0005;
