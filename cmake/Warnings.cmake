@@ -6,17 +6,22 @@ target_compile_options(mocapnav_options INTERFACE
 if(MOCAPNAV_WERROR)
     target_compile_options(mocapnav_options INTERFACE -Werror)
 endif()
+# UBSan's 'undefined' leaves out two checks under GCC (float-divide-by-zero under clang too):
+# a double cast to an integer it does not fit (float-cast-overflow: a tolerance file's 1.2e122
+# mask reached an int unchecked) and a float divided by zero. mocapnav's code means neither,
+# so both are on.
+set(MOCAPNAV_UBSAN undefined,float-cast-overflow,float-divide-by-zero)
 if(MOCAPNAV_FUZZ)
     # Coverage for libFuzzer on all of mocapnav's code, plus ASan and UBSan; the harness
     # executables add -fsanitize=fuzzer (fuzz/CMakeLists.txt).
     target_compile_options(mocapnav_options INTERFACE
-        -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
-        -fno-sanitize-recover=undefined)
-    target_link_options(mocapnav_options INTERFACE -fsanitize=address,undefined)
+        -fsanitize=fuzzer-no-link,address,${MOCAPNAV_UBSAN} -fno-omit-frame-pointer
+        -fno-sanitize-recover=all)
+    target_link_options(mocapnav_options INTERFACE -fsanitize=address,${MOCAPNAV_UBSAN})
 elseif(MOCAPNAV_SANITIZE)
     target_compile_options(mocapnav_options INTERFACE
-        -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-    target_link_options(mocapnav_options INTERFACE -fsanitize=address,undefined)
+        -fsanitize=address,${MOCAPNAV_UBSAN} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+    target_link_options(mocapnav_options INTERFACE -fsanitize=address,${MOCAPNAV_UBSAN})
 endif()
 # The checkout's paths are not compile definitions: they live in one generated file
 # (core/build_info.h: SourceDir, DefaultDataDir), so ccache serves every other object of a

@@ -16,6 +16,9 @@
 namespace mocapnav::batch {
 namespace {
 
+// Poses on a strobe image: more would draw one over another.
+constexpr int kMaxStrobePoses = 1000;
+
 // Reads a 'render' map into `o` (only the keys present change it).
 void ReadRender(const core::YamlValue& v, scenario::RenderOptions& o) {
     v.ExpectKeys({"camera", "size", "spp", "video", "strobe", "frames", "frame_step", "variance",
@@ -23,20 +26,12 @@ void ReadRender(const core::YamlValue& v, scenario::RenderOptions& o) {
                   "contact_sheets", "overlays", "render_mode", "denoise"});
     if (v.Has("camera")) o.camera = v["camera"].AsString();
     if (v.Has("size")) {
-        const auto s = v["size"].AsDoubles(2);
-        if (!scene::ValidImageSize(s[0], s[1]))
-            v["size"].Fail(fmt::format("expected [width, height], {} to {} pixels a side",
-                                       scene::kMinImageSide, scene::kMaxImageSide));
-        o.size = std::array<int, 2>{static_cast<int>(s[0]), static_cast<int>(s[1])};
+        const auto s = v["size"].AsInts(2, {scene::kMinImageSide, scene::kMaxImageSide});
+        o.size = std::array<int, 2>{s[0], s[1]};
     }
-    if (v.Has("spp")) {
-        o.spp = v["spp"].AsInt();
-        if (!scene::ValidSamplesPerPixel(*o.spp))
-            v["spp"].Fail(fmt::format("expected 1 to {}", scene::kMaxSamplesPerPixel));
-    }
+    if (v.Has("spp")) o.spp = v["spp"].AsInt({1, scene::kMaxSamplesPerPixel});
     v.Read("video", o.video);
-    v.Read("strobe", o.strobe);
-    if (o.strobe < 0) v["strobe"].Fail("must not be negative");
+    v.Read("strobe", o.strobe, {0, kMaxStrobePoses});
     v.Read("frames", o.frames);
     v.Read("contact_sheets", o.contact_sheets);
     if (v.Has("overlays")) {
@@ -47,16 +42,11 @@ void ReadRender(const core::YamlValue& v, scenario::RenderOptions& o) {
             v["overlays"].Fail(e.what());
         }
     }
-    v.Read("frame_step", o.frame_step);
-    if (o.frame_step < 1) v["frame_step"].Fail("expected 1 or more");
+    v.Read("frame_step", o.frame_step, {1});
     v.Read("variance", o.variance);
     v.Read("denoise", o.denoise);
     if (o.variance && o.denoise) v["denoise"].Fail("not with variance: choose one");
-    if (v.Has("seed")) {
-        const long seed = v["seed"].AsInt();
-        if (seed < 0) v["seed"].Fail("expected a render seed of 0 or more");
-        o.seed = static_cast<std::uint64_t>(seed);
-    }
+    if (v.Has("seed")) o.seed = static_cast<std::uint64_t>(v["seed"].AsInt64({0}));
     v.Read("format", o.format);
     if (o.format != "png" && o.format != "exr") v["format"].Fail("expected png or exr");
     v.Read("color", o.color);
@@ -106,12 +96,7 @@ BatchSpec LoadBatch(const std::filesystem::path& path) {
             item.Fail(fmt::format("scenario name '{}' must be a plain folder name", s.name));
         if (!names.insert(s.name).second)
             item.Fail(fmt::format("two scenarios are named '{}'; give one a 'name'", s.name));
-        if (item.Has("seed")) {
-            const double seed = item["seed"].AsDouble();
-            if (seed < 0 || seed != std::floor(seed))
-                item["seed"].Fail("expected a whole number >= 0");
-            s.seed = static_cast<long>(seed);
-        }
+        if (item.Has("seed")) s.seed = item["seed"].AsInt64({0});
         s.render = defaults;
         if (item.Has("render")) ReadRender(item["render"], s.render);
         s.skeleton = item.Has("skeleton") ? skeleton_of(item["skeleton"]) : skeleton;

@@ -9,6 +9,9 @@
 namespace mocapnav::compare {
 namespace {
 
+// A mask's corner and sides, in pixels: larger than any image mocapnav renders.
+constexpr int kMaxMaskPixels = 1 << 16;
+
 void ReadLevel(const core::YamlValue& parent, const char* key, Level& level) {
     const auto v = parent.Find(key);
     if (!v) return;
@@ -46,18 +49,15 @@ void ReadTolerances(const core::YamlValue& v, Tolerances& t) {
         n->Read("alpha", t.noise.test.alpha);
         if (!(t.noise.test.alpha > 0 && t.noise.test.alpha < 1))
             (*n)["alpha"].Fail("expected a probability between 0 and 1");
-        n->Read("pool_radius", t.noise.test.pool_radius);
-        if (t.noise.test.pool_radius < 0 || t.noise.test.pool_radius > 8)
-            (*n)["pool_radius"].Fail("expected 0 to 8 pixels");
+        n->Read("pool_radius", t.noise.test.pool_radius, {0, 8});
         ReadLevel(*n, "significant_fraction", t.noise.significant_fraction);
     }
     if (const auto masks = v.Find("masks")) {
         t.masks.clear();
         for (const core::YamlValue& m : masks->Items()) {
-            const std::vector<double> r = m.AsDoubles(4);
+            const std::vector<int> r = m.AsInts(4, {0, kMaxMaskPixels});
             if (r[2] <= 0 || r[3] <= 0) m.Fail("expected [x, y, width, height] with a size");
-            t.masks.push_back({static_cast<int>(r[0]), static_cast<int>(r[1]),
-                               static_cast<int>(r[2]), static_cast<int>(r[3])});
+            t.masks.push_back({r[0], r[1], r[2], r[3]});
         }
     }
 }

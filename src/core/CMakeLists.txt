@@ -1,7 +1,7 @@
 mocapnav_module(core
-    SOURCES error.cpp failpoint.cpp markup.cpp rng.cpp stage.cpp atomic_file.cpp mapped_file.cpp log.cpp strict_yaml.cpp palette.cpp build_info.cpp
+    SOURCES error.cpp checked_number.cpp failpoint.cpp markup.cpp rng.cpp stage.cpp atomic_file.cpp mapped_file.cpp log.cpp strict_yaml.cpp palette.cpp build_info.cpp
             ${CMAKE_BINARY_DIR}/generated/git_revision.cpp ${CMAKE_BINARY_DIR}/generated/paths.cpp
-    DEPS Eigen3::Eigen fmt::fmt spdlog::spdlog yaml-cpp)
+    DEPS Eigen3::Eigen fmt::fmt spdlog::spdlog yaml-cpp nlohmann_json::nlohmann_json)
 
 # The git revision, refreshed at every build (the file changes only with the revision).
 add_custom_target(mocapnav_git_revision

@@ -98,13 +98,14 @@ double YamlValue::AsDouble() const {
     return v;
 }
 
-int YamlValue::AsInt() const {
+int YamlValue::AsInt(IntRange<int> range) const {
     if (!node_.IsScalar()) Fail("expected a whole number");
-    try {
-        return node_.as<int>();
-    } catch (const YAML::Exception&) {
-        Fail(fmt::format("expected a whole number, found '{}'", node_.Scalar()));
-    }
+    return ParseInteger<int>(node_.Scalar(), range, where(), path_);
+}
+
+std::int64_t YamlValue::AsInt64(IntRange<std::int64_t> range) const {
+    if (!node_.IsScalar()) Fail("expected a whole number");
+    return ParseInteger<std::int64_t>(node_.Scalar(), range, where(), path_);
 }
 
 bool YamlValue::AsBool() const {
@@ -130,6 +131,15 @@ std::vector<double> YamlValue::AsDoubles(size_t n) const {
     return out;
 }
 
+std::vector<int> YamlValue::AsInts(size_t n, IntRange<int> range) const {
+    if (!node_.IsSequence()) Fail(fmt::format("expected a list of {} whole numbers", n));
+    if (node_.size() != n)
+        Fail(fmt::format("expected {} whole numbers, found {}", n, node_.size()));
+    std::vector<int> out;
+    for (const YamlValue& item : Items()) out.push_back(item.AsInt(range));
+    return out;
+}
+
 std::vector<std::string> YamlValue::AsStrings() const {
     std::vector<std::string> out;
     for (const YamlValue& item : Items()) out.push_back(item.AsString());
@@ -139,8 +149,8 @@ std::vector<std::string> YamlValue::AsStrings() const {
 void YamlValue::Read(const std::string& key, double& out) const {
     if (auto v = Find(key)) out = v->AsDouble();
 }
-void YamlValue::Read(const std::string& key, int& out) const {
-    if (auto v = Find(key)) out = v->AsInt();
+void YamlValue::Read(const std::string& key, int& out, IntRange<int> range) const {
+    if (auto v = Find(key)) out = v->AsInt(range);
 }
 void YamlValue::Read(const std::string& key, bool& out) const {
     if (auto v = Find(key)) out = v->AsBool();

@@ -10,6 +10,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "core/checked_number.h"
 #include "core/error.h"
 
 namespace mocapnav::core {
@@ -45,16 +46,20 @@ class YamlValue {
 
     // ---- scalars ------------------------------------------------------------------------
     double AsDouble() const;
-    int AsInt() const;
+    // A whole number in `range` ("64" or "64.0"); anything else fails naming the range.
+    int AsInt(IntRange<int> range = {}) const;
+    std::int64_t AsInt64(IntRange<std::int64_t> range = {}) const;
     bool AsBool() const;
     std::string AsString() const;
     // A list of exactly `n` numbers (any length when n == 0).
     std::vector<double> AsDoubles(size_t n = 0) const;
+    // A list of exactly `n` whole numbers, each in `range`.
+    std::vector<int> AsInts(size_t n, IntRange<int> range = {}) const;
     std::vector<std::string> AsStrings() const;
 
     // Reads an optional key into `out` (unchanged when absent).
     void Read(const std::string& key, double& out) const;
-    void Read(const std::string& key, int& out) const;
+    void Read(const std::string& key, int& out, IntRange<int> range = {}) const;
     void Read(const std::string& key, bool& out) const;
     void Read(const std::string& key, std::string& out) const;
     void Read(const std::string& key, std::vector<std::string>& out) const;

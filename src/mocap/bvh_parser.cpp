@@ -14,6 +14,7 @@
 #include <tbb/parallel_for.h>
 
 #include "core/atomic_file.h"
+#include "core/checked_number.h"
 #include "core/error.h"
 #include "core/mapped_file.h"
 #include "mocap/bvh.h"
@@ -158,13 +159,7 @@ class Parser {
     long long Integer(const char* what) {
         const size_t at = NextTokenStart();
         if (at >= text_.size()) Fail(at, fmt::format("file ends where {} was expected", what));
-        const std::string_view t = Token();
-        long long v = 0;
-        const auto r = std::from_chars(t.data(), t.data() + t.size(), v);
-        if (t.empty() || r.ec != std::errc() || r.ptr != t.data() + t.size()) {
-            Fail(at, fmt::format("expected {} (a whole number), found '{}'", what, t));
-        }
-        return v;
+        return core::ParseInteger<long long>(Token(), {}, Where(at), what);
     }
 
     // ---- hierarchy -----------------------------------------------------------------------

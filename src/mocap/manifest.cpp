@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "core/atomic_file.h"
+#include "core/checked_number.h"
 #include "core/error.h"
 
 namespace mocapnav::mocap {
@@ -63,13 +64,8 @@ class Row {
         std::string item;
         while (std::getline(in, item, ',')) {
             if (item.empty()) continue;
-            try {
-                out.push_back(std::stoi(item));
-            } catch (const std::exception&) {
-                throw core::InputError(
-                    {file_, line_},
-                    fmt::format("column '{}': '{}' is not a frame index", column, item));
-            }
+            out.push_back(core::ParseInteger<int>(
+                item, {0}, {file_, line_}, fmt::format("column '{}', a frame index", column)));
         }
         return out;
     }

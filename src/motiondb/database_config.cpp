@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
+#include "core/json_number.h"
 #include "core/strict_yaml.h"
 
 namespace mocapnav::motiondb {
@@ -125,23 +126,29 @@ DatabaseConfig DatabaseConfig::FromJson(const nlohmann::json& j, const std::stri
     c.labels = j.at("labels").get<std::vector<std::string>>();
     c.clips = j.at("clips").get<std::vector<std::string>>();
     c.all_extra_clips = j.at("all_extra_clips").get<bool>();
-    c.vector.m = j.at("m").get<int>();
+    const auto whole = [&](const nlohmann::json& v, const char* key) {
+        return core::JsonInteger<int>(v, {}, {file}, fmt::format("config {}", key));
+    };
+    c.vector.m = whole(j.at("m"), "m");
     const std::string centre = j.at("centre").get<std::string>();
     const std::string reference = j.at("reference").get<std::string>();
     if (!ParseCentreRule(centre, c.vector.centre))
         throw core::InputError({file}, fmt::format("config centre {}: unknown rule", centre));
     if (!ParseHeightReference(reference, c.vector.reference))
         throw core::InputError({file}, fmt::format("config reference {}: unknown", reference));
-    c.components = j.at("components").get<int>();
+    c.components = whole(j.at("components"), "components");
     c.variance_share = j.at("variance_share").get<double>();
-    c.neighbours = j.at("neighbours").get<int>();
+    c.neighbours = whole(j.at("neighbours"), "neighbours");
     // Databases written before the two-stage vote voted once: they keep doing so.
-    c.behaviour_components = j.value("behaviour_components", 0);
+    c.behaviour_components = j.contains("behaviour_components")
+                                 ? whole(j.at("behaviour_components"), "behaviour_components")
+                                 : 0;
     c.reject_factor = j.at("reject_factor").get<double>();
     const auto& cut = j.at("cutting");
     c.cutting.window_s = cut.at("window_s").get<double>();
     c.cutting.locomotion_step_s = cut.at("locomotion_step_s").get<double>();
-    c.cutting.max_locomotion_windows = cut.at("max_locomotion_windows").get<int>();
+    c.cutting.max_locomotion_windows =
+        whole(cut.at("max_locomotion_windows"), "cutting.max_locomotion_windows");
     c.cutting.jump_feet_rise_m = cut.at("jump_feet_rise_m").get<double>();
     c.cutting.bend_head_drop_m = cut.at("bend_head_drop_m").get<double>();
     c.cutting.bend_feet_max_m = cut.at("bend_feet_max_m").get<double>();

@@ -14,6 +14,7 @@
 #include "core/atomic_file.h"
 #include "core/byte_reader.h"
 #include "core/error.h"
+#include "core/json_number.h"
 #include "core/rng.h"
 #include "motiondb/motion_database.h"
 
@@ -49,12 +50,15 @@ nlohmann::json ExampleJson(const MotionExample& e) {
             {"duration_s", e.params.duration_s}};
 }
 
-MotionExample ExampleFromJson(const nlohmann::json& j) {
+MotionExample ExampleFromJson(const nlohmann::json& j, const core::SourceLocation& where) {
     MotionExample e;
     e.label = j.at("label");
     e.clip = j.at("clip");
     e.collection = j.at("collection");
-    e.window = {j.at("first").get<int>(), j.at("last").get<int>(), j.at("peak").get<int>()};
+    const auto frame = [&](const char* key, int lo) {
+        return core::JsonInteger<int>(j.at(key), {lo}, where, fmt::format("an example's {}", key));
+    };
+    e.window = {frame("first", 0), frame("last", 0), frame("peak", -1)};  // peak -1: none
     e.fps = j.at("fps");
     e.params.speed_mps = j.at("speed_mps");
     e.params.turn_rate_dps = j.at("turn_rate_dps");
@@ -100,9 +104,11 @@ struct Sizes {
 };
 
 Sizes ReadSizes(const nlohmann::json& h, const DatabaseConfig& config, core::ByteReader& r,
-                size_t header_at) {
-    Sizes z{h.at("dimension").get<size_t>(), h.at("components").get<size_t>(),
-            h.at("eigenvalues").get<size_t>(), h.at("examples").size()};
+                size_t header_at, const core::SourceLocation& where) {
+    const auto size = [&](const char* key) {
+        return core::JsonInteger<size_t>(h.at(key), {0}, where, fmt::format("header {}", key));
+    };
+    Sizes z{size("dimension"), size("components"), size("eigenvalues"), h.at("examples").size()};
     const auto expected_d = static_cast<size_t>(config.vector.m) * kNumPoints;
     if (z.d != expected_d)
         r.Fail(header_at, fmt::format("header dimension {}: the config's m = {} gives {}", z.d,
@@ -136,8 +142,9 @@ MotionDatabase MotionDatabase::Load(const std::filesystem::path& path) {
         db.config_ = DatabaseConfig::FromJson(h.at("config"), path.string());
         db.data_ = h.at("data");
         db.reject_distance_ = h.at("reject_distance");
-        z = ReadSizes(h, db.config_, r, header_at);
-        for (const auto& ej : h.at("examples")) db.examples_.push_back(ExampleFromJson(ej));
+        const core::SourceLocation where{fmt::format("{}: byte {}", path.string(), header_at)};
+        z = ReadSizes(h, db.config_, r, header_at, where);
+        for (const auto& ej : h.at("examples")) db.examples_.push_back(ExampleFromJson(ej, where));
     } catch (const nlohmann::json::exception& e) {
         r.Fail(header_at, fmt::format("corrupt motion database header: {}", e.what()));
     }

@@ -113,7 +113,7 @@ std::vector<ScenarioRecord> FindScenarios(const std::vector<fs::path>& dirs) {
     }
     // The batch file's order (shards keep it), names breaking ties between batches.
     std::stable_sort(out.begin(), out.end(), [](const auto& a, const auto& b) {
-        return a.metrics.value("batch_index", 0) < b.metrics.value("batch_index", 0);
+        return a.metrics.value("batch_index", 0.0) < b.metrics.value("batch_index", 0.0);
     });
     return out;
 }
@@ -140,11 +140,11 @@ std::string MetricsCsv(const std::vector<ScenarioRecord>& scenarios) {
             "{:.4f},{},{:.5f},{:.4f},{:.4f},{:.2f},{},{}\n",
             m.value("name", ""), m.value("scene", ""), m.value("status", ""), Labels(m, "labels"),
             Labels(m, "expected_labels"), m.value("matches_paper", false) ? 1 : 0,
-            m.value("seed", 0L), PlanningS(m), Num(m, "planning", "learning_s"),
-            Num(m, "stages_s", "query"), Num(m, "stages_s", "smoothing"),
-            Num(m, "stages_s", "segmentation"), Num(m, "stages_s", "classification"),
-            Num(m, "stages_s", "synthesis"), Num(m, "stages_s", "render"),
-            Num(m, "stages_s", "encode"), m.value("wall_s", 0.0),
+            m.contains("seed") ? m["seed"].dump() : "?", PlanningS(m),
+            Num(m, "planning", "learning_s"), Num(m, "stages_s", "query"),
+            Num(m, "stages_s", "smoothing"), Num(m, "stages_s", "segmentation"),
+            Num(m, "stages_s", "classification"), Num(m, "stages_s", "synthesis"),
+            Num(m, "stages_s", "render"), Num(m, "stages_s", "encode"), m.value("wall_s", 0.0),
             static_cast<long>(Num(m, "counts", "milestones")),
             static_cast<long>(Num(m, "counts", "edges")),
             static_cast<long>(Num(m, "counts", "collision_checks")),
@@ -375,8 +375,8 @@ void WriteReport(const std::vector<ScenarioRecord>& scenarios, const fs::path& o
     p.paged = scenarios.size() > kInlineSections;
     const json& machine = Machine(scenarios);
     p.machine_line =
-        fmt::format("{} ({} hardware threads), {} build, mocapnav {}",
-                    machine.value("cpu", "unknown CPU"), machine.value("hardware_threads", 0),
+        fmt::format("{} ({:g} hardware threads), {} build, mocapnav {}",
+                    machine.value("cpu", "unknown CPU"), machine.value("hardware_threads", 0.0),
                     machine.value("build_type", "?"), machine.value("git_revision", "?"));
     for (const auto& s : scenarios) {
         if (!s.metrics.value("data", "").empty()) p.data = s.metrics.value("data", "");
@@ -406,7 +406,7 @@ void AddMissingScenarios(std::vector<ScenarioRecord>& scenarios,
         scenarios.push_back(std::move(r));
     }
     std::stable_sort(scenarios.begin(), scenarios.end(), [](const auto& a, const auto& b) {
-        return a.metrics.value("batch_index", 0) < b.metrics.value("batch_index", 0);
+        return a.metrics.value("batch_index", 0.0) < b.metrics.value("batch_index", 0.0);
     });
 }
 

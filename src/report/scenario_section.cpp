@@ -20,9 +20,9 @@ std::string CrawlSupportTable(const json& m) {
     if (!m.contains("crawl_support") || !m["crawl_support"].is_array()) return "";
     std::string h = "<table><tr><th>crawl supports</th><th>value</th><th>target</th></tr>\n";
     for (const json& c : m["crawl_support"]) {
-        const int frames = c.value("crawling_frames", 0);
+        const double frames = c.value("crawling_frames", 0.0);
         auto share = [&](const char* key) {
-            return fmt::format("{} of {} frames", c.value(key, 0), frames);
+            return fmt::format("{:g} of {:g} frames", c.value(key, 0.0), frames);
         };
         auto slide = [&](const std::string& key) {
             return fmt::format("{:.4f}; {:.4f} m/s", c.value(key + "_mps", 0.0),
@@ -47,7 +47,7 @@ std::string CrawlSupportTable(const json& m) {
              "&lt; 5 m/s: no jump in a frame"},
             {"deepest under the floor (knee, forearm or hand)",
              fmt::format("{:.3f} m, {} frames over 1 cm", c.value("under_floor_max_m", 0.0),
-                         c.value("under_floor_frames", 0)),
+                         c.value("under_floor_frames", 0.0)),
              "0"},
         };
         for (const Row& r : rows)
@@ -86,7 +86,7 @@ std::string ScenarioSection(const ScenarioRecord& s, const fs::path& page_dir) {
     }
     const json outputs = m.value("outputs", json::object());
     auto file = [&](const char* key) -> std::string {
-        if (!outputs.contains(key)) return "";
+        if (!outputs.contains(key) || !outputs[key].is_string()) return "";
         const fs::path f = s.dir / outputs[key].get<std::string>();
         return fs::exists(f) ? Link(f, page_dir) : "";
     };
@@ -144,7 +144,7 @@ std::string ScenarioSection(const ScenarioRecord& s, const fs::path& page_dir) {
             {"root deviation from the path, max",
              fmt::format("{:.3f} m", q.value("root_deviation_max_m", 0.0)), "&le; 0.15 m"},
             {"frames with a body capsule &gt; 1 cm inside an obstacle",
-             fmt::format("{}", q.value("penetrating_frames", 0)), "0"},
+             fmt::format("{:g}", q.value("penetrating_frames", 0.0)), "0"},
             {"foot skating (Zhang et al. 2018)",
              fmt::format("{:.4f} m/s", q.value("foot_skating_mps", 0.0)), "&le; 0.05 m/s"},
             {"foot skating reduction by the IK pass",
@@ -166,12 +166,13 @@ std::string ScenarioSection(const ScenarioRecord& s, const fs::path& page_dir) {
     if (m.contains("render")) {
         const json& r = m["render"];
         h += fmt::format(
-            "<p class=muted>{} frames rendered, {:.0f} ms a frame, {:.1f} Mrays/s (Embree ISA "
+            "<p class=muted>{:g} frames rendered, {:.0f} ms a frame, {:.1f} Mrays/s (Embree ISA "
             "{}), character update {:.3f} ms a frame; "
             "scenario wall time {}; seed {}.</p>\n",
-            r.value("frames", 0), r.value("render_ms_per_frame", 0.0), r.value("mrays_per_s", 0.0),
-            r.value("embree_isa", "?"), r.value("update_ms_per_frame", 0.0),
-            Seconds(m.value("wall_s", 0.0)), m.value("seed", 0L));
+            r.value("frames", 0.0), r.value("render_ms_per_frame", 0.0),
+            r.value("mrays_per_s", 0.0), r.value("embree_isa", "?"),
+            r.value("update_ms_per_frame", 0.0), Seconds(m.value("wall_s", 0.0)),
+            m.contains("seed") ? m["seed"].dump() : "?");
     }
     const std::vector<std::pair<const char*, const char*>> files = {
         {"plan", "plan.json"},      {"path", "path.csv"},

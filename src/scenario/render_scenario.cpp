@@ -9,7 +9,9 @@
 #include <nlohmann/json.hpp>
 
 #include "core/atomic_file.h"
+#include "core/checked_number.h"
 #include "core/error.h"
+#include "core/json_number.h"
 #include "mocap/body_parts.h"
 #include "mocap/bvh.h"
 #include "mocap/forward_kinematics.h"
@@ -31,10 +33,15 @@ nlohmann::json ReadJson(const fs::path& path) {
 }
 
 // Labels per index from segments' [first, last] ranges under `key`.
-std::vector<std::string> LabelsFrom(const nlohmann::json& segments, const char* key, size_t n) {
+std::vector<std::string> LabelsFrom(const nlohmann::json& segments, const char* key, size_t n,
+                                    const core::SourceLocation& where) {
     std::vector<std::string> labels(n, "walk");
     for (const auto& s : segments) {
-        const int first = s.at(key).at(0).get<int>(), last = s.at(key).at(1).get<int>();
+        const auto index = [&](int i) {
+            return core::JsonInteger<int>(s.at(key).at(i), {}, where,
+                                          fmt::format("a segment's {}", key));
+        };
+        const int first = index(0), last = index(1);
         for (int i = std::max(0, first); i <= last && i < static_cast<int>(n); ++i)
             labels[static_cast<size_t>(i)] = s.at("label").get<std::string>();
     }
@@ -135,13 +142,15 @@ RenderInputs LoadRenderInputs(const fs::path& motion_bvh, double unit_to_m) {
         in.motion.up_axis = 2;
     try {
         if (motion_json.contains("segments")) {
-            in.frame_labels = LabelsFrom(motion_json["segments"], "frames",
-                                         static_cast<size_t>(in.motion.num_frames()));
+            in.frame_labels =
+                LabelsFrom(motion_json["segments"], "frames",
+                           static_cast<size_t>(in.motion.num_frames()), {mj.string()});
         }
         if (fs::exists(dir / "path.csv")) {
             in.path = ReadPathCsv(dir / "path.csv");
             if (motion_json.contains("segments"))
-                in.path_labels = LabelsFrom(motion_json["segments"], "path_frames", in.path.size());
+                in.path_labels = LabelsFrom(motion_json["segments"], "path_frames", in.path.size(),
+                                            {mj.string()});
         }
         const fs::path plan = dir / "plan.json";
         if (fs::exists(plan)) {
@@ -182,11 +191,7 @@ void ParseFrameRange(const std::string& text, int& first, int& last) {
     }
     auto number = [&](const std::string& s, int fallback) {
         if (s.empty()) return fallback;
-        int v = 0;
-        const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-        if (ec != std::errc() || end != s.data() + s.size() || v < 0)
-            throw core::InputError(fmt::format("--frames {}: '{}' is not a frame number", text, s));
-        return v;
+        return core::ParseInteger<int>(s, {0}, {"--frames " + text}, "a frame number");
     };
     first = number(text.substr(0, colon), 0);
     last = number(text.substr(colon + 1), -1);
@@ -197,15 +202,13 @@ void ParseFrameRange(const std::string& text, int& first, int& last) {
 
 std::array<int, 2> ParseImageSize(const std::string& text) {
     const size_t x = text.find('x');
-    int w = 0, h = 0;
-    const bool ok = x != std::string::npos &&
-                    std::from_chars(text.data(), text.data() + x, w).ptr == text.data() + x &&
-                    std::from_chars(text.data() + x + 1, text.data() + text.size(), h).ptr ==
-                        text.data() + text.size();
-    if (!ok || !scene::ValidImageSize(w, h))
+    if (x == std::string::npos)
         throw core::InputError(fmt::format("--size {}: expected WxH, {} to {} pixels a side", text,
                                            scene::kMinImageSide, scene::kMaxImageSide));
-    return {w, h};
+    const core::IntRange<int> side{scene::kMinImageSide, scene::kMaxImageSide};
+    const core::SourceLocation where{"--size " + text};
+    return {core::ParseInteger<int>(text.substr(0, x), side, where, "width"),
+            core::ParseInteger<int>(text.substr(x + 1), side, where, "height")};
 }
 
 render::SequenceReport RenderScenario(const scene::Scene& scene, const RenderInputs& in,

@@ -51,15 +51,17 @@ struct PlannerSection {
     std::optional<int> milestones, neighbours;
     std::optional<double> walk_speed_mps, resolution_m;
 };
+// The most milestones a roadmap starts with and neighbours a milestone is joined to: far
+// beyond any scene's need, and small enough that no count overflows or exhausts memory.
+inline constexpr int kMaxMilestones = 1000000, kMaxNeighbours = 1000;
+// How far from the origin anything in a scene may be (1,000 km), so that a path's length over
+// the planner's finest resolution still counts in an int.
+inline constexpr double kMaxCoordinateM = 1e6;
 
 // The ranges of render settings, wherever they are given (scene file, batch file, command
 // line), so that the three agree.
 inline constexpr int kMinImageSide = 8, kMaxImageSide = 8192;
 inline constexpr int kMaxSamplesPerPixel = 256;
-inline bool ValidImageSize(double width, double height) {
-    return width >= kMinImageSide && height >= kMinImageSide && width <= kMaxImageSide &&
-           height <= kMaxImageSide;
-}
 inline bool ValidSamplesPerPixel(int spp) { return spp >= 1 && spp <= kMaxSamplesPerPixel; }
 
 // Render settings a scene may override (see render/).

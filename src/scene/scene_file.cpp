@@ -13,18 +13,30 @@ namespace {
 
 constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 
+// A number in [lo, hi]. The bounds keep what is computed from it (steps along a path, frames
+// of a motion, cells of a grid) inside the integers that count it.
+double Within(const core::YamlValue& v, double lo, double hi) {
+    const double x = v.AsDouble();
+    if (x < lo || x > hi) v.Fail(fmt::format("{:g} is outside {:g} to {:g}", x, lo, hi));
+    return x;
+}
+
+// A position on the floor or in space, in metres.
+double Coordinate(const core::YamlValue& v) { return Within(v, -kMaxCoordinateM, kMaxCoordinateM); }
+
 FloorPose ReadPose(const core::YamlValue& v) {
     v.ExpectKeys({"x", "y", "heading_deg"});
     FloorPose p;
-    p.x = v["x"].AsDouble();
-    p.y = v["y"].AsDouble();
+    p.x = Coordinate(v["x"]);
+    p.y = Coordinate(v["y"]);
     if (v.Has("heading_deg")) p.heading_rad = v["heading_deg"].AsDouble() * kDegToRad;
     return p;
 }
 
 Eigen::Vector3d Vec3(const core::YamlValue& v) {
-    const auto d = v.AsDoubles(3);
-    return {d[0], d[1], d[2]};
+    const auto items = v.Items();
+    if (items.size() != 3) v.Fail(fmt::format("expected 3 numbers, found {}", items.size()));
+    return {Coordinate(items[0]), Coordinate(items[1]), Coordinate(items[2])};
 }
 
 Obstacle ReadBox(const core::YamlValue& v) {
@@ -49,7 +61,7 @@ Obstacle ReadMesh(const core::YamlValue& v, const std::filesystem::path& scene_d
     if (v.Has("yaw_deg")) o.yaw_rad = v["yaw_deg"].AsDouble() * kDegToRad;
     double scale = 1.0;
     if (v.Has("scale")) scale = v["scale"].AsDouble();
-    if (scale <= 0) v["scale"].Fail("must be positive");
+    if (scale <= 0 || scale > kMaxCoordinateM) v["scale"].Fail("must be positive (at most 1e6)");
     if (!core::IsFile(o.file))
         v["file"].Fail(fmt::format("mesh file not found: {}", o.file.string()));
     o.mesh = LoadMeshFile(o.file);
@@ -58,6 +70,9 @@ Obstacle ReadMesh(const core::YamlValue& v, const std::filesystem::path& scene_d
         const Eigen::Vector3d q = scale * p;
         p = Eigen::Vector3d(c * q.x() - s * q.y(), s * q.x() + c * q.y(), q.z()) + position;
     }
+    if (o.mesh.Min().minCoeff() < -kMaxCoordinateM || o.mesh.Max().maxCoeff() > kMaxCoordinateM)
+        v["file"].Fail(
+            fmt::format("the mesh reaches beyond {:g} m of the origin", kMaxCoordinateM));
     o.center = 0.5 * (o.mesh.Min() + o.mesh.Max());
     o.size = o.mesh.Max() - o.mesh.Min();
     return o;
@@ -65,30 +80,21 @@ Obstacle ReadMesh(const core::YamlValue& v, const std::filesystem::path& scene_d
 
 void ReadPlanner(const core::YamlValue& v, PlannerSection& p) {
     v.ExpectKeys({"milestones", "neighbours", "walk_speed_mps", "resolution_m"});
-    if (v.Has("milestones")) p.milestones = v["milestones"].AsInt();
-    if (v.Has("neighbours")) p.neighbours = v["neighbours"].AsInt();
-    if (v.Has("walk_speed_mps")) p.walk_speed_mps = v["walk_speed_mps"].AsDouble();
-    if (v.Has("resolution_m")) p.resolution_m = v["resolution_m"].AsDouble();
-    if (p.milestones && *p.milestones < 2) v["milestones"].Fail("must be at least 2");
-    if (p.walk_speed_mps && *p.walk_speed_mps <= 0) v["walk_speed_mps"].Fail("must be positive");
+    if (v.Has("milestones")) p.milestones = v["milestones"].AsInt({2, kMaxMilestones});
+    if (v.Has("neighbours")) p.neighbours = v["neighbours"].AsInt({1, kMaxNeighbours});
+    if (v.Has("walk_speed_mps")) p.walk_speed_mps = Within(v["walk_speed_mps"], 0.05, 10);
+    if (v.Has("resolution_m")) p.resolution_m = Within(v["resolution_m"], 0.01, 1);
 }
 
 void ReadRender(const core::YamlValue& v, RenderSection& r) {
     v.ExpectKeys({"camera", "size", "spp", "fps"});
     if (v.Has("camera")) r.camera = v["camera"].AsString();
     if (v.Has("size")) {
-        const auto s = v["size"].AsDoubles(2);
-        if (!ValidImageSize(s[0], s[1]))
-            v["size"].Fail(fmt::format("expected [width, height], {} to {} pixels a side",
-                                       kMinImageSide, kMaxImageSide));
-        r.size = std::array<int, 2>{static_cast<int>(s[0]), static_cast<int>(s[1])};
+        const auto s = v["size"].AsInts(2, {kMinImageSide, kMaxImageSide});
+        r.size = std::array<int, 2>{s[0], s[1]};
     }
-    if (v.Has("spp")) {
-        r.spp = v["spp"].AsInt();
-        if (!ValidSamplesPerPixel(*r.spp))
-            v["spp"].Fail(fmt::format("expected 1 to {}", kMaxSamplesPerPixel));
-    }
-    if (v.Has("fps")) r.fps = v["fps"].AsDouble();
+    if (v.Has("spp")) r.spp = v["spp"].AsInt({1, kMaxSamplesPerPixel});
+    if (v.Has("fps")) r.fps = Within(v["fps"], 1, 1000);
 }
 
 }  // namespace
@@ -103,7 +109,13 @@ Scene LoadScene(const std::filesystem::path& path) {
     root.Read("description", s.description);
     if (auto floor = root.Find("floor")) {
         floor->ExpectKeys({"min", "max"});
-        const auto lo = (*floor)["min"].AsDoubles(2), hi = (*floor)["max"].AsDoubles(2);
+        const auto corner = [&](const char* key) {
+            const auto items = (*floor)[key].Items();
+            if (items.size() != 2)
+                (*floor)[key].Fail(fmt::format("expected 2 numbers, found {}", items.size()));
+            return std::array<double, 2>{Coordinate(items[0]), Coordinate(items[1])};
+        };
+        const auto lo = corner("min"), hi = corner("max");
         s.floor_min = {lo[0], lo[1]};
         s.floor_max = {hi[0], hi[1]};
         if (hi[0] <= lo[0] || hi[1] <= lo[1]) floor->Fail("max must exceed min on both axes");
@@ -127,11 +139,7 @@ Scene LoadScene(const std::filesystem::path& path) {
             s.obstacles.push_back(std::move(o));
         }
     }
-    if (auto seed = root.Find("seed")) {
-        const int v = seed->AsInt();
-        if (v < 0) seed->Fail("must not be negative");
-        s.seed = static_cast<std::uint64_t>(v);
-    }
+    if (auto seed = root.Find("seed")) s.seed = static_cast<std::uint64_t>(seed->AsInt64({0}));
     if (auto p = root.Find("planner")) ReadPlanner(*p, s.planner);
     if (auto r = root.Find("render")) ReadRender(*r, s.render);
     if (auto e = root.Find("expected")) {

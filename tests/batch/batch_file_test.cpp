@@ -73,15 +73,37 @@ TEST(BatchFile, BadInputNamesTheFileLineAndKey) {
     EXPECT_NE(overlay.find("clock"), std::string::npos) << overlay;
 }
 
+// A seed of 1e300 was cast to long unchecked (undefined behaviour); sizes were truncated.
+TEST(BatchFile, NumbersThatAreNotWholeOrInRangeAreRefusedWithTheRange) {
+    const std::string seed =
+        ErrorOf(Batch("batch_seed_huge", "scenarios:\n  - {scene: a.yaml, seed: 1e300}\n"));
+    EXPECT_NE(seed.find("batch.yaml:2:"), std::string::npos) << seed;
+    EXPECT_NE(seed.find("scenarios[0].seed: '1e300' is not a whole number of 0 or more"),
+              std::string::npos)
+        << seed;
+    const std::string size = ErrorOf(Batch(
+        "batch_size_fraction", "render: {size: [640.5, 360]}\nscenarios:\n  - scene: a.yaml\n"));
+    EXPECT_NE(size.find("render.size[0]: '640.5' is not a whole number from 8 to 8192"),
+              std::string::npos)
+        << size;
+    EXPECT_NE(
+        ErrorOf(Batch("batch_strobe", "render: {strobe: -1}\nscenarios:\n  - scene: a.yaml\n"))
+            .find("render.strobe"),
+        std::string::npos);
+    const auto b = LoadBatch(
+        Batch("batch_seed_big", "scenarios:\n  - {scene: a.yaml, seed: 9007199254740993}\n"));
+    EXPECT_EQ(b.scenarios[0].seed, 9007199254740993L) << "read from its digits, not a double";
+}
+
 TEST(BatchFile, DenoiseForAllOrPerScenarioButNotWithVariance) {
     const auto b = LoadBatch(Batch("batch_denoise",
                                    "render: {denoise: true}\nscenarios:\n  - scene: a.yaml\n"
                                    "  - {scene: b.yaml, render: {denoise: false}}\n"));
     EXPECT_TRUE(b.scenarios[0].render.denoise);
     EXPECT_FALSE(b.scenarios[1].render.denoise);
-    const std::string e = ErrorOf(Batch(
-        "batch_denoise_variance",
-        "render: {variance: true, denoise: true}\nscenarios:\n  - scene: a.yaml\n"));
+    const std::string e =
+        ErrorOf(Batch("batch_denoise_variance",
+                      "render: {variance: true, denoise: true}\nscenarios:\n  - scene: a.yaml\n"));
     EXPECT_NE(e.find("denoise"), std::string::npos) << e;
     EXPECT_NE(e.find("variance"), std::string::npos) << e;
 }

@@ -89,6 +89,13 @@ TEST(Tolerance, BadFilesNameTheLineAndKey) {
         std::string::npos);
     EXPECT_NE(message("defaults:\n  masks: [[1, 2, 0, 4]]\n").find("with a size"),
               std::string::npos);
+    // The fuzzer's find: a side of 1.2e122 was cast to int (undefined behaviour) and passed.
+    const std::string huge = message("defaults:\n  masks: [[0, 0, 64, 1.22222e122]]\n");
+    EXPECT_NE(huge.find(":2:22: defaults.masks[0][3]: '1.22222e122' is not a whole number from 0 "
+                        "to 65536"),
+              std::string::npos)
+        << huge;
+    EXPECT_NE(message("defaults:\n  masks: [[0.5, 0, 64, 64]]\n").find("'0.5'"), std::string::npos);
     EXPECT_NE(message("defaults:\n  pixel_threshold: 3\n").find("expected 0 to 1"),
               std::string::npos);
     EXPECT_NE(message("defaults:\n  noise: {mode: sometimes}\n").find("noise.mode"),

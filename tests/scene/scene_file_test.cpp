@@ -73,9 +73,22 @@ TEST(SceneFile, BadValuesAreErrorsWithTheirLocation) {
     ExpectError("neither", std::string(kGood) + "  - {}\n", 8, "either 'box' or 'mesh'");
     // Render settings have the ranges the batch file and the command line have.
     ExpectError("render_size", std::string(kGood) + "render: {size: [4, 300]}\n", 8,
-                "render.size: expected [width, height], 8 to 8192 pixels a side");
+                "render.size[0]: '4' is not a whole number from 8 to 8192");
     ExpectError("render_spp", std::string(kGood) + "render: {spp: 0}\n", 8,
-                "render.spp: expected 1 to 256");
+                "render.spp: '0' is not a whole number from 1 to 256");
+    // Numbers that feed counts (frames, steps along a path) stay where those counts fit.
+    ExpectError("render_fps", std::string(kGood) + "render: {fps: 1e300}\n", 8,
+                "render.fps: 1e+300 is outside 1 to 1000");
+    ExpectError("milestones", std::string(kGood) + "planner: {milestones: 3.5e9}\n", 8,
+                "planner.milestones: '3.5e9' is not a whole number from 2 to 1000000");
+    ExpectError("resolution", std::string(kGood) + "planner: {resolution_m: 1e-300}\n", 8,
+                "planner.resolution_m: 1e-300 is outside 0.01 to 1");
+    t = kGood;
+    t.replace(t.find("x: -1.5"), 7, "x: -1.5e300");
+    ExpectError("far_away", t, 3, "start.x: -1.5e+300 is outside -1e+06 to 1e+06");
+    t = kGood;
+    t.replace(t.find("seed: 7"), 7, "seed: 1e300");
+    ExpectError("seed", t, 5, "seed: '1e300' is not a whole number of 0 or more");
 }
 
 TEST(SceneFile, MissingFileIsAnError) {
