@@ -27,6 +27,26 @@ endif()
 # (core/build_info.h: SourceDir, DefaultDataDir), so ccache serves every other object of a
 # fresh clone in another folder from the cache.
 
+# mocapnav_plugin(NAME SOURCES... DEPS ...): a shared module, libmocapnav_NAME.so in
+# build/plugins/, that a stage loads on first use (core/plugin.h). Only its entry point is
+# exported.
+function(mocapnav_plugin name)
+    cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+    add_library(mocapnav_plugin_${name} MODULE ${ARG_SOURCES})
+    set_target_properties(mocapnav_plugin_${name} PROPERTIES
+        OUTPUT_NAME mocapnav_${name} PREFIX lib
+        LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/plugins
+        CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+    target_include_directories(mocapnav_plugin_${name} PRIVATE ${CMAKE_SOURCE_DIR}/src)
+    target_link_libraries(mocapnav_plugin_${name} PRIVATE ${ARG_DEPS} mocapnav_options)
+    # The plugin's own symbols first: nothing of the program that loads it takes their place.
+    target_link_options(mocapnav_plugin_${name} PRIVATE -Wl,-Bsymbolic)
+    if(NOT MOCAPNAV_SANITIZE AND NOT MOCAPNAV_FUZZ)
+        # (Sanitized, the runtime's symbols come from the program.)
+        target_link_options(mocapnav_plugin_${name} PRIVATE -Wl,--no-undefined)
+    endif()
+endfunction()
+
 # mocapnav_module(NAME SOURCES... [DEPS ...]): one static library per pipeline stage.
 function(mocapnav_module name)
     cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;PRIVATE_DEPS" ${ARGN})

@@ -3,14 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
-#include <OpenImageIO/imageio.h>
 #include <fmt/format.h>
 
 #include "compare/flip.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "render/image.h"
 
 namespace mocapnav::compare {
 namespace {
@@ -89,27 +87,11 @@ Rgb8Image WithMasksFrom(const Rgb8Image& a, const Rgb8Image& b, const std::vecto
     return out;
 }
 
-OIIO::ImageBuf Wrap(const Rgb8Image& image) {
-    OIIO::ImageSpec spec(image.width, image.height, 3, OIIO::TypeDesc::UINT8);
-    return OIIO::ImageBuf(spec, const_cast<std::uint8_t*>(image.rgb.data()));
-}
-
 }  // namespace
 
 Rgb8Image ReadFrame(const std::filesystem::path& path) {
-    auto in = OIIO::ImageInput::open(path.string());
-    if (!in)
-        throw core::InputError({path.string()},
-                               fmt::format("cannot read the image: {}", OIIO::geterror()));
     Rgb8Image image;
-    const OIIO::ImageSpec& spec = in->spec();
-    image.width = spec.width;
-    image.height = spec.height;
-    if (spec.nchannels < 3) throw core::InputError({path.string()}, "not an RGB image");
-    image.rgb.resize(static_cast<size_t>(image.width) * static_cast<size_t>(image.height) * 3);
-    if (!in->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, image.rgb.data()))
-        throw core::InputError({path.string()},
-                               fmt::format("corrupt or truncated image: {}", in->geterror()));
+    image.rgb = render::ReadImage8(path, image.width, image.height);
     return image;
 }
 
@@ -183,11 +165,7 @@ void WriteDifferenceMap(const Rgb8Image& a, const Rgb8Image& b, double full_scal
 }
 
 void WriteFrame(const Rgb8Image& image, const std::filesystem::path& png) {
-    core::TempFile tmp(png);
-    OIIO::ImageBuf buf = Wrap(image);
-    if (!buf.write(tmp.path().string()))
-        throw core::InputError({png.string()}, fmt::format("cannot write: {}", buf.geterror()));
-    tmp.Commit();
+    render::WritePng(png, image.width, image.height, image.rgb);
 }
 
 }  // namespace mocapnav::compare

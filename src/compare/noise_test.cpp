@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
-#include <OpenImageIO/imageio.h>
 #include <fmt/format.h>
 #include <boost/math/distributions/students_t.hpp>
 
 #include "core/error.h"
+#include "render/image.h"
 
 namespace mocapnav::compare {
 namespace {
@@ -57,22 +57,14 @@ std::filesystem::path StandardErrorPath(const std::filesystem::path& frame) {
 }
 
 StandardErrorImage ReadStandardError(const std::filesystem::path& path) {
-    auto in = OIIO::ImageInput::open(path.string());
-    if (!in)
-        throw core::InputError(
-            {path.string()},
-            fmt::format("cannot read the standard-error image: {}", OIIO::geterror()));
-    const OIIO::ImageSpec& spec = in->spec();
     StandardErrorImage img;
-    img.width = spec.width;
-    img.height = spec.height;
-    img.samples = spec.get_int_attribute("mocapnav:samples", 0);
-    if (spec.nchannels < 3 || img.samples < 2)
+    render::Image se = render::ReadImageFloat(path, "mocapnav:samples", &img.samples);
+    img.width = se.width;
+    img.height = se.height;
+    if (img.samples < 2)
         throw core::InputError({path.string()},
                                "not a standard-error image (RGB with mocapnav:samples >= 2)");
-    img.se.resize(static_cast<size_t>(img.width) * static_cast<size_t>(img.height) * 3);
-    if (!in->read_image(0, 0, 0, 3, OIIO::TypeDesc::FLOAT, img.se.data()))
-        throw core::InputError({path.string()}, fmt::format("cannot read: {}", in->geterror()));
+    img.se = std::move(se.rgb);
     for (float& v : img.se)
         if (!std::isfinite(v) || v < 0)
             throw core::InputError({path.string()},

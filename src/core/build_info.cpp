@@ -1,5 +1,9 @@
 #include "core/build_info.h"
 
+#include <vector>
+
+#include "core/plugin.h"
+
 #include <fstream>
 #include <thread>
 
@@ -29,12 +33,16 @@ int HardwareThreads() {
 
 std::string ExecutableFingerprint() {
     static const std::string fingerprint = [] {
-        std::ifstream in("/proc/self/exe", std::ios::binary);
         std::uint64_t h = 1469598103934665603ull;
-        char buffer[1 << 16];
-        while (in.read(buffer, sizeof(buffer)) || in.gcount() > 0) {
-            h = HashCombine(h,
-                            HashString(std::string_view(buffer, static_cast<size_t>(in.gcount()))));
+        std::vector<std::filesystem::path> files = {"/proc/self/exe"};
+        for (const auto& p : PluginFiles()) files.push_back(p);  // what it loads is it too
+        for (const auto& file : files) {
+            std::ifstream in(file, std::ios::binary);
+            char buffer[1 << 16];
+            while (in.read(buffer, sizeof(buffer)) || in.gcount() > 0) {
+                h = HashCombine(
+                    h, HashString(std::string_view(buffer, static_cast<size_t>(in.gcount()))));
+            }
         }
         return fmt::format("{:016x}", h);
     }();

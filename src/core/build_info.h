@@ -14,7 +14,8 @@ const char* BuildType();
 std::string CpuModel();
 // Hardware threads.
 int HardwareThreads();
-// A fingerprint of the running executable's bytes: a rebuilt binary is a changed input.
+// A fingerprint of the running executable's bytes and its plugins': a rebuilt binary is a
+// changed input.
 std::string ExecutableFingerprint();
 // The source tree this binary was built from (scenes/, tests' fixtures).
 std::filesystem::path SourceDir();

@@ -4,8 +4,6 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
 #include <fmt/format.h>
 
 #include "core/error.h"
@@ -31,12 +29,8 @@ void FillRect(Image& image, int x0, int y0, int x1, int y1, const std::array<flo
 
 void Caption(Image& image, int x, int y, const std::string& text, int size,
              const std::array<float, 3>& color) {
-    OIIO::ImageBuf buf(OIIO::ImageSpec(image.width, image.height, 3, OIIO::TypeDesc::FLOAT),
-                       image.rgb.data());
     // A drop shadow keeps the caption readable over the bright floor and the sky.
-    OIIO::ImageBufAlgo::render_text(buf, x, y, text, size, CaptionFont(), color,
-                                    OIIO::ImageBufAlgo::TextAlignX::Left,
-                                    OIIO::ImageBufAlgo::TextAlignY::Top, std::max(1, size / 12));
+    DrawText(image, x, y, text, size, CaptionFont(), color, std::max(1, size / 12));
 }
 
 }  // namespace

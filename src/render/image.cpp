@@ -1,16 +1,16 @@
 #include "render/image.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <memory>
 
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
-#include <OpenImageIO/imageio.h>
 #include <fmt/format.h>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/plugin.h"
+#include "render/image_codec.h"
 
 namespace mocapnav::render {
 namespace {
@@ -20,20 +20,24 @@ std::string Lower(std::string s) {
     return s;
 }
 
-void WriteWithOiio(const std::filesystem::path& path, const OIIO::ImageSpec& spec,
-                   OIIO::TypeDesc format, const void* pixels) {
+void WriteFile(const std::filesystem::path& path, int width, int height, PixelType stored,
+               PixelType given, const void* pixels, const std::vector<ImageAttribute>& attributes) {
     std::filesystem::create_directories(path.parent_path().empty() ? "." : path.parent_path());
     core::TempFile temp(path);
-    auto out = OIIO::ImageOutput::create(temp.path().string());
-    if (!out) {
-        throw core::InputError({path.string()},
-                               fmt::format("cannot write this image format: {}", OIIO::geterror()));
-    }
-    if (!out->open(temp.path().string(), spec) || !out->write_image(format, pixels) ||
-        !out->close()) {
-        throw core::InputError({path.string()}, fmt::format("cannot write: {}", out->geterror()));
-    }
+    const std::string error =
+        Codec().write(temp.path().string(), width, height, stored, given, pixels, attributes);
+    if (!error.empty()) throw core::InputError({path.string()}, error);
     temp.Commit();
+}
+
+// The first three channels of `path` as `want`; fewer channels is an error.
+ReadPixels ReadFile(const std::filesystem::path& path, PixelType want,
+                    const char* int_attribute = nullptr, int* int_value = nullptr) {
+    ReadPixels px;
+    const std::string error = Codec().read(path.string(), want, px, int_attribute, int_value);
+    if (!error.empty()) throw core::InputError({path.string()}, error);
+    if (px.channels < 3) throw core::InputError({path.string()}, "not an RGB image");
+    return px;
 }
 
 }  // namespace
@@ -68,23 +72,20 @@ std::vector<std::uint8_t> ToSrgb8(const Image& image) {
 
 void WritePng(const std::filesystem::path& path, int width, int height,
               const std::vector<std::uint8_t>& srgb8) {
-    OIIO::ImageSpec spec(width, height, 3, OIIO::TypeDesc::UINT8);
     // zlib level 1 and no row filter: rendered frames are noisy, so PNG's adaptive filters
     // cost time and even make files larger (960x540 frame: 11.8 ms and 257 KB, against
     // 23 ms / 336 KB with adaptive filters and 88 ms / 274 KB at the default level 6).
-    spec.attribute("png:compressionLevel", 1);
-    spec.attribute("png:filter", 8);  // PNG_FILTER_NONE
-    spec.attribute("oiio:ColorSpace", "sRGB");
-    WriteWithOiio(path, spec, OIIO::TypeDesc::UINT8, srgb8.data());
+    WriteFile(path, width, height, PixelType::kUint8, PixelType::kUint8, srgb8.data(),
+              {{"png:compressionLevel", 1, ""},
+               {"png:filter", 8, ""},  // PNG_FILTER_NONE
+               {"oiio:ColorSpace", 0, "sRGB"}});
 }
 
 void WriteImage(const std::filesystem::path& path, const Image& image) {
     const std::string ext = Lower(path.extension().string());
     if (ext == ".exr") {
-        OIIO::ImageSpec spec(image.width, image.height, 3, OIIO::TypeDesc::HALF);
-        spec.attribute("compression", "zip");
-        spec.attribute("oiio:ColorSpace", "Linear");
-        WriteWithOiio(path, spec, OIIO::TypeDesc::FLOAT, image.rgb.data());
+        WriteFile(path, image.width, image.height, PixelType::kHalf, PixelType::kFloat,
+                  image.rgb.data(), {{"compression", 0, "zip"}, {"oiio:ColorSpace", 0, "Linear"}});
         return;
     }
     if (ext == ".png") {
@@ -95,57 +96,73 @@ void WriteImage(const std::filesystem::path& path, const Image& image) {
         throw core::InputError({path.string()},
                                "unknown image extension (expected .png, .exr, .jpg or .tif)");
     }
-    OIIO::ImageSpec spec(image.width, image.height, 3, OIIO::TypeDesc::UINT8);
-    spec.attribute("oiio:ColorSpace", "sRGB");
     const auto pixels = ToSrgb8(image);
-    WriteWithOiio(path, spec, OIIO::TypeDesc::UINT8, pixels.data());
+    WriteFile(path, image.width, image.height, PixelType::kUint8, PixelType::kUint8, pixels.data(),
+              {{"oiio:ColorSpace", 0, "sRGB"}});
 }
 
 void WriteStandardError(const std::filesystem::path& path, const Image& standard_error,
                         int samples) {
-    OIIO::ImageSpec spec(standard_error.width, standard_error.height, 3, OIIO::TypeDesc::HALF);
-    spec.attribute("compression", "zip");
-    spec.attribute("mocapnav:samples", samples);
-    WriteWithOiio(path, spec, OIIO::TypeDesc::FLOAT, standard_error.rgb.data());
+    WriteFile(path, standard_error.width, standard_error.height, PixelType::kHalf,
+              PixelType::kFloat, standard_error.rgb.data(),
+              {{"compression", 0, "zip"}, {"mocapnav:samples", samples, ""}});
 }
 
 std::vector<std::uint8_t> ReadImage8(const std::filesystem::path& path, int& width, int& height) {
-    auto in = OIIO::ImageInput::open(path.string());
-    if (!in) {
-        throw core::InputError({path.string()},
-                               fmt::format("cannot read the image: {}", OIIO::geterror()));
-    }
-    const OIIO::ImageSpec& spec = in->spec();
-    width = spec.width;
-    height = spec.height;
-    if (spec.nchannels < 3) throw core::InputError({path.string()}, "not an RGB image");
-    std::vector<std::uint8_t> pixels(static_cast<size_t>(width) * static_cast<size_t>(height) * 3);
-    if (!in->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, pixels.data())) {
-        throw core::InputError({path.string()}, fmt::format("cannot read: {}", in->geterror()));
-    }
-    in->close();
-    return pixels;
+    ReadPixels px = ReadFile(path, PixelType::kUint8);
+    width = px.width;
+    height = px.height;
+    return std::move(px.bytes);
 }
 
+Image ReadImageFloat(const std::filesystem::path& path, const char* int_attribute, int* int_value) {
+    ReadPixels px = ReadFile(path, PixelType::kFloat, int_attribute, int_value);
+    Image image;
+    image.width = px.width;
+    image.height = px.height;
+    image.rgb = std::move(px.floats);
+    return image;
+}
+
+void DrawText(Image& image, int x, int y, const std::string& text, int size,
+              const std::filesystem::path& font, const std::array<float, 3>& color, int shadow) {
+    const std::string error = Codec().draw_text(image.rgb.data(), image.width, image.height, x, y,
+                                                text, size, font.string(), color.data(), shadow);
+    if (!error.empty()) throw core::InputError({font.string()}, error);
+}
+
+// As OpenImageIO's ImageBufAlgo::compare: over every channel of 0-1 values, a pixel fails
+// when one of its channels differs by more than the threshold.
 ImageComparison CompareImages(const std::filesystem::path& a, const std::filesystem::path& b,
                               float fail_threshold) {
-    OIIO::ImageBuf A(a.string()), B(b.string());
-    if (!A.read() || !B.read()) {
-        throw core::InputError(
-            {(!A.initialized() ? a : b).string()},
-            fmt::format("cannot read the image: {}{}", A.geterror(), B.geterror()));
-    }
+    const Image A = ReadImageFloat(a), B = ReadImageFloat(b);
     ImageComparison c;
-    c.same_size = A.spec().width == B.spec().width && A.spec().height == B.spec().height;
+    c.same_size = A.width == B.width && A.height == B.height;
     if (!c.same_size) return c;
-    const OIIO::ImageBufAlgo::CompareResults r =
-        OIIO::ImageBufAlgo::compare(A, B, fail_threshold, fail_threshold);
-    c.mean_error = r.meanerror;
-    c.max_error = r.maxerror;
-    c.failing_pixels = static_cast<long>(r.nfail);
-    c.failing_fraction =
-        static_cast<double>(r.nfail) / (static_cast<double>(A.spec().width) * A.spec().height);
+    double sum = 0;
+    for (size_t p = 0; p < A.rgb.size() / 3; ++p) {
+        bool fails = false;
+        for (size_t k = 0; k < 3; ++k) {
+            const double d = std::abs(static_cast<double>(A.rgb[3 * p + k]) -
+                                      static_cast<double>(B.rgb[3 * p + k]));
+            sum += d;
+            c.max_error = std::max(c.max_error, d);
+            fails |= d > static_cast<double>(fail_threshold);
+        }
+        c.failing_pixels += fails;
+    }
+    const double pixels = static_cast<double>(A.width) * A.height;
+    c.mean_error = sum / std::max(1.0, 3 * pixels);
+    c.failing_fraction = static_cast<double>(c.failing_pixels) / std::max(1.0, pixels);
     return c;
+}
+
+const ImageCodec& Codec() {
+    static const ImageCodec* codec = [] {
+        using Entry = const ImageCodec* (*)();
+        return reinterpret_cast<Entry>(core::PluginSymbol("oiio", kImageCodecSymbol))();
+    }();
+    return *codec;
 }
 
 }  // namespace mocapnav::render

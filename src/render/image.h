@@ -1,9 +1,12 @@
 #pragma once
 // Images: linear RGB floats while rendering; 8-bit sRGB for PNG and video, half-float linear
-// for EXR. Files go through OpenImageIO and are written atomically.
+// for EXR. Files go through OpenImageIO, loaded on first use (render/image_codec.h), and are
+// written atomically.
 
+#include <array>
 #include <cstdint>
 #include <filesystem>
+#include <string>
 #include <vector>
 
 namespace mocapnav::render {
@@ -40,8 +43,17 @@ void WriteStandardError(const std::filesystem::path& path, const Image& standard
 
 // Reads any image OpenImageIO reads, as 8-bit RGB (first three channels). Throws InputError.
 std::vector<std::uint8_t> ReadImage8(const std::filesystem::path& path, int& width, int& height);
+// The same as floats (0-1 for 8-bit files, as stored for float ones); with `int_attribute`,
+// that attribute's value (0 when absent) into `*int_value`.
+Image ReadImageFloat(const std::filesystem::path& path, const char* int_attribute = nullptr,
+                     int* int_value = nullptr);
 
-// Golden comparison through OpenImageIO's ImageBufAlgo::compare: a pixel fails when a channel
+// Draws `text` at (x, y), top left, `size` pixels high in the .ttf `font`, with a drop
+// shadow of `shadow` pixels. Throws InputError.
+void DrawText(Image& image, int x, int y, const std::string& text, int size,
+              const std::filesystem::path& font, const std::array<float, 3>& color, int shadow);
+
+// Golden comparison as OpenImageIO's ImageBufAlgo::compare: a pixel fails when a channel
 // differs by more than `fail_threshold` (0-1 of full scale).
 struct ImageComparison {
     bool same_size = false;
