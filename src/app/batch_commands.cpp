@@ -9,9 +9,12 @@
 
 #include "app/commands.h"
 #include "batch/batch_runner.h"
+#include "core/build_info.h"
 #include "core/error.h"
+#include "core/stage.h"
 #include "render/embree_isa.h"
 #include "render/renderer.h"
+#include "report/figure.h"
 #include "report/reproduction_report.h"
 
 namespace mocapnav::app {
@@ -21,7 +24,7 @@ namespace fs = std::filesystem;
 
 struct BatchCli {
     std::string file = "scenes/paper.yaml", output = "renders", shard = "1/1", config, embree_isa,
-                skeleton, render_mode;
+                skeleton, render_mode, figures = "auto";
     int jobs = 0;
     double timeout_s = 7200;
     std::vector<std::string> only;
@@ -53,6 +56,7 @@ batch::BatchOptions BatchCli::Options() const {
         throw core::InputError(
             fmt::format("--render-mode {}: expected cached or full", render_mode));
     o.render_mode = render_mode;
+    o.figures = figures;
     if (timeout_s < 0)
         throw core::InputError(fmt::format("--timeout {}: expected 0 (none) or more", timeout_s));
     o.timeout_s = timeout_s;
@@ -76,6 +80,10 @@ void AddSharedOptions(CLI::App& cmd, BatchCli& c) {
                    "write every scenario's motion.bvh on this BVH file's humanoid skeleton "
                    "(over the batch file's 'skeleton' keys)")
         ->check(CLI::ExistingFile);
+    cmd.add_option("--figures", c.figures,
+                   "draw, script (data and gnuplot scripts only: 'mocapnav report --figures' "
+                   "draws them) or none; auto (default): draw for a batch of up to 24 "
+                   "scenarios, script for more");
     AddDataOptions(cmd, c.data);
 }
 
@@ -104,6 +112,9 @@ void RunBatchCommand(const BatchCli& c) {
             std::printf("      %s\n      reproduce: %s\n", s.error.c_str(), s.repro.c_str());
         }
     }
+    // Figures of scenarios that were up to date but lost (or never had) their PNGs.
+    if (r.figures == "draw" && !c.no_report)
+        report::DrawMissingFigures(report::FindScenarios({o.output}), core::HardwareThreads());
     // Compared before the report is written, so the report carries the verdict.
     const std::string regression =
         c.baseline.empty() ? "" : CompareWithBaseline(c.baseline, o.output.string(), c.tolerance);
@@ -122,7 +133,7 @@ void RunBatchCommand(const BatchCli& c) {
 
 // mocapnav report DIR... [--batch FILE]: the merge step of a sharded run.
 void RunReportCommand(const std::vector<std::string>& dirs, const std::string& out,
-                      const std::string& batch_file) {
+                      const std::string& batch_file, bool figures) {
     std::vector<fs::path> paths;
     for (const std::string& d : dirs) {
         if (fs::is_directory(d)) {
@@ -136,6 +147,11 @@ void RunReportCommand(const std::vector<std::string>& dirs, const std::string& o
     }
     const fs::path out_dir = out.empty() ? fs::path(dirs.front()) : fs::path(out);
     auto scenarios = report::FindScenarios(paths);
+    if (figures) {
+        const core::Stopwatch watch;
+        const size_t drawn = report::DrawMissingFigures(scenarios, core::HardwareThreads());
+        std::printf("figures: %zu drawn in %.1f s\n", drawn, watch.Elapsed());
+    }
     if (!batch_file.empty()) {
         std::vector<std::string> names;
         for (const auto& spec : batch::LoadBatch(batch_file).scenarios) names.push_back(spec.name);
@@ -187,15 +203,13 @@ void AddBatchCommands(CLI::App& app) {
         ->check(CLI::ExistingFile);
     cmd->callback([] { RunBatchCommand(c); });
 
-    // One scenario of a batch, in its own process: started by 'batch', not by hand.
+    // A batch's worker: takes scenario after scenario on its stdin. Started by 'batch', not by
+    // hand.
     static BatchCli w;
     auto* worker = app.add_subcommand("batch-worker", "");
     worker->group("");  // hidden from --help
     AddSharedOptions(*worker, w);
-    worker->add_option("--scenario", w.worker.scenario)->required();
     worker->add_option("--shared", w.worker.shared)->required();
-    worker->add_option("--fingerprint", w.worker.fingerprint)->required();
-    worker->add_option("--threads", w.worker.threads);
     worker->add_option("--jobs", w.worker.jobs);
     worker->callback([] {
         ExitCode() = batch::RunScenarioWorker(batch::LoadBatch(w.file), w.Options(), w.worker);
@@ -203,6 +217,7 @@ void AddBatchCommands(CLI::App& app) {
 
     static std::vector<std::string> dirs;
     static std::string out, batch_file;
+    static bool figures = false;
     auto* rep = app.add_subcommand("report",
                                    "rebuild the report from scenario folders (e.g. merged shards)");
     rep->add_option("dirs", dirs, "batch output folders or scenario folders")->required();
@@ -212,7 +227,10 @@ void AddBatchCommands(CLI::App& app) {
                     "as missing, folders that do not exist are skipped, and the exit status is 1 "
                     "unless every scenario finished")
         ->check(CLI::ExistingFile);
-    rep->callback([] { RunReportCommand(dirs, out, batch_file); });
+    rep->add_flag("--figures", figures,
+                  "first draw every figure that was written as a script and not yet drawn "
+                  "(a batch's --figures script), one gnuplot process per hardware thread");
+    rep->callback([] { RunReportCommand(dirs, out, batch_file, figures); });
 }
 
 }  // namespace mocapnav::app

@@ -9,6 +9,7 @@
 #include "app/commands.h"
 #include "app/render_options.h"
 #include "core/error.h"
+#include "report/figure.h"
 #include "retarget/humanoid_skeleton.h"
 #include "scenario/pipeline.h"
 #include "scenario/scenario.h"
@@ -18,7 +19,7 @@ namespace {
 
 struct RunOptions {
     std::string scene, output = "run_out", planner = "chainmail-prm",
-                       transition = "inertialization", config, roadmap, skeleton;
+                       transition = "inertialization", config, roadmap, skeleton, figures = "draw";
     long seed = -1;
     bool no_render = false, no_ik = false, no_video = false;
     int strobe = 8;
@@ -40,6 +41,9 @@ void RunRun(const RunOptions& o) {
         throw core::InputError(fmt::format(
             "--transition {}: expected cut, crossfade or inertialization", o.transition));
     }
+    if (!report::ParseFigureMode(o.figures, s.figures))
+        throw core::InputError(
+            fmt::format("--figures {}: expected draw, script or none", o.figures));
     s.seed = o.seed;
     s.roadmap = o.roadmap;
     s.skeleton = o.skeleton;
@@ -104,6 +108,8 @@ void AddRunCommand(CLI::App& app) {
     cmd->add_option("--skeleton", o.skeleton,
                     "write motion.bvh on this BVH file's humanoid skeleton (retargeted)")
         ->check(CLI::ExistingFile);
+    cmd->add_option("--figures", o.figures,
+                    "draw (default), script (their data and gnuplot scripts only) or none");
     cmd->add_flag("--no-ik", o.no_ik, "skip the foot-contact IK pass");
     cmd->add_flag("--no-render", o.no_render, "stop after synthesis");
     cmd->add_flag("--no-video", o.no_video, "render frames and the strobe but no video");

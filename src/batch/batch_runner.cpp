@@ -9,12 +9,15 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "batch/output_lock.h"
 #include "batch/progress.h"
 #include "batch/scenario_job.h"
 #include "batch/worker_pool.h"
 #include "core/atomic_file.h"
 #include "core/build_info.h"
 #include "core/error.h"
+#include "report/figure.h"
+#include "report/reproduction_report.h"
 #include "scenario/pipeline.h"
 #include "scenario/scenario.h"
 
@@ -123,6 +126,14 @@ void WidenRunning(const fs::path& output, const std::vector<Job>& jobs,
 
 }  // namespace
 
+std::string ResolveFigures(const std::string& figures, size_t scenarios) {
+    if (figures == "auto") return scenarios <= report::kInlineSections ? "draw" : "script";
+    if (report::FigureMode mode; !report::ParseFigureMode(figures, mode))
+        throw core::InputError(
+            fmt::format("--figures {}: expected auto, draw, script or none", figures));
+    return figures;
+}
+
 int BatchResult::Failed() const {
     return static_cast<int>(std::count_if(outcomes.begin(), outcomes.end(), [](const auto& o) {
         return o.status != "ok" && !o.expected_refusal;
@@ -135,7 +146,9 @@ BatchResult RunBatch(const BatchSpec& batch, const BatchOptions& options) {
     if (o.executable.empty()) o.executable = fs::read_symlink("/proc/self/exe");
     const std::vector<ScenarioSpec> chosen = ChooseScenarios(batch, o);
     BatchResult result;
+    o.figures = result.figures = ResolveFigures(o.figures, chosen.size());
     fs::create_directories(o.output);  // even for an empty shard, so a merge finds it
+    const OutputLock lock(o.output);
     const int n = static_cast<int>(chosen.size()), hw = core::HardwareThreads();
     // 1. What is up to date stays; the rest becomes jobs.
     std::vector<Job> jobs;
@@ -174,9 +187,9 @@ BatchResult RunBatch(const BatchSpec& batch, const BatchOptions& options) {
         *scenario::BuildSharedResources(o.data, scenario::LoadDatabaseConfig(o.config)),
         shared_dir);
     result.shared_build_s = shared_watch.Elapsed();
-    // 3. A worker per scenario. The stamp goes first and comes back last: an interrupted
-    // scenario is never taken for done. Old frames go too, so a shorter motion leaves no
-    // stale ones.
+    // 3. `jobs` long-lived workers take the scenarios one after another. The stamp goes first
+    // and comes back last: an interrupted scenario is never taken for done. Old frames go
+    // too, so a shorter motion leaves no stale ones.
     std::vector<WorkerJob> work;
     for (const Job& job : jobs) {
         const fs::path dir = o.output / job.spec.name;
@@ -184,9 +197,8 @@ BatchResult RunBatch(const BatchSpec& batch, const BatchOptions& options) {
         fs::remove(dir / "metrics.json");
         fs::remove(dir / kWorkerThreads);
         fs::remove_all(dir / "frames");
-        const WorkerOptions w{job.spec.name, shared_dir, job.fingerprint, result.threads_per_job,
-                              result.jobs};
-        work.push_back({WorkerArgv(batch, o, w), dir / kWorkerLog, dir / kWorkerPid, o.timeout_s});
+        work.push_back({WorkerJobLine(job.spec.name, job.fingerprint, result.threads_per_job),
+                        dir / kWorkerLog, dir / kWorkerPid, o.timeout_s});
     }
     WorkerCallbacks cb;
     std::vector<int> running;  // jobs started and not finished
@@ -217,7 +229,9 @@ BatchResult RunBatch(const BatchSpec& batch, const BatchOptions& options) {
         std::erase(running, j);
         if (started == jobs.size()) WidenRunning(o.output, jobs, running, hw);
     };
-    RunWorkers(work, result.jobs, cb);
+    result.workers_started =
+        RunWorkers(WorkerArgv(batch, o, {shared_dir, result.jobs}), work, result.jobs, cb)
+            .workers_started;
     if (core::InterruptRequested()) throw core::Interrupted();
     result.wall_s = wall.Elapsed();
     return result;

@@ -1,10 +1,12 @@
 #pragma once
-// The batch runner: the database and character built once and handed to the scenarios by
-// file, then each scenario in its own worker process (`mocapnav batch-worker`), at most
-// `jobs` at once with threads x jobs no more than the machine's hardware threads. A scenario
-// that fails, however it fails (an error, a crash, a signal from outside, a timeout), is
-// recorded with what happened, the last stage it reached, the tail of its stderr and the one
-// command that reproduces it, and spoils no other. One whose inputs, settings and binary are
+// The batch runner: the database and character built once and handed to the workers by
+// file, then `jobs` long-lived worker processes (`mocapnav batch-worker`), each taking
+// scenario after scenario with threads x jobs no more than the machine's hardware threads,
+// and each holding the database and motion library between them. A scenario that fails,
+// however it fails (an error, a crash, a signal from outside, a timeout), is recorded with
+// what happened, the last stage it reached, the tail of its stderr and the one command that
+// reproduces it, and spoils no other: a worker that dies costs only the scenario it was
+// running, and a fresh one takes the next. One whose inputs, settings and binary are
 // unchanged since its last good run is skipped.
 
 #include <filesystem>
@@ -31,6 +33,11 @@ struct BatchOptions {
     double timeout_s = 7200;         // per scenario; 0: none
     bool interactive = false;        // draw progress on the terminal
     std::filesystem::path executable;  // the mocapnav binary the workers run ("": this one)
+    // draw, script or none (report::FigureMode), or auto: draw when the report shows every
+    // scenario inline (report::kInlineSections or fewer), else script, so that a batch of
+    // many scenarios is not held up drawing figures nobody opens (`mocapnav report
+    // --figures` draws them).
+    std::string figures = "auto";
 };
 
 struct ScenarioOutcome {
@@ -45,10 +52,14 @@ struct BatchResult {
     std::vector<ScenarioOutcome> outcomes;
     double wall_s = 0, shared_build_s = 0;
     int jobs = 1, threads_per_job = 1;
+    int workers_started = 0;  // `jobs`, and one more for each worker that died
+    std::string figures;      // the figure mode the scenarios ran with (auto resolved)
     int Failed() const;
 };
 
 BatchResult RunBatch(const BatchSpec& batch, const BatchOptions& options);
+// The figure mode of a batch of `scenarios` (auto resolved); InputError for an unknown one.
+std::string ResolveFigures(const std::string& figures, size_t scenarios);
 
 // The fingerprint that decides whether a scenario is up to date: its scene file and the
 // mesh files it names, its settings, the database config, the data's manifests and the
@@ -57,18 +68,19 @@ std::string ScenarioFingerprint(const ScenarioSpec& spec, const BatchOptions& op
 // True when a previous run left a good metrics.json with this fingerprint and its outputs.
 bool UpToDate(const std::filesystem::path& dir, const std::string& fingerprint);
 
-// What the batch tells one worker beyond the batch's own options.
+// What the batch tells its workers beyond the batch's own options.
 struct WorkerOptions {
-    std::string scenario;          // its name in the batch
     std::filesystem::path shared;  // where the database and character were saved
-    std::string fingerprint;
-    int threads = 1, jobs = 1;
+    int jobs = 1;                  // workers at once
 };
 
-// The worker's side: runs one scenario of the batch into output/<name>/ and writes its
-// metrics.json (and OMPL log), telling the batch its progress on stdout as lines
-// "stage <name>" and "frame <done> <total>". Returns the process exit status: 0 when
-// metrics.json was written (whatever the scenario's status), 130 when interrupted.
+// The worker's side: reads job lines "run <scenario> <fingerprint> <threads>" from stdin
+// and runs each scenario of the batch into output/<name>/, writing its metrics.json (and
+// OMPL log) and telling the batch its progress on stdout as lines "stage <name>" and
+// "frame <done> <total>", then "done 0" (metrics.json written, whatever the scenario's
+// status) or "done 130" (interrupted: the worker then exits). The database and the motion
+// library are loaded for the first scenario and held for the rest. Returns the process exit
+// status: 0 at the end of its input, 130 when interrupted.
 int RunScenarioWorker(const BatchSpec& batch, const BatchOptions& options,
                       const WorkerOptions& worker);
 

@@ -24,6 +24,7 @@ std::vector<std::string> CommonArgs(const BatchOptions& o) {
     if (!o.embree_isa.empty()) a.insert(a.end(), {"--embree-isa", o.embree_isa});
     if (!o.render_mode.empty()) a.insert(a.end(), {"--render-mode", o.render_mode});
     if (!o.skeleton.empty()) a.insert(a.end(), {"--skeleton", o.skeleton.string()});
+    if (o.figures != "auto") a.insert(a.end(), {"--figures", o.figures});
     return a;
 }
 
@@ -57,23 +58,17 @@ scenario::ScenarioContext ContextFor(const BatchSpec& batch, const ScenarioSpec&
 
 std::vector<std::string> WorkerArgv(const BatchSpec& batch, const BatchOptions& o,
                                     const WorkerOptions& w) {
-    std::vector<std::string> argv = {o.executable.string(),
-                                     "batch-worker",
-                                     batch.file.string(),
-                                     "-o",
-                                     o.output.string(),
-                                     "--scenario",
-                                     w.scenario,
-                                     "--shared",
-                                     w.shared.string(),
-                                     "--fingerprint",
-                                     w.fingerprint,
-                                     "--threads",
-                                     std::to_string(w.threads),
-                                     "--jobs",
-                                     std::to_string(w.jobs)};
+    std::vector<std::string> argv = {
+        o.executable.string(), "batch-worker", batch.file.string(), "-o",
+        o.output.string(),     "--shared",     w.shared.string(),   "--jobs",
+        std::to_string(w.jobs)};
     for (const std::string& a : CommonArgs(o)) argv.push_back(a);
     return argv;
+}
+
+std::string WorkerJobLine(const std::string& scenario, const std::string& fingerprint,
+                          int threads) {
+    return fmt::format("run {} {} {}", scenario, fingerprint, threads);
 }
 
 }  // namespace mocapnav::batch

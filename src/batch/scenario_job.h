@@ -18,9 +18,11 @@ scenario::ScenarioContext ContextFor(const BatchSpec& batch, const ScenarioSpec&
                                      const BatchOptions& o, const std::string& fingerprint,
                                      int jobs);
 
-// `mocapnav batch-worker ...` for this scenario, with every option of the batch that matters.
+// `mocapnav batch-worker ...` for this batch, with every option of the batch that matters.
 std::vector<std::string> WorkerArgv(const BatchSpec& batch, const BatchOptions& o,
                                     const WorkerOptions& worker);
+// The line that hands a worker one scenario (see RunScenarioWorker).
+std::string WorkerJobLine(const std::string& scenario, const std::string& fingerprint, int threads);
 
 // Where a scenario's worker writes: its stderr, and its pid while it runs.
 inline constexpr const char* kWorkerLog = "worker.log";

@@ -1,15 +1,23 @@
-// The worker's side of a batch: one scenario, in its own process.
+// The worker's side of a batch: scenario after scenario in one long-lived process, holding
+// the database and the motion library between them.
+
+#include <fcntl.h>
+#include <malloc.h>
+#include <unistd.h>
 
 #include <cstdio>
+#include <sstream>
 
 #include <fmt/format.h>
 #include <tbb/global_control.h>
 
 #include "batch/batch_runner.h"
 #include "batch/scenario_job.h"
+#include "batch/worker_pool.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/failpoint.h"
+#include "report/figure.h"
 #include "scenario/ompl_log.h"
 #include "scenario/pipeline.h"
 #include "scenario/scenario.h"
@@ -67,42 +75,75 @@ const ScenarioSpec& Find(const BatchSpec& batch, const std::string& name) {
     throw core::InputError({batch.file.string()}, fmt::format("no scenario named {}", name));
 }
 
-}  // namespace
+// The scenario's settings: the batch's options over the scene's own.
+scenario::ScenarioSettings SettingsFor(const ScenarioSpec& spec, const scene::Scene& scene,
+                                       const BatchOptions& o, ThreadShare& share) {
+    scenario::ScenarioSettings settings;
+    if (spec.seed) settings.seed = *spec.seed;
+    if (scene.render.fps) settings.synthesis.fps = *scene.render.fps;
+    settings.render = o.render;
+    if (!report::ParseFigureMode(o.figures, settings.figures))
+        throw core::InternalError("the batch hands its workers a resolved figure mode");
+    settings.render_options = spec.render;
+    if (!o.embree_isa.empty()) settings.render_options.embree_isa = o.embree_isa;
+    if (!o.render_mode.empty()) settings.render_options.render_mode = o.render_mode;
+    settings.skeleton = o.skeleton.empty() ? spec.skeleton : o.skeleton;
+    settings.on_stage = [&share](core::Stage st) {
+        share.Poll();
+        Tell(fmt::format("stage {}", core::StageName(st)));
+    };
+    settings.render_progress = [&share](int done, int total) {
+        share.Poll();
+        Tell(fmt::format("frame {} {}", done, total));
+    };
+    return settings;
+}
 
-int RunScenarioWorker(const BatchSpec& batch, const BatchOptions& o, const WorkerOptions& w) {
+// The scenario a job line names: "run NAME FINGERPRINT THREADS".
+struct ScenarioJob {
+    std::string scenario, fingerprint;
+    int threads = 1;
+};
+
+ScenarioJob ParseJob(const std::string& line) {
+    std::istringstream in(line);
+    std::string verb;
+    ScenarioJob job;
+    if (!(in >> verb >> job.scenario >> job.fingerprint >> job.threads) || verb != "run")
+        throw core::InternalError(fmt::format("batch-worker: not a job line: '{}'", line));
+    return job;
+}
+
+// The scenario's stderr goes to its own log (truncated), as a worker of its own would.
+void MoveStderrTo(const fs::path& log) {
+    const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    if (fd < 0) return;  // keep the old one: the scenario still runs
+    dup2(fd, 2);
+    close(fd);
+}
+
+// One scenario into output/<name>/; its metrics.json records whatever happened. 0 when it
+// was written, 130 when interrupted.
+int RunOne(const BatchSpec& batch, const BatchOptions& o, const WorkerOptions& w,
+           const ScenarioJob& job, std::unique_ptr<scenario::SharedResources>& shared) {
     const core::Stopwatch watch;
-    const ScenarioSpec& spec = Find(batch, w.scenario);
+    const ScenarioSpec& spec = Find(batch, job.scenario);
     core::SetFailpointScenario(spec.name);
-    scenario::ScenarioContext ctx = ContextFor(batch, spec, o, w.fingerprint, w.jobs);
+    scenario::ScenarioContext ctx = ContextFor(batch, spec, o, job.fingerprint, w.jobs);
     const fs::path dir = o.output / spec.name;
     fs::create_directories(dir);
+    MoveStderrTo(dir / kWorkerLog);
     // The batch runs `jobs` workers of `threads` each, and may widen this one later.
-    ThreadShare share(dir / kWorkerThreads, w.threads);
+    ThreadShare share(dir / kWorkerThreads, job.threads);
     nlohmann::json metrics;
-    // Outside the try: a failure's metrics still read the shared build times through ctx.
-    std::unique_ptr<scenario::SharedResources> shared;
     try {
-        shared = scenario::LoadSharedResources(w.shared, o.data);
+        // Loaded by the first scenario and held for the next (a failed load is tried again).
+        if (!shared) shared = scenario::LoadSharedResources(w.shared, o.data);
         ctx.data = shared->data_description;
         ctx.shared_build = &shared->build_times;
         const scene::Scene scene = scene::LoadScene(spec.scene_file);
-        scenario::ScenarioSettings settings;
-        if (spec.seed) settings.seed = *spec.seed;
+        scenario::ScenarioSettings settings = SettingsFor(spec, scene, o, share);
         ctx.seed = spec.seed.value_or(static_cast<long>(scene.seed));
-        if (scene.render.fps) settings.synthesis.fps = *scene.render.fps;
-        settings.render = o.render;
-        settings.render_options = spec.render;
-        if (!o.embree_isa.empty()) settings.render_options.embree_isa = o.embree_isa;
-        if (!o.render_mode.empty()) settings.render_options.render_mode = o.render_mode;
-        settings.skeleton = o.skeleton.empty() ? spec.skeleton : o.skeleton;
-        settings.on_stage = [&share](core::Stage st) {
-            share.Poll();
-            Tell(fmt::format("stage {}", core::StageName(st)));
-        };
-        settings.render_progress = [&share](int done, int total) {
-            share.Poll();
-            Tell(fmt::format("frame {} {}", done, total));
-        };
         const scenario::ScenarioResult r = scenario::RunScenario(*shared, scene, settings, dir);
         ctx.wall_s = watch.Elapsed();
         metrics = scenario::ScenarioMetrics(r, scene, ctx);
@@ -120,6 +161,21 @@ int RunScenarioWorker(const BatchSpec& batch, const BatchOptions& o, const Worke
         core::WriteFileAtomic(dir / "ompl_benchmark.log", scenario::OmplBenchmarkLog(metrics));
     core::WriteFileAtomic(dir / "metrics.json", metrics.dump(2) + "\n");
     return 0;
+}
+
+}  // namespace
+
+int RunScenarioWorker(const BatchSpec& batch, const BatchOptions& o, const WorkerOptions& w) {
+    std::unique_ptr<scenario::SharedResources> shared;
+    return ServeJobs(
+        [&](const std::string& line) {
+            const int status = RunOne(batch, o, w, ParseJob(line), shared);
+            // What the scenario freed goes back to the system, so a worker that has run a
+            // large scenario does not carry its peak into every later one.
+            malloc_trim(0);
+            return status;
+        },
+        130);
 }
 
 }  // namespace mocapnav::batch

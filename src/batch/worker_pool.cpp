@@ -7,9 +7,12 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <iostream>
 
 #include <fmt/format.h>
 
@@ -24,16 +27,17 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// After SIGTERM a child has this long to clean up before SIGKILL.
+// After SIGTERM a worker has this long to clean up before SIGKILL.
 constexpr double kGraceS = 5;
 
-struct Running {
-    int job = -1;
+struct Worker {
     pid_t pid = -1;
-    int out = -1;         // read end of the child's stdout
+    int in = -1;          // write end of the worker's stdin (-1 once closed)
+    int out = -1;         // read end of its stdout
     std::string pending;  // an unfinished line
-    double start = 0, term_sent = 0;
-    WorkerExit exit;
+    int job = -1;         // the job it runs, -1 when idle
+    double job_start = 0, term_sent = 0;
+    WorkerExit exit;  // of its job
 };
 
 const char* SignalName(int sig) {
@@ -59,51 +63,85 @@ const char* SignalName(int sig) {
     }
 }
 
-Running Spawn(const WorkerJob& job, int index) {
-    int pipe_fds[2];
-    if (pipe2(pipe_fds, O_CLOEXEC) != 0)
+std::pair<int, int> Pipe() {
+    int fds[2];
+    if (pipe2(fds, O_CLOEXEC) != 0)
         throw core::InternalError(fmt::format("pipe: {}", std::strerror(errno)));
+    return {fds[0], fds[1]};
+}
+
+// A worker in its own process group, its stdin and stdout piped to the pool, its stderr on
+// `log` (truncated).
+Worker Spawn(const std::vector<std::string>& worker_argv, const fs::path& log) {
+    const auto [in_read, in_write] = Pipe();
+    const auto [out_read, out_write] = Pipe();
     posix_spawn_file_actions_t actions;
     posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
-    posix_spawn_file_actions_adddup2(&actions, pipe_fds[1], 1);
-    posix_spawn_file_actions_addopen(&actions, 2, job.log.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
-                                     0644);
+    posix_spawn_file_actions_adddup2(&actions, in_read, 0);
+    posix_spawn_file_actions_adddup2(&actions, out_write, 1);
+    posix_spawn_file_actions_addopen(&actions, 2, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     posix_spawnattr_t attr;
     posix_spawnattr_init(&attr);
     posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP);
     posix_spawnattr_setpgroup(&attr, 0);  // its own group: a kill reaches its children too
     std::vector<char*> argv;
-    for (const std::string& a : job.argv) argv.push_back(const_cast<char*>(a.c_str()));
+    for (const std::string& a : worker_argv) argv.push_back(const_cast<char*>(a.c_str()));
     argv.push_back(nullptr);
-    Running r;
-    r.job = index;
-    const int rc = posix_spawn(&r.pid, argv[0], &actions, &attr, argv.data(), environ);
+    Worker w;
+    const int rc = posix_spawn(&w.pid, argv[0], &actions, &attr, argv.data(), environ);
     posix_spawn_file_actions_destroy(&actions);
     posix_spawnattr_destroy(&attr);
-    close(pipe_fds[1]);
+    close(in_read);
+    close(out_write);
     if (rc != 0) {
-        close(pipe_fds[0]);
+        close(in_write);
+        close(out_read);
         throw core::InternalError(
-            fmt::format("cannot start {}: {}", job.argv.front(), std::strerror(rc)));
+            fmt::format("cannot start {}: {}", worker_argv.front(), std::strerror(rc)));
     }
-    fcntl(pipe_fds[0], F_SETFL, O_NONBLOCK);
-    r.out = pipe_fds[0];
-    r.start = core::NowSeconds();
-    if (!job.pid_file.empty()) core::WriteFileAtomic(job.pid_file, fmt::format("{}\n", r.pid));
-    return r;
+    fcntl(out_read, F_SETFL, O_NONBLOCK);
+    w.in = in_write;
+    w.out = out_read;
+    return w;
 }
 
-// Reads what the child wrote, calling back once per whole line. False at end of file.
-bool Drain(Running& r, const WorkerCallbacks& cb) {
+void CloseInput(Worker& w) {
+    if (w.in >= 0) close(w.in);
+    w.in = -1;
+}
+
+// Hands a job to an idle worker. False when its stdin is gone (it has died: Reap tells how).
+bool Assign(Worker& w, int index, const WorkerJob& job) {
+    w.job = index;
+    w.job_start = core::NowSeconds();
+    w.exit = {};
+    if (!job.pid_file.empty()) core::WriteFileAtomic(job.pid_file, fmt::format("{}\n", w.pid));
+    const std::string line = job.command + "\n";
+    size_t sent = 0;
+    while (sent < line.size()) {
+        const ssize_t n = write(w.in, line.data() + sent, line.size() - sent);
+        if (n > 0) {
+            sent += static_cast<size_t>(n);
+        } else if (errno != EINTR) {
+            CloseInput(w);
+            return false;
+        }
+    }
+    return true;
+}
+
+// Reads what the worker wrote, calling `on_line` once per whole line. False at end of file.
+template <typename F>
+bool Drain(Worker& w, F&& on_line) {
     char buffer[4096];
     for (;;) {
-        const ssize_t n = read(r.out, buffer, sizeof(buffer));
+        const ssize_t n = read(w.out, buffer, sizeof(buffer));
         if (n > 0) {
-            r.pending.append(buffer, static_cast<size_t>(n));
-            for (size_t eol; (eol = r.pending.find('\n')) != std::string::npos;) {
-                if (cb.line) cb.line(r.job, r.pending.substr(0, eol));
-                r.pending.erase(0, eol + 1);
+            w.pending.append(buffer, static_cast<size_t>(n));
+            for (size_t eol; (eol = w.pending.find('\n')) != std::string::npos;) {
+                const std::string line = w.pending.substr(0, eol);
+                w.pending.erase(0, eol + 1);
+                on_line(line);
             }
             continue;
         }
@@ -113,28 +151,140 @@ bool Drain(Running& r, const WorkerCallbacks& cb) {
     }
 }
 
-void Signal(const Running& r, int sig) { kill(-r.pid, sig); }
+void Signal(const Worker& w, int sig) { kill(-w.pid, sig); }
 
-// True when the child has ended; fills its exit.
-bool Reap(Running& r) {
+// True when the worker has ended; fills its job's exit.
+bool Reap(Worker& w) {
     int status = 0;
-    const pid_t got = waitpid(r.pid, &status, WNOHANG);
-    if (got != r.pid) return false;
-    if (WIFEXITED(status)) r.exit.exit_code = WEXITSTATUS(status);
-    if (WIFSIGNALED(status)) r.exit.signal = WTERMSIG(status);
-    r.exit.wall_s = core::NowSeconds() - r.start;
+    const pid_t got = waitpid(w.pid, &status, WNOHANG);
+    if (got != w.pid) return false;
+    if (WIFEXITED(status)) w.exit.exit_code = WEXITSTATUS(status);
+    if (WIFSIGNALED(status)) w.exit.signal = WTERMSIG(status);
     return true;
 }
 
-// Asks a child to stop (SIGTERM), and forces it (SIGKILL) once the grace period is over.
-void Stop(Running& r, double now) {
-    if (r.term_sent == 0) {
-        Signal(r, SIGTERM);
-        r.term_sent = now;
-    } else if (now - r.term_sent > kGraceS) {
-        Signal(r, SIGKILL);
+// Asks a worker to stop (SIGTERM), and forces it (SIGKILL) once the grace period is over.
+void Stop(Worker& w, double now) {
+    if (w.term_sent == 0) {
+        Signal(w, SIGTERM);
+        w.term_sent = now;
+    } else if (now - w.term_sent > kGraceS) {
+        Signal(w, SIGKILL);
     }
 }
+
+// The pool's state between polls: the workers, and the next job to hand out.
+class Pool {
+  public:
+    Pool(const std::vector<std::string>& argv, const std::vector<WorkerJob>& jobs, int parallel,
+         const WorkerCallbacks& cb)
+        : argv_(argv), jobs_(jobs), parallel_(std::max(1, parallel)), cb_(cb) {}
+
+    PoolStats Run() {
+        // A write to a worker that has just died must fail with EPIPE, not kill the batch.
+        struct sigaction ignore {
+        }, old{};
+        ignore.sa_handler = SIG_IGN;
+        sigaction(SIGPIPE, &ignore, &old);
+        while (next_ < jobs_.size() || !workers_.empty()) {
+            const bool interrupted = core::InterruptRequested();
+            if (interrupted) next_ = jobs_.size();
+            if (!interrupted) HandOut();
+            if (next_ == jobs_.size())
+                for (Worker& w : workers_)
+                    if (w.job < 0) CloseInput(w);  // nothing left: idle workers may go
+            Poll();
+            const double now = core::NowSeconds();
+            for (size_t i = 0; i < workers_.size();) {
+                if (Service(workers_[i], interrupted, now)) {
+                    ++i;
+                } else {
+                    workers_.erase(workers_.begin() + static_cast<long>(i));
+                }
+            }
+        }
+        sigaction(SIGPIPE, &old, nullptr);
+        return stats_;
+    }
+
+  private:
+    // Gives the next jobs to idle workers, then to new ones while there is room.
+    void HandOut() {
+        for (Worker& w : workers_) {
+            if (next_ == jobs_.size()) return;
+            if (w.job < 0 && w.in >= 0) Start(w);
+        }
+        while (next_ < jobs_.size() && static_cast<int>(workers_.size()) < parallel_) {
+            workers_.push_back(Spawn(argv_, jobs_[next_].log));
+            ++stats_.workers_started;
+            Start(workers_.back());
+        }
+    }
+    void Start(Worker& w) {
+        const int index = static_cast<int>(next_++);
+        Assign(w, index, jobs_[static_cast<size_t>(index)]);  // a dead one is reaped below
+        if (cb_.started) cb_.started(index);
+    }
+    void Poll() {
+        std::vector<pollfd> fds;
+        for (const Worker& w : workers_) fds.push_back({w.out, POLLIN, 0});
+        poll(fds.data(), fds.size(), 100);
+    }
+    // Reads one worker's lines and ends its job when it says so; stops it when interrupted
+    // or past its job's time. False when the worker has ended (and is gone).
+    bool Service(Worker& w, bool interrupted, double now) {
+        Drain(w, [&](const std::string& line) { OnLine(w, line); });
+        if (w.job >= 0) {
+            const WorkerJob& job = jobs_[static_cast<size_t>(w.job)];
+            if (interrupted) {
+                w.exit.interrupted = true;
+                Stop(w, now);
+            } else if (job.timeout_s > 0 && now - w.job_start > job.timeout_s) {
+                w.exit.timed_out = true;
+                Stop(w, now);
+            }
+        } else if (interrupted) {
+            CloseInput(w);
+        }
+        if (!Reap(w)) return true;
+        // Whatever it left running in its group goes too (it may hold the pipe open); then the
+        // rest of what it wrote is in the pipe already.
+        Signal(w, SIGKILL);
+        Drain(w, [&](const std::string& line) { OnLine(w, line); });
+        if (!w.pending.empty()) OnLine(w, w.pending);
+        close(w.out);
+        CloseInput(w);
+        if (w.job >= 0) Finish(w);
+        return false;
+    }
+    void OnLine(Worker& w, const std::string& line) {
+        if (w.job < 0) return;
+        int status = 0;
+        if (line.rfind(kDoneLine, 0) == 0 &&
+            std::sscanf(line.c_str() + std::strlen(kDoneLine), "%d", &status) == 1) {
+            w.exit.exit_code = status;
+            Finish(w);
+        } else if (cb_.line) {
+            cb_.line(w.job, line);
+        }
+    }
+    void Finish(Worker& w) {
+        const int index = w.job;
+        const WorkerJob& job = jobs_[static_cast<size_t>(index)];
+        if (!job.pid_file.empty()) fs::remove(job.pid_file);
+        w.exit.wall_s = core::NowSeconds() - w.job_start;
+        w.job = -1;
+        if (cb_.finished) cb_.finished(index, w.exit);
+    }
+
+    const std::vector<std::string>& argv_;
+    const std::vector<WorkerJob>& jobs_;
+    const int parallel_;
+    const WorkerCallbacks& cb_;
+    std::vector<Worker> workers_;
+    size_t next_ = 0;
+    PoolStats stats_;
+};
 
 }  // namespace
 
@@ -145,49 +295,21 @@ std::string WorkerExit::Describe(double timeout_s) const {
     return fmt::format("exit status {}", exit_code);
 }
 
-void RunWorkers(const std::vector<WorkerJob>& jobs, int parallel, const WorkerCallbacks& cb) {
-    std::vector<Running> running;
-    size_t next = 0;
-    parallel = std::max(1, parallel);
-    while (next < jobs.size() || !running.empty()) {
-        const bool interrupted = core::InterruptRequested();
-        while (!interrupted && next < jobs.size() && static_cast<int>(running.size()) < parallel) {
-            running.push_back(Spawn(jobs[next], static_cast<int>(next)));
-            if (cb.started) cb.started(static_cast<int>(next));
-            ++next;
-        }
-        if (interrupted) next = jobs.size();
-        std::vector<pollfd> fds;
-        for (const Running& r : running) fds.push_back({r.out, POLLIN, 0});
-        poll(fds.data(), fds.size(), 100);
-        const double now = core::NowSeconds();
-        for (size_t i = 0; i < running.size();) {
-            Running& r = running[i];
-            const WorkerJob& job = jobs[static_cast<size_t>(r.job)];
-            Drain(r, cb);
-            if (interrupted) {
-                r.exit.interrupted = true;
-                Stop(r, now);
-            } else if (job.timeout_s > 0 && now - r.start > job.timeout_s) {
-                r.exit.timed_out = true;
-                Stop(r, now);
-            }
-            if (!Reap(r)) {
-                ++i;
-                continue;
-            }
-            // Whatever it left running in its group goes too (it may hold the pipe open);
-            // then the rest of what the child wrote is in the pipe already.
-            Signal(r, SIGKILL);
-            Drain(r, cb);
-            if (!r.pending.empty() && cb.line) cb.line(r.job, r.pending);
-            close(r.out);
-            if (!job.pid_file.empty()) fs::remove(job.pid_file);
-            const Running done = std::move(r);
-            running.erase(running.begin() + static_cast<long>(i));
-            if (cb.finished) cb.finished(done.job, done.exit);
-        }
+PoolStats RunWorkers(const std::vector<std::string>& worker_argv,
+                     const std::vector<WorkerJob>& jobs, int parallel, const WorkerCallbacks& cb) {
+    return Pool(worker_argv, jobs, parallel, cb).Run();
+}
+
+int ServeJobs(const std::function<int(const std::string& command)>& run, int stop_status) {
+    std::string command;
+    while (std::getline(std::cin, command)) {
+        if (command.empty()) continue;
+        const int status = run(command);
+        std::fputs(fmt::format("{}{}\n", kDoneLine, status).c_str(), stdout);
+        std::fflush(stdout);
+        if (status == stop_status) return status;
     }
+    return 0;
 }
 
 std::string FileTail(const fs::path& file, size_t max_bytes) {

@@ -1,7 +1,10 @@
 #include "report/figure.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
+#include <memory>
+#include <thread>
 
 #include <fmt/format.h>
 
@@ -12,6 +15,8 @@
 
 namespace mocapnav::report {
 namespace {
+
+namespace fs = std::filesystem;
 
 std::string Quote(const std::string& s) {
     std::string out = "\"";
@@ -70,21 +75,62 @@ std::string PanelScript(const Panel& p, const std::string& dat, int& block) {
     return gp;
 }
 
+// Draws every figure of `pngs` (their scripts beside them) in one gnuplot process fed a
+// script that visits each figure's folder in turn: a process costs as much as drawing a
+// figure. Each PNG is written to a temporary file and renamed once gnuplot has finished.
+// Returns "" or what went wrong.
+std::string DrawInOneProcess(const std::vector<fs::path>& pngs) {
+    std::vector<std::unique_ptr<core::TempFile>> temps;
+    std::string driver = "# Figures drawn by mocapnav, one after another\n";
+    for (const fs::path& png : pngs) {
+        temps.push_back(std::make_unique<core::TempFile>(png));
+        const fs::path gp = fs::path(png).replace_extension(".gp");
+        // Run in the figure's folder so the script's relative data path resolves.
+        driver += fmt::format("cd {}\noutfile = {}\nload {}\nunset output\nreset session\n",
+                              Quote(fs::absolute(png).parent_path().string()),
+                              Quote(temps.back()->path().filename().string()),
+                              Quote(gp.filename().string()));
+    }
+    core::TempFile script(fs::temp_directory_path() / "mocapnav-figures.gp");
+    core::WriteFileAtomic(script.path(), driver);
+    const ProcessResult r = RunProcess({"gnuplot", script.path().string()});
+    if (r.exit_code != 0)
+        return fmt::format("gnuplot failed drawing {} figures from {}: {}", pngs.size(),
+                           pngs.front().parent_path().string(), r.output.substr(0, 2000));
+    for (auto& t : temps) t->Commit();
+    return "";
+}
+
 }  // namespace
 
 std::string LabelColor(const std::string& label) { return std::string(core::LabelColorHex(label)); }
 
-void RenderFigure(const Figure& figure, const std::filesystem::path& png) {
-    if (!ProgramOnPath("gnuplot")) {
-        throw core::InputError({png.string()},
-                               "cannot draw the figure: gnuplot is not installed (ci/install-deps "
-                               "installs gnuplot-nox)");
+bool ParseFigureMode(const std::string& text, FigureMode& mode) {
+    for (const FigureMode m : {FigureMode::kDraw, FigureMode::kScript, FigureMode::kNone}) {
+        if (text == FigureModeName(m)) {
+            mode = m;
+            return true;
+        }
     }
-    const std::filesystem::path dat = std::filesystem::path(png).replace_extension(".dat");
-    const std::filesystem::path gp_path = std::filesystem::path(png).replace_extension(".gp");
-    core::WriteFileAtomic(dat, DataBlocks(figure));
+    return false;
+}
 
-    core::TempFile temp(png);
+const char* FigureModeName(FigureMode mode) {
+    switch (mode) {
+        case FigureMode::kDraw:
+            return "draw";
+        case FigureMode::kScript:
+            return "script";
+        case FigureMode::kNone:
+            return "none";
+    }
+    return "?";
+}
+
+void WriteFigureScript(const Figure& figure, const fs::path& png) {
+    const fs::path dat = fs::path(png).replace_extension(".dat");
+    const fs::path gp_path = fs::path(png).replace_extension(".gp");
+    core::WriteFileAtomic(dat, DataBlocks(figure));
     const int rows =
         static_cast<int>((figure.panels.size() + static_cast<size_t>(figure.columns) - 1) /
                          static_cast<size_t>(std::max(1, figure.columns)));
@@ -102,17 +148,49 @@ void RenderFigure(const Figure& figure, const std::filesystem::path& png) {
     for (const Panel& p : figure.panels) gp += PanelScript(p, dat.filename().string(), block);
     if (figure.panels.size() > 1) gp += "unset multiplot\n";
     core::WriteFileAtomic(gp_path, gp);
+}
 
-    // Run in the figure's folder so the script's relative data path resolves.
-    const std::string dir = std::filesystem::absolute(png).parent_path().string();
-    const ProcessResult r = RunProcess(
-        {"gnuplot", "-e",
-         fmt::format("cd {}; outfile={}", Quote(dir), Quote(temp.path().filename().string())),
-         std::filesystem::absolute(gp_path).string()});
-    if (r.exit_code != 0) {
-        throw core::InputError({gp_path.string()}, "gnuplot failed: " + r.output.substr(0, 2000));
+void RenderFigure(const Figure& figure, const fs::path& png, FigureMode mode) {
+    if (mode == FigureMode::kNone) return;
+    WriteFigureScript(figure, png);
+    if (mode == FigureMode::kDraw) DrawFigures({png});
+}
+
+void DrawFigures(const std::vector<fs::path>& pngs, int parallel) {
+    if (pngs.empty()) return;
+    if (!ProgramOnPath("gnuplot")) {
+        throw core::InputError({pngs.front().string()},
+                               "cannot draw the figure: gnuplot is not installed (ci/install-deps "
+                               "installs gnuplot-nox)");
     }
-    temp.Commit();
+    const size_t n = std::min(pngs.size(), static_cast<size_t>(std::max(1, parallel)));
+    std::vector<std::string> errors(n);
+    std::vector<std::thread> threads;
+    for (size_t t = 0; t < n; ++t) {
+        threads.emplace_back([&, t] {
+            std::vector<fs::path> mine;
+            for (size_t i = t; i < pngs.size(); i += n) mine.push_back(pngs[i]);
+            errors[t] = DrawInOneProcess(mine);
+        });
+    }
+    for (std::thread& t : threads) t.join();
+    for (const std::string& e : errors)
+        if (!e.empty()) throw core::InputError(e);
+}
+
+std::vector<fs::path> UndrawnFigures(const fs::path& dir) {
+    std::vector<fs::path> out;
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(dir, ec)) {
+        const fs::path& gp = e.path();
+        if (gp.extension() != ".gp" || gp.filename().string().rfind("fig_", 0) != 0) continue;
+        const fs::path png = fs::path(gp).replace_extension(".png");
+        std::error_code missing;
+        const auto drawn = fs::last_write_time(png, missing);
+        if (missing || drawn < fs::last_write_time(gp)) out.push_back(png);
+    }
+    std::sort(out.begin(), out.end());
+    return out;
 }
 
 }  // namespace mocapnav::report

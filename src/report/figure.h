@@ -1,6 +1,7 @@
 #pragma once
 // Figures as PNG through gnuplot (headless, pngcairo). Beside each PNG its data (.dat) and
-// script (.gp) are kept, so a user can restyle a figure without rerunning the pipeline.
+// script (.gp) are kept, so a user can restyle a figure without rerunning the pipeline, and
+// a figure can be drawn later from them (FigureMode::kScript).
 
 #include <filesystem>
 #include <optional>
@@ -38,8 +39,25 @@ struct Figure {
 // A colour per behaviour label, the same in every figure and the report.
 std::string LabelColor(const std::string& label);
 
-// Writes `png` (atomically) plus `<stem>.dat` and `<stem>.gp` beside it, then runs gnuplot.
-// Throws core::InputError when gnuplot is missing or fails.
-void RenderFigure(const Figure& figure, const std::filesystem::path& png);
+// How figures are produced. kDraw: the PNG now, with its data and script beside it. kScript:
+// the data and script only (a few ms a figure where drawing takes 50), so that a batch of
+// many scenarios is not held up by drawing; DrawFigures or `mocapnav report --figures` draws
+// them later. kNone: no file at all.
+enum class FigureMode { kDraw, kScript, kNone };
+// "draw", "script", "none"; false for anything else.
+bool ParseFigureMode(const std::string& text, FigureMode& mode);
+const char* FigureModeName(FigureMode mode);
+
+// Writes `<stem>.dat` and `<stem>.gp` of the PNG `png` (atomically, each).
+void WriteFigureScript(const Figure& figure, const std::filesystem::path& png);
+// WriteFigureScript, then with kDraw DrawFigures({png}). Throws core::InputError when
+// gnuplot is missing or fails.
+void RenderFigure(const Figure& figure, const std::filesystem::path& png,
+                  FigureMode mode = FigureMode::kDraw);
+// Draws each PNG from the script beside it, atomically, `parallel` gnuplot processes at
+// once, each drawing many figures: not a process per figure. Throws core::InputError.
+void DrawFigures(const std::vector<std::filesystem::path>& pngs, int parallel = 1);
+// The PNGs of `dir`'s figure scripts (fig_*.gp) that are missing or older than their script.
+std::vector<std::filesystem::path> UndrawnFigures(const std::filesystem::path& dir);
 
 }  // namespace mocapnav::report

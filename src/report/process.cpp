@@ -16,7 +16,9 @@ namespace mocapnav::report {
 ProcessResult RunProcess(const std::vector<std::string>& argv) {
     ProcessResult result;
     int pipe_fds[2];
-    if (argv.empty() || ::pipe(pipe_fds) != 0) return result;
+    // Close-on-exec: a program started from another thread at the same time must not hold
+    // this one's pipe open.
+    if (argv.empty() || ::pipe2(pipe_fds, O_CLOEXEC) != 0) return result;
     posix_spawn_file_actions_t actions;
     posix_spawn_file_actions_init(&actions);
     posix_spawn_file_actions_adddup2(&actions, pipe_fds[1], 1);

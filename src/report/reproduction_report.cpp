@@ -10,6 +10,7 @@
 #include "core/error.h"
 #include "core/markup.h"
 #include "report/batch_summary.h"
+#include "report/figure.h"
 #include "report/report_markup.h"
 #include "report/scenario_section.h"
 
@@ -198,10 +199,6 @@ std::pair<std::string, std::string> RegressionSection(const fs::path& dir) {
 }
 
 namespace {
-
-// Above this many scenarios the index shows a summary by family and each scenario's section
-// goes to a page of its own (scenarios/NAME.html): one page of 1,000 sections is unusable.
-constexpr size_t kInlineSections = 24;
 
 struct Page {
     fs::path dir;
@@ -435,6 +432,16 @@ std::vector<std::string> ReferencedFiles(const std::string& html) {
         }
     }
     return out;
+}
+
+size_t DrawMissingFigures(const std::vector<ScenarioRecord>& scenarios, int parallel) {
+    std::vector<fs::path> pngs;
+    for (const ScenarioRecord& s : scenarios) {
+        const std::vector<fs::path> mine = UndrawnFigures(s.dir);
+        pngs.insert(pngs.end(), mine.begin(), mine.end());
+    }
+    DrawFigures(pngs, parallel);
+    return pngs.size();
 }
 
 }  // namespace mocapnav::report

@@ -35,11 +35,17 @@ struct PaperTimes {
 };
 bool PaperTimesFor(const std::string& scene, PaperTimes& out);
 
-// Writes index.html, report.md and metrics.csv into `out_dir` (each atomically). Beyond 24
-// scenarios, index.html summarises them by family (name less its "-NNNN") with the ones not
-// as expected linked, and each scenario's section goes to out_dir/scenarios/NAME.html.
+// Writes index.html, report.md and metrics.csv into `out_dir` (each atomically). Beyond
+// kInlineSections scenarios, index.html summarises them by family (name less its "-NNNN")
+// with the ones not as expected linked, and each scenario's section goes to
+// out_dir/scenarios/NAME.html: one page of 1,000 sections is unusable.
+inline constexpr size_t kInlineSections = 24;
 void WriteReport(const std::vector<ScenarioRecord>& scenarios,
                  const std::filesystem::path& out_dir);
+
+// Draws every figure of the scenarios that has a script but no PNG as new (a batch that ran
+// with figures as scripts), `parallel` gnuplot processes at once. Returns how many.
+size_t DrawMissingFigures(const std::vector<ScenarioRecord>& scenarios, int parallel);
 
 // metrics.csv's text (also used by tests to compare reports).
 std::string MetricsCsv(const std::vector<ScenarioRecord>& scenarios);

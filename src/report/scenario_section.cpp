@@ -1,10 +1,12 @@
 #include "report/scenario_section.h"
 
+#include <algorithm>
 #include <utility>
 #include <vector>
 
 #include <fmt/format.h>
 
+#include "report/figure.h"
 #include "report/report_markup.h"
 
 namespace mocapnav::report {
@@ -90,6 +92,16 @@ std::string ScenarioSection(const ScenarioRecord& s, const fs::path& page_dir) {
         const fs::path f = s.dir / outputs[key].get<std::string>();
         return fs::exists(f) ? Link(f, page_dir) : "";
     };
+    // A figure whose PNG is missing or older than its script is not shown (it would be
+    // another run's): `mocapnav report --figures` draws it.
+    const std::vector<fs::path> undrawn = UndrawnFigures(s.dir);
+    auto figure = [&](const char* key) -> std::string {
+        const std::string f = file(key);
+        const bool stale = std::any_of(undrawn.begin(), undrawn.end(), [&](const fs::path& u) {
+            return u.filename() == fs::path(outputs[key].get<std::string>()).filename();
+        });
+        return stale ? "" : f;
+    };
     std::string media;
     if (const std::string v = file("video"); !v.empty()) {
         // VP9 in WebM first (any browser), H.264 in MP4 as well.
@@ -114,11 +126,16 @@ std::string ScenarioSection(const ScenarioRecord& s, const fs::path& page_dir) {
              {"segments_pca",
               "classified segments among the database in PCA space (Fig. 15a/17a/18b)"},
              {"contacts", "feet and hands over time, contacts marked below zero"}}) {
-        if (const std::string f = file(key); !f.empty())
+        if (const std::string f = figure(key); !f.empty())
             media += fmt::format("<div><img alt=\"{0}\" src=\"{1}\"><p class=muted>{0}</p></div>\n",
                                  caption, f);
     }
     if (!media.empty()) h += "<div class=grid>\n" + media + "</div>\n";
+    if (!undrawn.empty())
+        h += fmt::format(
+            "<p class=muted>{} figures are written as data and scripts, not yet drawn: "
+            "<code>mocapnav report {} --figures</code> draws them.</p>\n",
+            undrawn.size(), Html(s.dir.parent_path().string()));
     if (outputs.contains("transitions") && outputs["transitions"].is_array()) {
         // One sheet per transition: 8 frames from 0.6 s before to 0.8 s after it, from the
         // side over three-quarters behind.

@@ -75,7 +75,8 @@ void DrawQueryFigure(const motiondb::MotionDatabase& db, const motiondb::Classif
 
 void DrawSegmentsFigure(const motiondb::MotionDatabase& db,
                         const std::vector<segment::ClassifiedSegment>& segments,
-                        const std::string& title, const std::filesystem::path& png) {
+                        const std::string& title, const std::filesystem::path& png,
+                        report::FigureMode figures) {
     report::Figure fig;
     fig.width_px = 1000;
     fig.height_px = 800;
@@ -96,7 +97,7 @@ void DrawSegmentsFigure(const motiondb::MotionDatabase& db,
         p.series.push_back(std::move(q));
     }
     fig.panels.push_back(std::move(p));
-    report::RenderFigure(fig, png);
+    report::RenderFigure(fig, png, figures);
 }
 
 void DrawReconstructionFigure(const motiondb::PcaModel& pca, const Eigen::VectorXd& height_vector,

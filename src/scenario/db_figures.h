@@ -7,6 +7,7 @@
 
 #include "motiondb/behaviour_classifier.h"
 #include "motiondb/motion_database.h"
+#include "report/figure.h"
 #include "segment/path_segmenter.h"
 
 namespace mocapnav::scenario {
@@ -20,7 +21,8 @@ void DrawQueryFigure(const motiondb::MotionDatabase& db, const motiondb::Classif
 // projected among them, marked and numbered in path order.
 void DrawSegmentsFigure(const motiondb::MotionDatabase& db,
                         const std::vector<segment::ClassifiedSegment>& segments,
-                        const std::string& title, const std::filesystem::path& png);
+                        const std::string& title, const std::filesystem::path& png,
+                        report::FigureMode figures = report::FigureMode::kDraw);
 // Fig. 13: one height vector reconstructed with 1..N components of a PCA fitted without it.
 void DrawReconstructionFigure(const motiondb::PcaModel& pca, const Eigen::VectorXd& height_vector,
                               int m, const std::string& name, const std::filesystem::path& png);

@@ -26,7 +26,8 @@ std::array<int, 2> Wrists(const mocap::Skeleton& s) {
 }  // namespace
 
 void DrawContactFigure(const synthesis::CharacterRig& rig, const synthesis::SynthesisResult& motion,
-                       const std::string& title, const std::filesystem::path& png) {
+                       const std::string& title, const std::filesystem::path& png,
+                       report::FigureMode figures) {
     constexpr double kHandRadius = 0.045, kOnFloor = 0.03;
     const std::array<int, 2> wrist = Wrists(*rig.skeleton);
     const char* side_name[2] = {"left", "right"};
@@ -87,7 +88,7 @@ void DrawContactFigure(const synthesis::CharacterRig& rig, const synthesis::Synt
     fig.width_px = 1200;
     fig.height_px = 420;
     fig.panels.push_back(std::move(panel));
-    report::RenderFigure(fig, png);
+    report::RenderFigure(fig, png, figures);
 }
 
 }  // namespace mocapnav::scenario

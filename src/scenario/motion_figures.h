@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <string>
 
+#include "report/figure.h"
 #include "synthesis/motion_synthesizer.h"
 
 namespace mocapnav::scenario {
@@ -14,6 +15,7 @@ namespace mocapnav::scenario {
 // contact flags) and hands on the floor (within 3 cm) as bars below zero, and the segments'
 // labels at their starts.
 void DrawContactFigure(const synthesis::CharacterRig& rig, const synthesis::SynthesisResult& motion,
-                       const std::string& title, const std::filesystem::path& png);
+                       const std::string& title, const std::filesystem::path& png,
+                       report::FigureMode figures = report::FigureMode::kDraw);
 
 }  // namespace mocapnav::scenario

@@ -1,6 +1,7 @@
 #include "scenario/plan_outputs.h"
 
 #include <cmath>
+#include <limits>
 
 #include <fmt/format.h>
 
@@ -111,7 +112,7 @@ nlohmann::json PlanJson(const planner::PlanResult& r, const scene::Scene& scene,
 
 void DrawTopView(const planner::PlanResult& r, const scene::Scene& scene,
                  const planner::Roadmap* roadmap, const planner::LocalPathLimits& limits,
-                 const std::filesystem::path& png) {
+                 const std::filesystem::path& png, report::FigureMode figures) {
     report::Figure fig;
     const Eigen::Vector2d size = scene.floor_max - scene.floor_min;
     fig.width_px = 1200;
@@ -162,8 +163,8 @@ void DrawTopView(const planner::PlanResult& r, const scene::Scene& scene,
                 edges.x.push_back(q.x());
                 edges.y.push_back(q.y());
             }
-            edges.x.push_back(NAN);
-            edges.y.push_back(NAN);
+            edges.x.push_back(std::numeric_limits<double>::quiet_NaN());
+            edges.y.push_back(std::numeric_limits<double>::quiet_NaN());
         }
         p.series.push_back(std::move(edges));
     }
@@ -183,11 +184,11 @@ void DrawTopView(const planner::PlanResult& r, const scene::Scene& scene,
     ends.y = {scene.start.y, scene.goal.y};
     p.series.push_back(std::move(ends));
     fig.panels.push_back(std::move(p));
-    report::RenderFigure(fig, png);
+    report::RenderFigure(fig, png, figures);
 }
 
 void DrawHeights(const planner::PlanResult& r, const scene::Scene& scene,
-                 const std::filesystem::path& png) {
+                 const std::filesystem::path& png, report::FigureMode figures) {
     static const char* kColors[kNumBoxes] = {"#8c564b", "#ff7f0e", "#2ca02c", "#1f77b4", "#d62728"};
     static const char* kNames[kNumBoxes] = {"h1 feet", "h2 knees", "h3 pelvis", "h4 spine",
                                             "h5 head"};
@@ -211,12 +212,13 @@ void DrawHeights(const planner::PlanResult& r, const scene::Scene& scene,
         p.series.push_back(std::move(s));
     }
     fig.panels.push_back(std::move(p));
-    report::RenderFigure(fig, png);
+    report::RenderFigure(fig, png, figures);
 }
 
 void WritePlanOutputs(const std::filesystem::path& dir, const planner::PlanResult& r,
                       const scene::Scene& scene, const planner::PlannerSettings& settings,
-                      const Character& character, const planner::Roadmap* roadmap) {
+                      const Character& character, const planner::Roadmap* roadmap,
+                      report::FigureMode figures) {
     std::filesystem::create_directories(dir);
     core::WriteFileAtomic(dir / "path.csv", PathCsv(r));
     core::WriteFileAtomic(dir / "plan.json",
@@ -247,8 +249,8 @@ void WritePlanOutputs(const std::filesystem::path& dir, const planner::PlanResul
         map.line_scalars = {{"length_m", length}};
     }
     report::WriteVtp(map, dir / "roadmap.vtp");
-    DrawTopView(r, scene, roadmap, settings.limits, dir / "fig_top_view.png");
-    if (!r.samples.empty()) DrawHeights(r, scene, dir / "fig_box_heights.png");
+    DrawTopView(r, scene, roadmap, settings.limits, dir / "fig_top_view.png", figures);
+    if (!r.samples.empty()) DrawHeights(r, scene, dir / "fig_box_heights.png", figures);
 }
 
 }  // namespace mocapnav::scenario

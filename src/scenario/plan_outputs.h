@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "planner/planner.h"
+#include "report/figure.h"
 #include "scenario/character.h"
 #include "scene/scene.h"
 
@@ -20,13 +21,16 @@ nlohmann::json PlanJson(const planner::PlanResult& result, const scene::Scene& s
 // Writes every output into `dir` (each file atomically). `roadmap` may be null (RRT-Connect).
 void WritePlanOutputs(const std::filesystem::path& dir, const planner::PlanResult& result,
                       const scene::Scene& scene, const planner::PlannerSettings& settings,
-                      const Character& character, const planner::Roadmap* roadmap);
+                      const Character& character, const planner::Roadmap* roadmap,
+                      report::FigureMode figures = report::FigureMode::kDraw);
 // Fig. 9/14a: floor, obstacles, roadmap, and the searched, shortcut and smoothed paths.
 void DrawTopView(const planner::PlanResult& result, const scene::Scene& scene,
                  const planner::Roadmap* roadmap, const planner::LocalPathLimits& limits,
-                 const std::filesystem::path& png);
+                 const std::filesystem::path& png,
+                 report::FigureMode figures = report::FigureMode::kDraw);
 // Fig. 10/14b: the five box heights along the path.
 void DrawHeights(const planner::PlanResult& result, const scene::Scene& scene,
-                 const std::filesystem::path& png);
+                 const std::filesystem::path& png,
+                 report::FigureMode figures = report::FigureMode::kDraw);
 
 }  // namespace mocapnav::scenario

@@ -153,9 +153,16 @@ std::unique_ptr<SharedResources> LoadSharedResources(const std::filesystem::path
     return shared;
 }
 
-ScenarioResult RunScenario(const SharedResources& shared, const scene::Scene& scene,
-                           const ScenarioSettings& settings, const std::filesystem::path& dir) {
+namespace {
+
+// Plan, segment and classify, synthesize, render: RunScenario but for drawing the figures,
+// whose scripts it writes (unless settings.figures is kNone).
+ScenarioResult RunStages(const SharedResources& shared, const scene::Scene& scene,
+                         const ScenarioSettings& settings, const std::filesystem::path& dir) {
     ScenarioResult r;
+    const report::FigureMode figures = settings.figures == report::FigureMode::kNone
+                                           ? report::FigureMode::kNone
+                                           : report::FigureMode::kScript;
     planner::PlannerSettings ps = PlannerSettingsFor(scene);
     ps.kind = settings.planner;
     if (settings.seed >= 0) ps.seed = static_cast<std::uint64_t>(settings.seed);
@@ -184,7 +191,7 @@ ScenarioResult RunScenario(const SharedResources& shared, const scene::Scene& sc
     r.times.Add(core::Stage::kQuery, r.plan.query.seconds);
     r.times.Add(core::Stage::kSmoothing, r.plan.smoothing.seconds);
     WritePlanOutputs(dir, r.plan, scene, ps, shared.character,
-                     planner ? &planner->roadmap() : nullptr);
+                     planner ? &planner->roadmap() : nullptr, figures);
     if (!r.plan.solved()) {
         r.status = std::string(planner::PlanStatusName(r.plan.status));
         r.error = r.plan.reason;
@@ -208,7 +215,7 @@ ScenarioResult RunScenario(const SharedResources& shared, const scene::Scene& sc
     DrawSegmentsFigure(
         shared.db, r.segments,
         fmt::format("{}: {} segments classified among the database", scene.name, r.segments.size()),
-        dir / "fig_segments_pca.png");
+        dir / "fig_segments_pca.png", figures);
     // 3. Synthesize.
     stage(core::Stage::kSynthesis);
     {
@@ -220,7 +227,7 @@ ScenarioResult RunScenario(const SharedResources& shared, const scene::Scene& sc
     r.synthesis_metrics = SynthesisMetrics(shared, r, scene, settings);
     DrawContactFigure(shared.library->rig, r.motion,
                       fmt::format("{}: feet and hands, contacts marked below zero", scene.name),
-                      dir / "fig_contacts.png");
+                      dir / "fig_contacts.png", figures);
     mocap::Clip character_motion = mocap::ClipFromDocument(
         synthesis::ToBvh(*shared.library, r.motion), "motion", shared.library->rig.unit_to_m);
     nlohmann::json retarget;
@@ -258,6 +265,16 @@ ScenarioResult RunScenario(const SharedResources& shared, const scene::Scene& sc
     r.times.Add(core::Stage::kBvhBuild, r.render->static_build_s + r.render->update_s);
     r.times.Add(core::Stage::kRender, r.render->render_s);
     r.times.Add(core::Stage::kEncode, r.render->encode_s + r.render->write_s);
+    return r;
+}
+
+}  // namespace
+
+ScenarioResult RunScenario(const SharedResources& shared, const scene::Scene& scene,
+                           const ScenarioSettings& settings, const std::filesystem::path& dir) {
+    ScenarioResult r = RunStages(shared, scene, settings, dir);
+    if (settings.figures == report::FigureMode::kDraw)
+        report::DrawFigures(report::UndrawnFigures(dir));
     return r;
 }
 

@@ -14,6 +14,7 @@
 #include "core/stage.h"
 #include "motiondb/motion_database.h"
 #include "planner/planner.h"
+#include "report/figure.h"
 #include "scenario/character.h"
 #include "scenario/data_source.h"
 #include "scenario/render_scenario.h"
@@ -52,6 +53,9 @@ struct ScenarioSettings {
     std::string roadmap;             // load it when it exists, else save the learned one there
     std::filesystem::path skeleton;  // motion.bvh retargeted onto this BVH's skeleton ("" : none)
     bool render = true;
+    // kDraw: the figures' PNGs at the end of the run, all in one gnuplot process; kScript:
+    // their data and scripts only (report::DrawFigures draws them later); kNone: none.
+    report::FigureMode figures = report::FigureMode::kDraw;
     RenderOptions render_options;
     render::ProgressFn render_progress;
     std::function<void(core::Stage)> on_stage;  // told as each step starts (progress displays)

@@ -172,6 +172,76 @@ TEST(BatchWorkers, WorkersShareTheHardwareThreads) {
               nlohmann::json::array({std::max(1, hw)}));
 }
 
+// Three scenes in one long-lived worker, and each in a worker of its own: the same bytes.
+// Whatever a worker holds between scenarios (the database, the motion library, Embree's
+// device, scratch buffers) must not change the next one's result.
+TEST(BatchWorkers, AWorkerThatRanOtherScenariosFirstGivesTheSameOutputs) {
+    MOCAPNAV_NEED_SHARED_DATA();
+    const fs::path dir = MakeBatch("workers_reuse");
+    std::string third = kScene;
+    third.replace(third.find("NAME"), 4, "third");
+    third.replace(third.find("obstacles: []"), 13,
+                  "obstacles:\n  - box: {center: [0, 0, 0.12], size: [0.3, 3.0, 0.24]}");
+    std::ofstream(dir / "third.yaml") << third;
+    std::ofstream(dir / "three.yaml") << "name: three\nscenarios:\n  - scene: first.yaml\n"
+                                         "  - scene: second.yaml\n  - scene: third.yaml\n";
+    const CliResult one =
+        RunCli({"batch", "three.yaml", "-o", "one", "--no-render", "--jobs", "1"}, dir);
+    ASSERT_EQ(one.exit_code, 0) << one.output;
+    EXPECT_NE(one.output.find("1 workers x"), std::string::npos) << one.output;
+    const CliResult own =
+        RunCli({"batch", "three.yaml", "-o", "own", "--no-render", "--jobs", "3"}, dir);
+    ASSERT_EQ(own.exit_code, 0) << own.output;
+    for (const char* name : {"first", "second", "third"}) {
+        for (const char* file : {"motion.bvh", "path.csv", "motion.json"}) {
+            SCOPED_TRACE(std::string(name) + "/" + file);
+            const std::string a = core::ReadFile(dir / "one" / name / file);
+            EXPECT_FALSE(a.empty());
+            EXPECT_TRUE(a == core::ReadFile(dir / "own" / name / file));
+        }
+    }
+}
+
+// The output folder is locked while a batch writes it: a second batch is refused at once,
+// told who holds it, and writes nothing.
+TEST(BatchWorkers, ASecondBatchIntoAFolderAnotherHoldsIsRefusedAtOnce) {
+    MOCAPNAV_NEED_SHARED_DATA();
+    const fs::path dir = MakeBatch("workers_lock");
+    const std::string cli = MOCAPNAV_CLI, batch = (dir / "batch.yaml").string(),
+                      out = (dir / "out").string();
+    setenv("MOCAPNAV_FAILPOINT", "first:plan:hang", 1);
+    std::vector<char*> argv = {const_cast<char*>(cli.c_str()),
+                               const_cast<char*>("batch"),
+                               const_cast<char*>(batch.c_str()),
+                               const_cast<char*>("-o"),
+                               const_cast<char*>(out.c_str()),
+                               const_cast<char*>("--no-render"),
+                               const_cast<char*>("--jobs"),
+                               const_cast<char*>("1"),
+                               nullptr};
+    pid_t holder = 0;
+    ASSERT_EQ(posix_spawn(&holder, cli.c_str(), nullptr, nullptr, argv.data(), environ), 0);
+    unsetenv("MOCAPNAV_FAILPOINT");
+    ASSERT_TRUE(WaitFor(dir / "out" / "first" / "worker.pid"));
+    const auto t0 = std::chrono::steady_clock::now();
+    const CliResult second = RunCli({"batch", "batch.yaml", "-o", "out", "--no-render"}, dir);
+    const double waited =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    EXPECT_EQ(second.exit_code, 2) << second.output;
+    EXPECT_NE(second.output.find("another batch is writing into this folder (pid " +
+                                 std::to_string(holder) + " on host "),
+              std::string::npos)
+        << second.output;
+    EXPECT_LT(waited, 30) << "refused at once, not after the holder's scenarios";
+    EXPECT_FALSE(fs::exists(dir / "out" / "second" / "metrics.json")) << "it wrote nothing";
+    kill(holder, SIGTERM);
+    int status = 0;
+    waitpid(holder, &status, 0);
+    // The lock goes with its holder: the next batch runs.
+    const CliResult after = RunCli({"batch", "batch.yaml", "-o", "out", "--no-render"}, dir);
+    EXPECT_EQ(after.exit_code, 0) << after.output;
+}
+
 // Two workers on two or more cores: when the quick one finishes, nothing is left to start,
 // and the slow one still rendering is told to use the cores the quick one freed.
 TEST(BatchWorkers, TheLastRunningWorkerIsWidened) {
