@@ -37,7 +37,12 @@ bool ChainmailSampler::Finish(ompl::base::State* state, const Eigen::Vector2d& p
 bool ChainmailSampler::sample(ompl::base::State* state) {
     const auto& lo = checker_.world().floor_min();
     const auto& hi = checker_.world().floor_max();
-    const Eigen::Vector2d p(rng_.Uniform(lo.x(), hi.x()), rng_.Uniform(lo.y(), hi.y()));
+    // One draw at a time: the order of a call's arguments is unspecified (GCC evaluates the
+    // last first, clang the first), and a roadmap must not depend on the compiler. y first
+    // keeps the roadmaps GCC has always built.
+    const double y = rng_.Uniform(lo.y(), hi.y());
+    const double x = rng_.Uniform(lo.x(), hi.x());
+    const Eigen::Vector2d p(x, y);
     return Finish(state, p, rng_.Uniform(-3.14159265358979323846, 3.14159265358979323846));
 }
 

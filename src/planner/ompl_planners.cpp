@@ -39,7 +39,10 @@ class SeededUniformSampler : public ob::StateSampler {
             const BoxParams& b = params_.boxes[static_cast<size_t>(i)];
             h[static_cast<size_t>(i)] = rng_.Uniform(b.lowest_m, b.highest_m);
         }
-        const Eigen::Vector2d p(rng_.Uniform(lo_.x(), hi_.x()), rng_.Uniform(lo_.y(), hi_.y()));
+        // y first, as GCC evaluated the two arguments (their order is unspecified).
+        const double y = rng_.Uniform(lo_.y(), hi_.y());
+        const double x = rng_.Uniform(lo_.x(), hi_.x());
+        const Eigen::Vector2d p(x, y);
         BoxModelStateSpace::Set(s, p, rng_.Uniform(-M_PI, M_PI), h);
     }
     void sampleUniformNear(ob::State* s, const ob::State* near, double distance) override {

@@ -166,14 +166,23 @@ BoxSpec Across(const SceneSpec& s, double x, double depth, double bottom, double
             yaw_deg};
 }
 
+// Each draw a statement of its own: the order of a call's arguments is unspecified (GCC
+// evaluates the last first, clang the first), and a scene family must not depend on the
+// compiler. Last argument first keeps the families GCC has always generated.
 BoxSpec Wall(const SceneSpec& s, double x, core::RngStream& r) {
-    return Across(s, x, r.Uniform(0.1, 0.25), 0, r.Uniform(0.12, 0.30), r.Uniform(-20, 20));
+    const double yaw = r.Uniform(-20, 20), height = r.Uniform(0.12, 0.30),
+                 depth = r.Uniform(0.1, 0.25);
+    return Across(s, x, depth, 0, height, yaw);
 }
 BoxSpec Beam(const SceneSpec& s, double x, core::RngStream& r) {
-    return Across(s, x, r.Uniform(0.2, 0.4), r.Uniform(1.0, 1.3), 0.3, r.Uniform(-20, 20));
+    const double yaw = r.Uniform(-20, 20), bottom = r.Uniform(1.0, 1.3),
+                 depth = r.Uniform(0.2, 0.4);
+    return Across(s, x, depth, bottom, 0.3, yaw);
 }
 BoxSpec Slab(const SceneSpec& s, double x, double max_depth, core::RngStream& r) {
-    return Across(s, x, r.Uniform(0.8, max_depth), r.Uniform(0.6, 0.78), 0.12, r.Uniform(-10, 10));
+    const double yaw = r.Uniform(-10, 10), bottom = r.Uniform(0.6, 0.78),
+                 depth = r.Uniform(0.8, max_depth);
+    return Across(s, x, depth, bottom, 0.12, yaw);
 }
 
 SceneSpec Base(const std::string& family, int i, std::uint64_t seed, core::RngStream& r,
