@@ -127,7 +127,9 @@ void MetricsChecks(const json& ma, const json& mb, const Tolerances& t, std::vec
     for (const auto& [stage, sa] : ta.items()) {
         if (!sa.is_number() || !tb.contains(stage) || !tb[stage].is_number()) continue;
         const double x = sa.get<double>(), y = tb[stage].get<double>();
-        if (x < t.timing_floor_s) continue;  // too short to time reliably
+        // Too short to time reliably; and a stage the baseline did not time at all (0 s)
+        // has no ratio to judge.
+        if (x < t.timing_floor_s || !(x > 0)) continue;
         const double ratio = y / x;
         // A slower stage is a performance regression to look at, never a wrong result.
         const char* verdict = t.stage_slowdown.Judge(ratio);

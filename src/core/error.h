@@ -54,6 +54,10 @@ void ThrowIfInterrupted();
 
 }  // namespace mocapnav::core
 
+// Marks a function whose float division by zero is meant (an infinity, as a ray's reciprocal
+// direction in a slab test): the sanitizer build checks float-divide-by-zero everywhere else.
+#define MOCAPNAV_MEANS_DIVISION_BY_ZERO __attribute__((no_sanitize("float-divide-by-zero")))
+
 // Checks an invariant; on failure throws InternalError naming this source file and line.
 #define MOCAPNAV_CHECK(cond, msg)                                                           \
     do {                                                                                    \

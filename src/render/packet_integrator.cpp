@@ -2,6 +2,8 @@
 
 #include <chrono>
 
+#include "core/error.h"
+
 #if defined(__x86_64__) || defined(__i386__)
 #include <x86intrin.h>
 #endif
@@ -16,6 +18,7 @@ std::uint64_t Ticks() {
 #endif
 }
 
+MOCAPNAV_MEANS_DIVISION_BY_ZERO
 bool RayMeetsBox(const Eigen::Vector3f& o, const Eigen::Vector3f& d, float tfar,
                  const Eigen::AlignedBox3f& box) {
     if (box.isEmpty()) return false;
