@@ -16,7 +16,9 @@ option(MOCAPNAV_BUILD_BENCH "Build the benchmarks in bench/" ON)
 # turns it off: Embree's kernels are not instrumented, so only the release build can tell
 # the ISAs apart, and under ASan the repeats cost about half the stage.
 option(MOCAPNAV_PER_ISA_TESTS "Register the render and regression tests once per Embree ISA" ON)
-option(MOCAPNAV_FUZZ "Build the libFuzzer harnesses in fuzz/ (clang; the 'fuzz' preset)" OFF)
+# The libFuzzer harnesses need clang. The asan preset builds them beside the tests, from the
+# same sanitized objects: one build serves the ASan tests and the fuzzing.
+option(MOCAPNAV_FUZZ "Build the libFuzzer harnesses in fuzz/ (clang; the 'asan' preset)" OFF)
 
 # Where the shared data is looked for when neither --mocap nor MOCAPNAV_MOCAP says.
 set(MOCAPNAV_DEFAULT_DATA_DIR "${CMAKE_SOURCE_DIR}/data" CACHE PATH "Default mocap data folder")
@@ -33,11 +35,10 @@ include(cmake/Dependencies.cmake)
 
 enable_testing()
 add_subdirectory(src)
+add_subdirectory(tests)
 if(MOCAPNAV_FUZZ)
     add_subdirectory(fuzz)
-else()
-    add_subdirectory(tests)
-    if(MOCAPNAV_BUILD_BENCH)
-        add_subdirectory(bench)
-    endif()
+endif()
+if(MOCAPNAV_BUILD_BENCH)
+    add_subdirectory(bench)
 endif()

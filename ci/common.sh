@@ -24,12 +24,14 @@ link_shared_data() {
     fi
 }
 
-# build PRESET: configure once, then build.
+# build PRESET [CONFIGURE_PRESET]: configure once, then build. A build preset of its own
+# configure preset's name (release, asan) builds everything; 'fuzz' builds the harnesses of
+# the asan build.
 build() {
-    local preset="$1"
-    if [[ ! -f "build/$preset/build.ninja" ]]; then
-        cmake --preset "$preset" >"build-$preset-configure.log" 2>&1 || { cat "build-$preset-configure.log"; return 1; }
-        rm -f "build-$preset-configure.log"
+    local preset="$1" configure="${2:-$1}"
+    if [[ ! -f "build/$configure/build.ninja" ]]; then
+        cmake --preset "$configure" >"build-$configure-configure.log" 2>&1 || { cat "build-$configure-configure.log"; return 1; }
+        rm -f "build-$configure-configure.log"
     fi
     cmake --build --preset "$preset" -j "$(nproc)"
 }

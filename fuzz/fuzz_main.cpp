@@ -6,6 +6,11 @@
 
 #include "harnesses.h"
 
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+    mocapnav::fuzz::WorkInTheHarnessFolder();
+    return 0;
+}
+
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     static const mocapnav::fuzz::Harness harness = mocapnav::fuzz::Find(MOCAPNAV_HARNESS);
     if (!harness) std::abort();

@@ -1,5 +1,6 @@
 #include "harnesses.h"
 
+#include <stdlib.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -25,13 +26,21 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// A private folder for the files the readers open, made once per process. Batch inputs find
-// the project's scene files beside them, as scenes/paper.yaml does.
+// A private folder for the files the readers open, made once per process and removed at its
+// exit. Batch inputs find the project's scene files beside them, as scenes/paper.yaml does.
 const fs::path& Folder() {
+    // A plain buffer, not the path: the exit handler runs after the path's destructor.
+    static char made[4096];
     static const fs::path dir = [] {
-        const fs::path d =
-            fs::temp_directory_path() / ("mocapnav-fuzz-" + std::to_string(getpid()));
-        fs::create_directories(d);
+        const std::string pattern = (fs::temp_directory_path() / "mocapnav-fuzz-XXXXXX").string();
+        if (pattern.size() >= sizeof(made)) std::abort();
+        pattern.copy(made, pattern.size());
+        if (!mkdtemp(made)) std::abort();
+        const fs::path d = made;
+        std::atexit([] {
+            std::error_code ignored;
+            fs::remove_all(made, ignored);
+        });
         for (const auto& e : fs::directory_iterator(core::SourceDir() / "scenes"))
             if (e.path().extension() == ".yaml")
                 fs::copy_file(e.path(), d / e.path().filename(),
@@ -41,8 +50,12 @@ const fs::path& Folder() {
     return dir;
 }
 
+// Whether the readers are handed names relative to the folder (the fuzzer, which works in
+// it) or whole paths (the regression tests, which must not move their process).
+bool g_relative = false;
+
 fs::path WriteInput(std::string_view bytes, const char* name) {
-    const fs::path p = Folder() / name;
+    const fs::path p = g_relative ? fs::path(name) : Folder() / name;
     std::ofstream(p, std::ios::binary)
         .write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
     return p;
@@ -104,6 +117,11 @@ void Roadmap(std::string_view bytes) {
 }
 
 }  // namespace
+
+void WorkInTheHarnessFolder() {
+    if (chdir(Folder().c_str()) != 0) std::abort();
+    g_relative = true;
+}
 
 const std::vector<NamedHarness>& Harnesses() {
     static const std::vector<NamedHarness> all = {

@@ -23,4 +23,11 @@ const std::vector<NamedHarness>& Harnesses();
 // The harness of a name, or null.
 Harness Find(std::string_view name);
 
+// Moves the process into the harnesses' private folder, and hands the readers names relative
+// to it. The folder's name is random (mkdtemp), and it would reach every path a reader
+// compares, sorts or hashes, so a fixed-seed fuzzing run would not repeat itself from run to
+// run nor from machine to machine. For the fuzzer's process only: paths given to it must
+// then be absolute.
+void WorkInTheHarnessFolder();
+
 }  // namespace mocapnav::fuzz

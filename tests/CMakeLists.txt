@@ -1,10 +1,30 @@
 include(GoogleTest)
-# mocapnav_test(MODULE SOURCES...): one test executable per module.
-function(mocapnav_test module)
-    add_executable(${module}_tests ${ARGN})
-    target_link_libraries(${module}_tests PRIVATE mocapnav::${module} mocapnav_test_support mocapnav_test_main mocapnav_options)
-    gtest_discover_tests(${module}_tests DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
+# mocapnav_full_size_tests(TARGET FILTER): registers TARGET's tests, those matching the gtest
+# filter FILTER labelled full_size. Such tests prove pixels, files and clients at full size in
+# the release build; under ASan they would take minutes re-running uninstrumented libraries
+# (ci/test runs the asan build with -LE full_size). One pattern list, taken and left out:
+# every test is registered exactly once.
+function(mocapnav_full_size_tests target filter)
+    gtest_discover_tests(${target} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
+                         TEST_FILTER "-${filter}"
                          PROPERTIES ENVIRONMENT "MOCAPNAV_TEST_TMP=${CMAKE_BINARY_DIR}/test_tmp")
+    gtest_discover_tests(${target} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
+                         TEST_FILTER "${filter}"
+                         PROPERTIES ENVIRONMENT "MOCAPNAV_TEST_TMP=${CMAKE_BINARY_DIR}/test_tmp"
+                                    LABELS full_size)
+endfunction()
+
+# mocapnav_test(MODULE SOURCES... [FULL_SIZE FILTER]): one test executable per module.
+function(mocapnav_test module)
+    cmake_parse_arguments(ARG "" "FULL_SIZE" "" ${ARGN})
+    add_executable(${module}_tests ${ARG_UNPARSED_ARGUMENTS})
+    target_link_libraries(${module}_tests PRIVATE mocapnav::${module} mocapnav_test_support mocapnav_test_main mocapnav_options)
+    if(ARG_FULL_SIZE)
+        mocapnav_full_size_tests(${module}_tests "${ARG_FULL_SIZE}")
+    else()
+        gtest_discover_tests(${module}_tests DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
+                             PROPERTIES ENVIRONMENT "MOCAPNAV_TEST_TMP=${CMAKE_BINARY_DIR}/test_tmp")
+    endif()
 endfunction()
 
 add_library(mocapnav_test_support STATIC support/test_data.cpp)
@@ -47,5 +67,5 @@ foreach(isa ${regression_isas})
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/run.sh ${isa} $<TARGET_FILE:mocapnav>
                      ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/regression/${isa})
     set_tests_properties(regression_baseline_${isa} PROPERTIES SKIP_RETURN_CODE 77
-                         LABELS regression TIMEOUT 1200)
+                         LABELS "regression;full_size" TIMEOUT 1200)
 endforeach()

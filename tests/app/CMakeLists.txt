@@ -7,5 +7,7 @@ target_compile_definitions(app_tests PRIVATE MOCAPNAV_CLI="$<TARGET_FILE:mocapna
 target_link_libraries(app_tests PRIVATE mocapnav_test_support mocapnav::core mocapnav::mocap mocapnav::render mocapnav::report mocapnav_test_main
                       nlohmann_json::nlohmann_json fmt::fmt mocapnav_options)
 add_dependencies(app_tests mocapnav)
-gtest_discover_tests(app_tests DISCOVERY_MODE PRE_TEST
-                     PROPERTIES ENVIRONMENT "MOCAPNAV_TEST_TMP=${CMAKE_BINARY_DIR}/test_tmp")
+# The end-to-end tests that render scenes at full size, compare renders, open Chromium or
+# Blender, or run batches of several processes (see mocapnav_full_size_tests).
+mocapnav_full_size_tests(app_tests
+    "CompareCli.*:CompareNoiseCli.*:RenderCli.*:BlenderImport.*:BatchWorkers.*:BatchCli.ARerun*:BatchCli.Shards*:BatchCli.CtrlC*:BatchCli.ReportOpens*")

@@ -347,7 +347,7 @@ TEST(BoxModelStateSpace, PassesOmplSanityChecks) {
     flags &= ~StateSpace::STATESPACE_INTERPOLATION;
     try {
         c.space().sanityChecks(std::numeric_limits<double>::epsilon(),
-                               std::numeric_limits<float>::epsilon(), flags);
+                               static_cast<double>(std::numeric_limits<float>::epsilon()), flags);
     } catch (const std::exception& e) {
         FAIL() << e.what();
     }

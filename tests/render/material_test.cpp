@@ -53,7 +53,7 @@ TEST(GrainNoise, AveragesToZeroVariesAndFadesUnderALargeFootprint) {
         const Eigen::Vector3f p(0.0137f * static_cast<float>(i),
                                 0.3f + 0.0071f * static_cast<float>(i % 97),
                                 0.011f * static_cast<float>(i % 13));
-        const double g = GrainNoise(p, 0.05f, 0);
+        const double g = static_cast<double>(GrainNoise(p, 0.05f, 0));
         EXPECT_LE(std::abs(g), 1.0);
         sum += g;
         sum_sq += g * g;
