@@ -1,8 +1,10 @@
 // mocapnav batch [scenes/paper.yaml] -o renders: the scenarios in parallel, then the report.
 // mocapnav report DIR...: the report rebuilt from scenario folders (merged shards).
 
+#include <sys/resource.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 
 #include <fmt/format.h>
@@ -103,6 +105,18 @@ void RunBatchCommand(const BatchCli& c) {
         "%.1f s)\n",
         spec.name.c_str(), r.outcomes.size(), r.jobs, r.threads_per_job, r.wall_s,
         r.shared_build_s);
+    if (r.workers_started > 0) {
+        rusage self{};
+        getrusage(RUSAGE_SELF, &self);
+        const size_t ran = static_cast<size_t>(std::count_if(
+            r.outcomes.begin(), r.outcomes.end(), [](const auto& s) { return !s.skipped; }));
+        std::printf(
+            "  %zu run at %.1f scenarios/s; %d workers started (%d replacing one that died); "
+            "peak resident set %.0f MB the largest worker, %.0f MB the batch\n",
+            ran, static_cast<double>(ran) / std::max(1e-9, r.wall_s), r.workers_started,
+            r.workers_started - r.jobs, static_cast<double>(r.worker_peak_rss_kb) / 1024,
+            static_cast<double>(self.ru_maxrss) / 1024);
+    }
     for (const auto& s : r.outcomes) {
         std::printf("  %-18s %-12s %s%s\n", s.name.c_str(),
                     s.skipped ? "up to date" : s.status.c_str(),

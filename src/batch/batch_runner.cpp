@@ -229,9 +229,10 @@ BatchResult RunBatch(const BatchSpec& batch, const BatchOptions& options) {
         std::erase(running, j);
         if (started == jobs.size()) WidenRunning(o.output, jobs, running, hw);
     };
-    result.workers_started =
-        RunWorkers(WorkerArgv(batch, o, {shared_dir, result.jobs}), work, result.jobs, cb)
-            .workers_started;
+    const PoolStats pool =
+        RunWorkers(WorkerArgv(batch, o, {shared_dir, result.jobs}), work, result.jobs, cb);
+    result.workers_started = pool.workers_started;
+    result.worker_peak_rss_kb = pool.worker_peak_rss_kb;
     if (core::InterruptRequested()) throw core::Interrupted();
     result.wall_s = wall.Elapsed();
     return result;

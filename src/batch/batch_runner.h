@@ -52,8 +52,9 @@ struct BatchResult {
     std::vector<ScenarioOutcome> outcomes;
     double wall_s = 0, shared_build_s = 0;
     int jobs = 1, threads_per_job = 1;
-    int workers_started = 0;  // `jobs`, and one more for each worker that died
-    std::string figures;      // the figure mode the scenarios ran with (auto resolved)
+    int workers_started = 0;      // `jobs`, and one more for each worker that died
+    long worker_peak_rss_kb = 0;  // the largest peak resident set of a worker
+    std::string figures;          // the figure mode the scenarios ran with (auto resolved)
     int Failed() const;
 };
 

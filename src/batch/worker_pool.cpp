@@ -4,6 +4,7 @@
 #include <poll.h>
 #include <signal.h>
 #include <spawn.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -153,11 +154,13 @@ bool Drain(Worker& w, F&& on_line) {
 
 void Signal(const Worker& w, int sig) { kill(-w.pid, sig); }
 
-// True when the worker has ended; fills its job's exit.
-bool Reap(Worker& w) {
+// True when the worker has ended; fills its job's exit and its peak resident set.
+bool Reap(Worker& w, long& peak_rss_kb) {
     int status = 0;
-    const pid_t got = waitpid(w.pid, &status, WNOHANG);
+    rusage usage{};
+    const pid_t got = wait4(w.pid, &status, WNOHANG, &usage);
     if (got != w.pid) return false;
+    peak_rss_kb = std::max(peak_rss_kb, usage.ru_maxrss);
     if (WIFEXITED(status)) w.exit.exit_code = WEXITSTATUS(status);
     if (WIFSIGNALED(status)) w.exit.signal = WTERMSIG(status);
     return true;
@@ -246,7 +249,7 @@ class Pool {
         } else if (interrupted) {
             CloseInput(w);
         }
-        if (!Reap(w)) return true;
+        if (!Reap(w, stats_.worker_peak_rss_kb)) return true;
         // Whatever it left running in its group goes too (it may hold the pipe open); then the
         // rest of what it wrote is in the pipe already.
         Signal(w, SIGKILL);

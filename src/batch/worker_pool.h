@@ -43,7 +43,8 @@ struct WorkerCallbacks {
 };
 
 struct PoolStats {
-    int workers_started = 0;  // 1 per worker slot, plus one for every worker that died
+    int workers_started = 0;      // 1 per worker slot, plus one for every worker that died
+    long worker_peak_rss_kb = 0;  // the largest peak resident set of any worker (and its own)
 };
 
 // Runs the jobs in order on at most `parallel` workers started with `worker_argv` (argv[0]:
