@@ -1,7 +1,9 @@
 #include "planner/roadmap.h"
 
+#include <algorithm>
 #include <cstring>
 #include <numeric>
+#include <utility>
 
 #include <fmt/format.h>
 #include <ompl/base/PlannerTerminationCondition.h>
@@ -41,6 +43,32 @@ std::uint64_t Mix(std::uint64_t h, double v) {
     return core::HashCombine(h, bits);
 }
 
+// OMPL's linear k-nearest search with each distance computed once. NearestNeighborsLinear
+// sorts with a comparator that computes two distances a comparison, several a milestone:
+// most of a refused scene's planning time. The same sort on the distances computed first
+// makes the same comparisons with the same outcomes, so the neighbours, and their order,
+// are exactly OMPL's.
+template <typename T>
+class OnceDistancedNeighbors : public ompl::NearestNeighborsLinear<T> {
+  public:
+    void nearestK(const T& query, std::size_t k, std::vector<T>& nbh) const override {
+        using Entry = std::pair<double, T>;
+        std::vector<Entry> e;
+        e.reserve(this->data_.size());
+        // distFun_(element, query): the argument order of OMPL's comparator.
+        for (const T& d : this->data_) e.emplace_back(this->distFun_(d, query), d);
+        const auto nearer = [](const Entry& a, const Entry& b) { return a.first < b.first; };
+        if (e.size() > k) {
+            std::partial_sort(e.begin(), e.begin() + static_cast<long>(k), e.end(), nearer);
+            e.resize(k);
+        } else {
+            std::sort(e.begin(), e.end(), nearer);
+        }
+        nbh.clear();
+        for (const Entry& x : e) nbh.push_back(x.second);
+    }
+};
+
 // OMPL's PRM with linear nearest neighbours. GNAT, the default, picks pivots with OMPL's
 // process-wide RNG, which would make the roadmap depend on what else ran in the process; and
 // PRM::setNearestNeighbors() leaves the new structure without a distance function (OMPL
@@ -49,7 +77,7 @@ class DeterministicPrm : public og::PRM {
   public:
     using og::PRM::PRM;
     void UseLinearNearestNeighbors() {
-        setNearestNeighbors<ompl::NearestNeighborsLinear>();
+        setNearestNeighbors<OnceDistancedNeighbors>();
         nn_->setDistanceFunction(
             [this](const Vertex a, const Vertex b) { return distanceFunction(a, b); });
     }

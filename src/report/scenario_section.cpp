@@ -96,10 +96,11 @@ std::string ScenarioSection(const ScenarioRecord& s, const fs::path& page_dir) {
     // another run's): `mocapnav report --figures` draws it.
     const std::vector<fs::path> undrawn = UndrawnFigures(s.dir);
     auto figure = [&](const char* key) -> std::string {
-        const std::string f = file(key);
-        const bool stale = std::any_of(undrawn.begin(), undrawn.end(), [&](const fs::path& u) {
-            return u.filename() == fs::path(outputs[key].get<std::string>()).filename();
-        });
+        const std::string f = file(key);  // "" unless outputs[key] is a file that is there
+        if (f.empty()) return "";
+        const fs::path name = fs::path(outputs[key].get<std::string>()).filename();
+        const bool stale = std::any_of(undrawn.begin(), undrawn.end(),
+                                       [&](const fs::path& u) { return u.filename() == name; });
         return stale ? "" : f;
     };
     std::string media;

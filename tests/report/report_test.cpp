@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -11,6 +12,7 @@
 #include <fmt/format.h>
 
 #include "report/batch_summary.h"
+#include "report/figure.h"
 #include "report/reproduction_report.h"
 #include "support/test_data.h"
 
@@ -114,6 +116,35 @@ TEST(Report, SmallBatchInlinesEveryScenario) {
     EXPECT_NE(index.find("href=\"#walk-around\""), std::string::npos);
     EXPECT_EQ(index.find("By family"), std::string::npos);  // one scene a family
     EXPECT_FALSE(fs::exists(root / "scenarios"));
+}
+
+// A batch whose figures were written as scripts (--figures script): a figure is shown once
+// it is drawn and as new as its script, the section says how many are left, and a scenario
+// that has only some of the figures (a refused one has no contact figure) is reported too.
+TEST(Report, FiguresLeftAsScriptsAreShownOnceDrawn) {
+    const fs::path root = testing::ScratchDir("report_figures");
+    const json walk = {"walk"};
+    ScenarioRecord drawn = Record(root, "drawn", 0, walk, walk);
+    ScenarioRecord scripted = Record(root, "scripted", 1, walk, walk);
+    for (ScenarioRecord* r : {&drawn, &scripted}) {
+        r->metrics["outputs"] = {{"top_view", "fig_top_view.png"}, {"box_heights", 3}};
+        std::ofstream(r->dir / "fig_top_view.gp") << "set terminal pngcairo\n";
+    }
+    // Drawn after its script was written.
+    std::ofstream(drawn.dir / "fig_top_view.png") << "png";
+    fs::last_write_time(
+        drawn.dir / "fig_top_view.png",
+        fs::last_write_time(drawn.dir / "fig_top_view.gp") + std::chrono::seconds(1));
+    WriteReport({drawn, scripted}, root);
+    const std::string index = Read(root / "index.html");
+    const size_t at = index.find("<h2 id=\"scripted\"");
+    ASSERT_NE(at, std::string::npos);
+    EXPECT_NE(index.substr(0, at).find("drawn/fig_top_view.png"), std::string::npos);
+    EXPECT_EQ(index.find("scripted/fig_top_view.png"), std::string::npos) << "not drawn yet";
+    EXPECT_NE(index.find("1 figures are written as data and scripts", at), std::string::npos);
+    EXPECT_EQ(UndrawnFigures(scripted.dir),
+              std::vector<fs::path>{scripted.dir / "fig_top_view.png"});
+    EXPECT_TRUE(UndrawnFigures(drawn.dir).empty());
 }
 
 // A crawl's supports are shown beside its quality: how often a knee and a forearm or hand are
