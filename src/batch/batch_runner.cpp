@@ -1,5 +1,6 @@
 #include "batch/batch_runner.h"
 
+#include <malloc.h>
 #include <stdlib.h>
 
 #include <algorithm>
@@ -186,6 +187,7 @@ BatchResult RunBatch(const BatchSpec& batch, const BatchOptions& options) {
     scenario::SaveSharedResources(
         *scenario::BuildSharedResources(o.data, scenario::LoadDatabaseConfig(o.config)),
         shared_dir);
+    malloc_trim(0);  // the batch holds none of it while its workers do
     result.shared_build_s = shared_watch.Elapsed();
     // 3. `jobs` long-lived workers take the scenarios one after another. The stamp goes first
     // and comes back last: an interrupted scenario is never taken for done. Old frames go
