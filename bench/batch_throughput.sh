@@ -37,9 +37,10 @@ run() {
     t0=$(date +%s.%N)
     /usr/bin/time -f "%M" -o "$out/rss" "$bin" batch "$out/scenes/batch.yaml" -o "$out/run" \
         --no-render "$@" >"$out/stdout" 2>"$out/stderr" &
-    local pid=$! tree=0
+    local pid=$! tree=0 now
     while kill -0 "$pid" 2>/dev/null; do
-        tree=$(( $(tree_rss_kb "$pid") > tree ? $(tree_rss_kb "$pid") : tree ))
+        now=$(tree_rss_kb "$pid")
+        [[ ${now:-0} -gt $tree ]] && tree=$now
         sleep 0.5
     done
     wait "$pid" || true

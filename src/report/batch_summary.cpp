@@ -22,24 +22,24 @@ std::string FamilyOf(const std::string& name) {
 
 bool MatchesExpectation(const json& metrics) { return metrics.value("matches_paper", false); }
 
-std::vector<FamilySummary> SummariseFamilies(const std::vector<ScenarioRecord>& scenarios) {
-    std::map<std::string, FamilySummary> by_family;
-    std::map<std::string, std::vector<double>> walls;
-    for (const auto& s : scenarios) {
-        const std::string family = FamilyOf(s.metrics.value("name", ""));
-        FamilySummary& f = by_family[family];
-        f.family = family;
-        ++f.scenarios;
-        f.matching += MatchesExpectation(s.metrics) ? 1 : 0;
-        ++f.statuses[s.metrics.value("status", "unknown")];
-        walls[family].push_back(s.metrics.value("wall_s", 0.0));
-    }
+void FamilyTally::Add(const json& metrics) {
+    const std::string family = FamilyOf(metrics.value("name", ""));
+    FamilySummary& f = by_family_[family];
+    f.family = family;
+    ++f.scenarios;
+    f.matching += MatchesExpectation(metrics) ? 1 : 0;
+    ++f.statuses[metrics.value("status", "unknown")];
+    walls_[family].push_back(metrics.value("wall_s", 0.0));
+    ++scenarios_;
+}
+
+std::vector<FamilySummary> FamilyTally::Summaries() const {
     std::vector<FamilySummary> out;
-    for (auto& [name, f] : by_family) {
-        std::vector<double>& w = walls[name];
+    for (const auto& [name, f] : by_family_) {
+        std::vector<double> w = walls_.at(name);
         std::nth_element(w.begin(), w.begin() + static_cast<long>(w.size() / 2), w.end());
-        f.median_wall_s = w[w.size() / 2];
-        out.push_back(std::move(f));
+        out.push_back(f);
+        out.back().median_wall_s = w[w.size() / 2];
     }
     return out;
 }

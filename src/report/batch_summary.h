@@ -24,7 +24,19 @@ struct FamilySummary {
     std::map<std::string, int> statuses;
     double median_wall_s = 0;
 };
-std::vector<FamilySummary> SummariseFamilies(const std::vector<ScenarioRecord>& scenarios);
+// The families' summaries, counted one scenario at a time (the report holds no scenario's
+// metrics longer than it takes to count them).
+class FamilyTally {
+  public:
+    void Add(const nlohmann::json& metrics);
+    std::vector<FamilySummary> Summaries() const;
+    size_t scenarios() const { return scenarios_; }
+
+  private:
+    std::map<std::string, FamilySummary> by_family_;
+    std::map<std::string, std::vector<double>> walls_;
+    size_t scenarios_ = 0;
+};
 
 // The family table (sortable) and the list of scenarios that do not match, each linking to
 // `href(record)`; HTML and Markdown.

@@ -14,11 +14,17 @@ namespace mocapnav::report {
 
 struct ScenarioRecord {
     std::filesystem::path dir;  // the scenario's folder
-    nlohmann::json metrics;     // its metrics.json
+    nlohmann::json metrics;     // its metrics.json, or (brief) its format, name, index, status
+    // A brief record's other metrics are read again from dir when the report comes to it:
+    // a batch of 10,000 would otherwise hold 10,000 parsed metrics files (14 KB each).
+    bool brief = false;
 };
 
-// Every scenario under the given folders: a folder with metrics.json is one scenario, any
-// other folder is searched one level down. Sorted by name; a name found twice is an
+// The record with all its metrics: itself, or its metrics.json read again when brief.
+ScenarioRecord WithAllMetrics(const ScenarioRecord& s);
+
+// Every scenario under the given folders, as brief records: a folder with metrics.json is one
+// scenario, any other folder is searched one level down. Sorted by name; a name found twice is an
 // InputError naming both folders. Throws InputError when a metrics file cannot be read.
 std::vector<ScenarioRecord> FindScenarios(const std::vector<std::filesystem::path>& dirs);
 

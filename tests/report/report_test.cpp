@@ -97,6 +97,34 @@ TEST(Report, LargeBatchIsSummarisedByFamilyWithAPagePerScenario) {
     EXPECT_NE(md.find("| beams | 12 | 10 | 83.3% |"), std::string::npos) << md;
 }
 
+// The report of a large batch reads each scenario's metrics.json when it comes to it, so
+// FindScenarios keeps only what orders and names them; the report is the same either way.
+TEST(Report, BriefRecordsGiveTheSameReportAsFullOnes) {
+    const fs::path root = testing::ScratchDir("report_brief");
+    auto full = GeneratedBatch(root);
+    full[5].metrics["quality"] = {{"root_deviation_max_m", 0.02}, {"penetrating_frames", 3}};
+    std::ofstream(full[5].dir / "metrics.json") << full[5].metrics.dump();
+    WriteReport(full, root);
+    const std::string index = Read(root / "index.html"), md = Read(root / "report.md"),
+                      csv = Read(root / "metrics.csv");
+    const std::string page = Read(root / "scenarios" / "walls-0005.html");
+    const auto brief = FindScenarios({root});
+    ASSERT_EQ(brief.size(), full.size());
+    for (const auto& r : brief) {
+        EXPECT_TRUE(r.brief);
+        EXPECT_FALSE(r.metrics.contains("labels")) << r.metrics.dump();
+    }
+    EXPECT_EQ(WithAllMetrics(brief[5]).metrics, full[5].metrics);
+    fs::remove_all(root / "scenarios");
+    WriteReport(brief, root);
+    EXPECT_EQ(Read(root / "index.html"), index);
+    EXPECT_EQ(Read(root / "report.md"), md);
+    EXPECT_NE(md.find("| walls-0005 | 0.020 | 3 |"), std::string::npos) << md;
+    EXPECT_EQ(Read(root / "metrics.csv"), csv);
+    EXPECT_EQ(MetricsCsv(brief), csv);
+    EXPECT_EQ(Read(root / "scenarios" / "walls-0005.html"), page);
+}
+
 TEST(Report, FamilyIsTheNameWithoutItsNumber) {
     EXPECT_EQ(FamilyOf("walls-0012"), "walls");
     EXPECT_EQ(FamilyOf("walk-crawl-walk"), "walk-crawl-walk");
