@@ -105,10 +105,10 @@ BatchSpec LoadBatch(const std::filesystem::path& path) {
     return b;
 }
 
-std::vector<ScenarioSpec> Shard(const std::vector<ScenarioSpec>& all, int index, int count) {
-    std::vector<ScenarioSpec> out;
+std::vector<const ScenarioSpec*> Shard(const std::vector<ScenarioSpec>& all, int index, int count) {
+    std::vector<const ScenarioSpec*> out;
     for (size_t i = 0; i < all.size(); ++i) {
-        if (static_cast<int>(i % static_cast<size_t>(count)) == index - 1) out.push_back(all[i]);
+        if (static_cast<int>(i % static_cast<size_t>(count)) == index - 1) out.push_back(&all[i]);
     }
     return out;
 }

@@ -28,8 +28,8 @@ namespace {
 namespace fs = std::filesystem;
 
 // The shard's scenarios, narrowed to --only; an unknown --only name is an InputError.
-std::vector<ScenarioSpec> ChooseScenarios(const BatchSpec& batch, const BatchOptions& o) {
-    std::vector<ScenarioSpec> chosen = Shard(batch.scenarios, o.shard_index, o.shard_count);
+std::vector<const ScenarioSpec*> ChooseScenarios(const BatchSpec& batch, const BatchOptions& o) {
+    std::vector<const ScenarioSpec*> chosen = Shard(batch.scenarios, o.shard_index, o.shard_count);
     if (o.only.empty()) return chosen;
     for (const std::string& name : o.only) {
         const bool known = std::any_of(batch.scenarios.begin(), batch.scenarios.end(),
@@ -40,8 +40,8 @@ std::vector<ScenarioSpec> ChooseScenarios(const BatchSpec& batch, const BatchOpt
         throw core::InputError({batch.file.string()},
                                fmt::format("--only {}: no such scenario (it has {})", name, names));
     }
-    std::erase_if(chosen, [&](const ScenarioSpec& s) {
-        return std::find(o.only.begin(), o.only.end(), s.name) == o.only.end();
+    std::erase_if(chosen, [&](const ScenarioSpec* s) {
+        return std::find(o.only.begin(), o.only.end(), s->name) == o.only.end();
     });
     return chosen;
 }
@@ -76,7 +76,7 @@ core::Stage StageNamed(const std::string& name) {
 
 // One scenario's job as the batch sees it while it runs.
 struct Job {
-    ScenarioSpec spec;
+    const ScenarioSpec* spec;  // in the batch
     std::string fingerprint, last_stage = "start";
 };
 
@@ -100,7 +100,7 @@ void RecordExit(const BatchSpec& batch, const BatchOptions& o, const Job& job, i
     const std::string tail = FileTail(out.dir / kWorkerLog);
     out.status = "failed";
     out.error = fmt::format("worker {} in stage {}", exit.Describe(o.timeout_s), job.last_stage);
-    scenario::ScenarioContext ctx = ContextFor(batch, job.spec, o, job.fingerprint, jobs);
+    scenario::ScenarioContext ctx = ContextFor(batch, *job.spec, o, job.fingerprint, jobs);
     ctx.wall_s = exit.wall_s;
     nlohmann::json m = scenario::FailedScenarioMetrics(out.error, ctx);
     m["failure"] = {{"kind", exit.timed_out ? "timeout"
@@ -120,7 +120,7 @@ void WidenRunning(const fs::path& output, const std::vector<Job>& jobs,
     if (running.empty()) return;
     const int share = std::max(1, hardware_threads / static_cast<int>(running.size()));
     for (int j : running) {
-        core::WriteFileAtomic(output / jobs[static_cast<size_t>(j)].spec.name / kWorkerThreads,
+        core::WriteFileAtomic(output / jobs[static_cast<size_t>(j)].spec->name / kWorkerThreads,
                               fmt::format("{}\n", share));
     }
 }
@@ -145,7 +145,7 @@ BatchResult RunBatch(const BatchSpec& batch, const BatchOptions& options) {
     const core::Stopwatch wall;
     BatchOptions o = options;
     if (o.executable.empty()) o.executable = fs::read_symlink("/proc/self/exe");
-    const std::vector<ScenarioSpec> chosen = ChooseScenarios(batch, o);
+    const std::vector<const ScenarioSpec*> chosen = ChooseScenarios(batch, o);
     BatchResult result;
     o.figures = result.figures = ResolveFigures(o.figures, chosen.size());
     fs::create_directories(o.output);  // even for an empty shard, so a merge finds it
@@ -154,7 +154,8 @@ BatchResult RunBatch(const BatchSpec& batch, const BatchOptions& options) {
     // 1. What is up to date stays; the rest becomes jobs.
     std::vector<Job> jobs;
     std::vector<int> job_outcome;
-    for (const ScenarioSpec& s : chosen) {
+    for (const ScenarioSpec* spec : chosen) {
+        const ScenarioSpec& s = *spec;
         ScenarioOutcome& out = result.outcomes.emplace_back();
         out.name = s.name;
         out.dir = o.output / s.name;
@@ -165,7 +166,7 @@ BatchResult RunBatch(const BatchSpec& batch, const BatchOptions& options) {
             out.skipped = true;
             continue;
         }
-        jobs.push_back({s, fingerprint});
+        jobs.push_back({spec, fingerprint});
         job_outcome.push_back(static_cast<int>(result.outcomes.size()) - 1);
     }
     if (jobs.empty()) {
@@ -176,7 +177,7 @@ BatchResult RunBatch(const BatchSpec& batch, const BatchOptions& options) {
     result.jobs = std::clamp(o.jobs > 0 ? o.jobs : hw, 1, static_cast<int>(jobs.size()));
     result.threads_per_job = std::max(1, hw / result.jobs);
     std::vector<std::string> names;
-    for (const auto& s : chosen) names.push_back(s.name);
+    for (const ScenarioSpec* s : chosen) names.push_back(s->name);
     BatchProgress progress(names, o.interactive);
     for (int i = 0; i < n; ++i)
         if (result.outcomes[static_cast<size_t>(i)].skipped) progress.Finished(i, "up to date", 0);
@@ -194,12 +195,12 @@ BatchResult RunBatch(const BatchSpec& batch, const BatchOptions& options) {
     // too, so a shorter motion leaves no stale ones.
     std::vector<WorkerJob> work;
     for (const Job& job : jobs) {
-        const fs::path dir = o.output / job.spec.name;
+        const fs::path dir = o.output / job.spec->name;
         fs::create_directories(dir);
         fs::remove(dir / "metrics.json");
         fs::remove(dir / kWorkerThreads);
         fs::remove_all(dir / "frames");
-        work.push_back({WorkerJobLine(job.spec.name, job.fingerprint, result.threads_per_job),
+        work.push_back({WorkerJobLine(job.spec->name, job.fingerprint, result.threads_per_job),
                         dir / kWorkerLog, dir / kWorkerPid, o.timeout_s});
     }
     WorkerCallbacks cb;

@@ -140,7 +140,7 @@ TEST(BatchFile, ShardsPartitionTheBatch) {
             const auto part = Shard(all, i, n);
             EXPECT_LE(part.size(),
                       (all.size() + static_cast<size_t>(n) - 1) / static_cast<size_t>(n));
-            for (const auto& s : part) seen.insert(s.name);
+            for (const ScenarioSpec* s : part) seen.insert(s->name);
         }
         EXPECT_EQ(seen.size(), all.size());
         EXPECT_EQ(std::set<std::string>(seen.begin(), seen.end()).size(), all.size())
