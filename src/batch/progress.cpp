@@ -1,5 +1,6 @@
 #include "batch/progress.h"
 
+#include <algorithm>
 #include <cstdio>
 
 #include <fmt/format.h>
@@ -71,12 +72,33 @@ std::string BatchProgress::Line(const Row& r, double now) const {
     return s;
 }
 
+std::vector<std::string> BatchProgress::Drawing(double now) const {
+    std::vector<std::string> out;
+    if (rows_.size() <= kRowsShown) {
+        for (const Row& r : rows_) out.push_back(Line(r, now));
+        return out;
+    }
+    const auto finished =
+        std::count_if(rows_.begin(), rows_.end(), [](const Row& r) { return r.finished; });
+    out.push_back(fmt::format("  {} of {} scenarios finished", finished, rows_.size()));
+    for (const Row& r : rows_)
+        if (r.running) out.push_back(Line(r, now));
+    return out;
+}
+
+std::vector<std::string> BatchProgress::Lines(double now) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return Drawing(now);
+}
+
 void BatchProgress::Draw() {
-    const double now = core::NowSeconds();
-    // Move up over the previous drawing, then rewrite every line and clear its tail.
+    // Move up over the previous drawing, rewrite it line by line, and clear what a longer
+    // one left below.
     if (drawn_ > 0) std::fprintf(stderr, "\x1b[%dA", drawn_);
-    for (const Row& r : rows_) std::fprintf(stderr, "\r%s\x1b[K\n", Line(r, now).c_str());
-    drawn_ = static_cast<int>(rows_.size());
+    const std::vector<std::string> lines = Drawing(core::NowSeconds());
+    for (const std::string& line : lines) std::fprintf(stderr, "\r%s\x1b[K\n", line.c_str());
+    std::fprintf(stderr, "\x1b[J");
+    drawn_ = static_cast<int>(lines.size());
     std::fflush(stderr);
 }
 

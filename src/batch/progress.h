@@ -1,6 +1,7 @@
 #pragma once
-// Progress of a batch on the terminal: one line per running scenario (stage, frame k of n,
-// elapsed, estimated remaining), redrawn in place twice a second. Silent when standard error
+// Progress of a batch on the terminal: a line per scenario (stage, frame k of n, elapsed,
+// estimated remaining), redrawn in place twice a second; a batch of more than kRowsShown
+// shows how many have finished and a line per running one instead. Silent when standard error
 // is not a terminal (CI logs, cluster jobs), apart from one line per finished scenario.
 
 #include <chrono>
@@ -26,6 +27,10 @@ class BatchProgress {
     void Frame(int scenario, int done, int total);
     void Finished(int scenario, const std::string& status, double seconds);
 
+    static constexpr size_t kRowsShown = 20;
+    // What the terminal shows now, a line each.
+    std::vector<std::string> Lines(double now);
+
   private:
     struct Row {
         std::string name, state = "waiting";
@@ -34,7 +39,8 @@ class BatchProgress {
         bool running = false, finished = false;
     };
     std::string Line(const Row& r, double now) const;
-    void Draw();  // holds mutex_
+    std::vector<std::string> Drawing(double now) const;  // holds mutex_
+    void Draw();                                         // holds mutex_
     void Loop();
 
     bool interactive_;
