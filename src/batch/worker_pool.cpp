@@ -4,13 +4,13 @@
 #include <poll.h>
 #include <signal.h>
 #include <spawn.h>
-#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <iostream>
@@ -154,13 +154,18 @@ bool Drain(Worker& w, F&& on_line) {
 
 void Signal(const Worker& w, int sig) { kill(-w.pid, sig); }
 
-// True when the worker has ended; fills its job's exit and its peak resident set.
-bool Reap(Worker& w, long& peak_rss_kb) {
+// This process's own peak resident set (VmHWM, KB; 0 where /proc has none).
+long OwnPeakRssKb() {
+    std::ifstream status("/proc/self/status");
+    for (std::string line; std::getline(status, line);)
+        if (line.rfind("VmHWM:", 0) == 0) return std::atol(line.c_str() + 6);
+    return 0;
+}
+
+// True when the worker has ended; fills its job's exit.
+bool Reap(Worker& w) {
     int status = 0;
-    rusage usage{};
-    const pid_t got = wait4(w.pid, &status, WNOHANG, &usage);
-    if (got != w.pid) return false;
-    peak_rss_kb = std::max(peak_rss_kb, usage.ru_maxrss);
+    if (waitpid(w.pid, &status, WNOHANG) != w.pid) return false;
     if (WIFEXITED(status)) w.exit.exit_code = WEXITSTATUS(status);
     if (WIFSIGNALED(status)) w.exit.signal = WTERMSIG(status);
     return true;
@@ -249,7 +254,7 @@ class Pool {
         } else if (interrupted) {
             CloseInput(w);
         }
-        if (!Reap(w, stats_.worker_peak_rss_kb)) return true;
+        if (!Reap(w)) return true;
         // Whatever it left running in its group goes too (it may hold the pipe open); then the
         // rest of what it wrote is in the pipe already.
         Signal(w, SIGKILL);
@@ -263,6 +268,11 @@ class Pool {
     void OnLine(Worker& w, const std::string& line) {
         if (w.job < 0) return;
         int status = 0;
+        if (long kb = 0; line.rfind(kPeakLine, 0) == 0 &&
+                         std::sscanf(line.c_str() + std::strlen(kPeakLine), "%ld", &kb) == 1) {
+            stats_.worker_peak_rss_kb = std::max(stats_.worker_peak_rss_kb, kb);
+            return;
+        }
         if (line.rfind(kDoneLine, 0) == 0 &&
             std::sscanf(line.c_str() + std::strlen(kDoneLine), "%d", &status) == 1) {
             w.exit.exit_code = status;
@@ -308,7 +318,9 @@ int ServeJobs(const std::function<int(const std::string& command)>& run, int sto
     while (std::getline(std::cin, command)) {
         if (command.empty()) continue;
         const int status = run(command);
-        std::fputs(fmt::format("{}{}\n", kDoneLine, status).c_str(), stdout);
+        std::fputs(
+            fmt::format("{}{}\n{}{}\n", kPeakLine, OwnPeakRssKb(), kDoneLine, status).c_str(),
+            stdout);
         std::fflush(stdout);
         if (status == stop_status) return status;
     }

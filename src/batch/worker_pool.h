@@ -17,6 +17,9 @@ namespace mocapnav::batch {
 
 // The line a worker writes when it has finished a job: "done <status>".
 inline constexpr const char* kDoneLine = "done ";
+// Before it, a worker says its own peak resident set (VmHWM): wait4's would be its parent's
+// when that was larger at the fork.
+inline constexpr const char* kPeakLine = "peak_rss_kb ";
 
 struct WorkerJob {
     std::string command;             // one line, sent to a worker's stdin
@@ -44,7 +47,7 @@ struct WorkerCallbacks {
 
 struct PoolStats {
     int workers_started = 0;      // 1 per worker slot, plus one for every worker that died
-    long worker_peak_rss_kb = 0;  // the largest peak resident set of any worker (and its own)
+    long worker_peak_rss_kb = 0;  // the largest a worker said of itself (kPeakLine)
 };
 
 // Runs the jobs in order on at most `parallel` workers started with `worker_argv` (argv[0]:

@@ -19,7 +19,8 @@ namespace {
 namespace fs = std::filesystem;
 
 // A worker that understands: "ok X" (a progress line, then done 0), "status N" (done N),
-// "pid" (says its pid), "die" (kill -9 itself), "exit N", "sleep S", "stderr X".
+// "pid" (says its pid), "die" (kill -9 itself), "exit N", "sleep S", "stderr X", "peak KB"
+// (says its peak resident set).
 constexpr const char* kWorker = R"(
 while read -r verb arg; do
   case $verb in
@@ -30,6 +31,7 @@ while read -r verb arg; do
     exit) exit "$arg" ;;
     sleep) sleep "$arg"; echo "done 0" ;;
     stderr) echo "$arg" >&2; echo "done 0" ;;
+    peak) echo "peak_rss_kb $arg"; echo "done 0" ;;
   esac
 done
 )";
@@ -115,6 +117,16 @@ TEST(WorkerPool, OneWorkerRunsEveryJobWhenNoneDies) {
         pids.insert(o.lines[0]);
     }
     EXPECT_EQ(pids.size(), 1u) << "the same process took every job";
+}
+
+// The pool keeps the largest peak a worker says of itself, and passes the line on to no one.
+TEST(WorkerPool, ThePeakIsTheLargestAWorkerSaysOfItself) {
+    const PoolRun run = RunJobs("pool_peak", {"peak 5000", "peak 70000", "ok a", "peak 300"}, 2);
+    EXPECT_EQ(run.stats.worker_peak_rss_kb, 70000);
+    for (const Outcome& o : run.jobs) {
+        EXPECT_EQ(o.exit.exit_code, 0);
+        for (const std::string& l : o.lines) EXPECT_EQ(l.find("peak"), std::string::npos) << l;
+    }
 }
 
 TEST(WorkerPool, AJobPastItsTimeIsKilledAndTheNextRunsOnAFreshWorker) {
