@@ -246,8 +246,7 @@ void AddDbCommands(CLI::App& app) {
     eval->add_option("--components", eval_opts.components, "principal components to keep");
     eval->add_flag("--json", eval_opts.json, "print JSON");
     eval->add_flag("--skip-covariance", eval_opts.skip_covariance,
-                   "skip covariance PCA (same accuracy as kernel PCA by construction; ~100 s of d "
-                   "x d eigensolves)");
+                   "skip covariance PCA (same accuracy as kernel PCA by construction)");
     eval->callback([] { RunEval(eval_opts); });
 
     static ClassifyOptions classify_opts;

@@ -1,6 +1,7 @@
 #include "motiondb/kernel_pca.h"
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/SVD>
 
 #include "core/error.h"
 
@@ -75,15 +76,15 @@ PcaModel FitCovariancePca(const Eigen::MatrixXd& rows, int k) {
     PcaModel m;
     m.mean = rows.colwise().mean().transpose();
     const Eigen::MatrixXd x = rows.rowwise() - m.mean.transpose();
-    const Eigen::MatrixXd cov = x.transpose() * x;  // d x d, same eigenvalues as the Gram matrix
-    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(cov);
-    const Eigen::VectorXd values = eig.eigenvalues().reverse();
+    // The covariance X^T X's eigenvectors are the right singular vectors of X, its eigenvalues
+    // the squared singular values. The SVD of the N x d data costs O(N^2 d); the d x d
+    // eigendecomposition it replaces cost O(d^3): 7 s a fold for 95 height vectors of 3,000.
+    const Eigen::BDCSVD<Eigen::MatrixXd> svd(x, Eigen::ComputeThinV);
+    const Eigen::VectorXd values = svd.singularValues().array().square();  // descending
     const int usable = std::min<int>(UsableCount(values), static_cast<int>(rows.rows()) - 1);
     const int keep = (k <= 0 || k > usable) ? usable : k;
     m.eigenvalues = values.head(usable);
-    m.axes.resize(x.cols(), keep);
-    for (int c = 0; c < keep; ++c)
-        m.axes.col(c) = eig.eigenvectors().col(eig.eigenvectors().cols() - 1 - c);
+    m.axes = svd.matrixV().leftCols(keep);
     FixSigns(m.axes);
     return m;
 }

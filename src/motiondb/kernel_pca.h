@@ -33,8 +33,9 @@ struct PcaModel {
 // Fits through the N x N Gram matrix, keeping `k` components (all usable ones when k <= 0 or
 // k exceeds them). Rows of `rows` are the examples.
 PcaModel FitKernelPca(const Eigen::MatrixXd& rows, int k);
-// The same fit through the d x d covariance matrix: the plain PCA the paper avoids, kept to
-// check the kernel route and to compare their costs.
+// The same fit as plain PCA: the covariance matrix's eigenvectors, found as the right singular
+// vectors of the centred data (an SVD, O(N^2 d), rather than the d x d eigendecomposition,
+// O(d^3)). Kept to check the kernel route by another one.
 PcaModel FitCovariancePca(const Eigen::MatrixXd& rows, int k);
 // The smallest k whose components hold at least `share` of the variance.
 int ComponentsForShare(const Eigen::VectorXd& eigenvalues, double share);

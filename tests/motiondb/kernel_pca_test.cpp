@@ -27,6 +27,23 @@ TEST(KernelPca, GramRouteEqualsCovarianceRouteUpToSign) {
     }
 }
 
+// At the database's size (95 examples of 3,000 heights) the covariance route gives the same
+// components as the kernel route; its axes are orthonormal and span N - 1 directions.
+TEST(KernelPca, CovarianceRouteAtTheDatabasesSizeMatchesTheKernelRoute) {
+    const Eigen::MatrixXd rows = RandomRows(95, 3000, 11);
+    const PcaModel kernel = FitKernelPca(rows, 0), cov = FitCovariancePca(rows, 0);
+    ASSERT_EQ(cov.components(), 94);
+    ASSERT_EQ(kernel.components(), 94);
+    EXPECT_TRUE(kernel.eigenvalues.isApprox(cov.eigenvalues, 1e-9));
+    EXPECT_TRUE(
+        (cov.axes.transpose() * cov.axes).isApprox(Eigen::MatrixXd::Identity(94, 94), 1e-9));
+    const Eigen::MatrixXd yk = kernel.ProjectRows(rows), yc = cov.ProjectRows(rows);
+    for (int c = 0; c < 10; ++c) {
+        const double sign = yk.col(c).dot(yc.col(c)) >= 0 ? 1.0 : -1.0;
+        EXPECT_TRUE(yk.col(c).isApprox(sign * yc.col(c), 1e-7)) << "component " << c;
+    }
+}
+
 TEST(KernelPca, AxesAreOrthonormalAndRankIsNMinusOne) {
     const Eigen::MatrixXd rows = RandomRows(8, 30, 5);
     const PcaModel m = FitKernelPca(rows, 0);
