@@ -153,6 +153,17 @@ TEST_F(SharedDatabase, LeaveOneClipOutAccuracyIsAboveTheMeasuredFloor) {
     EXPECT_GE(raw.accuracy(), 0.7);
 }
 
+// Plain PCA (the covariance's eigenvectors, by an SVD of the data) finds the kernel route's
+// components, so every held-out clip gets the same vote.
+TEST_F(SharedDatabase, CovariancePcaVotesAsKernelPcaDoes) {
+    MOCAPNAV_NEED_SHARED_DATA();
+    const EvalResult k = Evaluate(*examples_, *config_, EvalMethod::kKernelPca, HoldOut::kClip);
+    const EvalResult c = Evaluate(*examples_, *config_, EvalMethod::kCovariancePca, HoldOut::kClip);
+    EXPECT_EQ(c.correct, k.correct);
+    EXPECT_EQ(c.confusion, k.confusion);
+    EXPECT_EQ(c.misses, k.misses);
+}
+
 // With the ACCAD clips (the default data): crawl is a behaviour of its own, told from bend.
 TEST(SharedDatabaseWithAccad, CrawlsAreToldApartLeavingOneClipOut) {
     MOCAPNAV_NEED_SHARED_DATA();
