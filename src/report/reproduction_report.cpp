@@ -56,7 +56,7 @@ std::vector<ScenarioRecord> FindScenarios(const std::vector<fs::path>& dirs) {
         ScenarioRecord r;
         r.dir = fs::absolute(dir).lexically_normal();
         r.brief = true;
-        for (const char* key : {"format", "name", "batch_index", "status"})
+        for (const char* key : {"format", "name", "batch_index", "status", "expected_status"})
             if (m.contains(key)) r.metrics[key] = m[key];
         out.push_back(std::move(r));
     };

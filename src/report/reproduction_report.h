@@ -14,7 +14,8 @@ namespace mocapnav::report {
 
 struct ScenarioRecord {
     std::filesystem::path dir;  // the scenario's folder
-    nlohmann::json metrics;     // its metrics.json, or (brief) its format, name, index, status
+    // Its metrics.json, or (brief) its format, name, batch index, status and expected status.
+    nlohmann::json metrics;
     // A brief record's other metrics are read again from dir when the report comes to it:
     // a batch of 10,000 would otherwise hold 10,000 parsed metrics files (14 KB each).
     bool brief = false;

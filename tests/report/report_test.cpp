@@ -113,7 +113,11 @@ TEST(Report, BriefRecordsGiveTheSameReportAsFullOnes) {
     for (const auto& r : brief) {
         EXPECT_TRUE(r.brief);
         EXPECT_FALSE(r.metrics.contains("labels")) << r.metrics.dump();
+        // Enough to tell a refusal the scene expects (`mocapnav report --batch` does).
+        EXPECT_EQ(r.metrics.value("expected_status", "?"),
+                  WithAllMetrics(r).metrics.value("expected_status", "!"));
     }
+    EXPECT_EQ(brief.back().metrics.value("expected_status", ""), "no_connection");
     EXPECT_EQ(WithAllMetrics(brief[5]).metrics, full[5].metrics);
     fs::remove_all(root / "scenarios");
     WriteReport(brief, root);
