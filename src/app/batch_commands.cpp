@@ -1,7 +1,6 @@
 // mocapnav batch [scenes/paper.yaml] -o renders: the scenarios in parallel, then the report.
 // mocapnav report DIR...: the report rebuilt from scenario folders (merged shards).
 
-#include <sys/resource.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -11,6 +10,7 @@
 
 #include "app/commands.h"
 #include "batch/batch_runner.h"
+#include "batch/worker_pool.h"
 #include "core/build_info.h"
 #include "core/error.h"
 #include "core/stage.h"
@@ -106,8 +106,6 @@ void RunBatchCommand(const BatchCli& c) {
         spec.name.c_str(), r.outcomes.size(), r.jobs, r.threads_per_job, r.wall_s,
         r.shared_build_s);
     if (r.workers_started > 0) {
-        rusage self{};
-        getrusage(RUSAGE_SELF, &self);
         const size_t ran = static_cast<size_t>(std::count_if(
             r.outcomes.begin(), r.outcomes.end(), [](const auto& s) { return !s.skipped; }));
         std::printf(
@@ -115,7 +113,7 @@ void RunBatchCommand(const BatchCli& c) {
             "peak resident set %.0f MB the largest worker, %.0f MB the batch\n",
             ran, static_cast<double>(ran) / std::max(1e-9, r.wall_s), r.workers_started,
             r.workers_started - r.jobs, static_cast<double>(r.worker_peak_rss_kb) / 1024,
-            static_cast<double>(self.ru_maxrss) / 1024);
+            static_cast<double>(batch::OwnPeakRssKb()) / 1024);
     }
     for (const auto& s : r.outcomes) {
         std::printf("  %-18s %-12s %s%s\n", s.name.c_str(),

@@ -31,7 +31,7 @@ BatchSpec LoadBatch(const std::filesystem::path& path);
 
 // The scenarios of shard `index` (1-based) of `count`: every count-th one, so the shards are
 // disjoint, together cover the batch, and stay balanced when scenes differ in cost. Pointers
-// into `all`: a shard of a batch of 10,000 copies none of them.
+// into `all`, which must outlive them: a shard copies no scenario.
 std::vector<const ScenarioSpec*> Shard(const std::vector<ScenarioSpec>& all, int index, int count);
 // Parses "I/N" with 1 <= I <= N; throws InputError.
 void ParseShard(const std::string& text, int& index, int& count);

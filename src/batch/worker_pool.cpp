@@ -154,14 +154,6 @@ bool Drain(Worker& w, F&& on_line) {
 
 void Signal(const Worker& w, int sig) { kill(-w.pid, sig); }
 
-// This process's own peak resident set (VmHWM, KB; 0 where /proc has none).
-long OwnPeakRssKb() {
-    std::ifstream status("/proc/self/status");
-    for (std::string line; std::getline(status, line);)
-        if (line.rfind("VmHWM:", 0) == 0) return std::atol(line.c_str() + 6);
-    return 0;
-}
-
 // True when the worker has ended; fills its job's exit.
 bool Reap(Worker& w) {
     int status = 0;
@@ -300,6 +292,13 @@ class Pool {
 };
 
 }  // namespace
+
+long OwnPeakRssKb() {
+    std::ifstream status("/proc/self/status");
+    for (std::string line; std::getline(status, line);)
+        if (line.rfind("VmHWM:", 0) == 0) return std::atol(line.c_str() + 6);
+    return 0;
+}
 
 std::string WorkerExit::Describe(double timeout_s) const {
     if (timed_out) return fmt::format("timed out after {:g} s (killed)", timeout_s);

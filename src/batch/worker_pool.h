@@ -21,6 +21,10 @@ inline constexpr const char* kDoneLine = "done ";
 // when that was larger at the fork.
 inline constexpr const char* kPeakLine = "peak_rss_kb ";
 
+// This process's own peak resident set in KB (VmHWM; 0 where /proc has none). Not getrusage's
+// ru_maxrss, which keeps the parent's peak at the fork across exec.
+long OwnPeakRssKb();
+
 struct WorkerJob {
     std::string command;             // one line, sent to a worker's stdin
     std::filesystem::path log;       // the job's stderr: a new worker starts on it (truncated),

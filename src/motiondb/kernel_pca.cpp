@@ -77,8 +77,8 @@ PcaModel FitCovariancePca(const Eigen::MatrixXd& rows, int k) {
     m.mean = rows.colwise().mean().transpose();
     const Eigen::MatrixXd x = rows.rowwise() - m.mean.transpose();
     // The covariance X^T X's eigenvectors are the right singular vectors of X, its eigenvalues
-    // the squared singular values. The SVD of the N x d data costs O(N^2 d); the d x d
-    // eigendecomposition it replaces cost O(d^3): 7 s a fold for 95 height vectors of 3,000.
+    // the squared singular values. The SVD of the N x d data costs O(N^2 d), where the d x d
+    // eigendecomposition costs O(d^3): height vectors are far longer than there are examples.
     const Eigen::BDCSVD<Eigen::MatrixXd> svd(x, Eigen::ComputeThinV);
     const Eigen::VectorXd values = svd.singularValues().array().square();  // descending
     const int usable = std::min<int>(UsableCount(values), static_cast<int>(rows.rows()) - 1);

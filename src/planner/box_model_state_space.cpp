@@ -28,11 +28,10 @@ double* HeightValues(ob::State* s) {
     return s->as<ob::CompoundState>()->as<ob::RealVectorStateSpace::StateType>(1)->values;
 }
 
-// The unit vector of a heading. distance() needs two a call and the nearest-neighbour scans
-// call it millions of times over the same few thousand headings (the milestones and the
-// query): recomputed, the sines and cosines were 38% of a generated scene's batch time. A
-// small cache per thread, keyed by the heading's bits, so a hit returns exactly what
-// std::cos and std::sin would.
+// The unit vector of a heading. distance() needs two a call, and the nearest-neighbour scans
+// call it over and over for the same few thousand headings (the milestones and the query),
+// so a small cache per thread keeps them, keyed by the heading's bits: a hit returns exactly
+// what std::cos and std::sin would.
 Eigen::Vector2d HeadingVector(double heading) {
     struct Entry {
         std::uint64_t bits = ~std::uint64_t{0};  // a NaN: no heading matches it

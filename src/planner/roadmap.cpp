@@ -44,8 +44,8 @@ std::uint64_t Mix(std::uint64_t h, double v) {
 }
 
 // OMPL's linear k-nearest search with each distance computed once. NearestNeighborsLinear
-// sorts with a comparator that computes two distances a comparison, several a milestone:
-// most of a refused scene's planning time. The same sort on the distances computed first
+// sorts with a comparator that computes two distances a comparison, several a milestone.
+// The same sort on the distances computed first
 // makes the same comparisons with the same outcomes, so the neighbours, and their order,
 // are exactly OMPL's.
 template <typename T>

@@ -3,7 +3,7 @@
 // scenario, with all its metrics, adds its rows to every table of index.html, report.md and
 // metrics.csv (and writes its own page when the report is paged), and is then dropped. So the
 // report holds its own text and a few numbers a scenario, not every scenario's parsed
-// metrics.json (about 14 KB each: 140 MB for a batch of 10,000).
+// metrics.json: its memory grows with its output, not with the metrics.
 
 #include <filesystem>
 #include <string>

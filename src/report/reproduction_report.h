@@ -16,8 +16,8 @@ struct ScenarioRecord {
     std::filesystem::path dir;  // the scenario's folder
     // Its metrics.json, or (brief) its format, name, batch index, status and expected status.
     nlohmann::json metrics;
-    // A brief record's other metrics are read again from dir when the report comes to it:
-    // a batch of 10,000 would otherwise hold 10,000 parsed metrics files (14 KB each).
+    // A brief record's other metrics are read again from dir when the report comes to it,
+    // so a large batch's report never holds every parsed metrics file at once.
     bool brief = false;
 };
 
