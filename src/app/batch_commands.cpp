@@ -29,6 +29,7 @@ struct BatchCli {
                 skeleton, render_mode, figures = "auto";
     int jobs = 0;
     double timeout_s = 7200;
+    int scenarios_per_worker = batch::BatchOptions{}.scenarios_per_worker;
     std::vector<std::string> only;
     bool no_render = false, force = false, no_report = false;
     std::string baseline, tolerance;
@@ -62,6 +63,10 @@ batch::BatchOptions BatchCli::Options() const {
     if (timeout_s < 0)
         throw core::InputError(fmt::format("--timeout {}: expected 0 (none) or more", timeout_s));
     o.timeout_s = timeout_s;
+    if (scenarios_per_worker < 0)
+        throw core::InputError(fmt::format(
+            "--scenarios-per-worker {}: expected 0 (no limit) or more", scenarios_per_worker));
+    o.scenarios_per_worker = scenarios_per_worker;
     o.interactive = isatty(fileno(stderr));
     return o;
 }
@@ -109,10 +114,11 @@ void RunBatchCommand(const BatchCli& c) {
         const size_t ran = static_cast<size_t>(std::count_if(
             r.outcomes.begin(), r.outcomes.end(), [](const auto& s) { return !s.skipped; }));
         std::printf(
-            "  %zu run at %.1f scenarios/s; %d workers started (%d replacing one that died); "
-            "peak resident set %.0f MB the largest worker, %.0f MB the batch\n",
+            "  %zu run at %.1f scenarios/s; %d workers started (%d replacing one that died, %d "
+            "one retired); peak resident set %.0f MB the largest worker, %.0f MB the batch\n",
             ran, static_cast<double>(ran) / std::max(1e-9, r.wall_s), r.workers_started,
-            r.workers_started - r.jobs, static_cast<double>(r.worker_peak_rss_kb) / 1024,
+            r.workers_started - r.jobs - r.workers_retired, r.workers_retired,
+            static_cast<double>(r.worker_peak_rss_kb) / 1024,
             static_cast<double>(batch::OwnPeakRssKb()) / 1024);
     }
     for (const auto& s : r.outcomes) {
@@ -205,6 +211,10 @@ void AddBatchCommands(CLI::App& app) {
     cmd->add_option("--shard", c.shard, "run the I-th of N disjoint parts (I/N, 1-based)");
     cmd->add_option("--timeout", c.timeout_s,
                     "seconds a scenario may run before its worker is killed (0: no limit)");
+    cmd->add_option("--scenarios-per-worker", c.scenarios_per_worker,
+                    fmt::format("scenarios a worker runs before a fresh one replaces it (0: no "
+                                "limit; default {})",
+                                c.scenarios_per_worker));
     cmd->add_flag("--force", c.force, "rerun scenarios even when they are up to date");
     cmd->add_flag("--no-report", c.no_report, "do not rebuild index.html, report.md, metrics.csv");
     cmd->add_option("--baseline", c.baseline,
@@ -223,9 +233,8 @@ void AddBatchCommands(CLI::App& app) {
     AddSharedOptions(*worker, w);
     worker->add_option("--shared", w.worker.shared)->required();
     worker->add_option("--jobs", w.worker.jobs);
-    worker->callback([] {
-        ExitCode() = batch::RunScenarioWorker(batch::LoadBatch(w.file), w.Options(), w.worker);
-    });
+    worker->add_option("--batch-name", w.worker.batch_name)->required();
+    worker->callback([] { ExitCode() = batch::RunScenarioWorker(w.file, w.Options(), w.worker); });
 
     static std::vector<std::string> dirs;
     static std::string out, batch_file;

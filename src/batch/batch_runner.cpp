@@ -78,6 +78,10 @@ core::Stage StageNamed(const std::string& name) {
 struct Job {
     const ScenarioSpec* spec;  // in the batch
     std::string fingerprint, last_stage = "start";
+    // Its place in the batch file.
+    int Index(const BatchSpec& batch) const {
+        return static_cast<int>(spec - batch.scenarios.data());
+    }
 };
 
 // The outcome of a finished worker. When it wrote no metrics (a crash, a signal, a timeout),
@@ -100,7 +104,8 @@ void RecordExit(const BatchSpec& batch, const BatchOptions& o, const Job& job, i
     const std::string tail = FileTail(out.dir / kWorkerLog);
     out.status = "failed";
     out.error = fmt::format("worker {} in stage {}", exit.Describe(o.timeout_s), job.last_stage);
-    scenario::ScenarioContext ctx = ContextFor(batch, *job.spec, o, job.fingerprint, jobs);
+    scenario::ScenarioContext ctx =
+        ContextFor(batch, *job.spec, job.Index(batch), o, job.fingerprint, jobs);
     ctx.wall_s = exit.wall_s;
     nlohmann::json m = scenario::FailedScenarioMetrics(out.error, ctx);
     m["failure"] = {{"kind", exit.timed_out ? "timeout"
@@ -154,13 +159,14 @@ BatchResult RunBatch(const BatchSpec& batch, const BatchOptions& options) {
     // 1. What is up to date stays; the rest becomes jobs.
     std::vector<Job> jobs;
     std::vector<int> job_outcome;
+    const std::string batch_inputs = BatchInputsFingerprint(o);
     for (const ScenarioSpec* spec : chosen) {
         const ScenarioSpec& s = *spec;
         ScenarioOutcome& out = result.outcomes.emplace_back();
         out.name = s.name;
         out.dir = o.output / s.name;
         out.repro = ReproCommand(batch, s, o);
-        const std::string fingerprint = ScenarioFingerprint(s, o);
+        const std::string fingerprint = ScenarioFingerprint(s, o, batch_inputs);
         if (!o.force && UpToDate(out.dir, fingerprint)) {
             out.status = "ok";
             out.skipped = true;
@@ -200,8 +206,9 @@ BatchResult RunBatch(const BatchSpec& batch, const BatchOptions& options) {
         fs::remove(dir / "metrics.json");
         fs::remove(dir / kWorkerThreads);
         fs::remove_all(dir / "frames");
-        work.push_back({WorkerJobLine(job.spec->name, job.fingerprint, result.threads_per_job),
-                        dir / kWorkerLog, dir / kWorkerPid, o.timeout_s});
+        work.push_back(
+            {WorkerJobLine({*job.spec, job.Index(batch), job.fingerprint, result.threads_per_job}),
+             dir / kWorkerLog, dir / kWorkerPid, o.timeout_s});
     }
     WorkerCallbacks cb;
     std::vector<int> running;  // jobs started and not finished
@@ -232,9 +239,10 @@ BatchResult RunBatch(const BatchSpec& batch, const BatchOptions& options) {
         std::erase(running, j);
         if (started == jobs.size()) WidenRunning(o.output, jobs, running, hw);
     };
-    const PoolStats pool =
-        RunWorkers(WorkerArgv(batch, o, {shared_dir, result.jobs}), work, result.jobs, cb);
+    const PoolStats pool = RunWorkers(WorkerArgv(batch, o, {shared_dir, result.jobs, batch.name}),
+                                      work, {result.jobs, o.scenarios_per_worker}, cb);
     result.workers_started = pool.workers_started;
+    result.workers_retired = pool.workers_retired;
     result.worker_peak_rss_kb = pool.worker_peak_rss_kb;
     if (core::InterruptRequested()) throw core::Interrupted();
     result.wall_s = wall.Elapsed();

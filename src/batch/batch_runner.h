@@ -31,7 +31,9 @@ struct BatchOptions {
     std::string embree_isa;          // passed to every worker ("" : MOCAPNAV_EMBREE_ISA or auto)
     std::filesystem::path skeleton;  // retarget every scenario onto it ("": each its own, or none)
     double timeout_s = 7200;         // per scenario; 0: none
-    bool interactive = false;        // draw progress on the terminal
+    // Scenarios a worker runs before a fresh one replaces it (PoolOptions::jobs_per_worker).
+    int scenarios_per_worker = 0;
+    bool interactive = false;          // draw progress on the terminal
     std::filesystem::path executable;  // the mocapnav binary the workers run ("": this one)
     // draw, script or none (report::FigureMode), or auto: draw when the report shows every
     // scenario inline (report::kInlineSections or fewer), else script, so that a batch of
@@ -52,7 +54,8 @@ struct BatchResult {
     std::vector<ScenarioOutcome> outcomes;
     double wall_s = 0, shared_build_s = 0;
     int jobs = 1, threads_per_job = 1;
-    int workers_started = 0;      // `jobs`, and one more for each worker that died
+    int workers_started = 0;      // `jobs`, and one more for each worker that died or was retired
+    int workers_retired = 0;      // after BatchOptions::scenarios_per_worker scenarios
     long worker_peak_rss_kb = 0;  // the largest peak resident set of a worker
     std::string figures;          // the figure mode the scenarios ran with (auto resolved)
     int Failed() const;
@@ -63,9 +66,12 @@ BatchResult RunBatch(const BatchSpec& batch, const BatchOptions& options);
 std::string ResolveFigures(const std::string& figures, size_t scenarios);
 
 // The fingerprint that decides whether a scenario is up to date: its scene file and the
-// mesh files it names, its settings, the database config, the data's manifests and the
-// mocapnav binary itself.
-std::string ScenarioFingerprint(const ScenarioSpec& spec, const BatchOptions& options);
+// mesh files it names, its settings, and what every scenario of the batch shares
+// (BatchInputsFingerprint: the database config, the data's manifests and the mocapnav binary
+// itself, read once a batch).
+std::string BatchInputsFingerprint(const BatchOptions& options);
+std::string ScenarioFingerprint(const ScenarioSpec& spec, const BatchOptions& options,
+                                const std::string& batch_inputs);
 // True when a previous run left a good metrics.json with this fingerprint and its outputs.
 bool UpToDate(const std::filesystem::path& dir, const std::string& fingerprint);
 
@@ -73,16 +79,18 @@ bool UpToDate(const std::filesystem::path& dir, const std::string& fingerprint);
 struct WorkerOptions {
     std::filesystem::path shared;  // where the database and character were saved
     int jobs = 1;                  // workers at once
+    std::string batch_name;        // the batch's name (BatchSpec::name), for each record
 };
 
-// The worker's side: reads job lines "run <scenario> <fingerprint> <threads>" from stdin
-// and runs each scenario of the batch into output/<name>/, writing its metrics.json (and
+// The worker's side: reads job lines (WorkerJobLine: the scenario's spec and fingerprint) from
+// stdin and runs each scenario into output/<name>/, writing its metrics.json (and
 // OMPL log) and telling the batch its progress on stdout as lines "stage <name>" and
 // "frame <done> <total>", then "done 0" (metrics.json written, whatever the scenario's
 // status) or "done 130" (interrupted: the worker then exits). The database and the motion
 // library are loaded for the first scenario and held for the rest. Returns the process exit
 // status: 0 at the end of its input, 130 when interrupted.
-int RunScenarioWorker(const BatchSpec& batch, const BatchOptions& options,
+// `batch_file` is named in each scenario's repro command; the worker does not read it.
+int RunScenarioWorker(const std::filesystem::path& batch_file, const BatchOptions& options,
                       const WorkerOptions& worker);
 
 }  // namespace mocapnav::batch

@@ -27,6 +27,21 @@ std::string RenderKey(const scenario::RenderOptions& r) {
         r.variance, r.contact_sheets, fmt::join(r.overlays, "+"), r.render_mode, r.denoise);
 }
 
+// Hashes strings and files into one fingerprint.
+class Fingerprint {
+  public:
+    explicit Fingerprint(std::string_view start) : h_(core::HashString(start)) {}
+    void Add(std::string_view s) { h_ = core::HashCombine(h_, core::HashString(s)); }
+    void AddFile(const fs::path& p) {
+        Add(p.filename().string());
+        Add(fs::exists(p) ? core::ReadFile(p) : std::string("<missing>"));
+    }
+    std::string Hex() const { return fmt::format("{:016x}", h_); }
+
+  private:
+    std::uint64_t h_;
+};
+
 }  // namespace
 
 bool UpToDate(const fs::path& dir, const std::string& fingerprint) {
@@ -45,38 +60,39 @@ bool UpToDate(const fs::path& dir, const std::string& fingerprint) {
     }
 }
 
-std::string ScenarioFingerprint(const ScenarioSpec& spec, const BatchOptions& o) {
-    std::uint64_t h = core::HashString(scenario::kMetricsFormat);
-    auto add = [&](std::string_view s) { h = core::HashCombine(h, core::HashString(s)); };
-    auto add_file = [&](const fs::path& p) {
-        add(p.filename().string());
-        add(fs::exists(p) ? core::ReadFile(p) : std::string("<missing>"));
-    };
-    add_file(spec.scene_file);
+std::string BatchInputsFingerprint(const BatchOptions& o) {
+    Fingerprint f(scenario::kMetricsFormat);
+    f.Add(o.config.empty() ? std::string("<paper database>") : core::ReadFile(o.config));
+    try {
+        for (const auto& [name, dir] : o.data.Folders()) f.AddFile(dir / "MANIFEST.tsv");
+    } catch (const core::InputError&) {
+        f.Add("<no data>");
+    }
+    f.Add(core::ExecutableFingerprint());
+    return f.Hex();
+}
+
+std::string ScenarioFingerprint(const ScenarioSpec& spec, const BatchOptions& o,
+                                const std::string& batch_inputs) {
+    Fingerprint f(batch_inputs);
+    f.AddFile(spec.scene_file);
     try {
         for (const auto& obstacle : scene::LoadScene(spec.scene_file).obstacles) {
-            if (!obstacle.file.empty()) add_file(obstacle.file);
+            if (!obstacle.file.empty()) f.AddFile(obstacle.file);
         }
     } catch (const core::InputError&) {
-        add("<unreadable scene>");  // the run will fail and say why
+        f.Add("<unreadable scene>");  // the run will fail and say why
     }
     // The Embree ISA changes the pixels within noise only, so it is not an input: a batch
     // rerun under another ISA reuses the frames (the record keeps the ISA that made them).
     // The renderer is: --render-mode overrides the file's as the worker applies it.
     scenario::RenderOptions render = spec.render;
     if (!o.render_mode.empty()) render.render_mode = o.render_mode;
-    add(fmt::format("name={} seed={} render={} {}", spec.name, spec.seed.value_or(-1), o.render,
-                    RenderKey(render)));
+    f.Add(fmt::format("name={} seed={} render={} {}", spec.name, spec.seed.value_or(-1), o.render,
+                      RenderKey(render)));
     const fs::path skeleton = o.skeleton.empty() ? spec.skeleton : o.skeleton;
-    if (!skeleton.empty()) add_file(skeleton);
-    add(o.config.empty() ? std::string("<paper database>") : core::ReadFile(o.config));
-    try {
-        for (const auto& [name, dir] : o.data.Folders()) add_file(dir / "MANIFEST.tsv");
-    } catch (const core::InputError&) {
-        add("<no data>");
-    }
-    add(core::ExecutableFingerprint());
-    return fmt::format("{:016x}", h);
+    if (!skeleton.empty()) f.AddFile(skeleton);
+    return f.Hex();
 }
 
 }  // namespace mocapnav::batch

@@ -1,8 +1,11 @@
 #include "batch/scenario_job.h"
 
-#include <algorithm>
+#include <sstream>
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "core/error.h"
 
 namespace mocapnav::batch {
 namespace {
@@ -28,7 +31,85 @@ std::vector<std::string> CommonArgs(const BatchOptions& o) {
     return a;
 }
 
+// Every field of a scenario spec, each under its name, for both directions of the job line.
+template <class Spec, class F>
+void ForEachField(Spec& s, F&& f) {
+    f("name", s.name);
+    f("scene_file", s.scene_file);
+    f("seed", s.seed);
+    f("skeleton", s.skeleton);
+    auto& r = s.render;
+    f("camera", r.camera);
+    f("size", r.size);
+    f("spp", r.spp);
+    f("first", r.first);
+    f("last", r.last);
+    f("frame_step", r.frame_step);
+    f("variance", r.variance);
+    f("denoise", r.denoise);
+    f("frames", r.frames);
+    f("video", r.video);
+    f("format", r.format);
+    f("strobe", r.strobe);
+    f("contact_sheets", r.contact_sheets);
+    f("overlays", r.overlays);
+    f("roadmap", r.roadmap);
+    f("boxes", r.boxes);
+    f("color", r.color);
+    f("sun_angle_deg", r.sun_angle_deg);
+    f("render_seed", r.seed);
+    f("embree_isa", r.embree_isa);
+    f("render_mode", r.render_mode);
+}
+
+template <class T>
+void Put(nlohmann::json& j, const char* key, const T& v) {
+    j[key] = v;
+}
+template <class T>
+void Put(nlohmann::json& j, const char* key, const std::optional<T>& v) {
+    if (v) j[key] = *v;  // absent: left out
+}
+void Put(nlohmann::json& j, const char* key, const std::filesystem::path& v) {
+    j[key] = v.string();
+}
+
+template <class T>
+void Get(const nlohmann::json& j, const char* key, T& v) {
+    j.at(key).get_to(v);
+}
+template <class T>
+void Get(const nlohmann::json& j, const char* key, std::optional<T>& v) {
+    if (j.contains(key)) v = j.at(key).get<T>();
+}
+void Get(const nlohmann::json& j, const char* key, std::filesystem::path& v) {
+    v = j.at(key).get<std::string>();
+}
+
 }  // namespace
+
+std::string WorkerJobLine(const WorkerJobSpec& job) {
+    nlohmann::json spec;
+    ForEachField(job.spec, [&](const char* key, const auto& v) { Put(spec, key, v); });
+    return fmt::format("run {} {} {} {}", job.index, job.fingerprint, job.threads, spec.dump());
+}
+
+WorkerJobSpec ParseWorkerJobLine(const std::string& line) {
+    std::istringstream in(line);
+    std::string verb, json;
+    WorkerJobSpec job;
+    if (in >> verb >> job.index >> job.fingerprint >> job.threads && verb == "run" &&
+        std::getline(in >> std::ws, json)) {
+        try {
+            const auto spec = nlohmann::json::parse(json);
+            ForEachField(job.spec, [&](const char* key, auto& v) { Get(spec, key, v); });
+            return job;
+        } catch (const nlohmann::json::exception&) {
+            // falls through to the error below
+        }
+    }
+    throw core::InternalError(fmt::format("batch-worker: not a job line: '{}'", line));
+}
 
 std::string ReproCommand(const BatchSpec& b, const ScenarioSpec& s, const BatchOptions& o) {
     std::string cmd = fmt::format("mocapnav batch {} -o {} --only {}", Quote(b.file.string()),
@@ -40,15 +121,13 @@ std::string ReproCommand(const BatchSpec& b, const ScenarioSpec& s, const BatchO
     return cmd;
 }
 
-scenario::ScenarioContext ContextFor(const BatchSpec& batch, const ScenarioSpec& spec,
+scenario::ScenarioContext ContextFor(const BatchSpec& batch, const ScenarioSpec& spec, int index,
                                      const BatchOptions& o, const std::string& fingerprint,
                                      int jobs) {
     scenario::ScenarioContext ctx;
     ctx.name = spec.name;
     ctx.batch = batch.name;
-    ctx.index = static_cast<int>(std::find_if(batch.scenarios.begin(), batch.scenarios.end(),
-                                              [&](const auto& b) { return b.name == spec.name; }) -
-                                 batch.scenarios.begin());
+    ctx.index = index;
     ctx.scene_file = spec.scene_file.string();
     ctx.repro = ReproCommand(batch, spec, o);
     ctx.fingerprint = fingerprint;
@@ -58,17 +137,19 @@ scenario::ScenarioContext ContextFor(const BatchSpec& batch, const ScenarioSpec&
 
 std::vector<std::string> WorkerArgv(const BatchSpec& batch, const BatchOptions& o,
                                     const WorkerOptions& w) {
-    std::vector<std::string> argv = {
-        o.executable.string(), "batch-worker", batch.file.string(), "-o",
-        o.output.string(),     "--shared",     w.shared.string(),   "--jobs",
-        std::to_string(w.jobs)};
+    std::vector<std::string> argv = {o.executable.string(),
+                                     "batch-worker",
+                                     batch.file.string(),
+                                     "--batch-name",
+                                     batch.name,
+                                     "-o",
+                                     o.output.string(),
+                                     "--shared",
+                                     w.shared.string(),
+                                     "--jobs",
+                                     std::to_string(w.jobs)};
     for (const std::string& a : CommonArgs(o)) argv.push_back(a);
     return argv;
-}
-
-std::string WorkerJobLine(const std::string& scenario, const std::string& fingerprint,
-                          int threads) {
-    return fmt::format("run {} {} {}", scenario, fingerprint, threads);
 }
 
 }  // namespace mocapnav::batch

@@ -13,16 +13,28 @@ namespace mocapnav::batch {
 // The one command that reruns this scenario alone.
 std::string ReproCommand(const BatchSpec& batch, const ScenarioSpec& spec, const BatchOptions& o);
 
-// The context of the scenario's metrics (all but seed, data and wall time).
-scenario::ScenarioContext ContextFor(const BatchSpec& batch, const ScenarioSpec& spec,
+// The context of the scenario's metrics (all but seed, data and wall time); `index` is the
+// scenario's place in the batch file.
+scenario::ScenarioContext ContextFor(const BatchSpec& batch, const ScenarioSpec& spec, int index,
                                      const BatchOptions& o, const std::string& fingerprint,
                                      int jobs);
 
 // `mocapnav batch-worker ...` for this batch, with every option of the batch that matters.
 std::vector<std::string> WorkerArgv(const BatchSpec& batch, const BatchOptions& o,
                                     const WorkerOptions& worker);
-// The line that hands a worker one scenario (see RunScenarioWorker).
-std::string WorkerJobLine(const std::string& scenario, const std::string& fingerprint, int threads);
+// One scenario as the batch hands it to a worker: the whole spec travels in the job line, so
+// a worker never reads the batch file (which, at 10,000 scenarios, would cost each worker
+// what it costs the batch).
+struct WorkerJobSpec {
+    ScenarioSpec spec;
+    int index = 0;  // in the batch file
+    std::string fingerprint;
+    int threads = 1;
+};
+// "run INDEX FINGERPRINT THREADS {spec as one line of JSON}".
+std::string WorkerJobLine(const WorkerJobSpec& job);
+// Its inverse; core::InternalError for a line the batch cannot have written.
+WorkerJobSpec ParseWorkerJobLine(const std::string& line);
 
 // Where a scenario's worker writes: its stderr, and its pid while it runs.
 inline constexpr const char* kWorkerLog = "worker.log";

@@ -6,7 +6,6 @@
 #include <unistd.h>
 
 #include <cstdio>
-#include <sstream>
 
 #include <fmt/format.h>
 #include <tbb/global_control.h>
@@ -69,12 +68,6 @@ class ThreadShare {
     std::unique_ptr<tbb::global_control> control_;
 };
 
-const ScenarioSpec& Find(const BatchSpec& batch, const std::string& name) {
-    for (const ScenarioSpec& s : batch.scenarios)
-        if (s.name == name) return s;
-    throw core::InputError({batch.file.string()}, fmt::format("no scenario named {}", name));
-}
-
 // The scenario's settings: the batch's options over the scene's own.
 scenario::ScenarioSettings SettingsFor(const ScenarioSpec& spec, const scene::Scene& scene,
                                        const BatchOptions& o, ThreadShare& share) {
@@ -99,21 +92,6 @@ scenario::ScenarioSettings SettingsFor(const ScenarioSpec& spec, const scene::Sc
     return settings;
 }
 
-// The scenario a job line names: "run NAME FINGERPRINT THREADS".
-struct ScenarioJob {
-    std::string scenario, fingerprint;
-    int threads = 1;
-};
-
-ScenarioJob ParseJob(const std::string& line) {
-    std::istringstream in(line);
-    std::string verb;
-    ScenarioJob job;
-    if (!(in >> verb >> job.scenario >> job.fingerprint >> job.threads) || verb != "run")
-        throw core::InternalError(fmt::format("batch-worker: not a job line: '{}'", line));
-    return job;
-}
-
 // The scenario's stderr goes to its own log (truncated), as a worker of its own would.
 void MoveStderrTo(const fs::path& log) {
     const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
@@ -125,11 +103,11 @@ void MoveStderrTo(const fs::path& log) {
 // One scenario into output/<name>/; its metrics.json records whatever happened. 0 when it
 // was written, 130 when interrupted.
 int RunOne(const BatchSpec& batch, const BatchOptions& o, const WorkerOptions& w,
-           const ScenarioJob& job, std::unique_ptr<scenario::SharedResources>& shared) {
+           const WorkerJobSpec& job, std::unique_ptr<scenario::SharedResources>& shared) {
     const core::Stopwatch watch;
-    const ScenarioSpec& spec = Find(batch, job.scenario);
+    const ScenarioSpec& spec = job.spec;
     core::SetFailpointScenario(spec.name);
-    scenario::ScenarioContext ctx = ContextFor(batch, spec, o, job.fingerprint, w.jobs);
+    scenario::ScenarioContext ctx = ContextFor(batch, spec, job.index, o, job.fingerprint, w.jobs);
     const fs::path dir = o.output / spec.name;
     fs::create_directories(dir);
     MoveStderrTo(dir / kWorkerLog);
@@ -165,11 +143,14 @@ int RunOne(const BatchSpec& batch, const BatchOptions& o, const WorkerOptions& w
 
 }  // namespace
 
-int RunScenarioWorker(const BatchSpec& batch, const BatchOptions& o, const WorkerOptions& w) {
+int RunScenarioWorker(const fs::path& batch_file, const BatchOptions& o, const WorkerOptions& w) {
+    // The batch's name and file, for each record and repro command; the scenarios come one
+    // at a time in the job lines.
+    const BatchSpec batch{w.batch_name, "", batch_file, {}};
     std::unique_ptr<scenario::SharedResources> shared;
     return ServeJobs(
         [&](const std::string& line) {
-            const int status = RunOne(batch, o, w, ParseJob(line), shared);
+            const int status = RunOne(batch, o, w, ParseWorkerJobLine(line), shared);
             // What the scenario freed goes back to the system, so a worker that has run a
             // large scenario does not carry its peak into every later one.
             malloc_trim(0);

@@ -37,6 +37,7 @@ struct Worker {
     int out = -1;         // read end of its stdout
     std::string pending;  // an unfinished line
     int job = -1;         // the job it runs, -1 when idle
+    int served = 0;       // jobs handed to it
     double job_start = 0, term_sent = 0;
     WorkerExit exit;  // of its job
 };
@@ -176,9 +177,11 @@ void Stop(Worker& w, double now) {
 // The pool's state between polls: the workers, and the next job to hand out.
 class Pool {
   public:
-    Pool(const std::vector<std::string>& argv, const std::vector<WorkerJob>& jobs, int parallel,
-         const WorkerCallbacks& cb)
-        : argv_(argv), jobs_(jobs), parallel_(std::max(1, parallel)), cb_(cb) {}
+    Pool(const std::vector<std::string>& argv, const std::vector<WorkerJob>& jobs,
+         const PoolOptions& options, const WorkerCallbacks& cb)
+        : argv_(argv), jobs_(jobs), options_(options), cb_(cb) {
+        options_.parallel = std::max(1, options_.parallel);
+    }
 
     PoolStats Run() {
         // A write to a worker that has just died must fail with EPIPE, not kill the batch.
@@ -212,9 +215,17 @@ class Pool {
     void HandOut() {
         for (Worker& w : workers_) {
             if (next_ == jobs_.size()) return;
-            if (w.job < 0 && w.in >= 0) Start(w);
+            if (w.job >= 0 || w.in < 0) continue;
+            // One that has served its share goes (at the end of its input) and a fresh one
+            // takes its place once it has.
+            if (options_.jobs_per_worker > 0 && w.served >= options_.jobs_per_worker) {
+                CloseInput(w);
+                ++stats_.workers_retired;
+            } else {
+                Start(w);
+            }
         }
-        while (next_ < jobs_.size() && static_cast<int>(workers_.size()) < parallel_) {
+        while (next_ < jobs_.size() && static_cast<int>(workers_.size()) < options_.parallel) {
             workers_.push_back(Spawn(argv_, jobs_[next_].log));
             ++stats_.workers_started;
             Start(workers_.back());
@@ -222,6 +233,7 @@ class Pool {
     }
     void Start(Worker& w) {
         const int index = static_cast<int>(next_++);
+        ++w.served;
         Assign(w, index, jobs_[static_cast<size_t>(index)]);  // a dead one is reaped below
         if (cb_.started) cb_.started(index);
     }
@@ -284,7 +296,7 @@ class Pool {
 
     const std::vector<std::string>& argv_;
     const std::vector<WorkerJob>& jobs_;
-    const int parallel_;
+    PoolOptions options_;
     const WorkerCallbacks& cb_;
     std::vector<Worker> workers_;
     size_t next_ = 0;
@@ -308,8 +320,9 @@ std::string WorkerExit::Describe(double timeout_s) const {
 }
 
 PoolStats RunWorkers(const std::vector<std::string>& worker_argv,
-                     const std::vector<WorkerJob>& jobs, int parallel, const WorkerCallbacks& cb) {
-    return Pool(worker_argv, jobs, parallel, cb).Run();
+                     const std::vector<WorkerJob>& jobs, const PoolOptions& options,
+                     const WorkerCallbacks& cb) {
+    return Pool(worker_argv, jobs, options, cb).Run();
 }
 
 int ServeJobs(const std::function<int(const std::string& command)>& run, int stop_status) {

@@ -49,18 +49,27 @@ struct WorkerCallbacks {
     std::function<void(int job, const WorkerExit& exit)> finished;
 };
 
+struct PoolOptions {
+    int parallel = 1;  // workers at once
+    // Jobs a worker takes before it is let go (its input closed) and a fresh one takes its
+    // slot; 0: no limit. Bounds what a long-lived process accumulates (a fragmented heap).
+    int jobs_per_worker = 0;
+};
+
 struct PoolStats {
-    int workers_started = 0;      // 1 per worker slot, plus one for every worker that died
+    // 1 per worker slot, plus one for every worker that died or was retired
+    int workers_started = 0;
+    int workers_retired = 0;      // let go after PoolOptions::jobs_per_worker jobs
     long worker_peak_rss_kb = 0;  // the largest a worker said of itself (kPeakLine)
 };
 
-// Runs the jobs in order on at most `parallel` workers started with `worker_argv` (argv[0]:
-// the executable's path), and returns when all have ended. When core::InterruptRequested()
-// turns true it starts no more jobs, stops the running workers (SIGTERM, then SIGKILL after a
-// grace period) and returns once they are gone; the unstarted jobs get no callback. Throws
-// core::InternalError when a worker cannot be started.
+// Runs the jobs in order on at most `options.parallel` workers started with `worker_argv`
+// (argv[0]: the executable's path), and returns when all have ended. When
+// core::InterruptRequested() turns true it starts no more jobs, stops the running workers (SIGTERM,
+// then SIGKILL after a grace period) and returns once they are gone; the unstarted jobs get no
+// callback. Throws core::InternalError when a worker cannot be started.
 PoolStats RunWorkers(const std::vector<std::string>& worker_argv,
-                     const std::vector<WorkerJob>& jobs, int parallel,
+                     const std::vector<WorkerJob>& jobs, const PoolOptions& options,
                      const WorkerCallbacks& callbacks);
 
 // The worker's side: reads job lines from stdin until it closes, runs each with `run` (which

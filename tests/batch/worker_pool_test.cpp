@@ -49,7 +49,7 @@ struct PoolRun {
 };
 
 PoolRun RunJobs(const std::string& folder, const std::vector<std::string>& commands, int parallel,
-                double timeout_s = 0) {
+                double timeout_s = 0, int jobs_per_worker = 0) {
     const fs::path dir = testing::ScratchDir(folder);
     std::vector<WorkerJob> jobs;
     for (size_t i = 0; i < commands.size(); ++i)
@@ -67,7 +67,7 @@ PoolRun RunJobs(const std::string& folder, const std::vector<std::string>& comma
         run.jobs[static_cast<size_t>(j)].exit = e;
         EXPECT_FALSE(fs::exists(jobs[static_cast<size_t>(j)].pid_file)) << "removed at the end";
     };
-    run.stats = RunWorkers({"/bin/sh", "-c", kWorker}, jobs, parallel, cb);
+    run.stats = RunWorkers({"/bin/sh", "-c", kWorker}, jobs, {parallel, jobs_per_worker}, cb);
     return run;
 }
 
@@ -117,6 +117,26 @@ TEST(WorkerPool, OneWorkerRunsEveryJobWhenNoneDies) {
         pids.insert(o.lines[0]);
     }
     EXPECT_EQ(pids.size(), 1u) << "the same process took every job";
+}
+
+TEST(WorkerPool, AWorkerIsRetiredAfterItsShareOfJobsAndAFreshOneTakesOver) {
+    const PoolRun r = RunJobs("pool_retire", {"pid", "pid", "pid", "pid", "pid", "die", "pid"}, 1,
+                              0, /*jobs_per_worker=*/2);
+    std::vector<std::string> pid_of;
+    for (size_t j : {0, 1, 2, 3, 4, 6}) {
+        EXPECT_EQ(r.jobs[j].exit.exit_code, 0) << "a retirement costs no job: " << j;
+        ASSERT_EQ(r.jobs[j].lines.size(), 1u);
+        pid_of.push_back(r.jobs[j].lines[0]);
+    }
+    EXPECT_EQ(r.jobs[5].exit.signal, 9);
+    // Jobs 0-1, 2-3 and 4-5 each on a worker of their own; 6 on the one that replaced the dead.
+    EXPECT_EQ(pid_of[0], pid_of[1]);
+    EXPECT_NE(pid_of[1], pid_of[2]);
+    EXPECT_EQ(pid_of[2], pid_of[3]);
+    EXPECT_NE(pid_of[3], pid_of[4]);
+    EXPECT_NE(pid_of[4], pid_of[5]);
+    EXPECT_EQ(r.stats.workers_retired, 2);
+    EXPECT_EQ(r.stats.workers_started, 4);
 }
 
 // The pool keeps the largest peak a worker says of itself, and passes the line on to no one.
