@@ -28,6 +28,28 @@ struct RunOptions {
     DataOptions data;
 };
 
+void PrintSummary(const scene::Scene& scene, const ScenarioResult& r, const std::string& output) {
+    const auto& q = r.synthesis_metrics["quality"];
+    std::printf("%s: %s (paper: %s)\n", scene.name.c_str(),
+                fmt::format("{}", fmt::join(r.labels(), "-")).c_str(),
+                fmt::format("{}", fmt::join(scene.expected_behaviours, "-")).c_str());
+    std::printf(
+        "  %zu frames; root deviation %.3f m max; foot skating %.4f m/s (%.0f%% less than without "
+        "IK);\n"
+        "  %d frames penetrating > 1 cm (deepest %.3f m); transition speed jump %.2f rad/s\n",
+        r.motion.frames.size(), q["root_deviation_max_m"].get<double>(),
+        q["foot_skating_mps"].get<double>(),
+        100 * r.synthesis_metrics["comparisons"]["foot_skating_reduction"].get<double>(),
+        q["penetrating_frames"].get<int>(), q["penetration_max_m"].get<double>(),
+        q["transition_speed_jump_rad_per_s"].get<double>());
+    if (r.render) {
+        std::printf("  rendered %d frames (%.0f ms a frame, %.1f Mrays/s)\n", r.render->frames,
+                    1e3 * r.render->render_s / std::max(1, r.render->frames),
+                    1e-6 * r.render->rays.rays_per_second());
+    }
+    std::printf("  timings: %s\n  outputs in %s\n", r.times.ToString().c_str(), output.c_str());
+}
+
 void RunRun(const RunOptions& o) {
     const scene::Scene scene = scene::LoadScene(o.scene);
     ScenarioSettings s;
@@ -63,28 +85,15 @@ void RunRun(const RunOptions& o) {
     }
     const auto shared = BuildSharedResources(o.data, LoadDatabaseConfig(o.config));
     const ScenarioResult r = RunScenario(*shared, scene, s, o.output);
-    if (r.status != "ok") {
+    if (r.status != "ok" && r.status != "penetrating") {
         throw core::InputError({o.scene}, fmt::format("no path ({}): {}", r.status, r.error));
     }
-    const auto& q = r.synthesis_metrics["quality"];
-    std::printf("%s: %s (paper: %s)\n", scene.name.c_str(),
-                fmt::format("{}", fmt::join(r.labels(), "-")).c_str(),
-                fmt::format("{}", fmt::join(scene.expected_behaviours, "-")).c_str());
-    std::printf(
-        "  %zu frames; root deviation %.3f m max; foot skating %.4f m/s (%.0f%% less than without "
-        "IK);\n"
-        "  %d frames penetrating > 1 cm (deepest %.3f m); transition speed jump %.2f rad/s\n",
-        r.motion.frames.size(), q["root_deviation_max_m"].get<double>(),
-        q["foot_skating_mps"].get<double>(),
-        100 * r.synthesis_metrics["comparisons"]["foot_skating_reduction"].get<double>(),
-        q["penetrating_frames"].get<int>(), q["penetration_max_m"].get<double>(),
-        q["transition_speed_jump_rad_per_s"].get<double>());
-    if (r.render) {
-        std::printf("  rendered %d frames (%.0f ms a frame, %.1f Mrays/s)\n", r.render->frames,
-                    1e3 * r.render->render_s / std::max(1, r.render->frames),
-                    1e-6 * r.render->rays.rays_per_second());
+    PrintSummary(scene, r, o.output);
+    // Written and shown, but wrong: the exit status says so.
+    if (r.status == "penetrating") {
+        std::fprintf(stderr, "error: %s: penetrating: %s\n", o.scene.c_str(), r.error.c_str());
+        ExitCode() = 1;
     }
-    std::printf("  timings: %s\n  outputs in %s\n", r.times.ToString().c_str(), o.output.c_str());
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #include "scenario/scenario.h"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -15,9 +16,57 @@
 #include "scenario/pipeline.h"
 #include "scenario/plan_outputs.h"
 #include "scenario/synthesis_metrics.h"
+#include "synthesis/quality_metrics.h"
 
 namespace mocapnav::scenario {
 namespace {
+
+// A motion that passes through an obstacle is wrong, whatever else it gets right: its status
+// says so and names the frames (the outputs are still written, to see where).
+void JudgePenetration(ScenarioResult& r) {
+    const nlohmann::json& q = r.synthesis_metrics["quality"];
+    const int frames = q.value("penetrating_frames", 0);
+    if (frames == 0) return;
+    std::vector<std::string> runs;
+    for (const auto& run : q["penetrating_frame_runs"]) {
+        const int a = run[0], b = run[1];
+        runs.push_back(a == b ? std::to_string(a) : fmt::format("{}-{}", a, b));
+    }
+    r.status = "penetrating";
+    r.error = fmt::format(
+        "the motion passes through an obstacle: {} frames more than {:g} cm inside one (deepest "
+        "{:.3f} m, frame {}): frames {}",
+        frames, 100 * synthesis::kPenetrationToleranceM, q.value("penetration_max_m", 0.0),
+        q.value("penetration_max_frame", -1), fmt::join(runs, ", "));
+}
+
+// What the renderer draws: the motion, each frame's and path sample's behaviour, the boxes
+// and the roadmap's edges.
+RenderInputs RenderInputsFor(const ScenarioResult& r, mocap::Clip motion,
+                             const planner::BoxModelParams& box, const planner::Roadmap* map) {
+    RenderInputs in;
+    in.motion = std::move(motion);
+    in.frame_labels.assign(r.motion.frames.size(), "walk");
+    for (const auto& seg : r.motion.segments) {
+        for (int f = seg.first_frame;
+             f <= seg.last_frame && f < static_cast<int>(r.motion.frames.size()); ++f)
+            in.frame_labels[static_cast<size_t>(f)] = seg.label;
+    }
+    in.path = r.plan.samples;
+    in.path_labels.assign(in.path.size(), "walk");
+    for (const auto& seg : r.segments) {
+        for (int i = seg.range.first; i <= seg.range.last && i < static_cast<int>(in.path.size());
+             ++i)
+            in.path_labels[static_cast<size_t>(i)] = seg.label;
+    }
+    in.boxes = box.boxes;
+    if (!map) return in;
+    for (const auto& e : map->edges) {
+        in.roadmap.push_back({map->milestones[static_cast<size_t>(e.a)].position.cast<float>(),
+                              map->milestones[static_cast<size_t>(e.b)].position.cast<float>()});
+    }
+    return in;
+}
 
 // The failpoint stage names (core/failpoint.h) of the steps that start a stage.
 const char* FailpointStage(core::Stage st) {
@@ -225,6 +274,7 @@ ScenarioResult RunStages(const SharedResources& shared, const scene::Scene& scen
         r.motion = synthesis::Synthesize(*shared.library, r.plan.samples, r.segments, box, params);
     }
     r.synthesis_metrics = SynthesisMetrics(shared, r, scene, settings);
+    JudgePenetration(r);
     DrawContactFigure(shared.library->rig, r.motion,
                       fmt::format("{}: feet and hands, contacts marked below zero", scene.name),
                       dir / "fig_contacts.png", figures);
@@ -238,29 +288,8 @@ ScenarioResult RunStages(const SharedResources& shared, const scene::Scene& scen
     if (!settings.render) return r;
     // 4. Render.
     stage(core::Stage::kRender);
-    RenderInputs in;
-    in.motion = std::move(written);
-    in.frame_labels.assign(r.motion.frames.size(), "walk");
-    for (const auto& seg : r.motion.segments) {
-        for (int f = seg.first_frame;
-             f <= seg.last_frame && f < static_cast<int>(r.motion.frames.size()); ++f)
-            in.frame_labels[static_cast<size_t>(f)] = seg.label;
-    }
-    in.path = r.plan.samples;
-    in.path_labels.assign(in.path.size(), "walk");
-    for (const auto& seg : r.segments) {
-        for (int i = seg.range.first; i <= seg.range.last && i < static_cast<int>(in.path.size());
-             ++i)
-            in.path_labels[static_cast<size_t>(i)] = seg.label;
-    }
-    in.boxes = box.boxes;
-    if (planner) {
-        const planner::Roadmap& map = planner->roadmap();
-        for (const auto& e : map.edges) {
-            in.roadmap.push_back({map.milestones[static_cast<size_t>(e.a)].position.cast<float>(),
-                                  map.milestones[static_cast<size_t>(e.b)].position.cast<float>()});
-        }
-    }
+    const RenderInputs in =
+        RenderInputsFor(r, std::move(written), box, planner ? &planner->roadmap() : nullptr);
     r.render = RenderScenario(scene, in, settings.render_options, dir, settings.render_progress);
     r.times.Add(core::Stage::kBvhBuild, r.render->static_build_s + r.render->update_s);
     r.times.Add(core::Stage::kRender, r.render->render_s);

@@ -114,7 +114,7 @@ nlohmann::json ScenarioMetrics(const ScenarioResult& r, const scene::Scene& scen
                               {"top_view", "fig_top_view.png"},
                               {"box_heights", "fig_box_heights.png"},
                               {"ompl_log", "ompl_benchmark.log"}};
-    if (r.status == "ok") {
+    if (!r.synthesis_metrics.is_null()) {  // synthesized, whatever its status
         outputs["motion"] = "motion.bvh";
         outputs["motion_json"] = "motion.json";
         outputs["synthesis"] = "synthesis.json";

@@ -134,7 +134,7 @@ CrawlSupport MeasureCrawlSupport(const CharacterRig& rig, const std::vector<Synt
                                  int first, int last, double fps) {
     CrawlSupport out;
     constexpr double kOnFloor = 0.03;
-    constexpr double kUnderFloor = 0.01;  // as an obstacle's penetration counts
+    constexpr double kUnderFloor = kPenetrationToleranceM;  // as an obstacle's penetration counts
     // Support points: the knees, and the joints of the arms (the upper body's bones of arm
     // radius, not the trunk, neck or head), each with its capsule radius.
     std::vector<std::pair<int, double>> knees, arms;
@@ -260,9 +260,19 @@ QualityMetrics MeasureQuality(const CharacterRig& rig, const std::vector<SynthFr
     q.root_deviation_mean_m = frames.empty() ? 0 : sum / static_cast<double>(frames.size());
     q.foot_skating_mps = FootSkating(rig, frames, fps);
     q.frame_clearance_m = FrameClearances(rig, frames, scene, kClearanceReachM);
-    for (double c : q.frame_clearance_m) {
-        q.penetration_max_m = std::max(q.penetration_max_m, -c);
-        q.penetrating_frames += -c > 0.01 ? 1 : 0;
+    for (size_t i = 0; i < q.frame_clearance_m.size(); ++i) {
+        const double depth = -q.frame_clearance_m[i];
+        const int f = static_cast<int>(i);
+        if (depth > q.penetration_max_m) {
+            q.penetration_max_m = depth;
+            q.penetration_max_frame = f;
+        }
+        if (depth <= kPenetrationToleranceM) continue;
+        ++q.penetrating_frames;
+        if (q.penetrating_runs.empty() || q.penetrating_runs.back()[1] != f - 1)
+            q.penetrating_runs.push_back({f, f});
+        else
+            q.penetrating_runs.back()[1] = f;
     }
     q.transition_speed_jump_rps = LargestAngularSpeedJump(frames, boundaries, fps);
     const PelvisStepResult step = PelvisStep(rig, frames);
@@ -290,6 +300,8 @@ nlohmann::json QualityMetrics::ToJson() const {
             {"foot_skating_mps", foot_skating_mps},
             {"penetrating_frames", penetrating_frames},
             {"penetration_max_m", penetration_max_m},
+            {"penetration_max_frame", penetration_max_frame},
+            {"penetrating_frame_runs", penetrating_runs},
             {"transition_speed_jump_rad_per_s", transition_speed_jump_rps},
             {"pelvis_step_max_m", pelvis_step_max_m},
             {"pelvis_step_frame", pelvis_step_frame}};

@@ -2,6 +2,7 @@
 // How good a synthesized motion is, measured: root deviation from the planned path, foot
 // skating, penetration of obstacles by the body, and smoothness at transitions.
 
+#include <array>
 #include <vector>
 
 #include <nlohmann/json_fwd.hpp>
@@ -20,11 +21,18 @@ struct BodyCapsule {
 };
 std::vector<BodyCapsule> BodyCapsules(const CharacterRig& rig);
 
+// How deep the body may reach into an obstacle before the motion is wrong (capsules are
+// approximate).
+inline constexpr double kPenetrationToleranceM = 0.01;
+
 struct QualityMetrics {
     double root_deviation_mean_m = 0, root_deviation_max_m = 0;  // horizontal distance to the path
-    double foot_skating_mps = 0;  // Zhang et al. 2018, see FootSkating()
-    int penetrating_frames = 0;   // frames with a capsule more than 1 cm inside an obstacle
-    double penetration_max_m = 0;
+    double foot_skating_mps = 0;   // Zhang et al. 2018, see FootSkating()
+    int penetrating_frames = 0;    // frames with a capsule more than kPenetrationToleranceM inside
+    double penetration_max_m = 0;  // an obstacle
+    int penetration_max_frame = -1;
+    // The penetrating frames as runs of consecutive ones, [first, last] each.
+    std::vector<std::array<int, 2>> penetrating_runs;
     double transition_speed_jump_rps = 0;  // see LargestAngularSpeedJump()
     double pelvis_step_max_m = 0;          // see PelvisStep()
     int pelvis_step_frame = -1;

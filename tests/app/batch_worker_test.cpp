@@ -178,10 +178,15 @@ TEST(BatchWorkers, WorkersShareTheHardwareThreads) {
 TEST(BatchWorkers, AWorkerThatRanOtherScenariosFirstGivesTheSameOutputs) {
     MOCAPNAV_NEED_SHARED_DATA();
     const fs::path dir = MakeBatch("workers_reuse");
+    // A low wall to jump, with room to run up to it (from 1.8 m the jump's take-off clips
+    // the wall: a `penetrating` scenario, issue 35).
     std::string third = kScene;
     third.replace(third.find("NAME"), 4, "third");
     third.replace(third.find("obstacles: []"), 13,
                   "obstacles:\n  - box: {center: [0, 0, 0.12], size: [0.3, 3.0, 0.24]}");
+    third.replace(third.find("[-2.5, -1.5], max: [2.5, 1.5]"), 29, "[-3, -1.5], max: [3, 1.5]");
+    third.replace(third.find("x: -1.8"), 7, "x: -2.5");
+    third.replace(third.find("x: 1.8"), 6, "x: 2.5");
     std::ofstream(dir / "third.yaml") << third;
     std::ofstream(dir / "three.yaml") << "name: three\nscenarios:\n  - scene: first.yaml\n"
                                          "  - scene: second.yaml\n  - scene: third.yaml\n";

@@ -130,6 +130,43 @@ INSTANTIATE_TEST_SUITE_P(All, PaperScene,
                              return n;
                          });
 
+// The penetration metric on a motion walked through a crate it was never planned around:
+// the frames inside it by more than the tolerance, as runs that together are the count, and
+// the deepest frame among them.
+TEST(Penetration, ACrateOnThePathIsEnteredInRunsOfFrames) {
+    MOCAPNAV_NEED_SHARED_DATA();
+    const World& w = Shared();
+    const Result r = Prepare("walk-around");
+    ASSERT_TRUE(r.plan.solved());
+    const SynthesisResult motion = Synthesize(*w.library, r.plan.samples, r.segments, w.box, {});
+    scene::Scene crossed = r.scene;
+    const planner::PathSample& mid = r.plan.samples[r.plan.samples.size() / 2];
+    scene::Obstacle crate;
+    crate.center = {mid.position.x(), mid.position.y(), 0.5};
+    crate.size = {0.4, 0.4, 1.0};
+    crossed.obstacles.push_back(crate);
+    const QualityMetrics q = MeasureQuality(w.library->rig, motion.frames, 30, r.plan.samples,
+                                            crossed, motion.boundaries);
+    EXPECT_GT(q.penetrating_frames, 5);
+    EXPECT_GT(q.penetration_max_m, 0.1) << "through the crate's middle";
+    int in_runs = 0;
+    bool deepest_in_a_run = false;
+    for (const auto& [a, b] : q.penetrating_runs) {
+        ASSERT_LE(a, b);
+        in_runs += b - a + 1;
+        deepest_in_a_run |= a <= q.penetration_max_frame && q.penetration_max_frame <= b;
+        for (int f = a; f <= b; ++f)
+            EXPECT_LT(q.frame_clearance_m[static_cast<size_t>(f)], -kPenetrationToleranceM);
+        if (a > 0) {
+            EXPECT_GE(q.frame_clearance_m[static_cast<size_t>(a - 1)], -kPenetrationToleranceM);
+        }
+    }
+    EXPECT_EQ(in_runs, q.penetrating_frames);
+    EXPECT_TRUE(deepest_in_a_run);
+    for (size_t i = 1; i < q.penetrating_runs.size(); ++i)
+        EXPECT_GT(q.penetrating_runs[i][0], q.penetrating_runs[i - 1][1] + 1) << "runs apart";
+}
+
 TEST(SynthesizedBvh, ReadsBackWithTheSameFrames) {
     MOCAPNAV_NEED_SHARED_DATA();
     const World& w = Shared();
