@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <map>
 
 #include <fmt/format.h>
 
@@ -101,6 +102,31 @@ void WriteReportOf(const std::vector<fs::path>& dirs, const fs::path& out) {
                 (out / "index.html").string().c_str(), scenarios.size());
 }
 
+// The batch's outcome: a line per scenario up to kListed of them; beyond, a tally by status
+// and a line for each failure only (a batch of 10,000 would print 10,000 lines).
+void PrintOutcomes(const batch::BatchResult& r) {
+    constexpr size_t kListed = 20;
+    std::map<std::string, int> tally;
+    for (const auto& s : r.outcomes) {
+        const bool failed = s.status != "ok" && !s.expected_refusal;
+        ++tally[s.skipped            ? "up to date"
+                : s.expected_refusal ? s.status + " (as expected)"
+                                     : s.status];
+        if (r.outcomes.size() > kListed && !failed) continue;
+        std::printf("  %-18s %-12s %s%s\n", s.name.c_str(),
+                    s.skipped ? "up to date" : s.status.c_str(),
+                    s.skipped ? "" : fmt::format("{:.1f} s", s.wall_s).c_str(),
+                    s.expected_refusal ? " (refused as expected)" : "");
+        if (failed)
+            std::printf("      %s\n      reproduce: %s\n", s.error.c_str(), s.repro.c_str());
+    }
+    if (r.outcomes.size() <= kListed) return;
+    std::string line;
+    for (const auto& [status, n] : tally)
+        line += fmt::format("{}{} {}", line.empty() ? "" : ", ", n, status);
+    std::printf("  %zu scenarios: %s\n", r.outcomes.size(), line.c_str());
+}
+
 void RunBatchCommand(const BatchCli& c) {
     const batch::BatchSpec spec = batch::LoadBatch(c.file);
     const batch::BatchOptions o = c.Options();
@@ -121,15 +147,7 @@ void RunBatchCommand(const BatchCli& c) {
             static_cast<double>(r.worker_peak_rss_kb) / 1024,
             static_cast<double>(batch::OwnPeakRssKb()) / 1024);
     }
-    for (const auto& s : r.outcomes) {
-        std::printf("  %-18s %-12s %s%s\n", s.name.c_str(),
-                    s.skipped ? "up to date" : s.status.c_str(),
-                    s.skipped ? "" : fmt::format("{:.1f} s", s.wall_s).c_str(),
-                    s.expected_refusal ? " (refused as expected)" : "");
-        if (s.status != "ok" && !s.expected_refusal) {
-            std::printf("      %s\n      reproduce: %s\n", s.error.c_str(), s.repro.c_str());
-        }
-    }
+    PrintOutcomes(r);
     // Figures of scenarios that were up to date but lost (or never had) their PNGs.
     if (r.figures == "draw" && !c.no_report)
         report::DrawMissingFigures(report::FindScenarios({o.output}), core::HardwareThreads());
@@ -143,7 +161,7 @@ void RunBatchCommand(const BatchCli& c) {
         ExitCode() = 1;
     }
     if (r.Failed() > 0) {
-        std::fprintf(stderr, "error: %d of %zu scenarios did not finish (see above)\n", r.Failed(),
+        std::fprintf(stderr, "error: %d of %zu scenarios failed (see above)\n", r.Failed(),
                      r.outcomes.size());
         ExitCode() = 1;
     }
@@ -187,8 +205,8 @@ void RunReportCommand(const std::vector<std::string>& dirs, const std::string& o
         std::fprintf(stderr, "  %s: %s\n", s.metrics.value("name", "").c_str(), status.c_str());
     }
     if (unfinished > 0) {
-        std::fprintf(stderr, "error: %d of %zu scenarios of %s did not finish\n", unfinished,
-                     scenarios.size(), batch_file.c_str());
+        std::fprintf(stderr, "error: %d of %zu scenarios of %s failed or did not finish\n",
+                     unfinished, scenarios.size(), batch_file.c_str());
         ExitCode() = 1;
     }
 }

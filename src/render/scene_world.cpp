@@ -5,8 +5,6 @@
 namespace mocapnav::render {
 namespace {
 
-Rgb ToRgb(const std::array<float, 3>& c) { return {c[0], c[1], c[2]}; }
-
 // A painted solid: a grain of +-8% and worn creases 20% lighter.
 Material ObstacleMaterial() {
     Material m;

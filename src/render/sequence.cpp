@@ -22,8 +22,6 @@
 namespace mocapnav::render {
 namespace {
 
-Rgb ToRgb(const std::array<float, 3>& c) { return {c[0], c[1], c[2]}; }
-
 void PoseAt(const CharacterMotion& m, const SequenceSettings& s, int frame, DynamicShapes& out) {
     const Eigen::Matrix3Xd joints = m.joints->Frame(frame);
     std::optional<Rgb> color;

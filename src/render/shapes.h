@@ -3,6 +3,7 @@
 // albedos: triangle meshes, capsules (round cones) and spheres. The app turns scenes, paths
 // and poses into these; the renderer knows nothing of planners or skeletons.
 
+#include <array>
 #include <vector>
 
 #include <Eigen/Core>
@@ -10,6 +11,8 @@
 namespace mocapnav::render {
 
 using Rgb = Eigen::Vector3f;  // linear RGB albedo in [0, 1]
+// From the palette's form (core/palette.h).
+inline Rgb ToRgb(const std::array<float, 3>& c) { return {c[0], c[1], c[2]}; }
 
 struct Capsule {
     Eigen::Vector3f a, b;    // end centres

@@ -14,6 +14,8 @@ std::string Html(const std::string& s);
 std::string Link(const std::filesystem::path& file, const std::filesystem::path& from_dir);
 // j[a][b] when it is a number, else 0.
 double Num(const nlohmann::json& j, const char* a, const char* b);
+// A scenario's planning time: roadmap, query and smoothing.
+double PlanningS(const nlohmann::json& m);
 // A label list as "walk-jump-walk", and as coloured chips.
 std::string Labels(const nlohmann::json& j, const char* key);
 std::string Chips(const nlohmann::json& j, const char* key);

@@ -12,11 +12,6 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-double PlanningS(const json& m) {
-    return Num(m, "stages_s", "roadmap") + Num(m, "stages_s", "query") +
-           Num(m, "stages_s", "smoothing");
-}
-
 struct TimingRow {
     std::string name, stage;
     double ours = 0, paper = 0;

@@ -7,6 +7,9 @@ target_compile_definitions(app_tests PRIVATE MOCAPNAV_CLI="$<TARGET_FILE:mocapna
 target_link_libraries(app_tests PRIVATE mocapnav_test_support mocapnav::core mocapnav::mocap mocapnav::render mocapnav::report mocapnav_test_main
                       nlohmann_json::nlohmann_json fmt::fmt mocapnav_options)
 add_dependencies(app_tests mocapnav)
+# Each file is an end-to-end suite with helpers of its own (MakeBatch, Scene, ...) that differ
+# in what they make: compiled one by one, not in a unity batch.
+set_target_properties(app_tests PROPERTIES UNITY_BUILD OFF)
 # The end-to-end tests that render scenes at full size, compare renders, open Chromium or
 # Blender, or run batches of several processes (see mocapnav_full_size_tests).
 mocapnav_full_size_tests(app_tests

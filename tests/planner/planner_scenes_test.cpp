@@ -142,7 +142,7 @@ TEST(PaperScenes, TableMeshFromVtkIsPassedUnder) {
 // ---- failures are statuses ----------------------------------------------------------
 
 scene::Scene FromText(const std::string& name, const std::string& yaml) {
-    const fs::path dir = testing::ScratchDir("planner_" + name);
+    const fs::path dir = mocapnav::testing::ScratchDir("planner_" + name);
     core::WriteFileAtomic(dir / "scene.yaml", yaml);
     return scene::LoadScene(dir / "scene.yaml");
 }
@@ -261,7 +261,7 @@ TEST(PlannerDeterminism, SameSeedGivesTheSameRoadmapAndPathOnOneOrTwoThreads) {
 
 TEST(PlannerRoadmap, SecondQueryOnASavedRoadmapDoesNotRebuildIt) {
     const scene::Scene s = PaperScene("walk-around");
-    const fs::path file = testing::ScratchDir("roadmap") / "walk-around.roadmap";
+    const fs::path file = mocapnav::testing::ScratchDir("roadmap") / "walk-around.roadmap";
     Planner first(s, Params(), Settings(s));
     const PlanResult r1 = first.Plan({s.start.x, s.start.y, 0}, {s.goal.x, s.goal.y, 0});
     first.roadmap().Save(file);
@@ -281,7 +281,7 @@ TEST(PlannerRoadmap, SecondQueryOnASavedRoadmapDoesNotRebuildIt) {
 
 TEST(PlannerRoadmap, RoadmapOfAnotherSceneOrACorruptFileIsRejected) {
     const scene::Scene s = PaperScene("walk-around"), other = PaperScene("composite");
-    const fs::path dir = testing::ScratchDir("roadmap_bad");
+    const fs::path dir = mocapnav::testing::ScratchDir("roadmap_bad");
     Planner p(s, Params(), Settings(s));
     p.Learn().Save(dir / "a.roadmap");
     Planner q(other, Params(), Settings(other));
@@ -298,7 +298,7 @@ TEST(PlannerRoadmap, RoadmapOfAnotherSceneOrACorruptFileIsRejected) {
 // a count field that would need more bytes than the file holds is never allocated.
 TEST(PlannerRoadmap, DamagedFilesNameTheByteOffset) {
     const scene::Scene s = PaperScene("walk-around");
-    const fs::path dir = testing::ScratchDir("roadmap_damaged");
+    const fs::path dir = mocapnav::testing::ScratchDir("roadmap_damaged");
     Planner p(s, Params(), Settings(s));
     p.Learn().Save(dir / "good.roadmap");
     const std::string good = core::ReadFile(dir / "good.roadmap");

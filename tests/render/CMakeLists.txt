@@ -2,9 +2,12 @@ mocapnav_test(render renderer_test.cpp image_video_test.cpp mannequin_test.cpp g
               render_test_scenes.cpp embree_isa_test.cpp camera_test.cpp
               frame_annotations_test.cpp cached_render_test.cpp denoiser_test.cpp
               material_test.cpp
-              # One camera of six under ASan: the cached renderer's code is the same for every
-              # camera, and each costs ~25 s there; the release build checks all six pixels.
-              FULL_SIZE "Cameras/CachedRender.*/t*:Cameras/CachedRender.*/c*:Cameras/CachedRender.*/e*:Cameras/CachedRender.*/g*")
+              # Left to the release build: five of the six cameras of the cached-render
+              # comparison (the cached renderer's code is the same for every camera, and each
+              # costs ~25 s under ASan), and the checks that compare pixel values across Embree
+              # ISAs and thread counts, which ASan, blind to uninstrumented Embree and to
+              # races, cannot see more of.
+              FULL_SIZE "Cameras/CachedRender.*/t*:Cameras/CachedRender.*/c*:Cameras/CachedRender.*/e*:Cameras/CachedRender.*/g*:EmbreeIsa.EveryIsaRenders*:CachedRenderCheck.SamePixelsWhateverTheThreadCount")
 target_link_libraries(render_tests PRIVATE mocapnav::report TBB::tbb)
 
 # The renderer and golden tests once more under every Embree ISA (MOCAPNAV_EMBREE_ISA), so a
