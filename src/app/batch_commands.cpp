@@ -108,7 +108,7 @@ void PrintOutcomes(const batch::BatchResult& r) {
     constexpr size_t kListed = 20;
     std::map<std::string, int> tally;
     for (const auto& s : r.outcomes) {
-        const bool failed = s.status != "ok" && !s.expected_refusal;
+        const bool failed = s.Failed();
         ++tally[s.skipped            ? "up to date"
                 : s.expected_refusal ? s.status + " (as expected)"
                                      : s.status];

@@ -83,6 +83,7 @@ BatchSpec LoadBatch(const std::filesystem::path& path) {
     const auto items = root["scenarios"].Items();
     if (items.empty()) root["scenarios"].Fail("lists no scenario");
     std::set<std::string> names;
+    b.scenarios.reserve(items.size());
     for (const core::YamlValue& item : items) {
         item.ExpectKeys({"scene", "name", "seed", "render", "skeleton"});
         ScenarioSpec s;

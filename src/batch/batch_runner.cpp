@@ -141,9 +141,8 @@ std::string ResolveFigures(const std::string& figures, size_t scenarios) {
 }
 
 int BatchResult::Failed() const {
-    return static_cast<int>(std::count_if(outcomes.begin(), outcomes.end(), [](const auto& o) {
-        return o.status != "ok" && !o.expected_refusal;
-    }));
+    return static_cast<int>(
+        std::count_if(outcomes.begin(), outcomes.end(), [](const auto& o) { return o.Failed(); }));
 }
 
 BatchResult RunBatch(const BatchSpec& batch, const BatchOptions& options) {
@@ -157,15 +156,18 @@ BatchResult RunBatch(const BatchSpec& batch, const BatchOptions& options) {
     const OutputLock lock(o.output);
     const int n = static_cast<int>(chosen.size()), hw = core::HardwareThreads();
     // 1. What is up to date stays; the rest becomes jobs.
+    // Reserved: at 10,000 scenarios a vector grown by doubling leaves megabytes of holes.
     std::vector<Job> jobs;
     std::vector<int> job_outcome;
+    jobs.reserve(chosen.size());
+    job_outcome.reserve(chosen.size());
+    result.outcomes.reserve(chosen.size());
     const std::string batch_inputs = BatchInputsFingerprint(o);
     for (const ScenarioSpec* spec : chosen) {
         const ScenarioSpec& s = *spec;
         ScenarioOutcome& out = result.outcomes.emplace_back();
         out.name = s.name;
         out.dir = o.output / s.name;
-        out.repro = ReproCommand(batch, s, o);
         const std::string fingerprint = ScenarioFingerprint(s, o, batch_inputs);
         if (!o.force && UpToDate(out.dir, fingerprint)) {
             out.status = "ok";
@@ -183,6 +185,7 @@ BatchResult RunBatch(const BatchSpec& batch, const BatchOptions& options) {
     result.jobs = std::clamp(o.jobs > 0 ? o.jobs : hw, 1, static_cast<int>(jobs.size()));
     result.threads_per_job = std::max(1, hw / result.jobs);
     std::vector<std::string> names;
+    names.reserve(chosen.size());
     for (const ScenarioSpec* s : chosen) names.push_back(s->name);
     BatchProgress progress(names, o.interactive);
     for (int i = 0; i < n; ++i)
@@ -200,6 +203,7 @@ BatchResult RunBatch(const BatchSpec& batch, const BatchOptions& options) {
     // and comes back last: an interrupted scenario is never taken for done. Old frames go
     // too, so a shorter motion leaves no stale ones.
     std::vector<WorkerJob> work;
+    work.reserve(jobs.size());
     for (const Job& job : jobs) {
         const fs::path dir = o.output / job.spec->name;
         fs::create_directories(dir);
@@ -233,6 +237,7 @@ BatchResult RunBatch(const BatchSpec& batch, const BatchOptions& options) {
         const int row = job_outcome[static_cast<size_t>(j)];
         ScenarioOutcome& out = result.outcomes[static_cast<size_t>(row)];
         RecordExit(batch, o, jobs[static_cast<size_t>(j)], result.jobs, exit, out);
+        if (out.Failed()) out.repro = ReproCommand(batch, *jobs[static_cast<size_t>(j)].spec, o);
         progress.Finished(row, out.status == "ok" ? "ok" : out.status + ": " + out.error,
                           out.wall_s);
         fs::remove(out.dir / kWorkerThreads);

@@ -43,7 +43,9 @@ struct BatchOptions {
 };
 
 struct ScenarioOutcome {
-    std::string name, status, error, repro;
+    std::string name, status, error;
+    std::string repro;  // the command that reruns it, for a failed one
+    bool Failed() const { return status != "ok" && !expected_refusal; }
     bool skipped = false;           // up to date: not rerun
     bool expected_refusal = false;  // refused as its scene expects (a generated refusal)
     double wall_s = 0;

@@ -74,23 +74,33 @@ void Put(nlohmann::json& j, const char* key, const std::filesystem::path& v) {
     j[key] = v.string();
 }
 
+// An absent key keeps the default.
 template <class T>
 void Get(const nlohmann::json& j, const char* key, T& v) {
-    j.at(key).get_to(v);
+    if (j.contains(key)) j.at(key).get_to(v);
 }
 template <class T>
 void Get(const nlohmann::json& j, const char* key, std::optional<T>& v) {
     if (j.contains(key)) v = j.at(key).get<T>();
 }
 void Get(const nlohmann::json& j, const char* key, std::filesystem::path& v) {
-    v = j.at(key).get<std::string>();
+    if (j.contains(key)) v = j.at(key).get<std::string>();
+}
+
+nlohmann::json SpecJson(const ScenarioSpec& s) {
+    nlohmann::json j = nlohmann::json::object();
+    ForEachField(s, [&](const char* key, const auto& v) { Put(j, key, v); });
+    return j;
 }
 
 }  // namespace
 
 std::string WorkerJobLine(const WorkerJobSpec& job) {
-    nlohmann::json spec;
-    ForEachField(job.spec, [&](const char* key, const auto& v) { Put(spec, key, v); });
+    // Only what differs from a default spec: a generated scene's line is its name and file.
+    static const nlohmann::json kDefaults = SpecJson(ScenarioSpec{});
+    nlohmann::json spec = SpecJson(job.spec);
+    for (const auto& [key, value] : kDefaults.items())
+        if (spec.contains(key) && spec[key] == value) spec.erase(key);
     return fmt::format("run {} {} {} {}", job.index, job.fingerprint, job.threads, spec.dump());
 }
 
@@ -102,8 +112,10 @@ WorkerJobSpec ParseWorkerJobLine(const std::string& line) {
         std::getline(in >> std::ws, json)) {
         try {
             const auto spec = nlohmann::json::parse(json);
-            ForEachField(job.spec, [&](const char* key, auto& v) { Get(spec, key, v); });
-            return job;
+            if (spec.is_object()) {
+                ForEachField(job.spec, [&](const char* key, auto& v) { Get(spec, key, v); });
+                return job;
+            }
         } catch (const nlohmann::json::exception&) {
             // falls through to the error below
         }

@@ -79,6 +79,17 @@ TEST(WorkerJobLine, CarriesEveryFieldOfTheSpec) {
     EXPECT_EQ(y.render_mode, x.render_mode);
 }
 
+TEST(WorkerJobLine, CarriesOnlyWhatDiffersFromTheDefaults) {
+    ScenarioSpec generated;
+    generated.name = "walls-0042";
+    generated.scene_file = "/tmp/scenes/walls-0042.yaml";
+    const std::string line = WorkerJobLine({generated, 42, "0123456789abcdef", 1});
+    EXPECT_EQ(line,
+              "run 42 0123456789abcdef 1 "
+              "{\"name\":\"walls-0042\",\"scene_file\":\"/tmp/scenes/walls-0042.yaml\"}");
+    EXPECT_EQ(ParseWorkerJobLine(line).spec.scene_file, generated.scene_file);
+}
+
 TEST(WorkerJobLine, AbsentOptionalsStayAbsent) {
     const WorkerJobSpec got = ParseWorkerJobLine(WorkerJobLine({ScenarioSpec{}, 0, "f", 1}));
     EXPECT_FALSE(got.spec.seed);
@@ -93,7 +104,8 @@ TEST(WorkerJobLine, RefusesALineTheBatchCannotHaveWritten) {
     const std::string good = WorkerJobLine({Unusual(), 1, "f", 1});
     for (const std::string& bad :
          {std::string("run 1 f 1"), std::string("walk 1 f 1 {}"), std::string("run x f 1 {}"),
-          good.substr(0, good.size() - 5), std::string("run 1 f 1 {\"name\": 3}")}) {
+          good.substr(0, good.size() - 5), std::string("run 1 f 1 {\"name\": 3}"),
+          std::string("run 1 f 1 [1]")}) {
         EXPECT_THROW(ParseWorkerJobLine(bad), core::InternalError) << bad;
     }
 }
