@@ -103,18 +103,16 @@ void WriteReportOf(const std::vector<fs::path>& dirs, const fs::path& out) {
 }
 
 // The batch's outcome: a line per scenario up to kListed of them; beyond, a tally by status
-// and a line for each failure only (a batch of 10,000 would print 10,000 lines).
+// and a line for each failure only, so a large batch ends with what needs reading.
 void PrintOutcomes(const batch::BatchResult& r) {
     constexpr size_t kListed = 20;
     std::map<std::string, int> tally;
     for (const auto& s : r.outcomes) {
         const bool failed = s.Failed();
-        ++tally[s.skipped            ? "up to date"
-                : s.expected_refusal ? s.status + " (as expected)"
-                                     : s.status];
+        const std::string state = s.skipped ? "up to date" : s.status;
+        ++tally[s.expected_refusal ? state + " (as expected)" : state];
         if (r.outcomes.size() > kListed && !failed) continue;
-        std::printf("  %-18s %-12s %s%s\n", s.name.c_str(),
-                    s.skipped ? "up to date" : s.status.c_str(),
+        std::printf("  %-18s %-12s %s%s\n", s.name.c_str(), state.c_str(),
                     s.skipped ? "" : fmt::format("{:.1f} s", s.wall_s).c_str(),
                     s.expected_refusal ? " (refused as expected)" : "");
         if (failed)

@@ -156,7 +156,8 @@ BatchResult RunBatch(const BatchSpec& batch, const BatchOptions& options) {
     const OutputLock lock(o.output);
     const int n = static_cast<int>(chosen.size()), hw = core::HardwareThreads();
     // 1. What is up to date stays; the rest becomes jobs.
-    // Reserved: at 10,000 scenarios a vector grown by doubling leaves megabytes of holes.
+    // Reserved: these live as long as the batch, and a vector grown by doubling leaves its
+    // outgrown blocks as holes in the heap.
     std::vector<Job> jobs;
     std::vector<int> job_outcome;
     jobs.reserve(chosen.size());

@@ -23,8 +23,7 @@ scenario::ScenarioContext ContextFor(const BatchSpec& batch, const ScenarioSpec&
 std::vector<std::string> WorkerArgv(const BatchSpec& batch, const BatchOptions& o,
                                     const WorkerOptions& worker);
 // One scenario as the batch hands it to a worker: the whole spec travels in the job line, so
-// a worker never reads the batch file (which, at 10,000 scenarios, would cost each worker
-// what it costs the batch).
+// a worker never reads the batch file, nor holds a copy of every scenario in it.
 struct WorkerJobSpec {
     ScenarioSpec spec;
     int index = 0;  // in the batch file

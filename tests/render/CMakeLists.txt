@@ -3,8 +3,8 @@ mocapnav_test(render renderer_test.cpp image_video_test.cpp mannequin_test.cpp g
               frame_annotations_test.cpp cached_render_test.cpp denoiser_test.cpp
               material_test.cpp
               # Left to the release build: five of the six cameras of the cached-render
-              # comparison (the cached renderer's code is the same for every camera, and each
-              # costs ~25 s under ASan), and the checks that compare pixel values across Embree
+              # comparison (the cached renderer's code is the same for every camera, and the
+              # comparison is among the slowest tests under ASan), and the checks that compare pixel values across Embree
               # ISAs and thread counts, which ASan, blind to uninstrumented Embree and to
               # races, cannot see more of.
               FULL_SIZE "Cameras/CachedRender.*/t*:Cameras/CachedRender.*/c*:Cameras/CachedRender.*/e*:Cameras/CachedRender.*/g*:EmbreeIsa.EveryIsaRenders*:CachedRenderCheck.SamePixelsWhateverTheThreadCount")
