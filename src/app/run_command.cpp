@@ -86,7 +86,9 @@ void RunRun(const RunOptions& o) {
     const auto shared = BuildSharedResources(o.data, LoadDatabaseConfig(o.config));
     const ScenarioResult r = RunScenario(*shared, scene, s, o.output);
     if (r.status != "ok" && r.status != "penetrating") {
-        throw core::InputError({o.scene}, fmt::format("no path ({}): {}", r.status, r.error));
+        throw core::InputError(
+            {o.scene}, fmt::format("{} ({}): {}", r.status == "no_motion" ? "no motion" : "no path",
+                                   r.status, r.error));
     }
     PrintSummary(scene, r, o.output);
     // Written and shown, but wrong: the exit status says so.

@@ -40,6 +40,29 @@ void JudgePenetration(ScenarioResult& r) {
         q.value("penetration_max_frame", -1), fmt::join(runs, ", "));
 }
 
+// A motion that would drop an event or pass through an obstacle is not shown: the status says
+// which events did not fit and by how much, and synthesis.json lists them.
+bool RefuseConflictingMotion(ScenarioResult& r, const std::filesystem::path& dir) {
+    if (r.motion.conflicts.empty()) return false;
+    std::vector<std::string> why;
+    nlohmann::json list = nlohmann::json::array();
+    for (const synthesis::EventConflict& c : r.motion.conflicts) {
+        why.push_back(c.ToString());
+        list.push_back({{"before", c.before_label},
+                        {"before_segment", c.before},
+                        {"after", c.after_label},
+                        {"after_segment", c.after},
+                        {"at_s_m", c.at_s_m},
+                        {"missing_m", c.missing_m}});
+    }
+    r.status = "no_motion";
+    r.error = fmt::format("no clip sequence keeps every event clear of the obstacles: {}",
+                          fmt::join(why, "; "));
+    r.synthesis_metrics = {{"status", r.status}, {"reason", r.error}, {"conflicts", list}};
+    core::WriteFileAtomic(dir / "synthesis.json", r.synthesis_metrics.dump(2) + "\n");
+    return true;
+}
+
 // What the renderer draws: the motion, each frame's and path sample's behaviour, the boxes
 // and the roadmap's edges.
 RenderInputs RenderInputsFor(const ScenarioResult& r, mocap::Clip motion,
@@ -273,6 +296,7 @@ ScenarioResult RunStages(const SharedResources& shared, const scene::Scene& scen
         params.scene = &scene;
         r.motion = synthesis::Synthesize(*shared.library, r.plan.samples, r.segments, box, params);
     }
+    if (RefuseConflictingMotion(r, dir)) return r;
     r.synthesis_metrics = SynthesisMetrics(shared, r, scene, settings);
     JudgePenetration(r);
     DrawContactFigure(shared.library->rig, r.motion,

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "core/build_info.h"
+#include "motiondb/motion_example.h"
 
 namespace mocapnav::scenario {
 namespace {
@@ -43,7 +44,36 @@ nlohmann::json Common(const ScenarioContext& c) {
             {"finished_utc", NowUtc()}};
 }
 
+bool Lowering(const std::string& l) { return l == "bend" || l == "crawl"; }
+
+// Whether actual[a...] is what expected[e...] asks, with the freedoms BehavioursMatch allows.
+bool MatchFrom(const std::vector<std::string>& actual, size_t a,
+               const std::vector<std::string>& expected, size_t e) {
+    if (e == expected.size()) return a == actual.size();
+    if (a < actual.size() && actual[a] == expected[e] && MatchFrom(actual, a + 1, expected, e + 1))
+        return true;
+    if (e > 0 && e + 1 < expected.size() && motiondb::IsGait(expected[e]) &&
+        MatchFrom(actual, a, expected, e + 1))
+        return true;
+    // Lowerings in a row, one crawl (or one bend, when none of them is a crawl) under all.
+    if (a >= actual.size() || !Lowering(expected[e])) return false;
+    bool crawl = expected[e] == "crawl";
+    for (size_t j = e + 2;
+         j < expected.size() && motiondb::IsGait(expected[j - 1]) && Lowering(expected[j]);
+         j += 2) {
+        crawl = crawl || expected[j] == "crawl";
+        if (actual[a] == (crawl ? "crawl" : "bend") && MatchFrom(actual, a + 1, expected, j + 1))
+            return true;
+    }
+    return false;
+}
+
 }  // namespace
+
+bool BehavioursMatch(const std::vector<std::string>& actual,
+                     const std::vector<std::string>& expected) {
+    return !expected.empty() && MatchFrom(actual, 0, expected, 0);
+}
 
 nlohmann::json MachineJson(int jobs) {
     return {{"cpu", core::CpuModel()},
@@ -67,7 +97,7 @@ nlohmann::json ScenarioMetrics(const ScenarioResult& r, const scene::Scene& scen
     j["matches_paper"] =
         !scene.expected_status.empty()
             ? r.status == scene.expected_status
-            : !scene.expected_behaviours.empty() && r.labels() == scene.expected_behaviours;
+            : r.status == "ok" && BehavioursMatch(r.labels(), scene.expected_behaviours);
     j["stages_s"] = Stages(r.times);
     const planner::PlanResult& p = r.plan;
     j["planning"] = {{"planner", std::string(planner::PlannerKindName(p.kind))},

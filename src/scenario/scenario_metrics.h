@@ -22,6 +22,12 @@ struct ScenarioContext {
     const core::StageTimes* shared_build = nullptr;  // database etc., built once per batch
 };
 
+// Whether a motion's behaviours are the ones a scene expects: the same, except that a walk
+// expected between two events may be missing where none fits, and lowerings (bend, crawl) in a
+// row may be one (a crawl when any of them is). Every rise, and the walks at both ends, stay.
+bool BehavioursMatch(const std::vector<std::string>& actual,
+                     const std::vector<std::string>& expected);
+
 // The metrics of a scenario that ran (solved or not).
 nlohmann::json ScenarioMetrics(const ScenarioResult& result, const scene::Scene& scene,
                                const ScenarioContext& context);

@@ -107,8 +107,8 @@ bool GoalReachable(const SceneSpec& s, const Limits& l) {
 }  // namespace
 
 const std::vector<std::string>& FamilyNames() {
-    static const std::vector<std::string> kNames = {"walls", "beams", "slabs",
-                                                    "mazes", "mixed", "refused"};
+    static const std::vector<std::string> kNames = {"walls", "beams",   "slabs",  "mazes",
+                                                    "mixed", "spacing", "refused"};
     return kNames;
 }
 
@@ -199,6 +199,36 @@ SceneSpec Base(const std::string& family, int i, std::uint64_t seed, core::RngSt
     return s;
 }
 
+// A low table: a thin top whose underside leaves room to crawl, not to bend.
+BoxSpec Table(const SceneSpec& s, double x, core::RngStream& r) {
+    const double yaw = r.Uniform(-10, 10), bottom = r.Uniform(0.6, 0.72),
+                 depth = r.Uniform(0.8, 1.2);
+    return Across(s, x, depth, bottom, 0.05, yaw);
+}
+
+// 2 to 4 events (walls, beams, slabs, tables) 1.5 to 5 m apart, centre to centre: close
+// enough that the transitions of neighbours meet.
+SceneSpec Spacing(int i, std::uint64_t seed, core::RngStream& r) {
+    const int count = 2 + static_cast<int>(r.Below(3));
+    std::vector<double> at = {0.0};
+    for (int k = 1; k < count; ++k) {
+        const double gap = r.Uniform(1.5, 5.0);
+        at.push_back(at.back() + gap);
+    }
+    const double middle = 0.5 * at.back();
+    SceneSpec s = Base("spacing", i, seed, r, middle + 4.5);
+    for (double x : at) {
+        const auto kind = r.Below(4);
+        s.obstacles.push_back(kind == 0   ? Wall(s, x - middle, r)
+                              : kind == 1 ? Beam(s, x - middle, r)
+                              : kind == 2 ? Slab(s, x - middle, 1.2, r)
+                                          : Table(s, x - middle, r));
+    }
+    s.description =
+        fmt::format("generated spacing: {} obstacles across the room, 1.5-5 m apart", count);
+    return s;
+}
+
 SceneSpec Make(const std::string& family, int i, std::uint64_t seed, core::RngStream& r,
                const Limits& limits) {
     if (family == "walls" || family == "beams" || family == "slabs") {
@@ -227,6 +257,7 @@ SceneSpec Make(const std::string& family, int i, std::uint64_t seed, core::RngSt
         s.description = fmt::format("generated mixed room: {} obstacles across it", count);
         return s;
     }
+    if (family == "spacing") return Spacing(i, seed, r);
     if (family == "mazes") {
         for (int attempt = 0; attempt < 1000;
              ++attempt) {  // until the floor connects start and goal

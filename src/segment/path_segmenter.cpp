@@ -14,6 +14,31 @@ double Deviation(const planner::BoxHeights& h, const planner::BoxHeights& neutra
     return d;
 }
 
+// +1 where the feet box is raised above neutral (a rise), -1 where the head box is sunk below
+// it (a lowering), 0 at neutral.
+int Kind(const planner::BoxHeights& h, const planner::BoxHeights& neutral, double tolerance) {
+    if (h[0] - neutral[0] > tolerance) return 1;
+    return neutral[4] - h[4] > tolerance ? -1 : 0;
+}
+
+// The event with its peak: the middle of the frames at (within 0.5% of) the largest deviation,
+// as the boxes hold their height over the whole obstacle, which is under the plateau's middle.
+PathSegment WithPeak(const std::vector<planner::PathSample>& path,
+                     const planner::BoxHeights& neutral, PathSegment e) {
+    double best = -1;
+    for (int k = e.first; k <= e.last; ++k)
+        best = std::max(best, Deviation(path[static_cast<size_t>(k)].heights, neutral));
+    int a = -1, b = -1;
+    for (int k = e.first; k <= e.last; ++k) {
+        if (Deviation(path[static_cast<size_t>(k)].heights, neutral) >= 0.995 * best) {
+            if (a < 0) a = k;
+            b = k;
+        }
+    }
+    e.peak = (a + b) / 2;
+    return e;
+}
+
 }  // namespace
 
 std::string SegmentationParams::ToString() const {
@@ -38,6 +63,7 @@ std::vector<PathSegment> SegmentPath(const std::vector<planner::PathSample>& pat
     };
     // 1. Events: from a strong change, through frames that stay away from neutral, to the last
     //    strong change (a rise, its plateau and its fall are one event).
+    const double tolerance = params.neutral_tolerance_m;
     std::vector<PathSegment> events;
     for (int i = 1; i < n; ++i) {
         if (!strong(i)) continue;
@@ -45,39 +71,61 @@ std::vector<PathSegment> SegmentPath(const std::vector<planner::PathSample>& pat
         while (j + 1 < n && (strong(j + 1) || Deviation(path[static_cast<size_t>(j + 1)].heights,
                                                         neutral) > params.neutral_tolerance_m))
             ++j;
-        PathSegment e{i - 1, j, true, i};
-        // The peak is the middle of the frames at (within 0.5% of) the largest deviation: the
-        // boxes hold their height over the whole obstacle, which is under the plateau's middle.
-        double best = -1;
-        for (int k = e.first; k <= e.last; ++k)
-            best = std::max(best, Deviation(path[static_cast<size_t>(k)].heights, neutral));
-        int a = -1, b = -1;
-        for (int k = e.first; k <= e.last; ++k) {
-            if (Deviation(path[static_cast<size_t>(k)].heights, neutral) >= 0.995 * best) {
-                if (a < 0) a = k;
-                b = k;
+        // Where the boxes go from sunk straight to raised (or back) without resting at
+        // neutral, the event is two: the lowering and the rise, cut where one ends.
+        int from = i - 1;
+        for (int k = i; k < j; ++k) {
+            const int here = Kind(path[static_cast<size_t>(k)].heights, neutral, tolerance);
+            const int next = Kind(path[static_cast<size_t>(k + 1)].heights, neutral, tolerance);
+            if (here != 0 && next != 0 && here != next) {
+                events.push_back(WithPeak(path, neutral, {from, k, true, -1}));
+                from = k + 1;
             }
         }
-        e.peak = (a + b) / 2;
-        events.push_back(e);
+        events.push_back(WithPeak(path, neutral, {from, j, true, -1}));
         i = j;
     }
-    // 2. Margins, merging events whose margins meet.
+    // 2. Margins. Where two events' margins meet, lowerings merge (the body stays down from
+    //    one obstacle to the next), while a rise stays an event of its own: a jump merged into a
+    //    crawl or another jump would be lost. Those two share the frames between them, halved.
     const int margin = static_cast<int>(std::lround(params.margin_s * fps));
+    auto raises = [&](const PathSegment& e) {
+        for (int k = e.first; k <= e.last; ++k) {
+            const auto& h = path[static_cast<size_t>(k)].heights;
+            if (h[0] - neutral[0] > params.neutral_tolerance_m) return true;
+        }
+        return false;
+    };
     std::vector<PathSegment> merged;
+    int previous_last = -1;  // the last frame of the event before, without its margin
+    bool previous_raises = false;
     for (PathSegment e : events) {
+        const bool up = raises(e);
+        const int first = e.first, last = e.last;
         e.first = std::max(0, e.first - margin);
         e.last = std::min(n - 1, e.last + margin);
         if (!merged.empty() && e.first <= merged.back().last + 1) {
             PathSegment& m = merged.back();
-            const bool keep_peak = Deviation(path[static_cast<size_t>(m.peak)].heights, neutral) >=
-                                   Deviation(path[static_cast<size_t>(e.peak)].heights, neutral);
-            m.last = e.last;
-            if (!keep_peak) m.peak = e.peak;
+            if (up || previous_raises) {
+                m.last = (previous_last + first) / 2;
+                e.first = m.last + 1;
+                merged.push_back(e);
+            } else {
+                if (Deviation(path[static_cast<size_t>(e.peak)].heights, neutral) >
+                    Deviation(path[static_cast<size_t>(m.peak)].heights, neutral))
+                    m.peak = e.peak;
+                m.last = e.last;
+            }
         } else {
             merged.push_back(e);
         }
+        previous_last = last;
+        previous_raises = up;
     }
+    // The path ends walking: the last event's margin leaves a margin's frames for the walk
+    // after it (a landing right before the goal still walks out of it), if its own frames do.
+    if (!merged.empty() && merged.back().last > n - 1 - margin)
+        merged.back().last = std::max(previous_last, n - 1 - margin);
     // 3. Locomotion fills the gaps. A gap of one frame is no piece (a piece is resampled into
     //    a height vector, which needs two frames): the event before takes it, or at the start
     //    the event after.

@@ -60,6 +60,13 @@ struct JumpRequest {
     double obstacle_s_m = 0;  // where the flight must be
     double speed_mps = 0;
     double clearance_m = 0;  // the obstacle's top: the feet must pass above it
+    // How far along the path from the obstacle point a foot counts as over it: the obstacle's
+    // half depth along the path where the feet cross it (a wall at an angle is deeper there).
+    double reach_m = 0.15;
+    // Seconds of the clip's run-up kept before its usual steps, for a transition into the
+    // jump to settle in before the take-off (a walk's foot blended into the take-off step
+    // planted it in the obstacle's face).
+    double lead_in_s = 0;
 };
 
 // Chooses the example closest in speed and in how high it lifts the feet, trimmed to 0.45 s

@@ -368,6 +368,24 @@ void StartNoEarlierThan(const CharacterRig& rig, double s_m, CrawlPlan& plan) {
     }
 }
 
+bool EndNoLaterThan(const CharacterRig& rig, double s_m, CrawlPlan& plan) {
+    if (plan.stretches.empty() || s_m >= plan.s_to) return true;
+    PlacedStretch& last = plan.stretches.back();
+    const SourceMotion& m = *last.stretch.motion;
+    // At least 0.6 s after the stretch's start: the rise itself stays, its walk is cut.
+    const int earliest = last.stretch.first + static_cast<int>(std::lround(0.6 * m.fps));
+    int f = last.stretch.last;
+    while (f > earliest && last.s_m + AlongM(rig, m, last.stretch.first, f, last.yaw) > s_m) --f;
+    const double cut = last.length_m - AlongM(rig, m, last.stretch.first, f, last.yaw);
+    if (cut <= 1e-9) return s_m >= plan.s_to - 1e-9;
+    last.stretch.last = f;
+    last.length_m -= cut;
+    plan.s_to -= cut;
+    plan.notes.push_back(fmt::format(
+        "the piece after needs the room: the walk out of the crouch cut by {:.2f} m", cut));
+    return plan.s_to <= s_m + 1e-9;
+}
+
 std::optional<double> CrawlEntryPhase(const CrawlPlan& plan) {
     if (plan.stretches.empty()) return std::nullopt;
     const ClipStretch& first = plan.stretches.front().stretch;

@@ -129,6 +129,10 @@ CrawlPlan PlanCrawl(const CharacterRig& rig, const CrawlSources& sources, const 
 // (its first steps are walking, which the piece before already does); only what that cannot
 // absorb moves the whole chain on, with a note.
 void StartNoEarlierThan(const CharacterRig& rig, double s_m, CrawlPlan& plan);
+// Makes the plan end at `s_m` or earlier, for a piece after it that needs the room: the walk
+// out of the crouch ends earlier in its clip (the piece after walks or runs up on its own).
+// False when even the stretch's rise, which stays, ends after `s_m`.
+bool EndNoLaterThan(const CharacterRig& rig, double s_m, CrawlPlan& plan);
 // The gait phase (GaitPhaseAt) of the walk into the crouch at the chain's first frame: a walk
 // before it that ends at this phase steps into it with the same foot. Nothing when its clip's
 // contacts name no step there.

@@ -44,6 +44,29 @@ double Forward(const CharacterRig& rig, const SourceMotion& m, const Eigen::Quat
                         rig.unit_to_m);
 }
 
+// How far the feet on the ground at clip frame `f` reach along the clip's facing from the
+// root (m): their foremost point when `front`, else their rearmost (negative: behind it).
+double GroundFootReach(const CharacterRig& rig, const SourceMotion& m,
+                       const Eigen::Quaterniond& unface, int f, bool front) {
+    const Pose pose = ClipPose(m, f);
+    Eigen::Matrix3Xd p;
+    PoseJointPositions(*rig.skeleton, pose, p);
+    const auto& c = m.contacts[static_cast<size_t>(std::clamp(f, 0, m.num_frames() - 1))];
+    double reach = front ? -1e300 : 1e300;
+    for (int side = 0; side < 2; ++side) {
+        if ((c[0] || c[1]) && !c[static_cast<size_t>(side)]) continue;
+        std::vector<int> joints = {rig.ankle[static_cast<size_t>(side)],
+                                   rig.toe[static_cast<size_t>(side)]};
+        for (int j : rig.skeleton->Children(rig.toe[static_cast<size_t>(side)]))
+            joints.push_back(j);
+        for (int j : joints) {
+            const double d = (unface * (p.col(j) - pose.root_position)).z() * rig.unit_to_m;
+            reach = front ? std::max(reach, d) : std::min(reach, d);
+        }
+    }
+    return reach;
+}
+
 // The lowest point of the feet over the obstacle (within `reach` of it along the path).
 double LowestFootOver(const CharacterRig& rig, const Pose& pose, const PathPoint& obstacle,
                       double reach) {
@@ -111,20 +134,29 @@ JumpPlan PlanJump(const CharacterRig& rig, const std::vector<EventSource>& jumps
     while (a > w.first && Airborne(m, a - 1)) --a;
     while (b < w.last && Airborne(m, b + 1)) ++b;
     const int around = static_cast<int>(std::lround(kAroundFlightS * m.fps));
-    plan.first = std::max(w.first, a - around);
+    const int lead_in = static_cast<int>(std::lround(req.lead_in_s * m.fps));
+    plan.first = std::max(w.first, a - around - lead_in);
     plan.last = std::min(w.last, b + around);
     plan.peak = peak;
     const Eigen::Quaterniond unface = Unface(m, w.first, w.last);
     // Each half keeps its steps on the ground; its part of the flight spans at least half the
     // minimum, so the take-off is before the obstacle and the landing past it.
-    auto half = [&](int from, int to) {
+    auto half = [&](int from, int to, double min_air) {
         double ground = 0, air = 0;
         for (int f = from; f < to; ++f)
             (Airborne(m, f + 0.5) ? air : ground) += Forward(rig, m, unface, f, f + 1);
-        return ground + std::max(air, 0.5 * min_flight_m);
+        return ground + std::max({air, 0.5 * min_flight_m, min_air});
     };
-    plan.before_m = half(static_cast<int>(plan.first), peak);
-    plan.after_m = half(peak, static_cast<int>(plan.last));
+    // The take-off foot stays before the obstacle's near face and the landing foot comes down
+    // past its far one: the flight then spans the obstacle whatever its depth and angle.
+    auto flight_half = [&](int ground_frame, bool before) {
+        const double foot = GroundFootReach(rig, m, unface, ground_frame, before);
+        return req.reach_m + (before ? foot : -foot);
+    };
+    plan.before_m =
+        half(static_cast<int>(plan.first), peak, a > w.first ? flight_half(a - 1, true) : 0.0);
+    plan.after_m =
+        half(peak, static_cast<int>(plan.last), b < w.last ? flight_half(b + 1, false) : 0.0);
     return plan;
 }
 
@@ -190,7 +222,7 @@ void RunJump(const CharacterRig& rig, const JumpPlan& plan, const FilePath& path
     const PathPoint obstacle = path.At(req.obstacle_s_m);
     double deficit = 0;
     for (const SynthFrame& f : frames)
-        deficit = std::max(deficit, needed - LowestFootOver(rig, f.pose, obstacle, 0.15));
+        deficit = std::max(deficit, needed - LowestFootOver(rig, f.pose, obstacle, req.reach_m));
     size_t a = k, b = k;
     while (a > 0 && Airborne(m, clip_frame[a - 1])) --a;
     while (b + 1 < frames.size() && Airborne(m, clip_frame[b + 1])) ++b;

@@ -140,35 +140,61 @@ CrawlRequest CrawlRequestOf(const std::vector<planner::PathSample>& path,
     return req;
 }
 
-// The lowest underside of an obstacle over the path between arc lengths `from` and `to` (m
-// above the floor), within 0.3 m of it (the body's half width); +inf where nothing is over it.
-// Obstacles standing on the floor (walls, boxes) are no roof.
-double FreeHeightOver(const scene::Scene& scene, const std::vector<planner::PathSample>& path,
-                      double from, double to) {
+// The lowest underside of an obstacle over a point of the path (m above the floor), within
+// 0.3 m of it (the body's half width); +inf where nothing is over it. Obstacles standing on
+// the floor (walls, boxes) are no roof.
+double FreeHeightAt(const scene::Scene& scene, const Eigen::Vector2d& position) {
     constexpr double kBeside = 0.3, kOnFloor = 0.05;
     double free = std::numeric_limits<double>::infinity();
-    for (const planner::PathSample& p : path) {
-        if (p.s_m < from || p.s_m > to) continue;
-        for (const scene::Obstacle& o : scene.obstacles) {
-            Eigen::Vector3d lo, hi;
-            Eigen::Vector2d at = p.position;
-            if (o.kind == scene::Obstacle::Kind::kBox) {
-                const double c = std::cos(o.yaw_rad), sn = std::sin(o.yaw_rad);
-                const Eigen::Vector2d d = p.position - o.center.head<2>();
-                at = {c * d.x() + sn * d.y(), -sn * d.x() + c * d.y()};
-                lo = Eigen::Vector3d(0, 0, o.center.z()) - 0.5 * o.size;
-                hi = Eigen::Vector3d(0, 0, o.center.z()) + 0.5 * o.size;
-            } else {
-                lo = o.mesh.Min();
-                hi = o.mesh.Max();
-            }
-            if (lo.z() <= kOnFloor || (at.array() < lo.head<2>().array() - kBeside).any() ||
-                (at.array() > hi.head<2>().array() + kBeside).any())
-                continue;
-            free = std::min(free, lo.z());
+    for (const scene::Obstacle& o : scene.obstacles) {
+        Eigen::Vector3d lo, hi;
+        Eigen::Vector2d at = position;
+        if (o.kind == scene::Obstacle::Kind::kBox) {
+            const double c = std::cos(o.yaw_rad), sn = std::sin(o.yaw_rad);
+            const Eigen::Vector2d d = position - o.center.head<2>();
+            at = {c * d.x() + sn * d.y(), -sn * d.x() + c * d.y()};
+            lo = Eigen::Vector3d(0, 0, o.center.z()) - 0.5 * o.size;
+            hi = Eigen::Vector3d(0, 0, o.center.z()) + 0.5 * o.size;
+        } else {
+            lo = o.mesh.Min();
+            hi = o.mesh.Max();
         }
+        if (lo.z() <= kOnFloor || (at.array() < lo.head<2>().array() - kBeside).any() ||
+            (at.array() > hi.head<2>().array() + kBeside).any())
+            continue;
+        free = std::min(free, lo.z());
     }
     return free;
+}
+
+// The same, the lowest between arc lengths `from` and `to`.
+double FreeHeightOver(const scene::Scene& scene, const std::vector<planner::PathSample>& path,
+                      double from, double to) {
+    double free = std::numeric_limits<double>::infinity();
+    for (const planner::PathSample& p : path) {
+        if (p.s_m >= from && p.s_m <= to) free = std::min(free, FreeHeightAt(scene, p.position));
+    }
+    return free;
+}
+
+// The part of a crawl request under a roof: the planner lays the boxes down before the
+// obstacle and raises them after it at its limited rates, but the body need only be down
+// under the obstacle itself. The request unchanged where no roof is found.
+CrawlRequest UnderTheRoof(const scene::Scene& scene, const std::vector<planner::PathSample>& path,
+                          CrawlRequest req) {
+    double from = std::numeric_limits<double>::infinity(), to = -from;
+    for (const planner::PathSample& p : path) {
+        if (p.s_m < req.under_from_m || p.s_m > req.under_to_m ||
+            !std::isfinite(FreeHeightAt(scene, p.position)))
+            continue;
+        from = std::min(from, p.s_m);
+        to = std::max(to, p.s_m);
+    }
+    if (from <= to) {
+        req.under_from_m = from;
+        req.under_to_m = to;
+    }
+    return req;
 }
 
 // The crawl a segment uses: on hands and knees where the obstacle over it leaves room for
@@ -187,54 +213,186 @@ const CrawlSources& ChooseCrawl(const MotionLibrary& lib, const scene::Scene* sc
     return room ? lib.crawl_on_hands : lib.crawl;
 }
 
-// 1. Where each piece runs along the path; `crawls[i]` says whether segment i crawls.
-std::vector<PieceExtent> PlaceEvents(const MotionLibrary& lib,
-                                     const std::vector<planner::PathSample>& path,
-                                     const std::vector<segment::ClassifiedSegment>& segments,
-                                     const planner::BoxModelParams& box, double min_walk_m,
-                                     const scene::Scene* scene, std::vector<bool>& crawls) {
-    auto nominal_end = [&](size_t i) {
-        return i + 1 < segments.size() ? path[static_cast<size_t>(segments[i + 1].range.first)].s_m
-                                       : path.back().s_m;
+// How much of a jump's run-up the piece before may take: its steps are squeezed, and the
+// take-off foot still lands before the obstacle.
+constexpr double kRunUpSqueezeM = 0.1;
+// How far a crawl chain may be moved on towards its obstacle by the piece before it.
+constexpr double kCrawlShiftM = 0.05;
+
+// How far from `at` along the path the obstacles standing on the floor reach, on lines
+// beside the path as far out as the feet (0.2 m), within 1 m of it, plus a foot's radius: a
+// wall at an angle to the path is crossed earlier by one foot than by the other. 0 where no
+// box is there.
+double ReachAlongPath(const scene::Scene& scene, const Eigen::Vector2d& at,
+                      const Eigen::Vector2d& along) {
+    constexpr double kFeetOut = 0.2, kWithin = 1.0, kFootRadius = 0.05;
+    const Eigen::Vector2d side(-along.y(), along.x());
+    double reach = 0;
+    for (const scene::Obstacle& o : scene.obstacles) {
+        if (o.kind != scene::Obstacle::Kind::kBox || o.center.z() - 0.5 * o.size.z() > 0.05)
+            continue;
+        const double c = std::cos(o.yaw_rad), sn = std::sin(o.yaw_rad);
+        auto local = [&](const Eigen::Vector2d& v) {
+            return Eigen::Vector2d(c * v.x() + sn * v.y(), -sn * v.x() + c * v.y());
+        };
+        const Eigen::Vector2d dir = local(along), half = 0.5 * o.size.head<2>();
+        for (const double off : {-kFeetOut, 0.0, kFeetOut}) {
+            const Eigen::Vector2d from = local(at + off * side - o.center.head<2>());
+            double lo = -kWithin, hi = kWithin;  // the slab method, in the box's frame
+            for (int k = 0; k < 2 && lo <= hi; ++k) {
+                if (std::abs(dir[k]) < 1e-12) {
+                    if (std::abs(from[k]) > half[k]) hi = lo - 1;
+                    continue;
+                }
+                const double t1 = (-half[k] - from[k]) / dir[k], t2 = (half[k] - from[k]) / dir[k];
+                lo = std::max(lo, std::min(t1, t2));
+                hi = std::min(hi, std::max(t1, t2));
+            }
+            if (lo <= hi) reach = std::max({reach, std::abs(lo), std::abs(hi)});
+        }
+    }
+    return reach > 0 ? reach + kFootRadius : 0.0;
+}
+
+// The jump over a segment's obstacle, at its natural extent: the run-up before the peak and
+// the landing after.
+void PlaceJump(const MotionLibrary& lib, const scene::Scene* scene,
+               const std::vector<planner::PathSample>& path, const segment::ClassifiedSegment& seg,
+               const planner::BoxModelParams& box, double lead_in_s, PieceExtent& e) {
+    JumpRequest& req = e.jump_request;
+    req.lead_in_s = lead_in_s;
+    req.obstacle_s_m = seg.params.obstacle_s_m;
+    req.speed_mps = seg.params.speed_mps;
+    for (int f = seg.range.first; f <= seg.range.last; ++f)
+        req.clearance_m =
+            std::max(req.clearance_m, box.Bottom(0, path[static_cast<size_t>(f)].heights[0]));
+    if (scene && seg.range.peak >= 0) {
+        const planner::PathSample& at = path[static_cast<size_t>(seg.range.peak)];
+        const Eigen::Vector2d along(std::cos(at.heading_rad), std::sin(at.heading_rad));
+        req.reach_m = std::max(req.reach_m, ReachAlongPath(*scene, at.position, along));
+    }
+    e.jump = PlanJump(lib.rig, lib.jumps, req, 0.7);
+    e.s_from = req.obstacle_s_m - e.jump.before_m;
+    e.s_to = req.obstacle_s_m + e.jump.after_m;
+}
+
+// The crawl chain for `req`, starting no earlier than `cursor`; returns how far that moved
+// the chain on towards the obstacle.
+double PlaceCrawl(const MotionLibrary& lib, const scene::Scene* scene,
+                  const std::vector<planner::PathSample>& path, const CrawlRequest& req,
+                  double cursor, PieceExtent& e) {
+    e.crawl_request = req;
+    e.crawl_choice.clear();
+    e.crawl_sources = &ChooseCrawl(lib, scene, path, req, e.crawl_choice);
+    e.crawl = PlanCrawl(lib.rig, *e.crawl_sources, req);
+    const double lying = e.crawl.stretches.back().s_m;
+    StartNoEarlierThan(lib.rig, cursor, e.crawl);
+    e.s_from = e.crawl.s_from;
+    e.s_to = e.crawl.s_to;
+    return e.crawl.stretches.back().s_m - lying;
+}
+
+// Ends a crawl at `s_m` or before, for the piece after it: the walk out of the crouch is cut,
+// then, with the scene, the crawl ends under the obstacle itself rather than where the
+// planner's boxes rose again. Returns where it now ends.
+double EndCrawlBy(const MotionLibrary& lib, const scene::Scene* scene,
+                  const std::vector<planner::PathSample>& path, double s_m, PieceExtent& e) {
+    if (!EndNoLaterThan(lib.rig, s_m, e.crawl) && scene) {
+        PieceExtent early = e;
+        PlaceCrawl(lib, scene, path, UnderTheRoof(*scene, path, e.crawl_request), e.s_from, early);
+        EndNoLaterThan(lib.rig, s_m, early.crawl);
+        if (early.crawl.s_to < e.crawl.s_to) {
+            early.crawl.notes.push_back(
+                "ends under the obstacle's far edge: the piece after needs the room");
+            e = std::move(early);
+        }
+    }
+    e.s_to = e.crawl.s_to;
+    return e.s_to;
+}
+
+struct PlacedEvents {
+    std::vector<PieceExtent> ext;
+    std::vector<bool> crawls;  // whether segment i crawls
+    std::vector<EventConflict> conflicts;
+};
+
+// 1. Where each piece runs along the path. Events get their natural extent (a jump its clip's
+// stride around the obstacle, a crawl its chain); walks fill the gaps. Where an event would
+// start before the one before has ended, the two are planned together: a crawl before a jump
+// ends early, a crawl after a crawl is one crawl under both, and what still overlaps is a
+// conflict.
+PlacedEvents PlaceEvents(const MotionLibrary& lib, const std::vector<planner::PathSample>& path,
+                         const std::vector<segment::ClassifiedSegment>& segments,
+                         const planner::BoxModelParams& box, double min_walk_m,
+                         const scene::Scene* scene, const std::vector<double>& lead_in_s) {
+    PlacedEvents out;
+    std::vector<PieceExtent>& ext = out.ext;
+    out.crawls.assign(segments.size(), false);
+    ext.resize(segments.size());
+    auto conflict = [&](int a, int b, double at, double missing) {
+        out.conflicts.push_back({a, b, segments[static_cast<size_t>(a)].label,
+                                 b < 0 ? "goal" : segments[static_cast<size_t>(b)].label, at,
+                                 missing});
     };
-    auto is_jump = [&](size_t i) { return segments[i].label == "jump" && !lib.jumps.empty(); };
-    crawls.assign(segments.size(), false);
-    std::vector<PieceExtent> ext(segments.size());
     double cursor = path.front().s_m;
+    int last = -1;  // the event before
     for (size_t i = 0; i < segments.size(); ++i) {
         const segment::ClassifiedSegment& seg = segments[i];
-        ext[i].s_from = path[static_cast<size_t>(seg.range.first)].s_m;
-        ext[i].s_to = nominal_end(i);
+        PieceExtent& e = ext[i];
+        e.s_from = path[static_cast<size_t>(seg.range.first)].s_m;
+        e.s_to = i + 1 < segments.size()
+                     ? path[static_cast<size_t>(segments[i + 1].range.first)].s_m
+                     : path.back().s_m;
+        const bool after_crawl = last >= 0 && out.crawls[static_cast<size_t>(last)];
         CrawlRequest crawl;
         if (seg.label == "crawl" && lib.crawl.complete()) {
             crawl = CrawlRequestOf(path, seg, box);
-            crawls[i] = crawl.under_to_m >= crawl.under_from_m;  // the planner lay down
+            out.crawls[i] = crawl.under_to_m >= crawl.under_from_m;  // the planner lay down
         }
-        if (is_jump(i)) {
-            JumpRequest& req = ext[i].jump_request;
-            req.obstacle_s_m = seg.params.obstacle_s_m;
-            req.speed_mps = seg.params.speed_mps;
-            for (int f = seg.range.first; f <= seg.range.last; ++f) {
-                req.clearance_m = std::max(req.clearance_m,
-                                           box.Bottom(0, path[static_cast<size_t>(f)].heights[0]));
+        if (seg.label == "jump" && !lib.jumps.empty()) {
+            PlaceJump(lib, scene, path, seg, box, lead_in_s[i], e);
+            if (after_crawl && cursor > e.s_from)
+                cursor = EndCrawlBy(lib, scene, path, e.s_from, ext[static_cast<size_t>(last)]);
+            if (last >= 0 && cursor > e.s_from + kRunUpSqueezeM)
+                conflict(last, static_cast<int>(i), e.s_from, cursor - e.s_from);
+            e.s_from = std::max(cursor, e.s_from);
+            e.s_to = std::max(e.s_from + 0.2, e.s_to);
+        } else if (out.crawls[i]) {
+            const double shift = PlaceCrawl(lib, scene, path, crawl, cursor, e);
+            if (after_crawl && shift > kCrawlShiftM) {
+                // Both chains do not fit: one crawl, down under the first, up after the second.
+                PieceExtent& before = ext[static_cast<size_t>(last)];
+                CrawlRequest both = before.crawl_request;
+                both.under_to_m = crawl.under_to_m;
+                both.clearance_m = std::min(both.clearance_m, crawl.clearance_m);
+                PlaceCrawl(lib, scene, path, both, before.s_from, before);
+                before.crawl.notes.push_back(fmt::format(
+                    "crawls on under the next obstacle too (segment {}): no room to stand up "
+                    "between them",
+                    i));
+                out.crawls[i] = false;
+                e.s_from = e.s_to = cursor = before.s_to;
+                continue;
             }
-            ext[i].jump = PlanJump(lib.rig, lib.jumps, req, 0.7);
-            ext[i].s_from = std::max(cursor, req.obstacle_s_m - ext[i].jump.before_m);
-            ext[i].s_to = std::max(ext[i].s_from + 0.2, req.obstacle_s_m + ext[i].jump.after_m);
-        } else if (crawls[i]) {
-            // The chain is placed by the obstacle; a walk before it that is too short is
-            // shortened to nothing.
-            ext[i].crawl_request = crawl;
-            ext[i].crawl_sources = &ChooseCrawl(lib, scene, path, crawl, ext[i].crawl_choice);
-            ext[i].crawl = PlanCrawl(lib.rig, *ext[i].crawl_sources, crawl);
-            StartNoEarlierThan(lib.rig, cursor, ext[i].crawl);
-            ext[i].s_from = ext[i].crawl.s_from;
-            ext[i].s_to = ext[i].crawl.s_to;
+            if (last >= 0 && shift > kCrawlShiftM)
+                conflict(last, static_cast<int>(i), e.s_from, shift);
         } else if (seg.range.event) {
-            ext[i].s_from = std::max(cursor, ext[i].s_from);
-            ext[i].s_to = std::max(ext[i].s_from + 0.2, ext[i].s_to);
+            e.s_from = std::max(cursor, e.s_from);
+            e.s_to = std::max(e.s_from + 0.2, e.s_to);
         }
-        cursor = ext[i].s_to;
+        cursor = e.s_to;
+        if (seg.range.event) last = static_cast<int>(i);
+    }
+    // The last event's getting up must end before the goal, and a landing leaves room for
+    // the walk out of it (half a transition's; a crawl's chain ends walking).
+    if (last >= 0) {
+        PieceExtent& e = ext[static_cast<size_t>(last)];
+        double goal = path.back().s_m;
+        if (out.crawls[static_cast<size_t>(last)] && e.s_to > goal)
+            EndCrawlBy(lib, scene, path, goal, e);
+        if (segments[static_cast<size_t>(last)].label == "jump") goal -= 0.5 * min_walk_m;
+        if (e.s_to > goal + 1e-6) conflict(last, -1, goal, e.s_to - goal);
     }
     // Walks end where the next piece starts; the last piece ends at the goal.
     for (size_t i = 0; i < segments.size(); ++i) {
@@ -243,13 +401,12 @@ std::vector<PieceExtent> PlaceEvents(const MotionLibrary& lib,
             ext[i].s_to = std::max(ext[i].s_from, ext[i + 1].s_from);
         if (i + 1 == segments.size()) ext[i].s_to = std::max(ext[i].s_from, path.back().s_m);
     }
-    // A last walk shorter than a transition is left out: the piece before reaches the goal,
-    // or nearly (a crawl's walk out of the crouch ended 1 cm short of one, and the walk's one
-    // frame jumped 30 rad/s).
+    // A last walk shorter than half a transition is left out: the piece before reaches the
+    // goal, or nearly (a walk of a frame or two turns faster than any transition may).
     if (ext.size() > 1 && !segments.back().range.event &&
-        ext.back().s_to - ext.back().s_from < min_walk_m)
+        ext.back().s_to - ext.back().s_from < 0.5 * min_walk_m)
         ext.back().s_to = ext.back().s_from;
-    return ext;
+    return out;
 }
 
 // A walk into a crawl ends at the phase of the walk into the crouch at the chain's start, so the
@@ -294,20 +451,23 @@ void StepIntoCrawl(const MotionLibrary& lib, const FilePath& path, double speed,
     pieces[2].s_from = chain.s_to;
 }
 
-}  // namespace
-
-SynthesisResult Synthesize(const MotionLibrary& lib, const std::vector<planner::PathSample>& path,
-                           const std::vector<segment::ClassifiedSegment>& segments,
-                           const planner::BoxModelParams& box, const SynthesisParams& params) {
+// The motion with each jump's run-up lengthened by `lead_in_s[i]` (segment i).
+SynthesisResult SynthesizeOnce(const MotionLibrary& lib,
+                               const std::vector<planner::PathSample>& path,
+                               const std::vector<segment::ClassifiedSegment>& segments,
+                               const planner::BoxModelParams& box, const SynthesisParams& params,
+                               const std::vector<double>& lead_in_s) {
     SynthesisResult r;
     r.fps = params.fps;
     const FilePath file_path(lib.rig, path);
     const double speed =
         path.size() > 1 && path.back().t_s > 0 ? path.back().s_m / path.back().t_s : 1.2;
-    std::vector<bool> crawls;
     const double min_walk_m = params.transition_s * speed;
-    std::vector<PieceExtent> ext =
-        PlaceEvents(lib, path, segments, box, min_walk_m, params.scene, crawls);
+    PlacedEvents placed =
+        PlaceEvents(lib, path, segments, box, min_walk_m, params.scene, lead_in_s);
+    std::vector<PieceExtent>& ext = placed.ext;
+    const std::vector<bool>& crawls = placed.crawls;
+    r.conflicts = placed.conflicts;
     auto is_jump = [&](size_t i) { return segments[i].label == "jump" && !lib.jumps.empty(); };
     // 2. Pieces.
     double phase = 0;
@@ -391,6 +551,66 @@ SynthesisResult Synthesize(const MotionLibrary& lib, const std::vector<planner::
                 KeepArmsClear(lib.rig, *params.scene, r.frames, params.fps, params.arm_clearance);
     }
     return r;
+}
+
+// Per segment, the body's smallest clearance from the obstacles over a jump's run-up and
+// take-off (its first 2 transitions' worth of frames); +inf for other segments.
+std::vector<double> RunUpClearances(const MotionLibrary& lib, const SynthesisResult& r,
+                                    const SynthesisParams& params) {
+    std::vector<double> out(r.segments.size(), std::numeric_limits<double>::infinity());
+    const int span = static_cast<int>(std::lround(2 * params.transition_s * params.fps));
+    for (size_t i = 0; i < r.segments.size(); ++i) {
+        const SegmentSynthesis& s = r.segments[i];
+        if (s.label != "jump" || s.last_frame < s.first_frame) continue;
+        const std::vector<SynthFrame> run_up(
+            r.frames.begin() + s.first_frame,
+            r.frames.begin() + std::min(s.last_frame, s.first_frame + span) + 1);
+        const std::vector<double> clear = FrameClearances(lib.rig, run_up, *params.scene, 0.0);
+        out[i] = *std::min_element(clear.begin(), clear.end());
+    }
+    return out;
+}
+
+}  // namespace
+
+SynthesisResult Synthesize(const MotionLibrary& lib, const std::vector<planner::PathSample>& path,
+                           const std::vector<segment::ClassifiedSegment>& segments,
+                           const planner::BoxModelParams& box, const SynthesisParams& params) {
+    std::vector<double> lead_in(segments.size(), 0.0);
+    SynthesisResult r = SynthesizeOnce(lib, path, segments, box, params, lead_in);
+    if (!params.scene) return r;
+    // A jump whose run-up enters the obstacle is made again with a longer run-up, so that the
+    // transition into it settles before the take-off; kept where that is clearer.
+    const std::vector<double> before = RunUpClearances(lib, r, params);
+    for (size_t i = 0; i < before.size(); ++i)
+        if (before[i] < -kPenetrationToleranceM) lead_in[i] = params.transition_s;
+    if (std::all_of(lead_in.begin(), lead_in.end(), [](double l) { return l == 0; })) return r;
+    SynthesisResult longer = SynthesizeOnce(lib, path, segments, box, params, lead_in);
+    const std::vector<double> after = RunUpClearances(lib, longer, params);
+    if (*std::min_element(after.begin(), after.end()) <=
+        *std::min_element(before.begin(), before.end()))
+        return r;
+    for (size_t i = 0; i < longer.segments.size(); ++i) {
+        if (lead_in[i] > 0)
+            longer.segments[i].report.notes.push_back(fmt::format(
+                "run-up lengthened by {:.2f} s: the transition into the jump had put the take-off "
+                "foot in the obstacle",
+                lead_in[i]));
+    }
+    return longer;
+}
+
+std::string EventConflict::ToString() const {
+    if (after < 0) {
+        return fmt::format(
+            "the {} (segment {}) needs {:.2f} m more path than is left before the goal to end in a "
+            "walk",
+            before_label, before, missing_m);
+    }
+    return fmt::format(
+        "the {} (segment {}) and the {} (segment {}) need {:.2f} m more path between their "
+        "obstacles than there is (the {} must begin by {:.2f} m)",
+        before_label, before, after_label, after, missing_m, after_label, at_s_m);
 }
 
 mocap::BvhDocument ToBvh(const MotionLibrary& lib, const SynthesisResult& result) {

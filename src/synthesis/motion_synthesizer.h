@@ -69,6 +69,17 @@ struct SynthesisParams {
     ArmClearanceParams arm_clearance;
 };
 
+// Two neighbouring events whose clips need more path than lies between their obstacles, even
+// after the crawl ends early and the walk between them is cut to nothing (or an event whose
+// landing needs more path than is left before the goal): no clip sequence keeps both clear.
+struct EventConflict {
+    int before = -1, after = -1;  // segment indices; `after` is -1 for the goal
+    std::string before_label, after_label;
+    double at_s_m = 0;     // arc length where the second one has to begin
+    double missing_m = 0;  // how much more path the two would need
+    std::string ToString() const;
+};
+
 struct SegmentSynthesis {
     std::string label;
     int first_frame = 0, last_frame = 0;
@@ -83,6 +94,9 @@ struct SynthesisResult {
     double fps = 30;
     int pelvis_smoothed_frames = 0;  // frames whose root SmoothPelvisJolts moved
     ArmClearanceReport arm_clearance;
+    // Non-empty: the motion would drop an event or pass through an obstacle; a caller refuses
+    // it (`no_motion`) rather than show it.
+    std::vector<EventConflict> conflicts;
 };
 
 // Synthesizes the whole motion. `box_model` gives the obstacles' heights from the planned box

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
@@ -38,40 +40,49 @@ TEST(RunCli, WritesTheMotionItsSegmentsAndItsMetrics) {
               std::string::npos);
 }
 
-// Whatever else it gets right, a motion through an obstacle is never a success: the run that
-// makes one names its frames and exits non-zero, its outputs still written to look at. The
-// scene is issue 35's, whose wall the crawl swallowed; should synthesis keep both events, the
-// run must then be clean.
-TEST(RunCli, AMotionThroughAnObstacleExitsNonZeroAndNamesItsFrames) {
+// Two events close together (issue 35's scene, whose wall the crawl once swallowed, so the
+// character crawled through it): both are kept, the crawl ends early and the character stands
+// up into the jump's run-up, and nothing passes through an obstacle.
+TEST(RunCli, TwoEventsCloseTogetherAreBothKeptAndNothingPenetrates) {
     MOCAPNAV_NEED_SHARED_DATA();
-    const fs::path dir = ScratchDir("cli_run_penetrating");
+    const fs::path dir = ScratchDir("cli_run_close_events");
     const CliResult r = RunCli(
         {"run", (core::SourceDir() / "tests" / "app" / "scenes" / "table-then-wall.yaml").string(),
          "-o", "out", "--no-render", "--figures", "none"},
         dir);
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const auto motion = nlohmann::json::parse(core::ReadFile(dir / "out" / "motion.json"));
+    std::vector<std::string> labels;
+    for (const auto& s : motion["segments"]) labels.push_back(s["label"]);
+    const auto crawl = std::find(labels.begin(), labels.end(), "crawl");
+    ASSERT_NE(crawl, labels.end()) << r.output;
+    EXPECT_NE(std::find(crawl, labels.end(), "jump"), labels.end()) << r.output;
+    EXPECT_EQ(labels.back(), "walk");
     const auto q = nlohmann::json::parse(core::ReadFile(dir / "out" / "synthesis.json"))["quality"];
-    const int frames = q["penetrating_frames"].get<int>();
-    if (frames == 0) {
-        EXPECT_EQ(r.exit_code, 0) << r.output;
-        return;
-    }
-    EXPECT_EQ(r.exit_code, 1) << r.output;
-    EXPECT_NE(r.output.find("penetrating: the motion passes through an obstacle: " +
-                            std::to_string(frames) + " frames"),
-              std::string::npos)
+    EXPECT_EQ(q["penetrating_frames"].get<int>(), 0);
+}
+
+// A jump with no room to land and walk before the goal: refused with the event and the
+// metres missing, and no motion written to be taken for a result.
+TEST(RunCli, AJumpWithNoRoomToLandIsRefusedWithWhatIsMissing) {
+    MOCAPNAV_NEED_SHARED_DATA();
+    const fs::path dir = ScratchDir("cli_run_no_motion");
+    const CliResult r = RunCli(
+        {"run",
+         (core::SourceDir() / "tests" / "app" / "scenes" / "table-then-wall-at-goal.yaml").string(),
+         "-o", "out", "--no-render", "--figures", "none"},
+        dir);
+    EXPECT_NE(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("no_motion"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("the jump (segment"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("m more path than is left before the goal"), std::string::npos)
         << r.output;
-    // Every run of frames is named, and together they are the count.
-    int in_runs = 0;
-    for (const auto& run : q["penetrating_frame_runs"]) {
-        const int a = run[0].get<int>(), b = run[1].get<int>();
-        ASSERT_LE(a, b);
-        in_runs += b - a + 1;
-        EXPECT_NE(r.output.find(a == b ? std::to_string(a) : fmt::format("{}-{}", a, b)),
-                  std::string::npos)
-            << r.output;
-    }
-    EXPECT_EQ(in_runs, frames);
-    EXPECT_TRUE(fs::exists(dir / "out" / "motion.bvh")) << "written, to see where";
+    const auto synthesis = nlohmann::json::parse(core::ReadFile(dir / "out" / "synthesis.json"));
+    EXPECT_EQ(synthesis["status"], "no_motion");
+    ASSERT_EQ(synthesis["conflicts"].size(), 1u);
+    EXPECT_EQ(synthesis["conflicts"][0]["before"], "jump");
+    EXPECT_GT(synthesis["conflicts"][0]["missing_m"].get<double>(), 0.0);
+    EXPECT_FALSE(fs::exists(dir / "out" / "motion.bvh"));
 }
 
 }  // namespace

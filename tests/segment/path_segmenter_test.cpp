@@ -74,24 +74,72 @@ TEST(SegmentPath, KnownStepsGiveEventsWithTheirMargins) {
     EXPECT_NEAR(ComputeSegmentParams(path, segs[3], kNeutral).bend_depth_m, 0.4, 1e-12);
 }
 
-TEST(SegmentPath, CloseEventsMergeAndAFlatPathIsOneSegment) {
+// Two lowerings whose margins meet are one event: the body stays down from one obstacle to
+// the next. A flat path is one segment.
+TEST(SegmentPath, CloseLoweringsMergeAndAFlatPathIsOneSegment) {
     SegmentationParams p;
-    p.margin_s = 0.5;  // 15 frames: the two events below are 20 frames apart
-    const auto segs = SegmentPath(Synthetic(300, 60, 80, 0.3, 100, 120, 0.4, 5), kNeutral, 30, p);
+    p.margin_s = 0.5;  // 15 frames: the two drops below are 20 frames apart
+    auto path = Synthetic(300, -100, -90, 0, 60, 80, 0.4, 5);
+    const auto second = Synthetic(300, -100, -90, 0, 100, 120, 0.5, 5);
+    for (size_t f = 100; f < 130; ++f) path[f].heights = second[f].heights;
+    const auto segs = SegmentPath(path, kNeutral, 30, p);
     ASSERT_EQ(segs.size(), 3u);
     EXPECT_TRUE(segs[1].event);
+    EXPECT_GE(segs[1].peak, 100);  // the deeper drop
+    EXPECT_LE(segs[1].peak, 120);
     const auto flat = SegmentPath(Synthetic(100, -100, -90, 0, -100, -90, 0, 5), kNeutral, 30, p);
     ASSERT_EQ(flat.size(), 1u);
     EXPECT_FALSE(flat[0].event);
     EXPECT_TRUE(SegmentPath({}, kNeutral, 30, p).empty());
 }
 
+// A rise whose margins meet another event's stays an event of its own (merged into a crawl,
+// the jump over a wall was lost, and the character crawled through the wall): the two share
+// the frames between them.
+TEST(SegmentPath, ARiseNextToAnotherEventStaysItsOwnEvent) {
+    SegmentationParams p;
+    p.margin_s = 0.5;
+    for (const bool rise_first : {true, false}) {
+        const auto path = rise_first ? Synthetic(300, 60, 80, 0.3, 100, 120, 0.4, 5)
+                                     : Synthetic(300, 100, 120, 0.3, 60, 80, 0.4, 5);
+        const auto segs = SegmentPath(path, kNeutral, 30, p);
+        ASSERT_EQ(segs.size(), 4u) << rise_first;
+        EXPECT_TRUE(segs[1].event && segs[2].event);
+        EXPECT_EQ(segs[1].last + 1, segs[2].first);
+        EXPECT_GE(segs[1].last, 85);  // each keeps its own frames, and the gap is halved
+        EXPECT_LT(segs[1].last, 94);
+        EXPECT_GE(segs[1].peak, 60);
+        EXPECT_LE(segs[1].peak, 80);
+        EXPECT_GE(segs[2].peak, 100);
+        EXPECT_LE(segs[2].peak, 120);
+        const SegmentParams jump = ComputeSegmentParams(path, segs[rise_first ? 1 : 2], kNeutral);
+        const SegmentParams bend = ComputeSegmentParams(path, segs[rise_first ? 2 : 1], kNeutral);
+        EXPECT_NEAR(jump.jump_height_m, 0.3, 1e-12);
+        EXPECT_NEAR(bend.bend_depth_m, 0.4, 1e-12);
+        EXPECT_NEAR(bend.jump_height_m, 0, 1e-12);  // the rise is not in the bend's frames
+    }
+}
+
+// An event near the goal leaves a margin's frames for the walk out of it.
+TEST(SegmentPath, ALandingBeforeTheGoalStillEndsWalking) {
+    SegmentationParams p;
+    p.margin_s = 0.5;  // 15 frames; the jump's own frames end at 85, the path at 109
+    const auto segs = SegmentPath(Synthetic(110, 60, 80, 0.3, -100, -90, 0, 5), kNeutral, 30, p);
+    ASSERT_EQ(segs.size(), 3u);
+    EXPECT_TRUE(segs[1].event);
+    EXPECT_FALSE(segs[2].event);
+    EXPECT_EQ(segs[2].first, 95);
+    EXPECT_EQ(segs[2].last, 109);
+}
+
 // Margins that leave one frame between two events, and one at the end of the path: no piece
 // of one frame (it could not be resampled for the classifier); the neighbours take it.
 TEST(SegmentPath, NoPieceOfOneFrame) {
     SegmentationParams p;
-    p.margin_s = 0.5;  // 15 frames: the jump ends at 100 with its margin, the bend starts at 102
-    const auto segs = SegmentPath(Synthetic(162, 60, 80, 0.3, 122, 140, 0.4, 5), kNeutral, 30, p);
+    // 15 frames: the jump ends at 100 with its margin, the bend starts at 102 and its own
+    // frames end at 160, one before the path's last.
+    p.margin_s = 0.5;
+    const auto segs = SegmentPath(Synthetic(162, 60, 80, 0.3, 122, 155, 0.4, 5), kNeutral, 30, p);
     ASSERT_EQ(segs.size(), 3u);
     EXPECT_FALSE(segs[0].event);
     EXPECT_TRUE(segs[1].event);
