@@ -185,10 +185,19 @@ SegmentParams ComputeSegmentParams(const std::vector<planner::PathSample>& path,
     return p;
 }
 
-const std::vector<std::string>& AllowedLabels(bool event) {
-    static const std::vector<std::string> kEvents = {"jump", "bend", "crawl"},
+const std::vector<std::string>& AllowedLabels(const std::vector<planner::PathSample>& path,
+                                              const PathSegment& segment) {
+    static const std::vector<std::string> kJump = {"jump"}, kCrawl = {"crawl"},
+                                          kLowered = {"bend", "crawl"},
                                           kLocomotion = {"walk", "run"};
-    return event ? kEvents : kLocomotion;
+    if (!segment.event) return kLocomotion;
+    bool crawl = false;
+    for (int f = segment.first; f <= segment.last; ++f) {
+        const planner::HeightHint h = path[static_cast<size_t>(f)].hint;
+        if (h == planner::HeightHint::kJump) return kJump;
+        crawl = crawl || h == planner::HeightHint::kCrawl;
+    }
+    return crawl ? kCrawl : kLowered;
 }
 
 std::vector<ClassifiedSegment> ClassifySegments(const std::vector<planner::PathSample>& path,
@@ -214,7 +223,7 @@ std::vector<ClassifiedSegment> ClassifySegments(const std::vector<planner::PathS
         const Eigen::VectorXd hv =
             motiondb::MakeHeightVector(SegmentHeights(path, query), vector).values;
         c.unconstrained = classifier.Classify(hv);
-        c.classification = classifier.ClassifyAmong(hv, AllowedLabels(s.event));
+        c.classification = classifier.ClassifyAmong(hv, AllowedLabels(path, s));
         c.beyond_reject = c.classification.label == "unknown";
         c.label = c.beyond_reject ? c.classification.nearest_label : c.classification.label;
         out.push_back(std::move(c));

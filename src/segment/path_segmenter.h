@@ -59,10 +59,13 @@ struct ClassifiedSegment {
     SegmentParams params;
 };
 
-// The labels a segment may take: segmentation says whether the boxes had to leave their
-// neutral heights (an event: jump, bend or crawl) or not (locomotion: walk or run); the
-// database's nearest examples decide among them.
-const std::vector<std::string>& AllowedLabels(bool event);
+// The labels a segment may take. Segmentation says whether the boxes had to leave their neutral
+// heights (an event) or not (locomotion: walk or run), and the planner's height hints say how:
+// raised (a jump), laid down to the crawl posture (a crawl: the character must go where the
+// boxes went), or lowered less (a bend, or a crawl). The database's nearest examples decide
+// among what is left.
+const std::vector<std::string>& AllowedLabels(const std::vector<planner::PathSample>& path,
+                                              const PathSegment& segment);
 
 // The heights of a segment as the classifier takes them: 5 x frames.
 Eigen::MatrixXd SegmentHeights(const std::vector<planner::PathSample>& path,

@@ -17,11 +17,21 @@ struct Arm {
     std::vector<BodyCapsule> capsules;
 };
 
+// Each arm, and first its clavicle where the rig has one (the upper arm's parent, with no
+// other child): a shoulder passing close to a box puts the clavicle's capsule in it, which
+// no turn of the arm below moves. The clavicle turns only for its own capsule.
 std::vector<Arm> ArmsOf(const CharacterRig& rig) {
     const mocap::Skeleton& s = *rig.skeleton;
     std::vector<Arm> out;
     for (const SupportChain& chain : CrawlSupportChains(rig)) {
         if (!chain.arm) continue;
+        const int clavicle = s.parent(chain.joints[0]);
+        if (clavicle >= 0 && s.Children(clavicle).size() == 1) {
+            Arm up{clavicle, {}};
+            for (const BodyCapsule& c : BodyCapsules(rig))
+                if (c.from == clavicle && c.to == chain.joints[0]) up.capsules.push_back(c);
+            if (!up.capsules.empty()) out.push_back(std::move(up));
+        }
         Arm arm{chain.joints[0], {}};
         for (const BodyCapsule& c : BodyCapsules(rig)) {
             for (int j = c.from; j >= 0; j = s.parent(j)) {

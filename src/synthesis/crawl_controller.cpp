@@ -368,6 +368,13 @@ void StartNoEarlierThan(const CharacterRig& rig, double s_m, CrawlPlan& plan) {
     }
 }
 
+double RearmostReach(const CharacterRig& rig, const CrawlPlan& plan) {
+    if (plan.stretches.size() < 2) return plan.s_from;
+    const std::vector<PlacedStretch> entry = {plan.stretches[0], plan.stretches[1]};
+    const double behind = HighReach(rig, entry, -std::numeric_limits<double>::infinity(), false);
+    return plan.stretches[0].s_m + std::min(0.0, ZeroIfNone(behind));
+}
+
 bool EndNoLaterThan(const CharacterRig& rig, double s_m, CrawlPlan& plan) {
     if (plan.stretches.empty() || s_m >= plan.s_to) return true;
     PlacedStretch& last = plan.stretches.back();

@@ -129,6 +129,9 @@ CrawlPlan PlanCrawl(const CharacterRig& rig, const CrawlSources& sources, const 
 // (its first steps are walking, which the piece before already does); only what that cannot
 // absorb moves the whole chain on, with a note.
 void StartNoEarlierThan(const CharacterRig& rig, double s_m, CrawlPlan& plan);
+// The smallest arc length any part of the body reaches while the chain goes down (its first
+// two stretches): lying prone, the legs stretch out far behind the hips.
+double RearmostReach(const CharacterRig& rig, const CrawlPlan& plan);
 // Makes the plan end at `s_m` or earlier, for a piece after it that needs the room: the walk
 // out of the crouch ends earlier in its clip (the piece after walks or runs up on its own).
 // False when even the stretch's rise, which stays, ends after `s_m`.

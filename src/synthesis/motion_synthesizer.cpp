@@ -119,27 +119,6 @@ struct PieceExtent {
     std::vector<std::string> crawl_choice;        // why that chain (ChooseCrawl)
 };
 
-// Where the planner lay the model down into the crawl posture along a segment, and the
-// lowest height its head box kept free there.
-CrawlRequest CrawlRequestOf(const std::vector<planner::PathSample>& path,
-                            const segment::ClassifiedSegment& seg,
-                            const planner::BoxModelParams& box) {
-    CrawlRequest req;
-    req.under_from_m = 1e300;
-    req.under_to_m = -1e300;
-    req.clearance_m = 1e300;
-    const double lying =
-        box.boxes[4].crawl_m + 0.5 * (box.boxes[4].bend_lowest_m - box.boxes[4].crawl_m);
-    for (int f = seg.range.first; f <= seg.range.last; ++f) {
-        const planner::PathSample& p = path[static_cast<size_t>(f)];
-        if (p.heights[4] > lying) continue;
-        req.under_from_m = std::min(req.under_from_m, p.s_m);
-        req.under_to_m = std::max(req.under_to_m, p.s_m);
-        req.clearance_m = std::min(req.clearance_m, box.Top(4, p.heights[4]));
-    }
-    return req;
-}
-
 // The lowest underside of an obstacle over a point of the path (m above the floor), within
 // 0.3 m of it (the body's half width); +inf where nothing is over it. Obstacles standing on
 // the floor (walls, boxes) are no roof.
@@ -165,6 +144,34 @@ double FreeHeightAt(const scene::Scene& scene, const Eigen::Vector2d& position) 
         free = std::min(free, lo.z());
     }
     return free;
+}
+
+// Where the planner lay the model down into the crawl posture along a segment, and the
+// lowest height its head box kept free there. With the scene, the crawl also spans the part
+// of the segment under any roof lower than the standing head: where the planner's boxes sink
+// late under a high table's edge, or a beam stands next to the slab in a segment of both.
+CrawlRequest CrawlRequestOf(const std::vector<planner::PathSample>& path,
+                            const segment::ClassifiedSegment& seg,
+                            const planner::BoxModelParams& box, const scene::Scene* scene) {
+    CrawlRequest req;
+    req.under_from_m = 1e300;
+    req.under_to_m = -1e300;
+    req.clearance_m = 1e300;
+    const double lying =
+        box.boxes[4].crawl_m + 0.5 * (box.boxes[4].bend_lowest_m - box.boxes[4].crawl_m);
+    const double standing = box.Top(4, box.boxes[4].neutral_m);
+    bool lies = false;
+    for (int f = seg.range.first; f <= seg.range.last; ++f) {
+        const planner::PathSample& p = path[static_cast<size_t>(f)];
+        const bool down = p.heights[4] <= lying;
+        if (!down && !(scene && FreeHeightAt(*scene, p.position) < standing)) continue;
+        lies = lies || down;
+        req.under_from_m = std::min(req.under_from_m, p.s_m);
+        req.under_to_m = std::max(req.under_to_m, p.s_m);
+        if (down) req.clearance_m = std::min(req.clearance_m, box.Top(4, p.heights[4]));
+    }
+    if (!lies) req.under_to_m = -1e300;  // the planner never lay down: no crawl
+    return req;
 }
 
 // The same, the lowest between arc lengths `from` and `to`.
@@ -225,7 +232,7 @@ constexpr double kCrawlShiftM = 0.05;
 // box is there.
 double ReachAlongPath(const scene::Scene& scene, const Eigen::Vector2d& at,
                       const Eigen::Vector2d& along) {
-    constexpr double kFeetOut = 0.2, kWithin = 1.0, kFootRadius = 0.05;
+    constexpr double kFeetOut = 0.35, kWithin = 1.0, kFootRadius = 0.05;
     const Eigen::Vector2d side(-along.y(), along.x());
     double reach = 0;
     for (const scene::Obstacle& o : scene.obstacles) {
@@ -347,7 +354,7 @@ PlacedEvents PlaceEvents(const MotionLibrary& lib, const std::vector<planner::Pa
         const bool after_crawl = last >= 0 && out.crawls[static_cast<size_t>(last)];
         CrawlRequest crawl;
         if (seg.label == "crawl" && lib.crawl.complete()) {
-            crawl = CrawlRequestOf(path, seg, box);
+            crawl = CrawlRequestOf(path, seg, box, scene);
             out.crawls[i] = crawl.under_to_m >= crawl.under_from_m;  // the planner lay down
         }
         if (seg.label == "jump" && !lib.jumps.empty()) {
@@ -359,7 +366,7 @@ PlacedEvents PlaceEvents(const MotionLibrary& lib, const std::vector<planner::Pa
             e.s_from = std::max(cursor, e.s_from);
             e.s_to = std::max(e.s_from + 0.2, e.s_to);
         } else if (out.crawls[i]) {
-            const double shift = PlaceCrawl(lib, scene, path, crawl, cursor, e);
+            double shift = PlaceCrawl(lib, scene, path, crawl, cursor, e);
             if (after_crawl && shift > kCrawlShiftM) {
                 // Both chains do not fit: one crawl, down under the first, up after the second.
                 PieceExtent& before = ext[static_cast<size_t>(last)];
@@ -375,8 +382,19 @@ PlacedEvents PlaceEvents(const MotionLibrary& lib, const std::vector<planner::Pa
                 e.s_from = e.s_to = cursor = before.s_to;
                 continue;
             }
-            if (last >= 0 && shift > kCrawlShiftM)
-                conflict(last, static_cast<int>(i), e.s_from, shift);
+            // Lying down, the legs reach back: past a wall jumped just before, they would lie
+            // in it. Then the chain lies down as late as the obstacle over it allows.
+            const bool after_jump =
+                last >= 0 && segments[static_cast<size_t>(last)].label == "jump";
+            auto behind = [&] {
+                if (!after_jump) return 0.0;
+                const JumpRequest& jumped = ext[static_cast<size_t>(last)].jump_request;
+                return jumped.obstacle_s_m + jumped.reach_m - RearmostReach(lib.rig, e.crawl);
+            };
+            if (after_jump && scene && (shift > kCrawlShiftM || behind() > 0))
+                shift = PlaceCrawl(lib, scene, path, UnderTheRoof(*scene, path, crawl), cursor, e);
+            if (last >= 0 && (shift > kCrawlShiftM || behind() > 0))
+                conflict(last, static_cast<int>(i), e.s_from, std::max(shift, behind()));
         } else if (seg.range.event) {
             e.s_from = std::max(cursor, e.s_from);
             e.s_to = std::max(e.s_from + 0.2, e.s_to);
@@ -522,7 +540,11 @@ SynthesisResult SynthesizeOnce(const MotionLibrary& lib,
         out.last_frame = static_cast<int>(r.frames.size()) - 1;
         r.segments.push_back(std::move(out));
     }
-    ApplyTransitions(r.frames, r.boundaries, params.transition, params.transition_s, params.fps);
+    std::vector<int> on_path;  // jumps made again: their run-up keeps its own progress
+    for (size_t i = 0; i < r.segments.size(); ++i)
+        if (lead_in_s[i] > 0) on_path.push_back(r.segments[i].first_frame);
+    ApplyTransitions(r.frames, r.boundaries, params.transition, params.transition_s, params.fps,
+                     on_path);
     // 4 mm: under the 5 mm a step is held to, over captured walking's 2-4 mm jerk.
     r.pelvis_smoothed_frames = SmoothPelvisJolts(r.frames, lib.rig.unit_to_m, 0.004);
     if (params.foot_ik) {
@@ -593,8 +615,8 @@ SynthesisResult Synthesize(const MotionLibrary& lib, const std::vector<planner::
     for (size_t i = 0; i < longer.segments.size(); ++i) {
         if (lead_in[i] > 0)
             longer.segments[i].report.notes.push_back(fmt::format(
-                "run-up lengthened by {:.2f} s: the transition into the jump had put the take-off "
-                "foot in the obstacle",
+                "run-up lengthened by {:.2f} s and kept on its own progress: the transition into "
+                "the jump had put the take-off foot in the obstacle",
                 lead_in[i]));
     }
     return longer;
@@ -603,12 +625,12 @@ SynthesisResult Synthesize(const MotionLibrary& lib, const std::vector<planner::
 std::string EventConflict::ToString() const {
     if (after < 0) {
         return fmt::format(
-            "the {} (segment {}) needs {:.2f} m more path than is left before the goal to end in a "
+            "the {} (segment {}) needs {:.3f} m more path than is left before the goal to end in a "
             "walk",
             before_label, before, missing_m);
     }
     return fmt::format(
-        "the {} (segment {}) and the {} (segment {}) need {:.2f} m more path between their "
+        "the {} (segment {}) and the {} (segment {}) need {:.3f} m more path between their "
         "obstacles than there is (the {} must begin by {:.2f} m)",
         before_label, before, after_label, after, missing_m, after_label, at_s_m);
 }

@@ -120,9 +120,8 @@ std::vector<double> FrameClearances(const CharacterRig& rig, const std::vector<S
             for (int k = 0; k <= steps; ++k) {
                 const Eigen::Vector3d q = a + (b - a) * (static_cast<double>(k) / steps);
                 for (const scene::Obstacle& o : scene.obstacles) {
-                    const double dd = ObstacleDistance(o, q, c.radius_m + reach_m) - c.radius_m;
-                    if (getenv("DBG_PEN") && dd < -0.01) fprintf(stderr, "pen frame %zu joint %s depth %.3f q %.2f %.2f %.2f\n", out.size(), rig.skeleton->name(c.to).c_str(), -dd, q.x(), q.y(), q.z());
-                    closest = std::min(closest, dd);
+                    closest = std::min(closest,
+                                       ObstacleDistance(o, q, c.radius_m + reach_m) - c.radius_m);
                 }
             }
         }

@@ -126,14 +126,15 @@ bool ParseTransitionMode(std::string_view name, TransitionMode& mode) {
 }
 
 void ApplyTransitions(std::vector<SynthFrame>& frames, const std::vector<int>& boundaries,
-                      TransitionMode mode, double blend_s, double fps) {
+                      TransitionMode mode, double blend_s, double fps,
+                      const std::vector<int>& on_path) {
     const int n = std::max(1, static_cast<int>(std::lround(blend_s * fps)));
     for (int b : boundaries) {
         if (mode == TransitionMode::kInertialization) {
             Inertialize(frames, b, n, fps);
-            // Over twice the blend: stopping from a walk takes longer than turning a joint
-            // (0.4 s braked at up to 13 m/s^2; composite's IK skating reduction 33% -> 46%).
-            InertializeGroundVelocity(frames, b, 2 * n, fps);
+            // Over twice the blend: stopping from a walk takes longer than turning a joint.
+            if (std::find(on_path.begin(), on_path.end(), b) == on_path.end())
+                InertializeGroundVelocity(frames, b, 2 * n, fps);
         }
         if (mode == TransitionMode::kCrossfade) Crossfade(frames, b, n);
     }

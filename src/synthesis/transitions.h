@@ -17,9 +17,12 @@ bool ParseTransitionMode(std::string_view name, TransitionMode& mode);
 
 // Smooths the switches at `boundaries` (the first frame of each new piece) over `blend_s`.
 // Inertialization carries the root's ground velocity across the switch and lets it decay to
-// the new piece's; the crossfade leaves the root's horizontal position on the path.
+// the new piece's, except at the boundaries in `on_path` (a jump whose take-off must stay
+// before its obstacle: a walk's speed carried into the slower run-up put the take-off foot
+// in the wall); the crossfade leaves the root's horizontal position on the path.
 void ApplyTransitions(std::vector<SynthFrame>& frames, const std::vector<int>& boundaries,
-                      TransitionMode mode, double blend_s, double fps);
+                      TransitionMode mode, double blend_s, double fps,
+                      const std::vector<int>& on_path = {});
 
 // Smooths what a later pass (the feet's IK) changed in the motion near each boundary. The
 // transitions leave the motion's angular speed continuous at a switch; the IK's correction

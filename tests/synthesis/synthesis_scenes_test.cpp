@@ -14,6 +14,7 @@
 #include "scene/scene.h"
 #include "support/test_data.h"
 #include "synthesis/motion_synthesizer.h"
+#include "synthesis/support_planting.h"
 
 namespace mocapnav::synthesis {
 namespace {
@@ -259,8 +260,9 @@ TEST(ArmClearance, AHandSwingingIntoABoxBesideThePathIsTurnedAway) {
     EXPECT_LT(LargestAngularSpeedJump(frames, every_frame, 30),
               LargestAngularSpeedJump(motion.frames, every_frame, 30) + 0.3);
 
-    // The same box lowered onto the hand from above (its bottom 2.5 cm into the hand's capsule)
-    // is no side: turning the arm away from it would push it down. Left alone.
+    // The same box lowered onto the arm from above (its bottom 2.5 cm into the capsule that
+    // reaches farthest out) is no side: turning the arm away from it would push the hand down.
+    // The hand keeps its height (only a clavicle beside the box's edge may turn, level).
     scene::Scene above = beside;
     above.obstacles[0].size.y() = 0.4;
     above.obstacles[0].center.y() = -(hand - 0.08 + 0.2);  // over the last 8 cm of the swing
@@ -276,7 +278,19 @@ TEST(ArmClearance, AHandSwingingIntoABoxBesideThePathIsTurnedAway) {
     std::vector<SynthFrame> under = motion.frames;
     const auto touching = FrameClearances(rig, under, above, 2.0);
     ASSERT_LT(*std::min_element(touching.begin(), touching.end()), -0.01);
-    EXPECT_EQ(KeepArmsClear(rig, above, under, 30).frames_turned, 0);
+    KeepArmsClear(rig, above, under, 30);
+    Eigen::Matrix3Xd q;
+    for (size_t f = 0; f < under.size(); ++f) {
+        PoseJointPositions(*rig.skeleton, motion.frames[f].pose, p);
+        PoseJointPositions(*rig.skeleton, under[f].pose, q);
+        for (const SupportChain& chain : CrawlSupportChains(rig)) {
+            if (!chain.arm) continue;
+            const int hand_joint = chain.joints[2];
+            const double was = (rig.SceneFromFile() * Eigen::Vector3d(p.col(hand_joint))).z();
+            const double now = (rig.SceneFromFile() * Eigen::Vector3d(q.col(hand_joint))).z();
+            EXPECT_GT(now, was - 0.002) << "frame " << f;
+        }
+    }
 }
 
 }  // namespace
