@@ -104,13 +104,53 @@ Classification TwoStageVote(const Eigen::MatrixXd& points, const std::vector<std
     return KnnVote(points, labels, query, k, reject_distance, group);
 }
 
+double PelvisExcursion(const Eigen::VectorXd& height_vector) {
+    const Eigen::Index m = height_vector.size() / kNumPoints;
+    if (m < 1) return 0;
+    const auto pelvis = height_vector.segment(static_cast<int>(ObservedPoint::kPelvis) * m, m);
+    return pelvis.maxCoeff() - pelvis.minCoeff();
+}
+
+std::string GaitByExcursion(const std::vector<double>& excursions,
+                            const std::vector<std::string>& labels, double query, int k) {
+    MOCAPNAV_CHECK(!excursions.empty() && excursions.size() == labels.size(),
+                   "no gait example to tell walk from run");
+    Eigen::MatrixXd points(static_cast<Eigen::Index>(excursions.size()), 1);
+    for (size_t i = 0; i < excursions.size(); ++i)
+        points(static_cast<Eigen::Index>(i), 0) = excursions[i];
+    return KnnVote(points, labels, Eigen::VectorXd::Constant(1, query), k, 0).label;
+}
+
+Classification WithGaitByExcursion(Classification c, const Eigen::VectorXd& height_vector,
+                                   const std::vector<MotionExample>& examples, int k,
+                                   const std::vector<std::string>& allowed) {
+    auto allows = [&](const std::string& l) {
+        return allowed.empty() || std::find(allowed.begin(), allowed.end(), l) != allowed.end();
+    };
+    if (!IsGait(c.label) || !allows("walk") || !allows("run")) return c;
+    std::vector<double> excursions;
+    std::vector<std::string> labels;
+    for (const MotionExample& e : examples) {
+        if (!IsGait(e.label)) continue;
+        excursions.push_back(PelvisExcursion(e.height_vector));
+        labels.push_back(e.label);
+    }
+    if (std::find(labels.begin(), labels.end(), "walk") == labels.end() ||
+        std::find(labels.begin(), labels.end(), "run") == labels.end())
+        return c;
+    c.label = GaitByExcursion(excursions, labels, PelvisExcursion(height_vector), k);
+    return c;
+}
+
 Classification BehaviourClassifier::ClassifyAmong(const Eigen::VectorXd& height_vector,
                                                   const std::vector<std::string>& allowed) const {
     if (height_vector.size() != db_.pca().dimension())
         return Classify(height_vector);  // throws the size error
-    return TwoStageVote(db_.coordinates(), db_.example_labels(), db_.pca().Project(height_vector),
-                        db_.config().neighbours, db_.reject_distance(),
-                        db_.config().behaviour_components, allowed);
+    return WithGaitByExcursion(
+        TwoStageVote(db_.coordinates(), db_.example_labels(), db_.pca().Project(height_vector),
+                     db_.config().neighbours, db_.reject_distance(),
+                     db_.config().behaviour_components, allowed),
+        height_vector, db_.examples(), db_.config().neighbours, allowed);
 }
 
 Classification BehaviourClassifier::Classify(const Eigen::VectorXd& height_vector) const {
@@ -119,9 +159,11 @@ Classification BehaviourClassifier::Classify(const Eigen::VectorXd& height_vecto
             fmt::format("height vector has {} values, the database expects {} (5 x m = {})",
                         height_vector.size(), db_.pca().dimension(), db_.config().vector.m));
     }
-    return TwoStageVote(db_.coordinates(), db_.example_labels(), db_.pca().Project(height_vector),
-                        db_.config().neighbours, db_.reject_distance(),
-                        db_.config().behaviour_components);
+    return WithGaitByExcursion(
+        TwoStageVote(db_.coordinates(), db_.example_labels(), db_.pca().Project(height_vector),
+                     db_.config().neighbours, db_.reject_distance(),
+                     db_.config().behaviour_components),
+        height_vector, db_.examples(), db_.config().neighbours);
 }
 
 Classification BehaviourClassifier::ClassifyHeights(const Eigen::MatrixXd& heights) const {

@@ -39,6 +39,22 @@ Classification TwoStageVote(const Eigen::MatrixXd& points, const std::vector<std
                             const Eigen::VectorXd& query, int k, double reject_distance, int first,
                             const std::vector<std::string>& allowed = {});
 
+// How far the pelvis rises and falls over a height vector of 5m values (its row's range, m):
+// a run's flight lifts and drops it about twice as far as a walk's steps, whatever the speed
+// or the turn, where the first principal components mix the two.
+double PelvisExcursion(const Eigen::VectorXd& height_vector);
+
+// Walk against run: the label most of the k examples nearest in pelvis excursion share (the
+// nearest one's on a tie). `excursions` and `labels` are the gait examples'.
+std::string GaitByExcursion(const std::vector<double>& excursions,
+                            const std::vector<std::string>& labels, double query, int k);
+
+// The classification `c` of `height_vector` with walk against run told apart by pelvis
+// excursion among the gait examples of `examples` (when `c` is a gait and both are allowed).
+Classification WithGaitByExcursion(Classification c, const Eigen::VectorXd& height_vector,
+                                   const std::vector<MotionExample>& examples, int k,
+                                   const std::vector<std::string>& allowed = {});
+
 class BehaviourClassifier {
   public:
     // The database must outlive the classifier.

@@ -71,9 +71,12 @@ std::vector<std::string> RunFold(const std::vector<MotionExample>& examples, con
     const PcaModel pca = full.Truncated(std::max(1, k));
     const Eigen::MatrixXd coords = pca.ProjectRows(rows);
     for (size_t i : fold.test) {
-        predicted.push_back(TwoStageVote(coords, labels, pca.Project(examples[i].height_vector),
-                                         config.neighbours, 0, config.behaviour_components)
-                                .label);
+        const Eigen::VectorXd& hv = examples[i].height_vector;
+        predicted.push_back(
+            WithGaitByExcursion(TwoStageVote(coords, labels, pca.Project(hv), config.neighbours, 0,
+                                             config.behaviour_components),
+                                hv, train, config.neighbours)
+                .label);
     }
     return predicted;
 }

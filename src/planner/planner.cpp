@@ -81,6 +81,16 @@ PlanResult Planner::Plan(const scene::FloorPose& start, const scene::FloorPose& 
                             r.smoothing);
     r.smoothed_length_m = PathLength(r.smoothed, context_.settings().limits);
     SampledPath sampled = SamplePath(context_, r.smoothed);
+    // Sampled densely, a smoothed or shortcut path can graze what the roadmap's coarser edge
+    // checks passed: then the path before smoothing, then the roadmap's own, if either holds.
+    for (const std::vector<Waypoint>* fallback : {&r.shortcut, &r.raw}) {
+        if (sampled.valid) break;
+        SampledPath other = SamplePath(context_, *fallback);
+        if (!other.valid) continue;
+        r.smoothed = *fallback;
+        r.smoothed_length_m = PathLength(r.smoothed, context_.settings().limits);
+        sampled = std::move(other);
+    }
     r.smoothing.seconds = watch.Elapsed();
     if (!sampled.valid) {
         r.status = PlanStatus::kInvalidPath;

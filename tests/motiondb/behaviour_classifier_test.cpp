@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace mocapnav::motiondb {
 namespace {
 
@@ -53,6 +55,51 @@ TEST(TwoStageVote, NoFirstStageIsTheOneVoteAndAllowedLabelsAreKept) {
         EXPECT_EQ(TwoStageVote(p.xyz, p.labels, bend, 3, 0, first).label, "run") << first;
     EXPECT_EQ(TwoStageVote(p.xyz, p.labels, bend, 3, 0, 2, {"walk", "run"}).label, "run");
     EXPECT_EQ(TwoStageVote(p.xyz, p.labels, bend, 3, 0, 2, {"walk"}).label, "walk");
+}
+
+// A height vector of m = 100 whose pelvis row bobs by `bob` m about 0.95 m, the others flat.
+Eigen::VectorXd Bobbing(double bob, int cycles) {
+    const int m = 100;
+    Eigen::VectorXd v = Eigen::VectorXd::Constant(kNumPoints * m, 0.5);
+    for (int t = 0; t < m; ++t)
+        v(static_cast<int>(ObservedPoint::kPelvis) * m + t) =
+            0.95 + 0.5 * bob * std::sin(2 * M_PI * cycles * t / m);
+    return v;
+}
+
+TEST(PelvisExcursion, IsThePelvisRowsRange) {
+    EXPECT_NEAR(PelvisExcursion(Bobbing(0.12, 3)), 0.12, 2e-3);
+    EXPECT_NEAR(PelvisExcursion(Bobbing(0.0, 3)), 0.0, 1e-12);
+    EXPECT_EQ(PelvisExcursion(Eigen::VectorXd()), 0.0);
+}
+
+// Walks bob 2-7 cm, runs 9-18 cm: the query goes with its nearest in excursion.
+TEST(GaitByExcursion, AWideBobIsARunAndANarrowOneAWalk) {
+    const std::vector<double> bob = {0.02, 0.04, 0.05, 0.07, 0.09, 0.12, 0.15, 0.18};
+    const std::vector<std::string> labels = {"walk", "walk", "walk", "walk",
+                                             "run",  "run",  "run",  "run"};
+    EXPECT_EQ(GaitByExcursion(bob, labels, 0.03, 3), "walk");
+    EXPECT_EQ(GaitByExcursion(bob, labels, 0.14, 3), "run");
+    EXPECT_EQ(GaitByExcursion(bob, labels, 0.0, 3), "walk");  // a planned path's flat pelvis
+}
+
+// Applied only to a gait, and only where both walk and run are allowed.
+TEST(WithGaitByExcursion, ChangesOnlyAGaitAndKeepsWhatIsNotAllowed) {
+    std::vector<MotionExample> examples;
+    for (const auto& [label, bob] : std::vector<std::pair<std::string, double>>{
+             {"walk", 0.03}, {"walk", 0.05}, {"run", 0.12}, {"run", 0.15}, {"jump", 0.4}}) {
+        MotionExample e;
+        e.label = label;
+        e.height_vector = Bobbing(bob, 3);
+        examples.push_back(e);
+    }
+    Classification walk;
+    walk.label = "walk";
+    EXPECT_EQ(WithGaitByExcursion(walk, Bobbing(0.14, 3), examples, 1).label, "run");
+    EXPECT_EQ(WithGaitByExcursion(walk, Bobbing(0.14, 3), examples, 1, {"walk"}).label, "walk");
+    Classification jump;
+    jump.label = "jump";
+    EXPECT_EQ(WithGaitByExcursion(jump, Bobbing(0.14, 3), examples, 1).label, "jump");
 }
 
 }  // namespace

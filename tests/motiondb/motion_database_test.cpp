@@ -182,10 +182,9 @@ TEST(SharedDatabaseWithAccad, CrawlsAreToldApartLeavingOneClipOut) {
     EXPECT_GE(r.confusion[crawl][crawl], 4);  // both ACCAD crawls, their rests left out
     EXPECT_DOUBLE_EQ(r.Recall(crawl), 1.0);
     EXPECT_DOUBLE_EQ(r.Precision(crawl), 1.0);
-    // Measured 93.7% (89 of 95) with the two-stage vote: the misses are one run-off of a
-    // squat, a hop, a short run taken for a jump and turning runs taken for walks. (89.7% of
-    // 97 when c17's turn-round with a floor touch gave two "run" windows, taken for bends.)
-    EXPECT_GE(r.accuracy(), 0.92);
+    // At least 95% (issue 35). Walk against run by the pelvis's excursion: the turning runs
+    // the principal components took for walks (ACCAD c14 twice, c18) are runs.
+    EXPECT_GE(r.accuracy(), 0.95);
     // One vote in all three components (the paper's) took held-out bends for runs: 82.5%,
     // bend recall 2 of 11 (CMU 02_06's six ducks among the misses). The behaviour voted on
     // in the first two components tells them apart: bend recall 10 of 11.
@@ -209,6 +208,7 @@ TEST(SharedDatabaseWithAccad, CrawlsAreToldApartLeavingOneClipOut) {
     EXPECT_NEAR(r.LocomotionAsOneAccuracy() * r.total,
                 r.correct + r.confusion[walk][run] + r.confusion[run][walk], 1e-9);
     EXPECT_GE(r.LocomotionAsOneAccuracy(), 0.95);
+    EXPECT_GE(r.Recall(run), 0.9);  // the turning runs are runs
 }
 
 // With the extra clips too (--with-extra): the SFU crawl walks and turns for 3 s before it gets
