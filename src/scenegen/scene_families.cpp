@@ -206,26 +206,38 @@ BoxSpec Table(const SceneSpec& s, double x, core::RngStream& r) {
     return Across(s, x, depth, bottom, 0.05, yaw);
 }
 
-// 2 to 4 events (walls, beams, slabs, tables) 1.5 to 5 m apart, centre to centre: close
-// enough that the transitions of neighbours meet.
+// 2 to 4 events (walls, beams, slabs, tables) with 1.5 to 5 m of floor between neighbours
+// (face to face along the room, square to it): close enough that the transitions of
+// neighbours meet.
 SceneSpec Spacing(int i, std::uint64_t seed, core::RngStream& r) {
     const int count = 2 + static_cast<int>(r.Below(3));
-    std::vector<double> at = {0.0};
-    for (int k = 1; k < count; ++k) {
-        const double gap = r.Uniform(1.5, 5.0);
-        at.push_back(at.back() + gap);
-    }
-    const double middle = 0.5 * at.back();
-    SceneSpec s = Base("spacing", i, seed, r, middle + 4.5);
-    for (double x : at) {
+    std::vector<double> gap = {0.0};
+    for (int k = 1; k < count; ++k) gap.push_back(r.Uniform(1.5, 5.0));
+    SceneSpec s = Base("spacing", i, seed, r, 9);  // the floor is sized below, once placed
+    std::vector<BoxSpec> boxes;
+    double x = 0;
+    for (int k = 0; k < count; ++k) {
         const auto kind = r.Below(4);
-        s.obstacles.push_back(kind == 0   ? Wall(s, x - middle, r)
-                              : kind == 1 ? Beam(s, x - middle, r)
-                              : kind == 2 ? Slab(s, x - middle, 1.2, r)
-                                          : Table(s, x - middle, r));
+        BoxSpec b = kind == 0   ? Wall(s, 0, r)
+                    : kind == 1 ? Beam(s, 0, r)
+                    : kind == 2 ? Slab(s, 0, 1.2, r)
+                                : Table(s, 0, r);
+        if (k > 0)
+            x += 0.5 * boxes.back().size.x() + gap[static_cast<size_t>(k)] + 0.5 * b.size.x();
+        b.center.x() = x;
+        boxes.push_back(b);
     }
-    s.description =
-        fmt::format("generated spacing: {} obstacles across the room, 1.5-5 m apart", count);
+    const double middle = 0.5 * x, half = middle + 4.5;
+    for (BoxSpec& b : boxes) b.center.x() -= middle;
+    s.floor_min.x() = -half;
+    s.floor_max.x() = half;
+    s.start.x() = -half + 0.8;
+    s.goal.x() = half - 0.8;
+    s.start.z() = std::atan2(s.goal.y() - s.start.y(), s.goal.x() - s.start.x()) * 180 / kPi;
+    s.goal.z() = s.start.z();
+    s.obstacles = std::move(boxes);
+    s.description = fmt::format(
+        "generated spacing: {} obstacles across the room, 1.5-5 m of floor between them", count);
     return s;
 }
 

@@ -73,14 +73,17 @@ std::vector<PathSegment> SegmentPath(const std::vector<planner::PathSample>& pat
             ++j;
         // Where the boxes go from sunk straight to raised (or back) without resting at
         // neutral, the event is two: the lowering and the rise, cut where one ends.
-        int from = i - 1;
-        for (int k = i; k < j; ++k) {
+        int from = i - 1, kind = 0, kind_at = -1;  // the last sunk or raised frame
+        for (int k = i; k <= j; ++k) {
             const int here = Kind(path[static_cast<size_t>(k)].heights, neutral, tolerance);
-            const int next = Kind(path[static_cast<size_t>(k + 1)].heights, neutral, tolerance);
-            if (here != 0 && next != 0 && here != next) {
-                events.push_back(WithPeak(path, neutral, {from, k, true, -1}));
-                from = k + 1;
+            if (here == 0) continue;
+            if (kind != 0 && here != kind) {
+                const int cut = (kind_at + k) / 2;
+                events.push_back(WithPeak(path, neutral, {from, cut, true, -1}));
+                from = cut + 1;
             }
+            kind = here;
+            kind_at = k;
         }
         events.push_back(WithPeak(path, neutral, {from, j, true, -1}));
         i = j;

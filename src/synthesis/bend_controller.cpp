@@ -77,6 +77,41 @@ std::vector<double> SmoothAbove(const std::vector<double>& u) {
     return GaussianSmooth(peak, kRadius, kSigma);
 }
 
+// The bend's depth, frame by frame, raised where the depth scaled from the planner's drop
+// leaves the head above what the obstacle over it allows: the head's height is not linear in
+// the bend, and under two beams of different heights the higher one took the head's top.
+void RaiseWhereTheHeadHits(const CharacterRig& rig, const std::vector<SynthFrame>& walk,
+                           const FilePath& path, const BendRequest& req, const Pose& bend,
+                           const Eigen::Quaterniond& bend_rel, double alpha_max, double crouch,
+                           double lead, double deepest, double step, std::vector<double>& depth) {
+    bool raised = false;
+    for (size_t i = 0; i < depth.size(); ++i) {
+        const double s = req.s_from + static_cast<double>(i) * step;
+        double drop = 0;
+        for (double d = 0; d <= lead + 1e-9; d += 0.02)
+            drop = std::max(drop, DropAt(req.head_drop_m, s + d));
+        if (drop <= 0) continue;
+        // Where the planner lowered the head box by `drop`, its top is this high (and clear of
+        // the obstacle).
+        const double top = (req.head_limit_m + deepest - drop) / rig.unit_to_m;
+        const double yaw = path.At(s).yaw;
+        auto head = [&](double u) {
+            Pose p = Compose(rig, walk[i].pose, yaw, bend, bend_rel, alpha_max * u);
+            p.root_position.y() -= crouch * u;
+            return HeadTopHeight(rig, p);
+        };
+        if (head(depth[i]) <= top) continue;
+        double lo = depth[i], hi = 1.0;
+        for (int it = 0; it < 20; ++it) {
+            const double mid = 0.5 * (lo + hi);
+            (head(mid) <= top ? hi : lo) = mid;
+        }
+        depth[i] = hi;
+        raised = true;
+    }
+    if (raised) depth = SmoothAbove(depth);
+}
+
 }  // namespace
 
 void RunBend(const CharacterRig& rig, const LocomotionBlender& blender,
@@ -149,6 +184,8 @@ void RunBend(const CharacterRig& rig, const LocomotionBlender& blender,
         depth[static_cast<size_t>(i)] = deepest > 0 ? std::clamp(drop / deepest, 0.0, 1.0) : 0.0;
     }
     depth = SmoothAbove(depth);
+    RaiseWhereTheHeadHits(rig, walk, path, req, bend, bend_rel, alpha_max, crouch, lead, deepest,
+                          step, depth);
     for (int i = 0; i < n; ++i) {
         const double s = req.s_from + i * step;
         const double u = depth[static_cast<size_t>(i)];

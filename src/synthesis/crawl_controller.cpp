@@ -46,10 +46,10 @@ double StretchYaw(const CharacterRig& rig, const ClipStretch& s) {
 }
 
 // How far ahead of (`ahead`) or behind the stretch's start any part of the body above
-// `height_m` reaches over the stretches `group` (placed one after another from 0); -inf
-// (ahead) or +inf (behind) when no part is that high.
+// `height_m` (below it, when not `above`) reaches over the stretches `group` (placed one after
+// another from 0); -inf (ahead) or +inf (behind) when no part is that high (or low).
 double HighReach(const CharacterRig& rig, const std::vector<PlacedStretch>& group, double height_m,
-                 bool ahead) {
+                 bool ahead, bool above = true) {
     double reach =
         ahead ? -std::numeric_limits<double>::infinity() : std::numeric_limits<double>::infinity();
     double offset = 0;
@@ -62,7 +62,7 @@ double HighReach(const CharacterRig& rig, const std::vector<PlacedStretch>& grou
         const double head_top = HeadTopHeight(rig, pose) * rig.unit_to_m;
         for (Eigen::Index j = 0; j < p.cols(); ++j) {
             const double h = j == head ? head_top : p(1, j) * rig.unit_to_m;
-            if (h <= height_m) continue;
+            if (above ? h <= height_m : h >= height_m) continue;
             const double a = at + (p.col(j) - p.col(0)).dot(Dir(yaw)) * rig.unit_to_m;
             reach = ahead ? std::max(reach, a) : std::min(reach, a);
         }
@@ -373,6 +373,14 @@ double RearmostReach(const CharacterRig& rig, const CrawlPlan& plan) {
     const std::vector<PlacedStretch> entry = {plan.stretches[0], plan.stretches[1]};
     const double behind = HighReach(rig, entry, -std::numeric_limits<double>::infinity(), false);
     return plan.stretches[0].s_m + std::min(0.0, ZeroIfNone(behind));
+}
+
+double FrontmostReach(const CharacterRig& rig, const CrawlPlan& plan, double below_m) {
+    const size_t n = plan.stretches.size();
+    if (n < 2) return plan.s_to;
+    const std::vector<PlacedStretch> up = {plan.stretches[n - 2]};
+    const double ahead = HighReach(rig, up, below_m, true, false);
+    return plan.stretches[n - 2].s_m + std::max(0.0, ZeroIfNone(ahead));
 }
 
 bool EndNoLaterThan(const CharacterRig& rig, double s_m, CrawlPlan& plan) {

@@ -132,6 +132,10 @@ void StartNoEarlierThan(const CharacterRig& rig, double s_m, CrawlPlan& plan);
 // The smallest arc length any part of the body reaches while the chain goes down (its first
 // two stretches): lying prone, the legs stretch out far behind the hips.
 double RearmostReach(const CharacterRig& rig, const CrawlPlan& plan);
+// The largest arc length any part of the body lower than `below_m` reaches while the chain
+// gets up from the floor (the stretch before its walk out of the crouch): pushing up, the
+// hands reach ahead of the hips. The walk out is the next piece's run-up, and its own.
+double FrontmostReach(const CharacterRig& rig, const CrawlPlan& plan, double below_m);
 // Makes the plan end at `s_m` or earlier, for a piece after it that needs the room: the walk
 // out of the crouch ends earlier in its clip (the piece after walks or runs up on its own).
 // False when even the stretch's rise, which stays, ends after `s_m`.

@@ -220,8 +220,8 @@ const CrawlSources& ChooseCrawl(const MotionLibrary& lib, const scene::Scene* sc
     return room ? lib.crawl_on_hands : lib.crawl;
 }
 
-// How much of a jump's run-up the piece before may take: its steps are squeezed, and the
-// take-off foot still lands before the obstacle.
+// How much of a jump's run-up (or a bend's way down) the piece before may take: its steps are
+// squeezed, and the take-off foot still lands before the obstacle.
 constexpr double kRunUpSqueezeM = 0.1;
 // How far a crawl chain may be moved on towards its obstacle by the piece before it.
 constexpr double kCrawlShiftM = 0.05;
@@ -361,8 +361,14 @@ PlacedEvents PlaceEvents(const MotionLibrary& lib, const std::vector<planner::Pa
             PlaceJump(lib, scene, path, seg, box, lead_in_s[i], e);
             if (after_crawl && cursor > e.s_from)
                 cursor = EndCrawlBy(lib, scene, path, e.s_from, ext[static_cast<size_t>(last)]);
-            if (last >= 0 && cursor > e.s_from + kRunUpSqueezeM)
-                conflict(last, static_cast<int>(i), e.s_from, cursor - e.s_from);
+            // Getting up, the hands push off the floor ahead of the hips: not in the wall.
+            const double ahead = after_crawl
+                                     ? FrontmostReach(lib.rig, ext[static_cast<size_t>(last)].crawl,
+                                                      e.jump_request.clearance_m + 0.05) -
+                                           (e.jump_request.obstacle_s_m - e.jump_request.reach_m)
+                                     : 0.0;
+            if (last >= 0 && (cursor > e.s_from + kRunUpSqueezeM || ahead > 0))
+                conflict(last, static_cast<int>(i), e.s_from, std::max(cursor - e.s_from, ahead));
             e.s_from = std::max(cursor, e.s_from);
             e.s_to = std::max(e.s_from + 0.2, e.s_to);
         } else if (out.crawls[i]) {
@@ -396,6 +402,11 @@ PlacedEvents PlaceEvents(const MotionLibrary& lib, const std::vector<planner::Pa
             if (last >= 0 && (shift > kCrawlShiftM || behind() > 0))
                 conflict(last, static_cast<int>(i), e.s_from, std::max(shift, behind()));
         } else if (seg.range.event) {
+            // A bend: a crawl before it gets up before the bend must start going down.
+            if (after_crawl && cursor > e.s_from)
+                cursor = EndCrawlBy(lib, scene, path, e.s_from, ext[static_cast<size_t>(last)]);
+            if (last >= 0 && cursor > e.s_from + kRunUpSqueezeM)
+                conflict(last, static_cast<int>(i), e.s_from, cursor - e.s_from);
             e.s_from = std::max(cursor, e.s_from);
             e.s_to = std::max(e.s_from + 0.2, e.s_to);
         }
@@ -414,7 +425,12 @@ PlacedEvents PlaceEvents(const MotionLibrary& lib, const std::vector<planner::Pa
     }
     // Walks end where the next piece starts; the last piece ends at the goal.
     for (size_t i = 0; i < segments.size(); ++i) {
-        if (i > 0) ext[i].s_from = ext[i - 1].s_to;
+        // An event keeps its own start after an event that ended before it (a crawl ended
+        // early): the gap is walked (WalkTheGap), not its run-up stretched.
+        if (i > 0)
+            ext[i].s_from = segments[i].range.event && segments[i - 1].range.event
+                                ? std::max(ext[i].s_from, ext[i - 1].s_to)
+                                : ext[i - 1].s_to;
         if (!segments[i].range.event && i + 1 < segments.size())
             ext[i].s_to = std::max(ext[i].s_from, ext[i + 1].s_from);
         if (i + 1 == segments.size()) ext[i].s_to = std::max(ext[i].s_from, path.back().s_m);
@@ -435,9 +451,11 @@ PlacedEvents PlaceEvents(const MotionLibrary& lib, const std::vector<planner::Pa
 // stride; the crawl gets longer by as much) that puts the clip's step where the walk's is, if the
 // walk keeps a transition's length and the piece after the chain keeps its room. The phase
 // advances by the same amount from any start (the blend's weights do not depend on it), so one
-// scratch walk measures it. `pieces`: the walk, the chain and what follows.
+// scratch walk measures it. `pieces`: the walk, the chain and what follows (`event_after`: an
+// event, which keeps its own start; the chain keeps the end it was cut to).
 void StepIntoCrawl(const MotionLibrary& lib, const FilePath& path, double speed, double fps,
-                   bool first, double min_walk_m, double& phase, std::span<PieceExtent> pieces) {
+                   bool first, double min_walk_m, bool event_after, double& phase,
+                   std::span<PieceExtent> pieces) {
     PieceExtent &walk = pieces[0], &chain = pieces[1];
     const std::optional<double> entry = CrawlEntryPhase(chain.crawl);
     if (!entry || (!first && pieces.size() < 3)) return;
@@ -455,6 +473,7 @@ void StepIntoCrawl(const MotionLibrary& lib, const FilePath& path, double speed,
     CrawlRequest req = chain.crawl_request;
     req.under_from_m -= back;
     CrawlPlan moved = PlanCrawl(lib.rig, *chain.crawl_sources, req);
+    if (!EndNoLaterThan(lib.rig, chain.s_to, moved)) return;  // as early as it was cut to end
     // Trimmed as the chain was (StartNoEarlierThan), where it starts is moved back too; what
     // follows the chain must still fit.
     StartNoEarlierThan(lib.rig, chain.s_from - back, moved);
@@ -466,7 +485,7 @@ void StepIntoCrawl(const MotionLibrary& lib, const FilePath& path, double speed,
     chain.s_from = moved.s_from;
     chain.s_to = moved.s_to;
     chain.crawl = std::move(moved);
-    pieces[2].s_from = chain.s_to;
+    pieces[2].s_from = event_after ? std::max(pieces[2].s_from, chain.s_to) : chain.s_to;
 }
 
 // The motion with each jump's run-up lengthened by `lead_in_s[i]` (segment i).
@@ -533,9 +552,20 @@ SynthesisResult SynthesizeOnce(const MotionLibrary& lib,
             }
             if (i + 1 < segments.size() && crawls[i + 1])
                 StepIntoCrawl(lib, file_path, speed, params.fps, r.frames.empty(), min_walk_m,
-                              phase, std::span(ext).subspan(i));
+                              i + 2 < segments.size() && segments[i + 2].range.event, phase,
+                              std::span(ext).subspan(i));
             RunLocomotion(*lib.locomotion, file_path, ext[i].s_from, ext[i].s_to, speed, params.fps,
                           phase, r.frames, out.report);
+        }
+        if (i + 1 < segments.size() && seg.range.event && segments[i + 1].range.event &&
+            ext[i + 1].s_from > ext[i].s_to + 1e-3) {
+            // The event after starts further on (this one ended early): walked to, in step.
+            r.boundaries.push_back(static_cast<int>(r.frames.size()));
+            RunLocomotion(*lib.locomotion, file_path, ext[i].s_to, ext[i + 1].s_from, speed,
+                          params.fps, phase, r.frames, out.report);
+            out.report.notes.push_back(fmt::format("then walks {:.2f} m to the {} after it",
+                                                   ext[i + 1].s_from - ext[i].s_to,
+                                                   segments[i + 1].label));
         }
         out.last_frame = static_cast<int>(r.frames.size()) - 1;
         r.segments.push_back(std::move(out));
