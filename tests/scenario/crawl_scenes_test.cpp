@@ -560,15 +560,13 @@ TEST(CrawlScenes, CompositeJumpsBendsAndCrawls) {
 
 // Two generated scenes of every family, planned, classified and synthesized: each matches the
 // expectation its geometry implies (the behaviours, or the refusal), and meets the motion
-// targets. (Two missed them: slabs-0001's IK cut the skating by 49.9%, its walk skidding into
+// targets; events too close for any clip sequence (spacing) are refused, never shown through
+// an obstacle. (Two missed them: slabs-0001's IK cut the skating by 49.9%, its walk skidding into
 // the crouch; mazes-0001 had two frames with a hand 2.8 cm inside a box.)
 TEST(GeneratedScenes, EveryFamilyMatchesWhatItsGeometryImplies) {
     NEED_ACCAD();
     const auto dir = testing::ScratchDir("generated_scenes");
     for (const std::string& family : scenegen::FamilyNames()) {
-        // Not yet: events close together still penetrate in some (spacing-0001 of seed 5, a
-        // foot 0.25 m into a wall); measured in the family table until they do not.
-        if (family == "spacing") continue;
         const auto specs = scenegen::GenerateFamily(family, 2, 5, Shared().character.box_model);
         scenegen::WriteFamily(specs, family, dir / family);
         for (const scenegen::SceneSpec& spec : specs) {
@@ -579,6 +577,12 @@ TEST(GeneratedScenes, EveryFamilyMatchesWhatItsGeometryImplies) {
                 RunScenario(Shared(), scene, settings, dir / "out" / spec.name);
             if (!spec.expected_status.empty()) {
                 EXPECT_EQ(r.status, spec.expected_status) << spec.name;
+            } else if (family == "spacing" && r.status == "no_motion") {
+                // Events too close for any clip sequence (spacing-0001: a jump, then a crawl
+                // whose legs would lie on the wall): refused, naming them and the room missing.
+                EXPECT_NE(r.error.find("more path between their obstacles"), std::string::npos)
+                    << r.error;
+                EXPECT_FALSE(r.motion.conflicts.empty());
             } else {
                 EXPECT_EQ(r.status, "ok") << spec.name << ": " << r.error;
                 EXPECT_TRUE(BehavioursMatch(r.labels(), spec.expected_behaviours))
