@@ -121,24 +121,29 @@ std::string GaitByExcursion(const std::vector<double>& excursions,
     return KnnVote(points, labels, Eigen::VectorXd::Constant(1, query), k, 0).label;
 }
 
+bool GaitExcursions::HasWalkAndRun() const {
+    return std::find(labels.begin(), labels.end(), "walk") != labels.end() &&
+           std::find(labels.begin(), labels.end(), "run") != labels.end();
+}
+
+GaitExcursions GaitExcursions::Of(const std::vector<MotionExample>& examples) {
+    GaitExcursions g;
+    for (const MotionExample& e : examples) {
+        if (!IsGait(e.label)) continue;
+        g.excursions.push_back(PelvisExcursion(e.height_vector));
+        g.labels.push_back(e.label);
+    }
+    return g;
+}
+
 Classification WithGaitByExcursion(Classification c, const Eigen::VectorXd& height_vector,
-                                   const std::vector<MotionExample>& examples, int k,
+                                   const GaitExcursions& gait, int k,
                                    const std::vector<std::string>& allowed) {
     auto allows = [&](const std::string& l) {
         return allowed.empty() || std::find(allowed.begin(), allowed.end(), l) != allowed.end();
     };
-    if (!IsGait(c.label) || !allows("walk") || !allows("run")) return c;
-    std::vector<double> excursions;
-    std::vector<std::string> labels;
-    for (const MotionExample& e : examples) {
-        if (!IsGait(e.label)) continue;
-        excursions.push_back(PelvisExcursion(e.height_vector));
-        labels.push_back(e.label);
-    }
-    if (std::find(labels.begin(), labels.end(), "walk") == labels.end() ||
-        std::find(labels.begin(), labels.end(), "run") == labels.end())
-        return c;
-    c.label = GaitByExcursion(excursions, labels, PelvisExcursion(height_vector), k);
+    if (!IsGait(c.label) || !allows("walk") || !allows("run") || !gait.HasWalkAndRun()) return c;
+    c.label = GaitByExcursion(gait.excursions, gait.labels, PelvisExcursion(height_vector), k);
     return c;
 }
 
@@ -150,7 +155,7 @@ Classification BehaviourClassifier::ClassifyAmong(const Eigen::VectorXd& height_
         TwoStageVote(db_.coordinates(), db_.example_labels(), db_.pca().Project(height_vector),
                      db_.config().neighbours, db_.reject_distance(),
                      db_.config().behaviour_components, allowed),
-        height_vector, db_.examples(), db_.config().neighbours, allowed);
+        height_vector, gait_, db_.config().neighbours, allowed);
 }
 
 Classification BehaviourClassifier::Classify(const Eigen::VectorXd& height_vector) const {
@@ -163,7 +168,7 @@ Classification BehaviourClassifier::Classify(const Eigen::VectorXd& height_vecto
         TwoStageVote(db_.coordinates(), db_.example_labels(), db_.pca().Project(height_vector),
                      db_.config().neighbours, db_.reject_distance(),
                      db_.config().behaviour_components),
-        height_vector, db_.examples(), db_.config().neighbours);
+        height_vector, gait_, db_.config().neighbours);
 }
 
 Classification BehaviourClassifier::ClassifyHeights(const Eigen::MatrixXd& heights) const {

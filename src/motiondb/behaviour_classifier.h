@@ -49,16 +49,25 @@ double PelvisExcursion(const Eigen::VectorXd& height_vector);
 std::string GaitByExcursion(const std::vector<double>& excursions,
                             const std::vector<std::string>& labels, double query, int k);
 
+// The gait examples' pelvis excursions and labels, taken once per database (or fold).
+struct GaitExcursions {
+    std::vector<double> excursions;
+    std::vector<std::string> labels;
+    bool HasWalkAndRun() const;
+    static GaitExcursions Of(const std::vector<MotionExample>& examples);
+};
+
 // The classification `c` of `height_vector` with walk against run told apart by pelvis
-// excursion among the gait examples of `examples` (when `c` is a gait and both are allowed).
+// excursion among `gait` (when `c` is a gait and both walk and run are allowed and there).
 Classification WithGaitByExcursion(Classification c, const Eigen::VectorXd& height_vector,
-                                   const std::vector<MotionExample>& examples, int k,
+                                   const GaitExcursions& gait, int k,
                                    const std::vector<std::string>& allowed = {});
 
 class BehaviourClassifier {
   public:
     // The database must outlive the classifier.
-    explicit BehaviourClassifier(const MotionDatabase& db) : db_(db) {}
+    explicit BehaviourClassifier(const MotionDatabase& db)
+        : db_(db), gait_(GaitExcursions::Of(db.examples())) {}
 
     // Classifies a height vector of 5m values (the database's m).
     Classification Classify(const Eigen::VectorXd& height_vector) const;
@@ -71,6 +80,7 @@ class BehaviourClassifier {
 
   private:
     const MotionDatabase& db_;
+    GaitExcursions gait_;
 };
 
 }  // namespace mocapnav::motiondb

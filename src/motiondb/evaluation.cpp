@@ -70,12 +70,13 @@ std::vector<std::string> RunFold(const std::vector<MotionExample>& examples, con
                       : std::min(config.components, full.components());
     const PcaModel pca = full.Truncated(std::max(1, k));
     const Eigen::MatrixXd coords = pca.ProjectRows(rows);
+    const GaitExcursions gait = GaitExcursions::Of(train);
     for (size_t i : fold.test) {
         const Eigen::VectorXd& hv = examples[i].height_vector;
         predicted.push_back(
             WithGaitByExcursion(TwoStageVote(coords, labels, pca.Project(hv), config.neighbours, 0,
                                              config.behaviour_components),
-                                hv, train, config.neighbours)
+                                hv, gait, config.neighbours)
                 .label);
     }
     return predicted;

@@ -185,16 +185,24 @@ BoxSpec Slab(const SceneSpec& s, double x, double max_depth, core::RngStream& r)
     return Across(s, x, depth, bottom, 0.12, yaw);
 }
 
+// The room `half_length` either side of x = 0: its floor, start and goal 0.8 m inside its
+// ends, both facing from start to goal.
+void SizeRoom(SceneSpec& s, double half_length) {
+    s.floor_min = {-half_length, -3};
+    s.floor_max = {half_length, 3};
+    s.start.x() = -half_length + 0.8;
+    s.goal.x() = half_length - 0.8;
+    s.start.z() = std::atan2(s.goal.y() - s.start.y(), s.goal.x() - s.start.x()) * 180 / kPi;
+    s.goal.z() = s.start.z();
+}
+
 SceneSpec Base(const std::string& family, int i, std::uint64_t seed, core::RngStream& r,
                double half_length) {
     SceneSpec s;
     s.name = fmt::format("{}-{:04d}", family, i);
-    s.floor_min = {-half_length, -3};
-    s.floor_max = {half_length, 3};
-    s.start = {-half_length + 0.8, r.Uniform(-1, 1), 0};
-    s.goal = {half_length - 0.8, r.Uniform(-1, 1), 0};
-    s.start.z() = std::atan2(s.goal.y() - s.start.y(), s.goal.x() - s.start.x()) * 180 / kPi;
-    s.goal.z() = s.start.z();
+    s.start.y() = r.Uniform(-1, 1);
+    s.goal.y() = r.Uniform(-1, 1);
+    SizeRoom(s, half_length);
     s.seed = core::DeriveSeed(seed, s.name) % 1000000;
     return s;
 }
@@ -213,7 +221,7 @@ SceneSpec Spacing(int i, std::uint64_t seed, core::RngStream& r) {
     const int count = 2 + static_cast<int>(r.Below(3));
     std::vector<double> gap = {0.0};
     for (int k = 1; k < count; ++k) gap.push_back(r.Uniform(1.5, 5.0));
-    SceneSpec s = Base("spacing", i, seed, r, 9);  // the floor is sized below, once placed
+    SceneSpec s = Base("spacing", i, seed, r, 9);  // resized below, once the boxes are placed
     std::vector<BoxSpec> boxes;
     double x = 0;
     for (int k = 0; k < count; ++k) {
@@ -227,14 +235,9 @@ SceneSpec Spacing(int i, std::uint64_t seed, core::RngStream& r) {
         b.center.x() = x;
         boxes.push_back(b);
     }
-    const double middle = 0.5 * x, half = middle + 4.5;
+    const double middle = 0.5 * x;
     for (BoxSpec& b : boxes) b.center.x() -= middle;
-    s.floor_min.x() = -half;
-    s.floor_max.x() = half;
-    s.start.x() = -half + 0.8;
-    s.goal.x() = half - 0.8;
-    s.start.z() = std::atan2(s.goal.y() - s.start.y(), s.goal.x() - s.start.x()) * 180 / kPi;
-    s.goal.z() = s.start.z();
+    SizeRoom(s, middle + 4.5);
     s.obstacles = std::move(boxes);
     s.description = fmt::format(
         "generated spacing: {} obstacles across the room, 1.5-5 m of floor between them", count);

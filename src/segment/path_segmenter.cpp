@@ -46,12 +46,15 @@ std::string SegmentationParams::ToString() const {
                        change_rate_mps, margin_s, neutral_tolerance_m);
 }
 
-std::vector<PathSegment> SegmentPath(const std::vector<planner::PathSample>& path,
-                                     const planner::BoxHeights& neutral, double fps,
-                                     const SegmentationParams& params) {
+namespace {
+
+// 1. Events: from a strong change, through frames that stay away from neutral, to the last
+//    strong change (a rise, its plateau and its fall are one event).
+std::vector<PathSegment> FindEvents(const std::vector<planner::PathSample>& path,
+                                    const planner::BoxHeights& neutral, double fps,
+                                    const SegmentationParams& params) {
     const int n = static_cast<int>(path.size());
-    std::vector<PathSegment> out;
-    if (n == 0) return out;
+    const double tolerance = params.neutral_tolerance_m;
     auto strong = [&](int i) {
         if (i <= 0) return false;
         double rate = 0;
@@ -61,15 +64,12 @@ std::vector<PathSegment> SegmentPath(const std::vector<planner::PathSample>& pat
         }
         return rate * fps > params.change_rate_mps;
     };
-    // 1. Events: from a strong change, through frames that stay away from neutral, to the last
-    //    strong change (a rise, its plateau and its fall are one event).
-    const double tolerance = params.neutral_tolerance_m;
     std::vector<PathSegment> events;
     for (int i = 1; i < n; ++i) {
         if (!strong(i)) continue;
         int j = i;
         while (j + 1 < n && (strong(j + 1) || Deviation(path[static_cast<size_t>(j + 1)].heights,
-                                                        neutral) > params.neutral_tolerance_m))
+                                                        neutral) > tolerance))
             ++j;
         // Where the boxes go from sunk straight to raised (or back) without resting at
         // neutral, the event is two: the lowering and the rise, cut where one ends.
@@ -88,15 +88,22 @@ std::vector<PathSegment> SegmentPath(const std::vector<planner::PathSample>& pat
         events.push_back(WithPeak(path, neutral, {from, j, true, -1}));
         i = j;
     }
-    // 2. Margins. Where two events' margins meet, lowerings merge (the body stays down from
-    //    one obstacle to the next), while a rise stays an event of its own: a jump merged into a
-    //    crawl or another jump would be lost. Those two share the frames between them, halved.
-    const int margin = static_cast<int>(std::lround(params.margin_s * fps));
+    return events;
+}
+
+// 2. Margins. Where two events' margins meet, lowerings merge (the body stays down from one
+//    obstacle to the next), while a rise stays an event of its own: a jump merged into a crawl
+//    or another jump would be lost. Those two share the frames between them, halved. The path
+//    ends walking: the last event's margin leaves a margin's frames for the walk after it (a
+//    landing right before the goal still walks out of it), if its own frames do.
+std::vector<PathSegment> WithMargins(const std::vector<planner::PathSample>& path,
+                                     const planner::BoxHeights& neutral,
+                                     const std::vector<PathSegment>& events, int margin,
+                                     double tolerance) {
+    const int n = static_cast<int>(path.size());
     auto raises = [&](const PathSegment& e) {
-        for (int k = e.first; k <= e.last; ++k) {
-            const auto& h = path[static_cast<size_t>(k)].heights;
-            if (h[0] - neutral[0] > params.neutral_tolerance_m) return true;
-        }
+        for (int k = e.first; k <= e.last; ++k)
+            if (Kind(path[static_cast<size_t>(k)].heights, neutral, tolerance) == 1) return true;
         return false;
     };
     std::vector<PathSegment> merged;
@@ -125,10 +132,22 @@ std::vector<PathSegment> SegmentPath(const std::vector<planner::PathSample>& pat
         previous_last = last;
         previous_raises = up;
     }
-    // The path ends walking: the last event's margin leaves a margin's frames for the walk
-    // after it (a landing right before the goal still walks out of it), if its own frames do.
     if (!merged.empty() && merged.back().last > n - 1 - margin)
         merged.back().last = std::max(previous_last, n - 1 - margin);
+    return merged;
+}
+
+}  // namespace
+
+std::vector<PathSegment> SegmentPath(const std::vector<planner::PathSample>& path,
+                                     const planner::BoxHeights& neutral, double fps,
+                                     const SegmentationParams& params) {
+    const int n = static_cast<int>(path.size());
+    std::vector<PathSegment> out;
+    if (n == 0) return out;
+    const int margin = static_cast<int>(std::lround(params.margin_s * fps));
+    const std::vector<PathSegment> merged = WithMargins(
+        path, neutral, FindEvents(path, neutral, fps, params), margin, params.neutral_tolerance_m);
     // 3. Locomotion fills the gaps. A gap of one frame is no piece (a piece is resampled into
     //    a height vector, which needs two frames): the event before takes it, or at the start
     //    the event after.

@@ -60,6 +60,14 @@ double DropAt(const std::vector<std::pair<double, double>>& profile, double s) {
     const double t = (s - a.first) / std::max(1e-12, b.first - a.first);
     return (1 - t) * a.second + t * b.second;
 }
+// The largest drop over the span from the hips at `s` to the head `lead` ahead of them: the
+// whole span must be low enough.
+double DropAhead(const std::vector<std::pair<double, double>>& drops, double s, double lead) {
+    double drop = 0;
+    for (double d = 0; d <= lead + 1e-9; d += 0.02) drop = std::max(drop, DropAt(drops, s + d));
+    return drop;
+}
+
 // A smooth profile never below `u`: the largest value within kRadius frames, averaged over a
 // Gaussian no wider. The planner's head profile is piecewise linear, and a pelvis that
 // follows its corners changes speed in one frame.
@@ -87,9 +95,7 @@ void RaiseWhereTheHeadHits(const CharacterRig& rig, const std::vector<SynthFrame
     bool raised = false;
     for (size_t i = 0; i < depth.size(); ++i) {
         const double s = req.s_from + static_cast<double>(i) * step;
-        double drop = 0;
-        for (double d = 0; d <= lead + 1e-9; d += 0.02)
-            drop = std::max(drop, DropAt(req.head_drop_m, s + d));
+        const double drop = DropAhead(req.head_drop_m, s, lead);
         if (drop <= 0) continue;
         // Where the planner lowered the head box by `drop`, its top is this high (and clear of
         // the obstacle).
@@ -178,9 +184,7 @@ void RunBend(const CharacterRig& rig, const LocomotionBlender& blender,
     std::vector<double> depth(static_cast<size_t>(n));
     for (int i = 0; i < n; ++i) {
         const double s = req.s_from + i * step;
-        double drop = 0;
-        for (double d = 0; d <= lead + 1e-9; d += 0.02)
-            drop = std::max(drop, DropAt(req.head_drop_m, s + d));
+        const double drop = DropAhead(req.head_drop_m, s, lead);
         depth[static_cast<size_t>(i)] = deepest > 0 ? std::clamp(drop / deepest, 0.0, 1.0) : 0.0;
     }
     depth = SmoothAbove(depth);

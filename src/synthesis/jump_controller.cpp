@@ -55,11 +55,7 @@ double GroundFootReach(const CharacterRig& rig, const SourceMotion& m,
     double reach = front ? -1e300 : 1e300;
     for (int side = 0; side < 2; ++side) {
         if ((c[0] || c[1]) && !c[static_cast<size_t>(side)]) continue;
-        std::vector<int> joints = {rig.ankle[static_cast<size_t>(side)],
-                                   rig.toe[static_cast<size_t>(side)]};
-        for (int j : rig.skeleton->Children(rig.toe[static_cast<size_t>(side)]))
-            joints.push_back(j);
-        for (int j : joints) {
+        for (int j : rig.FootPoints(side)) {
             const double d = (unface * (p.col(j) - pose.root_position)).z() * rig.unit_to_m;
             reach = front ? std::max(reach, d) : std::min(reach, d);
         }
@@ -78,11 +74,8 @@ double LowestFootOver(const CharacterRig& rig, const Pose& pose, const PathPoint
         if (std::abs((p.col(j) - obstacle.position).dot(along)) * rig.unit_to_m <= reach)
             lowest = std::min(lowest, p(1, j));
     };
-    for (int side = 0; side < 2; ++side) {
-        consider(rig.ankle[static_cast<size_t>(side)]);
-        consider(rig.toe[static_cast<size_t>(side)]);
-        for (int c : rig.skeleton->Children(rig.toe[static_cast<size_t>(side)])) consider(c);
-    }
+    for (int side = 0; side < 2; ++side)
+        for (int j : rig.FootPoints(side)) consider(j);
     return lowest;
 }
 
@@ -111,22 +104,29 @@ void SmoothProgress(std::vector<double>& s, size_t peak, double peak_s) {
     }
 }
 
-}  // namespace
-
-JumpPlan PlanJump(const CharacterRig& rig, const std::vector<EventSource>& jumps,
-                  const JumpRequest& req, double min_flight_m) {
-    MOCAPNAV_CHECK(!jumps.empty(), "no jump example can drive the character");
+// The example closest in speed and in how high it lifts the feet over the obstacle.
+const EventSource* ClosestJump(const std::vector<EventSource>& jumps, const JumpRequest& req) {
     const double needed_rise = req.clearance_m + 0.08;
-    JumpPlan plan;
+    const EventSource* best = nullptr;
     double best_score = 1e300;
     for (const EventSource& e : jumps) {
         const double score = std::abs(e.params.speed_mps - req.speed_mps) / 0.5 +
                              std::abs(e.params.jump_height_feet_m - needed_rise) / 0.1;
         if (score < best_score) {
             best_score = score;
-            plan.source = &e;
+            best = &e;
         }
     }
+    return best;
+}
+
+}  // namespace
+
+JumpPlan PlanJump(const CharacterRig& rig, const std::vector<EventSource>& jumps,
+                  const JumpRequest& req, double min_flight_m) {
+    MOCAPNAV_CHECK(!jumps.empty(), "no jump example can drive the character");
+    JumpPlan plan;
+    plan.source = ClosestJump(jumps, req);
     const SourceMotion& m = *plan.source->motion;
     const motiondb::ExampleWindow& w = plan.source->window;
     int peak = w.peak >= 0 ? w.peak : (w.first + w.last) / 2;

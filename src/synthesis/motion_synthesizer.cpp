@@ -122,8 +122,11 @@ struct PieceExtent {
 // The lowest underside of an obstacle over a point of the path (m above the floor), within
 // 0.3 m of it (the body's half width); +inf where nothing is over it. Obstacles standing on
 // the floor (walls, boxes) are no roof.
+// An obstacle whose underside is this low stands on the floor.
+constexpr double kOnFloorM = 0.05;
+
 double FreeHeightAt(const scene::Scene& scene, const Eigen::Vector2d& position) {
-    constexpr double kBeside = 0.3, kOnFloor = 0.05;
+    constexpr double kBeside = 0.3;
     double free = std::numeric_limits<double>::infinity();
     for (const scene::Obstacle& o : scene.obstacles) {
         Eigen::Vector3d lo, hi;
@@ -138,7 +141,7 @@ double FreeHeightAt(const scene::Scene& scene, const Eigen::Vector2d& position) 
             lo = o.mesh.Min();
             hi = o.mesh.Max();
         }
-        if (lo.z() <= kOnFloor || (at.array() < lo.head<2>().array() - kBeside).any() ||
+        if (lo.z() <= kOnFloorM || (at.array() < lo.head<2>().array() - kBeside).any() ||
             (at.array() > hi.head<2>().array() + kBeside).any())
             continue;
         free = std::min(free, lo.z());
@@ -226,17 +229,16 @@ constexpr double kRunUpSqueezeM = 0.1;
 // How far a crawl chain may be moved on towards its obstacle by the piece before it.
 constexpr double kCrawlShiftM = 0.05;
 
-// How far from `at` along the path the obstacles standing on the floor reach, on lines
-// beside the path as far out as the feet (0.2 m), within 1 m of it, plus a foot's radius: a
-// wall at an angle to the path is crossed earlier by one foot than by the other. 0 where no
-// box is there.
+// How far from `at` along the path the boxes standing on the floor reach, on lines beside the
+// path as far out as the feet go, within 1 m of it, plus a foot's radius: a wall at an angle
+// to the path is crossed earlier by one foot than by the other. 0 where no box is there.
 double ReachAlongPath(const scene::Scene& scene, const Eigen::Vector2d& at,
                       const Eigen::Vector2d& along) {
     constexpr double kFeetOut = 0.35, kWithin = 1.0, kFootRadius = 0.05;
     const Eigen::Vector2d side(-along.y(), along.x());
     double reach = 0;
     for (const scene::Obstacle& o : scene.obstacles) {
-        if (o.kind != scene::Obstacle::Kind::kBox || o.center.z() - 0.5 * o.size.z() > 0.05)
+        if (o.kind != scene::Obstacle::Kind::kBox || o.center.z() - 0.5 * o.size.z() > kOnFloorM)
             continue;
         const double c = std::cos(o.yaw_rad), sn = std::sin(o.yaw_rad);
         auto local = [&](const Eigen::Vector2d& v) {
@@ -327,121 +329,176 @@ struct PlacedEvents {
 // 1. Where each piece runs along the path. Events get their natural extent (a jump its clip's
 // stride around the obstacle, a crawl its chain); walks fill the gaps. Where an event would
 // start before the one before has ended, the two are planned together: a crawl before a jump
-// ends early, a crawl after a crawl is one crawl under both, and what still overlaps is a
-// conflict.
-PlacedEvents PlaceEvents(const MotionLibrary& lib, const std::vector<planner::PathSample>& path,
-                         const std::vector<segment::ClassifiedSegment>& segments,
-                         const planner::BoxModelParams& box, double min_walk_m,
-                         const scene::Scene* scene, const std::vector<double>& lead_in_s) {
-    PlacedEvents out;
-    std::vector<PieceExtent>& ext = out.ext;
-    out.crawls.assign(segments.size(), false);
-    ext.resize(segments.size());
-    auto conflict = [&](int a, int b, double at, double missing) {
-        out.conflicts.push_back({a, b, segments[static_cast<size_t>(a)].label,
-                                 b < 0 ? "goal" : segments[static_cast<size_t>(b)].label, at,
-                                 missing});
-    };
-    double cursor = path.front().s_m;
-    int last = -1;  // the event before
-    for (size_t i = 0; i < segments.size(); ++i) {
-        const segment::ClassifiedSegment& seg = segments[i];
-        PieceExtent& e = ext[i];
-        e.s_from = path[static_cast<size_t>(seg.range.first)].s_m;
-        e.s_to = i + 1 < segments.size()
-                     ? path[static_cast<size_t>(segments[i + 1].range.first)].s_m
-                     : path.back().s_m;
-        const bool after_crawl = last >= 0 && out.crawls[static_cast<size_t>(last)];
-        CrawlRequest crawl;
-        if (seg.label == "crawl" && lib.crawl.complete()) {
-            crawl = CrawlRequestOf(path, seg, box, scene);
-            out.crawls[i] = crawl.under_to_m >= crawl.under_from_m;  // the planner lay down
-        }
-        if (seg.label == "jump" && !lib.jumps.empty()) {
-            PlaceJump(lib, scene, path, seg, box, lead_in_s[i], e);
-            if (after_crawl && cursor > e.s_from)
-                cursor = EndCrawlBy(lib, scene, path, e.s_from, ext[static_cast<size_t>(last)]);
-            // Getting up, the hands push off the floor ahead of the hips: not in the wall.
-            const double ahead = after_crawl
-                                     ? FrontmostReach(lib.rig, ext[static_cast<size_t>(last)].crawl,
-                                                      e.jump_request.clearance_m + 0.05) -
-                                           (e.jump_request.obstacle_s_m - e.jump_request.reach_m)
-                                     : 0.0;
-            if (last >= 0 && (cursor > e.s_from + kRunUpSqueezeM || ahead > 0))
-                conflict(last, static_cast<int>(i), e.s_from, std::max(cursor - e.s_from, ahead));
-            e.s_from = std::max(cursor, e.s_from);
-            e.s_to = std::max(e.s_from + 0.2, e.s_to);
-        } else if (out.crawls[i]) {
-            double shift = PlaceCrawl(lib, scene, path, crawl, cursor, e);
-            if (after_crawl && shift > kCrawlShiftM) {
-                // Both chains do not fit: one crawl, down under the first, up after the second.
-                PieceExtent& before = ext[static_cast<size_t>(last)];
-                CrawlRequest both = before.crawl_request;
-                both.under_to_m = crawl.under_to_m;
-                both.clearance_m = std::min(both.clearance_m, crawl.clearance_m);
-                PlaceCrawl(lib, scene, path, both, before.s_from, before);
-                before.crawl.notes.push_back(fmt::format(
-                    "crawls on under the next obstacle too (segment {}): no room to stand up "
-                    "between them",
-                    i));
-                out.crawls[i] = false;
-                e.s_from = e.s_to = cursor = before.s_to;
-                continue;
+// or a bend ends early, a crawl after a crawl is one crawl under both, and what still
+// overlaps is a conflict.
+class EventPlacer {
+  public:
+    EventPlacer(const MotionLibrary& lib, const std::vector<planner::PathSample>& path,
+                const std::vector<segment::ClassifiedSegment>& segments,
+                const planner::BoxModelParams& box, double min_walk_m, const scene::Scene* scene,
+                const std::vector<double>& lead_in_s)
+        : lib_(lib),
+          path_(path),
+          segments_(segments),
+          box_(box),
+          min_walk_m_(min_walk_m),
+          scene_(scene),
+          lead_in_s_(lead_in_s) {}
+
+    PlacedEvents Place() {
+        out_.crawls.assign(segments_.size(), false);
+        out_.ext.resize(segments_.size());
+        cursor_ = path_.front().s_m;
+        for (size_t i = 0; i < segments_.size(); ++i) {
+            const segment::ClassifiedSegment& seg = segments_[i];
+            PieceExtent& e = out_.ext[i];
+            e.s_from = path_[static_cast<size_t>(seg.range.first)].s_m;
+            e.s_to = i + 1 < segments_.size()
+                         ? path_[static_cast<size_t>(segments_[i + 1].range.first)].s_m
+                         : path_.back().s_m;
+            CrawlRequest crawl;
+            if (seg.label == "crawl" && lib_.crawl.complete()) {
+                crawl = CrawlRequestOf(path_, seg, box_, scene_);
+                out_.crawls[i] = crawl.under_to_m >= crawl.under_from_m;  // the planner lay down
             }
-            // Lying down, the legs reach back: past a wall jumped just before, they would lie
-            // in it. Then the chain lies down as late as the obstacle over it allows.
-            const bool after_jump =
-                last >= 0 && segments[static_cast<size_t>(last)].label == "jump";
-            auto behind = [&] {
-                if (!after_jump) return 0.0;
-                const JumpRequest& jumped = ext[static_cast<size_t>(last)].jump_request;
-                return jumped.obstacle_s_m + jumped.reach_m - RearmostReach(lib.rig, e.crawl);
-            };
-            if (after_jump && scene && (shift > kCrawlShiftM || behind() > 0))
-                shift = PlaceCrawl(lib, scene, path, UnderTheRoof(*scene, path, crawl), cursor, e);
-            if (last >= 0 && (shift > kCrawlShiftM || behind() > 0))
-                conflict(last, static_cast<int>(i), e.s_from, std::max(shift, behind()));
-        } else if (seg.range.event) {
-            // A bend: a crawl before it gets up before the bend must start going down.
-            if (after_crawl && cursor > e.s_from)
-                cursor = EndCrawlBy(lib, scene, path, e.s_from, ext[static_cast<size_t>(last)]);
-            if (last >= 0 && cursor > e.s_from + kRunUpSqueezeM)
-                conflict(last, static_cast<int>(i), e.s_from, cursor - e.s_from);
-            e.s_from = std::max(cursor, e.s_from);
-            e.s_to = std::max(e.s_from + 0.2, e.s_to);
+            if (seg.label == "jump" && !lib_.jumps.empty()) {
+                Jump(i);
+            } else if (out_.crawls[i]) {
+                if (!Crawl(i, crawl)) continue;
+            } else if (seg.range.event) {
+                Bend(i);
+            }
+            cursor_ = e.s_to;
+            if (seg.range.event) last_ = static_cast<int>(i);
         }
-        cursor = e.s_to;
-        if (seg.range.event) last = static_cast<int>(i);
+        EndBeforeTheGoal();
+        FillWalks();
+        return std::move(out_);
     }
+
+  private:
+    PieceExtent& Ext(int i) { return out_.ext[static_cast<size_t>(i)]; }
+    // The crawl just before segment being placed, if the event before is one.
+    PieceExtent* CrawlBefore() {
+        return last_ >= 0 && out_.crawls[static_cast<size_t>(last_)] ? &Ext(last_) : nullptr;
+    }
+    void Conflict(int a, int b, double at, double missing) {
+        out_.conflicts.push_back({a, b, segments_[static_cast<size_t>(a)].label,
+                                  b < 0 ? "goal" : segments_[static_cast<size_t>(b)].label, at,
+                                  missing});
+    }
+
+    void Jump(size_t i) {
+        PieceExtent& e = out_.ext[i];
+        PlaceJump(lib_, scene_, path_, segments_[i], box_, lead_in_s_[i], e);
+        double ahead = 0;
+        if (PieceExtent* crawl = CrawlBefore()) {
+            if (cursor_ > e.s_from) cursor_ = EndCrawlBy(lib_, scene_, path_, e.s_from, *crawl);
+            // Getting up, the hands push off the floor ahead of the hips: not in the wall.
+            ahead = FrontmostReach(lib_.rig, crawl->crawl, e.jump_request.clearance_m + 0.05) -
+                    (e.jump_request.obstacle_s_m - e.jump_request.reach_m);
+        }
+        if (last_ >= 0 && (cursor_ > e.s_from + kRunUpSqueezeM || ahead > 0))
+            Conflict(last_, static_cast<int>(i), e.s_from, std::max(cursor_ - e.s_from, ahead));
+        e.s_from = std::max(cursor_, e.s_from);
+        e.s_to = std::max(e.s_from + 0.2, e.s_to);
+    }
+
+    // False when the crawl became part of the crawl before it.
+    bool Crawl(size_t i, const CrawlRequest& crawl) {
+        PieceExtent& e = out_.ext[i];
+        double shift = PlaceCrawl(lib_, scene_, path_, crawl, cursor_, e);
+        if (PieceExtent* before = CrawlBefore(); before && shift > kCrawlShiftM) {
+            // Both chains do not fit: one crawl, down under the first, up after the second.
+            CrawlRequest both = before->crawl_request;
+            both.under_to_m = crawl.under_to_m;
+            both.clearance_m = std::min(both.clearance_m, crawl.clearance_m);
+            PlaceCrawl(lib_, scene_, path_, both, before->s_from, *before);
+            before->crawl.notes.push_back(fmt::format(
+                "crawls on under the next obstacle too (segment {}): no room to stand up "
+                "between them",
+                i));
+            out_.crawls[i] = false;
+            e.s_from = e.s_to = cursor_ = before->s_to;
+            return false;
+        }
+        // Lying down, the legs reach back: past a wall jumped just before, they would lie in
+        // it. Then the chain lies down as late as the obstacle over it allows.
+        const JumpRequest* jumped =
+            last_ >= 0 && segments_[static_cast<size_t>(last_)].label == "jump"
+                ? &Ext(last_).jump_request
+                : nullptr;
+        auto behind = [&] {
+            return jumped
+                       ? jumped->obstacle_s_m + jumped->reach_m - RearmostReach(lib_.rig, e.crawl)
+                       : 0.0;
+        };
+        double legs = behind();
+        if (jumped && scene_ && (shift > kCrawlShiftM || legs > 0)) {
+            shift =
+                PlaceCrawl(lib_, scene_, path_, UnderTheRoof(*scene_, path_, crawl), cursor_, e);
+            legs = behind();
+        }
+        if (last_ >= 0 && (shift > kCrawlShiftM || legs > 0))
+            Conflict(last_, static_cast<int>(i), e.s_from, std::max(shift, legs));
+        return true;
+    }
+
+    // A bend: a crawl before it gets up before the bend must start going down.
+    void Bend(size_t i) {
+        PieceExtent& e = out_.ext[i];
+        if (PieceExtent* crawl = CrawlBefore(); crawl && cursor_ > e.s_from)
+            cursor_ = EndCrawlBy(lib_, scene_, path_, e.s_from, *crawl);
+        if (last_ >= 0 && cursor_ > e.s_from + kRunUpSqueezeM)
+            Conflict(last_, static_cast<int>(i), e.s_from, cursor_ - e.s_from);
+        e.s_from = std::max(cursor_, e.s_from);
+        e.s_to = std::max(e.s_from + 0.2, e.s_to);
+    }
+
     // The last event's getting up must end before the goal, and a landing leaves room for
     // the walk out of it (half a transition's; a crawl's chain ends walking).
-    if (last >= 0) {
-        PieceExtent& e = ext[static_cast<size_t>(last)];
-        double goal = path.back().s_m;
-        if (out.crawls[static_cast<size_t>(last)] && e.s_to > goal)
-            EndCrawlBy(lib, scene, path, goal, e);
-        if (segments[static_cast<size_t>(last)].label == "jump") goal -= 0.5 * min_walk_m;
-        if (e.s_to > goal + 1e-6) conflict(last, -1, goal, e.s_to - goal);
+    void EndBeforeTheGoal() {
+        if (last_ < 0) return;
+        PieceExtent& e = Ext(last_);
+        double goal = path_.back().s_m;
+        if (out_.crawls[static_cast<size_t>(last_)] && e.s_to > goal)
+            EndCrawlBy(lib_, scene_, path_, goal, e);
+        if (segments_[static_cast<size_t>(last_)].label == "jump") goal -= 0.5 * min_walk_m_;
+        if (e.s_to > goal + 1e-6) Conflict(last_, -1, goal, e.s_to - goal);
     }
+
     // Walks end where the next piece starts; the last piece ends at the goal.
-    for (size_t i = 0; i < segments.size(); ++i) {
-        // An event keeps its own start after an event that ended before it (a crawl ended
-        // early): the gap is walked (WalkTheGap), not its run-up stretched.
-        if (i > 0)
-            ext[i].s_from = segments[i].range.event && segments[i - 1].range.event
-                                ? std::max(ext[i].s_from, ext[i - 1].s_to)
-                                : ext[i - 1].s_to;
-        if (!segments[i].range.event && i + 1 < segments.size())
-            ext[i].s_to = std::max(ext[i].s_from, ext[i + 1].s_from);
-        if (i + 1 == segments.size()) ext[i].s_to = std::max(ext[i].s_from, path.back().s_m);
+    void FillWalks() {
+        std::vector<PieceExtent>& ext = out_.ext;
+        for (size_t i = 0; i < segments_.size(); ++i) {
+            // An event keeps its own start after an event that ended before it (a crawl ended
+            // early): the gap is walked (WalkTheGap), not its run-up stretched.
+            if (i > 0)
+                ext[i].s_from = segments_[i].range.event && segments_[i - 1].range.event
+                                    ? std::max(ext[i].s_from, ext[i - 1].s_to)
+                                    : ext[i - 1].s_to;
+            if (!segments_[i].range.event && i + 1 < segments_.size())
+                ext[i].s_to = std::max(ext[i].s_from, ext[i + 1].s_from);
+            if (i + 1 == segments_.size()) ext[i].s_to = std::max(ext[i].s_from, path_.back().s_m);
+        }
+        // A last walk shorter than half a transition is left out: the piece before reaches the
+        // goal, or nearly (a walk of a frame or two turns faster than any transition may).
+        if (ext.size() > 1 && !segments_.back().range.event &&
+            ext.back().s_to - ext.back().s_from < 0.5 * min_walk_m_)
+            ext.back().s_to = ext.back().s_from;
     }
-    // A last walk shorter than half a transition is left out: the piece before reaches the
-    // goal, or nearly (a walk of a frame or two turns faster than any transition may).
-    if (ext.size() > 1 && !segments.back().range.event &&
-        ext.back().s_to - ext.back().s_from < 0.5 * min_walk_m)
-        ext.back().s_to = ext.back().s_from;
-    return out;
-}
+
+    const MotionLibrary& lib_;
+    const std::vector<planner::PathSample>& path_;
+    const std::vector<segment::ClassifiedSegment>& segments_;
+    const planner::BoxModelParams& box_;
+    const double min_walk_m_;
+    const scene::Scene* scene_;
+    const std::vector<double>& lead_in_s_;
+    PlacedEvents out_;
+    double cursor_ = 0;  // where the pieces placed so far end
+    int last_ = -1;      // the event before
+};
 
 // A walk into a crawl ends at the phase of the walk into the crouch at the chain's start, so the
 // clip steps on with the same foot: out of step, the switch blended a planted foot into a
@@ -488,6 +545,70 @@ void StepIntoCrawl(const MotionLibrary& lib, const FilePath& path, double speed,
     pieces[2].s_from = event_after ? std::max(pieces[2].s_from, chain.s_to) : chain.s_to;
 }
 
+// The bend over a segment: its extent, and how far the planner lowered the head box along it.
+BendRequest BendRequestOf(const std::vector<planner::PathSample>& path,
+                          const segment::ClassifiedSegment& seg, const PieceExtent& e,
+                          const planner::BoxModelParams& box, double speed) {
+    BendRequest req;
+    req.s_from = e.s_from;
+    req.s_to = e.s_to;
+    req.speed_mps = speed;
+    req.crawl = seg.label == "crawl";
+    req.head_limit_m = 1e300;
+    for (int f = seg.range.first; f <= seg.range.last; ++f) {
+        const planner::PathSample& p = path[static_cast<size_t>(f)];
+        req.head_drop_m.emplace_back(p.s_m, std::max(0.0, box.boxes[4].neutral_m - p.heights[4]));
+        req.head_limit_m = std::min(req.head_limit_m, box.Top(4, p.heights[4]));
+    }
+    return req;
+}
+
+// Where the event after starts further on than this one ended (this one ended early), the
+// character walks there, in step, as part of this piece.
+void WalkTheGap(const MotionLibrary& lib, const FilePath& path, double from, double to,
+                const std::string& next, double speed, double fps, double& phase,
+                SynthesisResult& r, ControllerReport& report) {
+    if (to <= from + 1e-3) return;
+    r.boundaries.push_back(static_cast<int>(r.frames.size()));
+    RunLocomotion(*lib.locomotion, path, from, to, speed, fps, phase, r.frames, report);
+    report.notes.push_back(fmt::format("then walks {:.2f} m to the {} after it", to - from, next));
+}
+
+// 3. The pieces joined: transitions at the switches (a jump made again, `lead_in_s[i]` > 0,
+// keeps its run-up's own progress), the pelvis's jolts smoothed, the feet planted, the crawl's
+// supports held and the arms kept clear.
+void FinishMotion(const MotionLibrary& lib, const SynthesisParams& params,
+                  const std::vector<bool>& crawls, const std::vector<double>& lead_in_s,
+                  SynthesisResult& r) {
+    std::vector<int> on_path;
+    for (size_t i = 0; i < r.segments.size(); ++i)
+        if (lead_in_s[i] > 0) on_path.push_back(r.segments[i].first_frame);
+    ApplyTransitions(r.frames, r.boundaries, params.transition, params.transition_s, params.fps,
+                     on_path);
+    // Under the 5 mm a pelvis step is held to, over captured walking's own jerk.
+    r.pelvis_smoothed_frames = SmoothPelvisJolts(r.frames, lib.rig.unit_to_m, 0.004);
+    if (!params.foot_ik) return;
+    std::vector<Pose> before;
+    before.reserve(r.frames.size());
+    for (const SynthFrame& f : r.frames) before.push_back(f.pose);
+    PlantFeet(lib.rig, r.frames, params.fps);
+    // 0.15 s each side of a switch: long enough for the correction's speed to change gently,
+    // short enough to keep most of the plants.
+    SmoothCorrectionsAtBoundaries(before, r.frames, r.boundaries,
+                                  std::max(2, static_cast<int>(std::lround(0.15 * params.fps))));
+    // After the smoothing: the crawl's supports are held and eased on their own (smoothed at
+    // the crawl's cuts, a hand held on its spot would drift off it and sweep along the floor).
+    for (size_t i = 0; i < r.segments.size(); ++i) {
+        if (crawls[i])
+            PlantCrawlSupports(lib.rig, r.frames, r.segments[i].first_frame,
+                               r.segments[i].last_frame, params.fps);
+    }
+    // Last, so that nothing moves the arms after; a turn is eased over its own 0.3 s.
+    if (params.scene)
+        r.arm_clearance =
+            KeepArmsClear(lib.rig, *params.scene, r.frames, params.fps, params.arm_clearance);
+}
+
 // The motion with each jump's run-up lengthened by `lead_in_s[i]` (segment i).
 SynthesisResult SynthesizeOnce(const MotionLibrary& lib,
                                const std::vector<planner::PathSample>& path,
@@ -501,7 +622,7 @@ SynthesisResult SynthesizeOnce(const MotionLibrary& lib,
         path.size() > 1 && path.back().t_s > 0 ? path.back().s_m / path.back().t_s : 1.2;
     const double min_walk_m = params.transition_s * speed;
     PlacedEvents placed =
-        PlaceEvents(lib, path, segments, box, min_walk_m, params.scene, lead_in_s);
+        EventPlacer(lib, path, segments, box, min_walk_m, params.scene, lead_in_s).Place();
     std::vector<PieceExtent>& ext = placed.ext;
     const std::vector<bool>& crawls = placed.crawls;
     r.conflicts = placed.conflicts;
@@ -531,20 +652,9 @@ SynthesisResult SynthesizeOnce(const MotionLibrary& lib,
             RunCrawl(lib.rig, ext[i].crawl, file_path, params.fps, r.frames, r.boundaries,
                      out.report, phase);
         } else if ((seg.label == "bend" || seg.label == "crawl") && !lib.bends.empty()) {
-            BendRequest req;
-            req.s_from = ext[i].s_from;
-            req.s_to = ext[i].s_to;
-            req.speed_mps = speed;
-            req.crawl = seg.label == "crawl";
-            req.head_limit_m = 1e300;
-            for (int f = seg.range.first; f <= seg.range.last; ++f) {
-                const planner::PathSample& p = path[static_cast<size_t>(f)];
-                req.head_drop_m.emplace_back(p.s_m,
-                                             std::max(0.0, box.boxes[4].neutral_m - p.heights[4]));
-                req.head_limit_m = std::min(req.head_limit_m, box.Top(4, p.heights[4]));
-            }
-            RunBend(lib.rig, *lib.locomotion, lib.bends, file_path, req, params.fps, phase,
-                    r.frames, out.report);
+            RunBend(lib.rig, *lib.locomotion, lib.bends, file_path,
+                    BendRequestOf(path, seg, ext[i], box, speed), params.fps, phase, r.frames,
+                    out.report);
         } else {
             if (seg.label != "walk" && seg.label != "run") {
                 out.report.notes.push_back(fmt::format(
@@ -557,51 +667,13 @@ SynthesisResult SynthesizeOnce(const MotionLibrary& lib,
             RunLocomotion(*lib.locomotion, file_path, ext[i].s_from, ext[i].s_to, speed, params.fps,
                           phase, r.frames, out.report);
         }
-        if (i + 1 < segments.size() && seg.range.event && segments[i + 1].range.event &&
-            ext[i + 1].s_from > ext[i].s_to + 1e-3) {
-            // The event after starts further on (this one ended early): walked to, in step.
-            r.boundaries.push_back(static_cast<int>(r.frames.size()));
-            RunLocomotion(*lib.locomotion, file_path, ext[i].s_to, ext[i + 1].s_from, speed,
-                          params.fps, phase, r.frames, out.report);
-            out.report.notes.push_back(fmt::format("then walks {:.2f} m to the {} after it",
-                                                   ext[i + 1].s_from - ext[i].s_to,
-                                                   segments[i + 1].label));
-        }
+        if (i + 1 < segments.size() && seg.range.event && segments[i + 1].range.event)
+            WalkTheGap(lib, file_path, ext[i].s_to, ext[i + 1].s_from, segments[i + 1].label, speed,
+                       params.fps, phase, r, out.report);
         out.last_frame = static_cast<int>(r.frames.size()) - 1;
         r.segments.push_back(std::move(out));
     }
-    std::vector<int> on_path;  // jumps made again: their run-up keeps its own progress
-    for (size_t i = 0; i < r.segments.size(); ++i)
-        if (lead_in_s[i] > 0) on_path.push_back(r.segments[i].first_frame);
-    ApplyTransitions(r.frames, r.boundaries, params.transition, params.transition_s, params.fps,
-                     on_path);
-    // 4 mm: under the 5 mm a step is held to, over captured walking's 2-4 mm jerk.
-    r.pelvis_smoothed_frames = SmoothPelvisJolts(r.frames, lib.rig.unit_to_m, 0.004);
-    if (params.foot_ik) {
-        std::vector<Pose> before;
-        before.reserve(r.frames.size());
-        for (const SynthFrame& f : r.frames) before.push_back(f.pose);
-        PlantFeet(lib.rig, r.frames, params.fps);
-        // 0.15 s each side of a switch: long enough for the correction's speed to change
-        // gently (the largest jump on the paper scenes fell from 14.7 to 1.2 rad/s), short
-        // enough to keep most of the plants. The price: foot skating rose 2-6% there.
-        SmoothCorrectionsAtBoundaries(
-            before, r.frames, r.boundaries,
-            std::max(2, static_cast<int>(std::lround(0.15 * params.fps))));
-        // After the smoothing: the crawl's supports are held and eased on their own (smoothed
-        // at the crawl's cuts, a hand held on its spot drifted off it and its lift to the next
-        // flattened into a 4 m/s sweep along the floor: the hands slid 0.009-0.013 m/s, 0.005
-        // planted after it).
-        for (size_t i = 0; i < r.segments.size(); ++i) {
-            if (crawls[i])
-                PlantCrawlSupports(lib.rig, r.frames, r.segments[i].first_frame,
-                                   r.segments[i].last_frame, params.fps);
-        }
-        // Last, so that nothing moves the arms after; a turn is eased over its own 0.3 s.
-        if (params.scene)
-            r.arm_clearance =
-                KeepArmsClear(lib.rig, *params.scene, r.frames, params.fps, params.arm_clearance);
-    }
+    FinishMotion(lib, params, crawls, lead_in_s, r);
     return r;
 }
 

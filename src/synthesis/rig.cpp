@@ -31,17 +31,20 @@ double LowestFootPoint(const CharacterRig& rig, const std::vector<Pose>& poses) 
     Eigen::Matrix3Xd p;
     for (const Pose& pose : poses) {
         PoseJointPositions(*rig.skeleton, pose, p);
-        for (int side = 0; side < 2; ++side) {
-            lowest = std::min({lowest, p(1, rig.ankle[static_cast<size_t>(side)]),
-                               p(1, rig.toe[static_cast<size_t>(side)])});
-            for (int c : rig.skeleton->Children(rig.toe[static_cast<size_t>(side)]))
-                lowest = std::min(lowest, p(1, c));
-        }
+        for (int side = 0; side < 2; ++side)
+            for (int j : rig.FootPoints(side)) lowest = std::min(lowest, p(1, j));
     }
     return lowest;
 }
 
 }  // namespace
+
+std::vector<int> CharacterRig::FootPoints(int side) const {
+    const auto k = static_cast<size_t>(side);
+    std::vector<int> points = {ankle[k], toe[k]};
+    for (int c : skeleton->Children(toe[k])) points.push_back(c);
+    return points;
+}
 
 Eigen::Affine3d CharacterRig::SceneFromFile() const {
     Eigen::Affine3d t = Eigen::Affine3d::Identity();

@@ -30,6 +30,8 @@ struct CharacterRig {
     std::vector<int> upper_body;  // the spine's subtree (spine, neck, head, arms)
     double head_radius_m = 0.10;
     Eigen::Affine3d SceneFromFile() const;
+    // A foot's points (0 left, 1 right): its ankle, its toe and the toe's tips.
+    std::vector<int> FootPoints(int side) const;
     std::string ToString() const;
 };
 

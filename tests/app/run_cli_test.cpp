@@ -62,6 +62,27 @@ TEST(RunCli, TwoEventsCloseTogetherAreBothKeptAndNothingPenetrates) {
     EXPECT_EQ(q["penetrating_frames"].get<int>(), 0);
 }
 
+// A low wall 1 m before the goal, past twenty crates (issue 35's scene, which ended in the
+// jump, stretched to the goal): the landing still walks out, with frames of its own.
+TEST(RunCli, ALandingRightBeforeTheGoalStillWalksOutOfIt) {
+    MOCAPNAV_NEED_SHARED_DATA();
+    const fs::path dir = ScratchDir("cli_run_landing");
+    const CliResult r = RunCli(
+        {"run", (core::SourceDir() / "tests" / "app" / "scenes" / "crates-then-wall.yaml").string(),
+         "-o", "out", "--no-render", "--figures", "none"},
+        dir);
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const auto segments =
+        nlohmann::json::parse(core::ReadFile(dir / "out" / "motion.json"))["segments"];
+    ASSERT_GE(segments.size(), 3u);
+    const auto& last = segments[segments.size() - 1];
+    EXPECT_EQ(segments[segments.size() - 2]["label"], "jump");
+    EXPECT_EQ(last["label"], "walk");
+    EXPECT_GT(last["frames"][1].get<int>(), last["frames"][0].get<int>());
+    const auto q = nlohmann::json::parse(core::ReadFile(dir / "out" / "synthesis.json"))["quality"];
+    EXPECT_EQ(q["penetrating_frames"].get<int>(), 0);
+}
+
 // A jump with no room to land and walk before the goal: refused with the event and the
 // metres missing, and no motion written to be taken for a result.
 TEST(RunCli, AJumpWithNoRoomToLandIsRefusedWithWhatIsMissing) {

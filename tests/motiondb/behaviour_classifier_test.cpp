@@ -93,13 +93,19 @@ TEST(WithGaitByExcursion, ChangesOnlyAGaitAndKeepsWhatIsNotAllowed) {
         e.height_vector = Bobbing(bob, 3);
         examples.push_back(e);
     }
+    const GaitExcursions gait = GaitExcursions::Of(examples);
+    ASSERT_EQ(gait.labels.size(), 4u);  // the jump is no gait example
     Classification walk;
     walk.label = "walk";
-    EXPECT_EQ(WithGaitByExcursion(walk, Bobbing(0.14, 3), examples, 1).label, "run");
-    EXPECT_EQ(WithGaitByExcursion(walk, Bobbing(0.14, 3), examples, 1, {"walk"}).label, "walk");
+    EXPECT_EQ(WithGaitByExcursion(walk, Bobbing(0.14, 3), gait, 1).label, "run");
+    EXPECT_EQ(WithGaitByExcursion(walk, Bobbing(0.14, 3), gait, 1, {"walk"}).label, "walk");
     Classification jump;
     jump.label = "jump";
-    EXPECT_EQ(WithGaitByExcursion(jump, Bobbing(0.14, 3), examples, 1).label, "jump");
+    EXPECT_EQ(WithGaitByExcursion(jump, Bobbing(0.14, 3), gait, 1).label, "jump");
+    // Without a run to compare with, the vote stands.
+    examples.erase(examples.begin() + 2, examples.begin() + 4);
+    EXPECT_EQ(WithGaitByExcursion(walk, Bobbing(0.14, 3), GaitExcursions::Of(examples), 1).label,
+              "walk");
 }
 
 }  // namespace
