@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <limits>
 
 #include <fmt/format.h>
 
@@ -214,9 +215,24 @@ BoxSpec Table(const SceneSpec& s, double x, core::RngStream& r) {
     return Across(s, x, depth, bottom, 0.05, yaw);
 }
 
+// Where along the room `next` (across it, at an angle) stands for `gap` of floor between
+// it and `before` where they come closest: their faces are not parallel, and along any line
+// across the floor the way between them is at least `gap`.
+double NextAt(const SceneSpec& s, const BoxSpec& before, const BoxSpec& next, double gap) {
+    auto face = [](const BoxSpec& b, double y, double side) {  // its face's x at y
+        const double t = b.yaw_deg * kPi / 180;
+        return b.center.x() - (y - b.center.y()) * std::tan(t) +
+               side * 0.5 * b.size.x() / std::cos(t);
+    };
+    double at = -std::numeric_limits<double>::infinity();
+    for (const double y : {s.floor_min.y(), s.floor_max.y()})  // the gap is linear in y
+        at = std::max(at, face(before, y, 1) + gap - (face(next, y, -1) - next.center.x()));
+    return at;
+}
+
 // 2 to 4 events (walls, beams, slabs, tables) with 1.5 to 5 m of floor between neighbours
-// (face to face along the room, square to it): close enough that the transitions of
-// neighbours meet.
+// (at the least, face to face along the room, wherever across it): close enough that the
+// transitions of neighbours meet.
 SceneSpec Spacing(int i, std::uint64_t seed, core::RngStream& r) {
     const int count = 2 + static_cast<int>(r.Below(3));
     std::vector<double> gap = {0.0};
@@ -230,8 +246,7 @@ SceneSpec Spacing(int i, std::uint64_t seed, core::RngStream& r) {
                     : kind == 1 ? Beam(s, 0, r)
                     : kind == 2 ? Slab(s, 0, 1.2, r)
                                 : Table(s, 0, r);
-        if (k > 0)
-            x += 0.5 * boxes.back().size.x() + gap[static_cast<size_t>(k)] + 0.5 * b.size.x();
+        if (k > 0) x = NextAt(s, boxes.back(), b, gap[static_cast<size_t>(k)]);
         b.center.x() = x;
         boxes.push_back(b);
     }

@@ -3,6 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <utility>
+#include <vector>
+
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "scene/scene.h"
@@ -92,6 +96,46 @@ TEST(SceneFamilies, EveryFamilyWritesValidScenesReproducibly) {
         EXPECT_EQ(s.expected_behaviours, Labels({"walk"})) << ToYaml(s);
     for (const SceneSpec& s : GenerateFamily("refused", 4, 3, Box()))
         EXPECT_FALSE(s.expected_status.empty());
+}
+
+// Where a box's footprint crosses the line across the floor at y: [from, to] along x (empty,
+// from > to, where it does not), from its corners.
+std::pair<double, double> CrossingAt(const BoxSpec& b, double y) {
+    const double t = b.yaw_deg * M_PI / 180, c = std::cos(t), sn = std::sin(t);
+    std::vector<Eigen::Vector2d> corners;  // around the footprint
+    for (const auto& [u, v] : {std::pair{-0.5, -0.5}, {-0.5, 0.5}, {0.5, 0.5}, {0.5, -0.5}})
+        corners.push_back(b.center.head<2>() +
+                          Eigen::Vector2d(c * u * b.size.x() - sn * v * b.size.y(),
+                                          sn * u * b.size.x() + c * v * b.size.y()));
+    double from = 1e300, to = -1e300;
+    for (size_t k = 0; k < 4; ++k) {
+        const Eigen::Vector2d a = corners[k], e = corners[(k + 1) % 4];
+        if ((a.y() - y) * (e.y() - y) > 0 || a.y() == e.y()) continue;
+        const double x = a.x() + (e.x() - a.x()) * (y - a.y()) / (e.y() - a.y());
+        from = std::min(from, x);
+        to = std::max(to, x);
+    }
+    return {from, to};
+}
+
+// Spacing: neighbours stand 1.5 to 5 m of floor apart where they come closest, along any line
+// across the room (walls turned up to 20 degrees once stood 1 m apart at the room's side).
+TEST(SceneFamilies, SpacingLeavesItsFloorBetweenNeighboursWhereverAcross) {
+    for (const SceneSpec& s : GenerateFamily("spacing", 40, 9, Box())) {
+        ASSERT_GE(s.obstacles.size(), 2u) << s.name;
+        for (size_t k = 1; k < s.obstacles.size(); ++k) {
+            double closest = 1e300;
+            for (int i = 0; i <= 60; ++i) {
+                const double y = s.floor_min.y() + (s.floor_max.y() - s.floor_min.y()) * i / 60.0;
+                const auto before = CrossingAt(s.obstacles[k - 1], y),
+                           next = CrossingAt(s.obstacles[k], y);
+                ASSERT_LE(before.first, before.second) << s.name << " does not cross at " << y;
+                closest = std::min(closest, next.first - before.second);
+            }
+            EXPECT_GE(closest, 1.5 - 1e-6) << ToYaml(s);
+            EXPECT_LE(closest, 5.0 + 1e-6) << ToYaml(s);
+        }
+    }
 }
 
 TEST(SceneFamilies, UnknownFamiliesAndBadExpectationsAreClearErrors) {
