@@ -335,12 +335,13 @@ class EventPlacer {
   public:
     EventPlacer(const MotionLibrary& lib, const std::vector<planner::PathSample>& path,
                 const std::vector<segment::ClassifiedSegment>& segments,
-                const planner::BoxModelParams& box, double min_walk_m, const scene::Scene* scene,
-                const std::vector<double>& lead_in_s)
+                const planner::BoxModelParams& box, double speed_mps, double min_walk_m,
+                const scene::Scene* scene, const std::vector<double>& lead_in_s)
         : lib_(lib),
           path_(path),
           segments_(segments),
           box_(box),
+          speed_mps_(speed_mps),
           min_walk_m_(min_walk_m),
           scene_(scene),
           lead_in_s_(lead_in_s) {}
@@ -444,11 +445,14 @@ class EventPlacer {
         return true;
     }
 
-    // A bend: a crawl before it gets up before the bend must start going down.
+    // A bend: a crawl before it gets up before the bend must start going down (with a lead-in,
+    // that long a walk before: the switch from getting up is blended there, not under the
+    // obstacle).
     void Bend(size_t i) {
         PieceExtent& e = out_.ext[i];
-        if (PieceExtent* crawl = CrawlBefore(); crawl && cursor_ > e.s_from)
-            cursor_ = EndCrawlBy(lib_, scene_, path_, e.s_from, *crawl);
+        const double by = e.s_from - lead_in_s_[i] * speed_mps_;
+        if (PieceExtent* crawl = CrawlBefore(); crawl && cursor_ > by)
+            cursor_ = EndCrawlBy(lib_, scene_, path_, by, *crawl);
         if (last_ >= 0 && cursor_ > e.s_from + kRunUpSqueezeM)
             Conflict(last_, static_cast<int>(i), e.s_from, cursor_ - e.s_from);
         e.s_from = std::max(cursor_, e.s_from);
@@ -492,7 +496,7 @@ class EventPlacer {
     const std::vector<planner::PathSample>& path_;
     const std::vector<segment::ClassifiedSegment>& segments_;
     const planner::BoxModelParams& box_;
-    const double min_walk_m_;
+    const double speed_mps_, min_walk_m_;
     const scene::Scene* scene_;
     const std::vector<double>& lead_in_s_;
     PlacedEvents out_;
@@ -603,13 +607,15 @@ void FinishMotion(const MotionLibrary& lib, const SynthesisParams& params,
             PlantCrawlSupports(lib.rig, r.frames, r.segments[i].first_frame,
                                r.segments[i].last_frame, params.fps);
     }
-    // Last, so that nothing moves the arms after; a turn is eased over its own 0.3 s.
-    if (params.scene)
-        r.arm_clearance =
-            KeepArmsClear(lib.rig, *params.scene, r.frames, params.fps, params.arm_clearance);
+    // Last, so that nothing moves the feet or the arms after; a turn is eased over its own 0.3 s.
+    if (!params.scene) return;
+    r.foot_clearance = KeepFeetClear(lib.rig, *params.scene, r.frames);
+    r.arm_clearance =
+        KeepArmsClear(lib.rig, *params.scene, r.frames, params.fps, params.arm_clearance);
 }
 
-// The motion with each jump's run-up lengthened by `lead_in_s[i]` (segment i).
+// The motion with the event of segment i led into over `lead_in_s[i]` more: a jump's run-up
+// lengthened, a crawl before a bend ended that much walking earlier.
 SynthesisResult SynthesizeOnce(const MotionLibrary& lib,
                                const std::vector<planner::PathSample>& path,
                                const std::vector<segment::ClassifiedSegment>& segments,
@@ -622,7 +628,7 @@ SynthesisResult SynthesizeOnce(const MotionLibrary& lib,
         path.size() > 1 && path.back().t_s > 0 ? path.back().s_m / path.back().t_s : 1.2;
     const double min_walk_m = params.transition_s * speed;
     PlacedEvents placed =
-        EventPlacer(lib, path, segments, box, min_walk_m, params.scene, lead_in_s).Place();
+        EventPlacer(lib, path, segments, box, speed, min_walk_m, params.scene, lead_in_s).Place();
     std::vector<PieceExtent>& ext = placed.ext;
     const std::vector<bool>& crawls = placed.crawls;
     r.conflicts = placed.conflicts;
@@ -677,19 +683,24 @@ SynthesisResult SynthesizeOnce(const MotionLibrary& lib,
     return r;
 }
 
-// Per segment, the body's smallest clearance from the obstacles over a jump's run-up and
-// take-off (its first 2 transitions' worth of frames); +inf for other segments.
-std::vector<double> RunUpClearances(const MotionLibrary& lib, const SynthesisResult& r,
+// Per segment, the body's smallest clearance from the obstacles over the first 2 transitions'
+// worth of frames of a jump (its run-up and take-off) or of a bend after a crawl (the switch
+// from getting up); +inf for other segments.
+std::vector<double> EntryClearances(const MotionLibrary& lib, const SynthesisResult& r,
+                                    const std::vector<segment::ClassifiedSegment>& segments,
                                     const SynthesisParams& params) {
     std::vector<double> out(r.segments.size(), std::numeric_limits<double>::infinity());
     const int span = static_cast<int>(std::lround(2 * params.transition_s * params.fps));
+    std::string event_before;
     for (size_t i = 0; i < r.segments.size(); ++i) {
         const SegmentSynthesis& s = r.segments[i];
-        if (s.label != "jump" || s.last_frame < s.first_frame) continue;
-        const std::vector<SynthFrame> run_up(
+        const bool entered = s.label == "jump" || (s.label == "bend" && event_before == "crawl");
+        if (segments[i].range.event) event_before = s.label;
+        if (!entered || s.last_frame < s.first_frame) continue;
+        const std::vector<SynthFrame> way_in(
             r.frames.begin() + s.first_frame,
             r.frames.begin() + std::min(s.last_frame, s.first_frame + span) + 1);
-        const std::vector<double> clear = FrameClearances(lib.rig, run_up, *params.scene, 0.0);
+        const std::vector<double> clear = FrameClearances(lib.rig, way_in, *params.scene, 0.0);
         out[i] = *std::min_element(clear.begin(), clear.end());
     }
     return out;
@@ -703,23 +714,28 @@ SynthesisResult Synthesize(const MotionLibrary& lib, const std::vector<planner::
     std::vector<double> lead_in(segments.size(), 0.0);
     SynthesisResult r = SynthesizeOnce(lib, path, segments, box, params, lead_in);
     if (!params.scene) return r;
-    // A jump whose run-up enters the obstacle is made again with a longer run-up, so that the
-    // transition into it settles before the take-off; kept where that is clearer.
-    const std::vector<double> before = RunUpClearances(lib, r, params);
+    // An event whose way in enters the obstacle is made again with a longer lead-in, so that
+    // the transition into it settles first: a jump's run-up, the walk between a crawl and a
+    // bend. Kept where that is clearer.
+    const std::vector<double> before = EntryClearances(lib, r, segments, params);
     for (size_t i = 0; i < before.size(); ++i)
         if (before[i] < -kPenetrationToleranceM) lead_in[i] = params.transition_s;
     if (std::all_of(lead_in.begin(), lead_in.end(), [](double l) { return l == 0; })) return r;
     SynthesisResult longer = SynthesizeOnce(lib, path, segments, box, params, lead_in);
-    const std::vector<double> after = RunUpClearances(lib, longer, params);
+    const std::vector<double> after = EntryClearances(lib, longer, segments, params);
     if (*std::min_element(after.begin(), after.end()) <=
         *std::min_element(before.begin(), before.end()))
         return r;
     for (size_t i = 0; i < longer.segments.size(); ++i) {
-        if (lead_in[i] > 0)
-            longer.segments[i].report.notes.push_back(fmt::format(
-                "run-up lengthened by {:.2f} s and kept on its own progress: the transition into "
-                "the jump had put the take-off foot in the obstacle",
-                lead_in[i]));
+        if (lead_in[i] == 0) continue;
+        longer.segments[i].report.notes.push_back(
+            segments[i].label == "jump"
+                ? fmt::format("run-up lengthened by {:.2f} s and kept on its own progress: the "
+                              "transition into the jump had put the take-off foot in the obstacle",
+                              lead_in[i])
+                : fmt::format("the crawl before ends {:.2f} s of walking earlier: the transition "
+                              "from getting up had put the head in the obstacle",
+                              lead_in[i]));
     }
     return longer;
 }

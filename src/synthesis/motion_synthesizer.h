@@ -21,6 +21,7 @@
 #include "synthesis/arm_clearance.h"
 #include "synthesis/controllers.h"
 #include "synthesis/crawl_controller.h"
+#include "synthesis/foot_clearance.h"
 #include "synthesis/gait_cycles.h"
 #include "synthesis/quality_metrics.h"
 #include "synthesis/transitions.h"
@@ -94,6 +95,7 @@ struct SynthesisResult {
     double fps = 30;
     int pelvis_smoothed_frames = 0;  // frames whose root SmoothPelvisJolts moved
     ArmClearanceReport arm_clearance;
+    FootClearanceReport foot_clearance;
     // Non-empty: the motion would drop an event or pass through an obstacle; a caller refuses
     // it (`no_motion`) rather than show it.
     std::vector<EventConflict> conflicts;

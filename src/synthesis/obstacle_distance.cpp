@@ -58,4 +58,38 @@ double ObstacleDistance(const scene::Obstacle& o, const Eigen::Vector3d& p, doub
     return best;
 }
 
+Eigen::Vector3d SidewaysEscape(const scene::Scene& scene, std::vector<Ball> balls,
+                               double margin_m) {
+    Eigen::Vector3d moved = Eigen::Vector3d::Zero();
+    for (int step = 0; step < 4; ++step) {  // moved out of one obstacle, maybe into another
+        double deepest = margin_m;
+        const scene::Obstacle* nearest = nullptr;
+        Eigen::Vector3d at = Eigen::Vector3d::Zero();
+        for (const scene::Obstacle& o : scene.obstacles) {
+            for (const Ball& b : balls) {
+                const double d = ObstacleDistance(o, b.center, b.radius_m + margin_m) - b.radius_m;
+                if (d >= deepest) continue;
+                deepest = d;
+                nearest = &o;
+                at = b.center;
+            }
+        }
+        if (!nearest) break;
+        // The distance's gradient, by central differences (meshes have no closed form).
+        constexpr double h = 1e-3;
+        Eigen::Vector3d grad = Eigen::Vector3d::Zero();
+        for (int axis = 0; axis < 2; ++axis) {
+            const Eigen::Vector3d e = Eigen::Vector3d::Unit(axis) * h;
+            grad[axis] = (ObstacleDistance(*nearest, at + e, 1.0) -
+                          ObstacleDistance(*nearest, at - e, 1.0)) /
+                         (2 * h);
+        }
+        if (grad.norm() < 0.5) break;  // mostly vertical: not a side
+        const Eigen::Vector3d move = grad.normalized() * (margin_m - deepest);
+        for (Ball& b : balls) b.center += move;
+        moved += move;
+    }
+    return moved;
+}
+
 }  // namespace mocapnav::synthesis

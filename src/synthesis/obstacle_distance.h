@@ -2,6 +2,8 @@
 // Distances from points of the character to the scene's obstacles, for the penetration metric
 // and for keeping the arms clear of them.
 
+#include <vector>
+
 #include <Eigen/Core>
 
 #include "scene/scene.h"
@@ -17,5 +19,16 @@ Eigen::Vector3d ScenePoint(const CharacterRig& rig, const Eigen::Vector3d& file)
 // unsigned: its distance to the nearest triangle). A mesh further than `reach` from its bounding
 // box answers 1e300 without looking at its triangles.
 double ObstacleDistance(const scene::Obstacle& o, const Eigen::Vector3d& p, double reach);
+
+// A ball of the body (scene frame, metres).
+struct Ball {
+    Eigen::Vector3d center;
+    double radius_m;
+};
+
+// How far, across the floor (scene frame, z = 0), the balls must move together to keep
+// `margin_m` from the side of every obstacle: zero where they already do, or where the nearest
+// surface is above or below them (a roof, a top stepped on).
+Eigen::Vector3d SidewaysEscape(const scene::Scene& scene, std::vector<Ball> balls, double margin_m);
 
 }  // namespace mocapnav::synthesis

@@ -83,6 +83,56 @@ TEST(RunCli, ALandingRightBeforeTheGoalStillWalksOutOfIt) {
     EXPECT_EQ(q["penetrating_frames"].get<int>(), 0);
 }
 
+// The labels of a run's motion, and its synthesis.json.
+struct RunOutput {
+    CliResult cli;
+    std::vector<std::string> labels;
+    nlohmann::json motion, synthesis;
+};
+RunOutput RunTestScene(const std::string& name) {
+    const fs::path dir = ScratchDir("cli_run_" + name);
+    RunOutput out;
+    out.cli =
+        RunCli({"run", (core::SourceDir() / "tests" / "app" / "scenes" / (name + ".yaml")).string(),
+                "-o", "out", "--no-render", "--figures", "none"},
+               dir);
+    if (out.cli.exit_code != 0) return out;
+    out.motion = nlohmann::json::parse(core::ReadFile(dir / "out" / "motion.json"));
+    out.synthesis = nlohmann::json::parse(core::ReadFile(dir / "out" / "synthesis.json"));
+    for (const auto& seg : out.motion["segments"]) out.labels.push_back(seg["label"]);
+    return out;
+}
+
+// A bend right after a crawl (a beam 3.4 m past a low table): the crawl ends a walk before the
+// bend, so that the switch from getting up is blended there; the head stays out of the beam.
+TEST(RunCli, ABendRightAfterACrawlIsWalkedIntoAndClearsTheBeam) {
+    MOCAPNAV_NEED_SHARED_DATA();
+    const RunOutput r = RunTestScene("table-then-beam");
+    ASSERT_EQ(r.cli.exit_code, 0) << r.cli.output;
+    const auto crawl = std::find(r.labels.begin(), r.labels.end(), "crawl");
+    ASSERT_NE(crawl, r.labels.end()) << r.cli.output;
+    const auto bend = std::find(crawl, r.labels.end(), "bend");
+    ASSERT_NE(bend, r.labels.end()) << r.cli.output;
+    const auto& notes = r.motion["segments"][bend - r.labels.begin()]["notes"];
+    EXPECT_TRUE(std::any_of(notes.begin(), notes.end(), [](const auto& n) {
+        return n.template get<std::string>().find("the crawl before ends") != std::string::npos;
+    })) << notes.dump();
+    EXPECT_EQ(r.synthesis["quality"]["penetrating_frames"].get<int>(), 0);
+}
+
+// A jump over a wall turned to the path, right after a crawl: the walk's last step, blended
+// into the run-up, swung a toe into the wall; the foot is moved out across its side.
+TEST(RunCli, ATakeOffNextToAWallTurnedToThePathKeepsTheFootOutOfIt) {
+    MOCAPNAV_NEED_SHARED_DATA();
+    const RunOutput r = RunTestScene("table-then-angled-wall");
+    ASSERT_EQ(r.cli.exit_code, 0) << r.cli.output;
+    const auto crawl = std::find(r.labels.begin(), r.labels.end(), "crawl");
+    ASSERT_NE(crawl, r.labels.end()) << r.cli.output;
+    EXPECT_NE(std::find(crawl, r.labels.end(), "jump"), r.labels.end()) << r.cli.output;
+    EXPECT_GT(r.synthesis["foot_clearance"]["frames_moved"].get<int>(), 0);
+    EXPECT_EQ(r.synthesis["quality"]["penetrating_frames"].get<int>(), 0);
+}
+
 // A jump with no room to land and walk before the goal: refused with the event and the
 // metres missing, and no motion written to be taken for a result.
 TEST(RunCli, AJumpWithNoRoomToLandIsRefusedWithWhatIsMissing) {

@@ -578,8 +578,9 @@ TEST(GeneratedScenes, EveryFamilyMatchesWhatItsGeometryImplies) {
             if (!spec.expected_status.empty()) {
                 EXPECT_EQ(r.status, spec.expected_status) << spec.name;
             } else if (family == "spacing" && r.status == "no_motion") {
-                // Events too close for any clip sequence (spacing-0001: a jump, then a crawl
-                // whose legs would lie on the wall): refused, naming them and the room missing.
+                // Events too close for any clip sequence (a jump, then a crawl whose legs
+                // would lie on the wall: spacing-0023 of seed 1): refused, naming them and the
+                // room missing.
                 EXPECT_NE(r.error.find("more path between their obstacles"), std::string::npos)
                     << r.error;
                 EXPECT_FALSE(r.motion.conflicts.empty());

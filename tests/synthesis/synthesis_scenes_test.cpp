@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cstdio>
 #include <filesystem>
 
@@ -291,6 +293,68 @@ TEST(ArmClearance, AHandSwingingIntoABoxBesideThePathIsTurnedAway) {
             EXPECT_GT(now, was - 0.002) << "frame " << f;
         }
     }
+}
+
+// A low box beside a straight walk that the right foot steps 2.5 cm into (a take-off blended
+// into a wall turned to the path: 11 cm): KeepFeetClear moves the foot out across the box's
+// side by leg IK, eased in and out, and moves nothing but the legs. The jump's own wall, under
+// the feet as they pass over it, is no side: nothing moves for it.
+TEST(FootClearance, AFootSteppingIntoALowBoxBesideThePathIsMovedOut) {
+    MOCAPNAV_NEED_SHARED_DATA();
+    const World& w = Shared();
+    const CharacterRig& rig = w.library->rig;
+    const Result r = Prepare("walk-jump-walk");  // it walks straight along +x to the wall
+    ASSERT_TRUE(r.plan.solved());
+    const SynthesisResult motion = Synthesize(*w.library, r.plan.samples, r.segments, w.box, {});
+    const int f0 = 30, reach = 12;
+    ASSERT_GT(motion.segments[0].last_frame, f0 + reach);
+    // How far right (-y) the right foot's capsules reach over frames f0 +- reach, and where.
+    Eigen::Matrix3Xd p;
+    double right = -1e300, x_from = 1e300, x_to = -1e300;
+    const std::vector<int> foot = rig.FootPoints(1);
+    for (int f = f0 - reach; f <= f0 + reach; ++f) {
+        PoseJointPositions(*rig.skeleton, motion.frames[static_cast<size_t>(f)].pose, p);
+        for (const BodyCapsule& c : BodyCapsules(rig)) {
+            if (std::find(foot.begin(), foot.end(), c.to) == foot.end()) continue;
+            const Eigen::Vector3d q = rig.SceneFromFile() * Eigen::Vector3d(p.col(c.to));
+            right = std::max(right, -q.y() + c.radius_m);
+            x_from = std::min(x_from, q.x());
+            x_to = std::max(x_to, q.x());
+        }
+    }
+    ASSERT_GT(right, 0.05);  // the right foot steps right of the path
+    scene::Scene beside;
+    scene::Obstacle box;
+    box.size = {x_to - x_from, 0.4, 0.15};
+    box.center = {0.5 * (x_from + x_to), -(right - 0.025) - 0.2, 0.075};
+    beside.obstacles.push_back(box);
+    const auto before = FrameClearances(rig, motion.frames, beside, 2.0);
+    ASSERT_LT(*std::min_element(before.begin(), before.end()), -0.02);
+
+    std::vector<SynthFrame> frames = motion.frames;
+    const FootClearanceReport report = KeepFeetClear(rig, beside, frames);
+    const auto after = FrameClearances(rig, frames, beside, 2.0);
+    EXPECT_GT(*std::min_element(after.begin(), after.end()), -0.002);
+    EXPECT_GT(report.frames_moved, 0);
+    EXPECT_LT(report.largest_move_m, 0.05);
+    // Only the right leg moved (hip, knee and ankle); far from the box nothing did.
+    const std::array<int, 3> leg = {rig.skeleton->parent(rig.skeleton->parent(rig.ankle[1])),
+                                    rig.skeleton->parent(rig.ankle[1]), rig.ankle[1]};
+    for (size_t f = 0; f < frames.size(); ++f) {
+        const Pose &a = motion.frames[f].pose, &b = frames[f].pose;
+        EXPECT_EQ(a.root_position, b.root_position);
+        for (size_t j = 0; j < a.rotations.size(); ++j) {
+            const bool changed = a.rotations[j].coeffs() != b.rotations[j].coeffs();
+            const bool in_leg = std::find(leg.begin(), leg.end(), static_cast<int>(j)) != leg.end();
+            EXPECT_FALSE(changed && (!in_leg || std::abs(static_cast<int>(f) - f0) > 2 * reach))
+                << "frame " << f << " joint " << rig.skeleton->name(static_cast<int>(j));
+        }
+    }
+    // Eased, and held over a plant: the feet skate no more than before.
+    EXPECT_LT(FootSkating(rig, frames, 30), FootSkating(rig, motion.frames, 30) + 0.002);
+
+    std::vector<SynthFrame> over = motion.frames;
+    EXPECT_EQ(KeepFeetClear(rig, r.scene, over).frames_moved, 0);
 }
 
 }  // namespace
