@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 
+#include <fmt/format.h>
 #include <vtkCellArray.h>
 #include <vtkNew.h>
 #include <vtkOBJReader.h>
@@ -72,6 +73,18 @@ TriangleMesh LoadMeshFile(const std::filesystem::path& path) {
     }
     if (mesh.triangles.empty())
         throw core::InputError({path.string()}, "the mesh has no triangles");
+    // A NaN or infinite vertex would drop its triangle out of every test silently.
+    for (size_t t = 0; t < mesh.triangles.size(); ++t) {
+        for (const int v : mesh.triangles[t]) {
+            const Eigen::Vector3d& p = mesh.vertices[static_cast<size_t>(v)];
+            if (!p.allFinite())
+                throw core::InputError(
+                    {path.string()},
+                    fmt::format(
+                        "triangle {} has a vertex that is not a finite number: ({}, {}, {})", t + 1,
+                        p.x(), p.y(), p.z()));
+        }
+    }
     return mesh;
 }
 

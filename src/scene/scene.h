@@ -54,9 +54,10 @@ struct PlannerSection {
 // The most milestones a roadmap starts with and neighbours a milestone is joined to: far
 // beyond any scene's need, and small enough that no count overflows or exhausts memory.
 inline constexpr int kMaxMilestones = 1000000, kMaxNeighbours = 1000;
-// How far from the origin anything in a scene may be (1,000 km), so that a path's length over
-// the planner's finest resolution still counts in an int.
-inline constexpr double kMaxCoordinateM = 1e6;
+// How far from the origin anything in a scene may be, and the longest side of its floor:
+// 10 km, beyond any real scene (a city district), so that a path's length over the planner's
+// finest resolution still counts in an int and a roadmap of the floor fits in memory.
+inline constexpr double kMaxCoordinateM = 1e4, kMaxFloorSideM = 1e4;
 
 // The ranges of render settings, wherever they are given (scene file, batch file, command
 // line), so that the three agree.

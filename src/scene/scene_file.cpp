@@ -61,7 +61,8 @@ Obstacle ReadMesh(const core::YamlValue& v, const std::filesystem::path& scene_d
     if (v.Has("yaw_deg")) o.yaw_rad = v["yaw_deg"].AsDouble() * kDegToRad;
     double scale = 1.0;
     if (v.Has("scale")) scale = v["scale"].AsDouble();
-    if (scale <= 0 || scale > kMaxCoordinateM) v["scale"].Fail("must be positive (at most 1e6)");
+    if (scale <= 0 || scale > kMaxCoordinateM)
+        v["scale"].Fail(fmt::format("must be positive (at most {:g})", kMaxCoordinateM));
     if (!core::IsFile(o.file))
         v["file"].Fail(fmt::format("mesh file not found: {}", o.file.string()));
     o.mesh = LoadMeshFile(o.file);
@@ -119,6 +120,10 @@ Scene LoadScene(const std::filesystem::path& path) {
         s.floor_min = {lo[0], lo[1]};
         s.floor_max = {hi[0], hi[1]};
         if (hi[0] <= lo[0] || hi[1] <= lo[1]) floor->Fail("max must exceed min on both axes");
+        const double side = std::max(hi[0] - lo[0], hi[1] - lo[1]);
+        if (side > kMaxFloorSideM)
+            floor->Fail(fmt::format("the floor is {:g} m a side; at most {:g} m (10 km)", side,
+                                    kMaxFloorSideM));
     }
     s.start = ReadPose(root["start"]);
     s.goal = ReadPose(root["goal"]);

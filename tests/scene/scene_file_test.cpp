@@ -85,7 +85,14 @@ TEST(SceneFile, BadValuesAreErrorsWithTheirLocation) {
                 "planner.resolution_m: 1e-300 is outside 0.01 to 1");
     t = kGood;
     t.replace(t.find("x: -1.5"), 7, "x: -1.5e300");
-    ExpectError("far_away", t, 3, "start.x: -1.5e+300 is outside -1e+06 to 1e+06");
+    ExpectError("far_away", t, 3, "start.x: -1.5e+300 is outside -10000 to 10000");
+    // No real scene is bigger than 10 km a side (a 2,000 km floor once planned without end).
+    t = kGood;
+    t.replace(t.find("x: -1.5"), 7, "x: 12000");
+    ExpectError("beyond_10km", t, 3, "start.x: 12000 is outside -10000 to 10000");
+    t = kGood;
+    t.replace(t.find("{min: [-2, -1], max: [2, 1]}"), 28, "{min: [-6000, -1], max: [6000, 1]}");
+    ExpectError("floor_side", t, 2, "floor: the floor is 12000 m a side; at most 10000 m");
     t = kGood;
     t.replace(t.find("seed: 7"), 7, "seed: 1e300");
     ExpectError("seed", t, 5, "seed: '1e300' is not a whole number of 0 or more");
@@ -139,6 +146,23 @@ TEST(MeshLoader, ReadsObjStlAndPlyThroughVtk) {
     EXPECT_THROW(LoadMeshFile(dir / "bad.dae"), core::InputError);
     core::WriteFileAtomic(dir / "empty.obj", "# nothing\n");
     EXPECT_THROW(LoadMeshFile(dir / "empty.obj"), core::InputError);
+    // A vertex that is not a number is refused, naming the file, the triangle and the vertex
+    // (it was read, and its triangle silently missed by every test).
+    core::WriteFileAtomic(dir / "nan.stl",
+                          "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 "
+                          "0\nvertex 0 1 0\nendloop\nendfacet\n"
+                          "facet normal 0 0 1\nouter loop\nvertex nan 0 0\nvertex 1 0 "
+                          "1\nvertex 0 1 1\nendloop\nendfacet\nendsolid t\n");
+    try {
+        LoadMeshFile(dir / "nan.stl");
+        ADD_FAILURE() << "a NaN vertex was accepted";
+    } catch (const core::InputError& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("nan.stl"), std::string::npos) << what;
+        EXPECT_NE(what.find("triangle 2 has a vertex that is not a finite number: (nan, 0, 0)"),
+                  std::string::npos)
+            << what;
+    }
 }
 
 }  // namespace
