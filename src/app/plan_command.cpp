@@ -20,7 +20,7 @@ struct PlanOptions {
     std::string scene, output = "plan_out", roadmap, planner = "chainmail-prm";
     long seed = -1;
     int milestones = 0;
-    double stature = 0;
+    double stature = 0, max_planning_s = -1;
     bool json = false;
     DataOptions data;
 };
@@ -36,6 +36,7 @@ void RunPlan(const PlanOptions& o) {
     }
     if (o.seed >= 0) settings.seed = static_cast<std::uint64_t>(o.seed);
     if (o.milestones > 0) settings.milestones = o.milestones;
+    if (o.max_planning_s >= 0) settings.max_planning_s = o.max_planning_s;
     const Character character =
         o.stature > 0 ? CharacterFromStature(o.stature) : ResolveCharacter(o.data);
     planner::PlanResult result;
@@ -48,7 +49,9 @@ void RunPlan(const PlanOptions& o) {
         if (reuse) planner->LoadRoadmap(o.roadmap);
         result = planner->Plan({scene.start.x, scene.start.y, scene.start.heading_rad},
                                {scene.goal.x, scene.goal.y, scene.goal.heading_rad});
-        if (!o.roadmap.empty() && !reuse) planner->roadmap().Save(o.roadmap);
+        // A roadmap cut short by the budget is not this scene's roadmap: not saved.
+        if (!o.roadmap.empty() && !reuse && result.status != planner::PlanStatus::kPlanningBudget)
+            planner->roadmap().Save(o.roadmap);
     }
     WritePlanOutputs(o.output, result, scene, settings, character,
                      planner ? &planner->roadmap() : nullptr);
@@ -99,6 +102,9 @@ void AddPlanCommand(CLI::App& app) {
                     "chainmail-prm (the paper's), prm2d (no Chainmail), or OMPL's rrtconnect, "
                     "lazyprm, bitstar (8 DOF)");
     cmd->add_option("--milestones", o.milestones, "roadmap size (default: the scene's, else 250)");
+    cmd->add_option("--max-planning-s", o.max_planning_s,
+                    "wall-clock budget of the planning, roadmap included (default 300; 0: none)")
+        ->check(CLI::Range(0.0, 1e6));
     cmd->add_option("--stature", o.stature,
                     "size the box model for this stature instead of the character clip");
     cmd->add_flag("--json", o.json, "print plan.json");

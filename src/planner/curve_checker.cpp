@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/error.h"
+
 namespace mocapnav::planner {
 
 void LimitHeightRates(std::vector<BoxHeights>& heights, const BoxHeights& neutral, double step_m,
@@ -61,6 +63,9 @@ bool CurveChecker::Check(const BezierCurve& curve, const Eigen::Vector2d& dir_a,
     heights.resize(static_cast<size_t>(steps + 1));
     bool any_moved = false;
     for (int i = 0; i <= steps; ++i) {
+        // A long curve (a floor kilometres wide) stops with the planning's budget or an
+        // interrupt; the planner then reports which.
+        if (i % 64 == 63 && core::StopRequested()) return false;
         const double t = table.ParameterAt(i * step);
         checker_.Query(curve.Point(t), curve.Direction(t), intervals[static_cast<size_t>(i)]);
         const RepairResult r = checker_.Repair(intervals[static_cast<size_t>(i)], mode_);

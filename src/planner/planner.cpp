@@ -36,8 +36,35 @@ void Planner::LoadRoadmap(const std::filesystem::path& path) {
     loaded_ = true;
 }
 
+namespace {
+
+// Where the budget ran out or an interrupt came: an interrupt throws (the run ends as
+// interrupted), a budget ends the query with what it got to.
+void OutOfBudget(const PlannerSettings& s, const Roadmap& map, PlanResult& r) {
+    core::ThrowIfInterrupted();
+    if (!core::DeadlinePassed()) return;
+    r.status = PlanStatus::kPlanningBudget;
+    r.reason =
+        fmt::format("the planning budget of {:g} s (--max-planning-s) ran out", s.max_planning_s);
+    r.reason += fmt::format(
+        ": {} milestones and {} edges learned{}", map.milestones.size(), map.edges.size(),
+        r.grown_from_milestones > 0 ? fmt::format(" (grown from {})", r.grown_from_milestones)
+                                    : "");
+    r.samples.clear();
+}
+
+}  // namespace
+
 PlanResult Planner::Plan(const scene::FloorPose& start, const scene::FloorPose& goal) {
+    const core::DeadlineScope budget(context_.settings().max_planning_s);
     Learn();
+    // Past the budget the query's checks fail at once; then the result says why.
+    PlanResult r = PlanOnRoadmap(start, goal);
+    OutOfBudget(context_.settings(), *roadmap_, r);
+    return r;
+}
+
+PlanResult Planner::PlanOnRoadmap(const scene::FloorPose& start, const scene::FloorPose& goal) {
     PlanResult r;
     r.kind = context_.settings().kind;
     r.learning = roadmap_->stats;
@@ -45,7 +72,7 @@ PlanResult Planner::Plan(const scene::FloorPose& start, const scene::FloorPose& 
     QueryResult q = QueryRoadmap(context_, *roadmap_, adjacency_, start, goal);
     const int base = context_.settings().milestones;
     for (int m = 2 * base; q.status == PlanStatus::kNoConnection && !loaded_ &&
-                           m <= base * context_.settings().grow_factor;
+                           m <= base * context_.settings().grow_factor && !core::StopRequested();
          m *= 2) {
         PlannerSettings grown = context_.settings();
         grown.milestones = m;

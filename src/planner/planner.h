@@ -54,6 +54,8 @@ class Planner {
     PlanResult Plan(const scene::FloorPose& start, const scene::FloorPose& goal);
 
   private:
+    PlanResult PlanOnRoadmap(const scene::FloorPose& start, const scene::FloorPose& goal);
+
     PlanningContext context_;
     std::optional<Roadmap> roadmap_;
     std::vector<std::vector<int>> adjacency_;

@@ -44,6 +44,10 @@ struct PlannerSettings {
     int smoothing_passes = 6;
     long rrt_max_iterations = 20000;  // termination checks of an OMPL baseline (deterministic)
     double ompl_max_time_s = 30;      // and a wall-clock guard behind it
+    // The wall-clock budget of one query, learning and growing the roadmap included: past it the
+    // query ends with planning_budget. 0: none. A desktop's patience, not a scene's need (the
+    // paper scenes take well under a second).
+    double max_planning_s = 300;
     double rrt_range_m = 0.6;
     std::uint64_t seed = 1;
     std::string ToString() const;

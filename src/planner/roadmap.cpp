@@ -146,7 +146,7 @@ Roadmap LearnRoadmap(PlanningContext& context) {
     const long attempt_cap = 500L * s.milestones;
     prm->growRoadmap(ob::PlannerTerminationCondition([&] {
         return prm->milestoneCount() >= static_cast<unsigned long>(s.milestones) ||
-               context.sampler_stats().attempts.load() >= attempt_cap;
+               context.sampler_stats().attempts.load() >= attempt_cap || core::StopRequested();
     }));
 
     Roadmap map;

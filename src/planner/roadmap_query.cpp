@@ -66,6 +66,8 @@ std::string_view PlanStatusName(PlanStatus status) {
             return "no_connection";
         case PlanStatus::kInvalidPath:
             return "invalid_path";
+        case PlanStatus::kPlanningBudget:
+            return "planning_budget";
     }
     return "?";
 }

@@ -23,8 +23,16 @@ struct Waypoint {
     Eigen::Vector2d direction = Eigen::Vector2d::UnitX();
 };
 
-enum class PlanStatus { kSolved, kStartBlocked, kGoalBlocked, kNoConnection, kInvalidPath };
-// "solved", "start_blocked", "goal_blocked", "no_connection", "invalid_path".
+enum class PlanStatus {
+    kSolved,
+    kStartBlocked,
+    kGoalBlocked,
+    kNoConnection,
+    kInvalidPath,
+    kPlanningBudget,  // the time budget ran out first
+};
+// "solved", "start_blocked", "goal_blocked", "no_connection", "invalid_path",
+// "planning_budget".
 std::string_view PlanStatusName(PlanStatus status);
 
 struct QueryStats {

@@ -238,6 +238,7 @@ ScenarioResult RunStages(const SharedResources& shared, const scene::Scene& scen
     planner::PlannerSettings ps = PlannerSettingsFor(scene);
     ps.kind = settings.planner;
     if (settings.seed >= 0) ps.seed = static_cast<std::uint64_t>(settings.seed);
+    if (settings.max_planning_s >= 0) ps.max_planning_s = settings.max_planning_s;
     ps.fps = settings.synthesis.fps;
     const planner::BoxModelParams& box = shared.character.box_model;
     const auto stage = [&](core::Stage st) {
@@ -257,7 +258,10 @@ ScenarioResult RunStages(const SharedResources& shared, const scene::Scene& scen
         if (reuse) planner->LoadRoadmap(settings.roadmap);
         r.plan = planner->Plan({scene.start.x, scene.start.y, scene.start.heading_rad},
                                {scene.goal.x, scene.goal.y, scene.goal.heading_rad});
-        if (!settings.roadmap.empty() && !reuse) planner->roadmap().Save(settings.roadmap);
+        // A roadmap cut short by the budget is not this scene's roadmap: not saved.
+        if (!settings.roadmap.empty() && !reuse &&
+            r.plan.status != planner::PlanStatus::kPlanningBudget)
+            planner->roadmap().Save(settings.roadmap);
         r.times.Add(core::Stage::kRoadmap, r.plan.roadmap_loaded ? 0.0 : r.plan.learning.seconds);
     }
     r.times.Add(core::Stage::kQuery, r.plan.query.seconds);

@@ -55,7 +55,7 @@ struct Approach {
 };
 
 Approach Closest(const CharacterRig& rig, const Arm& arm, const Eigen::Matrix3Xd& p,
-                 const scene::Scene& scene, double margin) {
+                 const ObstacleIndex& index, double margin) {
     Approach out;
     const Eigen::Vector3d shoulder = ScenePoint(rig, p.col(arm.shoulder));
     double reach = 0;
@@ -63,7 +63,8 @@ Approach Closest(const CharacterRig& rig, const Arm& arm, const Eigen::Matrix3Xd
         reach = std::max(reach, (ScenePoint(rig, p.col(c.to)) - shoulder).norm() + c.radius_m);
     const scene::Obstacle* nearest = nullptr;
     Eigen::Vector3d at = Eigen::Vector3d::Zero();
-    for (const scene::Obstacle& o : scene.obstacles) {
+    for (const scene::Obstacle* near : index.Near(shoulder, shoulder, reach + margin)) {
+        const scene::Obstacle& o = *near;
         if (ObstacleDistance(o, shoulder, reach + margin) > reach + margin) continue;
         for (const BodyCapsule& c : arm.capsules) {
             const Eigen::Vector3d a = p.col(c.from), b = p.col(c.to);
@@ -101,7 +102,7 @@ Approach Closest(const CharacterRig& rig, const Arm& arm, const Eigen::Matrix3Xd
 
 // The turn of the shoulder (in its parent's frame) that takes the arm to the margin in a pose.
 Eigen::Quaterniond RequiredTurn(const CharacterRig& rig, const Arm& arm, Pose pose,
-                                const scene::Scene& scene, double margin) {
+                                const ObstacleIndex& index, double margin) {
     const mocap::Skeleton& s = *rig.skeleton;
     Eigen::Quaterniond total = Eigen::Quaterniond::Identity();
     Eigen::Matrix3Xd p;
@@ -109,7 +110,7 @@ Eigen::Quaterniond RequiredTurn(const CharacterRig& rig, const Arm& arm, Pose po
     // A few Newton steps: a turn moves the point along an arc, not the line.
     for (int step = 0; step < 4; ++step) {
         PoseJointPositions(s, pose, p);
-        const Approach a = Closest(rig, arm, p, scene, margin);
+        const Approach a = Closest(rig, arm, p, index, margin);
         if (!a.side || a.clearance_m >= margin) break;
         // A little past the margin, so the arc's shortfall does not leave it just inside.
         const Eigen::Vector3d move_scene = a.away * (margin + 0.002 - a.clearance_m);
@@ -135,7 +136,7 @@ Eigen::Vector3d RotationVector(const Eigen::Quaterniond& q) {
 }
 
 // One pass: the turns each frame needs, eased in and out, applied. Returns the frames turned.
-int TurnArmsAway(const CharacterRig& rig, const Arm& arm, const scene::Scene& scene,
+int TurnArmsAway(const CharacterRig& rig, const Arm& arm, const ObstacleIndex& index,
                  std::vector<SynthFrame>& frames, int ease, const ArmClearanceParams& params,
                  double& largest) {
     const size_t n = frames.size();
@@ -143,7 +144,7 @@ int TurnArmsAway(const CharacterRig& rig, const Arm& arm, const scene::Scene& sc
     std::vector<double> amount(n, 0.0);
     bool any = false;
     for (size_t f = 0; f < n; ++f) {
-        need[f] = RotationVector(RequiredTurn(rig, arm, frames[f].pose, scene, params.margin_m));
+        need[f] = RotationVector(RequiredTurn(rig, arm, frames[f].pose, index, params.margin_m));
         amount[f] = need[f].norm();
         any = any || amount[f] > 0;
     }
@@ -181,13 +182,14 @@ ArmClearanceReport KeepArmsClear(const CharacterRig& rig, const scene::Scene& sc
     ArmClearanceReport report;
     if (scene.obstacles.empty() || frames.empty()) return report;
     const int ease = std::max(2, static_cast<int>(std::lround(params.ease_s * fps)));
+    const ObstacleIndex index(scene);
     for (const Arm& arm : ArmsOf(rig)) {
         // A second pass takes what the first left: where the eased turn's direction, a mean
         // over neighbouring frames, fell short of one frame's need.
         int turned = 0;
         for (int pass = 0; pass < 2; ++pass) {
             const int t =
-                TurnArmsAway(rig, arm, scene, frames, ease, params, report.largest_turn_rad);
+                TurnArmsAway(rig, arm, index, frames, ease, params, report.largest_turn_rad);
             if (t == 0) break;
             turned = std::max(turned, t);
         }

@@ -63,6 +63,7 @@ FootClearanceReport KeepFeetClear(const CharacterRig& rig, const scene::Scene& s
     std::vector<char> moved(n, 0);
     std::vector<Eigen::Matrix3Xd> p(n);
     std::vector<Eigen::Quaterniond> world;
+    const ObstacleIndex index(scene);
     // Twice: the leg's IK approaches a far target softly, short of it. One leg's IK moves
     // nothing of the other's, so both feet are measured from one FK pass.
     for (int pass = 0; pass < 2; ++pass) {
@@ -71,8 +72,16 @@ FootClearanceReport KeepFeetClear(const CharacterRig& rig, const scene::Scene& s
         for (size_t f = 0; f < n; ++f) PoseJointPositions(*rig.skeleton, frames[f].pose, p[f]);
         for (int side = 0; side < 2; ++side) {
             std::vector<Eigen::Vector3d> need(n);
-            for (size_t f = 0; f < n; ++f)
-                need[f] = SidewaysEscape(scene, feet[static_cast<size_t>(side)].At(p[f]), margin_m);
+            for (size_t f = 0; f < n; ++f) {
+                const std::vector<Ball> balls = feet[static_cast<size_t>(side)].At(p[f]);
+                Eigen::Vector3d lo = balls.front().center, hi = lo;
+                for (const Ball& b : balls) {
+                    lo = lo.cwiseMin(b.center);
+                    hi = hi.cwiseMax(b.center);
+                }
+                // Within a ball's radius, the margin and the few cm the escape may move it.
+                need[f] = SidewaysEscape(index.Near(lo, hi, 0.1 + margin_m + 0.2), balls, margin_m);
+            }
             move[static_cast<size_t>(side)] = Eased(need, ease_frames);
             any = any || std::any_of(need.begin(), need.end(),
                                      [](const Eigen::Vector3d& v) { return !v.isZero(); });

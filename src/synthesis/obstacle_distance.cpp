@@ -58,19 +58,80 @@ double ObstacleDistance(const scene::Obstacle& o, const Eigen::Vector3d& p, doub
     return best;
 }
 
-Eigen::Vector3d SidewaysEscape(const scene::Scene& scene, std::vector<Ball> balls,
-                               double margin_m) {
+namespace {
+
+constexpr double kCellM = 1.0;
+constexpr long kMostCellsPerObstacle = 4096;
+
+std::int64_t CellKey(std::int64_t ix, std::int64_t iy) { return (ix << 32) ^ (iy & 0xffffffff); }
+std::int64_t CellOf(double v) { return static_cast<std::int64_t>(std::floor(v / kCellM)); }
+
+}  // namespace
+
+ObstacleIndex::ObstacleIndex(const scene::Scene& scene) : scene_(scene) {
+    for (size_t i = 0; i < scene.obstacles.size(); ++i) {
+        const scene::Obstacle& o = scene.obstacles[i];
+        Bounds b{o.center, o.center};
+        if (o.kind == scene::Obstacle::Kind::kBox) {
+            // The footprint's corners turned by the yaw (a box's mesh may not be built).
+            const double c = std::cos(o.yaw_rad), s = std::sin(o.yaw_rad);
+            const Eigen::Vector3d e(0.5 * (std::abs(c) * o.size.x() + std::abs(s) * o.size.y()),
+                                    0.5 * (std::abs(s) * o.size.x() + std::abs(c) * o.size.y()),
+                                    0.5 * o.size.z());
+            b = {o.center - e, o.center + e};
+        } else if (!o.mesh.vertices.empty()) {
+            b = {o.mesh.Min(), o.mesh.Max()};
+        }
+        bounds_.push_back(b);
+        const std::int64_t x0 = CellOf(b.lo.x()), x1 = CellOf(b.hi.x()), y0 = CellOf(b.lo.y()),
+                           y1 = CellOf(b.hi.y());
+        if ((x1 - x0 + 1) * (y1 - y0 + 1) > kMostCellsPerObstacle) {
+            large_.push_back(static_cast<int>(i));
+            continue;
+        }
+        for (std::int64_t x = x0; x <= x1; ++x)
+            for (std::int64_t y = y0; y <= y1; ++y)
+                cells_[CellKey(x, y)].push_back(static_cast<int>(i));
+    }
+}
+
+std::vector<const scene::Obstacle*> ObstacleIndex::Near(const Eigen::Vector3d& lo,
+                                                        const Eigen::Vector3d& hi,
+                                                        double reach) const {
+    std::vector<int> found = large_;
+    const std::int64_t x0 = CellOf(lo.x() - reach), x1 = CellOf(hi.x() + reach),
+                       y0 = CellOf(lo.y() - reach), y1 = CellOf(hi.y() + reach);
+    for (std::int64_t x = x0; x <= x1; ++x) {
+        for (std::int64_t y = y0; y <= y1; ++y) {
+            const auto it = cells_.find(CellKey(x, y));
+            if (it != cells_.end()) found.insert(found.end(), it->second.begin(), it->second.end());
+        }
+    }
+    std::sort(found.begin(), found.end());
+    found.erase(std::unique(found.begin(), found.end()), found.end());
+    std::vector<const scene::Obstacle*> out;
+    for (const int i : found) {
+        const Bounds& b = bounds_[static_cast<size_t>(i)];
+        if ((b.lo.array() > hi.array() + reach).any() || (b.hi.array() < lo.array() - reach).any())
+            continue;
+        out.push_back(&scene_.obstacles[static_cast<size_t>(i)]);
+    }
+    return out;
+}
+
+Eigen::Vector3d SidewaysEscape(const std::vector<const scene::Obstacle*>& obstacles,
+                               std::vector<Ball> balls, double margin_m) {
     Eigen::Vector3d moved = Eigen::Vector3d::Zero();
     for (int step = 0; step < 4; ++step) {  // moved out of one obstacle, maybe into another
         double deepest = margin_m;
         const scene::Obstacle* nearest = nullptr;
         Eigen::Vector3d at = Eigen::Vector3d::Zero();
-        for (const scene::Obstacle& o : scene.obstacles) {
+        for (const scene::Obstacle* o : obstacles) {
             for (const Ball& b : balls) {
-                const double d = ObstacleDistance(o, b.center, b.radius_m + margin_m) - b.radius_m;
+                const double d = ObstacleDistance(*o, b.center, b.radius_m + margin_m) - b.radius_m;
                 if (d >= deepest) continue;
                 deepest = d;
-                nearest = &o;
+                nearest = o;
                 at = b.center;
             }
         }

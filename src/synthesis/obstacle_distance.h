@@ -2,6 +2,8 @@
 // Distances from points of the character to the scene's obstacles, for the penetration metric
 // and for keeping the arms clear of them.
 
+#include <cstdint>
+#include <unordered_map>
 #include <vector>
 
 #include <Eigen/Core>
@@ -20,6 +22,28 @@ Eigen::Vector3d ScenePoint(const CharacterRig& rig, const Eigen::Vector3d& file)
 // box answers 1e300 without looking at its triangles.
 double ObstacleDistance(const scene::Obstacle& o, const Eigen::Vector3d& p, double reach);
 
+// The scene's obstacles indexed once for the body's queries: each obstacle's bounding box in a
+// uniform grid of 1 m cells over the floor (only the cells something covers are kept), so a
+// query near the body looks at the few obstacles near it, not at every one of a scene's
+// thousands. Scenes are at most 10 km a side (scene::kMaxFloorSideM).
+class ObstacleIndex {
+  public:
+    explicit ObstacleIndex(const scene::Scene& scene);
+    // The obstacles whose bounding box comes within `reach` of the box [lo, hi] (scene frame),
+    // in the scene's order.
+    std::vector<const scene::Obstacle*> Near(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
+                                             double reach) const;
+
+  private:
+    struct Bounds {
+        Eigen::Vector3d lo, hi;
+    };
+    const scene::Scene& scene_;
+    std::vector<Bounds> bounds_;
+    std::unordered_map<std::int64_t, std::vector<int>> cells_;
+    std::vector<int> large_;  // over more cells than a grid should hold: always looked at
+};
+
 // A ball of the body (scene frame, metres).
 struct Ball {
     Eigen::Vector3d center;
@@ -29,6 +53,7 @@ struct Ball {
 // How far, across the floor (scene frame, z = 0), the balls must move together to keep
 // `margin_m` from the side of every obstacle: zero where they already do, or where the nearest
 // surface is above or below them (a roof, a top stepped on).
-Eigen::Vector3d SidewaysEscape(const scene::Scene& scene, std::vector<Ball> balls, double margin_m);
+Eigen::Vector3d SidewaysEscape(const std::vector<const scene::Obstacle*>& obstacles,
+                               std::vector<Ball> balls, double margin_m);
 
 }  // namespace mocapnav::synthesis

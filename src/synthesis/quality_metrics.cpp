@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/error.h"
 #include "synthesis/obstacle_distance.h"
 #include "synthesis/path_frame.h"
 #include "synthesis/transitions.h"
@@ -109,19 +110,28 @@ std::vector<double> FrameClearances(const CharacterRig& rig, const std::vector<S
     std::vector<double> out;
     out.reserve(frames.size());
     const std::vector<BodyCapsule> capsules = BodyCapsules(rig);
-    Eigen::Matrix3Xd p;
+    double widest = 0;
+    for (const BodyCapsule& c : capsules) widest = std::max(widest, c.radius_m);
+    // Only obstacles near the body can come within the reach: a scene of thousands has a few.
+    const ObstacleIndex index(scene);
+    Eigen::Matrix3Xd p, q;
     for (const SynthFrame& frame : frames) {
+        core::ThrowIfInterrupted();
         PoseJointPositions(*rig.skeleton, frame.pose, p);
+        q.resize(3, p.cols());
+        for (Eigen::Index j = 0; j < p.cols(); ++j) q.col(j) = ScenePoint(rig, p.col(j));
+        const std::vector<const scene::Obstacle*> near =
+            index.Near(q.rowwise().minCoeff(), q.rowwise().maxCoeff(), widest + reach_m);
         double closest = reach_m;
         for (const BodyCapsule& c : capsules) {
-            const Eigen::Vector3d a = ScenePoint(rig, p.col(c.from)),
-                                  b = ScenePoint(rig, p.col(c.to));
+            if (near.empty()) break;
+            const Eigen::Vector3d a = q.col(c.from), b = q.col(c.to);
             const int steps = std::max(1, static_cast<int>(std::ceil((b - a).norm() / 0.02)));
             for (int k = 0; k <= steps; ++k) {
-                const Eigen::Vector3d q = a + (b - a) * (static_cast<double>(k) / steps);
-                for (const scene::Obstacle& o : scene.obstacles) {
+                const Eigen::Vector3d x = a + (b - a) * (static_cast<double>(k) / steps);
+                for (const scene::Obstacle* o : near) {
                     closest = std::min(closest,
-                                       ObstacleDistance(o, q, c.radius_m + reach_m) - c.radius_m);
+                                       ObstacleDistance(*o, x, c.radius_m + reach_m) - c.radius_m);
                 }
             }
         }
