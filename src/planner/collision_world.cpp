@@ -74,6 +74,9 @@ CollisionWorld::CollisionWorld(const scene::Scene& scene)
             b.half_y = 0.5 * o.size.y();
             b.z = {o.center.z() - 0.5 * o.size.z(), o.center.z() + 0.5 * o.size.z()};
             b.radius = std::hypot(b.half_x, b.half_y);
+            box_grid_.Insert(static_cast<int>(boxes_.size()),
+                             b.center - Eigen::Vector2d::Constant(b.radius),
+                             b.center + Eigen::Vector2d::Constant(b.radius));
             boxes_.push_back(b);
         } else {
             MeshObstacle m;
@@ -110,18 +113,24 @@ void CollisionWorld::TestMesh(const MeshObstacle& m, const Footprint& f, double 
 
 void CollisionWorld::Intervals(const Footprint& f, std::vector<Interval>& out) const {
     const double fr = std::sqrt(f.half_depth * f.half_depth + f.half_width * f.half_width);
-    for (const BoxObstacle& b : boxes_) TestBox(b, f, fr, out);
+    thread_local std::vector<int> near;
+    box_grid_.Query(f.center - Eigen::Vector2d::Constant(fr),
+                    f.center + Eigen::Vector2d::Constant(fr), near);
+    for (const int i : near) TestBox(boxes_[static_cast<size_t>(i)], f, fr, out);
     for (const MeshObstacle& m : meshes_) TestMesh(m, f, fr, out);
 }
 
 void CollisionWorld::Near(const Eigen::Vector2d& center, double radius, Candidates& out) const {
     out.boxes.clear();
     out.meshes.clear();
-    tests_.fetch_add(static_cast<long>(boxes_.size() + meshes_.size()), std::memory_order_relaxed);
-    for (size_t i = 0; i < boxes_.size(); ++i) {
-        const double r = boxes_[i].radius + radius;
-        if ((boxes_[i].center - center).squaredNorm() <= r * r)
-            out.boxes.push_back(static_cast<int>(i));
+    thread_local std::vector<int> near;
+    box_grid_.Query(center - Eigen::Vector2d::Constant(radius),
+                    center + Eigen::Vector2d::Constant(radius), near);
+    tests_.fetch_add(static_cast<long>(near.size() + meshes_.size()), std::memory_order_relaxed);
+    for (const int i : near) {
+        const BoxObstacle& b = boxes_[static_cast<size_t>(i)];
+        const double r = b.radius + radius;
+        if ((b.center - center).squaredNorm() <= r * r) out.boxes.push_back(i);
     }
     for (size_t i = 0; i < meshes_.size(); ++i) {
         const MeshObstacle& m = meshes_[i];

@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 
+#include "scene/floor_grid.h"
 #include "scene/scene.h"
 
 namespace mocapnav::planner {
@@ -62,6 +63,7 @@ class CollisionWorld {
         Eigen::Vector2d min, max;              // floor-plane bounds
     };
     std::vector<BoxObstacle> boxes_;
+    scene::FloorGrid box_grid_;  // their bounding circles' squares
     std::vector<MeshObstacle> meshes_;
     Eigen::Vector2d floor_min_, floor_max_;
     void TestBox(const BoxObstacle& b, const Footprint& f, double radius,

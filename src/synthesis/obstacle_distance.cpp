@@ -58,16 +58,6 @@ double ObstacleDistance(const scene::Obstacle& o, const Eigen::Vector3d& p, doub
     return best;
 }
 
-namespace {
-
-constexpr double kCellM = 1.0;
-constexpr long kMostCellsPerObstacle = 4096;
-
-std::int64_t CellKey(std::int64_t ix, std::int64_t iy) { return (ix << 32) ^ (iy & 0xffffffff); }
-std::int64_t CellOf(double v) { return static_cast<std::int64_t>(std::floor(v / kCellM)); }
-
-}  // namespace
-
 ObstacleIndex::ObstacleIndex(const scene::Scene& scene) : scene_(scene) {
     for (size_t i = 0; i < scene.obstacles.size(); ++i) {
         const scene::Obstacle& o = scene.obstacles[i];
@@ -83,32 +73,16 @@ ObstacleIndex::ObstacleIndex(const scene::Scene& scene) : scene_(scene) {
             b = {o.mesh.Min(), o.mesh.Max()};
         }
         bounds_.push_back(b);
-        const std::int64_t x0 = CellOf(b.lo.x()), x1 = CellOf(b.hi.x()), y0 = CellOf(b.lo.y()),
-                           y1 = CellOf(b.hi.y());
-        if ((x1 - x0 + 1) * (y1 - y0 + 1) > kMostCellsPerObstacle) {
-            large_.push_back(static_cast<int>(i));
-            continue;
-        }
-        for (std::int64_t x = x0; x <= x1; ++x)
-            for (std::int64_t y = y0; y <= y1; ++y)
-                cells_[CellKey(x, y)].push_back(static_cast<int>(i));
+        grid_.Insert(static_cast<int>(i), b.lo.head<2>(), b.hi.head<2>());
     }
 }
 
 std::vector<const scene::Obstacle*> ObstacleIndex::Near(const Eigen::Vector3d& lo,
                                                         const Eigen::Vector3d& hi,
                                                         double reach) const {
-    std::vector<int> found = large_;
-    const std::int64_t x0 = CellOf(lo.x() - reach), x1 = CellOf(hi.x() + reach),
-                       y0 = CellOf(lo.y() - reach), y1 = CellOf(hi.y() + reach);
-    for (std::int64_t x = x0; x <= x1; ++x) {
-        for (std::int64_t y = y0; y <= y1; ++y) {
-            const auto it = cells_.find(CellKey(x, y));
-            if (it != cells_.end()) found.insert(found.end(), it->second.begin(), it->second.end());
-        }
-    }
-    std::sort(found.begin(), found.end());
-    found.erase(std::unique(found.begin(), found.end()), found.end());
+    std::vector<int> found;
+    grid_.Query(lo.head<2>() - Eigen::Vector2d::Constant(reach),
+                hi.head<2>() + Eigen::Vector2d::Constant(reach), found);
     std::vector<const scene::Obstacle*> out;
     for (const int i : found) {
         const Bounds& b = bounds_[static_cast<size_t>(i)];

@@ -2,12 +2,11 @@
 // Distances from points of the character to the scene's obstacles, for the penetration metric
 // and for keeping the arms clear of them.
 
-#include <cstdint>
-#include <unordered_map>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "scene/floor_grid.h"
 #include "scene/scene.h"
 #include "synthesis/rig.h"
 
@@ -23,9 +22,8 @@ Eigen::Vector3d ScenePoint(const CharacterRig& rig, const Eigen::Vector3d& file)
 double ObstacleDistance(const scene::Obstacle& o, const Eigen::Vector3d& p, double reach);
 
 // The scene's obstacles indexed once for the body's queries: each obstacle's bounding box in a
-// uniform grid of 1 m cells over the floor (only the cells something covers are kept), so a
-// query near the body looks at the few obstacles near it, not at every one of a scene's
-// thousands. Scenes are at most 10 km a side (scene::kMaxFloorSideM).
+// scene::FloorGrid, so a query near the body looks at the few obstacles near it, not at every
+// one of a scene's thousands.
 class ObstacleIndex {
   public:
     explicit ObstacleIndex(const scene::Scene& scene);
@@ -40,8 +38,7 @@ class ObstacleIndex {
     };
     const scene::Scene& scene_;
     std::vector<Bounds> bounds_;
-    std::unordered_map<std::int64_t, std::vector<int>> cells_;
-    std::vector<int> large_;  // over more cells than a grid should hold: always looked at
+    scene::FloorGrid grid_;
 };
 
 // A ball of the body (scene frame, metres).
