@@ -62,6 +62,34 @@ std::array<Eigen::Vector2d, 4> Footprint::Corners() const {
     return {center + a + b, center + a - b, center - a - b, center - a + b};
 }
 
+// A mesh's triangles, each in a grid of its floor bounds: a footprint clips the few triangles
+// near it (cells of about the triangles' mean spacing, 0.1 to 1 m), not all of a room's.
+CollisionWorld::MeshObstacle CollisionWorld::MeshObstacleOf(const scene::TriangleMesh& mesh) {
+    const Eigen::Vector2d lo = mesh.Min().head<2>(), hi = mesh.Max().head<2>();
+    const double area = std::max(1e-6, (hi - lo).prod());
+    MeshObstacle m{
+        {},
+        {},
+        {},
+        lo,
+        hi,
+        scene::FloorGrid(std::clamp(
+            std::sqrt(area / static_cast<double>(std::max<size_t>(1, mesh.triangles.size()))), 0.1,
+            1.0))};
+    for (const auto& t : mesh.triangles) {
+        const Eigen::Vector3d& a = mesh.vertices[static_cast<size_t>(t[0])];
+        const Eigen::Vector3d& b = mesh.vertices[static_cast<size_t>(t[1])];
+        const Eigen::Vector3d& c = mesh.vertices[static_cast<size_t>(t[2])];
+        m.triangles.Insert(static_cast<int>(m.a.size()),
+                           a.head<2>().cwiseMin(b.head<2>()).cwiseMin(c.head<2>()),
+                           a.head<2>().cwiseMax(b.head<2>()).cwiseMax(c.head<2>()));
+        m.a.push_back(a);
+        m.b.push_back(b);
+        m.c.push_back(c);
+    }
+    return m;
+}
+
 CollisionWorld::CollisionWorld(const scene::Scene& scene)
     : floor_min_(scene.floor_min), floor_max_(scene.floor_max) {
     for (const scene::Obstacle& o : scene.obstacles) {
@@ -79,15 +107,7 @@ CollisionWorld::CollisionWorld(const scene::Scene& scene)
                              b.center + Eigen::Vector2d::Constant(b.radius));
             boxes_.push_back(b);
         } else {
-            MeshObstacle m;
-            for (const auto& t : o.mesh.triangles) {
-                m.a.push_back(o.mesh.vertices[static_cast<size_t>(t[0])]);
-                m.b.push_back(o.mesh.vertices[static_cast<size_t>(t[1])]);
-                m.c.push_back(o.mesh.vertices[static_cast<size_t>(t[2])]);
-            }
-            m.min = o.mesh.Min().head<2>();
-            m.max = o.mesh.Max().head<2>();
-            meshes_.push_back(std::move(m));
+            meshes_.push_back(MeshObstacleOf(o.mesh));
         }
     }
 }
@@ -107,7 +127,13 @@ void CollisionWorld::TestMesh(const MeshObstacle& m, const Footprint& f, double 
         return;
     }
     double lo = 1e300, hi = -1e300;
-    for (size_t t = 0; t < m.a.size(); ++t) ClipTriangle(f, m.a[t], m.b[t], m.c[t], lo, hi);
+    thread_local std::vector<int> near;
+    m.triangles.Query(f.center - Eigen::Vector2d::Constant(fr),
+                      f.center + Eigen::Vector2d::Constant(fr), near);
+    for (const int i : near) {
+        const auto t = static_cast<size_t>(i);
+        ClipTriangle(f, m.a[t], m.b[t], m.c[t], lo, hi);
+    }
     if (lo <= hi) out.push_back({lo, hi});
 }
 

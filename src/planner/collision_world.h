@@ -61,7 +61,9 @@ class CollisionWorld {
     struct MeshObstacle {
         std::vector<Eigen::Vector3d> a, b, c;  // triangle corners
         Eigen::Vector2d min, max;              // floor-plane bounds
+        scene::FloorGrid triangles;            // each triangle's floor bounds
     };
+    static MeshObstacle MeshObstacleOf(const scene::TriangleMesh& mesh);
     std::vector<BoxObstacle> boxes_;
     scene::FloorGrid box_grid_;  // their bounding circles' squares
     std::vector<MeshObstacle> meshes_;

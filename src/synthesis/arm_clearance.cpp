@@ -65,7 +65,7 @@ Approach Closest(const CharacterRig& rig, const Arm& arm, const Eigen::Matrix3Xd
     Eigen::Vector3d at = Eigen::Vector3d::Zero();
     for (const scene::Obstacle* near : index.Near(shoulder, shoulder, reach + margin)) {
         const scene::Obstacle& o = *near;
-        if (ObstacleDistance(o, shoulder, reach + margin) > reach + margin) continue;
+        if (index.Distance(o, shoulder, reach + margin) > reach + margin) continue;
         for (const BodyCapsule& c : arm.capsules) {
             const Eigen::Vector3d a = p.col(c.from), b = p.col(c.to);
             const double length = (ScenePoint(rig, b) - ScenePoint(rig, a)).norm();
@@ -73,7 +73,7 @@ Approach Closest(const CharacterRig& rig, const Arm& arm, const Eigen::Matrix3Xd
             for (int k = 0; k <= steps; ++k) {
                 const Eigen::Vector3d q = a + (b - a) * (static_cast<double>(k) / steps);
                 const Eigen::Vector3d qs = ScenePoint(rig, q);
-                const double d = ObstacleDistance(o, qs, c.radius_m + margin) - c.radius_m;
+                const double d = index.Distance(o, qs, c.radius_m + margin) - c.radius_m;
                 if (d >= out.clearance_m) continue;
                 out.clearance_m = d;
                 out.point = q;
@@ -89,7 +89,7 @@ Approach Closest(const CharacterRig& rig, const Arm& arm, const Eigen::Matrix3Xd
     for (int axis = 0; axis < 3; ++axis) {
         const Eigen::Vector3d e = Eigen::Vector3d::Unit(axis) * h;
         grad[axis] =
-            (ObstacleDistance(*nearest, at + e, 1.0) - ObstacleDistance(*nearest, at - e, 1.0)) /
+            (index.Distance(*nearest, at + e, 1.0) - index.Distance(*nearest, at - e, 1.0)) /
             (2 * h);
     }
     grad.z() = 0;

@@ -80,7 +80,8 @@ FootClearanceReport KeepFeetClear(const CharacterRig& rig, const scene::Scene& s
                     hi = hi.cwiseMax(b.center);
                 }
                 // Within a ball's radius, the margin and the few cm the escape may move it.
-                need[f] = SidewaysEscape(index.Near(lo, hi, 0.1 + margin_m + 0.2), balls, margin_m);
+                need[f] = SidewaysEscape(index, index.Near(lo, hi, 0.1 + margin_m + 0.2), balls,
+                                         margin_m);
             }
             move[static_cast<size_t>(side)] = Eased(need, ease_frames);
             any = any || std::any_of(need.begin(), need.end(),

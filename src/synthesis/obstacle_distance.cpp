@@ -58,6 +58,89 @@ double ObstacleDistance(const scene::Obstacle& o, const Eigen::Vector3d& p, doub
     return best;
 }
 
+TriangleTree::TriangleTree(const scene::TriangleMesh& mesh) : mesh_(mesh) {
+    const size_t n = mesh.triangles.size();
+    std::vector<Eigen::Vector3d> centre(n);
+    order_.resize(n);
+    for (size_t t = 0; t < n; ++t) {
+        centre[t] = Eigen::Vector3d::Zero();
+        for (const int v : mesh.triangles[t])
+            centre[t] += mesh.vertices[static_cast<size_t>(v)] / 3;
+        order_[t] = static_cast<int>(t);
+    }
+    nodes_.reserve(2 * n / 4 + 2);
+    Build(0, static_cast<int>(n), centre);
+}
+
+int TriangleTree::Build(int from, int to, const std::vector<Eigen::Vector3d>& centre) {
+    const int index = static_cast<int>(nodes_.size());
+    nodes_.emplace_back();
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo, clo = lo, chi = hi;
+    for (int k = from; k < to; ++k) {
+        const int t = order_[static_cast<size_t>(k)];
+        for (const int v : mesh_.triangles[static_cast<size_t>(t)]) {
+            lo = lo.cwiseMin(mesh_.vertices[static_cast<size_t>(v)]);
+            hi = hi.cwiseMax(mesh_.vertices[static_cast<size_t>(v)]);
+        }
+        clo = clo.cwiseMin(centre[static_cast<size_t>(t)]);
+        chi = chi.cwiseMax(centre[static_cast<size_t>(t)]);
+    }
+    nodes_[static_cast<size_t>(index)].lo = lo;
+    nodes_[static_cast<size_t>(index)].hi = hi;
+    if (to - from <= 4) {
+        nodes_[static_cast<size_t>(index)].first = from;
+        nodes_[static_cast<size_t>(index)].count = to - from;
+        return index;
+    }
+    int axis = 0;
+    (chi - clo).maxCoeff(&axis);
+    const int mid = from + (to - from) / 2;
+    std::nth_element(
+        order_.begin() + from, order_.begin() + mid, order_.begin() + to, [&](int a, int b) {
+            return centre[static_cast<size_t>(a)][axis] < centre[static_cast<size_t>(b)][axis];
+        });
+    const int left = Build(from, mid, centre), right = Build(mid, to, centre);
+    nodes_[static_cast<size_t>(index)].left = left;
+    nodes_[static_cast<size_t>(index)].right = right;
+    return index;
+}
+
+double TriangleTree::Distance(const Eigen::Vector3d& p, double reach) const {
+    auto box_distance2 = [&](const Node& n) {
+        const Eigen::Vector3d d = (n.lo - p).cwiseMax(p - n.hi).cwiseMax(0.0);
+        return d.squaredNorm();
+    };
+    double best = 1e300, bound = reach * reach;
+    thread_local std::vector<int> stack;
+    stack.assign(1, 0);
+    while (!stack.empty()) {
+        const Node& n = nodes_[static_cast<size_t>(stack.back())];
+        stack.pop_back();
+        if (box_distance2(n) > bound) continue;
+        if (n.count > 0) {
+            for (int k = n.first; k < n.first + n.count; ++k) {
+                const auto& t =
+                    mesh_.triangles[static_cast<size_t>(order_[static_cast<size_t>(k)])];
+                const double d = TriangleDistance(p, mesh_.vertices[static_cast<size_t>(t[0])],
+                                                  mesh_.vertices[static_cast<size_t>(t[1])],
+                                                  mesh_.vertices[static_cast<size_t>(t[2])]);
+                if (d < best) {
+                    best = d;
+                    bound = std::min(bound, d * d);
+                }
+            }
+            continue;
+        }
+        // The nearer child first (pushed last), so that the bound shrinks early.
+        const Node &l = nodes_[static_cast<size_t>(n.left)],
+                   &r = nodes_[static_cast<size_t>(n.right)];
+        const bool left_first = box_distance2(l) <= box_distance2(r);
+        stack.push_back(left_first ? n.right : n.left);
+        stack.push_back(left_first ? n.left : n.right);
+    }
+    return best <= reach ? best : 1e300;
+}
+
 ObstacleIndex::ObstacleIndex(const scene::Scene& scene) : scene_(scene) {
     for (size_t i = 0; i < scene.obstacles.size(); ++i) {
         const scene::Obstacle& o = scene.obstacles[i];
@@ -74,6 +157,9 @@ ObstacleIndex::ObstacleIndex(const scene::Scene& scene) : scene_(scene) {
         }
         bounds_.push_back(b);
         grid_.Insert(static_cast<int>(i), b.lo.head<2>(), b.hi.head<2>());
+        triangles_.push_back(o.kind == scene::Obstacle::Kind::kMesh && !o.mesh.triangles.empty()
+                                 ? std::make_unique<TriangleTree>(o.mesh)
+                                 : nullptr);
     }
 }
 
@@ -93,7 +179,19 @@ std::vector<const scene::Obstacle*> ObstacleIndex::Near(const Eigen::Vector3d& l
     return out;
 }
 
-Eigen::Vector3d SidewaysEscape(const std::vector<const scene::Obstacle*>& obstacles,
+double ObstacleIndex::Distance(const scene::Obstacle& o, const Eigen::Vector3d& p,
+                               double reach) const {
+    const auto i = static_cast<size_t>(&o - scene_.obstacles.data());
+    if (o.kind == scene::Obstacle::Kind::kBox || i >= triangles_.size() || !triangles_[i])
+        return ObstacleDistance(o, p, reach);
+    const Bounds& b = bounds_[i];
+    if ((p.array() < b.lo.array() - reach).any() || (p.array() > b.hi.array() + reach).any())
+        return 1e300;
+    return triangles_[i]->Distance(p, reach);
+}
+
+Eigen::Vector3d SidewaysEscape(const ObstacleIndex& index,
+                               const std::vector<const scene::Obstacle*>& obstacles,
                                std::vector<Ball> balls, double margin_m) {
     Eigen::Vector3d moved = Eigen::Vector3d::Zero();
     for (int step = 0; step < 4; ++step) {  // moved out of one obstacle, maybe into another
@@ -102,7 +200,7 @@ Eigen::Vector3d SidewaysEscape(const std::vector<const scene::Obstacle*>& obstac
         Eigen::Vector3d at = Eigen::Vector3d::Zero();
         for (const scene::Obstacle* o : obstacles) {
             for (const Ball& b : balls) {
-                const double d = ObstacleDistance(*o, b.center, b.radius_m + margin_m) - b.radius_m;
+                const double d = index.Distance(*o, b.center, b.radius_m + margin_m) - b.radius_m;
                 if (d >= deepest) continue;
                 deepest = d;
                 nearest = o;
@@ -115,9 +213,9 @@ Eigen::Vector3d SidewaysEscape(const std::vector<const scene::Obstacle*>& obstac
         Eigen::Vector3d grad = Eigen::Vector3d::Zero();
         for (int axis = 0; axis < 2; ++axis) {
             const Eigen::Vector3d e = Eigen::Vector3d::Unit(axis) * h;
-            grad[axis] = (ObstacleDistance(*nearest, at + e, 1.0) -
-                          ObstacleDistance(*nearest, at - e, 1.0)) /
-                         (2 * h);
+            grad[axis] =
+                (index.Distance(*nearest, at + e, 1.0) - index.Distance(*nearest, at - e, 1.0)) /
+                (2 * h);
         }
         if (grad.norm() < 0.5) break;  // mostly vertical: not a side
         const Eigen::Vector3d move = grad.normalized() * (margin_m - deepest);

@@ -130,8 +130,8 @@ std::vector<double> FrameClearances(const CharacterRig& rig, const std::vector<S
             for (int k = 0; k <= steps; ++k) {
                 const Eigen::Vector3d x = a + (b - a) * (static_cast<double>(k) / steps);
                 for (const scene::Obstacle* o : near) {
-                    closest = std::min(closest,
-                                       ObstacleDistance(*o, x, c.radius_m + reach_m) - c.radius_m);
+                    closest =
+                        std::min(closest, index.Distance(*o, x, c.radius_m + reach_m) - c.radius_m);
                 }
             }
         }

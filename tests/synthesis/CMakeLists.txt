@@ -1,1 +1,1 @@
-mocapnav_test(synthesis locomotion_test.cpp transitions_test.cpp pelvis_smoothing_test.cpp synthesis_scenes_test.cpp)
+mocapnav_test(synthesis obstacle_index_test.cpp locomotion_test.cpp transitions_test.cpp pelvis_smoothing_test.cpp synthesis_scenes_test.cpp)
