@@ -64,6 +64,8 @@ void RenderTiles(const RenderWorld& world, const Camera& camera, const RenderSet
                       [&](const tbb::blocked_range<int>& r) {
                           Counters c;
                           for (int t = r.begin(); t != r.end(); ++t) {
+                              // A big frame stops at the next tile, not at its end.
+                              if (core::InterruptRequested()) break;
                               RenderTile(world, camera, s, frame, cache, reuse,
                                          (t % tiles_x) * kTile, (t / tiles_x) * kTile, out, c);
                           }
@@ -74,6 +76,7 @@ void RenderTiles(const RenderWorld& world, const Camera& camera, const RenderSet
                           total.character += c.character;
                           for (int k = 0; k < kPhases; ++k) total.ticks[k] += c.ticks[k];
                       });
+    core::ThrowIfInterrupted();  // a frame with tiles left out is no frame
 }
 
 // What a fixed camera's static frame depends on: the camera and everything in the settings
