@@ -1,6 +1,7 @@
 #pragma once
 // Distances from points of the character to the scene's obstacles, for the penetration metric
-// and for keeping the arms clear of them.
+// and for keeping the feet and the arms clear of them, through an index of the obstacles (and
+// of a mesh's triangles) so that a scene of thousands costs what a scene of a few does.
 
 #include <memory>
 #include <vector>
