@@ -83,20 +83,8 @@ Approach Closest(const CharacterRig& rig, const Arm& arm, const Eigen::Matrix3Xd
         }
     }
     if (!nearest || out.clearance_m >= margin) return out;
-    // The distance's gradient, by central differences (meshes have no closed form).
-    constexpr double h = 1e-3;
-    Eigen::Vector3d grad;
-    for (int axis = 0; axis < 3; ++axis) {
-        const Eigen::Vector3d e = Eigen::Vector3d::Unit(axis) * h;
-        grad[axis] =
-            (index.Distance(*nearest, at + e, 1.0) - index.Distance(*nearest, at - e, 1.0)) /
-            (2 * h);
-    }
-    grad.z() = 0;
-    // Mostly vertical (under a slab, over a wall): not a side.
-    if (grad.norm() < 0.5) return out;
-    out.side = true;
-    out.away = grad.normalized();
+    out.away = SideAway(index, *nearest, at);
+    out.side = !out.away.isZero();
     return out;
 }
 
@@ -114,8 +102,7 @@ Eigen::Quaterniond RequiredTurn(const CharacterRig& rig, const Arm& arm, Pose po
         if (!a.side || a.clearance_m >= margin) break;
         // A little past the margin, so the arc's shortfall does not leave it just inside.
         const Eigen::Vector3d move_scene = a.away * (margin + 0.002 - a.clearance_m);
-        const Eigen::Vector3d move =
-            Eigen::Vector3d(move_scene.x(), move_scene.z(), -move_scene.y()) / rig.unit_to_m;
+        const Eigen::Vector3d move = FileMove(rig, move_scene);
         const Eigen::Vector3d r = a.point - p.col(arm.shoulder);
         if (r.squaredNorm() < 1e-12) break;
         PoseJointRotations(s, pose, world);

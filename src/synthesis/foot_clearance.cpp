@@ -95,9 +95,8 @@ FootClearanceReport KeepFeetClear(const CharacterRig& rig, const scene::Scene& s
                 const int ankle = rig.ankle[static_cast<size_t>(side)];
                 PoseJointRotations(*rig.skeleton, frames[f].pose, world);
                 const Eigen::Quaterniond keep = world[static_cast<size_t>(ankle)];
-                const Eigen::Vector3d file =  // ScenePoint's inverse, for a move
-                    Eigen::Vector3d(m.x(), m.z(), -m.y()) / rig.unit_to_m;
-                SolveLegIk(rig, frames[f].pose, side, p[f].col(ankle) + file, 1.0, &keep);
+                SolveLegIk(rig, frames[f].pose, side, p[f].col(ankle) + FileMove(rig, m), 1.0,
+                           &keep);
                 moved[f] = 1;
                 report.largest_move_m = std::max(report.largest_move_m, m.norm());
             }

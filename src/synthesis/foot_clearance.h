@@ -1,11 +1,11 @@
 #pragma once
 // The feet kept out of the sides of the obstacles they step next to. The planner keeps the box
 // model clear and the jump controller puts the take-off and landing feet beyond the obstacle,
-// but the passes after (transitions, pelvis smoothing, foot planting) move the feet by a few
-// centimetres: next to a wall, a blend from one step's phase into a jump's swung a toe 11 cm
-// into it. Where a foot comes within a margin of an obstacle's side, its ankle is moved out
-// across that side by leg IK, the move eased in and out. A foot over or under an obstacle (a
-// wall jumped, a table crawled under) is left to the controllers.
+// but the passes after (transitions, pelvis smoothing, foot planting) move the feet: next to
+// a wall, a blend from one step's phase into a jump's can swing a toe into it. Where a foot comes
+// within a margin of an obstacle's side, its ankle is moved out across that side by leg IK, the
+// move eased in and out. A foot over or under an obstacle (a wall jumped, a table crawled under) is
+// left to the controllers.
 
 #include <vector>
 

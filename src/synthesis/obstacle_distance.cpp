@@ -44,6 +44,10 @@ Eigen::Vector3d ScenePoint(const CharacterRig& rig, const Eigen::Vector3d& file)
     return Eigen::Vector3d(file.x(), -file.z(), file.y()) * rig.unit_to_m;
 }
 
+Eigen::Vector3d FileMove(const CharacterRig& rig, const Eigen::Vector3d& m) {
+    return Eigen::Vector3d(m.x(), m.z(), -m.y()) / rig.unit_to_m;
+}
+
 double ObstacleDistance(const scene::Obstacle& o, const Eigen::Vector3d& p, double reach) {
     if (o.kind == scene::Obstacle::Kind::kBox) return BoxDistance(o, p);
     const Eigen::Vector3d lo = o.mesh.Min(), hi = o.mesh.Max();
@@ -190,6 +194,17 @@ double ObstacleIndex::Distance(const scene::Obstacle& o, const Eigen::Vector3d& 
     return triangles_[i]->Distance(p, reach);
 }
 
+Eigen::Vector3d SideAway(const ObstacleIndex& index, const scene::Obstacle& o,
+                         const Eigen::Vector3d& at) {
+    constexpr double h = 1e-3;
+    Eigen::Vector3d grad = Eigen::Vector3d::Zero();
+    for (int axis = 0; axis < 2; ++axis) {
+        const Eigen::Vector3d e = Eigen::Vector3d::Unit(axis) * h;
+        grad[axis] = (index.Distance(o, at + e, 1.0) - index.Distance(o, at - e, 1.0)) / (2 * h);
+    }
+    return grad.norm() < 0.5 ? Eigen::Vector3d::Zero() : Eigen::Vector3d(grad.normalized());
+}
+
 Eigen::Vector3d SidewaysEscape(const ObstacleIndex& index,
                                const std::vector<const scene::Obstacle*>& obstacles,
                                std::vector<Ball> balls, double margin_m) {
@@ -208,17 +223,9 @@ Eigen::Vector3d SidewaysEscape(const ObstacleIndex& index,
             }
         }
         if (!nearest) break;
-        // The distance's gradient, by central differences (meshes have no closed form).
-        constexpr double h = 1e-3;
-        Eigen::Vector3d grad = Eigen::Vector3d::Zero();
-        for (int axis = 0; axis < 2; ++axis) {
-            const Eigen::Vector3d e = Eigen::Vector3d::Unit(axis) * h;
-            grad[axis] =
-                (index.Distance(*nearest, at + e, 1.0) - index.Distance(*nearest, at - e, 1.0)) /
-                (2 * h);
-        }
-        if (grad.norm() < 0.5) break;  // mostly vertical: not a side
-        const Eigen::Vector3d move = grad.normalized() * (margin_m - deepest);
+        const Eigen::Vector3d away = SideAway(index, *nearest, at);
+        if (away.isZero()) break;
+        const Eigen::Vector3d move = away * (margin_m - deepest);
         for (Ball& b : balls) b.center += move;
         moved += move;
     }

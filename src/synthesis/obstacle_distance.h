@@ -17,6 +17,8 @@ namespace mocapnav::synthesis {
 // A point of the character's file frame (BVH axes, +Y up, file units) in the scene's frame
 // (+Z up, metres).
 Eigen::Vector3d ScenePoint(const CharacterRig& rig, const Eigen::Vector3d& file);
+// A move of the scene's frame as a move of the file frame (ScenePoint's inverse, for vectors).
+Eigen::Vector3d FileMove(const CharacterRig& rig, const Eigen::Vector3d& scene_move);
 
 // Signed distance (m) from a scene point to an obstacle, negative inside a box (a mesh's is
 // unsigned: its distance to the nearest triangle). A mesh further than `reach` from its bounding
@@ -68,6 +70,12 @@ class ObstacleIndex {
     scene::FloorGrid grid_;
     std::vector<std::unique_ptr<TriangleTree>> triangles_;  // per mesh, its triangles
 };
+
+// The direction across the floor away from obstacle `o` at `at` (scene frame, unit), from the
+// distance's gradient by central differences (meshes have no closed form); zero where the
+// nearest surface is mostly above or below (under a slab, over a wall): not a side.
+Eigen::Vector3d SideAway(const ObstacleIndex& index, const scene::Obstacle& o,
+                         const Eigen::Vector3d& at);
 
 // A ball of the body (scene frame, metres).
 struct Ball {
