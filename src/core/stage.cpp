@@ -6,9 +6,9 @@ namespace mocapnav::core {
 
 std::string_view StageName(Stage stage) {
     static constexpr std::array<std::string_view, kStageCount> kNames = {
-        "parse",     "fk",           "height_vectors", "pca",       "roadmap",   "query",
-        "smoothing", "segmentation", "classification", "synthesis", "bvh_build", "render",
-        "encode",    "report"};
+        "parse",     "fk",           "height_vectors", "pca",       "roadmap", "query",
+        "smoothing", "segmentation", "classification", "synthesis", "audit",   "bvh_build",
+        "render",    "encode",       "report"};
     const int i = static_cast<int>(stage);
     return (i >= 0 && i < kStageCount) ? kNames[i] : std::string_view("unknown");
 }

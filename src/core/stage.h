@@ -20,6 +20,7 @@ enum class Stage : int {
     kSegmentation,    // Sec. 6.2
     kClassification,  // Sec. 6.2
     kSynthesis,       // Sec. 6.3
+    kAudit,           // the motion's quality measured: penetration, skating, comparisons
     kBvhBuild,        // Embree scene build
     kRender,
     kEncode,

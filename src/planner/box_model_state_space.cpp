@@ -29,18 +29,18 @@ double* HeightValues(ob::State* s) {
 }
 
 // The unit vector of a heading. distance() needs two a call, and the nearest-neighbour scans
-// call it over and over for the same few thousand headings (the milestones and the query),
-// so a small cache per thread keeps them, keyed by the heading's bits: a hit returns exactly
-// what std::cos and std::sin would.
+// call it over and over for the same headings (the milestones and the query), so a cache
+// per thread keeps them (room for a roadmap of tens of thousands of milestones), keyed by the
+// heading's bits: a hit returns exactly what std::cos and std::sin would.
 Eigen::Vector2d HeadingVector(double heading) {
     struct Entry {
         std::uint64_t bits = ~std::uint64_t{0};  // a NaN: no heading matches it
         Eigen::Vector2d unit;
     };
-    thread_local std::array<Entry, 1024> cache;
+    thread_local std::array<Entry, 1 << 15> cache;
     std::uint64_t bits;
     std::memcpy(&bits, &heading, sizeof(bits));
-    Entry& e = cache[(bits * 0x9E3779B97F4A7C15ull) >> 54];  // Fibonacci hashing, 10 bits
+    Entry& e = cache[(bits * 0x9E3779B97F4A7C15ull) >> 49];  // Fibonacci hashing, 15 bits
     if (e.bits != bits) e = {bits, Eigen::Vector2d(std::cos(heading), std::sin(heading))};
     return e.unit;
 }

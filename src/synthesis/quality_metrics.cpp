@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include <Eigen/Geometry>
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
@@ -13,16 +14,43 @@
 namespace mocapnav::synthesis {
 namespace {
 
-double DistanceToPolyline(const Eigen::Vector2d& p, const std::vector<planner::PathSample>& path) {
-    double best = 1e300;
-    for (size_t i = 0; i + 1 < path.size(); ++i) {
-        const Eigen::Vector2d a = path[i].position, d = path[i + 1].position - a;
-        const double t =
-            d.squaredNorm() > 0 ? std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
-        best = std::min(best, (p - (a + t * d)).norm());
+// The distance from a point to the path's polyline, exact, in time that grows with the path's
+// chunks near the point rather than its length: each chunk of segments has a bounding box, and
+// a chunk no nearer than the best segment found yet is passed over.
+class PolylineDistance {
+  public:
+    explicit PolylineDistance(const std::vector<planner::PathSample>& path) : path_(path) {
+        for (size_t i = 0; i + 1 < path.size(); i += kChunk) {
+            Eigen::AlignedBox2d box;
+            for (size_t j = i; j <= std::min(i + kChunk, path.size() - 1); ++j)
+                box.extend(path[j].position);
+            boxes_.push_back(box);
+        }
     }
-    return path.size() == 1 ? (p - path[0].position).norm() : best;
-}
+    // `near` is a sample the point is likely close to: its chunk is measured first.
+    double operator()(const Eigen::Vector2d& p, size_t near) const {
+        if (path_.size() == 1) return (p - path_[0].position).norm();
+        double best = 1e300;
+        const size_t first = std::min(near / kChunk, boxes_.size() - 1);
+        Chunk(p, first, best);
+        for (size_t c = 0; c < boxes_.size(); ++c)
+            if (c != first && boxes_[c].exteriorDistance(p) < best) Chunk(p, c, best);
+        return best;
+    }
+
+  private:
+    static constexpr size_t kChunk = 32;
+    void Chunk(const Eigen::Vector2d& p, size_t c, double& best) const {
+        for (size_t i = c * kChunk; i < std::min((c + 1) * kChunk, path_.size() - 1); ++i) {
+            const Eigen::Vector2d a = path_[i].position, d = path_[i + 1].position - a;
+            const double t =
+                d.squaredNorm() > 0 ? std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
+            best = std::min(best, (p - (a + t * d)).norm());
+        }
+    }
+    const std::vector<planner::PathSample>& path_;
+    std::vector<Eigen::AlignedBox2d> boxes_;
+};
 
 }  // namespace
 
@@ -261,9 +289,11 @@ QualityMetrics MeasureQuality(const CharacterRig& rig, const std::vector<SynthFr
                               const scene::Scene& scene, const std::vector<int>& boundaries) {
     QualityMetrics q;
     double sum = 0;
-    for (const SynthFrame& f : frames) {
-        const Eigen::Vector3d root = ScenePoint(rig, f.pose.root_position);
-        const double d = DistanceToPolyline(root.head<2>(), path);
+    const PolylineDistance to_path(path);
+    for (size_t i = 0; i < frames.size() && !path.empty(); ++i) {
+        const Eigen::Vector3d root = ScenePoint(rig, frames[i].pose.root_position);
+        // Frames and path samples share the frame rate: frame i is near sample i.
+        const double d = to_path(root.head<2>(), i);
         sum += d;
         q.root_deviation_max_m = std::max(q.root_deviation_max_m, d);
     }
