@@ -9,5 +9,8 @@ obstacles:
   # 1.0 m deep, 1.6 m wide, 2.0 m tall: higher than any jump (the shared clips lift the feet
   # 0.28-0.48 m) and lower than any bend could pass under.
   - box: {center: [0, 0, 1.0], size: [1.0, 1.6, 2.0], yaw_deg: 0}
+# The paper learns a roadmap for every query, even where the way is straight: so does this scene,
+# so that its planning time compares with the paper's.
+planner: {plain_sight: false}
 seed: 1
 expected: {behaviours: [walk]}

@@ -12,5 +12,8 @@ obstacles:
   # Its posts stand outside the walkable floor.
   - box: {center: [0, 3.2, 0.725], size: [0.2, 0.2, 1.45], yaw_deg: 0}
   - box: {center: [0, -3.2, 0.725], size: [0.2, 0.2, 1.45], yaw_deg: 0}
+# The paper learns a roadmap for every query, even where the way is straight: so does this scene,
+# so that its planning time compares with the paper's.
+planner: {plain_sight: false}
 seed: 1
 expected: {behaviours: [walk, bend, walk]}

@@ -10,5 +10,8 @@ obstacles:
   # 0.28 m (01_01 0.37, 02_04 0.48, 13_11 0.29, 13_13 0.48, 13_32 0.29, 16_01 0.28,
   # 16_02 0.33), so the clips can clear it.
   - box: {center: [0, 0, 0.125], size: [0.2, 6.0, 0.25], yaw_deg: 0}
+# The paper learns a roadmap for every query, even where the way is straight: so does this scene,
+# so that its planning time compares with the paper's.
+planner: {plain_sight: false}
 seed: 1
 expected: {behaviours: [walk, jump, walk]}

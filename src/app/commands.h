@@ -12,6 +12,9 @@ using namespace mocapnav::scenario;  // NOLINT(google-build-using-namespace)
 
 // --mocap, --with-extra and --extra, bound to `data`.
 void AddDataOptions(CLI::App& cmd, DataOptions& data);
+// --max-planning-s and --max-planning-mb, bound to `seconds` and `megabytes` (left < 0 when not
+// given: the planner's defaults).
+void AddPlanningBudgetOptions(CLI::App& cmd, double& seconds, double& megabytes);
 
 void AddClipCommands(CLI::App& app);
 // `clip info`, added by AddClipCommands to the `clip` command.

@@ -20,10 +20,23 @@ struct PlanOptions {
     std::string scene, output = "plan_out", roadmap, planner = "chainmail-prm";
     long seed = -1;
     int milestones = 0;
-    double stature = 0, max_planning_s = -1;
+    double stature = 0, max_planning_s = -1, max_planning_mb = -1;
     bool json = false;
     DataOptions data;
 };
+
+// What the roadmap was: "learned 250 milestones, 1201 edges in 80.1 ms", loaded, grown, or
+// not needed.
+std::string RoadmapPhrase(const planner::PlanResult& r) {
+    if (r.plain_sight) return "start and goal in plain sight, no roadmap learned";
+    return fmt::format(
+        "{} {} milestones{}, {} edges in {:.1f} ms", r.roadmap_loaded ? "loaded" : "learned",
+        r.learning.milestones,
+        r.grown_from_milestones > 0
+            ? fmt::format(" (grown from {}: no connection on those)", r.grown_from_milestones)
+            : "",
+        r.learning.edges, 1e3 * r.learning.seconds);
+}
 
 void RunPlan(const PlanOptions& o) {
     const scene::Scene scene = scene::LoadScene(o.scene);
@@ -37,6 +50,7 @@ void RunPlan(const PlanOptions& o) {
     if (o.seed >= 0) settings.seed = static_cast<std::uint64_t>(o.seed);
     if (o.milestones > 0) settings.milestones = o.milestones;
     if (o.max_planning_s >= 0) settings.max_planning_s = o.max_planning_s;
+    if (o.max_planning_mb >= 0) settings.max_planning_mb = o.max_planning_mb;
     const Character character =
         o.stature > 0 ? CharacterFromStature(o.stature) : ResolveCharacter(o.data);
     planner::PlanResult result;
@@ -44,6 +58,7 @@ void RunPlan(const PlanOptions& o) {
     if (planner::IsOmplBaseline(settings.kind)) {
         result = planner::PlanOmplBaseline(scene, character.box_model, settings);
     } else {
+        settings.plain_sight &= o.roadmap.empty();  // a roadmap to save must be learned
         planner.emplace(scene, character.box_model, settings);
         const bool reuse = !o.roadmap.empty() && std::filesystem::exists(o.roadmap);
         if (reuse) planner->LoadRoadmap(o.roadmap);
@@ -54,7 +69,7 @@ void RunPlan(const PlanOptions& o) {
             planner->roadmap().Save(o.roadmap);
     }
     WritePlanOutputs(o.output, result, scene, settings, character,
-                     planner ? &planner->roadmap() : nullptr);
+                     planner ? planner->roadmap_or_null() : nullptr);
     const auto j = PlanJson(result, scene, settings, character);
     if (o.json) {
         std::printf("%s\n", j.dump(2).c_str());
@@ -62,17 +77,10 @@ void RunPlan(const PlanOptions& o) {
         std::printf("%s: %s%s%s\n", scene.name.c_str(),
                     std::string(planner::PlanStatusName(result.status)).c_str(),
                     result.reason.empty() ? "" : ": ", result.reason.c_str());
-        std::printf(
-            "  %s: %s %ld milestones%s, %ld edges in %.1f ms; query %.2f ms; smoothing %.2f ms\n",
-            std::string(planner::PlannerKindName(result.kind)).c_str(),
-            result.roadmap_loaded ? "loaded" : "learned", result.learning.milestones,
-            result.grown_from_milestones > 0
-                ? fmt::format(" (grown from {}: no connection on those)",
-                              result.grown_from_milestones)
-                      .c_str()
-                : "",
-            result.learning.edges, 1e3 * result.learning.seconds, 1e3 * result.query.seconds,
-            1e3 * result.smoothing.seconds);
+        std::printf("  %s: %s; query %.2f ms; smoothing %.2f ms\n",
+                    std::string(planner::PlannerKindName(result.kind)).c_str(),
+                    RoadmapPhrase(result).c_str(), 1e3 * result.query.seconds,
+                    1e3 * result.smoothing.seconds);
         std::printf(
             "  path %.2f m searched -> %.2f m shortcut -> %.2f m smoothed, %zu frames; outputs in "
             "%s\n",
@@ -102,9 +110,7 @@ void AddPlanCommand(CLI::App& app) {
                     "chainmail-prm (the paper's), prm2d (no Chainmail), or OMPL's rrtconnect, "
                     "lazyprm, bitstar (8 DOF)");
     cmd->add_option("--milestones", o.milestones, "roadmap size (default: the scene's, else 250)");
-    cmd->add_option("--max-planning-s", o.max_planning_s,
-                    "wall-clock budget of the planning, roadmap included (default 300; 0: none)")
-        ->check(CLI::Range(0.0, 1e6));
+    AddPlanningBudgetOptions(*cmd, o.max_planning_s, o.max_planning_mb);
     cmd->add_option("--stature", o.stature,
                     "size the box model for this stature instead of the character clip");
     cmd->add_flag("--json", o.json, "print plan.json");

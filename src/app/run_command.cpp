@@ -21,7 +21,7 @@ struct RunOptions {
     std::string scene, output = "run_out", planner = "chainmail-prm",
                        transition = "inertialization", config, roadmap, skeleton, figures = "draw";
     long seed = -1;
-    double max_planning_s = -1;
+    double max_planning_s = -1, max_planning_mb = -1;
     bool no_render = false, no_ik = false, no_video = false;
     int strobe = 8;
     RenderCli render;
@@ -69,6 +69,7 @@ void RunRun(const RunOptions& o) {
             fmt::format("--figures {}: expected draw, script or none", o.figures));
     s.seed = o.seed;
     s.max_planning_s = o.max_planning_s;
+    s.max_planning_mb = o.max_planning_mb;
     s.roadmap = o.roadmap;
     s.skeleton = o.skeleton;
     // A skeleton that cannot be retargeted onto fails now, not after planning.
@@ -109,9 +110,7 @@ void AddRunCommand(CLI::App& app) {
     cmd->add_option("scene", o.scene, "scene file")->required()->check(CLI::ExistingFile);
     cmd->add_option("-o,--output", o.output, "output folder");
     cmd->add_option("--seed", o.seed, "random seed (default: the scene's)");
-    cmd->add_option("--max-planning-s", o.max_planning_s,
-                    "wall-clock budget of the planning, roadmap included (default 300; 0: none)")
-        ->check(CLI::Range(0.0, 1e6));
+    AddPlanningBudgetOptions(*cmd, o.max_planning_s, o.max_planning_mb);
     cmd->add_option("--planner", o.planner,
                     "chainmail-prm, prm2d, rrtconnect, rrt, rrtstar, bitstar or lazyprm");
     cmd->add_option("--roadmap", o.roadmap,

@@ -1,5 +1,5 @@
 mocapnav_module(core
-    SOURCES error.cpp checked_number.cpp failpoint.cpp plugin.cpp markup.cpp rng.cpp stage.cpp atomic_file.cpp mapped_file.cpp log.cpp strict_yaml.cpp palette.cpp build_info.cpp
+    SOURCES error.cpp budget.cpp checked_number.cpp failpoint.cpp plugin.cpp markup.cpp rng.cpp stage.cpp atomic_file.cpp mapped_file.cpp log.cpp strict_yaml.cpp palette.cpp build_info.cpp
             ${CMAKE_BINARY_DIR}/generated/git_revision.cpp ${CMAKE_BINARY_DIR}/generated/paths.cpp
     DEPS Eigen3::Eigen fmt::fmt spdlog::spdlog yaml-cpp nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 

@@ -44,23 +44,4 @@ void ThrowIfInterrupted() {
     if (InterruptRequested()) throw Interrupted();
 }
 
-namespace {
-std::atomic<std::int64_t> g_deadline_ns{0};  // steady-clock time; 0: none
-std::int64_t NowNs() {
-    return std::chrono::duration_cast<std::chrono::nanoseconds>(
-               std::chrono::steady_clock::now().time_since_epoch())
-        .count();
-}
-}  // namespace
-
-DeadlineScope::DeadlineScope(double seconds) {
-    g_deadline_ns.store(seconds > 0 ? NowNs() + static_cast<std::int64_t>(seconds * 1e9) : 0);
-}
-DeadlineScope::~DeadlineScope() { g_deadline_ns.store(0); }
-
-bool DeadlinePassed() {
-    const std::int64_t d = g_deadline_ns.load(std::memory_order_relaxed);
-    return d != 0 && NowNs() >= d;
-}
-
 }  // namespace mocapnav::core

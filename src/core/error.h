@@ -52,20 +52,6 @@ bool InterruptRequested();
 // Throws Interrupted when an interrupt was requested.
 void ThrowIfInterrupted();
 
-// A wall-clock budget on a stage (planning): for the scope's life, DeadlinePassed() says
-// whether `seconds` have gone by, for the stage's long loops to poll as they poll the
-// interrupt. One at a time per process; none (or seconds <= 0): never passed.
-class DeadlineScope {
-  public:
-    explicit DeadlineScope(double seconds);
-    ~DeadlineScope();
-    DeadlineScope(const DeadlineScope&) = delete;
-    DeadlineScope& operator=(const DeadlineScope&) = delete;
-};
-bool DeadlinePassed();
-// Whether long work should stop now: an interrupt came or the deadline passed.
-inline bool StopRequested() { return InterruptRequested() || DeadlinePassed(); }
-
 }  // namespace mocapnav::core
 
 // Marks a function whose float division by zero is meant (an infinity, as a ray's reciprocal

@@ -53,6 +53,7 @@ PlannerRun RunOnce(const scenario::SharedResources& shared, const scene::Scene& 
     ps.kind = kind;
     ps.seed = seed;
     ps.ompl_max_time_s = o.max_time_s;
+    ps.plain_sight = false;  // the roadmap is what is measured, in plain sight or not
     const planner::BoxModelParams& box = shared.character.box_model;
     planner::PlanResult r;
     long checks = 0;

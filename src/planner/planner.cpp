@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "core/budget.h"
 #include "core/error.h"
 #include "core/stage.h"
 #include "planner/roadmap.h"
@@ -40,27 +41,51 @@ namespace {
 
 // Where the budget ran out or an interrupt came: an interrupt throws (the run ends as
 // interrupted), a budget ends the query with what it got to.
-void OutOfBudget(const PlannerSettings& s, const Roadmap& map, PlanResult& r) {
+void OutOfBudget(const PlannerSettings& s, const Roadmap* map, PlanResult& r) {
     core::ThrowIfInterrupted();
-    if (!core::DeadlinePassed()) return;
+    const core::Budget spent = core::BudgetSpent();
+    if (spent == core::Budget::kLeft) return;
     r.status = PlanStatus::kPlanningBudget;
-    r.reason =
-        fmt::format("the planning budget of {:g} s (--max-planning-s) ran out", s.max_planning_s);
-    r.reason += fmt::format(
-        ": {} milestones and {} edges learned{}", map.milestones.size(), map.edges.size(),
-        r.grown_from_milestones > 0 ? fmt::format(" (grown from {})", r.grown_from_milestones)
-                                    : "");
+    r.reason = spent == core::Budget::kTime
+                   ? fmt::format("the planning budget of {:g} s (--max-planning-s) ran out",
+                                 s.max_planning_s)
+                   : fmt::format("the planning budget of {:g} MB (--max-planning-mb) ran out",
+                                 s.max_planning_mb);
+    if (map)
+        r.reason += fmt::format(
+            ": {} milestones and {} edges learned{}", map->milestones.size(), map->edges.size(),
+            r.grown_from_milestones > 0 ? fmt::format(" (grown from {})", r.grown_from_milestones)
+                                        : "");
     r.samples.clear();
 }
 
 }  // namespace
 
 PlanResult Planner::Plan(const scene::FloorPose& start, const scene::FloorPose& goal) {
-    const core::DeadlineScope budget(context_.settings().max_planning_s);
-    Learn();
+    const PlannerSettings& s = context_.settings();
+    const core::BudgetScope budget(s.max_planning_s, s.max_planning_mb);
+    std::optional<PlanResult> r;
+    if (!roadmap_ && s.plain_sight) r = PlanInPlainSight(start, goal);
+    if (!r) {
+        Learn();
+        r = PlanOnRoadmap(start, goal);
+    }
     // Past the budget the query's checks fail at once; then the result says why.
-    PlanResult r = PlanOnRoadmap(start, goal);
-    OutOfBudget(context_.settings(), *roadmap_, r);
+    OutOfBudget(s, roadmap_ ? &*roadmap_ : nullptr, *r);
+    return *r;
+}
+
+std::optional<PlanResult> Planner::PlanInPlainSight(const scene::FloorPose& start,
+                                                    const scene::FloorPose& goal) const {
+    const QueryResult q = ConnectDirectly(context_, start, goal);
+    const bool blocked =
+        q.status == PlanStatus::kStartBlocked || q.status == PlanStatus::kGoalBlocked;
+    if (q.status != PlanStatus::kSolved && !blocked) return std::nullopt;  // a roadmap may
+    PlanResult r;
+    r.kind = context_.settings().kind;
+    r.query = q.stats;
+    r.plain_sight = q.status == PlanStatus::kSolved;
+    FinishPath(q, r);  // a blocked end needs no roadmap to be refused
     return r;
 }
 
@@ -94,13 +119,18 @@ PlanResult Planner::PlanOnRoadmap(const scene::FloorPose& start, const scene::Fl
         q.reason += fmt::format(" (nor when grown from {} to {} milestones)", base,
                                 roadmap_->milestones.size());
     r.query = q.stats;
+    FinishPath(q, r);
+    return r;
+}
+
+void Planner::FinishPath(const QueryResult& q, PlanResult& r) const {
     r.status = q.status;
     r.reason = q.reason;
     if (!q.waypoints.empty()) {
         r.raw = q.waypoints;
         r.raw_length_m = PathLength(r.raw, context_.settings().limits);
     }
-    if (q.status != PlanStatus::kSolved) return r;
+    if (q.status != PlanStatus::kSolved) return;
     const core::Stopwatch watch;
     r.shortcut = ShortcutPath(context_.curves(), r.raw, r.smoothing);
     r.shortcut_length_m = PathLength(r.shortcut, context_.settings().limits);
@@ -122,10 +152,9 @@ PlanResult Planner::PlanOnRoadmap(const scene::FloorPose& start, const scene::Fl
     if (!sampled.valid) {
         r.status = PlanStatus::kInvalidPath;
         r.reason = sampled.reason;
-        return r;
+        return;
     }
     r.samples = std::move(sampled.samples);
-    return r;
 }
 
 }  // namespace mocapnav::planner

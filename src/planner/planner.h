@@ -27,6 +27,7 @@ struct PlanResult {
     LearningStats learning;
     bool roadmap_loaded = false;
     int grown_from_milestones = 0;  // the milestones the roadmap had before a query grew it
+    bool plain_sight = false;       // solved by the straight local path, with no roadmap
     QueryStats query;
     SmoothingStats smoothing;
     long rrt_states = 0;  // RRT-Connect tree sizes
@@ -46,15 +47,25 @@ class Planner {
     void LoadRoadmap(const std::filesystem::path& path);
     bool has_roadmap() const { return roadmap_.has_value(); }
     const Roadmap& roadmap() const { return *roadmap_; }
+    const Roadmap* roadmap_or_null() const { return roadmap_ ? &*roadmap_ : nullptr; }
     const PlanningContext& context() const { return context_; }
 
     // A query on the roadmap (learning first if needed). Where it finds no connection, the
     // roadmap is learned again with twice the milestones (up to settings.grow_factor times) and
-    // kept: it is the same scene's, box model's and settings' roadmap, grown.
+    // kept: it is the same scene's, box model's and settings' roadmap, grown. With no roadmap
+    // yet and settings.plain_sight, the straight local path is tried first: if it holds, no
+    // roadmap is learned (has_roadmap() stays false), nor where start or goal is blocked.
+    // Within the time and memory budgets.
     PlanResult Plan(const scene::FloorPose& start, const scene::FloorPose& goal);
 
   private:
+    // Solved by the straight local path, or refused for a blocked end; nullopt: a roadmap may
+    // connect them.
+    std::optional<PlanResult> PlanInPlainSight(const scene::FloorPose& start,
+                                               const scene::FloorPose& goal) const;
     PlanResult PlanOnRoadmap(const scene::FloorPose& start, const scene::FloorPose& goal);
+    // Shortcuts, smooths and samples a query's waypoints into `r` (its status and reason too).
+    void FinishPath(const QueryResult& q, PlanResult& r) const;
 
     PlanningContext context_;
     std::optional<Roadmap> roadmap_;

@@ -12,6 +12,7 @@
 #include <ompl/geometric/planners/prm/PRM.h>
 
 #include "core/atomic_file.h"
+#include "core/budget.h"
 #include "core/byte_reader.h"
 #include "core/error.h"
 #include "core/rng.h"

@@ -72,6 +72,60 @@ std::string_view PlanStatusName(PlanStatus status) {
     return "?";
 }
 
+namespace {
+
+// Whether start and goal stand where the box model fits; if not, the status that says which.
+bool EndsFree(const PlanningContext& c, const scene::FloorPose& start, const scene::FloorPose& goal,
+              QueryResult& r) {
+    const RepairResult rs =
+        c.checker().Repair({start.x, start.y}, Line(start.heading_rad), c.mode());
+    if (!rs.freed) {
+        r.status = PlanStatus::kStartBlocked;
+        r.reason =
+            fmt::format("the start ({:.2f}, {:.2f}) cannot be freed: {}", start.x, start.y, rs.why);
+        return false;
+    }
+    const RepairResult rg = c.checker().Repair({goal.x, goal.y}, Line(goal.heading_rad), c.mode());
+    if (!rg.freed) {
+        r.status = PlanStatus::kGoalBlocked;
+        r.reason =
+            fmt::format("the goal ({:.2f}, {:.2f}) cannot be freed: {}", goal.x, goal.y, rg.why);
+        return false;
+    }
+    return true;
+}
+
+// The local path straight from start to goal, if it is admissible and holds.
+bool DirectPathHolds(const PlanningContext& c, const Waypoint& s, const Waypoint& g,
+                     QueryStats& stats, double& length) {
+    const BezierCurve direct =
+        DirectedCurve(s.position, s.direction, g.position, g.direction, c.settings().limits);
+    if (!Admissible(direct, s.direction, g.direction, c.settings().limits)) return false;
+    ++stats.connection_checks;
+    length = direct.Length();
+    return c.curves().Check(direct, s.direction, g.direction);
+}
+
+}  // namespace
+
+QueryResult ConnectDirectly(const PlanningContext& c, const scene::FloorPose& start,
+                            const scene::FloorPose& goal) {
+    const core::Stopwatch watch;
+    QueryResult r;
+    const Waypoint s{{start.x, start.y}, Line(start.heading_rad)},
+        g{{goal.x, goal.y}, Line(goal.heading_rad)};
+    double length = 0;
+    if (EndsFree(c, start, goal, r) && DirectPathHolds(c, s, g, r.stats, length)) {
+        r.status = PlanStatus::kSolved;
+        r.waypoints = {s, g};
+        r.length_m = length;
+    } else if (r.reason.empty()) {
+        r.reason = "start and goal are not in plain sight of each other";
+    }
+    r.stats.seconds = watch.Elapsed();
+    return r;
+}
+
 QueryResult QueryRoadmap(const PlanningContext& c, const Roadmap& map,
                          const std::vector<std::vector<int>>& adjacency,
                          const scene::FloorPose& start, const scene::FloorPose& goal) {
@@ -79,20 +133,7 @@ QueryResult QueryRoadmap(const PlanningContext& c, const Roadmap& map,
     QueryResult r;
     const Eigen::Vector2d ps(start.x, start.y), pg(goal.x, goal.y);
     const Eigen::Vector2d ds = Line(start.heading_rad), dg = Line(goal.heading_rad);
-    const RepairResult rs = c.checker().Repair(ps, ds, c.mode());
-    if (!rs.freed) {
-        r.status = PlanStatus::kStartBlocked;
-        r.reason =
-            fmt::format("the start ({:.2f}, {:.2f}) cannot be freed: {}", start.x, start.y, rs.why);
-        return r;
-    }
-    const RepairResult rg = c.checker().Repair(pg, dg, c.mode());
-    if (!rg.freed) {
-        r.status = PlanStatus::kGoalBlocked;
-        r.reason =
-            fmt::format("the goal ({:.2f}, {:.2f}) cannot be freed: {}", goal.x, goal.y, rg.why);
-        return r;
-    }
+    if (!EndsFree(c, start, goal, r)) return r;
     const std::vector<Link> from_start = Connect(c, map, ps, ds, false, r.stats);
     const std::vector<Link> to_goal = Connect(c, map, pg, dg, true, r.stats);
     r.stats.start_connections = static_cast<long>(from_start.size());
@@ -117,11 +158,8 @@ QueryResult QueryRoadmap(const PlanningContext& c, const Roadmap& map,
     };
     dist[static_cast<size_t>(start_node)] = 0;
     for (const Link& l : from_start) relax(start_node, node(l.milestone, l.sign), l.length);
-    const BezierCurve direct = DirectedCurve(ps, ds, pg, dg, c.settings().limits);
-    if (Admissible(direct, ds, dg, c.settings().limits)) {
-        ++r.stats.connection_checks;
-        if (c.curves().Check(direct, ds, dg)) relax(start_node, goal_node, direct.Length());
-    }
+    if (double length = 0; DirectPathHolds(c, {ps, ds}, {pg, dg}, r.stats, length))
+        relax(start_node, goal_node, length);
     std::vector<double> goal_len(static_cast<size_t>(2 * n), -1);
     for (const Link& l : to_goal)
         goal_len[static_cast<size_t>(node(l.milestone, l.sign))] = l.length;

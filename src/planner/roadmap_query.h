@@ -29,7 +29,7 @@ enum class PlanStatus {
     kGoalBlocked,
     kNoConnection,
     kInvalidPath,
-    kPlanningBudget,  // the time budget ran out first
+    kPlanningBudget,  // the time or memory budget ran out first
 };
 // "solved", "start_blocked", "goal_blocked", "no_connection", "invalid_path",
 // "planning_budget".
@@ -50,6 +50,12 @@ struct QueryResult {
     double length_m = 0;
     QueryStats stats;
 };
+
+// Start and goal in plain sight of each other: the local path straight between them, checked
+// as a roadmap edge is, without a roadmap. Solved with the two waypoints, or not (the reason
+// says whether an end is blocked).
+QueryResult ConnectDirectly(const PlanningContext& context, const scene::FloorPose& start,
+                            const scene::FloorPose& goal);
 
 // Connects and searches; the roadmap is only read (a loaded roadmap is never rebuilt).
 QueryResult QueryRoadmap(const PlanningContext& context, const Roadmap& roadmap,

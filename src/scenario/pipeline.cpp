@@ -41,6 +41,7 @@ planner::PlannerSettings PlannerSettingsFor(const scene::Scene& scene) {
     if (scene.planner.neighbours) s.neighbours = *scene.planner.neighbours;
     if (scene.planner.walk_speed_mps) s.walk_speed_mps = *scene.planner.walk_speed_mps;
     if (scene.planner.resolution_m) s.resolution_m = *scene.planner.resolution_m;
+    if (scene.planner.plain_sight) s.plain_sight = *scene.planner.plain_sight;
     if (scene.render.fps) s.fps = *scene.render.fps;
     return s;
 }

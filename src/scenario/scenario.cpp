@@ -239,6 +239,7 @@ ScenarioResult RunStages(const SharedResources& shared, const scene::Scene& scen
     ps.kind = settings.planner;
     if (settings.seed >= 0) ps.seed = static_cast<std::uint64_t>(settings.seed);
     if (settings.max_planning_s >= 0) ps.max_planning_s = settings.max_planning_s;
+    if (settings.max_planning_mb >= 0) ps.max_planning_mb = settings.max_planning_mb;
     ps.fps = settings.synthesis.fps;
     const planner::BoxModelParams& box = shared.character.box_model;
     const auto stage = [&](core::Stage st) {
@@ -253,6 +254,7 @@ ScenarioResult RunStages(const SharedResources& shared, const scene::Scene& scen
         core::ScopedStageTimer t(&r.times, core::Stage::kRoadmap);
         r.plan = planner::PlanOmplBaseline(scene, box, ps);
     } else {
+        ps.plain_sight &= settings.roadmap.empty();  // a roadmap to save must be learned
         planner.emplace(scene, box, ps);
         const bool reuse = !settings.roadmap.empty() && std::filesystem::exists(settings.roadmap);
         if (reuse) planner->LoadRoadmap(settings.roadmap);
@@ -267,7 +269,7 @@ ScenarioResult RunStages(const SharedResources& shared, const scene::Scene& scen
     r.times.Add(core::Stage::kQuery, r.plan.query.seconds);
     r.times.Add(core::Stage::kSmoothing, r.plan.smoothing.seconds);
     WritePlanOutputs(dir, r.plan, scene, ps, shared.character,
-                     planner ? &planner->roadmap() : nullptr, figures);
+                     planner ? planner->roadmap_or_null() : nullptr, figures);
     if (!r.plan.solved()) {
         r.status = std::string(planner::PlanStatusName(r.plan.status));
         r.error = r.plan.reason;
@@ -301,7 +303,10 @@ ScenarioResult RunStages(const SharedResources& shared, const scene::Scene& scen
         r.motion = synthesis::Synthesize(*shared.library, r.plan.samples, r.segments, box, params);
     }
     if (RefuseConflictingMotion(r, dir)) return r;
-    r.synthesis_metrics = SynthesisMetrics(shared, r, scene, settings);
+    {
+        core::ScopedStageTimer t(&r.times, core::Stage::kAudit);
+        r.synthesis_metrics = SynthesisMetrics(shared, r, scene, settings);
+    }
     JudgePenetration(r);
     DrawContactFigure(shared.library->rig, r.motion,
                       fmt::format("{}: feet and hands, contacts marked below zero", scene.name),
@@ -317,7 +322,7 @@ ScenarioResult RunStages(const SharedResources& shared, const scene::Scene& scen
     // 4. Render.
     stage(core::Stage::kRender);
     const RenderInputs in =
-        RenderInputsFor(r, std::move(written), box, planner ? &planner->roadmap() : nullptr);
+        RenderInputsFor(r, std::move(written), box, planner ? planner->roadmap_or_null() : nullptr);
     r.render = RenderScenario(scene, in, settings.render_options, dir, settings.render_progress);
     r.times.Add(core::Stage::kBvhBuild, r.render->static_build_s + r.render->update_s);
     r.times.Add(core::Stage::kRender, r.render->render_s);

@@ -47,8 +47,9 @@ std::unique_ptr<SharedResources> LoadSharedResources(const std::filesystem::path
 
 struct ScenarioSettings {
     planner::PlannerKind planner = planner::PlannerKind::kChainmailPrm;
-    long seed = -1;              // < 0: the scene's
-    double max_planning_s = -1;  // < 0: the planner's default budget; 0: none
+    long seed = -1;               // < 0: the scene's
+    double max_planning_s = -1;   // < 0: the planner's default budget; 0: none
+    double max_planning_mb = -1;  // likewise
     segment::SegmentationParams segmentation;
     synthesis::SynthesisParams synthesis;
     std::string roadmap;             // load it when it exists, else save the learned one there

@@ -104,6 +104,7 @@ nlohmann::json ScenarioMetrics(const ScenarioResult& r, const scene::Scene& scen
                      {"status", std::string(planner::PlanStatusName(p.status))},
                      {"solved", p.solved()},
                      {"roadmap_loaded", p.roadmap_loaded},
+                     {"plain_sight", p.plain_sight},
                      {"grown_from_milestones", p.grown_from_milestones},
                      {"learning_s", p.learning.seconds},
                      {"query_s", p.query.seconds},

@@ -50,6 +50,7 @@ struct Obstacle {
 struct PlannerSection {
     std::optional<int> milestones, neighbours;
     std::optional<double> walk_speed_mps, resolution_m;
+    std::optional<bool> plain_sight;  // false: always learn the roadmap (as the paper does)
 };
 // The most milestones a roadmap starts with and neighbours a milestone is joined to: far
 // beyond any scene's need, and small enough that no count overflows or exhausts memory.

@@ -80,11 +80,12 @@ Obstacle ReadMesh(const core::YamlValue& v, const std::filesystem::path& scene_d
 }
 
 void ReadPlanner(const core::YamlValue& v, PlannerSection& p) {
-    v.ExpectKeys({"milestones", "neighbours", "walk_speed_mps", "resolution_m"});
+    v.ExpectKeys({"milestones", "neighbours", "walk_speed_mps", "resolution_m", "plain_sight"});
     if (v.Has("milestones")) p.milestones = v["milestones"].AsInt({2, kMaxMilestones});
     if (v.Has("neighbours")) p.neighbours = v["neighbours"].AsInt({1, kMaxNeighbours});
     if (v.Has("walk_speed_mps")) p.walk_speed_mps = Within(v["walk_speed_mps"], 0.05, 10);
     if (v.Has("resolution_m")) p.resolution_m = Within(v["resolution_m"], 0.01, 1);
+    if (v.Has("plain_sight")) p.plain_sight = v["plain_sight"].AsBool();
 }
 
 void ReadRender(const core::YamlValue& v, RenderSection& r) {

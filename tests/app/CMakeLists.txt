@@ -1,5 +1,5 @@
 # End-to-end tests of the mocapnav binary.
-add_executable(app_tests cli_runner.cpp clip_cli_test.cpp db_cli_test.cpp plan_cli_test.cpp plan_budget_cli_test.cpp run_cli_test.cpp
+add_executable(app_tests cli_runner.cpp clip_cli_test.cpp db_cli_test.cpp plan_cli_test.cpp budget_signal_cli_test.cpp run_cli_test.cpp
     render_cli_test.cpp batch_cli_test.cpp batch_worker_test.cpp compare_cli_test.cpp
     compare_noise_cli_test.cpp clip_info_cli_test.cpp blender_import_test.cpp retarget_cli_test.cpp ${CMAKE_SOURCE_DIR}/tests/mocap/humanoid_fixtures.cpp)
 target_include_directories(app_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
@@ -13,4 +13,4 @@ set_target_properties(app_tests PROPERTIES UNITY_BUILD OFF)
 # The end-to-end tests that render scenes at full size, compare renders, open Chromium or
 # Blender, or run batches of several processes (see mocapnav_full_size_tests).
 mocapnav_full_size_tests(app_tests
-    "CompareCli.*:CompareNoiseCli.*:RenderCli.*:BlenderImport.*:BatchWorkers.*:BatchCli.ARerun*:BatchCli.Shards*:BatchCli.CtrlC*:BatchCli.ReportOpens*")
+    "RunCli.Sigint*:CompareCli.*:CompareNoiseCli.*:RenderCli.*:BlenderImport.*:BatchWorkers.*:BatchCli.ARerun*:BatchCli.Shards*:BatchCli.CtrlC*:BatchCli.ReportOpens*")

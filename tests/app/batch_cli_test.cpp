@@ -1,14 +1,9 @@
 // mocapnav batch and mocapnav report, end to end through the binary, on tiny scenes.
 
 #include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
-#include <chrono>
 #include <fstream>
 #include <set>
-#include <thread>
 
 #include <gtest/gtest.h>
 
@@ -231,25 +226,17 @@ TEST(BatchCli, CtrlCLeavesNothingHalfWritten) {
     Write(
         dir / "slow.yaml",
         "name: slow\nrender: {size: [320, 180], spp: 2}\nscenarios:\n  - scene: open-walk.yaml\n");
-    const std::string cli = MOCAPNAV_CLI, batch = (dir / "slow.yaml").string(),
-                      out = (dir / "out").string();
-    std::vector<char*> argv = {const_cast<char*>(cli.c_str()),   const_cast<char*>("batch"),
-                               const_cast<char*>(batch.c_str()), const_cast<char*>("-o"),
-                               const_cast<char*>(out.c_str()),   nullptr};
-    pid_t pid = 0;
-    ASSERT_EQ(posix_spawn(&pid, cli.c_str(), nullptr, nullptr, argv.data(), environ), 0);
     const fs::path frames = dir / "out" / "open-walk" / "frames";
-    for (int i = 0; i < 600; ++i) {
-        if (fs::exists(frames) &&
-            std::distance(fs::directory_iterator(frames), fs::directory_iterator()) >= 5)
-            break;
-        std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    }
-    kill(pid, SIGINT);
-    int status = 0;
-    waitpid(pid, &status, 0);
-    ASSERT_TRUE(WIFEXITED(status));
-    EXPECT_EQ(WEXITSTATUS(status), 130);
+    const SignalledRun r = RunCliUntil(
+        {"batch", (dir / "slow.yaml").string(), "-o", (dir / "out").string()},
+        [&] {
+            return fs::exists(frames) &&
+                   std::distance(fs::directory_iterator(frames), fs::directory_iterator()) >= 5;
+        },
+        SIGINT);
+    ASSERT_TRUE(r.exited);
+    EXPECT_EQ(r.exit_code, 130);
+    EXPECT_LT(r.seconds_after_signal, 1.0) << "its workers stopped too";
     for (const auto& e : fs::recursive_directory_iterator(dir / "out"))
         EXPECT_EQ(e.path().filename().string().find(".tmp."), std::string::npos) << e.path();
     EXPECT_FALSE(fs::exists(dir / "out" / "open-walk" / "metrics.json")) << "not taken for done";

@@ -5,7 +5,14 @@
 #include <fstream>
 #include <sstream>
 
+#include <signal.h>
+#include <spawn.h>
 #include <sys/wait.h>
+
+#include <chrono>
+#include <thread>
+
+extern char** environ;
 
 namespace mocapnav::testing {
 
@@ -23,6 +30,29 @@ CliResult RunCli(const std::vector<std::string>& args, const std::filesystem::pa
     while ((n = std::fread(buf, 1, sizeof(buf), pipe)) > 0) r.output.append(buf, n);
     const int status = ::pclose(pipe);
     r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return r;
+}
+
+SignalledRun RunCliUntil(const std::vector<std::string>& args, const std::function<bool()>& ready,
+                         int signal) {
+    std::vector<std::string> all = {MOCAPNAV_CLI};
+    all.insert(all.end(), args.begin(), args.end());
+    std::vector<char*> argv;
+    for (std::string& a : all) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    SignalledRun r;
+    pid_t pid = 0;
+    if (posix_spawn(&pid, MOCAPNAV_CLI, nullptr, nullptr, argv.data(), environ) != 0) return r;
+    for (int i = 0; i < 3000 && !ready(); ++i)
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    const auto signalled = std::chrono::steady_clock::now();
+    ::kill(pid, signal);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    r.seconds_after_signal =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - signalled).count();
+    r.exited = WIFEXITED(status);
+    r.exit_code = r.exited ? WEXITSTATUS(status) : -1;
     return r;
 }
 

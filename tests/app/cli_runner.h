@@ -2,6 +2,7 @@
 // Runs the mocapnav binary as a user would, for end-to-end tests of commands.
 
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,16 @@ struct CliResult {
 
 // Runs `mocapnav args...` in `cwd` (the test's scratch folder by default).
 CliResult RunCli(const std::vector<std::string>& args, const std::filesystem::path& cwd = {});
+// `mocapnav args...` started, then sent `signal` once `ready()` holds (polled every 20 ms, up to
+// 60 s): how it ended, and how long after the signal.
+struct SignalledRun {
+    bool exited = false;  // by exit(), not killed by the signal
+    int exit_code = -1;
+    double seconds_after_signal = 0;
+};
+SignalledRun RunCliUntil(const std::vector<std::string>& args, const std::function<bool()>& ready,
+                         int signal);
+
 // Whether headless Chromium is installed, and whether a test must fail without it
 // (MOCAPNAV_REQUIRE_BROWSER=1, as in CI) rather than skip.
 bool ChromiumInstalled();

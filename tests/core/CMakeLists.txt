@@ -1,1 +1,1 @@
-mocapnav_test(core rng_test.cpp atomic_file_test.cpp error_test.cpp checked_number_test.cpp)
+mocapnav_test(core rng_test.cpp atomic_file_test.cpp error_test.cpp budget_test.cpp checked_number_test.cpp)

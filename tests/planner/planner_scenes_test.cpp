@@ -238,6 +238,7 @@ TEST(PlannerDeterminism, SameSeedGivesTheSameRoadmapAndPathOnOneOrTwoThreads) {
         auto run = [&](std::uint64_t seed, std::uint64_t& map, std::uint64_t& path) {
             PlannerSettings settings = Settings(s);
             settings.seed = seed;
+            settings.plain_sight = false;  // the roadmap is compared, in plain sight or not
             Planner planner(s, Params(), settings);
             path = Fingerprint(planner.Plan({s.start.x, s.start.y, s.start.heading_rad},
                                             {s.goal.x, s.goal.y, s.goal.heading_rad}));

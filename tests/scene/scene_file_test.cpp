@@ -83,6 +83,8 @@ TEST(SceneFile, BadValuesAreErrorsWithTheirLocation) {
                 "planner.milestones: '3.5e9' is not a whole number from 2 to 1000000");
     ExpectError("resolution", std::string(kGood) + "planner: {resolution_m: 1e-300}\n", 8,
                 "planner.resolution_m: 1e-300 is outside 0.01 to 1");
+    ExpectError("plain sight", std::string(kGood) + "planner: {plain_sight: sometimes}\n", 8,
+                "planner.plain_sight");
     t = kGood;
     t.replace(t.find("x: -1.5"), 7, "x: -1.5e300");
     ExpectError("far_away", t, 3, "start.x: -1.5e+300 is outside -10000 to 10000");
@@ -122,7 +124,13 @@ TEST(SceneFile, ThePaperScenesLoad) {
         EXPECT_EQ(s.name, name);
         EXPECT_FALSE(s.obstacles.empty());
         EXPECT_FALSE(s.expected_behaviours.empty());
+        // The paper's four learn their roadmap, for their timings to compare with the paper's.
+        if (std::string(name) != "table-mesh") {
+            EXPECT_EQ(s.planner.plain_sight, false) << name;
+        }
     }
+    EXPECT_FALSE(LoadScene(core::SourceDir() / "scenes" / "table-mesh.yaml")
+                     .planner.plain_sight.has_value());
 }
 
 TEST(MeshLoader, ReadsObjStlAndPlyThroughVtk) {
