@@ -7,6 +7,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include "core/error.h"
 #include "core/rng.h"
 #include "core/stage.h"
 #include "render/render_cache.h"
@@ -83,6 +84,16 @@ bool SameLighting(const Lighting& a, const Lighting& b) {
 }  // namespace
 
 StaticLightingCache::StaticLightingCache(const RenderWorld& world, const RenderSettings& settings)
+    : StaticLightingCache(world, settings, true) {}
+
+std::size_t StaticLightingCache::CountTexels(const RenderWorld& world,
+                                             const RenderSettings& settings) {
+    const StaticLightingCache layout(world, settings, false);
+    return layout.charts_.empty() ? 0 : layout.charts_.back().first + layout.charts_.back().size();
+}
+
+StaticLightingCache::StaticLightingCache(const RenderWorld& world, const RenderSettings& settings,
+                                         bool build)
     : settings_(settings) {
     const core::Stopwatch watch;
     const StaticWorld& w = world.static_world();
@@ -108,7 +119,7 @@ StaticLightingCache::StaticLightingCache(const RenderWorld& world, const RenderS
                      m.vertices[static_cast<size_t>(tri[1])],
                      m.vertices[static_cast<size_t>(tri[2])], true, 2, texel);
     }
-    Build(world);
+    if (build) Build(world);
     build_s_ = watch.Elapsed();
 }
 
@@ -186,8 +197,6 @@ void StaticLightingCache::AddChart(const Eigen::Vector3f& a, const Eigen::Vector
     ch.sides = sides;
     ch.triangle = triangle;
     ch.first = charts_.empty() ? 0 : charts_.back().first + charts_.back().size();
-    ch.open[0] = OpenSky(ch.normal);
-    if (sides > 1) ch.open[1] = OpenSky(-ch.normal);
     charts_.push_back(ch);
 }
 
@@ -286,10 +295,17 @@ StaticLightingCache::Texel StaticLightingCache::Estimate(RTCScene scene, const C
 void StaticLightingCache::Build(const RenderWorld& world) {
     const std::size_t total = charts_.empty() ? 0 : charts_.back().first + charts_.back().size();
     texels_.assign(total, Texel{});
+    // Each chart's light with nothing in the way, which its texels start from.
+    tbb::parallel_for(std::size_t{0}, charts_.size(), [&](std::size_t c) {
+        Chart& ch = charts_[c];
+        ch.open[0] = OpenSky(ch.normal);
+        if (ch.sides > 1) ch.open[1] = OpenSky(-ch.normal);
+    });
     const std::uint64_t seed = core::HashCombine(settings_.seed, 0x11e7ca5eull);
     RTCScene scene = world.static_scene();
     std::atomic<std::uint64_t> rays{0};
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, total, 256), [&](const auto& range) {
+        if (core::InterruptRequested()) return;  // Ctrl-C: the build is dropped below
         std::uint64_t traced = 0;
         for (std::size_t k = range.begin(); k != range.end(); ++k) {
             const auto it =
@@ -313,6 +329,7 @@ void StaticLightingCache::Build(const RenderWorld& world) {
         }
         rays += traced;
     });
+    core::ThrowIfInterrupted();
     rays_ = rays;
 }
 

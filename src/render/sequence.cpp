@@ -18,6 +18,7 @@
 #include "core/failpoint.h"
 #include "core/palette.h"
 #include "core/stage.h"
+#include "render/lighting_cache.h"
 
 namespace mocapnav::render {
 namespace {
@@ -167,6 +168,8 @@ nlohmann::json SequenceReport::ToJson() const {
             {"rays", rays.rays()},
             {"mrays_per_s", rays.seconds > 0 ? 1e-6 * rays.rays_per_second() : 0.0},
             {"render_mode", render_mode},
+            {"render_mode_note", render_mode_note},
+            {"cache_texels", cache_texels},
             {"split_ms_per_frame",
              {{"primary", 1e3 * rays.primary_s / n},
               {"shadow", 1e3 * rays.shadow_s / n},
@@ -199,6 +202,17 @@ Framing WithTrajectory(Framing framing, const CharacterMotion& motion) {
     return framing;
 }
 
+// A cache of more than StaticLightingCache::kMaxTexels (a scene of thousands of obstacles) costs
+// more than it saves: then every ray is traced against everything. Says why, or "".
+std::string CacheOrFull(const RenderWorld& world, RenderSettings& s, std::size_t& texels) {
+    if (s.mode != RenderMode::kCached) return "";
+    texels = StaticLightingCache::CountTexels(world, s);
+    if (texels <= StaticLightingCache::kMaxTexels) return "";
+    s.mode = RenderMode::kFull;
+    return fmt::format("full, not cached: the static lighting cache would need {} texels, over {}",
+                       texels, StaticLightingCache::kMaxTexels);
+}
+
 }  // namespace
 
 SequenceReport RenderSequence(RenderWorld& world, const CharacterMotion& motion,
@@ -209,7 +223,6 @@ SequenceReport RenderSequence(RenderWorld& world, const CharacterMotion& motion,
     const core::Stopwatch wall;
     SequenceReport report;
     report.static_build_s = world.static_build_s();
-    report.render_mode = std::string(RenderModeName(settings.image.mode));
     const int n = motion.joints->num_frames();
     const int first = std::clamp(settings.first, 0, n - 1);
     const int last = settings.last < 0 ? n - 1 : std::clamp(settings.last, first, n - 1);
@@ -222,6 +235,8 @@ SequenceReport RenderSequence(RenderWorld& world, const CharacterMotion& motion,
     int done = 0;
     RenderSettings image_settings = settings.image;
     image_settings.fixed_camera = IsFixedCamera(settings.camera);
+    report.render_mode_note = CacheOrFull(world, image_settings, report.cache_texels);
+    report.render_mode = std::string(RenderModeName(image_settings.mode));
     if (settings.write_frames || settings.video) {
         FrameWriter writer(settings, dir);
         DynamicShapes shapes;
@@ -280,6 +295,8 @@ void RenderContactSheet(RenderWorld& world, const CharacterMotion& motion,
     constexpr int kColumns = 8;
     const int n = motion.joints->num_frames();
     RenderSettings tile = settings.image;
+    std::size_t texels = 0;
+    CacheOrFull(world, tile, texels);
     tile.width = tile_width;
     tile.height = tile_width * 9 / 16;
     const Framing framing = WithTrajectory(settings.framing, motion);

@@ -51,9 +51,11 @@ struct SequenceReport {
     double static_build_s = 0;
     double update_s = 0, update_max_s = 0;  // per-frame character updates, total and worst
     double render_s = 0, write_s = 0, encode_s = 0, wall_s = 0;
-    RenderStats rays;         // summed over frames
-    std::string embree_isa;   // the kernels that traced the rays ("avx2", ...)
-    std::string render_mode;  // cached or full
+    RenderStats rays;              // summed over frames
+    std::string embree_isa;        // the kernels that traced the rays ("avx2", ...)
+    std::string render_mode;       // cached or full
+    std::string render_mode_note;  // why full where cached was asked for, else ""
+    std::size_t cache_texels = 0;  // the static lighting cache's, where one was asked for
     std::filesystem::path video, strobe;
     std::filesystem::path webm, preview;  // video.webm (VP9), preview.webp (animated, small)
     std::vector<std::filesystem::path> contact_sheets;  // relative to the output folder

@@ -110,12 +110,53 @@ TEST(RenderCli, BadSettingsAndMissingInputsAreClearErrors) {
     EXPECT_NE(r.output.find("denois"), std::string::npos) << r.output;
     EXPECT_FALSE(fs::exists(dir / "o" / "frames"));
     // A clip from the data renders with the unit given (no path or labels needed).
-    r = RunCli({"render", Scene("walk-around"), "--motion", "walk.bvh", "--unit-to-m", "0.056444",
-                "-o", "o", "--size", "48x32", "--spp", "1", "--frames", "0:2", "--color", "side",
-                "--denoise"},
-               dir);
+    r = RunCli(
+        {"render", Scene("walk-around"), "--motion", "walk.bvh", "--unit-to-m", "0.056444", "-o",
+         "o", "--size", "48x32", "--spp", "1", "--frames", "0:2", "--color", "side", "--denoise"},
+        dir);
     EXPECT_EQ(r.exit_code, 0) << r.output;
     EXPECT_EQ(CountFiles(dir / "o" / "frames"), 3);
+}
+
+// A scene of many obstacles would need a static lighting cache bigger than is worth building:
+// the render traces every ray instead, and says so. The paper's scene keeps its cache.
+TEST(RenderCli, AnObstacleFieldTooBigToCacheIsRenderedInFullAndSaysWhy) {
+    MOCAPNAV_NEED_SHARED_DATA();
+    const fs::path dir = ScratchDir("cli_render_big");
+    ASSERT_EQ(
+        RunCli({"run", Scene("walk-jump-walk"), "-o", "walk", "--no-render", "--figures", "none"},
+               dir)
+            .exit_code,
+        0);
+    // walk-jump-walk's room with 400 posts around it, off the path.
+    std::string posts = core::ReadFile(Scene("walk-jump-walk"));
+    const std::string room = "floor: {min: [-5, -3], max: [5, 3]}";
+    ASSERT_NE(posts.find(room), std::string::npos);
+    posts.replace(posts.find(room), room.size(), "floor: {min: [-25, -25], max: [25, 25]}");
+    std::string field;
+    for (int i = 0; i < 400; ++i) {
+        const double x = -24 + 2.4 * (i % 20), y = 6 + 0.9 * (i / 20);
+        field += "  - box: {center: [" + std::to_string(x) + ", " + std::to_string(y) +
+                 ", 1], size: [0.1, 0.1, 2]}\n";
+    }
+    posts.insert(posts.find("obstacles:\n") + 11, field);
+    core::WriteFileAtomic(dir / "field.yaml", posts);
+    for (const auto& [scene, mode] : {std::pair<std::string, std::string>{"field.yaml", "full"},
+                                      {Scene("walk-jump-walk"), "cached"}}) {
+        const fs::path out = dir / mode;
+        const CliResult r =
+            RunCli({"render", scene, "--motion", "walk/motion.bvh", "-o", out.string(), "--frames",
+                    "0:1", "--size", "64x36", "--spp", "1"},
+                   dir);
+        ASSERT_EQ(r.exit_code, 0) << r.output;
+        const auto report = nlohmann::json::parse(core::ReadFile(out / "render.json"));
+        EXPECT_EQ(report["render_mode"], mode);
+        const std::string note = report["render_mode_note"];
+        EXPECT_EQ(note.find("the static lighting cache would need") != std::string::npos,
+                  mode == "full")
+            << note;
+        EXPECT_EQ(CountFiles(out / "frames"), 2);
+    }
 }
 
 }  // namespace
