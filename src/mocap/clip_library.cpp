@@ -176,11 +176,13 @@ std::vector<LibraryClip> LoadCollection(const fs::path& dir, const std::string& 
     }
     std::vector<LibraryClip> out(rows.size());
     tbb::parallel_for(size_t{0}, rows.size(), [&](size_t i) {
+        if (core::InterruptRequested()) return;  // Ctrl-C: the clips left are not read
         out[i].collection = collection;
         out[i].entry = *rows[i];
         out[i].path = dir / rows[i]->file;
         out[i].clip = LoadClip(out[i].path, *rows[i]);
     });
+    core::ThrowIfInterrupted();
     return out;
 }
 

@@ -25,6 +25,7 @@ std::vector<SourceClip> PrepareSourceClips(const std::vector<mocap::LibraryClip>
     }
     std::vector<SourceClip> out(chosen.size());
     tbb::parallel_for(size_t{0}, chosen.size(), [&](size_t i) {
+        if (core::InterruptRequested()) return;  // Ctrl-C: the clips left are not analysed
         const mocap::LibraryClip& c = *chosen[i];
         out[i].collection = c.collection;
         out[i].name = c.clip.name;
@@ -32,6 +33,7 @@ std::vector<SourceClip> PrepareSourceClips(const std::vector<mocap::LibraryClip>
         out[i].fps = c.clip.fps();
         out[i].analysis = AnalyseClip(c.clip, c.path.string());
     });
+    core::ThrowIfInterrupted();
     return out;
 }
 

@@ -229,7 +229,7 @@ TEST(BatchCli, CtrlCLeavesNothingHalfWritten) {
     const fs::path frames = dir / "out" / "open-walk" / "frames";
     const SignalledRun r = RunCliUntil(
         {"batch", (dir / "slow.yaml").string(), "-o", (dir / "out").string()},
-        [&] {
+        [&](int) {
             return fs::exists(frames) &&
                    std::distance(fs::directory_iterator(frames), fs::directory_iterator()) >= 5;
         },

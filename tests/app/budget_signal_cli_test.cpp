@@ -121,13 +121,13 @@ void ExpectNoTemporaryFiles(const fs::path& dir) {
         EXPECT_EQ(e.path().filename().string().find(".tmp."), std::string::npos) << e.path();
 }
 
-std::function<bool()> After(double seconds) {
+std::function<bool(int)> After(double seconds) {
     const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
-    return [until] { return std::chrono::steady_clock::now() >= until; };
+    return [until](int) { return std::chrono::steady_clock::now() >= until; };
 }
 
-std::function<bool()> FramesIn(const fs::path& dir, long count) {
-    return [dir, count] {
+std::function<bool(int)> FramesIn(const fs::path& dir, long count) {
+    return [dir, count](int) {
         return fs::exists(dir) &&
                std::distance(fs::directory_iterator(dir), fs::directory_iterator()) >= count;
     };
@@ -148,8 +148,8 @@ TEST(PlanCli, SigintAndSigtermStopPlanningWithinASecond) {
     }
 }
 
-// `run` while it plans, and while it renders its frames.
-TEST(RunCli, SigintAndSigtermStopARunWhileItPlansAndWhileItRenders) {
+// `run` while it reads its clips, while it plans, and while it renders its frames.
+TEST(RunCli, SigintAndSigtermStopARunAtEachStage) {
     MOCAPNAV_NEED_SHARED_DATA();
     const fs::path dir = ScratchDir("run_signal");
     PostsScene(dir, 100);
@@ -157,6 +157,15 @@ TEST(RunCli, SigintAndSigtermStopARunWhileItPlansAndWhileItRenders) {
                           core::ReadFile(dir / "posts.yaml") + "planner: {milestones: 1000000}\n");
     const std::string walk = (core::SourceDir() / "scenes" / "walk-jump-walk.yaml").string();
     for (const int sig : {SIGINT, SIGTERM}) {
+        // While it reads and analyses the motion clips, before any planning: as soon as its
+        // handler is in place (before, a signal ends it as it would any program).
+        const fs::path reading = dir / ("reads" + std::to_string(sig));
+        ExpectStoppedWithinASecond(RunCliUntil(
+                                       {"run", walk, "-o", reading.string(), "--no-render"},
+                                       [sig](int pid) { return CatchesSignal(pid, sig); }, sig),
+                                   sig);
+        EXPECT_FALSE(fs::exists(reading / "metrics.json"));
+        ExpectNoTemporaryFiles(reading);
         const fs::path planning = dir / ("plans" + std::to_string(sig));
         ExpectStoppedWithinASecond(RunCliUntil({"run", (dir / "big.yaml").string(), "-o",
                                                 planning.string(), "--max-planning-s", "0"},

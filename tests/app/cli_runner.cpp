@@ -33,8 +33,18 @@ CliResult RunCli(const std::vector<std::string>& args, const std::filesystem::pa
     return r;
 }
 
-SignalledRun RunCliUntil(const std::vector<std::string>& args, const std::function<bool()>& ready,
-                         int signal) {
+bool CatchesSignal(int pid, int signal) {
+    std::ifstream status("/proc/" + std::to_string(pid) + "/status");
+    for (std::string line; std::getline(status, line);) {
+        if (line.rfind("SigCgt:", 0) != 0) continue;
+        const unsigned long long mask = std::stoull(line.substr(7), nullptr, 16);
+        return (mask >> (signal - 1)) & 1ull;
+    }
+    return false;
+}
+
+SignalledRun RunCliUntil(const std::vector<std::string>& args,
+                         const std::function<bool(int pid)>& ready, int signal) {
     std::vector<std::string> all = {MOCAPNAV_CLI};
     all.insert(all.end(), args.begin(), args.end());
     std::vector<char*> argv;
@@ -43,7 +53,7 @@ SignalledRun RunCliUntil(const std::vector<std::string>& args, const std::functi
     SignalledRun r;
     pid_t pid = 0;
     if (posix_spawn(&pid, MOCAPNAV_CLI, nullptr, nullptr, argv.data(), environ) != 0) return r;
-    for (int i = 0; i < 3000 && !ready(); ++i)
+    for (int i = 0; i < 3000 && !ready(pid); ++i)
         std::this_thread::sleep_for(std::chrono::milliseconds(20));
     const auto signalled = std::chrono::steady_clock::now();
     ::kill(pid, signal);

@@ -15,15 +15,17 @@ struct CliResult {
 
 // Runs `mocapnav args...` in `cwd` (the test's scratch folder by default).
 CliResult RunCli(const std::vector<std::string>& args, const std::filesystem::path& cwd = {});
-// `mocapnav args...` started, then sent `signal` once `ready()` holds (polled every 20 ms, up to
-// 60 s): how it ended, and how long after the signal.
+// `mocapnav args...` started, then sent `signal` once `ready(pid)` holds (polled every 20 ms, up
+// to 60 s): how it ended, and how long after the signal.
 struct SignalledRun {
     bool exited = false;  // by exit(), not killed by the signal
     int exit_code = -1;
     double seconds_after_signal = 0;
 };
-SignalledRun RunCliUntil(const std::vector<std::string>& args, const std::function<bool()>& ready,
-                         int signal);
+SignalledRun RunCliUntil(const std::vector<std::string>& args,
+                         const std::function<bool(int pid)>& ready, int signal);
+// Whether process `pid` has a handler of its own for `signal` (Linux: /proc/PID/status SigCgt).
+bool CatchesSignal(int pid, int signal);
 
 // Whether headless Chromium is installed, and whether a test must fail without it
 // (MOCAPNAV_REQUIRE_BROWSER=1, as in CI) rather than skip.
