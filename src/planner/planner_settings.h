@@ -49,8 +49,8 @@ struct PlannerSettings {
     // paper scenes take well under a second).
     double max_planning_s = 300;
     // The memory the same query may take, in MB (the process's resident set grown): past it,
-    // planning_budget too. 0: none. A desktop's RAM: a roadmap takes about 0.6 KB a milestone
-    // (32,771 milestones among 1,000 posts: 20 MB), so millions fit.
+    // planning_budget too. 0: none. A desktop's RAM, far above what a roadmap of millions of
+    // milestones takes.
     double max_planning_mb = 4096;
     // Before learning a roadmap, try the local path straight from start to goal: start and goal
     // in plain sight of each other need no roadmap of the whole floor. Off where the roadmap

@@ -29,9 +29,9 @@ class StaticLightingCache {
     // The texels the cache of `world` under `settings` would hold, counted without estimating
     // any: a scene of thousands of obstacles may need more than is worth building.
     static std::size_t CountTexels(const RenderWorld& world, const RenderSettings& settings);
-    // The most texels a cache is built with (a texel takes about 5 us of rays on 2 cores: 20 s
-    // at most; the paper's scenes need 0.25-0.65 M); past it a render traces every ray against
-    // everything instead (render_mode full).
+    // The most texels a cache is built with, so that building it stays a matter of seconds and
+    // well above what a room of a few obstacles needs; past it a render traces every ray
+    // against everything instead (render_mode full).
     static constexpr std::size_t kMaxTexels = 4u << 20;
 
     // The static light at `p` on static geometry `geometry` (0 the floor), triangle
