@@ -126,11 +126,11 @@ void BM_RetargetFrame(benchmark::State& state) {
         retarget::LoadHumanoidSkeleton(dir.parent_path() / "accad" / "accad_female1_b03_walk1.bvh");
     const retarget::Retargeter r(source, target);
     std::vector<double> row(static_cast<size_t>(target.skeleton->num_channels()));
-    synthesis::Pose pose;
+    anim::Pose pose;
     int f = 0;
     for (auto _ : state) {
-        r.RetargetPose(synthesis::PoseFromChannels(*walk.skeleton, walk.row(f)), pose);
-        synthesis::PoseToChannels(*target.skeleton, pose, nullptr, row.data());
+        r.RetargetPose(anim::PoseFromChannels(*walk.skeleton, walk.row(f)), pose);
+        anim::PoseToChannels(*target.skeleton, pose, nullptr, row.data());
         benchmark::DoNotOptimize(row.data());
         f = (f + 1) % walk.num_frames();
     }

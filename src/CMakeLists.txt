@@ -2,6 +2,7 @@
 # stages into one scenario, batch/ runs many; only app/ (the CLI) knows them all.
 add_subdirectory(core)
 add_subdirectory(mocap)
+add_subdirectory(anim)
 add_subdirectory(motiondb)
 add_subdirectory(scene)
 add_subdirectory(planner)

@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "anim/two_bone_ik.h"
 #include "core/convention.h"
 #include "mocap/structural_mapping.h"
-#include "synthesis/foot_ik.h"
 
 namespace mocapnav::retarget {
 namespace {
@@ -214,13 +214,13 @@ Eigen::Vector3d Retargeter::TargetAnkle(const Eigen::Vector3d& source_ankle) con
     return scale_ * source_ankle + ankle_lift_m_ * Vector3d::UnitZ();
 }
 
-void Retargeter::RetargetPose(const synthesis::Pose& source, synthesis::Pose& target) const {
+void Retargeter::RetargetPose(const anim::Pose& source, anim::Pose& target) const {
     const mocap::Skeleton& ss = *source_.skeleton;
     const mocap::Skeleton& ts = *target_.skeleton;
     thread_local std::vector<Quaterniond> ws, wt;
     thread_local Eigen::Matrix3Xd ps;
-    synthesis::PoseJointRotations(ss, source, ws);
-    synthesis::PoseJointPositions(ss, source, ps);
+    anim::PoseJointRotations(ss, source, ws);
+    anim::PoseJointPositions(ss, source, ps);
     const int n = ts.num_joints();
     wt.resize(static_cast<size_t>(n));
     target.rotations.resize(static_cast<size_t>(n));
@@ -248,15 +248,15 @@ void Retargeter::RetargetPose(const synthesis::Pose& source, synthesis::Pose& ta
     };
     thread_local Eigen::Matrix3Xd pt;
     target.root_position.setZero();
-    synthesis::PoseJointPositions(ts, target, pt);
+    anim::PoseJointPositions(ts, target, pt);
     target.root_position = place(hips(ps, source_.parts)) - hips(pt, target_.parts);
     const Vector3d lift =
         target_axes_.transpose() * Vector3d::UnitZ() * ankle_lift_m_ / target_.unit_to_m;
     for (int side = 0; side < 2; ++side) {
         const int ankle = source_.parts[side == 0 ? BodyPart::kLeftFoot : BodyPart::kRightFoot];
         // Nearly no softening: the source's own leg already reached this far, scaled.
-        synthesis::SolveLegIk(target_rig_, target, side, place(ps.col(ankle)) + lift, 1.0, nullptr,
-                              0.003);
+        anim::SolveLegIk(target_rig_, target, side, place(ps.col(ankle)) + lift, 1.0, nullptr,
+                         0.003);
     }
 }
 
@@ -271,11 +271,11 @@ mocap::Clip Retargeter::Retarget(const mocap::Clip& source) const {
     out.up_axis = target_.up_axis;
     const auto channels = static_cast<size_t>(ts.num_channels());
     out.values.assign(static_cast<size_t>(source.num_frames()) * channels, 0.0);
-    synthesis::Pose target;
+    anim::Pose target;
     for (int f = 0; f < source.num_frames(); ++f) {
-        RetargetPose(synthesis::PoseFromChannels(ss, source.row(f)), target);
+        RetargetPose(anim::PoseFromChannels(ss, source.row(f)), target);
         double* row = out.row(f);
-        synthesis::PoseToChannels(ts, target, f > 0 ? row - channels : nullptr, row);
+        anim::PoseToChannels(ts, target, f > 0 ? row - channels : nullptr, row);
     }
     return out;
 }

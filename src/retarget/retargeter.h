@@ -13,11 +13,11 @@
 
 #include <vector>
 
+#include "anim/pose.h"
+#include "anim/rig.h"
 #include "mocap/clip.h"
 #include "retarget/body_chains.h"
 #include "retarget/humanoid_skeleton.h"
-#include "synthesis/pose.h"
-#include "synthesis/rig.h"
 
 namespace mocapnav::retarget {
 
@@ -26,7 +26,7 @@ class Retargeter {
     Retargeter(const HumanoidSkeleton& source, const HumanoidSkeleton& target);
 
     // One frame: the target's pose for the source's (both in their own file frames).
-    void RetargetPose(const synthesis::Pose& source, synthesis::Pose& target) const;
+    void RetargetPose(const anim::Pose& source, anim::Pose& target) const;
     // A whole clip of the source skeleton onto the target (its unit, up axis and frame rate).
     mocap::Clip Retarget(const mocap::Clip& source) const;
 
@@ -40,7 +40,7 @@ class Retargeter {
 
   private:
     HumanoidSkeleton source_, target_;
-    synthesis::CharacterRig target_rig_;         // for the leg IK
+    anim::CharacterRig target_rig_;              // for the leg IK
     Eigen::Matrix3d source_axes_, target_axes_;  // file axes -> scene axes
     std::vector<int> source_joint_;
     std::vector<Eigen::Quaterniond> correction_;  // per target joint, source file -> target file

@@ -25,7 +25,7 @@ std::array<int, 2> Wrists(const mocap::Skeleton& s) {
 
 }  // namespace
 
-void DrawContactFigure(const synthesis::CharacterRig& rig, const synthesis::SynthesisResult& motion,
+void DrawContactFigure(const anim::CharacterRig& rig, const synthesis::SynthesisResult& motion,
                        const std::string& title, const std::filesystem::path& png,
                        report::FigureMode figures) {
     constexpr double kHandRadius = 0.045, kOnFloor = 0.03;
@@ -37,7 +37,7 @@ void DrawContactFigure(const synthesis::CharacterRig& rig, const synthesis::Synt
     Eigen::Matrix3Xd p;
     for (size_t f = 0; f < motion.frames.size(); ++f) {
         const double t = static_cast<double>(f) / motion.fps;
-        synthesis::PoseJointPositions(*rig.skeleton, motion.frames[f].pose, p);
+        anim::PoseJointPositions(*rig.skeleton, motion.frames[f].pose, p);
         for (int side = 0; side < 2; ++side) {
             const auto k = static_cast<size_t>(side);
             foot[k].x.push_back(t);

@@ -14,7 +14,7 @@ namespace mocapnav::scenario {
 // fig_contacts.png: ankle and wrist heights (m) against time, planted feet (the synthesis'
 // contact flags) and hands on the floor (within 3 cm) as bars below zero, and the segments'
 // labels at their starts.
-void DrawContactFigure(const synthesis::CharacterRig& rig, const synthesis::SynthesisResult& motion,
+void DrawContactFigure(const anim::CharacterRig& rig, const synthesis::SynthesisResult& motion,
                        const std::string& title, const std::filesystem::path& png,
                        report::FigureMode figures = report::FigureMode::kDraw);
 

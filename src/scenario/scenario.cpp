@@ -118,8 +118,7 @@ void BuildLibrary(SharedResources& shared, std::vector<mocap::LibraryClip> clips
     if (character == clips.end())
         throw core::InputError(
             fmt::format("the character clip {} is not in the data", shared.character.clip));
-    const synthesis::CharacterRig rig =
-        synthesis::MakeRig(character->clip, character->path.string());
+    const anim::CharacterRig rig = anim::MakeRig(character->clip, character->path.string());
     const retarget::HumanoidSkeleton target =
         retarget::SkeletonOfClip(character->clip, character->path.string());
     // The crawl on hands and knees when the extra clips are in (the SFU one), beside the prone.
@@ -134,7 +133,7 @@ void BuildLibrary(SharedResources& shared, std::vector<mocap::LibraryClip> clips
         chain.insert(chain.end(), names.begin(), names.end());
     for (mocap::LibraryClip& c : clips) {
         if (std::find(chain.begin(), chain.end(), c.clip.name) == chain.end() ||
-            synthesis::CanDrive(rig, *c.clip.skeleton, nullptr))
+            anim::CanDrive(rig, *c.clip.skeleton, nullptr))
             continue;
         const std::string name = c.clip.name;
         c.clip = retarget::Retargeter(retarget::SkeletonOfClip(c.clip, c.path.string()), target)

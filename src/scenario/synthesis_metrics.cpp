@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <map>
 
+#include "synthesis/passes/transitions.h"
 #include "synthesis/quality_metrics.h"
-#include "synthesis/transitions.h"
 
 namespace mocapnav::scenario {
 namespace {
@@ -42,7 +42,7 @@ nlohmann::json Comparisons(const SharedResources& shared, const ScenarioResult& 
 
 }  // namespace
 
-nlohmann::json BehaviourMetrics(const synthesis::CharacterRig& rig, const ScenarioResult& r,
+nlohmann::json BehaviourMetrics(const anim::CharacterRig& rig, const ScenarioResult& r,
                                 const std::vector<double>& clearance, double fps) {
     std::map<std::string, double> closest;
     nlohmann::json crawls = nlohmann::json::array();

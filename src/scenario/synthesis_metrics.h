@@ -15,7 +15,7 @@ nlohmann::json SynthesisMetrics(const SharedResources& shared, const ScenarioRes
 
 // {label: {clearance_min_m}} from the per-frame clearances (QualityMetrics, at most
 // kClearanceReachM), and crawl.support: a list of CrawlSupport, one per crawl segment.
-nlohmann::json BehaviourMetrics(const synthesis::CharacterRig& rig, const ScenarioResult& result,
+nlohmann::json BehaviourMetrics(const anim::CharacterRig& rig, const ScenarioResult& result,
                                 const std::vector<double>& frame_clearance_m, double fps);
 
 }  // namespace mocapnav::scenario

@@ -1,6 +1,14 @@
+# Whole-body synthesis (paper Sec. 6), in rooms that depend one way:
+#   frames -> locomotion -> events -> crawl -> passes -> synthesis (the synthesizer and its audit).
+add_subdirectory(frames)
+add_subdirectory(locomotion)
+add_subdirectory(events)
+add_subdirectory(crawl)
+add_subdirectory(passes)
+
 mocapnav_module(synthesis
-    SOURCES pose.cpp rig.cpp gait_cycles.cpp path_frame.cpp locomotion_controller.cpp jump_controller.cpp
-            bend_controller.cpp crawl_controller.cpp crawl_bridge.cpp crawl_cycles.cpp crawl_length.cpp transitions.cpp pelvis_smoothing.cpp foot_ik.cpp support_targets.cpp support_planting.cpp arm_planting.cpp obstacle_distance.cpp arm_clearance.cpp foot_clearance.cpp quality_metrics.cpp motion_synthesizer.cpp
-    DEPS mocapnav::segment mocapnav::motiondb mocapnav::mocap mocapnav::scene mocapnav::planner
+    SOURCES quality_metrics.cpp motion_synthesizer.cpp
+    DEPS mocapnav::synthesis_passes mocapnav::synthesis_crawl mocapnav::synthesis_events
+         mocapnav::segment mocapnav::motiondb mocapnav::mocap mocapnav::scene mocapnav::planner
          nlohmann_json::nlohmann_json
-    PRIVATE_DEPS fmt::fmt ${VTK_LIBRARIES})
+    PRIVATE_DEPS fmt::fmt)

@@ -10,10 +10,13 @@
 
 #include "core/error.h"
 #include "core/log.h"
-#include "synthesis/foot_ik.h"
-#include "synthesis/path_frame.h"
-#include "synthesis/pelvis_smoothing.h"
-#include "synthesis/support_planting.h"
+#include "synthesis/crawl/crawl_support_planting.h"
+#include "synthesis/events/bend_controller.h"
+#include "synthesis/events/jump_controller.h"
+#include "synthesis/frames/path_frame.h"
+#include "synthesis/locomotion/locomotion_controller.h"
+#include "synthesis/passes/foot_ik.h"
+#include "synthesis/passes/pelvis_smoothing.h"
 
 namespace mocapnav::synthesis {
 

@@ -18,13 +18,14 @@
 #include "planner/box_model.h"
 #include "scene/scene.h"
 #include "segment/path_segmenter.h"
-#include "synthesis/arm_clearance.h"
-#include "synthesis/controllers.h"
-#include "synthesis/crawl_controller.h"
-#include "synthesis/foot_clearance.h"
-#include "synthesis/gait_cycles.h"
+#include "synthesis/crawl/crawl_controller.h"
+#include "synthesis/events/event_source.h"
+#include "synthesis/frames/synth_frame.h"
+#include "synthesis/locomotion/gait_cycles.h"
+#include "synthesis/passes/arm_clearance.h"
+#include "synthesis/passes/foot_clearance.h"
+#include "synthesis/passes/transitions.h"
 #include "synthesis/quality_metrics.h"
-#include "synthesis/transitions.h"
 
 namespace mocapnav::synthesis {
 

@@ -6,10 +6,12 @@
 #include <Eigen/Geometry>
 #include <nlohmann/json.hpp>
 
+#include "anim/body_capsules.h"
 #include "core/error.h"
-#include "synthesis/obstacle_distance.h"
-#include "synthesis/path_frame.h"
-#include "synthesis/transitions.h"
+#include "synthesis/frames/path_frame.h"
+#include "synthesis/passes/obstacle_distance.h"
+#include "synthesis/passes/pelvis_smoothing.h"
+#include "synthesis/passes/transitions.h"
 
 namespace mocapnav::synthesis {
 namespace {
@@ -53,33 +55,6 @@ class PolylineDistance {
 };
 
 }  // namespace
-
-std::vector<BodyCapsule> BodyCapsules(const CharacterRig& rig) {
-    const mocap::Skeleton& s = *rig.skeleton;
-    std::vector<BodyCapsule> out;
-    auto in_leg = [&](int j) {
-        for (int side = 0; side < 2; ++side) {
-            for (int a = j; a >= 0; a = s.parent(a)) {
-                if (a == rig.hip[static_cast<size_t>(side)]) return true;
-            }
-        }
-        return false;
-    };
-    const int spine = rig.parts[mocap::BodyPart::kSpine], head = rig.parts[mocap::BodyPart::kHead];
-    for (int j = 1; j < s.num_joints(); ++j) {
-        const int p = s.parent(j);
-        if (s.offset(j).norm() * rig.unit_to_m < 0.02) continue;  // zero-length bones add nothing
-        double r = 0.045;                                         // arms and hands
-        if (in_leg(j)) r = j == rig.toe[0] || j == rig.toe[1] || s.is_end_site(j) ? 0.035 : 0.055;
-        const bool trunk =
-            std::find(rig.upper_body.begin(), rig.upper_body.end(), j) != rig.upper_body.end() &&
-            (j == spine || p == 0 || s.Children(p).size() > 1 || j == s.parent(spine));
-        if (trunk && !in_leg(j)) r = 0.10;
-        if (p == head || j == head) r = j == head ? 0.05 : rig.head_radius_m;
-        out.push_back({p, j, r});
-    }
-    return out;
-}
 
 namespace {
 
@@ -246,39 +221,6 @@ CrawlSupport MeasureCrawlSupport(const CharacterRig& rig, const std::vector<Synt
             const Eigen::Vector3d d =
                 (p[f].col(j.first) - p[f].col(0)) - (p[f - 1].col(j.first) - p[f - 1].col(0));
             out.arm_speed_max_mps = std::max(out.arm_speed_max_mps, d.norm() * fps);
-        }
-    }
-    return out;
-}
-
-std::vector<double> PelvisSteps(const std::vector<SynthFrame>& frames, double unit_to_m) {
-    std::vector<double> steps(frames.size(), 0.0);
-    auto root = [&](size_t f) { return frames[f].pose.root_position * unit_to_m; };
-    // Take-off and landing are left out: their impacts are in the captured jumps too (CMU
-    // 01_01's landing scores 17 mm at 30 fps).
-    std::vector<bool> near_flight(frames.size(), false);
-    for (size_t f = 0; f < frames.size(); ++f) {
-        if (frames[f].contact[0] > 0.5 || frames[f].contact[1] > 0.5) continue;
-        for (size_t g = f > 2 ? f - 2 : 0; g <= std::min(frames.size() - 1, f + 2); ++g)
-            near_flight[g] = true;
-    }
-    for (size_t t = 1; t + 2 < frames.size(); ++t) {
-        if (near_flight[t - 1] || near_flight[t] || near_flight[t + 1] || near_flight[t + 2])
-            continue;
-        const Eigen::Vector3d before = root(t) - root(t - 1), now = root(t + 1) - root(t),
-                              after = root(t + 2) - root(t + 1);
-        steps[t + 1] = (now - 0.5 * (before + after)).norm();
-    }
-    return steps;
-}
-
-PelvisStepResult PelvisStep(const CharacterRig& rig, const std::vector<SynthFrame>& frames) {
-    PelvisStepResult out;
-    const std::vector<double> steps = PelvisSteps(frames, rig.unit_to_m);
-    for (size_t f = 0; f < steps.size(); ++f) {
-        if (steps[f] > out.max_m) {
-            out.max_m = steps[f];
-            out.frame = static_cast<int>(f);
         }
     }
     return out;

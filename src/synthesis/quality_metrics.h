@@ -9,17 +9,9 @@
 
 #include "planner/path_postprocess.h"
 #include "scene/scene.h"
-#include "synthesis/controllers.h"
-#include "synthesis/rig.h"
+#include "synthesis/frames/synth_frame.h"
 
 namespace mocapnav::synthesis {
-
-// The body as capsules around its bones, for penetration checks and rendering.
-struct BodyCapsule {
-    int from = 0, to = 0;  // joints (a sphere when equal)
-    double radius_m = 0.05;
-};
-std::vector<BodyCapsule> BodyCapsules(const CharacterRig& rig);
 
 // How deep the body may reach into an obstacle before the motion is wrong (capsules are
 // approximate).
@@ -46,20 +38,6 @@ struct QualityMetrics {
 // is within H = 2.5 cm of its planted height h0, weighted by (2 - 2^((h - h0)/H)) (Zhang, Starke,
 // Komura and Saito 2018, "Mode-adaptive neural networks for quadruped motion control").
 double FootSkating(const CharacterRig& rig, const std::vector<SynthFrame>& frames, double fps);
-// The largest one-frame step of the root (pelvis): over frames t, how far the root's motion
-// from t to t+1 departs from the mean of the motions before and after it,
-// |v_t - (v_{t-1} + v_{t+1}) / 2| with v_t = p_{t+1} - p_t. A smooth motion, however fast it
-// accelerates, scores only its jerk (captured walking: 2-4 mm at 30 fps); a pose that jumps in one
-// frame, as where a gait cycle wraps onto a pose it does not match, scores the jump. Frames
-// within 2 of a flight (no foot planted) are left out: take-off and landing are impacts.
-struct PelvisStepResult {
-    double max_m = 0;
-    int frame = -1;  // t+1, the first frame after the step
-};
-PelvisStepResult PelvisStep(const CharacterRig& rig, const std::vector<SynthFrame>& frames);
-// The step scored at each frame t+1 (0 within 2 frames of a flight), in metres for a root in
-// file units of `unit_to_m` metres.
-std::vector<double> PelvisSteps(const std::vector<SynthFrame>& frames, double unit_to_m);
 // Per frame, the smallest distance between the body's capsules and the obstacles (negative:
 // inside), at most `reach_m`.
 inline constexpr double kClearanceReachM = 2.0;

@@ -20,9 +20,10 @@
 #include "scenario/scenario_metrics.h"
 #include "scenegen/scene_families.h"
 #include "support/test_data.h"
+#include "synthesis/crawl/crawl_support_planting.h"
+#include "synthesis/locomotion/locomotion_controller.h"
 #include "synthesis/motion_synthesizer.h"
 #include "synthesis/quality_metrics.h"
-#include "synthesis/support_planting.h"
 
 namespace mocapnav::scenario {
 namespace {
@@ -108,9 +109,8 @@ bool HasNoteStartingWith(const synthesis::SegmentSynthesis& s, const std::string
 
 // The fastest any knee, ankle or toe moves about the pelvis (m/s) from one frame to the next
 // in frames [first, last], over steps where the pelvis is under `pelvis_under_m`.
-double FastestLegAboutPelvis(const synthesis::CharacterRig& rig,
-                             const synthesis::SynthesisResult& m, int first, int last,
-                             double pelvis_under_m) {
+double FastestLegAboutPelvis(const anim::CharacterRig& rig, const synthesis::SynthesisResult& m,
+                             int first, int last, double pelvis_under_m) {
     double fastest = 0;
     Eigen::Matrix3Xd q0, q1;
     const int from = std::max(1, first + 1);
@@ -214,13 +214,12 @@ TEST(CrawlCycles, TheAccadCrawlIsCutIntoPhaseAlignedCyclesThatTurnBothWays) {
     for (size_t i = 0; i < cycles.size(); ++i) {
         for (size_t j = i + 1; j < cycles.size(); ++j) {
             for (double phase : {0.0, 0.25, 0.5, 0.75}) {
-                auto at = [](const synthesis::GaitCycle& c, double ph) -> const synthesis::Pose& {
+                auto at = [](const synthesis::GaitCycle& c, double ph) -> const anim::Pose& {
                     const double x = ph - std::floor(ph);
                     return c.poses[static_cast<size_t>(x * static_cast<double>(c.poses.size()))];
                 };
-                same += synthesis::PoseDistance(at(cycles[i], phase), at(cycles[j], phase), unit);
-                half +=
-                    synthesis::PoseDistance(at(cycles[i], phase), at(cycles[j], phase + 0.5), unit);
+                same += anim::PoseDistance(at(cycles[i], phase), at(cycles[j], phase), unit);
+                half += anim::PoseDistance(at(cycles[i], phase), at(cycles[j], phase + 0.5), unit);
                 ++pairs;
             }
         }
@@ -317,7 +316,7 @@ TEST(CrawlScenes, SlabTooLowToBendUnderIsCrawledUnderOnKneesAndForearms) {
     for (const auto& [clip, w] : crawl.report.clips) weights += w;
     EXPECT_NEAR(weights, 1.0, 1e-9);
     // Under the slab (x in [-0.8, 0.8] m) the pelvis is low in every frame: nobody walks there.
-    const synthesis::CharacterRig& rig = Shared().library->rig;
+    const anim::CharacterRig& rig = Shared().library->rig;
     int under = 0;
     for (const synthesis::SynthFrame& f : r.motion.frames) {
         const Eigen::Vector3d root = f.pose.root_position * rig.unit_to_m;  // file frame: x, y up
@@ -371,9 +370,8 @@ TEST(CrawlScenes, SlabTooLowToBendUnderIsCrawledUnderOnKneesAndForearms) {
     // than 5 m/s about the pelvis (the clip's own at most 4.3, 4.45 planted). A foot dragged
     // on its top, planted where it lay flat, swept in 4 frames at 6.6 m/s where the clip takes
     // 8 (frames 207-210), the knee with it.
-    const double leg_speed =
-        FastestLegAboutPelvis(rig, r.motion, 0, static_cast<int>(r.motion.frames.size()) - 1,
-                              synthesis::kCrawlingPelvisM);
+    const double leg_speed = FastestLegAboutPelvis(
+        rig, r.motion, 0, static_cast<int>(r.motion.frames.size()) - 1, anim::kCrawlingPelvisM);
     EXPECT_LT(leg_speed, 5.0);
     // Nothing goes under the floor by more than the 1 cm an obstacle's penetration counts: no
     // knee (the performer's went 14 cm under while drawn up lying down), no finger (7.4 cm
@@ -414,8 +412,8 @@ TEST(CrawlScenes, SlabTooLowToBendUnderIsCrawledUnderOnKneesAndForearms) {
 
 // The fastest an ankle moves (m/s, horizontally) over frames [from, to] while within 2 cm of
 // its planted height (its lowest in the first walk): a foot sliding along the floor.
-double FastestSkid(const synthesis::CharacterRig& rig, const synthesis::SynthesisResult& m,
-                   int from, int to) {
+double FastestSkid(const anim::CharacterRig& rig, const synthesis::SynthesisResult& m, int from,
+                   int to) {
     Eigen::Matrix3Xd p, q;
     std::array<double, 2> planted = {1e300, 1e300};
     for (int f = m.segments[0].first_frame; f <= m.segments[0].last_frame; ++f) {
@@ -446,7 +444,7 @@ TEST(CrawlScenes, TheWalksKeepStepWithTheCrouchClips) {
     NEED_ACCAD();
     const ScenarioResult r = RunScene("walk-crawl-walk");
     ASSERT_EQ(r.motion.segments.size(), 3u);
-    const synthesis::CharacterRig& rig = Shared().library->rig;
+    const anim::CharacterRig& rig = Shared().library->rig;
     const int in = r.motion.segments[1].first_frame, out = r.motion.segments[2].first_frame;
     EXPECT_LT(FastestSkid(rig, r.motion, in - 6, in + 12), 1.0);
     EXPECT_LT(FastestSkid(rig, r.motion, out, out + 12), 1.0);
@@ -499,7 +497,7 @@ TEST(CrawlScenes, WithTheExtraClipsALowSlabIsCrawledUnderOnHandsAndKnees) {
     EXPECT_EQ(support["under_floor_frames"].get<int>(), 0);
     // No leg joint under the floor anywhere in the chain by more than 2 cm (the foot IK holds
     // the squat's toe 1.2 cm under as the bridge begins).
-    const synthesis::CharacterRig& rig = SharedWithExtra().library->rig;
+    const anim::CharacterRig& rig = SharedWithExtra().library->rig;
     Eigen::Matrix3Xd p;
     double lowest = 0;
     for (int f = crawl.first_frame; f <= crawl.last_frame; ++f) {

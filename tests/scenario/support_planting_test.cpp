@@ -2,13 +2,14 @@
 // scenario does: the performer's knees and arms reach under this character's floor. (Here, not
 // in the synthesis tests, for the retargeting.)
 
-#include "synthesis/support_planting.h"
+#include "synthesis/crawl/crawl_support_planting.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 
+#include "anim/body_capsules.h"
 #include "mocap/clip_library.h"
 #include "retarget/retargeter.h"
 #include "support/test_data.h"

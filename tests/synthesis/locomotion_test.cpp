@@ -6,10 +6,13 @@
 #include <cmath>
 #include <cstdio>
 
+#include "anim/two_bone_ik.h"
 #include "mocap/clip_library.h"
 #include "support/test_data.h"
-#include "synthesis/foot_ik.h"
-#include "synthesis/gait_cycles.h"
+#include "synthesis/locomotion/gait_cycles.h"
+#include "synthesis/locomotion/locomotion_controller.h"
+#include "synthesis/passes/foot_ik.h"
+#include "synthesis/passes/pelvis_smoothing.h"
 #include "synthesis/quality_metrics.h"
 
 namespace mocapnav::synthesis {

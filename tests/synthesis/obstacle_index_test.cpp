@@ -6,7 +6,7 @@
 #include <random>
 
 #include "scene/floor_grid.h"
-#include "synthesis/obstacle_distance.h"
+#include "synthesis/passes/obstacle_distance.h"
 
 namespace mocapnav::synthesis {
 namespace {

@@ -1,4 +1,4 @@
-#include "synthesis/pelvis_smoothing.h"
+#include "synthesis/passes/pelvis_smoothing.h"
 
 #include <gtest/gtest.h>
 

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "anim/body_capsules.h"
 #include "core/build_info.h"
 #include "mocap/bvh.h"
 #include "mocap/clip_library.h"
@@ -15,8 +16,8 @@
 #include "planner/planner.h"
 #include "scene/scene.h"
 #include "support/test_data.h"
+#include "synthesis/crawl/crawl_support_planting.h"
 #include "synthesis/motion_synthesizer.h"
-#include "synthesis/support_planting.h"
 
 namespace mocapnav::synthesis {
 namespace {

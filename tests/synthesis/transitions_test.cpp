@@ -1,4 +1,4 @@
-#include "synthesis/transitions.h"
+#include "synthesis/passes/transitions.h"
 
 #include <gtest/gtest.h>
 
