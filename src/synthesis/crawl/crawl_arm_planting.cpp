@@ -7,7 +7,6 @@
 #include "anim/rotation_vector.h"
 #include "anim/sequence_smoothing.h"
 #include "anim/two_bone_ik.h"
-#include "synthesis/passes/foot_ik.h"
 
 namespace mocapnav::synthesis {
 

@@ -8,7 +8,6 @@
 #include "anim/sequence_smoothing.h"
 #include "anim/two_bone_ik.h"
 #include "synthesis/crawl/crawl_support_planting.h"
-#include "synthesis/passes/foot_ik.h"
 
 namespace mocapnav::synthesis {
 namespace {

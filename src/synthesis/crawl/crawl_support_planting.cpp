@@ -8,7 +8,6 @@
 #include "anim/sequence_smoothing.h"
 #include "synthesis/crawl/crawl_arm_planting.h"
 #include "synthesis/crawl/crawl_support_targets.h"
-#include "synthesis/quality_metrics.h"
 
 namespace mocapnav::synthesis {
 namespace {

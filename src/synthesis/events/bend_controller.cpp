@@ -10,7 +10,6 @@
 #include "synthesis/events/event_source.h"
 #include "synthesis/frames/synth_frame.h"
 #include "synthesis/locomotion/locomotion_controller.h"
-#include "synthesis/passes/foot_ik.h"
 
 namespace mocapnav::synthesis {
 namespace {

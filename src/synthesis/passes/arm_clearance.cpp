@@ -7,7 +7,6 @@
 #include "anim/sequence_smoothing.h"
 #include "synthesis/crawl/crawl_support_planting.h"
 #include "synthesis/passes/obstacle_distance.h"
-#include "synthesis/quality_metrics.h"
 
 namespace mocapnav::synthesis {
 namespace {

@@ -10,7 +10,6 @@
 #include "anim/two_bone_ik.h"
 #include "synthesis/passes/foot_ik.h"
 #include "synthesis/passes/obstacle_distance.h"
-#include "synthesis/quality_metrics.h"
 
 namespace mocapnav::synthesis {
 namespace {

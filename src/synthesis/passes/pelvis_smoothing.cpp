@@ -5,7 +5,6 @@
 #include <cmath>
 
 #include "anim/sequence_smoothing.h"
-#include "synthesis/quality_metrics.h"
 
 namespace mocapnav::synthesis {
 
