@@ -27,16 +27,17 @@ function(mocapnav_test module)
     endif()
 endfunction()
 
-add_library(mocapnav_test_support STATIC support/test_data.cpp)
+add_library(mocapnav_test_support STATIC support/test_data.cpp support/bvh_fixtures.cpp)
 # main() for every test binary: gtest_main, but a failed SetUpTestSuite fails the run
 # instead of showing its tests as skipped.
 add_library(mocapnav_test_main STATIC support/test_main.cpp)
 target_link_libraries(mocapnav_test_main PUBLIC GTest::gtest PRIVATE mocapnav_options)
 target_include_directories(mocapnav_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(mocapnav_test_support PUBLIC mocapnav::core GTest::gtest PRIVATE mocapnav_options)
+target_link_libraries(mocapnav_test_support PUBLIC mocapnav::core GTest::gtest PRIVATE fmt::fmt mocapnav_options)
 
 add_subdirectory(core)
 add_subdirectory(mocap)
+add_subdirectory(anim)
 add_subdirectory(motiondb)
 add_subdirectory(app)
 add_subdirectory(scene)

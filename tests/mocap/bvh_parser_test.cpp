@@ -5,7 +5,7 @@
 #include "core/error.h"
 #include "mocap/body_parts.h"
 #include "mocap/bvh.h"
-#include "mocap/bvh_fixtures.h"
+#include "support/bvh_fixtures.h"
 #include "mocap/clip.h"
 #include "mocap/forward_kinematics.h"
 

@@ -1,4 +1,4 @@
-#include "mocap/bvh_fixtures.h"
+#include "support/bvh_fixtures.h"
 
 #include <cmath>
 #include <functional>

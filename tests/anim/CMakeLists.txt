@@ -1,0 +1,1 @@
+mocapnav_test(anim pose_test.cpp two_bone_ik_test.cpp)
