@@ -109,7 +109,8 @@ void PrintOutcomes(const batch::BatchResult& r) {
     std::map<std::string, int> tally;
     for (const auto& s : r.outcomes) {
         const bool failed = s.Failed();
-        const std::string state = s.skipped ? "up to date" : s.status;
+        const std::string state =
+            s.skipped ? "up to date" : std::string(core::ScenarioStatusName(s.status));
         ++tally[s.expected_refusal ? state + " (as expected)" : state];
         if (r.outcomes.size() > kListed && !failed) continue;
         std::printf("  %-18s %-12s %s%s\n", s.name.c_str(), state.c_str(),
@@ -198,7 +199,10 @@ void RunReportCommand(const std::vector<std::string>& dirs, const std::string& o
     int unfinished = 0;
     for (const auto& s : scenarios) {
         const std::string status = s.metrics.value("status", "");
-        if (status == "ok" || status == s.metrics.value("expected_status", "")) continue;
+        const auto parsed = core::ParseScenarioStatus(status);
+        if (parsed == core::ScenarioStatus::kOk ||
+            (parsed && parsed == core::ParseScenarioStatus(s.metrics.value("expected_status", ""))))
+            continue;
         ++unfinished;
         std::fprintf(stderr, "  %s: %s\n", s.metrics.value("name", "").c_str(), status.c_str());
     }

@@ -88,14 +88,16 @@ void RunRun(const RunOptions& o) {
     }
     const auto shared = BuildSharedResources(o.data, LoadDatabaseConfig(o.config));
     const ScenarioResult r = RunScenario(*shared, scene, s, o.output);
-    if (r.status != "ok" && r.status != "penetrating") {
+    using core::ScenarioStatus;
+    if (r.status != ScenarioStatus::kOk && r.status != ScenarioStatus::kPenetrating) {
         throw core::InputError(
-            {o.scene}, fmt::format("{} ({}): {}", r.status == "no_motion" ? "no motion" : "no path",
-                                   r.status, r.error));
+            {o.scene}, fmt::format("{} ({}): {}",
+                                   r.status == ScenarioStatus::kNoMotion ? "no motion" : "no path",
+                                   core::ScenarioStatusName(r.status), r.error));
     }
     PrintSummary(scene, r, o.output);
     // Written and shown, but wrong: the exit status says so.
-    if (r.status == "penetrating") {
+    if (r.status == ScenarioStatus::kPenetrating) {
         std::fprintf(stderr, "error: %s: penetrating: %s\n", o.scene.c_str(), r.error.c_str());
         ExitCode() = 1;
     }

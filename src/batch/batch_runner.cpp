@@ -90,19 +90,22 @@ void RecordExit(const BatchSpec& batch, const BatchOptions& o, const Job& job, i
                 const WorkerExit& exit, ScenarioOutcome& out) {
     out.wall_s = exit.wall_s;
     if (exit.interrupted) {
-        out.status = "interrupted";
+        out.status = core::ScenarioStatus::kInterrupted;
         return;
     }
     const fs::path metrics_file = out.dir / "metrics.json";
     if (exit.exit_code == 0 && !exit.timed_out && fs::exists(metrics_file)) {
         const auto m = nlohmann::json::parse(core::ReadFile(metrics_file));
-        out.status = m.value("status", "failed");
+        out.status = core::ParseScenarioStatus(m.value("status", ""))
+                         .value_or(core::ScenarioStatus::kFailed);
         out.error = m.value("error", "");
-        out.expected_refusal = out.status != "ok" && out.status == m.value("expected_status", "");
+        out.expected_refusal =
+            out.status != core::ScenarioStatus::kOk &&
+            core::ParseScenarioStatus(m.value("expected_status", "")) == out.status;
         return;
     }
     const std::string tail = FileTail(out.dir / kWorkerLog);
-    out.status = "failed";
+    out.status = core::ScenarioStatus::kFailed;
     out.error = fmt::format("worker {} in stage {}", exit.Describe(o.timeout_s), job.last_stage);
     scenario::ScenarioContext ctx =
         ContextFor(batch, *job.spec, job.Index(batch), o, job.fingerprint, jobs);
@@ -171,7 +174,7 @@ BatchResult RunBatch(const BatchSpec& batch, const BatchOptions& options) {
         out.dir = o.output / s.name;
         const std::string fingerprint = ScenarioFingerprint(s, o, batch_inputs);
         if (!o.force && UpToDate(out.dir, fingerprint)) {
-            out.status = "ok";
+            out.status = core::ScenarioStatus::kOk;
             out.skipped = true;
             continue;
         }
@@ -239,8 +242,10 @@ BatchResult RunBatch(const BatchSpec& batch, const BatchOptions& options) {
         ScenarioOutcome& out = result.outcomes[static_cast<size_t>(row)];
         RecordExit(batch, o, jobs[static_cast<size_t>(j)], result.jobs, exit, out);
         if (out.Failed()) out.repro = ReproCommand(batch, *jobs[static_cast<size_t>(j)].spec, o);
-        progress.Finished(row, out.status == "ok" ? "ok" : out.status + ": " + out.error,
-                          out.wall_s);
+        const std::string status(core::ScenarioStatusName(out.status));
+        progress.Finished(
+            row, out.status == core::ScenarioStatus::kOk ? status : status + ": " + out.error,
+            out.wall_s);
         fs::remove(out.dir / kWorkerThreads);
         std::erase(running, j);
         if (started == jobs.size()) WidenRunning(o.output, jobs, running, hw);

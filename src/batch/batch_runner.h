@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "batch/batch_file.h"
+#include "core/scenario_status.h"
 #include "scenario/data_source.h"
 
 namespace mocapnav::batch {
@@ -43,9 +44,10 @@ struct BatchOptions {
 };
 
 struct ScenarioOutcome {
-    std::string name, status, error;
+    std::string name, error;
+    core::ScenarioStatus status = core::ScenarioStatus::kOk;
     std::string repro;  // the command that reruns it, for a failed one
-    bool Failed() const { return status != "ok" && !expected_refusal; }
+    bool Failed() const { return status != core::ScenarioStatus::kOk && !expected_refusal; }
     bool skipped = false;           // up to date: not rerun
     bool expected_refusal = false;  // refused as its scene expects (a generated refusal)
     double wall_s = 0;

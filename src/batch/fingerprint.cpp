@@ -9,6 +9,7 @@
 #include "core/build_info.h"
 #include "core/error.h"
 #include "core/rng.h"
+#include "core/scenario_status.h"
 #include "scenario/scenario_metrics.h"
 
 namespace mocapnav::batch {
@@ -49,7 +50,8 @@ bool UpToDate(const fs::path& dir, const std::string& fingerprint) {
     if (!fs::exists(metrics)) return false;
     try {
         const auto j = nlohmann::json::parse(core::ReadFile(metrics));
-        if (j.value("status", "") != "ok" || j.value("inputs_fingerprint", "") != fingerprint)
+        if (core::ReadScenarioStatus(j.value("status", "")) != core::ScenarioStatus::kOk ||
+            j.value("inputs_fingerprint", "") != fingerprint)
             return false;
         for (const auto& [key, file] : j.at("outputs").items()) {
             if (!fs::exists(dir / file.get<std::string>())) return false;

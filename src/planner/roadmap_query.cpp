@@ -72,6 +72,25 @@ std::string_view PlanStatusName(PlanStatus status) {
     return "?";
 }
 
+core::ScenarioStatus ScenarioStatusOf(PlanStatus status) {
+    using S = core::ScenarioStatus;
+    switch (status) {
+        case PlanStatus::kSolved:
+            return S::kOk;
+        case PlanStatus::kStartBlocked:
+            return S::kStartBlocked;
+        case PlanStatus::kGoalBlocked:
+            return S::kGoalBlocked;
+        case PlanStatus::kNoConnection:
+            return S::kNoConnection;
+        case PlanStatus::kInvalidPath:
+            return S::kInvalidPath;
+        case PlanStatus::kPlanningBudget:
+            return S::kPlanningBudget;
+    }
+    return S::kFailed;
+}
+
 namespace {
 
 // Whether start and goal stand where the box model fits; if not, the status that says which.

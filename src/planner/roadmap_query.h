@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 
+#include "core/scenario_status.h"
 #include "planner/roadmap.h"
 #include "scene/scene.h"
 
@@ -34,6 +35,8 @@ enum class PlanStatus {
 // "solved", "start_blocked", "goal_blocked", "no_connection", "invalid_path",
 // "planning_budget".
 std::string_view PlanStatusName(PlanStatus status);
+// The scenario status a plan that failed with `status` ends with (kSolved: kOk).
+core::ScenarioStatus ScenarioStatusOf(PlanStatus status);
 
 struct QueryStats {
     double seconds = 0;

@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "core/scenario_status.h"
 #include "report/report_markup.h"
 
 namespace mocapnav::report {
@@ -52,7 +53,9 @@ std::vector<std::string> StatusColumns(const std::vector<FamilySummary>& familie
         for (const auto& [status, n] : f.statuses) all.insert(status);
     std::vector<std::string> cols(all.begin(), all.end());
     // "ok" first, the refusals and failures after it.
-    std::stable_partition(cols.begin(), cols.end(), [](const auto& c) { return c == "ok"; });
+    std::stable_partition(cols.begin(), cols.end(), [](const auto& c) {
+        return core::ReadScenarioStatus(c) == core::ScenarioStatus::kOk;
+    });
     return cols;
 }
 

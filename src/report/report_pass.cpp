@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "core/atomic_file.h"
+#include "core/scenario_status.h"
 #include "report/report_markup.h"
 #include "report/scenario_section.h"
 
@@ -19,7 +20,7 @@ struct TimingRow {
 
 // A scenario's timings beside the paper's (none unless it ran).
 std::vector<TimingRow> Timings(const json& m) {
-    if (m.value("status", "") != "ok") return {};
+    if (core::ReadScenarioStatus(m.value("status", "")) != core::ScenarioStatus::kOk) return {};
     PaperTimes p;
     const bool has = PaperTimesFor(m.value("scene", ""), p);
     const std::string name = m.value("name", "");
@@ -47,7 +48,8 @@ std::string SummaryRowHtml(const ScenarioRecord& s, const Page& p) {
     return fmt::format(
         "<tr><td><a href=\"{0}\">{1}</a></td><td class=\"{2}\">{3}</td><td>{4}</td><td>{5}</td>"
         "<td class=n>{6}</td><td>{7}</td></tr>\n",
-        ScenarioHref(m, p), Html(m.value("name", "")), m.value("status", "") == "ok" ? "ok" : "bad",
+        ScenarioHref(m, p), Html(m.value("name", "")),
+        core::ReadScenarioStatus(m.value("status", "")) == core::ScenarioStatus::kOk ? "ok" : "bad",
         Html(m.value("status", "")), Chips(m, "labels"), Chips(m, "expected_labels"),
         Seconds(m.value("wall_s", 0.0)),
         fs::exists(preview)
@@ -121,8 +123,12 @@ ReportPass::ReportPass(const Page& page) : page_(page) {
 void ReportPass::Add(const ScenarioRecord& s) {
     const json& m = s.metrics;
     const std::string status = m.value("status", ""), name = m.value("name", "");
-    ok_ += status == "ok" ? 1 : 0;
-    refused_ += status != "ok" && status == m.value("expected_status", "") ? 1 : 0;
+    const core::ScenarioStatus read = core::ReadScenarioStatus(status);
+    ok_ += read == core::ScenarioStatus::kOk ? 1 : 0;
+    refused_ += read != core::ScenarioStatus::kOk &&
+                        core::ParseScenarioStatus(m.value("expected_status", "")) == read
+                    ? 1
+                    : 0;
     families_.Add(m);
     if (machine_.is_null() && m.contains("machine")) machine_ = m["machine"];
     if (!m.value("data", "").empty()) data_ = m.value("data", "");
@@ -153,7 +159,7 @@ void ReportPass::Add(const ScenarioRecord& s) {
                                    Num(m, "quality", "foot_skating_mps"),
                                    100 * Num(m, "comparisons", "foot_skating_reduction"));
     }
-    if (status != "ok") {
+    if (read != core::ScenarioStatus::kOk) {
         failures_md_ += fmt::format("\n**{} {}**: {}  \nReproduce: `{}`\n", name, status,
                                     m.value("error", ""), m.value("repro", ""));
     }

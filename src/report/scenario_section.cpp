@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "core/scenario_status.h"
 #include "report/figure.h"
 #include "report/report_markup.h"
 
@@ -64,7 +65,7 @@ std::string CrawlSupportTable(const json& m) {
 std::string ScenarioSection(const ScenarioRecord& s, const fs::path& page_dir) {
     const json& m = s.metrics;
     const std::string status = m.value("status", "unknown");
-    const bool ok = status == "ok";
+    const bool ok = core::ReadScenarioStatus(status) == core::ScenarioStatus::kOk;
     std::string h = fmt::format("<h2 id=\"{0}\">{0} <span class=\"{1}\">{2}</span></h2>\n",
                                 Html(m.value("name", "")), ok ? "ok" : "bad", Html(status));
     if (m.contains("description"))

@@ -32,7 +32,7 @@ void JudgePenetration(ScenarioResult& r) {
         const int a = run[0], b = run[1];
         runs.push_back(a == b ? std::to_string(a) : fmt::format("{}-{}", a, b));
     }
-    r.status = "penetrating";
+    r.status = core::ScenarioStatus::kPenetrating;
     r.error = fmt::format(
         "the motion passes through an obstacle: {} frames more than {:g} cm inside one (deepest "
         "{:.3f} m, frame {}): frames {}",
@@ -55,10 +55,11 @@ bool RefuseConflictingMotion(ScenarioResult& r, const std::filesystem::path& dir
                         {"at_s_m", c.at_s_m},
                         {"missing_m", c.missing_m}});
     }
-    r.status = "no_motion";
+    r.status = core::ScenarioStatus::kNoMotion;
     r.error = fmt::format("no clip sequence keeps every event clear of the obstacles: {}",
                           fmt::join(why, "; "));
-    r.synthesis_metrics = {{"status", r.status}, {"reason", r.error}, {"conflicts", list}};
+    r.synthesis_metrics = {
+        {"status", core::ScenarioStatusName(r.status)}, {"reason", r.error}, {"conflicts", list}};
     core::WriteFileAtomic(dir / "synthesis.json", r.synthesis_metrics.dump(2) + "\n");
     return true;
 }
@@ -270,7 +271,7 @@ ScenarioResult RunStages(const SharedResources& shared, const scene::Scene& scen
     WritePlanOutputs(dir, r.plan, scene, ps, shared.character,
                      planner ? planner->roadmap_or_null() : nullptr, figures);
     if (!r.plan.solved()) {
-        r.status = std::string(planner::PlanStatusName(r.plan.status));
+        r.status = planner::ScenarioStatusOf(r.plan.status);
         r.error = r.plan.reason;
         return r;
     }

@@ -64,7 +64,7 @@ struct ScenarioSettings {
 };
 
 struct ScenarioResult {
-    std::string status = "ok";  // "ok", or the planning status
+    core::ScenarioStatus status = core::ScenarioStatus::kOk;
     std::string error;
     core::StageTimes times;
     planner::PlanResult plan;

@@ -86,18 +86,19 @@ nlohmann::json MachineJson(int jobs) {
 nlohmann::json ScenarioMetrics(const ScenarioResult& r, const scene::Scene& scene,
                                const ScenarioContext& c) {
     nlohmann::json j = Common(c);
-    j["status"] = r.status;
+    j["status"] = core::ScenarioStatusName(r.status);
     j["error"] = r.error;
     j["scene"] = scene.name;
     j["description"] = scene.description;
     j["labels"] = r.labels();
     j["expected_labels"] = scene.expected_behaviours;
-    j["expected_status"] = scene.expected_status;
+    j["expected_status"] =
+        scene.expected_status ? core::ScenarioStatusName(*scene.expected_status) : "";
     // A scene expecting a refusal matches when the planner refuses it that way.
-    j["matches_paper"] =
-        !scene.expected_status.empty()
-            ? r.status == scene.expected_status
-            : r.status == "ok" && BehavioursMatch(r.labels(), scene.expected_behaviours);
+    j["matches_paper"] = scene.expected_status
+                             ? r.status == *scene.expected_status
+                             : r.status == core::ScenarioStatus::kOk &&
+                                   BehavioursMatch(r.labels(), scene.expected_behaviours);
     j["stages_s"] = Stages(r.times);
     const planner::PlanResult& p = r.plan;
     j["planning"] = {{"planner", std::string(planner::PlannerKindName(p.kind))},

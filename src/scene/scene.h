@@ -13,6 +13,7 @@
 #include <Eigen/Core>
 
 #include "core/error.h"
+#include "core/scenario_status.h"
 
 namespace mocapnav::scene {
 
@@ -86,7 +87,8 @@ struct Scene {
     RenderSection render;
     // The behaviour sequence the paper reports for this scene, for comparison (optional).
     std::vector<std::string> expected_behaviours;
-    std::string expected_status;  // a refusal the scene expects ("start_blocked", ...), or ""
+    // A refusal the scene expects (core::IsExpectableRefusal), or none.
+    std::optional<core::ScenarioStatus> expected_status;
     std::string ToString() const;
 };
 

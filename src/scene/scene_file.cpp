@@ -152,10 +152,8 @@ Scene LoadScene(const std::filesystem::path& path) {
         e->ExpectKeys({"behaviours", "status"});
         if (e->Has("behaviours")) s.expected_behaviours = (*e)["behaviours"].AsStrings();
         if (e->Has("status")) {
-            s.expected_status = (*e)["status"].AsString();
-            static const char* kStatuses[] = {"start_blocked", "goal_blocked", "no_connection"};
-            if (std::find(std::begin(kStatuses), std::end(kStatuses), s.expected_status) ==
-                std::end(kStatuses))
+            s.expected_status = core::ParseScenarioStatus((*e)["status"].AsString());
+            if (!s.expected_status || !core::IsExpectableRefusal(*s.expected_status))
                 (*e)["status"].Fail("expected start_blocked, goal_blocked or no_connection");
             if (e->Has("behaviours")) e->Fail("expects either behaviours or a status, not both");
         }

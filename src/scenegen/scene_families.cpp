@@ -116,15 +116,15 @@ const std::vector<std::string>& FamilyNames() {
 void DeriveExpectation(const planner::BoxModelParams& box, SceneSpec& s) {
     const Limits l = LimitsOf(box);
     s.expected_behaviours.clear();
-    s.expected_status.clear();
+    s.expected_status.reset();
     for (const BoxSpec& b : s.obstacles) {
         if (FootprintDistance(b, s.start.head<2>()) <= 0 && Impassable(b, l)) {
-            s.expected_status = "start_blocked";
+            s.expected_status = core::ScenarioStatus::kStartBlocked;
             return;
         }
     }
     if (!GoalReachable(s, l)) {
-        s.expected_status = "no_connection";
+        s.expected_status = core::ScenarioStatus::kNoConnection;
         return;
     }
     // Obstacles that cut the floor across: their footprint covers the floor's whole width
@@ -365,8 +365,9 @@ std::string ToYaml(const SceneSpec& s) {
             b.yaw_deg);
     }
     y += fmt::format("seed: {}\n", s.seed);
-    if (!s.expected_status.empty())
-        y += fmt::format("expected: {{status: {}}}\n", s.expected_status);
+    if (s.expected_status)
+        y +=
+            fmt::format("expected: {{status: {}}}\n", core::ScenarioStatusName(*s.expected_status));
     else
         y +=
             fmt::format("expected: {{behaviours: [{}]}}\n", fmt::join(s.expected_behaviours, ", "));

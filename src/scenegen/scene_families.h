@@ -6,11 +6,13 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "core/scenario_status.h"
 #include "planner/box_model.h"
 
 namespace mocapnav::scenegen {
@@ -32,12 +34,12 @@ struct SceneSpec {
     std::uint64_t seed = 1;
     // What the geometry implies: a behaviour sequence, or the planner status of a refusal.
     std::vector<std::string> expected_behaviours;
-    std::string expected_status;  // "" (solvable), "start_blocked" or "no_connection"
+    std::optional<core::ScenarioStatus> expected_status;  // none: solvable
 };
 
 // The expectation of a scene from its geometry: obstacles that cut the floor across (their
-// footprint covers its whole width in y) are crossed in order along the way (a wall no higher than the feet box
-// rises: jump; an underside above the deepest bend's head top: bend; above the crawl
+// footprint covers its whole width in y) are crossed in order along the way (a wall no higher than
+// the feet box rises: jump; an underside above the deepest bend's head top: bend; above the crawl
 // posture's head top: crawl; above the stature: nothing), others are walked around; a start
 // inside an obstacle is refused, and so is a goal that no floor path reaches (flood fill of
 // the floor with the body's radius).

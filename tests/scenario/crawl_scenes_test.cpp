@@ -82,7 +82,7 @@ ScenarioResult RunSceneOn(const SharedResources& shared, const scene::Scene& sce
     ScenarioSettings settings;
     settings.render = false;
     ScenarioResult r = RunScenario(shared, scene, settings, testing::ScratchDir(dir));
-    EXPECT_EQ(r.status, "ok") << scene.name << ": " << r.error;
+    EXPECT_EQ(r.status, core::ScenarioStatus::kOk) << scene.name << ": " << r.error;
     EXPECT_EQ(r.labels(), scene.expected_behaviours) << scene.name;
     return r;
 }
@@ -573,9 +573,9 @@ TEST(GeneratedScenes, EveryFamilyMatchesWhatItsGeometryImplies) {
             settings.render = false;
             const ScenarioResult r =
                 RunScenario(Shared(), scene, settings, dir / "out" / spec.name);
-            if (!spec.expected_status.empty()) {
-                EXPECT_EQ(r.status, spec.expected_status) << spec.name;
-            } else if (family == "spacing" && r.status == "no_motion") {
+            if (spec.expected_status) {
+                EXPECT_EQ(r.status, *spec.expected_status) << spec.name;
+            } else if (family == "spacing" && r.status == core::ScenarioStatus::kNoMotion) {
                 // Events too close for any clip sequence (a jump, then a crawl whose legs
                 // would lie on the wall: spacing-0023 of seed 1): refused, naming them and the
                 // room missing.
@@ -583,7 +583,7 @@ TEST(GeneratedScenes, EveryFamilyMatchesWhatItsGeometryImplies) {
                     << r.error;
                 EXPECT_FALSE(r.motion.conflicts.empty());
             } else {
-                EXPECT_EQ(r.status, "ok") << spec.name << ": " << r.error;
+                EXPECT_EQ(r.status, core::ScenarioStatus::kOk) << spec.name << ": " << r.error;
                 EXPECT_TRUE(BehavioursMatch(r.labels(), spec.expected_behaviours))
                     << spec.name << ": " << fmt::format("{}", fmt::join(r.labels(), "-"));
                 ExpectMotionTargets(r, spec.name);
@@ -605,7 +605,7 @@ TEST(GeneratedScenes, ACrawlEndingAtTheGoalNeedsNoOneFrameWalk) {
     ScenarioSettings settings;
     settings.render = false;
     const ScenarioResult r = RunScenario(Shared(), scene, settings, dir / "out");
-    ASSERT_EQ(r.status, "ok") << r.error;
+    ASSERT_EQ(r.status, core::ScenarioStatus::kOk) << r.error;
     ASSERT_EQ(r.motion.segments.size(), 3u);
     const synthesis::SegmentSynthesis& last = r.motion.segments.back();
     EXPECT_TRUE(last.last_frame < last.first_frame || last.last_frame - last.first_frame >= 10)

@@ -58,13 +58,14 @@ TEST(DeriveExpectation, HeightsAndClearancesDecideTheBehaviour) {
 TEST(DeriveExpectation, RefusalsFromTheGeometry) {
     // Too low to crawl under, too high to jump: no way across.
     const SceneSpec low = With({Across(0.3, 0.2, 1.6)});
-    EXPECT_EQ(low.expected_status, "no_connection");
+    EXPECT_EQ(low.expected_status, core::ScenarioStatus::kNoConnection);
     EXPECT_TRUE(low.expected_behaviours.empty());
-    EXPECT_EQ(With({Across(0, 1.0)}).expected_status, "no_connection");  // a tall wall
+    EXPECT_EQ(With({Across(0, 1.0)}).expected_status,
+              core::ScenarioStatus::kNoConnection);  // a tall wall
     SceneSpec inside;
     inside.obstacles = {{{-4, 0, 1}, {1, 1, 2}, 0}};
     DeriveExpectation(Box(), inside);
-    EXPECT_EQ(inside.expected_status, "start_blocked");
+    EXPECT_EQ(inside.expected_status, core::ScenarioStatus::kStartBlocked);
 }
 
 TEST(SceneFamilies, EveryFamilyWritesValidScenesReproducibly) {
@@ -78,7 +79,7 @@ TEST(SceneFamilies, EveryFamilyWritesValidScenesReproducibly) {
             EXPECT_EQ(loaded.expected_behaviours, s.expected_behaviours) << s.name;
             EXPECT_EQ(loaded.expected_status, s.expected_status) << s.name;
             EXPECT_EQ(loaded.obstacles.size(), s.obstacles.size()) << s.name;
-            EXPECT_TRUE(!s.expected_behaviours.empty() || !s.expected_status.empty()) << s.name;
+            EXPECT_TRUE(!s.expected_behaviours.empty() || s.expected_status.has_value()) << s.name;
         }
         EXPECT_TRUE(std::filesystem::exists(dir / "batch.yaml"));
         // Same seed, same scenes; another seed, others.
@@ -95,7 +96,7 @@ TEST(SceneFamilies, EveryFamilyWritesValidScenesReproducibly) {
     for (const SceneSpec& s : GenerateFamily("mazes", 5, 3, Box()))
         EXPECT_EQ(s.expected_behaviours, Labels({"walk"})) << ToYaml(s);
     for (const SceneSpec& s : GenerateFamily("refused", 4, 3, Box()))
-        EXPECT_FALSE(s.expected_status.empty());
+        EXPECT_TRUE(s.expected_status.has_value());
 }
 
 // Where a box's footprint crosses the line across the floor at y: [from, to] along x (empty,
