@@ -10,6 +10,9 @@
 namespace mocapnav::planner {
 
 inline constexpr int kNumBoxes = 5;
+// The five boxes, lowest first, by the observed point each carries. A jump lifts kFeet off the
+// floor; a bend or a crawl lowers kHead.
+enum Box : int { kFeet = 0, kKnees = 1, kPelvis = 2, kSpine = 3, kHead = 4 };
 // Observed-point heights h1..h5 in metres, lowest box first.
 using BoxHeights = std::array<double, kNumBoxes>;
 

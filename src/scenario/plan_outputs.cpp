@@ -231,7 +231,7 @@ void WritePlanOutputs(const std::filesystem::path& dir, const planner::PlanResul
         line.push_back(static_cast<int>(path.points.size()));
         path.points.emplace_back(s.position.x(), s.position.y(), 0.0);
         hint.push_back(static_cast<double>(s.hint));
-        feet.push_back(s.heights[0]);
+        feet.push_back(s.heights[planner::kFeet]);
         head.push_back(s.heights[kNumBoxes - 1]);
     }
     path.lines.push_back(line);

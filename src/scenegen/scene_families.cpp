@@ -50,8 +50,9 @@ struct Limits {
     double jump_top, bend_top, crawl_top, stature;
 };
 Limits LimitsOf(const planner::BoxModelParams& box) {
-    return {box.Bottom(0, box.boxes[0].highest_m), box.Top(4, box.boxes[4].bend_lowest_m),
-            box.Top(4, box.boxes[4].crawl_m), box.stature_m};
+    return {box.Bottom(planner::kFeet, box.boxes[planner::kFeet].highest_m),
+            box.Top(planner::kHead, box.boxes[planner::kHead].bend_lowest_m),
+            box.Top(planner::kHead, box.boxes[planner::kHead].crawl_m), box.stature_m};
 }
 // How deep (along the way) an obstacle may be and still be jumped: the jump clips fly about
 // 1.1 m, from take-off to landing, with the feet well before and after the obstacle.

@@ -17,8 +17,8 @@ double Deviation(const planner::BoxHeights& h, const planner::BoxHeights& neutra
 // +1 where the feet box is raised above neutral (a rise), -1 where the head box is sunk below
 // it (a lowering), 0 at neutral.
 int Kind(const planner::BoxHeights& h, const planner::BoxHeights& neutral, double tolerance) {
-    if (h[0] - neutral[0] > tolerance) return 1;
-    return neutral[4] - h[4] > tolerance ? -1 : 0;
+    if (h[planner::kFeet] - neutral[planner::kFeet] > tolerance) return 1;
+    return neutral[planner::kHead] - h[planner::kHead] > tolerance ? -1 : 0;
 }
 
 // The event with its peak: the middle of the frames at (within 0.5% of) the largest deviation,
@@ -198,8 +198,8 @@ SegmentParams ComputeSegmentParams(const std::vector<planner::PathSample>& path,
     p.turn_rate_dps = p.duration_s > 0 ? turn * 180 / 3.14159265358979323846 / p.duration_s : 0;
     for (int f = s.first; f <= s.last; ++f) {
         const auto& h = path[static_cast<size_t>(f)].heights;
-        p.jump_height_m = std::max(p.jump_height_m, h[0] - neutral[0]);
-        p.bend_depth_m = std::max(p.bend_depth_m, neutral[4] - h[4]);
+        p.jump_height_m = std::max(p.jump_height_m, h[planner::kFeet] - neutral[planner::kFeet]);
+        p.bend_depth_m = std::max(p.bend_depth_m, neutral[planner::kHead] - h[planner::kHead]);
     }
     const int peak = s.peak >= 0 ? s.peak : (s.first + s.last) / 2;
     p.obstacle_s_m = path[static_cast<size_t>(peak)].s_m;

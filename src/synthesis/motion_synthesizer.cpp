@@ -164,17 +164,20 @@ CrawlRequest CrawlRequestOf(const std::vector<planner::PathSample>& path,
     req.under_to_m = -1e300;
     req.clearance_m = 1e300;
     const double lying =
-        box.boxes[4].crawl_m + 0.5 * (box.boxes[4].bend_lowest_m - box.boxes[4].crawl_m);
-    const double standing = box.Top(4, box.boxes[4].neutral_m);
+        box.boxes[planner::kHead].crawl_m +
+        0.5 * (box.boxes[planner::kHead].bend_lowest_m - box.boxes[planner::kHead].crawl_m);
+    const double standing = box.Top(planner::kHead, box.boxes[planner::kHead].neutral_m);
     bool lies = false;
     for (int f = seg.range.first; f <= seg.range.last; ++f) {
         const planner::PathSample& p = path[static_cast<size_t>(f)];
-        const bool down = p.heights[4] <= lying;
+        const bool down = p.heights[planner::kHead] <= lying;
         if (!down && !(scene && FreeHeightAt(*scene, p.position) < standing)) continue;
         lies = lies || down;
         req.under_from_m = std::min(req.under_from_m, p.s_m);
         req.under_to_m = std::max(req.under_to_m, p.s_m);
-        if (down) req.clearance_m = std::min(req.clearance_m, box.Top(4, p.heights[4]));
+        if (down)
+            req.clearance_m =
+                std::min(req.clearance_m, box.Top(planner::kHead, p.heights[planner::kHead]));
     }
     if (!lies) req.under_to_m = -1e300;  // the planner never lay down: no crawl
     return req;
@@ -276,8 +279,9 @@ void PlaceJump(const MotionLibrary& lib, const scene::Scene* scene,
     req.obstacle_s_m = seg.params.obstacle_s_m;
     req.speed_mps = seg.params.speed_mps;
     for (int f = seg.range.first; f <= seg.range.last; ++f)
-        req.clearance_m =
-            std::max(req.clearance_m, box.Bottom(0, path[static_cast<size_t>(f)].heights[0]));
+        req.clearance_m = std::max(
+            req.clearance_m,
+            box.Bottom(planner::kFeet, path[static_cast<size_t>(f)].heights[planner::kFeet]));
     if (scene && seg.range.peak >= 0) {
         const planner::PathSample& at = path[static_cast<size_t>(seg.range.peak)];
         const Eigen::Vector2d along(std::cos(at.heading_rad), std::sin(at.heading_rad));
@@ -564,8 +568,10 @@ BendRequest BendRequestOf(const std::vector<planner::PathSample>& path,
     req.head_limit_m = 1e300;
     for (int f = seg.range.first; f <= seg.range.last; ++f) {
         const planner::PathSample& p = path[static_cast<size_t>(f)];
-        req.head_drop_m.emplace_back(p.s_m, std::max(0.0, box.boxes[4].neutral_m - p.heights[4]));
-        req.head_limit_m = std::min(req.head_limit_m, box.Top(4, p.heights[4]));
+        req.head_drop_m.emplace_back(
+            p.s_m, std::max(0.0, box.boxes[planner::kHead].neutral_m - p.heights[planner::kHead]));
+        req.head_limit_m =
+            std::min(req.head_limit_m, box.Top(planner::kHead, p.heights[planner::kHead]));
     }
     return req;
 }
