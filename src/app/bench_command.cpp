@@ -57,13 +57,7 @@ void RunBenchPlanners(const BenchCli& c) {
     if (!c.planners.empty()) {
         o.planners.clear();
         for (const std::string& name : c.planners) {
-            planner::PlannerKind kind;
-            if (!planner::ParsePlannerKind(name, kind))
-                throw core::InputError(fmt::format(
-                    "--planners {}: expected chainmail-prm, prm2d, rrtconnect, rrt, rrtstar, "
-                    "bitstar or lazyprm",
-                    name));
-            o.planners.push_back(kind);
+            o.planners.push_back(planner::PlannerKindOption("--planners", name));
         }
     }
     std::vector<std::pair<fs::path, scene::Scene>> scenes;
@@ -96,9 +90,9 @@ void AddBenchCommands(CLI::App& app) {
     cmd->add_option("--runs", c.runs, "seeded runs per planner and scene (default 10)");
     cmd->add_option("--seed", c.seed, "seed of the first run; run r uses seed + r (default 1)");
     cmd->add_option("--planners", c.planners,
-                    "planners to compare, comma-separated (default: chainmail-prm, prm2d, "
-                    "rrtconnect, rrt, rrtstar; also bitstar, not reproducible run to run, and "
-                    "lazyprm)")
+                    fmt::format("planners to compare, comma-separated, of {} (default: the first "
+                                "five; bitstar is not reproducible run to run)",
+                                planner::PlannerKindNames()))
         ->delimiter(',');
     cmd->add_option("--max-time", c.max_time_s,
                     "seconds an OMPL planner may search before a run counts as failed (default "

@@ -11,6 +11,7 @@
 #include "scenario/character.h"
 #include "scenario/pipeline.h"
 #include "scenario/plan_outputs.h"
+#include "scenario/plan_step.h"
 #include "scene/scene.h"
 
 namespace mocapnav::app {
@@ -40,36 +41,20 @@ std::string RoadmapPhrase(const planner::PlanResult& r) {
 
 void RunPlan(const PlanOptions& o) {
     const scene::Scene scene = scene::LoadScene(o.scene);
-    planner::PlannerSettings settings = PlannerSettingsFor(scene);
-    if (!planner::ParsePlannerKind(o.planner, settings.kind)) {
-        throw core::InputError(
-            fmt::format("--planner {}: expected chainmail-prm, prm2d, rrtconnect, rrt, rrtstar, "
-                        "bitstar or lazyprm",
-                        o.planner));
-    }
-    if (o.seed >= 0) settings.seed = static_cast<std::uint64_t>(o.seed);
+    ScenarioSettings s = ScenarioSettingsFrom(scene);
+    s.planner = planner::PlannerKindOption("--planner", o.planner);
+    s.seed = o.seed;
+    s.max_planning_s = o.max_planning_s;
+    s.max_planning_mb = o.max_planning_mb;
+    planner::PlannerSettings settings = PlannerSettingsFor(scene, s);
     if (o.milestones > 0) settings.milestones = o.milestones;
-    if (o.max_planning_s >= 0) settings.max_planning_s = o.max_planning_s;
-    if (o.max_planning_mb >= 0) settings.max_planning_mb = o.max_planning_mb;
     const Character character =
         o.stature > 0 ? CharacterFromStature(o.stature) : ResolveCharacter(o.data);
-    planner::PlanResult result;
-    std::optional<planner::Planner> planner;
-    if (planner::IsOmplBaseline(settings.kind)) {
-        result = planner::PlanOmplBaseline(scene, character.box_model, settings);
-    } else {
-        settings.plain_sight &= o.roadmap.empty();  // a roadmap to save must be learned
-        planner.emplace(scene, character.box_model, settings);
-        const bool reuse = !o.roadmap.empty() && std::filesystem::exists(o.roadmap);
-        if (reuse) planner->LoadRoadmap(o.roadmap);
-        result = planner->Plan({scene.start.x, scene.start.y, scene.start.heading_rad},
-                               {scene.goal.x, scene.goal.y, scene.goal.heading_rad});
-        // A roadmap cut short by the budget is not this scene's roadmap: not saved.
-        if (!o.roadmap.empty() && !reuse && result.status != planner::PlanStatus::kPlanningBudget)
-            planner->roadmap().Save(o.roadmap);
-    }
+    PlanStep step;
+    PlanScene(scene, character.box_model, settings, o.roadmap, step);
+    const planner::PlanResult& result = step.plan;
     WritePlanOutputs(o.output, result, scene, settings, character,
-                     planner ? planner->roadmap_or_null() : nullptr);
+                     step.planner ? step.planner->roadmap_or_null() : nullptr);
     const auto j = PlanJson(result, scene, settings, character);
     if (o.json) {
         std::printf("%s\n", j.dump(2).c_str());
@@ -107,8 +92,9 @@ void AddPlanCommand(CLI::App& app) {
     cmd->add_option("--roadmap", o.roadmap,
                     "roadmap file: loaded when it exists, else learned and saved there");
     cmd->add_option("--planner", o.planner,
-                    "chainmail-prm (the paper's), prm2d (no Chainmail), or OMPL's rrtconnect, "
-                    "lazyprm, bitstar (8 DOF)");
+                    planner::PlannerKindNames() +
+                        " (default: chainmail-prm, the paper's; prm2d: no Chainmail; the rest "
+                        "OMPL's over 8 DOF)");
     cmd->add_option("--milestones", o.milestones, "roadmap size (default: the scene's, else 250)");
     AddPlanningBudgetOptions(*cmd, o.max_planning_s, o.max_planning_mb);
     cmd->add_option("--stature", o.stature,

@@ -12,6 +12,7 @@
 #include "report/figure.h"
 #include "retarget/humanoid_skeleton.h"
 #include "scenario/pipeline.h"
+#include "scenario/plan_step.h"
 #include "scenario/scenario.h"
 
 namespace mocapnav::app {
@@ -53,13 +54,8 @@ void PrintSummary(const scene::Scene& scene, const ScenarioResult& r, const std:
 
 void RunRun(const RunOptions& o) {
     const scene::Scene scene = scene::LoadScene(o.scene);
-    ScenarioSettings s;
-    if (!planner::ParsePlannerKind(o.planner, s.planner)) {
-        throw core::InputError(
-            fmt::format("--planner {}: expected chainmail-prm, prm2d, rrtconnect, rrt, rrtstar, "
-                        "bitstar or lazyprm",
-                        o.planner));
-    }
+    ScenarioSettings s = ScenarioSettingsFrom(scene);
+    s.planner = planner::PlannerKindOption("--planner", o.planner);
     if (!synthesis::ParseTransitionMode(o.transition, s.synthesis.transition)) {
         throw core::InputError(fmt::format(
             "--transition {}: expected cut, crossfade or inertialization", o.transition));
@@ -75,7 +71,6 @@ void RunRun(const RunOptions& o) {
     // A skeleton that cannot be retargeted onto fails now, not after planning.
     if (!o.skeleton.empty()) retarget::LoadHumanoidSkeleton(o.skeleton);
     s.synthesis.foot_ik = !o.no_ik;
-    if (scene.render.fps) s.synthesis.fps = *scene.render.fps;
     if (o.margin_s >= 0) s.segmentation.margin_s = o.margin_s;
     s.render = !o.no_render;
     s.render_options = o.render.Resolve(!o.no_video, o.strobe);
@@ -114,7 +109,7 @@ void AddRunCommand(CLI::App& app) {
     cmd->add_option("--seed", o.seed, "random seed (default: the scene's)");
     AddPlanningBudgetOptions(*cmd, o.max_planning_s, o.max_planning_mb);
     cmd->add_option("--planner", o.planner,
-                    "chainmail-prm, prm2d, rrtconnect, rrt, rrtstar, bitstar or lazyprm");
+                    planner::PlannerKindNames() + " (default: chainmail-prm, the paper's)");
     cmd->add_option("--roadmap", o.roadmap,
                     "roadmap file: loaded when it exists, else learned and saved there");
     cmd->add_option("--transition", o.transition,

@@ -19,6 +19,7 @@
 #include "report/figure.h"
 #include "scenario/ompl_log.h"
 #include "scenario/pipeline.h"
+#include "scenario/plan_step.h"
 #include "scenario/scenario.h"
 
 namespace mocapnav::batch {
@@ -71,9 +72,8 @@ class ThreadShare {
 // The scenario's settings: the batch's options over the scene's own.
 scenario::ScenarioSettings SettingsFor(const ScenarioSpec& spec, const scene::Scene& scene,
                                        const BatchOptions& o, ThreadShare& share) {
-    scenario::ScenarioSettings settings;
+    scenario::ScenarioSettings settings = scenario::ScenarioSettingsFrom(scene);
     if (spec.seed) settings.seed = *spec.seed;
-    if (scene.render.fps) settings.synthesis.fps = *scene.render.fps;
     settings.render = o.render;
     if (!report::ParseFigureMode(o.figures, settings.figures))
         throw core::InternalError("the batch hands its workers a resolved figure mode");

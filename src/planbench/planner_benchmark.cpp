@@ -16,6 +16,7 @@
 #include "planner/path_clearance.h"
 #include "planner/planner.h"
 #include "scenario/pipeline.h"
+#include "scenario/plan_step.h"
 #include "segment/path_segmenter.h"
 
 namespace mocapnav::planbench {
@@ -49,7 +50,8 @@ std::vector<std::string> Behaviours(const scenario::SharedResources& shared,
 PlannerRun RunOnce(const scenario::SharedResources& shared, const scene::Scene& scene,
                    const planner::BoxModelChecker& checker, planner::PlannerKind kind,
                    std::uint64_t seed, const BenchOptions& o) {
-    planner::PlannerSettings ps = scenario::PlannerSettingsFor(scene);
+    planner::PlannerSettings ps =
+        scenario::PlannerSettingsFor(scene, scenario::ScenarioSettingsFrom(scene));
     ps.kind = kind;
     ps.seed = seed;
     ps.ompl_max_time_s = o.max_time_s;

@@ -23,6 +23,14 @@ enum class PlannerKind {
 bool IsOmplBaseline(PlannerKind kind);
 std::string_view PlannerKindName(PlannerKind kind);
 bool ParsePlannerKind(std::string_view name, PlannerKind& kind);
+// Every planner, in the order the help lists them.
+inline constexpr PlannerKind kPlannerKinds[] = {
+    PlannerKind::kChainmailPrm, PlannerKind::kPrm2d,   PlannerKind::kRrtConnect, PlannerKind::kRrt,
+    PlannerKind::kRrtStar,      PlannerKind::kBitStar, PlannerKind::kLazyPrm};
+// "chainmail-prm, prm2d, rrtconnect, rrt, rrtstar, bitstar or lazyprm".
+std::string PlannerKindNames();
+// The planner `name` names; else core::InputError "OPTION NAME: expected <the names>".
+PlannerKind PlannerKindOption(std::string_view option, std::string_view name);
 
 struct PlannerSettings {
     PlannerKind kind = PlannerKind::kChainmailPrm;

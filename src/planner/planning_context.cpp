@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <ompl/util/Console.h>
 
+#include "core/error.h"
 #include "planner/bezier_motion_validator.h"
 
 namespace mocapnav::planner {
@@ -34,15 +35,31 @@ bool IsOmplBaseline(PlannerKind kind) {
 }
 
 bool ParsePlannerKind(std::string_view name, PlannerKind& kind) {
-    for (PlannerKind k :
-         {PlannerKind::kChainmailPrm, PlannerKind::kPrm2d, PlannerKind::kRrtConnect,
-          PlannerKind::kLazyPrm, PlannerKind::kBitStar, PlannerKind::kRrtStar, PlannerKind::kRrt}) {
+    for (PlannerKind k : kPlannerKinds) {
         if (PlannerKindName(k) == name) {
             kind = k;
             return true;
         }
     }
     return false;
+}
+
+std::string PlannerKindNames() {
+    std::string out;
+    const size_t n = std::size(kPlannerKinds);
+    for (size_t i = 0; i < n; ++i)
+        out += std::string(i == 0       ? ""
+                           : i + 1 == n ? " or "
+                                        : ", ") +
+               std::string(PlannerKindName(kPlannerKinds[i]));
+    return out;
+}
+
+PlannerKind PlannerKindOption(std::string_view option, std::string_view name) {
+    PlannerKind kind{};
+    if (!ParsePlannerKind(name, kind))
+        throw core::InputError(fmt::format("{} {}: expected {}", option, name, PlannerKindNames()));
+    return kind;
 }
 
 std::string PlannerSettings::ToString() const {

@@ -1,7 +1,7 @@
 # One scenario end to end: plan, segment and classify, synthesize, render, and the files it
 # writes. It composes the stages below it; batch/ runs many of these.
 mocapnav_module(scenario
-    SOURCES data_source.cpp character.cpp pipeline.cpp plan_outputs.cpp scenario.cpp
+    SOURCES data_source.cpp character.cpp pipeline.cpp plan_step.cpp plan_outputs.cpp scenario.cpp
             render_scenario.cpp motion_output.cpp scenario_metrics.cpp synthesis_metrics.cpp motion_figures.cpp
             db_figures.cpp ompl_log.cpp
     DEPS mocapnav::core mocapnav::mocap mocapnav::motiondb mocapnav::scene mocapnav::planner

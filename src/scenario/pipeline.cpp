@@ -34,18 +34,6 @@ motiondb::MotionDatabase BuildDatabase(const DataOptions& data,
     return motiondb::MotionDatabase::Build(std::move(examples), config, data.Describe());
 }
 
-planner::PlannerSettings PlannerSettingsFor(const scene::Scene& scene) {
-    planner::PlannerSettings s;
-    s.seed = scene.seed;
-    if (scene.planner.milestones) s.milestones = *scene.planner.milestones;
-    if (scene.planner.neighbours) s.neighbours = *scene.planner.neighbours;
-    if (scene.planner.walk_speed_mps) s.walk_speed_mps = *scene.planner.walk_speed_mps;
-    if (scene.planner.resolution_m) s.resolution_m = *scene.planner.resolution_m;
-    if (scene.planner.plain_sight) s.plain_sight = *scene.planner.plain_sight;
-    if (scene.render.fps) s.fps = *scene.render.fps;
-    return s;
-}
-
 Character ResolveCharacter(const DataOptions& data) {
     try {
         return LoadCharacter(data);

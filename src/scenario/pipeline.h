@@ -27,8 +27,6 @@ std::vector<motiondb::MotionExample> BuildExamples(const DataOptions& data,
                                                    const motiondb::DatabaseConfig& config,
                                                    core::StageTimes* times);
 
-// The planner settings of a scene: defaults overridden by its 'planner' section.
-planner::PlannerSettings PlannerSettingsFor(const scene::Scene& scene);
 // The character measured from the data, or, without data, the CMU proportions at 1.57 m
 // (with a warning saying so).
 Character ResolveCharacter(const DataOptions& data);

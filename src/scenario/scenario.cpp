@@ -15,6 +15,7 @@
 #include "scenario/motion_output.h"
 #include "scenario/pipeline.h"
 #include "scenario/plan_outputs.h"
+#include "scenario/plan_step.h"
 #include "scenario/synthesis_metrics.h"
 #include "synthesis/quality_metrics.h"
 
@@ -235,12 +236,7 @@ ScenarioResult RunStages(const SharedResources& shared, const scene::Scene& scen
     const report::FigureMode figures = settings.figures == report::FigureMode::kNone
                                            ? report::FigureMode::kNone
                                            : report::FigureMode::kScript;
-    planner::PlannerSettings ps = PlannerSettingsFor(scene);
-    ps.kind = settings.planner;
-    if (settings.seed >= 0) ps.seed = static_cast<std::uint64_t>(settings.seed);
-    if (settings.max_planning_s >= 0) ps.max_planning_s = settings.max_planning_s;
-    if (settings.max_planning_mb >= 0) ps.max_planning_mb = settings.max_planning_mb;
-    ps.fps = settings.synthesis.fps;
+    const planner::PlannerSettings ps = PlannerSettingsFor(scene, settings);
     const planner::BoxModelParams& box = shared.character.box_model;
     const auto stage = [&](core::Stage st) {
         core::ThrowIfInterrupted();
@@ -249,27 +245,20 @@ ScenarioResult RunStages(const SharedResources& shared, const scene::Scene& scen
     };
     // 1. Plan.
     stage(core::Stage::kRoadmap);
-    std::optional<planner::Planner> planner;
-    if (planner::IsOmplBaseline(ps.kind)) {
-        core::ScopedStageTimer t(&r.times, core::Stage::kRoadmap);
-        r.plan = planner::PlanOmplBaseline(scene, box, ps);
-    } else {
-        ps.plain_sight &= settings.roadmap.empty();  // a roadmap to save must be learned
-        planner.emplace(scene, box, ps);
-        const bool reuse = !settings.roadmap.empty() && std::filesystem::exists(settings.roadmap);
-        if (reuse) planner->LoadRoadmap(settings.roadmap);
-        r.plan = planner->Plan({scene.start.x, scene.start.y, scene.start.heading_rad},
-                               {scene.goal.x, scene.goal.y, scene.goal.heading_rad});
-        // A roadmap cut short by the budget is not this scene's roadmap: not saved.
-        if (!settings.roadmap.empty() && !reuse &&
-            r.plan.status != planner::PlanStatus::kPlanningBudget)
-            planner->roadmap().Save(settings.roadmap);
-        r.times.Add(core::Stage::kRoadmap, r.plan.roadmap_loaded ? 0.0 : r.plan.learning.seconds);
+    PlanStep step;
+    {
+        // OMPL's planners report no learning time of their own: their whole run is timed.
+        core::ScopedStageTimer t(planner::IsOmplBaseline(ps.kind) ? &r.times : nullptr,
+                                 core::Stage::kRoadmap);
+        PlanScene(scene, box, ps, settings.roadmap, step);
     }
+    r.plan = std::move(step.plan);
+    if (step.planner)
+        r.times.Add(core::Stage::kRoadmap, r.plan.roadmap_loaded ? 0.0 : r.plan.learning.seconds);
     r.times.Add(core::Stage::kQuery, r.plan.query.seconds);
     r.times.Add(core::Stage::kSmoothing, r.plan.smoothing.seconds);
     WritePlanOutputs(dir, r.plan, scene, ps, shared.character,
-                     planner ? planner->roadmap_or_null() : nullptr, figures);
+                     step.planner ? step.planner->roadmap_or_null() : nullptr, figures);
     if (!r.plan.solved()) {
         r.status = planner::ScenarioStatusOf(r.plan.status);
         r.error = r.plan.reason;
@@ -321,8 +310,8 @@ ScenarioResult RunStages(const SharedResources& shared, const scene::Scene& scen
     if (!settings.render) return r;
     // 4. Render.
     stage(core::Stage::kRender);
-    const RenderInputs in =
-        RenderInputsFor(r, std::move(written), box, planner ? planner->roadmap_or_null() : nullptr);
+    const RenderInputs in = RenderInputsFor(
+        r, std::move(written), box, step.planner ? step.planner->roadmap_or_null() : nullptr);
     r.render = RenderScenario(scene, in, settings.render_options, dir, settings.render_progress);
     r.times.Add(core::Stage::kBvhBuild, r.render->static_build_s + r.render->update_s);
     r.times.Add(core::Stage::kRender, r.render->render_s);
