@@ -10,7 +10,7 @@ export CCACHE_BASEDIR="$ROOT" CCACHE_NOHASHDIR=1 CCACHE_MAXSIZE="${CCACHE_MAXSIZ
 
 # Links data/cmu and data/extra to the shared clips when they sit beside the project
 # (../shared/mocap), as in this repository's CI. Elsewhere, pass --mocap DIR or set
-# MOCAPNAV_MOCAP (see README.md).
+# MOCAPNAV_MOCAP (see docs/data.md).
 link_shared_data() {
     mkdir -p data
     local name
@@ -20,7 +20,7 @@ link_shared_data() {
         fi
     done
     if [[ ! -e data/cmu/MANIFEST.tsv && -z "${MOCAPNAV_MOCAP:-}" ]]; then
-        echo "warning: no motion-capture data at data/cmu and MOCAPNAV_MOCAP is unset (see README.md)" >&2
+        echo "warning: no motion-capture data at data/cmu and MOCAPNAV_MOCAP is unset (see docs/data.md)" >&2
     fi
 }
 

@@ -1,29 +1,33 @@
 include(GoogleTest)
-# mocapnav_full_size_tests(TARGET FILTER): registers TARGET's tests, those matching the gtest
+# mocapnav_full_size_tests(TARGET FILTER [MODULE M]): registers TARGET's tests, those matching the gtest
 # filter FILTER labelled full_size. Such tests prove pixels, files and clients at full size in
 # the release build; under ASan they would take minutes re-running uninstrumented libraries
 # (ci/test runs the asan build with -LE full_size). One pattern list, taken and left out:
 # every test is registered exactly once.
 function(mocapnav_full_size_tests target filter)
+    cmake_parse_arguments(ARG "" "MODULE" "" ${ARGN})
     gtest_discover_tests(${target} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
                          TEST_FILTER "-${filter}"
-                         PROPERTIES ENVIRONMENT "MOCAPNAV_TEST_TMP=${CMAKE_BINARY_DIR}/test_tmp")
+                         PROPERTIES ENVIRONMENT "MOCAPNAV_TEST_TMP=${CMAKE_BINARY_DIR}/test_tmp"
+                                    LABELS "${ARG_MODULE}")
     gtest_discover_tests(${target} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
                          TEST_FILTER "${filter}"
                          PROPERTIES ENVIRONMENT "MOCAPNAV_TEST_TMP=${CMAKE_BINARY_DIR}/test_tmp"
-                                    LABELS full_size)
+                                    LABELS "full_size;${ARG_MODULE}")
 endfunction()
 
-# mocapnav_test(MODULE SOURCES... [FULL_SIZE FILTER]): one test executable per module.
+# mocapnav_test(MODULE SOURCES... [FULL_SIZE FILTER]): one test executable per module, its
+# tests labelled MODULE (`ctest --preset release -L '^MODULE$'` runs them).
 function(mocapnav_test module)
     cmake_parse_arguments(ARG "" "FULL_SIZE" "" ${ARGN})
     add_executable(${module}_tests ${ARG_UNPARSED_ARGUMENTS})
     target_link_libraries(${module}_tests PRIVATE mocapnav::${module} mocapnav_test_support mocapnav_test_main mocapnav_options)
     if(ARG_FULL_SIZE)
-        mocapnav_full_size_tests(${module}_tests "${ARG_FULL_SIZE}")
+        mocapnav_full_size_tests(${module}_tests "${ARG_FULL_SIZE}" MODULE ${module})
     else()
         gtest_discover_tests(${module}_tests DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
-                             PROPERTIES ENVIRONMENT "MOCAPNAV_TEST_TMP=${CMAKE_BINARY_DIR}/test_tmp")
+                             PROPERTIES ENVIRONMENT "MOCAPNAV_TEST_TMP=${CMAKE_BINARY_DIR}/test_tmp"
+                                        LABELS ${module})
     endif()
 endfunction()
 

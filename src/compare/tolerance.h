@@ -74,7 +74,7 @@ struct ToleranceFile {
     Tolerances For(const std::string& scenario, const Platform& platform = {}) const;
 };
 
-// Reads a tolerance file (see README.md, "Image regressions in CI").
+// Reads a tolerance file (see docs/image-regression.md).
 ToleranceFile LoadTolerances(const std::filesystem::path& path);
 
 }  // namespace mocapnav::compare

@@ -13,4 +13,4 @@ set_target_properties(app_tests PROPERTIES UNITY_BUILD OFF)
 # The end-to-end tests that render scenes at full size, compare renders, open Chromium or
 # Blender, or run batches of several processes (see mocapnav_full_size_tests).
 mocapnav_full_size_tests(app_tests
-    "RunCli.Sigint*:CompareCli.*:CompareNoiseCli.*:RenderCli.*:BlenderImport.*:BatchWorkers.*:BatchCli.ARerun*:BatchCli.Shards*:BatchCli.CtrlC*:BatchCli.ReportOpens*")
+    "RunCli.Sigint*:CompareCli.*:CompareNoiseCli.*:RenderCli.*:BlenderImport.*:BatchWorkers.*:BatchCli.ARerun*:BatchCli.Shards*:BatchCli.CtrlC*:BatchCli.ReportOpens*" MODULE app)
