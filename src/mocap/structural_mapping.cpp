@@ -144,177 +144,212 @@ std::optional<BodyPartMap> MapByStructure(const Skeleton& s, std::string* why,
 
 namespace {
 
-std::optional<BodyPartMap> MapInPose(const Skeleton& s, const std::vector<Vector3d>& pos,
-                                     std::string* why) {
-    const auto P = [&](int j) { return pos[static_cast<size_t>(j)]; };
-    // The pelvis: the first joint (parents first) where three or more limbs part. A child
+// The five jobs of mapping a skeleton by its structure, in order, on one pose.
+class StructureMapper {
+  public:
+    StructureMapper(const Skeleton& s, const std::vector<Vector3d>& pos, std::string* why)
+        : s_(s), pos_(pos), why_(why) {}
+
+    std::optional<BodyPartMap> Map() {
+        if (!FindPelvis() || !FindLegs()) return std::nullopt;
+        FindHeadAndChest();
+        VoteSide();
+        return FillMap();
+    }
+
+  private:
+    Vector3d P(int j) const { return pos_[static_cast<size_t>(j)]; }
+    // How far the subtree of c reaches from joint `from`.
+    double ReachFrom(int c, int from) const {
+        double r = 0;
+        for (int k : Subtree(s_, c)) r = std::max(r, (P(k) - P(from)).norm());
+        return r;
+    }
+    std::vector<int> LongChildren(int j) const {
+        std::vector<int> out;
+        for (int c : s_.Children(j))
+            if (Subtree(s_, c).size() >= 3) out.push_back(c);
+        return out;
+    }
+
+    // 1. The pelvis: the first joint (parents first) where three or more limbs part. A child
     // close to it that itself parts into limbs (iClone's Hip -> Pelvis -> thighs, Biped's
     // Pelvis -> Spine -> thighs) lends it those limbs.
-    Vector3d lo = P(0), hi = P(0);
-    for (const Vector3d& p : pos) {
-        lo = lo.cwiseMin(p);
-        hi = hi.cwiseMax(p);
-    }
-    const double near = 0.15 * (hi - lo).norm();
-    const auto long_children = [&](int j) {
-        std::vector<int> out;
-        for (int c : s.Children(j))
-            if (Subtree(s, c).size() >= 3) out.push_back(c);
-        return out;
-    };
-    const auto limbs_of = [&](int j) {
-        std::vector<int> out;
-        for (int c : long_children(j)) {
-            const std::vector<int> sub = long_children(c);
-            if ((P(c) - P(j)).norm() < near && sub.size() >= 2)
-                out.insert(out.end(), sub.begin(), sub.end());
-            else
-                out.push_back(c);
+    bool FindPelvis() {
+        Vector3d lo = P(0), hi = P(0);
+        for (const Vector3d& p : pos_) {
+            lo = lo.cwiseMin(p);
+            hi = hi.cwiseMax(p);
         }
-        return out;
-    };
-    int pelvis = -1;
-    std::vector<int> limbs;
-    for (int j = 0; j < s.num_joints() && pelvis < 0; ++j) {
-        limbs = limbs_of(j);
-        if (limbs.size() >= 3) pelvis = j;
-    }
-    if (pelvis < 0) {
-        *why = "no joint where the legs and the spine part (three chains of 3 or more joints)";
-        return std::nullopt;
-    }
-    // The spine is the largest limb; the legs the two others that reach farthest.
-    std::sort(limbs.begin(), limbs.end(),
-              [&](int a, int b) { return Subtree(s, a).size() > Subtree(s, b).size(); });
-    const int spine_root = limbs[0];
-    const auto reach = [&](int c) {
-        double r = 0;
-        for (int k : Subtree(s, c)) r = std::max(r, (P(k) - P(pelvis)).norm());
-        return r;
-    };
-    std::sort(limbs.begin() + 1, limbs.end(), [&](int a, int b) { return reach(a) > reach(b); });
-    Leg legs[2];
-    Vector3d down = Vector3d::Zero();
-    for (int i = 0; i < 2; ++i) {
-        legs[i].root = limbs[static_cast<size_t>(1 + i)];
-        // Roughly down first (farthest from the pelvis), refined once up is known.
-        legs[i].chain = Chain(s, legs[i].root, [&](int k) { return (P(k) - P(pelvis)).norm(); });
-        down += P(legs[i].chain.back()) - P(pelvis);
-    }
-    const Vector3d up = SnapToAxis(-down);
-    for (Leg& leg : legs) {
-        leg.chain = Chain(s, leg.root, [&](int k) { return -P(k).dot(up); });
-        leg.chain.insert(leg.chain.begin(), pelvis);
-        if (!SplitLeg(pos, leg, why)) return std::nullopt;
-        if (!(P(leg.hip).dot(up) > P(leg.knee).dot(up) &&
-              P(leg.knee).dot(up) > P(leg.ankle).dot(up))) {
-            *why =
-                fmt::format("the leg from '{}' does not run down hip, knee, ankle in the rest pose",
-                            s.name(leg.root));
-            return std::nullopt;
+        const double near = 0.15 * (hi - lo).norm();
+        const auto limbs_of = [&](int j) {
+            std::vector<int> out;
+            for (int c : LongChildren(j)) {
+                const std::vector<int> sub = LongChildren(c);
+                if ((P(c) - P(j)).norm() < near && sub.size() >= 2)
+                    out.insert(out.end(), sub.begin(), sub.end());
+                else
+                    out.push_back(c);
+            }
+            return out;
+        };
+        for (int j = 0; j < s_.num_joints() && pelvis_ < 0; ++j) {
+            limbs_ = limbs_of(j);
+            if (limbs_.size() >= 3) pelvis_ = j;
         }
+        if (pelvis_ < 0)
+            *why_ = "no joint where the legs and the spine part (three chains of 3 or more joints)";
+        return pelvis_ >= 0;
     }
-    // Spine to head: the chain to the highest point; the arms branch where two long limbs
-    // leave it sideways.
-    std::vector<int> spine = Chain(s, spine_root, [&](int k) { return P(k).dot(up); });
-    spine.insert(spine.begin(), pelvis);
-    int head = -1;
-    for (int j : spine)
-        if (!s.is_end_site(j) && NamePart(s.name(j)) == "head") head = j;
-    if (head < 0) {
-        head = s.is_end_site(spine.back()) ? s.parent(spine.back()) : spine.back();
+
+    // 2. The legs and the up axis. The spine is the largest limb; the legs the two others that
+    // reach farthest, each followed roughly down first, then down the up axis they imply.
+    bool FindLegs() {
+        std::sort(limbs_.begin(), limbs_.end(),
+                  [&](int a, int b) { return Subtree(s_, a).size() > Subtree(s_, b).size(); });
+        std::sort(limbs_.begin() + 1, limbs_.end(),
+                  [&](int a, int b) { return ReachFrom(a, pelvis_) > ReachFrom(b, pelvis_); });
+        Vector3d down = Vector3d::Zero();
+        for (int i = 0; i < 2; ++i) {
+            legs_[i].root = limbs_[static_cast<size_t>(1 + i)];
+            legs_[i].chain =
+                Chain(s_, legs_[i].root, [&](int k) { return (P(k) - P(pelvis_)).norm(); });
+            down += P(legs_[i].chain.back()) - P(pelvis_);
+        }
+        up_ = SnapToAxis(-down);
+        for (Leg& leg : legs_) {
+            leg.chain = Chain(s_, leg.root, [&](int k) { return -P(k).dot(up_); });
+            leg.chain.insert(leg.chain.begin(), pelvis_);
+            if (!SplitLeg(pos_, leg, why_)) return false;
+            if (!(P(leg.hip).dot(up_) > P(leg.knee).dot(up_) &&
+                  P(leg.knee).dot(up_) > P(leg.ankle).dot(up_))) {
+                *why_ = fmt::format(
+                    "the leg from '{}' does not run down hip, knee, ankle in the rest pose",
+                    s_.name(leg.root));
+                return false;
+            }
+        }
+        leg_len_ = 0.5 * (legs_[0].length + legs_[1].length);
+        return true;
     }
-    const double leg_len = 0.5 * (legs[0].length + legs[1].length);
-    int chest = -1;
-    const auto reach_from = [&](int c, int from) {
-        double r = 0;
-        for (int k : Subtree(s, c)) r = std::max(r, (P(k) - P(from)).norm());
-        return r;
-    };
-    for (size_t i = 1; i + 1 < spine.size() && chest < 0; ++i) {
-        int arms = 0;
-        for (int c : s.Children(spine[i]))
-            if (c != spine[i + 1] && reach_from(c, spine[i]) > 0.4 * leg_len) ++arms;
-        if (arms >= 2) chest = spine[i];
-    }
-    std::string chest_how = "where the arms branch from the spine";
-    if (chest < 0) {
+
+    // 3. Spine to head: the chain to the highest point (a joint named the head on it wins);
+    // the chest where two long limbs, the arms, leave it sideways.
+    void FindHeadAndChest() {
+        std::vector<int> spine = Chain(s_, limbs_[0], [&](int k) { return P(k).dot(up_); });
+        spine.insert(spine.begin(), pelvis_);
+        for (int j : spine)
+            if (!s_.is_end_site(j) && NamePart(s_.name(j)) == "head") head_ = j;
+        if (head_ < 0)
+            head_ = s_.is_end_site(spine.back()) ? s_.parent(spine.back()) : spine.back();
+        for (size_t i = 1; i + 1 < spine.size() && chest_ < 0; ++i) {
+            int arms = 0;
+            for (int c : s_.Children(spine[i]))
+                if (c != spine[i + 1] && ReachFrom(c, spine[i]) > 0.4 * leg_len_) ++arms;
+            if (arms >= 2) chest_ = spine[i];
+        }
+        if (chest_ >= 0) return;
         // No arms: the spine joint at about 70% of the way from the pelvis to the head.
         double best = 1e300;
-        const double target = P(pelvis).dot(up) + 0.7 * (P(head) - P(pelvis)).dot(up);
+        const double target = P(pelvis_).dot(up_) + 0.7 * (P(head_) - P(pelvis_)).dot(up_);
         for (int j : spine)
-            if (j != pelvis && j != head && std::abs(P(j).dot(up) - target) < best) {
-                best = std::abs(P(j).dot(up) - target);
-                chest = j;
+            if (j != pelvis_ && j != head_ && std::abs(P(j).dot(up_) - target) < best) {
+                best = std::abs(P(j).dot(up_) - target);
+                chest_ = j;
             }
-        chest_how = "no arms: the spine joint 70% of the way to the head";
-        if (chest < 0) chest = head;
+        chest_how_ = "no arms: the spine joint 70% of the way to the head";
+        if (chest_ < 0) chest_ = head_;
     }
-    // Left and right: forward from the feet to the toes; left = up x forward.
-    Vector3d forward = Vector3d::Zero();
-    for (const Leg& leg : legs) forward += P(leg.toe) - P(leg.ankle);
-    forward -= forward.dot(up) * up;
-    const Vector3d left = up.cross(forward);
-    const double side0 = (P(legs[0].hip) - P(legs[1].hip)).dot(left);
-    const int names0 = MajoritySide(s, legs[0].chain), names1 = MajoritySide(s, legs[1].chain);
-    const int name_side = names0 != 0 && names0 == -names1 ? names0 : 0;  // +1: legs[0] left
-    int geometry_side = 0;
-    if (forward.norm() > 0.05 * leg_len && std::abs(side0) > 0.02 * leg_len)
-        geometry_side = side0 > 0 ? 1 : -1;
-    std::string side_how;
-    double side_conf = 0.9;
-    int side = geometry_side;
-    if (geometry_side != 0 && name_side == geometry_side) {
-        side_how = "rest pose side of the facing direction; names agree";
-        side_conf = 1.0;
-    } else if (geometry_side != 0 && name_side != 0) {
-        side_how = "rest pose side of the facing direction; the names say the other side";
-        side_conf = 0.5;
-    } else if (geometry_side != 0) {
-        side_how = "rest pose side of the facing direction";
-    } else if (name_side != 0) {
-        side = name_side;
-        side_how = "names (the rest pose does not show the facing direction)";
-        side_conf = 0.7;
-    } else {
-        side = 1;
-        side_how = "a guess: neither the rest pose nor the names tell left from right";
-        side_conf = 0.2;
+
+    // 4. Left and right: forward from the feet to the toes, left = up x forward, voted with
+    // the joints' names.
+    void VoteSide() {
+        Vector3d forward = Vector3d::Zero();
+        for (const Leg& leg : legs_) forward += P(leg.toe) - P(leg.ankle);
+        forward -= forward.dot(up_) * up_;
+        const Vector3d left = up_.cross(forward);
+        const double side0 = (P(legs_[0].hip) - P(legs_[1].hip)).dot(left);
+        const int names0 = MajoritySide(s_, legs_[0].chain),
+                  names1 = MajoritySide(s_, legs_[1].chain);
+        const int name_side = names0 != 0 && names0 == -names1 ? names0 : 0;  // +1: legs[0] left
+        int geometry_side = 0;
+        if (forward.norm() > 0.05 * leg_len_ && std::abs(side0) > 0.02 * leg_len_)
+            geometry_side = side0 > 0 ? 1 : -1;
+        side_ = geometry_side;
+        if (geometry_side != 0 && name_side == geometry_side) {
+            side_how_ = "rest pose side of the facing direction; names agree";
+            side_conf_ = 1.0;
+        } else if (geometry_side != 0 && name_side != 0) {
+            side_how_ = "rest pose side of the facing direction; the names say the other side";
+            side_conf_ = 0.5;
+        } else if (geometry_side != 0) {
+            side_how_ = "rest pose side of the facing direction";
+        } else if (name_side != 0) {
+            side_ = name_side;
+            side_how_ = "names (the rest pose does not show the facing direction)";
+            side_conf_ = 0.7;
+        } else {
+            side_ = 1;
+            side_how_ = "a guess: neither the rest pose nor the names tell left from right";
+            side_conf_ = 0.2;
+        }
     }
-    const Leg& L = side > 0 ? legs[0] : legs[1];
-    const Leg& R = side > 0 ? legs[1] : legs[0];
-    BodyPartMap map;
-    map.dialect = "structure";
-    const auto set = [&](BodyPart part, int j, double conf, const std::string& how,
-                         const char* word) {
-        const bool named = word && NamePart(s.name(j)) == word;
-        map.joint[static_cast<size_t>(part)] = j;
-        map.match[static_cast<size_t>(part)] = {
-            std::min(1.0, conf + (named ? 0.1 : 0)),
-            how + (word ? (named ? "; name agrees" : "; name does not say") : "")};
-    };
-    set(BodyPart::kPelvis, pelvis, 0.9, "where the legs and the spine part", "pelvis");
-    set(BodyPart::kHead, head, 0.9, "top of the spine chain (highest End Site)", "head");
-    set(BodyPart::kSpine, chest, 0.8, chest_how, "spine");
-    for (const auto& [leg, parts, tag] :
-         {std::tuple{&L,
-                     std::array{BodyPart::kLeftHip, BodyPart::kLeftKnee, BodyPart::kLeftFoot,
-                                BodyPart::kLeftToe},
-                     "left"},
-          std::tuple{&R,
-                     std::array{BodyPart::kRightHip, BodyPart::kRightKnee, BodyPart::kRightFoot,
-                                BodyPart::kRightToe},
-                     "right"}}) {
-        const double c = 0.9 * side_conf;
-        const std::string s_how = fmt::format(" ({} by {})", tag, side_how);
-        set(parts[0], leg->hip, c, "start of the leg's two longest segments" + s_how, "thigh");
-        set(parts[1], leg->knee, c, "between the leg's two longest segments" + s_how, "shin");
-        set(parts[2], leg->ankle, c, "end of the leg's two longest segments" + s_how, "foot");
-        set(parts[3], leg->toe, c, "the joint after the ankle" + s_how, nullptr);
+
+    // 5. The map, each part with how it was found and how sure that is.
+    BodyPartMap FillMap() const {
+        BodyPartMap map;
+        map.dialect = "structure";
+        const auto set = [&](BodyPart part, int j, double conf, const std::string& how,
+                             const char* word) {
+            const bool named = word && NamePart(s_.name(j)) == word;
+            map.joint[static_cast<size_t>(part)] = j;
+            map.match[static_cast<size_t>(part)] = {
+                std::min(1.0, conf + (named ? 0.1 : 0)),
+                how + (word ? (named ? "; name agrees" : "; name does not say") : "")};
+        };
+        set(BodyPart::kPelvis, pelvis_, 0.9, "where the legs and the spine part", "pelvis");
+        set(BodyPart::kHead, head_, 0.9, "top of the spine chain (highest End Site)", "head");
+        set(BodyPart::kSpine, chest_, 0.8, chest_how_, "spine");
+        const Leg& L = side_ > 0 ? legs_[0] : legs_[1];
+        const Leg& R = side_ > 0 ? legs_[1] : legs_[0];
+        for (const auto& [leg, parts, tag] :
+             {std::tuple{&L,
+                         std::array{BodyPart::kLeftHip, BodyPart::kLeftKnee, BodyPart::kLeftFoot,
+                                    BodyPart::kLeftToe},
+                         "left"},
+              std::tuple{&R,
+                         std::array{BodyPart::kRightHip, BodyPart::kRightKnee, BodyPart::kRightFoot,
+                                    BodyPart::kRightToe},
+                         "right"}}) {
+            const double c = 0.9 * side_conf_;
+            const std::string s_how = fmt::format(" ({} by {})", tag, side_how_);
+            set(parts[0], leg->hip, c, "start of the leg's two longest segments" + s_how, "thigh");
+            set(parts[1], leg->knee, c, "between the leg's two longest segments" + s_how, "shin");
+            set(parts[2], leg->ankle, c, "end of the leg's two longest segments" + s_how, "foot");
+            set(parts[3], leg->toe, c, "the joint after the ankle" + s_how, nullptr);
+        }
+        for (int c : s_.Children(head_))
+            if (s_.is_end_site(c)) map.head_top = c;
+        return map;
     }
-    for (int c : s.Children(head))
-        if (s.is_end_site(c)) map.head_top = c;
-    return map;
+
+    const Skeleton& s_;
+    const std::vector<Vector3d>& pos_;
+    std::string* why_;
+    int pelvis_ = -1, head_ = -1, chest_ = -1;
+    std::vector<int> limbs_;
+    Leg legs_[2];
+    Vector3d up_ = Vector3d::UnitY();
+    double leg_len_ = 0;
+    std::string chest_how_ = "where the arms branch from the spine";
+    int side_ = 1;
+    std::string side_how_;
+    double side_conf_ = 0.9;
+};
+
+std::optional<BodyPartMap> MapInPose(const Skeleton& s, const std::vector<Vector3d>& pos,
+                                     std::string* why) {
+    return StructureMapper(s, pos, why).Map();
 }
 
 }  // namespace
