@@ -60,63 +60,86 @@ std::string CrawlSupportTable(const json& m) {
     return h + "</table>\n";
 }
 
-}  // namespace
-
-std::string ScenarioSection(const ScenarioRecord& s, const fs::path& page_dir) {
-    const json& m = s.metrics;
-    const std::string status = m.value("status", "unknown");
-    const bool ok = core::ReadScenarioStatus(status) == core::ScenarioStatus::kOk;
+// The heading with the status, the description, and for a failure what went wrong.
+std::string StatusBlock(const json& m, bool ok) {
     std::string h = fmt::format("<h2 id=\"{0}\">{0} <span class=\"{1}\">{2}</span></h2>\n",
-                                Html(m.value("name", "")), ok ? "ok" : "bad", Html(status));
+                                Html(m.value("name", "")), ok ? "ok" : "bad",
+                                Html(m.value("status", "unknown")));
     if (m.contains("description"))
         h += fmt::format("<p>{}</p>\n", Html(m.value("description", "")));
-    if (!ok) {
-        h += fmt::format("<p class=bad>{}</p>\n<p>Reproduce with:</p><pre>{}</pre>\n",
-                         Html(m.value("error", "")), Html(m.value("repro", "")));
-        // A worker that crashed or was killed: the end of what it wrote on stderr.
-        if (m.contains("failure") && !m["failure"].value("stderr_tail", "").empty())
-            h += fmt::format("<p>The end of its stderr (worker.log):</p><pre>{}</pre>\n",
-                             Html(m["failure"].value("stderr_tail", "")));
+    if (ok) return h;
+    h += fmt::format("<p class=bad>{}</p>\n<p>Reproduce with:</p><pre>{}</pre>\n",
+                     Html(m.value("error", "")), Html(m.value("repro", "")));
+    // A worker that crashed or was killed: the end of what it wrote on stderr.
+    if (m.contains("failure") && !m["failure"].value("stderr_tail", "").empty())
+        h += fmt::format("<p>The end of its stderr (worker.log):</p><pre>{}</pre>\n",
+                         Html(m["failure"].value("stderr_tail", "")));
+    return h;
+}
+
+// The behaviour sequence found beside the paper's.
+std::string BehaviourTable(const json& m) {
+    if (!m.contains("labels")) return "";
+    const bool match = m.value("matches_paper", false);
+    return fmt::format(
+        "<table><tr><th>behaviour sequence "
+        "found</th><td>{}</td></tr><tr><th>paper</th><td>{}</td></tr>"
+        "<tr><th>same</th><td class=\"{}\">{}</td></tr></table>\n",
+        Chips(m, "labels"), Chips(m, "expected_labels"), match ? "ok" : "bad",
+        match ? "yes" : "no");
+}
+
+// The scenario's output files, as links from the page.
+class ScenarioFiles {
+  public:
+    ScenarioFiles(const ScenarioRecord& s, const fs::path& page_dir)
+        : s_(s),
+          page_dir_(page_dir),
+          outputs_(s.metrics.value("outputs", json::object())),
+          undrawn_(UndrawnFigures(s.dir)) {}
+
+    // The link to outputs[key], "" unless it names a file that is there.
+    std::string Link(const char* key) const {
+        if (!outputs_.contains(key) || !outputs_[key].is_string()) return "";
+        const fs::path f = s_.dir / outputs_[key].get<std::string>();
+        return fs::exists(f) ? report::Link(f, page_dir_) : "";
     }
-    if (m.contains("labels")) {
-        const bool match = m.value("matches_paper", false);
-        h += fmt::format(
-            "<table><tr><th>behaviour sequence "
-            "found</th><td>{}</td></tr><tr><th>paper</th><td>{}</td></tr>"
-            "<tr><th>same</th><td class=\"{}\">{}</td></tr></table>\n",
-            Chips(m, "labels"), Chips(m, "expected_labels"), match ? "ok" : "bad",
-            match ? "yes" : "no");
-    }
-    const json outputs = m.value("outputs", json::object());
-    auto file = [&](const char* key) -> std::string {
-        if (!outputs.contains(key) || !outputs[key].is_string()) return "";
-        const fs::path f = s.dir / outputs[key].get<std::string>();
-        return fs::exists(f) ? Link(f, page_dir) : "";
-    };
     // A figure whose PNG is missing or older than its script is not shown (it would be
     // another run's): `mocapnav report --figures` draws it.
-    const std::vector<fs::path> undrawn = UndrawnFigures(s.dir);
-    auto figure = [&](const char* key) -> std::string {
-        const std::string f = file(key);  // "" unless outputs[key] is a file that is there
+    std::string Figure(const char* key) const {
+        const std::string f = Link(key);
         if (f.empty()) return "";
-        const fs::path name = fs::path(outputs[key].get<std::string>()).filename();
-        const bool stale = std::any_of(undrawn.begin(), undrawn.end(),
+        const fs::path name = fs::path(outputs_[key].get<std::string>()).filename();
+        const bool stale = std::any_of(undrawn_.begin(), undrawn_.end(),
                                        [&](const fs::path& u) { return u.filename() == name; });
         return stale ? "" : f;
-    };
+    }
+    std::string LinkTo(const fs::path& file) const { return report::Link(file, page_dir_); }
+    const json& outputs() const { return outputs_; }
+    size_t undrawn() const { return undrawn_.size(); }
+
+  private:
+    const ScenarioRecord& s_;
+    const fs::path& page_dir_;
+    const json outputs_;
+    const std::vector<fs::path> undrawn_;
+};
+
+// The video, the strobe picture and the figures, in a grid.
+std::string MediaGrid(const ScenarioRecord& s, const ScenarioFiles& files) {
     std::string media;
-    if (const std::string v = file("video"); !v.empty()) {
+    if (const std::string v = files.Link("video"); !v.empty()) {
         // VP9 in WebM first (any browser), H.264 in MP4 as well.
         const fs::path webm = s.dir / "video.webm";
         media += fmt::format(
             "<div><video controls muted loop preload=metadata>{}<source src=\"{}\" "
             "type=\"video/mp4\"></video><p class=muted>video</p></div>\n",
             fs::exists(webm)
-                ? fmt::format("<source src=\"{}\" type=\"video/webm\">", Link(webm, page_dir))
+                ? fmt::format("<source src=\"{}\" type=\"video/webm\">", files.LinkTo(webm))
                 : "",
             v);
     }
-    if (const std::string st = file("strobe"); !st.empty())
+    if (const std::string st = files.Link("strobe"); !st.empty())
         media += fmt::format(
             "<div><img alt=\"strobe\" src=\"{}\"><p class=muted>strobe: the character at evenly "
             "spaced instants</p></div>\n",
@@ -128,84 +151,115 @@ std::string ScenarioSection(const ScenarioRecord& s, const fs::path& page_dir) {
              {"segments_pca",
               "classified segments among the database in PCA space (Fig. 15a/17a/18b)"},
              {"contacts", "feet and hands over time, contacts marked below zero"}}) {
-        if (const std::string f = figure(key); !f.empty())
+        if (const std::string f = files.Figure(key); !f.empty())
             media += fmt::format("<div><img alt=\"{0}\" src=\"{1}\"><p class=muted>{0}</p></div>\n",
                                  caption, f);
     }
-    if (!media.empty()) h += "<div class=grid>\n" + media + "</div>\n";
-    if (!undrawn.empty())
+    std::string h = media.empty() ? "" : "<div class=grid>\n" + media + "</div>\n";
+    if (files.undrawn() > 0)
         h += fmt::format(
             "<p class=muted>{} figures are written as data and scripts, not yet drawn: "
             "<code>mocapnav report {} --figures</code> draws them.</p>\n",
-            undrawn.size(), Html(s.dir.parent_path().string()));
-    if (outputs.contains("transitions") && outputs["transitions"].is_array()) {
-        // One sheet per transition: 8 frames from 0.6 s before to 0.8 s after it, from the
-        // side over three-quarters behind.
-        std::string sheets;
-        for (const json& t : outputs["transitions"]) {
-            const fs::path f = s.dir / t.get<std::string>();
-            if (!fs::exists(f)) continue;
-            sheets += fmt::format(
-                "<div><img alt=\"transition {0}\" src=\"{1}\" style=\"width:100%\"><p "
-                "class=muted>{0}: 0.2 s apart, side over three-quarter view</p></div>\n",
-                Html(f.stem().string()), Link(f, page_dir));
-        }
-        if (!sheets.empty()) h += "<h4>transitions</h4>\n" + sheets;
+            files.undrawn(), Html(s.dir.parent_path().string()));
+    return h;
+}
+
+// One contact sheet per transition: 8 frames from 0.6 s before to 0.8 s after it, from the
+// side over three-quarters behind.
+std::string TransitionSheets(const ScenarioRecord& s, const ScenarioFiles& files) {
+    const json& outputs = files.outputs();
+    if (!outputs.contains("transitions") || !outputs["transitions"].is_array()) return "";
+    std::string sheets;
+    for (const json& t : outputs["transitions"]) {
+        const fs::path f = s.dir / t.get<std::string>();
+        if (!fs::exists(f)) continue;
+        sheets += fmt::format(
+            "<div><img alt=\"transition {0}\" src=\"{1}\" style=\"width:100%\"><p "
+            "class=muted>{0}: 0.2 s apart, side over three-quarter view</p></div>\n",
+            Html(f.stem().string()), files.LinkTo(f));
     }
-    if (m.contains("quality") && m["quality"].is_object()) {
-        const json& q = m["quality"];
-        struct Row {
-            const char* what;
-            std::string value;
-            const char* target;
-        };
-        const Row rows[] = {
-            {"root deviation from the path, max",
-             fmt::format("{:.3f} m", q.value("root_deviation_max_m", 0.0)), "&le; 0.15 m"},
-            {"frames with a body capsule &gt; 1 cm inside an obstacle",
-             fmt::format("{:g}", q.value("penetrating_frames", 0.0)), "0"},
-            {"foot skating (Zhang et al. 2018)",
-             fmt::format("{:.4f} m/s", q.value("foot_skating_mps", 0.0)), "&le; 0.05 m/s"},
-            {"foot skating reduction by the IK pass",
-             fmt::format("{:.0f}%", 100 * Num(m, "comparisons", "foot_skating_reduction")),
-             "&ge; 50%"},
-            {"largest angular speed jump at a transition",
-             fmt::format("{:.2f} rad/s", q.value("transition_speed_jump_rad_per_s", 0.0)),
-             "&le; 3 rad/s"},
-            {"largest one-frame pelvis step",
-             fmt::format("{:.1f} mm", 1000 * q.value("pelvis_step_max_m", 0.0)), "&le; 5 mm"},
-        };
-        h += "<table><tr><th>quality</th><th>value</th><th>target</th></tr>\n";
-        for (const Row& row : rows)
-            h += fmt::format("<tr><td>{}</td><td class=n>{}</td><td>{}</td></tr>\n", row.what,
-                             row.value, row.target);
-        h += "</table>\n";
-    }
-    h += CrawlSupportTable(m);
-    if (m.contains("render")) {
-        const json& r = m["render"];
-        h += fmt::format(
-            "<p class=muted>{:g} frames rendered, {:.0f} ms a frame, {:.1f} Mrays/s (Embree ISA "
-            "{}), character update {:.3f} ms a frame; "
-            "scenario wall time {}; seed {}.</p>\n",
-            r.value("frames", 0.0), r.value("render_ms_per_frame", 0.0),
-            r.value("mrays_per_s", 0.0), r.value("embree_isa", "?"),
-            r.value("update_ms_per_frame", 0.0), Seconds(m.value("wall_s", 0.0)),
-            m.contains("seed") ? m["seed"].dump() : "?");
-    }
-    const std::vector<std::pair<const char*, const char*>> files = {
+    return sheets.empty() ? "" : "<h4>transitions</h4>\n" + sheets;
+}
+
+// The motion's quality against the targets synthesis.json states (metrics.json's "targets").
+std::string QualityTable(const json& m) {
+    if (!m.contains("quality") || !m["quality"].is_object()) return "";
+    const json& q = m["quality"];
+    const json targets = m.value("targets", json::object());
+    // "&le; 0.15 m" from the target `key` times `scale`, "&ndash;" when there is none.
+    auto target = [&](const char* key, const char* relation, double scale, const char* unit) {
+        if (!targets.contains(key) || !targets[key].is_number()) return std::string("&ndash;");
+        return fmt::format("{}{:g}{}", relation, scale * targets[key].get<double>(), unit);
+    };
+    struct Row {
+        const char* what;
+        std::string value, target;
+    };
+    const Row rows[] = {
+        {"root deviation from the path, max",
+         fmt::format("{:.3f} m", q.value("root_deviation_max_m", 0.0)),
+         target("root_deviation_max_m", "&le; ", 1, " m")},
+        {"frames with a body capsule &gt; 1 cm inside an obstacle",
+         fmt::format("{:g}", q.value("penetrating_frames", 0.0)),
+         target("penetrating_frames", "", 1, "")},
+        {"foot skating (Zhang et al. 2018)",
+         fmt::format("{:.4f} m/s", q.value("foot_skating_mps", 0.0)),
+         target("foot_skating_mps", "&le; ", 1, " m/s")},
+        {"foot skating reduction by the IK pass",
+         fmt::format("{:.0f}%", 100 * Num(m, "comparisons", "foot_skating_reduction")),
+         target("foot_skating_reduction", "&ge; ", 100, "%")},
+        {"largest angular speed jump at a transition",
+         fmt::format("{:.2f} rad/s", q.value("transition_speed_jump_rad_per_s", 0.0)),
+         target("transition_speed_jump_rad_per_s", "&le; ", 1, " rad/s")},
+        {"largest one-frame pelvis step",
+         fmt::format("{:.1f} mm", 1000 * q.value("pelvis_step_max_m", 0.0)),
+         target("pelvis_step_max_m", "&le; ", 1000, " mm")},
+    };
+    std::string h = "<table><tr><th>quality</th><th>value</th><th>target</th></tr>\n";
+    for (const Row& row : rows)
+        h += fmt::format("<tr><td>{}</td><td class=n>{}</td><td>{}</td></tr>\n", row.what,
+                         row.value, row.target);
+    return h + "</table>\n";
+}
+
+// The rendering's speed and the scenario's wall time.
+std::string RenderLine(const json& m) {
+    if (!m.contains("render")) return "";
+    const json& r = m["render"];
+    return fmt::format(
+        "<p class=muted>{:g} frames rendered, {:.0f} ms a frame, {:.1f} Mrays/s (Embree ISA "
+        "{}), character update {:.3f} ms a frame; "
+        "scenario wall time {}; seed {}.</p>\n",
+        r.value("frames", 0.0), r.value("render_ms_per_frame", 0.0), r.value("mrays_per_s", 0.0),
+        r.value("embree_isa", "?"), r.value("update_ms_per_frame", 0.0),
+        Seconds(m.value("wall_s", 0.0)), m.contains("seed") ? m["seed"].dump() : "?");
+}
+
+// Links to the data files.
+std::string FileLinks(const ScenarioRecord& s, const ScenarioFiles& files) {
+    const std::vector<std::pair<const char*, const char*>> kinds = {
         {"plan", "plan.json"},      {"path", "path.csv"},
         {"motion", "motion.bvh"},   {"synthesis", "synthesis.json"},
         {"roadmap", "roadmap.vtp"}, {"ompl_log", "OMPL benchmark log"}};
     std::string links;
-    for (const auto& [key, title] : files) {
-        if (const std::string f = file(key); !f.empty())
+    for (const auto& [key, title] : kinds) {
+        if (const std::string f = files.Link(key); !f.empty())
             links += fmt::format(" <a href=\"{}\">{}</a>", f, title);
     }
     if (fs::exists(s.dir / "metrics.json"))
         links +=
-            fmt::format(" <a href=\"{}\">metrics.json</a>", Link(s.dir / "metrics.json", page_dir));
-    if (!links.empty()) h += "<p class=muted>files:" + links + "</p>\n";
-    return h;
+            fmt::format(" <a href=\"{}\">metrics.json</a>", files.LinkTo(s.dir / "metrics.json"));
+    return links.empty() ? "" : "<p class=muted>files:" + links + "</p>\n";
+}
+
+}  // namespace
+
+std::string ScenarioSection(const ScenarioRecord& s, const fs::path& page_dir) {
+    const json& m = s.metrics;
+    const bool ok = core::ReadScenarioStatus(m.value("status", "")) == core::ScenarioStatus::kOk;
+    const ScenarioFiles files(s, page_dir);
+    return StatusBlock(m, ok) + BehaviourTable(m) + MediaGrid(s, files) +
+           TransitionSheets(s, files) + QualityTable(m) + CrawlSupportTable(m) + RenderLine(m) +
+           FileLinks(s, files);
 }
 }  // namespace mocapnav::report

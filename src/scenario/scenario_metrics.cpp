@@ -134,6 +134,8 @@ nlohmann::json ScenarioMetrics(const ScenarioResult& r, const scene::Scene& scen
     if (!r.synthesis_metrics.is_null()) {
         j["quality"] = r.synthesis_metrics.value("quality", nlohmann::json::object());
         j["comparisons"] = r.synthesis_metrics.value("comparisons", nlohmann::json::object());
+        // The quality targets, as synthesis.json states them: the report reads them here.
+        j["targets"] = r.synthesis_metrics.value("targets", nlohmann::json::object());
         // How the crawl rests on the floor, for the report.
         const auto& b = r.synthesis_metrics.value("behaviours", nlohmann::json::object());
         if (b.contains("crawl") && b["crawl"].contains("support"))

@@ -1,1 +1,1 @@
-mocapnav_test(report report_test.cpp)
+mocapnav_test(report report_test.cpp scenario_section_test.cpp)
