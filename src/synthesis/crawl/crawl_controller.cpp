@@ -108,6 +108,142 @@ bool CrawlSources::complete() const {
            crawl.motion && crouch_to_walk.motion && crawl_to > crawl_from;
 }
 
+namespace {
+
+double LowestPelvisM(const CharacterRig& rig, const SourceMotion& m, int a, int b) {
+    double v = 1e9;
+    for (int f = a; f <= b; ++f) v = std::min(v, PelvisM(rig, m, f));
+    return v;
+}
+
+int Fps(const SourceMotion& m) { return static_cast<int>(std::lround(m.fps)); }
+
+// Walk to crouch: 1.8 s of walking into the squat, ending 0.2 s after it is reached.
+ClipStretch CutWalkToCrouch(const CharacterRig& rig, const SourceMotion* m) {
+    const int n = m->num_frames(), fps = Fps(*m);
+    const double low = LowestPelvisM(rig, *m, 0, n - 1);
+    const int squat = FirstWhere(0, n, 1, [&](int f) { return PelvisM(rig, *m, f) <= low + 0.02; });
+    return {m, std::max(0, squat + fps / 5 - 9 * fps / 5), std::min(n - 1, squat + fps / 5)};
+}
+
+// Crouch to lie: from its start until 0.3 s after the pelvis reaches the floor.
+ClipStretch CutCrouchToLie(const CharacterRig& rig, const SourceMotion* m) {
+    const int n = m->num_frames(), fps = Fps(*m);
+    const double low = LowestPelvisM(rig, *m, 0, n - 1);
+    const int down = FirstWhere(0, n, 1, [&](int f) { return PelvisM(rig, *m, f) <= low + 0.02; });
+    return {m, 0, std::min(n - 1, down + 3 * fps / 10)};
+}
+
+// Lie to crouch: from 0.3 s before the push-up until 0.2 s after the crouch.
+ClipStretch CutLieToCrouch(const CharacterRig& rig, const SourceMotion* m) {
+    const int n = m->num_frames(), fps = Fps(*m);
+    const double rest = PelvisM(rig, *m, 0);
+    const int up = FirstWhere(0, n, 1, [&](int f) { return PelvisM(rig, *m, f) > rest + 0.03; });
+    double high = 0;
+    for (int f = up; f < n; ++f) high = std::max(high, PelvisM(rig, *m, f));
+    const int crouch =
+        FirstWhere(up, n, 1, [&](int f) { return PelvisM(rig, *m, f) >= high - 0.02; });
+    return {m, std::max(0, up - 3 * fps / 10), std::min(n - 1, crouch + fps / 5)};
+}
+
+// Crouch to walk: from 0.3 s before standing up to 2.5 s later.
+ClipStretch CutCrouchToWalk(const CharacterRig& rig, const SourceMotion* m) {
+    const int n = m->num_frames(), fps = Fps(*m);
+    const double squat = PelvisM(rig, *m, 0);
+    const int up = FirstWhere(0, n, 1, [&](int f) { return PelvisM(rig, *m, f) > squat + 0.03; });
+    const int first = std::max(0, up - 3 * fps / 10);
+    return {m, first, std::min(n - 1, first + 5 * fps / 2)};
+}
+
+// The longest run of frames in [from, to] on all fours (both hands below the hips: the SFU
+// crawler waves a hand at 11.3 s): its last frame and its length.
+std::pair<int, int> LongestRunOnAllFours(const CharacterRig& rig, const SourceMotion& m,
+                                         const std::vector<SupportChain>& chains, int from,
+                                         int to) {
+    std::vector<int> wrists;
+    for (const SupportChain& chain : chains)
+        if (chain.arm) wrists.push_back(chain.joints[2]);
+    Eigen::Matrix3Xd q;
+    int run = 0, best = 0, best_end = from;
+    for (int f = from; f <= to; ++f) {
+        PoseJointPositions(*rig.skeleton, m.poses[static_cast<size_t>(f)], q);
+        const bool fours =
+            std::all_of(wrists.begin(), wrists.end(), [&](int w) { return q(1, w) < q(1, 0); });
+        run = fours ? run + 1 : 0;
+        if (run > best) {
+            best = run;
+            best_end = f;
+        }
+    }
+    return {best_end, best};
+}
+
+// The frame of [from, to] with the knees and hands lowest (all four down, not one mid-step).
+int LowestSupports(const CharacterRig& rig, const SourceMotion& m,
+                   const std::vector<SupportChain>& chains, int from, int to) {
+    Eigen::Matrix3Xd q;
+    int best_f = from;
+    double lowest_sum = std::numeric_limits<double>::infinity();
+    for (int f = from; f <= to; ++f) {
+        PoseJointPositions(*rig.skeleton, m.poses[static_cast<size_t>(f)], q);
+        double here = 0;
+        for (const SupportChain& chain : chains) here += q(1, chain.support());
+        if (here < lowest_sum) {
+            lowest_sum = here;
+            best_f = f;
+        }
+    }
+    return best_f;
+}
+
+// On all fours from end to end, no lying either side: the longest run on all fours, 0.5 s in
+// from either end. The ends are bridged from the crouch and back (PlacedStretch::bridge): each
+// is the frame, 0.5-1.5 s inside the run, with the knees and hands lowest (the SFU crawl's
+// first frames swing a hand 19 cm up).
+void TrimToAllFours(const CharacterRig& rig, const SourceMotion& m, int lying, CrawlSources& c) {
+    const int n = m.num_frames();
+    const std::vector<SupportChain> chains = CrawlSupportChains(rig);
+    const auto [best_end, best] = LongestRunOnAllFours(rig, m, chains, c.crawl_from, c.crawl_to);
+    const int run_from = best_end - best + 1, span = 2 * lying;
+    c.crawl_from = LowestSupports(rig, m, chains, std::min(n - 1, run_from + lying),
+                                  std::min(n - 1, run_from + lying + span));
+    c.crawl_to = LowestSupports(rig, m, chains, std::max(c.crawl_from, best_end - lying - span),
+                                std::max(c.crawl_from, best_end - lying));
+}
+
+// Crawl: the frames with the pelvis off the floor (above the middle of its height lying and
+// its median, mostly crawling), and lying frames either side; its top, and its cycles.
+void CutCrawl(const CharacterRig& rig, const SourceMotion* m, bool lie, CrawlSources& c) {
+    const int n = m->num_frames(), lying = static_cast<int>(std::lround(kLyingS * m->fps));
+    std::vector<double> h(static_cast<size_t>(n));
+    for (int f = 0; f < n; ++f) h[static_cast<size_t>(f)] = PelvisM(rig, *m, f);
+    const double low = *std::min_element(h.begin(), h.end());
+    std::nth_element(h.begin(), h.begin() + n / 2, h.end());
+    const double off_floor = 0.5 * (low + h[static_cast<size_t>(n / 2)]);
+    const auto above = [&](int f) { return PelvisM(rig, *m, f) > off_floor; };
+    // After the crawler is first down (the ACCAD crawl starts lying, the SFU one standing).
+    const int down = FirstWhere(0, n, 1, [&](int f) { return !above(f); });
+    c.crawl_from = FirstWhere(down, n, 1, above);
+    c.crawl_to = FirstWhere(n - 1, -1, -1, above);
+    if (!lie) TrimToAllFours(rig, *m, lying, c);
+    c.crawl =
+        lie ? ClipStretch{m, std::max(0, c.crawl_from - lying), std::min(n - 1, c.crawl_to + lying)}
+            : ClipStretch{m, c.crawl_from, c.crawl_to};
+    Eigen::Matrix3Xd p;
+    for (int f = c.crawl.first; f <= c.crawl.last; ++f) {
+        const Pose& pose = m->poses[static_cast<size_t>(f)];
+        PoseJointPositions(*rig.skeleton, pose, p);
+        c.crawl_top_m = std::max({c.crawl_top_m, HeadTopHeight(rig, pose) * rig.unit_to_m,
+                                  p.row(1).maxCoeff() * rig.unit_to_m});
+    }
+    // Its cycles, 0.5 s in from the lying ends, once per library.
+    const int in = lie ? static_cast<int>(std::lround(m->fps / 2)) : 0;
+    c.cycles = ExtractCrawlCycles(rig, *m, Mirror(rig, *m), c.crawl_from + in, c.crawl_to - in);
+    if (!c.cycles.blender) MatchCrawlFrames(rig, c);
+}
+
+}  // namespace
+
 CrawlSources MakeCrawlSources(const CharacterRig& rig,
                               const std::array<const SourceMotion*, 5>& motions, bool lie) {
     CrawlSources c;
@@ -119,120 +255,11 @@ CrawlSources MakeCrawlSources(const CharacterRig& rig,
         if (!motions[i]) c.missing += (c.missing.empty() ? "" : ", ") + std::string(kSteps[i]);
     }
     if (!c.missing.empty()) return c;
-    auto pelvis = [&](const SourceMotion* m, int f) { return PelvisM(rig, *m, f); };
-    auto lowest = [&](const SourceMotion* m, int a, int b) {
-        double v = 1e9;
-        for (int f = a; f <= b; ++f) v = std::min(v, pelvis(m, f));
-        return v;
-    };
-    {  // Walk to crouch: 1.8 s of walking into the squat, ending 0.2 s after it is reached.
-        const SourceMotion* m = motions[0];
-        const int n = m->num_frames(), fps = static_cast<int>(std::lround(m->fps));
-        const double low = lowest(m, 0, n - 1);
-        const int squat = FirstWhere(0, n, 1, [&](int f) { return pelvis(m, f) <= low + 0.02; });
-        c.walk_to_crouch = {m, std::max(0, squat + fps / 5 - 9 * fps / 5),
-                            std::min(n - 1, squat + fps / 5)};
-    }
-    if (lie) {  // Crouch to lie: from its start until 0.3 s after the pelvis reaches the floor.
-        const SourceMotion* m = motions[1];
-        const int n = m->num_frames(), fps = static_cast<int>(std::lround(m->fps));
-        const double low = lowest(m, 0, n - 1);
-        const int down = FirstWhere(0, n, 1, [&](int f) { return pelvis(m, f) <= low + 0.02; });
-        c.crouch_to_lie = {m, 0, std::min(n - 1, down + 3 * fps / 10)};
-    }
-    {  // Crawl: the frames with the pelvis off the floor (above the middle of its height lying
-        // and its median, mostly crawling), and lying frames either side.
-        const SourceMotion* m = motions[2];
-        const int n = m->num_frames(), lying = static_cast<int>(std::lround(kLyingS * m->fps));
-        std::vector<double> h(static_cast<size_t>(n));
-        for (int f = 0; f < n; ++f) h[static_cast<size_t>(f)] = pelvis(m, f);
-        const double low = *std::min_element(h.begin(), h.end());
-        std::nth_element(h.begin(), h.begin() + n / 2, h.end());
-        const double off_floor = 0.5 * (low + h[static_cast<size_t>(n / 2)]);
-        // After the crawler is first down (the ACCAD crawl starts lying, the SFU one standing).
-        const int down = FirstWhere(0, n, 1, [&](int f) { return pelvis(m, f) <= off_floor; });
-        c.crawl_from = FirstWhere(down, n, 1, [&](int f) { return pelvis(m, f) > off_floor; });
-        c.crawl_to = FirstWhere(n - 1, -1, -1, [&](int f) { return pelvis(m, f) > off_floor; });
-        if (!lie) {
-            // On all fours from end to end, no lying either side: the longest run of frames
-            // with both hands below the hips (the SFU crawler waves a hand at 11.3 s), 0.5 s in
-            // from either end.
-            const std::vector<SupportChain> chains = CrawlSupportChains(rig);
-            std::vector<int> wrists;
-            for (const SupportChain& chain : chains)
-                if (chain.arm) wrists.push_back(chain.joints[2]);
-            Eigen::Matrix3Xd q;
-            int run = 0, best = 0, best_end = c.crawl_from;
-            for (int f = c.crawl_from; f <= c.crawl_to; ++f) {
-                PoseJointPositions(*rig.skeleton, m->poses[static_cast<size_t>(f)], q);
-                const bool fours = std::all_of(wrists.begin(), wrists.end(),
-                                               [&](int w) { return q(1, w) < q(1, 0); });
-                run = fours ? run + 1 : 0;
-                if (run > best) {
-                    best = run;
-                    best_end = f;
-                }
-            }
-            // The ends are bridged from the crouch and back (PlacedStretch::bridge): each is
-            // the frame, 0.5-1.5 s inside the run, with the knees and hands lowest (all four
-            // down, not one mid-step: the SFU crawl's first frames swing a hand 19 cm up).
-            auto supports_height = [&](int f) {
-                PoseJointPositions(*rig.skeleton, m->poses[static_cast<size_t>(f)], q);
-                double sum = 0;
-                for (const SupportChain& chain : chains) sum += q(1, chain.support());
-                return sum;
-            };
-            auto lowest_supports = [&](int from, int to) {
-                int best_f = from;
-                double lowest_sum = std::numeric_limits<double>::infinity();
-                for (int f = from; f <= to; ++f) {
-                    const double here = supports_height(f);
-                    if (here < lowest_sum) {
-                        lowest_sum = here;
-                        best_f = f;
-                    }
-                }
-                return best_f;
-            };
-            const int run_from = best_end - best + 1, span = 2 * lying;
-            c.crawl_from = lowest_supports(std::min(n - 1, run_from + lying),
-                                           std::min(n - 1, run_from + lying + span));
-            c.crawl_to = lowest_supports(std::max(c.crawl_from, best_end - lying - span),
-                                         std::max(c.crawl_from, best_end - lying));
-        }
-        c.crawl = lie ? ClipStretch{m, std::max(0, c.crawl_from - lying),
-                                    std::min(n - 1, c.crawl_to + lying)}
-                      : ClipStretch{m, c.crawl_from, c.crawl_to};
-        Eigen::Matrix3Xd p;
-        for (int f = c.crawl.first; f <= c.crawl.last; ++f) {
-            const Pose& pose = m->poses[static_cast<size_t>(f)];
-            PoseJointPositions(*rig.skeleton, pose, p);
-            c.crawl_top_m = std::max({c.crawl_top_m, HeadTopHeight(rig, pose) * rig.unit_to_m,
-                                      p.row(1).maxCoeff() * rig.unit_to_m});
-        }
-        // Its cycles, 0.5 s in from the lying ends, once per library.
-        const int in = lie ? static_cast<int>(std::lround(m->fps / 2)) : 0;
-        c.cycles = ExtractCrawlCycles(rig, *m, Mirror(rig, *m), c.crawl_from + in, c.crawl_to - in);
-        if (!c.cycles.blender) MatchCrawlFrames(rig, c);
-    }
-    if (lie) {  // Lie to crouch: from 0.3 s before the push-up until 0.2 s after the crouch.
-        const SourceMotion* m = motions[3];
-        const int n = m->num_frames(), fps = static_cast<int>(std::lround(m->fps));
-        const double rest = pelvis(m, 0);
-        const int up = FirstWhere(0, n, 1, [&](int f) { return pelvis(m, f) > rest + 0.03; });
-        double high = 0;
-        for (int f = up; f < n; ++f) high = std::max(high, pelvis(m, f));
-        const int crouch = FirstWhere(up, n, 1, [&](int f) { return pelvis(m, f) >= high - 0.02; });
-        c.lie_to_crouch = {m, std::max(0, up - 3 * fps / 10), std::min(n - 1, crouch + fps / 5)};
-    }
-    {  // Crouch to walk: from 0.3 s before standing up to 2.5 s later.
-        const SourceMotion* m = motions[4];
-        const int n = m->num_frames(), fps = static_cast<int>(std::lround(m->fps));
-        const double squat = pelvis(m, 0);
-        const int up = FirstWhere(0, n, 1, [&](int f) { return pelvis(m, f) > squat + 0.03; });
-        const int first = std::max(0, up - 3 * fps / 10);
-        c.crouch_to_walk = {m, first, std::min(n - 1, first + 5 * fps / 2)};
-    }
+    c.walk_to_crouch = CutWalkToCrouch(rig, motions[0]);
+    if (lie) c.crouch_to_lie = CutCrouchToLie(rig, motions[1]);
+    CutCrawl(rig, motions[2], lie, c);
+    if (lie) c.lie_to_crouch = CutLieToCrouch(rig, motions[3]);
+    c.crouch_to_walk = CutCrouchToWalk(rig, motions[4]);
     return c;
 }
 
