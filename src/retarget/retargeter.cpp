@@ -85,6 +85,146 @@ Matrix3d BoneFrame(const Vector3d& primary, const Vector3d& secondary) {
     return f;
 }
 
+// Which source joint each target joint follows, and the rotation that takes the source bone's
+// rest direction onto the target's (the correction), matched body part by body part.
+class JointMatcher {
+  public:
+    JointMatcher(const RestBody& source_body, const RestBody& target_body,
+                 const Matrix3d& source_axes, const Matrix3d& target_axes,
+                 std::vector<int>& source_joint, std::vector<Quaterniond>& correction)
+        : S(source_body),
+          T(target_body),
+          source_axes_(source_axes),
+          target_axes_(target_axes),
+          source_joint_(source_joint),
+          correction_(correction),
+          inherit_(source_joint.size(), 0) {}
+
+    // Pelvis: the hip line, then up.
+    void MatchPelvis() {
+        const Vector3d up = Vector3d::UnitZ();
+        const Matrix3d c =
+            BoneFrame(S.P(S.part(BodyPart::kLeftHip)) - S.P(S.part(BodyPart::kRightHip)), up) *
+            BoneFrame(T.P(T.part(BodyPart::kLeftHip)) - T.P(T.part(BodyPart::kRightHip)), up)
+                .transpose();
+        const int tp = T.part(BodyPart::kPelvis);
+        source_joint_[static_cast<size_t>(tp)] = S.part(BodyPart::kPelvis);
+        correction_[static_cast<size_t>(tp)] =
+            Quaterniond(source_axes_.transpose() * c * target_axes_).normalized();
+    }
+
+    // Spine: by arc length between pelvis, chest and head; then the head.
+    void MatchSpine(int t_top, int s_top) {
+        const std::vector<double> tu = T.SpineCoordinates(), su = S.SpineCoordinates();
+        const auto& tsp = T.chains.spine;
+        const auto& ssp = S.chains.spine;
+        for (size_t i = 1; i + 1 < tsp.size() && ssp.size() >= 3; ++i) {
+            // The source joint nearest in arc length; ties (joints on one spot) by position in
+            // the chain.
+            const auto cost = [&](size_t k) {
+                return std::abs(su[k] - tu[i]) +
+                       1e-3 *
+                           std::abs(static_cast<double>(k) / static_cast<double>(ssp.size() - 1) -
+                                    static_cast<double>(i) / static_cast<double>(tsp.size() - 1));
+            };
+            size_t best = 1;
+            for (size_t k = 1; k + 1 < ssp.size(); ++k)
+                if (cost(k) < cost(best)) best = k;
+            Match(tsp[i], ssp[best], NextApart(T, tsp, i), NextApart(S, ssp, best), T.chains.left,
+                  S.chains.left);
+        }
+        Match(T.part(BodyPart::kHead), S.part(BodyPart::kHead), t_top, s_top, T.chains.left,
+              S.chains.left);
+    }
+
+    // Legs, part for part.
+    void MatchLegs() {
+        for (auto [hip, knee, ankle, toe] :
+             {std::tuple{BodyPart::kLeftHip, BodyPart::kLeftKnee, BodyPart::kLeftFoot,
+                         BodyPart::kLeftToe},
+              std::tuple{BodyPart::kRightHip, BodyPart::kRightKnee, BodyPart::kRightFoot,
+                         BodyPart::kRightToe}}) {
+            const BodyPart chain[] = {hip, knee, ankle, toe};
+            for (int k = 0; k < 4; ++k) {
+                Match(T.part(chain[k]), S.part(chain[k]), k < 3 ? T.part(chain[k + 1]) : -1,
+                      k < 3 ? S.part(chain[k + 1]) : -1, T.chains.left, S.chains.left);
+            }
+        }
+    }
+
+    // Arms, when both have them.
+    void MatchArms() {
+        for (size_t side = 0; side < 2; ++side) {
+            const ArmChain& ta = T.chains.arm[side];
+            const ArmChain& sa = S.chains.arm[side];
+            if (!ta.found() || !sa.found()) continue;
+            const Vector3d& tf = T.chains.forward;
+            const Vector3d& sf = S.chains.forward;
+            if (ta.clavicle >= 0 && sa.clavicle >= 0)
+                Match(ta.clavicle, sa.clavicle, ta.shoulder, sa.shoulder, tf, sf);
+            Match(ta.shoulder, sa.shoulder, ta.elbow, sa.elbow, tf, sf);
+            Match(ta.elbow, sa.elbow, ta.wrist, sa.wrist, tf, sf);
+            Match(ta.wrist, sa.wrist, ta.hand_end, sa.hand_end, tf, sf);
+        }
+    }
+
+    // Other joints of the same name (fingers, face, props, between two rigs of one
+    // convention) follow their namesakes; they and bone ends without a next joint keep the
+    // correction of the matched joint above them.
+    void MatchNamesakesAndInherit(const mocap::Skeleton& ts, const mocap::Skeleton& ss) {
+        const int n = ts.num_joints();
+        for (int t = 1; t < n; ++t) {
+            if (source_joint_[static_cast<size_t>(t)] >= 0 || ts.is_end_site(t)) continue;
+            const int s = ss.Find(ts.name(t));
+            if (s < 0 || ss.is_end_site(s)) continue;
+            source_joint_[static_cast<size_t>(t)] = s;
+            inherit_[static_cast<size_t>(t)] = 1;
+        }
+        for (int t = 1; t < n; ++t) {
+            if (!inherit_[static_cast<size_t>(t)]) continue;
+            for (int a = ts.parent(t); a >= 0; a = ts.parent(a)) {
+                if (source_joint_[static_cast<size_t>(a)] >= 0) {
+                    correction_[static_cast<size_t>(t)] = correction_[static_cast<size_t>(a)];
+                    break;
+                }
+            }
+        }
+    }
+
+  private:
+    // Matched joint t follows s; its bone runs t -> t_to, the source's s -> s_to.
+    void Match(int t, int s, int t_to, int s_to, const Vector3d& t_second,
+               const Vector3d& s_second) {
+        if (t < 0 || s < 0) return;
+        source_joint_[static_cast<size_t>(t)] = s;
+        // Without a bone of some length on either side there is no direction to align.
+        if (t_to < 0 || s_to < 0 || (T.P(t_to) - T.P(t)).norm() < 1e-4 ||
+            (S.P(s_to) - S.P(s)).norm() < 1e-4) {
+            inherit_[static_cast<size_t>(t)] = 1;
+            return;
+        }
+        const Matrix3d c = BoneFrame(S.P(s_to) - S.P(s), s_second) *
+                           BoneFrame(T.P(t_to) - T.P(t), t_second).transpose();
+        correction_[static_cast<size_t>(t)] =
+            Quaterniond(source_axes_.transpose() * c * target_axes_).normalized();
+    }
+    // The bone of a spine joint runs to the next spine joint at some distance (CMU's neck
+    // sits exactly on its chest joint).
+    static int NextApart(const RestBody& b, const std::vector<int>& chain, size_t k) {
+        size_t m = k + 1;
+        while (m + 1 < chain.size() && (b.P(chain[m]) - b.P(chain[k])).norm() < 0.01) ++m;
+        return chain[m];
+    }
+
+    const RestBody& S;
+    const RestBody& T;
+    const Matrix3d& source_axes_;
+    const Matrix3d& target_axes_;
+    std::vector<int>& source_joint_;
+    std::vector<Quaterniond>& correction_;
+    std::vector<char> inherit_;
+};
+
 }  // namespace
 
 Retargeter::Retargeter(const HumanoidSkeleton& source, const HumanoidSkeleton& target)
@@ -100,106 +240,12 @@ Retargeter::Retargeter(const HumanoidSkeleton& source, const HumanoidSkeleton& t
     const int n = ts.num_joints();
     source_joint_.assign(static_cast<size_t>(n), -1);
     correction_.assign(static_cast<size_t>(n), Quaterniond::Identity());
-    std::vector<char> inherit(static_cast<size_t>(n), 0);
-    // Matched joint t follows s; its bone runs t -> t_to, the source's s_from -> s_to.
-    auto match = [&](int t, int s, int t_to, int s_to, const Vector3d& t_second,
-                     const Vector3d& s_second) {
-        if (t < 0 || s < 0) return;
-        source_joint_[static_cast<size_t>(t)] = s;
-        // Without a bone of some length on either side there is no direction to align.
-        if (t_to < 0 || s_to < 0 || (T.P(t_to) - T.P(t)).norm() < 1e-4 ||
-            (S.P(s_to) - S.P(s)).norm() < 1e-4) {
-            inherit[static_cast<size_t>(t)] = 1;
-            return;
-        }
-        const Matrix3d c = BoneFrame(S.P(s_to) - S.P(s), s_second) *
-                           BoneFrame(T.P(t_to) - T.P(t), t_second).transpose();
-        correction_[static_cast<size_t>(t)] =
-            Quaterniond(source_axes_.transpose() * c * target_axes_).normalized();
-    };
-    const Vector3d up = Vector3d::UnitZ();
-    // Pelvis: the hip line, then up.
-    {
-        const Matrix3d c =
-            BoneFrame(S.P(S.part(BodyPart::kLeftHip)) - S.P(S.part(BodyPart::kRightHip)), up) *
-            BoneFrame(T.P(T.part(BodyPart::kLeftHip)) - T.P(T.part(BodyPart::kRightHip)), up)
-                .transpose();
-        const int tp = T.part(BodyPart::kPelvis);
-        source_joint_[static_cast<size_t>(tp)] = S.part(BodyPart::kPelvis);
-        correction_[static_cast<size_t>(tp)] =
-            Quaterniond(source_axes_.transpose() * c * target_axes_).normalized();
-    }
-    // Spine: by arc length between pelvis, chest and head.
-    const std::vector<double> tu = T.SpineCoordinates(), su = S.SpineCoordinates();
-    const auto& tsp = T.chains.spine;
-    const auto& ssp = S.chains.spine;
-    // The bone of a spine joint runs to the next spine joint at some distance (CMU's neck
-    // sits exactly on its chest joint).
-    auto next_apart = [](const RestBody& b, const std::vector<int>& chain, size_t k) {
-        size_t m = k + 1;
-        while (m + 1 < chain.size() && (b.P(chain[m]) - b.P(chain[k])).norm() < 0.01) ++m;
-        return chain[m];
-    };
-    for (size_t i = 1; i + 1 < tsp.size() && ssp.size() >= 3; ++i) {
-        // The source joint nearest in arc length; ties (joints on one spot) by position in
-        // the chain.
-        const auto cost = [&](size_t k) {
-            return std::abs(su[k] - tu[i]) +
-                   1e-3 * std::abs(static_cast<double>(k) / static_cast<double>(ssp.size() - 1) -
-                                   static_cast<double>(i) / static_cast<double>(tsp.size() - 1));
-        };
-        size_t best = 1;
-        for (size_t k = 1; k + 1 < ssp.size(); ++k)
-            if (cost(k) < cost(best)) best = k;
-        match(tsp[i], ssp[best], next_apart(T, tsp, i), next_apart(S, ssp, best), T.chains.left,
-              S.chains.left);
-    }
-    const int t_top = target.parts.head_top, s_top = source.parts.head_top;
-    match(T.part(BodyPart::kHead), S.part(BodyPart::kHead), t_top, s_top, T.chains.left,
-          S.chains.left);
-    // Legs, part for part.
-    for (auto [hip, knee, ankle, toe] : {std::tuple{BodyPart::kLeftHip, BodyPart::kLeftKnee,
-                                                    BodyPart::kLeftFoot, BodyPart::kLeftToe},
-                                         std::tuple{BodyPart::kRightHip, BodyPart::kRightKnee,
-                                                    BodyPart::kRightFoot, BodyPart::kRightToe}}) {
-        const BodyPart chain[] = {hip, knee, ankle, toe};
-        for (int k = 0; k < 4; ++k) {
-            match(T.part(chain[k]), S.part(chain[k]), k < 3 ? T.part(chain[k + 1]) : -1,
-                  k < 3 ? S.part(chain[k + 1]) : -1, T.chains.left, S.chains.left);
-        }
-    }
-    // Arms, when both have them.
-    for (size_t side = 0; side < 2; ++side) {
-        const ArmChain& ta = T.chains.arm[side];
-        const ArmChain& sa = S.chains.arm[side];
-        if (!ta.found() || !sa.found()) continue;
-        const Vector3d& tf = T.chains.forward;
-        const Vector3d& sf = S.chains.forward;
-        if (ta.clavicle >= 0 && sa.clavicle >= 0)
-            match(ta.clavicle, sa.clavicle, ta.shoulder, sa.shoulder, tf, sf);
-        match(ta.shoulder, sa.shoulder, ta.elbow, sa.elbow, tf, sf);
-        match(ta.elbow, sa.elbow, ta.wrist, sa.wrist, tf, sf);
-        match(ta.wrist, sa.wrist, ta.hand_end, sa.hand_end, tf, sf);
-    }
-    // Other joints of the same name (fingers, face, props, between two rigs of one
-    // convention) follow their namesakes with the correction of the matched joint above them.
-    for (int t = 1; t < n; ++t) {
-        if (source_joint_[static_cast<size_t>(t)] >= 0 || ts.is_end_site(t)) continue;
-        const int s = source.skeleton->Find(ts.name(t));
-        if (s < 0 || source.skeleton->is_end_site(s)) continue;
-        source_joint_[static_cast<size_t>(t)] = s;
-        inherit[static_cast<size_t>(t)] = 1;
-    }
-    // Bone ends without a next joint keep the correction of the matched joint above them.
-    for (int t = 1; t < n; ++t) {
-        if (!inherit[static_cast<size_t>(t)]) continue;
-        for (int a = ts.parent(t); a >= 0; a = ts.parent(a)) {
-            if (source_joint_[static_cast<size_t>(a)] >= 0) {
-                correction_[static_cast<size_t>(t)] = correction_[static_cast<size_t>(a)];
-                break;
-            }
-        }
-    }
+    JointMatcher matcher(S, T, source_axes_, target_axes_, source_joint_, correction_);
+    matcher.MatchPelvis();
+    matcher.MatchSpine(target.parts.head_top, source.parts.head_top);
+    matcher.MatchLegs();
+    matcher.MatchArms();
+    matcher.MatchNamesakesAndInherit(ts, *source.skeleton);
 
     target_rig_.skeleton = target.skeleton;
     target_rig_.parts = target.parts;
