@@ -211,10 +211,11 @@ std::array<int, 2> ParseImageSize(const std::string& text) {
             core::ParseInteger<int>(text.substr(x + 1), side, where, "height")};
 }
 
-render::SequenceReport RenderScenario(const scene::Scene& scene, const RenderInputs& in,
-                                      const RenderOptions& o, const fs::path& dir,
-                                      const render::ProgressFn& progress) {
-    render::SequenceSettings s;
+namespace {
+
+// The camera, the image size, samples, seed, render mode and sun: options over the scene's.
+void ReadImageOptions(const scene::Scene& scene, const RenderOptions& o,
+                      render::SequenceSettings& s) {
     const std::string camera = o.camera.value_or(scene.render.camera.value_or("side"));
     if (!render::ParseCameraKind(camera, s.camera)) {
         const std::string where = o.camera ? "--camera" : scene.file.string() + ": render.camera";
@@ -236,13 +237,18 @@ render::SequenceReport RenderScenario(const scene::Scene& scene, const RenderInp
     if (o.sun_angle_deg < 0 || o.sun_angle_deg > 20)
         throw core::InputError(fmt::format("sun angle {} deg: expected 0 to 20", o.sun_angle_deg));
     s.image.lighting.sun_angle_deg = static_cast<float>(o.sun_angle_deg);
+    s.image.denoise = o.denoise;
+}
+
+// The frames, what is written of them and how they are annotated.
+void ReadOutputOptions(const scene::Scene& scene, const RenderOptions& o,
+                       render::SequenceSettings& s) {
     s.first = o.first;
     s.last = o.last;
     if (o.frame_step < 1 || o.frame_step > 100000)
         throw core::InputError(fmt::format("frame step {}: expected 1 or more", o.frame_step));
     s.step = o.frame_step;
     s.variance = o.variance;
-    s.image.denoise = o.denoise;
     if (o.variance && o.denoise)
         throw core::InputError(
             "variance images and denoising: a denoised pixel's error is not "
@@ -261,10 +267,64 @@ render::SequenceReport RenderScenario(const scene::Scene& scene, const RenderInp
     if (o.color != "behaviour" && o.color != "side")
         throw core::InputError(fmt::format("--color {}: expected behaviour or side", o.color));
     s.color_by_behaviour = o.color == "behaviour";
-    if (s.video && (size[0] % 2 || size[1] % 2)) {
-        throw core::InputError(fmt::format(
-            "size {}x{}: a video needs even width and height (yuv420p)", size[0], size[1]));
+    if (s.video && (s.image.width % 2 || s.image.height % 2)) {
+        throw core::InputError(
+            fmt::format("size {}x{}: a video needs even width and height (yuv420p)", s.image.width,
+                        s.image.height));
     }
+}
+
+// The path sample nearest the root in every frame, searched forward from the last.
+std::vector<int> NearestPathSamples(const std::vector<planner::PathSample>& path,
+                                    const mocap::JointPositions& joints) {
+    std::vector<int> nearest;
+    int k = 0;
+    for (int f = 0; f < joints.num_frames(); ++f) {
+        const Eigen::Vector2d root = joints.At(f, 0).head<2>();
+        auto dist = [&](int i) { return (path[static_cast<size_t>(i)].position - root).norm(); };
+        const int window = std::min(static_cast<int>(path.size()) - 1, k + 30);
+        int best = k;
+        for (int i = k; i <= window; ++i) best = dist(i) < dist(best) ? i : best;
+        nearest.push_back(k = best);
+    }
+    return nearest;
+}
+
+// The five boxes of the reduced model at path sample `p`, as wire boxes.
+void AppendBoxes(const planner::PathSample& p,
+                 const std::array<planner::BoxParams, planner::kNumBoxes>& boxes,
+                 render::DynamicShapes& out) {
+    for (int b = 0; b < planner::kNumBoxes; ++b) {
+        const planner::BoxParams& bp = boxes[static_cast<size_t>(b)];
+        const double h = p.heights[static_cast<size_t>(b)];
+        const double lo = h - bp.below_m, hi = h + bp.above_m;
+        render::AppendWireBox(
+            Eigen::Vector3f(static_cast<float>(p.position.x()), static_cast<float>(p.position.y()),
+                            static_cast<float>(0.5 * (lo + hi))),
+            Eigen::Vector3f(static_cast<float>(2 * bp.half_depth_m),
+                            static_cast<float>(2 * bp.half_width_m), static_cast<float>(hi - lo)),
+            static_cast<float>(p.heading_rad), 0.008f, BoxColor(b), out);
+    }
+}
+
+// The top of the motion (the highest joint of any frame), metres.
+float MotionTop(const mocap::JointPositions& joints) {
+    float top = 0;
+    for (int f = 0; f < joints.num_frames(); ++f) {
+        for (int j = 0; j < joints.num_joints(); ++j)
+            top = std::max(top, static_cast<float>(joints.Height(f, j)));
+    }
+    return top;
+}
+
+}  // namespace
+
+render::SequenceReport RenderScenario(const scene::Scene& scene, const RenderInputs& in,
+                                      const RenderOptions& o, const fs::path& dir,
+                                      const render::ProgressFn& progress) {
+    render::SequenceSettings s;
+    ReadImageOptions(scene, o, s);
+    ReadOutputOptions(scene, o, s);
     if (in.motion.num_frames() == 0) throw core::InputError("the motion has no frames");
     s.video_settings.fps = in.motion.fps() / s.step;
 
@@ -278,13 +338,8 @@ render::SequenceReport RenderScenario(const scene::Scene& scene, const RenderInp
     const render::EmbreeIsa isa = render::ResolveIsa(o.embree_isa);
     render::RenderWorld world(
         Device(isa), render::BuildStaticWorld(scene, &overlay, o.roadmap ? &in.roadmap : nullptr));
-    float top = 0;
-    for (int f = 0; f < joints.num_frames(); ++f) {
-        for (int j = 0; j < joints.num_joints(); ++j)
-            top = std::max(top, static_cast<float>(joints.Height(f, j)));
-    }
-    s.framing.bounds =
-        render::FramingBounds(scene, in.path.empty() ? nullptr : &overlay, top + 0.15f);
+    s.framing.bounds = render::FramingBounds(scene, in.path.empty() ? nullptr : &overlay,
+                                             MotionTop(joints) + 0.15f);
     s.framing.travel = Eigen::Vector2f(static_cast<float>(scene.goal.x - scene.start.x),
                                        static_cast<float>(scene.goal.y - scene.start.y));
 
@@ -295,33 +350,10 @@ render::SequenceReport RenderScenario(const scene::Scene& scene, const RenderInp
     motion.frame_labels = in.frame_labels;
     std::vector<int> nearest;
     if (o.boxes && in.boxes && !in.path.empty()) {
-        // The path sample nearest the root in every frame, searched forward from the last.
-        int k = 0;
-        for (int f = 0; f < joints.num_frames(); ++f) {
-            const Eigen::Vector2d root = joints.At(f, 0).head<2>();
-            auto dist = [&](int i) {
-                return (in.path[static_cast<size_t>(i)].position - root).norm();
-            };
-            const int window = std::min(static_cast<int>(in.path.size()) - 1, k + 30);
-            int best = k;
-            for (int i = k; i <= window; ++i) best = dist(i) < dist(best) ? i : best;
-            nearest.push_back(k = best);
-        }
+        nearest = NearestPathSamples(in.path, joints);
         motion.overlays = [&](int frame, render::DynamicShapes& out) {
-            const planner::PathSample& p =
-                in.path[static_cast<size_t>(nearest[static_cast<size_t>(frame)])];
-            for (int b = 0; b < planner::kNumBoxes; ++b) {
-                const planner::BoxParams& bp = (*in.boxes)[static_cast<size_t>(b)];
-                const double h = p.heights[static_cast<size_t>(b)];
-                const double lo = h - bp.below_m, hi = h + bp.above_m;
-                render::AppendWireBox(Eigen::Vector3f(static_cast<float>(p.position.x()),
-                                                      static_cast<float>(p.position.y()),
-                                                      static_cast<float>(0.5 * (lo + hi))),
-                                      Eigen::Vector3f(static_cast<float>(2 * bp.half_depth_m),
-                                                      static_cast<float>(2 * bp.half_width_m),
-                                                      static_cast<float>(hi - lo)),
-                                      static_cast<float>(p.heading_rad), 0.008f, BoxColor(b), out);
-            }
+            AppendBoxes(in.path[static_cast<size_t>(nearest[static_cast<size_t>(frame)])],
+                        *in.boxes, out);
         };
     }
     render::SequenceReport report = render::RenderSequence(world, motion, s, dir, progress);
