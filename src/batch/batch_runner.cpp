@@ -148,6 +148,99 @@ int BatchResult::Failed() const {
         std::count_if(outcomes.begin(), outcomes.end(), [](const auto& o) { return o.Failed(); }));
 }
 
+namespace {
+
+// The scenarios to run: each one's outcome row, and the jobs for those not up to date (the
+// index of each job's row in `job_outcome`).
+struct PendingJobs {
+    std::vector<Job> jobs;
+    std::vector<int> job_outcome;
+};
+
+// 1. What is up to date stays; the rest becomes jobs. Reserved: these live as long as the
+// batch, and a vector grown by doubling leaves its outgrown blocks as holes in the heap.
+PendingJobs FindPendingJobs(const std::vector<const ScenarioSpec*>& chosen, const BatchOptions& o,
+                            BatchResult& result) {
+    PendingJobs p;
+    p.jobs.reserve(chosen.size());
+    p.job_outcome.reserve(chosen.size());
+    result.outcomes.reserve(chosen.size());
+    const std::string batch_inputs = BatchInputsFingerprint(o);
+    for (const ScenarioSpec* spec : chosen) {
+        ScenarioOutcome& out = result.outcomes.emplace_back();
+        out.name = spec->name;
+        out.dir = o.output / spec->name;
+        const std::string fingerprint = ScenarioFingerprint(*spec, o, batch_inputs);
+        if (!o.force && UpToDate(out.dir, fingerprint)) {
+            out.status = core::ScenarioStatus::kOk;
+            out.skipped = true;
+            continue;
+        }
+        p.jobs.push_back({spec, fingerprint});
+        p.job_outcome.push_back(static_cast<int>(result.outcomes.size()) - 1);
+    }
+    return p;
+}
+
+// 3. The work of each job. The stamp goes first and comes back last: an interrupted scenario
+// is never taken for done. Old frames go too, so a shorter motion leaves no stale ones.
+std::vector<WorkerJob> PrepareWork(const BatchSpec& batch, const BatchOptions& o,
+                                   const std::vector<Job>& jobs, int threads_per_job) {
+    std::vector<WorkerJob> work;
+    work.reserve(jobs.size());
+    for (const Job& job : jobs) {
+        const fs::path dir = o.output / job.spec->name;
+        fs::create_directories(dir);
+        fs::remove(dir / "metrics.json");
+        fs::remove(dir / kWorkerThreads);
+        fs::remove_all(dir / "frames");
+        work.push_back(
+            {WorkerJobLine({*job.spec, job.Index(batch), job.fingerprint, threads_per_job}),
+             dir / kWorkerLog, dir / kWorkerPid, o.timeout_s});
+    }
+    return work;
+}
+
+// What the workers tell the batch: each job's start, its progress lines and its end.
+WorkerCallbacks ProgressCallbacks(const BatchSpec& batch, const BatchOptions& o, PendingJobs& p,
+                                  BatchResult& result, BatchProgress& progress,
+                                  std::vector<int>& running, size_t& started) {
+    WorkerCallbacks cb;
+    const int hw = core::HardwareThreads();
+    cb.started = [&](int j) {
+        ++started;
+        running.push_back(j);
+        progress.Started(p.job_outcome[static_cast<size_t>(j)]);
+    };
+    cb.line = [&](int j, const std::string& line) {
+        const int row = p.job_outcome[static_cast<size_t>(j)];
+        int done = 0, total = 0;
+        if (line.rfind("stage ", 0) == 0) {
+            p.jobs[static_cast<size_t>(j)].last_stage = line.substr(6);
+            if (const core::Stage st = StageNamed(line.substr(6)); st != core::Stage::kCount)
+                progress.Stage(row, st);
+        } else if (std::sscanf(line.c_str(), "frame %d %d", &done, &total) == 2) {
+            progress.Frame(row, done, total);
+        }
+    };
+    cb.finished = [&, hw](int j, const WorkerExit& exit) {
+        const int row = p.job_outcome[static_cast<size_t>(j)];
+        ScenarioOutcome& out = result.outcomes[static_cast<size_t>(row)];
+        RecordExit(batch, o, p.jobs[static_cast<size_t>(j)], result.jobs, exit, out);
+        if (out.Failed()) out.repro = ReproCommand(batch, *p.jobs[static_cast<size_t>(j)].spec, o);
+        const std::string status(core::ScenarioStatusName(out.status));
+        progress.Finished(
+            row, out.status == core::ScenarioStatus::kOk ? status : status + ": " + out.error,
+            out.wall_s);
+        fs::remove(out.dir / kWorkerThreads);
+        std::erase(running, j);
+        if (started == p.jobs.size()) WidenRunning(o.output, p.jobs, running, hw);
+    };
+    return cb;
+}
+
+}  // namespace
+
 BatchResult RunBatch(const BatchSpec& batch, const BatchOptions& options) {
     const core::Stopwatch wall;
     BatchOptions o = options;
@@ -158,35 +251,13 @@ BatchResult RunBatch(const BatchSpec& batch, const BatchOptions& options) {
     fs::create_directories(o.output);  // even for an empty shard, so a merge finds it
     const OutputLock lock(o.output);
     const int n = static_cast<int>(chosen.size()), hw = core::HardwareThreads();
-    // 1. What is up to date stays; the rest becomes jobs.
-    // Reserved: these live as long as the batch, and a vector grown by doubling leaves its
-    // outgrown blocks as holes in the heap.
-    std::vector<Job> jobs;
-    std::vector<int> job_outcome;
-    jobs.reserve(chosen.size());
-    job_outcome.reserve(chosen.size());
-    result.outcomes.reserve(chosen.size());
-    const std::string batch_inputs = BatchInputsFingerprint(o);
-    for (const ScenarioSpec* spec : chosen) {
-        const ScenarioSpec& s = *spec;
-        ScenarioOutcome& out = result.outcomes.emplace_back();
-        out.name = s.name;
-        out.dir = o.output / s.name;
-        const std::string fingerprint = ScenarioFingerprint(s, o, batch_inputs);
-        if (!o.force && UpToDate(out.dir, fingerprint)) {
-            out.status = core::ScenarioStatus::kOk;
-            out.skipped = true;
-            continue;
-        }
-        jobs.push_back({spec, fingerprint});
-        job_outcome.push_back(static_cast<int>(result.outcomes.size()) - 1);
-    }
-    if (jobs.empty()) {
+    PendingJobs pending = FindPendingJobs(chosen, o, result);
+    if (pending.jobs.empty()) {
         result.wall_s = wall.Elapsed();
         return result;  // nothing changed: not even the database is built
     }
     // As many workers as there is work for, sharing the hardware threads.
-    result.jobs = std::clamp(o.jobs > 0 ? o.jobs : hw, 1, static_cast<int>(jobs.size()));
+    result.jobs = std::clamp(o.jobs > 0 ? o.jobs : hw, 1, static_cast<int>(pending.jobs.size()));
     result.threads_per_job = std::max(1, hw / result.jobs);
     std::vector<std::string> names;
     names.reserve(chosen.size());
@@ -203,53 +274,12 @@ BatchResult RunBatch(const BatchSpec& batch, const BatchOptions& options) {
         shared_dir);
     malloc_trim(0);  // the batch holds none of it while its workers do
     result.shared_build_s = shared_watch.Elapsed();
-    // 3. `jobs` long-lived workers take the scenarios one after another. The stamp goes first
-    // and comes back last: an interrupted scenario is never taken for done. Old frames go
-    // too, so a shorter motion leaves no stale ones.
-    std::vector<WorkerJob> work;
-    work.reserve(jobs.size());
-    for (const Job& job : jobs) {
-        const fs::path dir = o.output / job.spec->name;
-        fs::create_directories(dir);
-        fs::remove(dir / "metrics.json");
-        fs::remove(dir / kWorkerThreads);
-        fs::remove_all(dir / "frames");
-        work.push_back(
-            {WorkerJobLine({*job.spec, job.Index(batch), job.fingerprint, result.threads_per_job}),
-             dir / kWorkerLog, dir / kWorkerPid, o.timeout_s});
-    }
-    WorkerCallbacks cb;
+    // 3. `jobs` long-lived workers take the scenarios one after another.
+    const std::vector<WorkerJob> work = PrepareWork(batch, o, pending.jobs, result.threads_per_job);
     std::vector<int> running;  // jobs started and not finished
     size_t started = 0;
-    cb.started = [&](int j) {
-        ++started;
-        running.push_back(j);
-        progress.Started(job_outcome[static_cast<size_t>(j)]);
-    };
-    cb.line = [&](int j, const std::string& line) {
-        const int row = job_outcome[static_cast<size_t>(j)];
-        int done = 0, total = 0;
-        if (line.rfind("stage ", 0) == 0) {
-            jobs[static_cast<size_t>(j)].last_stage = line.substr(6);
-            if (const core::Stage st = StageNamed(line.substr(6)); st != core::Stage::kCount)
-                progress.Stage(row, st);
-        } else if (std::sscanf(line.c_str(), "frame %d %d", &done, &total) == 2) {
-            progress.Frame(row, done, total);
-        }
-    };
-    cb.finished = [&](int j, const WorkerExit& exit) {
-        const int row = job_outcome[static_cast<size_t>(j)];
-        ScenarioOutcome& out = result.outcomes[static_cast<size_t>(row)];
-        RecordExit(batch, o, jobs[static_cast<size_t>(j)], result.jobs, exit, out);
-        if (out.Failed()) out.repro = ReproCommand(batch, *jobs[static_cast<size_t>(j)].spec, o);
-        const std::string status(core::ScenarioStatusName(out.status));
-        progress.Finished(
-            row, out.status == core::ScenarioStatus::kOk ? status : status + ": " + out.error,
-            out.wall_s);
-        fs::remove(out.dir / kWorkerThreads);
-        std::erase(running, j);
-        if (started == jobs.size()) WidenRunning(o.output, jobs, running, hw);
-    };
+    const WorkerCallbacks cb =
+        ProgressCallbacks(batch, o, pending, result, progress, running, started);
     const PoolStats pool = RunWorkers(WorkerArgv(batch, o, {shared_dir, result.jobs, batch.name}),
                                       work, {result.jobs, o.scenarios_per_worker}, cb);
     result.workers_started = pool.workers_started;
