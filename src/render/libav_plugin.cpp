@@ -70,6 +70,83 @@ struct Encoder {
     }
 };
 
+// The encoder of a format: x264 (or any H.264), VP9 or animated WebP.
+const AVCodec* FindEncoder(VideoFormat kind) {
+    if (kind == VideoFormat::kMp4H264) {
+        const AVCodec* encoder = avcodec_find_encoder_by_name("libx264");
+        return encoder ? encoder : avcodec_find_encoder(AV_CODEC_ID_H264);
+    }
+    return avcodec_find_encoder_by_name(kind == VideoFormat::kWebmVp9 ? "libvpx-vp9"
+                                                                      : "libwebp_anim");
+}
+
+// The codec context: size, rate, BT.709 colour, and each format's quality settings.
+void OpenCodec(Encoder& s, const AVCodec* encoder, const VideoSettings& settings, AVRational rate) {
+    const VideoFormat kind = settings.format;
+    s.codec = avcodec_alloc_context3(encoder);
+    s.codec->width = s.out_width;
+    s.codec->height = s.out_height;
+    s.codec->pix_fmt = AV_PIX_FMT_YUV420P;
+    s.codec->time_base = av_inv_q(rate);
+    s.codec->framerate = rate;
+    s.codec->gop_size = static_cast<int>(std::lround(2 * settings.fps));
+    s.codec->thread_count = settings.threads;
+    if (s.format->oformat->flags & AVFMT_GLOBALHEADER)
+        s.codec->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
+    s.codec->color_primaries = AVCOL_PRI_BT709;
+    s.codec->color_trc = AVCOL_TRC_BT709;
+    s.codec->colorspace = AVCOL_SPC_BT709;
+    s.codec->color_range = AVCOL_RANGE_MPEG;
+    if (kind == VideoFormat::kMp4H264) {
+        av_opt_set(s.codec->priv_data, "preset", settings.preset.c_str(), 0);
+        av_opt_set(s.codec->priv_data, "crf", std::to_string(settings.crf).c_str(), 0);
+    } else if (kind == VideoFormat::kWebmVp9) {
+        // Constant quality at libvpx's fastest settings: a batch encodes while it renders.
+        av_opt_set(s.codec->priv_data, "deadline", "realtime", 0);
+        av_opt_set(s.codec->priv_data, "cpu-used", "8", 0);
+        av_opt_set(s.codec->priv_data, "crf", std::to_string(settings.crf + 12).c_str(), 0);
+        s.codec->bit_rate = 0;
+    } else {
+        av_opt_set(s.codec->priv_data, "quality", "55", 0);
+    }
+    if (const int ret = avcodec_open2(s.codec, encoder, nullptr); ret < 0)
+        s.Fail(fmt::format("opening the {} encoder", encoder->name), ret);
+}
+
+// The stream, the file and its header, then the frame the pictures are converted into.
+void OpenStream(Encoder& s, VideoFormat kind, AVRational rate) {
+    s.stream = avformat_new_stream(s.format, nullptr);
+    s.stream->time_base = s.codec->time_base;
+    s.stream->avg_frame_rate = rate;
+    avcodec_parameters_from_context(s.stream->codecpar, s.codec);
+    int ret = avio_open(&s.format->pb, s.temp->path().c_str(), AVIO_FLAG_WRITE);
+    if (ret < 0) s.Fail("opening the file", ret);
+    AVDictionary* options = nullptr;
+    if (kind == VideoFormat::kMp4H264) av_dict_set(&options, "movflags", "+faststart", 0);
+    if (kind == VideoFormat::kAnimatedWebp) av_dict_set(&options, "loop", "0", 0);  // forever
+    ret = avformat_write_header(s.format, &options);
+    av_dict_free(&options);
+    if (ret < 0) s.Fail("writing the header", ret);
+    s.frame = av_frame_alloc();
+    s.frame->format = AV_PIX_FMT_YUV420P;
+    s.frame->width = s.out_width;
+    s.frame->height = s.out_height;
+    if ((ret = av_frame_get_buffer(s.frame, 0)) < 0) s.Fail("allocating a frame", ret);
+    s.packet = av_packet_alloc();
+}
+
+// The RGB to YUV converter: BT.709 limited range, as players assume for HD H.264 without
+// colour tags; area-averaged when the video is smaller than the frames.
+void OpenConverter(Encoder& s, const std::filesystem::path& path) {
+    s.sws = sws_getContext(s.width, s.height, AV_PIX_FMT_RGB24, s.out_width, s.out_height,
+                           AV_PIX_FMT_YUV420P, s.out_width < s.width ? SWS_AREA : SWS_BILINEAR,
+                           nullptr, nullptr, nullptr);
+    if (!s.sws)
+        throw core::InputError({path.string()}, "video: cannot create the RGB to YUV converter");
+    sws_setColorspaceDetails(s.sws, sws_getCoefficients(SWS_CS_ITU709), 1,
+                             sws_getCoefficients(SWS_CS_ITU709), 0, 0, 1 << 16, 1 << 16);
+}
+
 std::unique_ptr<Encoder> OpenEncoder(const std::filesystem::path& path, int width, int height,
                                      const VideoSettings& settings) {
     auto encoder_state = std::make_unique<Encoder>();
@@ -98,75 +175,18 @@ std::unique_ptr<Encoder> OpenEncoder(const std::filesystem::path& path, int widt
     const char* container = kind == VideoFormat::kMp4H264   ? "mp4"
                             : kind == VideoFormat::kWebmVp9 ? "webm"
                                                             : "webp";
-    int ret = avformat_alloc_output_context2(&s.format, nullptr, container, s.temp->path().c_str());
+    const int ret =
+        avformat_alloc_output_context2(&s.format, nullptr, container, s.temp->path().c_str());
     if (ret < 0) s.Fail(fmt::format("creating the {} container", container), ret);
-    const AVCodec* encoder = nullptr;
-    if (kind == VideoFormat::kMp4H264) {
-        encoder = avcodec_find_encoder_by_name("libx264");
-        if (!encoder) encoder = avcodec_find_encoder(AV_CODEC_ID_H264);
-    } else {
-        encoder = avcodec_find_encoder_by_name(kind == VideoFormat::kWebmVp9 ? "libvpx-vp9"
-                                                                             : "libwebp_anim");
-    }
+    const AVCodec* encoder = FindEncoder(kind);
     if (!encoder) {
         throw core::InputError({path.string()},
                                fmt::format("video: FFmpeg has no encoder for {}", container));
     }
-    s.codec = avcodec_alloc_context3(encoder);
-    s.codec->width = s.out_width;
-    s.codec->height = s.out_height;
-    s.codec->pix_fmt = AV_PIX_FMT_YUV420P;
     const AVRational rate = av_d2q(settings.fps, 100000);
-    s.codec->time_base = av_inv_q(rate);
-    s.codec->framerate = rate;
-    s.codec->gop_size = static_cast<int>(std::lround(2 * settings.fps));
-    s.codec->thread_count = settings.threads;
-    if (s.format->oformat->flags & AVFMT_GLOBALHEADER)
-        s.codec->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
-    s.codec->color_primaries = AVCOL_PRI_BT709;
-    s.codec->color_trc = AVCOL_TRC_BT709;
-    s.codec->colorspace = AVCOL_SPC_BT709;
-    s.codec->color_range = AVCOL_RANGE_MPEG;
-    if (kind == VideoFormat::kMp4H264) {
-        av_opt_set(s.codec->priv_data, "preset", settings.preset.c_str(), 0);
-        av_opt_set(s.codec->priv_data, "crf", std::to_string(settings.crf).c_str(), 0);
-    } else if (kind == VideoFormat::kWebmVp9) {
-        // Constant quality at libvpx's fastest settings: a batch encodes while it renders.
-        av_opt_set(s.codec->priv_data, "deadline", "realtime", 0);
-        av_opt_set(s.codec->priv_data, "cpu-used", "8", 0);
-        av_opt_set(s.codec->priv_data, "crf", std::to_string(settings.crf + 12).c_str(), 0);
-        s.codec->bit_rate = 0;
-    } else {
-        av_opt_set(s.codec->priv_data, "quality", "55", 0);
-    }
-    if ((ret = avcodec_open2(s.codec, encoder, nullptr)) < 0)
-        s.Fail(fmt::format("opening the {} encoder", encoder->name), ret);
-    s.stream = avformat_new_stream(s.format, nullptr);
-    s.stream->time_base = s.codec->time_base;
-    s.stream->avg_frame_rate = rate;
-    avcodec_parameters_from_context(s.stream->codecpar, s.codec);
-    if ((ret = avio_open(&s.format->pb, s.temp->path().c_str(), AVIO_FLAG_WRITE)) < 0)
-        s.Fail("opening the file", ret);
-    AVDictionary* options = nullptr;
-    if (kind == VideoFormat::kMp4H264) av_dict_set(&options, "movflags", "+faststart", 0);
-    if (kind == VideoFormat::kAnimatedWebp) av_dict_set(&options, "loop", "0", 0);  // forever
-    ret = avformat_write_header(s.format, &options);
-    av_dict_free(&options);
-    if (ret < 0) s.Fail("writing the header", ret);
-    s.frame = av_frame_alloc();
-    s.frame->format = AV_PIX_FMT_YUV420P;
-    s.frame->width = s.out_width;
-    s.frame->height = s.out_height;
-    if ((ret = av_frame_get_buffer(s.frame, 0)) < 0) s.Fail("allocating a frame", ret);
-    s.packet = av_packet_alloc();
-    // BT.709 limited range, as players assume for HD H.264 without colour tags.
-    s.sws = sws_getContext(width, height, AV_PIX_FMT_RGB24, s.out_width, s.out_height,
-                           AV_PIX_FMT_YUV420P, s.out_width < width ? SWS_AREA : SWS_BILINEAR,
-                           nullptr, nullptr, nullptr);
-    if (!s.sws)
-        throw core::InputError({path.string()}, "video: cannot create the RGB to YUV converter");
-    sws_setColorspaceDetails(s.sws, sws_getCoefficients(SWS_CS_ITU709), 1,
-                             sws_getCoefficients(SWS_CS_ITU709), 0, 0, 1 << 16, 1 << 16);
+    OpenCodec(s, encoder, settings, rate);
+    OpenStream(s, kind, rate);
+    OpenConverter(s, path);
     return encoder_state;
 }
 
