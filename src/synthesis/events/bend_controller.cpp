@@ -110,6 +110,85 @@ void RaiseWhereTheHeadHits(const CharacterRig& rig, const std::vector<SynthFrame
     if (raised) depth = SmoothAbove(depth);
 }
 
+// The bend example closest in depth to `deepest`; its lowest-head frame is the pose to bend
+// into, its pelvis's rotation taken relative to its heading.
+struct BendPose {
+    const EventSource* source = nullptr;
+    int peak = 0;
+    const Pose* pose = nullptr;
+    Eigen::Quaterniond rel = Eigen::Quaterniond::Identity();
+};
+BendPose ClosestBend(const std::vector<EventSource>& bends, double deepest) {
+    BendPose b;
+    b.source = &bends.front();
+    for (const EventSource& e : bends) {
+        if (std::abs(e.params.bend_depth_m - deepest) <
+            std::abs(b.source->params.bend_depth_m - deepest))
+            b.source = &e;
+    }
+    const motiondb::ExampleWindow& w = b.source->window;
+    b.peak = w.peak >= 0 ? w.peak : (w.first + w.last) / 2;
+    b.pose = &b.source->motion->poses[static_cast<size_t>(b.peak)];
+    b.rel = YawRotation(FacingYaw(b.pose->rotations[0])).inverse() * b.pose->rotations[0];
+    return b;
+}
+
+// How far to bend (alpha_max, by bisection) for the head's top to reach `limit` (file units)
+// in `walk` at heading `yaw`, and how far to lower the pelvis (a crouch) where even the full
+// bend does not.
+struct BendFactor {
+    double alpha_max = 1, crouch = 0;
+};
+BendFactor FindBendFactor(const CharacterRig& rig, const Pose& walk, double yaw, const BendPose& b,
+                          double limit) {
+    auto head_top = [&](double alpha) {
+        return HeadTopHeight(rig, Compose(rig, walk, yaw, *b.pose, b.rel, alpha));
+    };
+    double lo = 0, hi = 1;
+    if (head_top(1.0) <= limit) {
+        for (int it = 0; it < 30; ++it) {
+            const double mid = 0.5 * (lo + hi);
+            (head_top(mid) <= limit ? hi : lo) = mid;
+        }
+    }
+    return {hi, std::max(0.0, head_top(hi) - limit)};
+}
+
+// How far the head leads the hips along the heading, bent over (metres).
+double HeadLead(const CharacterRig& rig, const Pose& walk, double yaw, const BendPose& b,
+                double alpha) {
+    Eigen::Matrix3Xd joints;
+    PoseJointPositions(*rig.skeleton, Compose(rig, walk, yaw, *b.pose, b.rel, alpha), joints);
+    const Eigen::Vector3d forward = YawRotation(yaw) * Eigen::Vector3d::UnitZ();
+    return std::max(0.0,
+                    (joints.col(rig.parts[mocap::BodyPart::kHead]) - joints.col(0)).dot(forward) *
+                        rig.unit_to_m);
+}
+
+// The walk's frames bent by `depth` of the full bend, the pelvis sunk by as much of the
+// crouch. The knees bend for it: the feet stay where locomotion put them (lowering the root
+// alone would sink them into the floor).
+void AppendBentFrames(const CharacterRig& rig, const std::vector<SynthFrame>& walk,
+                      const FilePath& path, double s_from, double step, const BendPose& b,
+                      const BendFactor& factor, const std::vector<double>& depth,
+                      std::vector<SynthFrame>& out) {
+    Eigen::Matrix3Xd joints;
+    for (size_t i = 0; i < walk.size(); ++i) {
+        const double s = s_from + static_cast<int>(i) * step;
+        const double u = depth[i];
+        SynthFrame f = walk[i];
+        f.pose = Compose(rig, f.pose, path.At(s).yaw, *b.pose, b.rel, factor.alpha_max * u);
+        if (factor.crouch * u > 0) {
+            PoseJointPositions(*rig.skeleton, f.pose, joints);
+            f.pose.root_position.y() -= factor.crouch * u;
+            for (int side = 0; side < 2; ++side)
+                SolveLegIk(rig, f.pose, side, joints.col(rig.ankle[static_cast<size_t>(side)]),
+                           1.0);
+        }
+        out.push_back(std::move(f));
+    }
+}
+
 }  // namespace
 
 void RunBend(const CharacterRig& rig, const LocomotionBlender& blender,
@@ -123,19 +202,8 @@ void RunBend(const CharacterRig& rig, const LocomotionBlender& blender,
             deepest_s = s;
         }
     }
-    // 1. The bend example closest in depth; its lowest-head frame is the pose to bend into.
-    const EventSource* best = &bends.front();
-    for (const EventSource& e : bends) {
-        if (std::abs(e.params.bend_depth_m - deepest) <
-            std::abs(best->params.bend_depth_m - deepest))
-            best = &e;
-    }
-    const SourceMotion& m = *best->motion;
-    const int peak =
-        best->window.peak >= 0 ? best->window.peak : (best->window.first + best->window.last) / 2;
-    const Pose& bend = m.poses[static_cast<size_t>(peak)];
-    const Eigen::Quaterniond bend_rel =
-        YawRotation(FacingYaw(bend.rotations[0])).inverse() * bend.rotations[0];
+    // 1. The bend example closest in depth.
+    const BendPose b = ClosestBend(bends, deepest);
     // 2. Walk through the piece; the legs and root come from locomotion.
     std::vector<SynthFrame> walk;
     ControllerReport walk_report;
@@ -144,67 +212,33 @@ void RunBend(const CharacterRig& rig, const LocomotionBlender& blender,
     for (const auto& [clip, w] : walk_report.clips) report.clips[clip] += w;
     for (const std::string& note : walk_report.notes) report.notes.push_back(note);
     const double step = (req.s_to - req.s_from) / n;
-    // 3. The bend factor (bisection) for the head to clear the obstacle at the deepest frame.
+    // 3. The bend factor for the head to clear the obstacle at the deepest frame.
     const size_t k = static_cast<size_t>(
         std::clamp(static_cast<int>(std::lround((deepest_s - req.s_from) / step)), 0, n - 1));
     const double limit = req.head_limit_m / rig.unit_to_m - 0.03 / rig.unit_to_m;
     const double yaw_k = path.At(req.s_from + k * step).yaw;
-    auto head_top = [&](double alpha, double drop) {
-        Pose p = Compose(rig, walk[k].pose, yaw_k, bend, bend_rel, alpha);
-        p.root_position.y() -= drop;
-        return HeadTopHeight(rig, p);
-    };
-    double lo = 0, hi = 1;
-    if (head_top(1.0, 0) <= limit) {
-        for (int it = 0; it < 30; ++it) {
-            const double mid = 0.5 * (lo + hi);
-            (head_top(mid, 0) <= limit ? hi : lo) = mid;
-        }
-    }
-    const double alpha_max = hi;
-    const double crouch = std::max(0.0, head_top(alpha_max, 0) - limit);
+    const BendFactor factor = FindBendFactor(rig, walk[k].pose, yaw_k, b, limit);
     // 4. Compose every frame, following the planner's head profile. Bent over, the head leads
     //    the hips by `lead`; the whole span from hips to head must be low enough, so each frame
     //    bends as deep as the planner asks anywhere in that span.
-    Eigen::Matrix3Xd joints;
-    PoseJointPositions(*rig.skeleton, Compose(rig, walk[k].pose, yaw_k, bend, bend_rel, alpha_max),
-                       joints);
-    const Eigen::Vector3d forward = YawRotation(yaw_k) * Eigen::Vector3d::UnitZ();
-    const double lead =
-        std::max(0.0, (joints.col(rig.parts[mocap::BodyPart::kHead]) - joints.col(0)).dot(forward) *
-                          rig.unit_to_m);
+    const double lead = HeadLead(rig, walk[k].pose, yaw_k, b, factor.alpha_max);
     std::vector<double> depth(static_cast<size_t>(n));
     for (int i = 0; i < n; ++i) {
-        const double s = req.s_from + i * step;
-        const double drop = DropAhead(req.head_drop_m, s, lead);
+        const double drop = DropAhead(req.head_drop_m, req.s_from + i * step, lead);
         depth[static_cast<size_t>(i)] = deepest > 0 ? std::clamp(drop / deepest, 0.0, 1.0) : 0.0;
     }
     depth = SmoothAbove(depth);
-    RaiseWhereTheHeadHits(rig, walk, path, req, bend, bend_rel, alpha_max, crouch, lead, deepest,
-                          step, depth);
-    for (int i = 0; i < n; ++i) {
-        const double s = req.s_from + i * step;
-        const double u = depth[static_cast<size_t>(i)];
-        SynthFrame f = walk[static_cast<size_t>(i)];
-        f.pose = Compose(rig, f.pose, path.At(s).yaw, bend, bend_rel, alpha_max * u);
-        if (crouch * u > 0) {
-            // The pelvis sinks and the knees bend: the feet stay where locomotion put them
-            // (lowering the root alone would sink them into the floor).
-            PoseJointPositions(*rig.skeleton, f.pose, joints);
-            f.pose.root_position.y() -= crouch * u;
-            for (int side = 0; side < 2; ++side)
-                SolveLegIk(rig, f.pose, side, joints.col(rig.ankle[static_cast<size_t>(side)]),
-                           1.0);
-        }
-        out.push_back(std::move(f));
-    }
-    report.clips[m.clip + (m.mirrored ? ":mirrored" : "")] += alpha_max;
+    RaiseWhereTheHeadHits(rig, walk, path, req, *b.pose, b.rel, factor.alpha_max, factor.crouch,
+                          lead, deepest, step, depth);
+    AppendBentFrames(rig, walk, path, req.s_from, step, b, factor, depth, out);
+    const SourceMotion& m = *b.source->motion;
+    report.clips[m.clip + (m.mirrored ? ":mirrored" : "")] += factor.alpha_max;
     report.notes.push_back(fmt::format(
         "upper body from bend example {} frame {} (head drop {:.2f} m) at factor {:.2f}, "
         "pelvis lowered {:.3f} m, for a head limit of {:.2f} m; the head leads the hips "
         "by {:.2f} m",
-        m.clip, peak, best->params.bend_depth_m, alpha_max, crouch * rig.unit_to_m,
-        req.head_limit_m, lead));
+        m.clip, b.peak, b.source->params.bend_depth_m, factor.alpha_max,
+        factor.crouch * rig.unit_to_m, req.head_limit_m, lead));
 }
 
 }  // namespace mocapnav::synthesis
