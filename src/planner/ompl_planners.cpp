@@ -128,6 +128,73 @@ ob::PlannerPtr MakeBaseline(const PlannerSettings& s, const ob::SpaceInformation
     }
 }
 
+// OMPL's solution path as the plan's: its states, its length, and samples at the frame rate
+// along OMPL's own interpolation, the heights as the planner left them.
+void TakeSolution(const og::PathGeometric& path, const PlannerSettings& s, PlanResult& r) {
+    for (size_t i = 0; i < path.getStateCount(); ++i) {
+        const ob::State* st = path.getState(i);
+        const double h = BoxModelStateSpace::Heading(st);
+        r.raw.push_back(
+            {BoxModelStateSpace::Position(st), Eigen::Vector2d(std::cos(h), std::sin(h))});
+    }
+    r.raw_length_m = path.length();
+    og::PathGeometric dense = path;
+    dense.interpolate(std::max<unsigned>(
+        2, static_cast<unsigned>(std::ceil(path.length() * s.fps / s.walk_speed_mps))));
+    double arc = 0;
+    for (size_t i = 0; i < dense.getStateCount(); ++i) {
+        const ob::State* st = dense.getState(i);
+        if (i > 0)
+            arc += (BoxModelStateSpace::Position(st) -
+                    BoxModelStateSpace::Position(dense.getState(i - 1)))
+                       .norm();
+        PathSample ps;
+        ps.s_m = arc;
+        ps.t_s = arc / s.walk_speed_mps;
+        ps.position = BoxModelStateSpace::Position(st);
+        ps.heading_rad = BoxModelStateSpace::Heading(st);
+        ps.heights = BoxModelStateSpace::Heights(st);
+        r.samples.push_back(ps);
+    }
+}
+
+// Start and goal, with the heights a Chainmail repair gives them (neutral where free); false,
+// with the status said, when either collides.
+bool SetStartAndGoal(const scene::Scene& scene, PlanningContext& context,
+                     ob::ProblemDefinition& pdef, PlanResult& r) {
+    ob::ScopedState<> start(context.si()), goal(context.si());
+    for (auto [pose, state] :
+         {std::pair{scene.start, start.get()}, std::pair{scene.goal, goal.get()}}) {
+        const Eigen::Vector2d p(pose.x, pose.y),
+            d(std::cos(pose.heading_rad), std::sin(pose.heading_rad));
+        BoxModelStateSpace::Set(state, p, pose.heading_rad, context.checker().Repair(p, d).heights);
+    }
+    if (!context.si()->isValid(start.get())) {
+        r.status = PlanStatus::kStartBlocked;
+        r.reason = "the start collides";
+        return false;
+    }
+    if (!context.si()->isValid(goal.get())) {
+        r.status = PlanStatus::kGoalBlocked;
+        r.reason = "the goal collides";
+        return false;
+    }
+    pdef.setStartAndGoalStates(start, goal);
+    return true;
+}
+
+// The roadmap or trees the planner grew, as learning statistics.
+void TakeLearningStats(const ob::Planner& planner, const PlanningContext& context, double seconds,
+                       PlanResult& r) {
+    r.learning.seconds = seconds;
+    ob::PlannerData data(context.si());
+    planner.getPlannerData(data);
+    r.rrt_states = static_cast<long>(data.numVertices());
+    r.learning.milestones = r.rrt_states;
+    r.learning.edges = static_cast<long>(data.numEdges());
+    r.learning.collision_tests = context.world().tests();
+}
+
 }  // namespace
 
 PlanResult PlanOmplBaseline(const scene::Scene& scene, const BoxModelParams& params,
@@ -145,25 +212,7 @@ PlanResult PlanOmplBaseline(const scene::Scene& scene, const BoxModelParams& par
                                                       seed);
     });
     auto pdef = std::make_shared<ob::ProblemDefinition>(context.si());
-    ob::ScopedState<> start(context.si()), goal(context.si());
-    // Start and goal keep the heights a Chainmail repair gives them (neutral where free).
-    for (auto [pose, state] :
-         {std::pair{scene.start, start.get()}, std::pair{scene.goal, goal.get()}}) {
-        const Eigen::Vector2d p(pose.x, pose.y),
-            d(std::cos(pose.heading_rad), std::sin(pose.heading_rad));
-        BoxModelStateSpace::Set(state, p, pose.heading_rad, context.checker().Repair(p, d).heights);
-    }
-    if (!context.si()->isValid(start.get())) {
-        r.status = PlanStatus::kStartBlocked;
-        r.reason = "the start collides";
-        return r;
-    }
-    if (!context.si()->isValid(goal.get())) {
-        r.status = PlanStatus::kGoalBlocked;
-        r.reason = "the goal collides";
-        return r;
-    }
-    pdef->setStartAndGoalStates(start, goal);
+    if (!SetStartAndGoal(scene, context, *pdef, r)) return r;
     if (s.kind == PlannerKind::kBitStar || s.kind == PlannerKind::kRrtStar) {
         auto objective = std::make_shared<PathLengthRejectionInformed>(context.si());
         // Any solution satisfies it: the optimizing planners stop at their first, as the rest.
@@ -178,13 +227,7 @@ PlanResult PlanOmplBaseline(const scene::Scene& scene, const BoxModelParams& par
         timed_out = timed_out || watch.Elapsed() > s.ompl_max_time_s;
         return ++checks > s.rrt_max_iterations || timed_out;
     }));
-    r.learning.seconds = watch.Elapsed();
-    ob::PlannerData data(context.si());
-    planner->getPlannerData(data);
-    r.rrt_states = static_cast<long>(data.numVertices());
-    r.learning.milestones = r.rrt_states;
-    r.learning.edges = static_cast<long>(data.numEdges());
-    r.learning.collision_tests = context.world().tests();
+    TakeLearningStats(*planner, context, watch.Elapsed(), r);
     if (status != ob::PlannerStatus::EXACT_SOLUTION) {
         r.status = PlanStatus::kNoConnection;
         r.reason = timed_out ? fmt::format("{} found no path in {} s", name, s.ompl_max_time_s)
@@ -192,33 +235,7 @@ PlanResult PlanOmplBaseline(const scene::Scene& scene, const BoxModelParams& par
                                            s.rrt_max_iterations);
         return r;
     }
-    const auto* path = pdef->getSolutionPath()->as<og::PathGeometric>();
-    for (size_t i = 0; i < path->getStateCount(); ++i) {
-        const ob::State* st = path->getState(i);
-        const double h = BoxModelStateSpace::Heading(st);
-        r.raw.push_back(
-            {BoxModelStateSpace::Position(st), Eigen::Vector2d(std::cos(h), std::sin(h))});
-    }
-    r.raw_length_m = path->length();
-    // Samples at the frame rate along OMPL's own interpolation, heights as the planner left them.
-    og::PathGeometric dense = *path;
-    dense.interpolate(std::max<unsigned>(
-        2, static_cast<unsigned>(std::ceil(path->length() * s.fps / s.walk_speed_mps))));
-    double arc = 0;
-    for (size_t i = 0; i < dense.getStateCount(); ++i) {
-        const ob::State* st = dense.getState(i);
-        if (i > 0)
-            arc += (BoxModelStateSpace::Position(st) -
-                    BoxModelStateSpace::Position(dense.getState(i - 1)))
-                       .norm();
-        PathSample ps;
-        ps.s_m = arc;
-        ps.t_s = arc / s.walk_speed_mps;
-        ps.position = BoxModelStateSpace::Position(st);
-        ps.heading_rad = BoxModelStateSpace::Heading(st);
-        ps.heights = BoxModelStateSpace::Heights(st);
-        r.samples.push_back(ps);
-    }
+    TakeSolution(*pdef->getSolutionPath()->as<og::PathGeometric>(), s, r);
     r.status = PlanStatus::kSolved;
     return r;
 }
