@@ -145,6 +145,103 @@ std::string Worse(const std::string& a, const std::string& b) {
     return rank(a) >= rank(b) ? a : b;
 }
 
+namespace {
+
+// One comparison's state: the options, the machine, and the ISA each scenario was judged by.
+class Comparer {
+  public:
+    explicit Comparer(const CompareOptions& o)
+        : o_(o),
+          machine_(o.machine.empty() ? HostName() : o.machine),
+          own_isa_(render::IsaName(render::ResolveIsa("auto"))) {}
+
+    const std::string& machine() const { return machine_; }
+    const std::string& IsaOf(const std::string& name) { return isa_of_[name]; }
+
+    // Two single files (images or videos) pair whatever their names.
+    ScenarioComparison Files(Kind kind) {
+        const std::string name = o_.baseline.stem().string();
+        const Tolerances t =
+            For(name, kind == Kind::kImage ? o_.candidate.parent_path().parent_path()
+                                           : o_.candidate.parent_path());
+        ScenarioComparison s =
+            CompareOne(name,
+                       kind == Kind::kImage
+                           ? CompareFrameFiles({{o_.baseline, o_.candidate}}, t, o_.output, name)
+                           : CompareVideos(o_.baseline, o_.candidate, t, o_.output, name),
+                       t);
+        Finish(s);
+        return s;
+    }
+
+    // Two folders of frames, paired by name.
+    ScenarioComparison FrameFolders() {
+        const std::string name = o_.baseline.filename().string();
+        const Tolerances t = For(name, o_.candidate.parent_path());
+        ScenarioComparison s = CompareOne(
+            name,
+            CompareFrameFiles(PairByName(Images(o_.baseline), Images(o_.candidate), name), t,
+                              o_.output, name),
+            t);
+        Finish(s);
+        return s;
+    }
+
+    // Two scenario folders: their frames (else their videos, for a run with --no-frames) and
+    // their scenario checks.
+    ScenarioComparison Scenario(const std::string& name, const fs::path& a, const fs::path& b) {
+        const Tolerances t = For(name, b);
+        const bool videos = Images(a / "frames").empty() && Images(b / "frames").empty() &&
+                            core::IsFile(a / "video.mp4") && core::IsFile(b / "video.mp4");
+        ScenarioComparison s = CompareOne(
+            name,
+            videos ? CompareVideos(a / "video.mp4", b / "video.mp4", t, o_.output, name)
+                   : CompareFrameFiles(PairByName(Images(a / "frames"), Images(b / "frames"), name),
+                                       t, o_.output, name),
+            t);
+        for (Check& c : ScenarioChecks(a, b, t)) s.checks.push_back(std::move(c));
+        Finish(s);
+        return s;
+    }
+
+    // Two batch folders: every scenario either holds, a scenario only one holds failing.
+    void Batches(std::vector<ScenarioComparison>& out) {
+        std::set<std::string> names;
+        for (const fs::path& side : {o_.baseline, o_.candidate})
+            for (const auto& e : fs::directory_iterator(side))
+                if (e.is_directory() && IsScenario(e.path()))
+                    names.insert(e.path().filename().string());
+        for (const std::string& name : names) {
+            const fs::path a = o_.baseline / name, b = o_.candidate / name;
+            if (IsScenario(a) && IsScenario(b)) {
+                out.push_back(Scenario(name, a, b));
+                continue;
+            }
+            ScenarioComparison s;
+            s.name = name;
+            s.checks.push_back(
+                {"scenario", "fail",
+                 fmt::format("only in the {}", IsScenario(a) ? "baseline" : "candidate")});
+            Finish(s);
+            out.push_back(std::move(s));
+        }
+    }
+
+  private:
+    // The tolerances for a scenario, by the ISA its candidate recorded (else this machine's).
+    Tolerances For(const std::string& name, const fs::path& candidate_dir) {
+        const std::string recorded = RecordedIsa(candidate_dir);
+        const std::string& isa = isa_of_[name] = recorded.empty() ? own_isa_ : recorded;
+        return o_.tolerances.For(name, {isa, machine_});
+    }
+
+    const CompareOptions& o_;
+    const std::string machine_, own_isa_;
+    std::map<std::string, std::string> isa_of_;
+};
+
+}  // namespace
+
 Comparison Compare(const CompareOptions& o) {
     const core::Stopwatch watch;
     const Kind ka = Classify(o.baseline, "baseline"), kb = Classify(o.candidate, "candidate");
@@ -154,81 +251,22 @@ Comparison Compare(const CompareOptions& o) {
                                            KindName(kb)));
     if (!o.output.empty()) fs::create_directories(o.output);
     Comparison result;
-    const std::string machine = o.machine.empty() ? HostName() : o.machine;
-    const std::string own_isa = render::IsaName(render::ResolveIsa("auto"));
-    std::map<std::string, std::string> isa_of;
-    const auto tolerances = [&](const std::string& name, const fs::path& candidate_dir) {
-        const std::string recorded = RecordedIsa(candidate_dir);
-        const std::string& isa = isa_of[name] = recorded.empty() ? own_isa : recorded;
-        return o.tolerances.For(name, {isa, machine});
-    };
-    const auto scenario = [&](const std::string& name, const fs::path& a, const fs::path& b) {
-        const Tolerances t = tolerances(name, b);
-        // Frame files when there are, else the videos (a run with --no-frames).
-        const bool videos = Images(a / "frames").empty() && Images(b / "frames").empty() &&
-                            core::IsFile(a / "video.mp4") && core::IsFile(b / "video.mp4");
-        ScenarioComparison s = CompareOne(
-            name,
-            videos ? CompareVideos(a / "video.mp4", b / "video.mp4", t, o.output, name)
-                   : CompareFrameFiles(PairByName(Images(a / "frames"), Images(b / "frames"), name),
-                                       t, o.output, name),
-            t);
-        for (Check& c : ScenarioChecks(a, b, t)) s.checks.push_back(std::move(c));
-        Finish(s);
-        return s;
-    };
+    Comparer comparer(o);
     if (ka == Kind::kImage || ka == Kind::kVideo) {
-        // Two single files pair whatever their names.
-        const std::string name = o.baseline.stem().string();
-        const Tolerances t =
-            tolerances(name, ka == Kind::kImage ? o.candidate.parent_path().parent_path()
-                                                : o.candidate.parent_path());
-        ScenarioComparison s = CompareOne(
-            name,
-            ka == Kind::kImage ? CompareFrameFiles({{o.baseline, o.candidate}}, t, o.output, name)
-                               : CompareVideos(o.baseline, o.candidate, t, o.output, name),
-            t);
-        Finish(s);
-        result.scenarios.push_back(std::move(s));
+        result.scenarios.push_back(comparer.Files(ka));
     } else if (ka == Kind::kFrames) {
-        const std::string name = o.baseline.filename().string();
-        const Tolerances t = tolerances(name, o.candidate.parent_path());
-        ScenarioComparison s =
-            CompareOne(name,
-                       CompareFrameFiles(PairByName(Images(o.baseline), Images(o.candidate), name),
-                                         t, o.output, name),
-                       t);
-        Finish(s);
-        result.scenarios.push_back(std::move(s));
+        result.scenarios.push_back(comparer.FrameFolders());
     } else if (ka == Kind::kScenario) {
         result.scenarios.push_back(
-            scenario(o.baseline.filename().string(), o.baseline, o.candidate));
+            comparer.Scenario(o.baseline.filename().string(), o.baseline, o.candidate));
     } else {
-        std::set<std::string> names;
-        for (const fs::path& side : {o.baseline, o.candidate})
-            for (const auto& e : fs::directory_iterator(side))
-                if (e.is_directory() && IsScenario(e.path()))
-                    names.insert(e.path().filename().string());
-        for (const std::string& name : names) {
-            const fs::path a = o.baseline / name, b = o.candidate / name;
-            if (!IsScenario(a) || !IsScenario(b)) {
-                ScenarioComparison s;
-                s.name = name;
-                s.checks.push_back(
-                    {"scenario", "fail",
-                     fmt::format("only in the {}", IsScenario(a) ? "baseline" : "candidate")});
-                Finish(s);
-                result.scenarios.push_back(std::move(s));
-                continue;
-            }
-            result.scenarios.push_back(scenario(name, a, b));
-        }
+        comparer.Batches(result.scenarios);
     }
-    result.machine = machine;
+    result.machine = comparer.machine();
     result.baseline = o.baseline.string();
     result.candidate = o.candidate.string();
     for (ScenarioComparison& s : result.scenarios) {
-        s.isa = isa_of[s.name];
+        s.isa = comparer.IsaOf(s.name);
         result.status = Worse(result.status, s.status);
     }
     result.seconds = watch.Elapsed();
