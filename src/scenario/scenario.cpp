@@ -228,95 +228,145 @@ std::unique_ptr<SharedResources> LoadSharedResources(const std::filesystem::path
 
 namespace {
 
-// Plan, segment and classify, synthesize, render: RunScenario but for drawing the figures,
-// whose scripts it writes (unless settings.figures is kNone).
+// The steps of one scenario, each writing its outputs into `dir` and its times into the
+// result. Figures are written as scripts (unless settings.figures is kNone): RunScenario
+// draws them.
+class ScenarioSteps {
+  public:
+    ScenarioSteps(const SharedResources& shared, const scene::Scene& scene,
+                  const ScenarioSettings& settings, const std::filesystem::path& dir)
+        : shared_(shared),
+          scene_(scene),
+          settings_(settings),
+          dir_(dir),
+          figures_(settings.figures == report::FigureMode::kNone ? report::FigureMode::kNone
+                                                                 : report::FigureMode::kScript),
+          ps_(PlannerSettingsFor(scene, settings)),
+          box_(shared.character.box_model) {}
+
+    ScenarioResult Run() {
+        Stage(core::Stage::kRoadmap);
+        if (!Plan()) return std::move(r_);
+        Stage(core::Stage::kSegmentation);
+        SegmentAndClassify();
+        Stage(core::Stage::kSynthesis);
+        std::optional<mocap::Clip> written = Synthesize();
+        if (!written || !settings_.render) return std::move(r_);
+        Stage(core::Stage::kRender);
+        Render(std::move(*written));
+        return std::move(r_);
+    }
+
+  private:
+    void Stage(core::Stage st) const {
+        core::ThrowIfInterrupted();
+        if (settings_.on_stage) settings_.on_stage(st);
+        if (const char* name = FailpointStage(st)) core::Failpoint(name);
+    }
+
+    // 1. Plan; false when there is no path (the status says why).
+    bool Plan() {
+        {
+            // OMPL's planners report no learning time of their own: their whole run is timed.
+            core::ScopedStageTimer t(planner::IsOmplBaseline(ps_.kind) ? &r_.times : nullptr,
+                                     core::Stage::kRoadmap);
+            PlanScene(scene_, box_, ps_, settings_.roadmap, step_);
+        }
+        r_.plan = std::move(step_.plan);
+        if (step_.planner)
+            r_.times.Add(core::Stage::kRoadmap,
+                         r_.plan.roadmap_loaded ? 0.0 : r_.plan.learning.seconds);
+        r_.times.Add(core::Stage::kQuery, r_.plan.query.seconds);
+        r_.times.Add(core::Stage::kSmoothing, r_.plan.smoothing.seconds);
+        WritePlanOutputs(dir_, r_.plan, scene_, ps_, shared_.character, Roadmap(), figures_);
+        if (r_.plan.solved()) return true;
+        r_.status = planner::ScenarioStatusOf(r_.plan.status);
+        r_.error = r_.plan.reason;
+        return false;
+    }
+
+    // 2. Segment and classify.
+    void SegmentAndClassify() {
+        const planner::BoxHeights neutral = box_.Neutral();
+        std::vector<segment::PathSegment> pieces;
+        {
+            core::ScopedStageTimer t(&r_.times, core::Stage::kSegmentation);
+            pieces =
+                segment::SegmentPath(r_.plan.samples, neutral, ps_.fps, settings_.segmentation);
+        }
+        {
+            core::ScopedStageTimer t(&r_.times, core::Stage::kClassification);
+            const motiondb::BehaviourClassifier classifier(shared_.db);
+            r_.segments = segment::ClassifySegments(r_.plan.samples, pieces, classifier, neutral,
+                                                    shared_.db.config().vector,
+                                                    shared_.db.config().cutting.window_s);
+        }
+        DrawSegmentsFigure(shared_.db, r_.segments,
+                           fmt::format("{}: {} segments classified among the database", scene_.name,
+                                       r_.segments.size()),
+                           dir_ / "fig_segments_pca.png", figures_);
+    }
+
+    // 3. Synthesize, audit and write the motion; none when it is refused.
+    std::optional<mocap::Clip> Synthesize() {
+        {
+            core::ScopedStageTimer t(&r_.times, core::Stage::kSynthesis);
+            synthesis::SynthesisParams params = settings_.synthesis;
+            params.scene = &scene_;
+            r_.motion =
+                synthesis::Synthesize(*shared_.library, r_.plan.samples, r_.segments, box_, params);
+        }
+        if (RefuseConflictingMotion(r_, dir_)) return std::nullopt;
+        {
+            core::ScopedStageTimer t(&r_.times, core::Stage::kAudit);
+            r_.synthesis_metrics = SynthesisMetrics(shared_, r_, scene_, settings_);
+        }
+        JudgePenetration(r_);
+        DrawContactFigure(
+            shared_.library->rig, r_.motion,
+            fmt::format("{}: feet and hands, contacts marked below zero", scene_.name),
+            dir_ / "fig_contacts.png", figures_);
+        mocap::Clip character_motion =
+            mocap::ClipFromDocument(synthesis::ToBvh(*shared_.library, r_.motion), "motion",
+                                    shared_.library->rig.unit_to_m);
+        nlohmann::json retarget;
+        mocap::Clip written =
+            WriteMotion(std::move(character_motion), settings_.skeleton,
+                        synthesis::MotionJson(r_.motion, r_.segments), dir_, &retarget);
+        if (!settings_.skeleton.empty()) r_.synthesis_metrics["retarget"] = retarget;
+        core::WriteFileAtomic(dir_ / "synthesis.json", r_.synthesis_metrics.dump(2) + "\n");
+        return written;
+    }
+
+    // 4. Render.
+    void Render(mocap::Clip written) {
+        const RenderInputs in = RenderInputsFor(r_, std::move(written), box_, Roadmap());
+        r_.render =
+            RenderScenario(scene_, in, settings_.render_options, dir_, settings_.render_progress);
+        r_.times.Add(core::Stage::kBvhBuild, r_.render->static_build_s + r_.render->update_s);
+        r_.times.Add(core::Stage::kRender, r_.render->render_s);
+        r_.times.Add(core::Stage::kEncode, r_.render->encode_s + r_.render->write_s);
+    }
+
+    const planner::Roadmap* Roadmap() const {
+        return step_.planner ? step_.planner->roadmap_or_null() : nullptr;
+    }
+
+    const SharedResources& shared_;
+    const scene::Scene& scene_;
+    const ScenarioSettings& settings_;
+    const std::filesystem::path& dir_;
+    const report::FigureMode figures_;
+    const planner::PlannerSettings ps_;
+    const planner::BoxModelParams& box_;
+    PlanStep step_;
+    ScenarioResult r_;
+};
+
+// Plan, segment and classify, synthesize, render: RunScenario but for drawing the figures.
 ScenarioResult RunStages(const SharedResources& shared, const scene::Scene& scene,
                          const ScenarioSettings& settings, const std::filesystem::path& dir) {
-    ScenarioResult r;
-    const report::FigureMode figures = settings.figures == report::FigureMode::kNone
-                                           ? report::FigureMode::kNone
-                                           : report::FigureMode::kScript;
-    const planner::PlannerSettings ps = PlannerSettingsFor(scene, settings);
-    const planner::BoxModelParams& box = shared.character.box_model;
-    const auto stage = [&](core::Stage st) {
-        core::ThrowIfInterrupted();
-        if (settings.on_stage) settings.on_stage(st);
-        if (const char* name = FailpointStage(st)) core::Failpoint(name);
-    };
-    // 1. Plan.
-    stage(core::Stage::kRoadmap);
-    PlanStep step;
-    {
-        // OMPL's planners report no learning time of their own: their whole run is timed.
-        core::ScopedStageTimer t(planner::IsOmplBaseline(ps.kind) ? &r.times : nullptr,
-                                 core::Stage::kRoadmap);
-        PlanScene(scene, box, ps, settings.roadmap, step);
-    }
-    r.plan = std::move(step.plan);
-    if (step.planner)
-        r.times.Add(core::Stage::kRoadmap, r.plan.roadmap_loaded ? 0.0 : r.plan.learning.seconds);
-    r.times.Add(core::Stage::kQuery, r.plan.query.seconds);
-    r.times.Add(core::Stage::kSmoothing, r.plan.smoothing.seconds);
-    WritePlanOutputs(dir, r.plan, scene, ps, shared.character,
-                     step.planner ? step.planner->roadmap_or_null() : nullptr, figures);
-    if (!r.plan.solved()) {
-        r.status = planner::ScenarioStatusOf(r.plan.status);
-        r.error = r.plan.reason;
-        return r;
-    }
-    // 2. Segment and classify.
-    stage(core::Stage::kSegmentation);
-    const planner::BoxHeights neutral = box.Neutral();
-    std::vector<segment::PathSegment> pieces;
-    {
-        core::ScopedStageTimer t(&r.times, core::Stage::kSegmentation);
-        pieces = segment::SegmentPath(r.plan.samples, neutral, ps.fps, settings.segmentation);
-    }
-    {
-        core::ScopedStageTimer t(&r.times, core::Stage::kClassification);
-        const motiondb::BehaviourClassifier classifier(shared.db);
-        r.segments = segment::ClassifySegments(r.plan.samples, pieces, classifier, neutral,
-                                               shared.db.config().vector,
-                                               shared.db.config().cutting.window_s);
-    }
-    DrawSegmentsFigure(
-        shared.db, r.segments,
-        fmt::format("{}: {} segments classified among the database", scene.name, r.segments.size()),
-        dir / "fig_segments_pca.png", figures);
-    // 3. Synthesize.
-    stage(core::Stage::kSynthesis);
-    {
-        core::ScopedStageTimer t(&r.times, core::Stage::kSynthesis);
-        synthesis::SynthesisParams params = settings.synthesis;
-        params.scene = &scene;
-        r.motion = synthesis::Synthesize(*shared.library, r.plan.samples, r.segments, box, params);
-    }
-    if (RefuseConflictingMotion(r, dir)) return r;
-    {
-        core::ScopedStageTimer t(&r.times, core::Stage::kAudit);
-        r.synthesis_metrics = SynthesisMetrics(shared, r, scene, settings);
-    }
-    JudgePenetration(r);
-    DrawContactFigure(shared.library->rig, r.motion,
-                      fmt::format("{}: feet and hands, contacts marked below zero", scene.name),
-                      dir / "fig_contacts.png", figures);
-    mocap::Clip character_motion = mocap::ClipFromDocument(
-        synthesis::ToBvh(*shared.library, r.motion), "motion", shared.library->rig.unit_to_m);
-    nlohmann::json retarget;
-    mocap::Clip written = WriteMotion(std::move(character_motion), settings.skeleton,
-                                      synthesis::MotionJson(r.motion, r.segments), dir, &retarget);
-    if (!settings.skeleton.empty()) r.synthesis_metrics["retarget"] = retarget;
-    core::WriteFileAtomic(dir / "synthesis.json", r.synthesis_metrics.dump(2) + "\n");
-    if (!settings.render) return r;
-    // 4. Render.
-    stage(core::Stage::kRender);
-    const RenderInputs in = RenderInputsFor(
-        r, std::move(written), box, step.planner ? step.planner->roadmap_or_null() : nullptr);
-    r.render = RenderScenario(scene, in, settings.render_options, dir, settings.render_progress);
-    r.times.Add(core::Stage::kBvhBuild, r.render->static_build_s + r.render->update_s);
-    r.times.Add(core::Stage::kRender, r.render->render_s);
-    r.times.Add(core::Stage::kEncode, r.render->encode_s + r.render->write_s);
-    return r;
+    return ScenarioSteps(shared, scene, settings, dir).Run();
 }
 
 }  // namespace
