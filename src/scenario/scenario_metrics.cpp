@@ -83,23 +83,10 @@ nlohmann::json MachineJson(int jobs) {
             {"jobs", jobs}};
 }
 
-nlohmann::json ScenarioMetrics(const ScenarioResult& r, const scene::Scene& scene,
-                               const ScenarioContext& c) {
-    nlohmann::json j = Common(c);
-    j["status"] = core::ScenarioStatusName(r.status);
-    j["error"] = r.error;
-    j["scene"] = scene.name;
-    j["description"] = scene.description;
-    j["labels"] = r.labels();
-    j["expected_labels"] = scene.expected_behaviours;
-    j["expected_status"] =
-        scene.expected_status ? core::ScenarioStatusName(*scene.expected_status) : "";
-    // A scene expecting a refusal matches when the planner refuses it that way.
-    j["matches_paper"] = scene.expected_status
-                             ? r.status == *scene.expected_status
-                             : r.status == core::ScenarioStatus::kOk &&
-                                   BehavioursMatch(r.labels(), scene.expected_behaviours);
-    j["stages_s"] = Stages(r.times);
+namespace {
+
+// How the plan went: the planner, its status and times, and the roadmap's counts.
+void AddPlanning(const ScenarioResult& r, nlohmann::json& j) {
     const planner::PlanResult& p = r.plan;
     j["planning"] = {{"planner", std::string(planner::PlannerKindName(p.kind))},
                      {"status", std::string(planner::PlanStatusName(p.status))},
@@ -121,8 +108,11 @@ nlohmann::json ScenarioMetrics(const ScenarioResult& r, const scene::Scene& scen
                    {"path_samples", p.samples.size()},
                    {"segments", r.segments.size()},
                    {"frames", r.motion.frames.size()}};
+}
+
+nlohmann::json SegmentsJson(const std::vector<segment::ClassifiedSegment>& segments) {
     nlohmann::json segs = nlohmann::json::array();
-    for (const auto& s : r.segments) {
+    for (const auto& s : segments) {
         segs.push_back({{"label", s.label},
                         {"path_frames", {s.range.first, s.range.last}},
                         {"event", s.range.event},
@@ -130,17 +120,23 @@ nlohmann::json ScenarioMetrics(const ScenarioResult& r, const scene::Scene& scen
                         {"confidence", s.classification.confidence},
                         {"beyond_reject_distance", s.beyond_reject}});
     }
-    j["segments"] = segs;
-    if (!r.synthesis_metrics.is_null()) {
-        j["quality"] = r.synthesis_metrics.value("quality", nlohmann::json::object());
-        j["comparisons"] = r.synthesis_metrics.value("comparisons", nlohmann::json::object());
-        // The quality targets, as synthesis.json states them: the report reads them here.
-        j["targets"] = r.synthesis_metrics.value("targets", nlohmann::json::object());
-        // How the crawl rests on the floor, for the report.
-        const auto& b = r.synthesis_metrics.value("behaviours", nlohmann::json::object());
-        if (b.contains("crawl") && b["crawl"].contains("support"))
-            j["crawl_support"] = b["crawl"]["support"];
-    }
+    return segs;
+}
+
+// What the report shows of synthesis.json: quality, comparisons, the targets (the report reads
+// them here) and how the crawl rests on the floor.
+void AddSynthesis(const nlohmann::json& synthesis, nlohmann::json& j) {
+    if (synthesis.is_null()) return;
+    j["quality"] = synthesis.value("quality", nlohmann::json::object());
+    j["comparisons"] = synthesis.value("comparisons", nlohmann::json::object());
+    j["targets"] = synthesis.value("targets", nlohmann::json::object());
+    const auto& b = synthesis.value("behaviours", nlohmann::json::object());
+    if (b.contains("crawl") && b["crawl"].contains("support"))
+        j["crawl_support"] = b["crawl"]["support"];
+}
+
+// The scenario's output files by kind, and the render's record.
+void AddOutputs(const ScenarioResult& r, nlohmann::json& j) {
     nlohmann::json outputs = {{"plan", "plan.json"},
                               {"path", "path.csv"},
                               {"roadmap", "roadmap.vtp"},
@@ -168,6 +164,31 @@ nlohmann::json ScenarioMetrics(const ScenarioResult& r, const scene::Scene& scen
         if (r.render->frames > 0) outputs["frames"] = "frames";
     }
     j["outputs"] = outputs;
+}
+
+}  // namespace
+
+nlohmann::json ScenarioMetrics(const ScenarioResult& r, const scene::Scene& scene,
+                               const ScenarioContext& c) {
+    nlohmann::json j = Common(c);
+    j["status"] = core::ScenarioStatusName(r.status);
+    j["error"] = r.error;
+    j["scene"] = scene.name;
+    j["description"] = scene.description;
+    j["labels"] = r.labels();
+    j["expected_labels"] = scene.expected_behaviours;
+    j["expected_status"] =
+        scene.expected_status ? core::ScenarioStatusName(*scene.expected_status) : "";
+    // A scene expecting a refusal matches when the planner refuses it that way.
+    j["matches_paper"] = scene.expected_status
+                             ? r.status == *scene.expected_status
+                             : r.status == core::ScenarioStatus::kOk &&
+                                   BehavioursMatch(r.labels(), scene.expected_behaviours);
+    j["stages_s"] = Stages(r.times);
+    AddPlanning(r, j);
+    j["segments"] = SegmentsJson(r.segments);
+    AddSynthesis(r.synthesis_metrics, j);
+    AddOutputs(r, j);
     return j;
 }
 
