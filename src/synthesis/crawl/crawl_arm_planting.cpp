@@ -365,6 +365,77 @@ double WristClearance(const CharacterRig& rig, const std::vector<Eigen::Matrix3X
     return SweepClearance(rig, p, t, chain.support(), f, fps);
 }
 
+namespace {
+
+// The joints with the elbow where it comes down once the wrist is planted (the clip's elbow is
+// often higher, or lower, than the planted arm puts it).
+std::vector<Eigen::Matrix3Xd> PlantedElbows(const CharacterRig& rig, const SupportChain& chain,
+                                            const PointTargets& wrists,
+                                            const std::vector<Eigen::Quaterniond>& hand,
+                                            const std::vector<double>& radius,
+                                            const std::vector<Eigen::Matrix3Xd>& p,
+                                            std::span<const SynthFrame> frames) {
+    const mocap::Skeleton& s = *rig.skeleton;
+    const int elbow = chain.joints[1];
+    std::vector<Eigen::Matrix3Xd> planted = p;
+    Eigen::Matrix3Xd q;
+    for (size_t f = 0; f < frames.size(); ++f) {
+        Pose pose = frames[f].pose;
+        ReachWrist(s, chain, WristTarget(rig, chain, wrists, f, radius, p[f]), hand[f], pose);
+        SwivelElbowOffFloor(rig, chain, radius, 0.0, pose);
+        PoseJointPositions(s, pose, q);
+        planted[f].col(elbow) = q.col(elbow);
+    }
+    return planted;
+}
+
+// The swing about the shoulder-to-wrist line each frame needs for the elbow to pass over the
+// floor (not resting: kPassClearanceM clear, as a hand sweeping at speed), taken the way the
+// frame before's went so that it never switches sides.
+std::vector<double> FloorSwingNeeds(const CharacterRig& rig, const SupportChain& chain,
+                                    const PointTargets& wrists, const PointTargets& elbows,
+                                    const std::vector<Eigen::Quaterniond>& hand,
+                                    const std::vector<double>& radius,
+                                    const std::vector<Eigen::Matrix3Xd>& p,
+                                    std::span<const SynthFrame> frames,
+                                    const std::vector<ElbowHold>& holds, double crawl_pelvis_m,
+                                    double fps) {
+    constexpr double kPassClearanceM = 0.025;
+    std::vector<double> need(frames.size(), 0.0);
+    for (size_t f = 0; f < frames.size(); ++f) {
+        Pose pose = frames[f].pose;
+        PlaceArm(rig, chain, wrists, f, radius, p[f], hand[f], holds[f],
+                 WristClearance(rig, p, wrists, chain, f, fps, crawl_pelvis_m), pose);
+        need[f] = FloorSwing(rig, chain, radius, elbows.set[f] == kRest ? 0.0 : kPassClearanceM,
+                             pose, f > 0 ? need[f - 1] : 0.0);
+    }
+    return need;
+}
+
+// A swing held from `early` frames before the frame that needs it to as many after, the most
+// any frame that near needs (eased by distance), then smoothed but never below that most: a
+// swing made in the one frame that needs it flicks the elbow out.
+std::vector<double> SpreadSwings(const std::vector<double>& need, int early) {
+    const int n = static_cast<int>(need.size());
+    std::vector<double> need_most(need.size(), 0.0);
+    for (int f = 0; f < n; ++f) {
+        double most = 0;
+        for (int g = std::max(0, f - early); g <= std::min(n - 1, f + early); ++g) {
+            const double w = 1 - static_cast<double>(std::abs(g - f)) / (early + 1);
+            const double x = need[static_cast<size_t>(g)] * SmoothStep(w);
+            if (std::abs(x) > std::abs(most)) most = x;
+        }
+        need_most[static_cast<size_t>(f)] = most;
+    }
+    const std::vector<double> swing = GaussianSmooth(need_most, early / 2, early / 4.0);
+    std::vector<double> out(need.size());
+    for (size_t f = 0; f < need.size(); ++f)
+        out[f] = std::abs(swing[f]) > std::abs(need_most[f]) ? swing[f] : need_most[f];
+    return out;
+}
+
+}  // namespace
+
 // The elbow's holds over the frames: at each rest's frames, then carried across a lift or
 // eased out and in over `fade` frames, as the spot's correction is.
 std::vector<ElbowHold> PlanElbowHolds(const CharacterRig& rig, const SupportChain& chain,
@@ -379,17 +450,8 @@ std::vector<ElbowHold> PlanElbowHolds(const CharacterRig& rig, const SupportChai
     const int elbow = chain.joints[1];
     const int carry = CarryFrames(fps), fade = FadeFrames(fps);
     std::vector<ElbowHold> out(frames.size());
-    // The elbow rests where it is down once the wrist is planted (the clip's elbow is often
-    // higher, or lower, than the planted arm puts it).
-    std::vector<Eigen::Matrix3Xd> planted = p;
-    for (size_t f = 0; f < frames.size(); ++f) {
-        Pose pose = frames[f].pose;
-        ReachWrist(s, chain, WristTarget(rig, chain, wrists, f, radius, p[f]), hand[f], pose);
-        SwivelElbowOffFloor(rig, chain, radius, 0.0, pose);
-        Eigen::Matrix3Xd q;
-        PoseJointPositions(s, pose, q);
-        planted[f].col(elbow) = q.col(elbow);
-    }
+    const std::vector<Eigen::Matrix3Xd> planted =
+        PlantedElbows(rig, chain, wrists, hand, radius, p, frames);
     const PointTargets elbows = PlanSupport(
         rig, planted, elbow, true, radius[static_cast<size_t>(elbow)], fps, crawl_pelvis_m);
     if (elbows.at.empty()) return out;
@@ -410,48 +472,19 @@ std::vector<ElbowHold> PlanElbowHolds(const CharacterRig& rig, const SupportChai
         h.girdle = CarriedOffset(k, from, to, at(from).girdle, at(to).girdle, joined, fade);
         h.offset = CarriedOffset(k, from, to, at(from).offset, at(to).offset, joined, fade);
     });
-    // A moving elbow keeps clear of the floor, as a sweeping knee does (it swept along the
-    // floor at up to 3 m/s where the arm reached forward low), at the speed the planted arm
-    // moves it (a rest's spot is held at no speed; the stepped spots between rests start and
-    // stop at none, where the elbow carried with the arm already moved at 0.8 m/s).
+    // A moving elbow keeps clear of the floor, as a sweeping knee does, at the speed the
+    // planted arm moves it (a rest's spot is held at no speed).
     for (size_t f = 0; f < frames.size(); ++f) {
         if (elbows.set[f] != kRest)
             out[f].clearance_m = SweepClearance(rig, planted, PointTargets(), elbow, f, fps);
     }
     // An elbow that must swing far out to pass under a low shoulder (the arm reaching forward
-    // from lying flat: the character's arm is longer than the performer's) begins the swing
-    // 0.2 s early and ends it as late, the most any frame that near needs: swung in the frame
-    // that needs it, it went 4 m/s along the floor, or past 45 degrees flicked out at 5.6 m/s.
-    std::vector<double> need(frames.size(), 0.0);
-    for (size_t f = 0; f < frames.size(); ++f) {
-        Pose pose = frames[f].pose;
-        PlaceArm(rig, chain, wrists, f, radius, p[f], hand[f], out[f],
-                 WristClearance(rig, p, wrists, chain, f, fps, crawl_pelvis_m), pose);
-        // Not resting, 2.5 cm clear (as a hand sweeping at speed): swung out only to the
-        // floor, the elbow went along it at 3 m/s as it passed under the shoulder. It goes
-        // round the way the frame before's went: the smaller swing switched from one way to
-        // the other at 80 degrees either way (the elbow 37 cm across in a frame, 11 m/s, in a
-        // blended crawl).
-        constexpr double kPassClearanceM = 0.025;
-        need[f] = FloorSwing(rig, chain, radius, elbows.set[f] == kRest ? 0.0 : kPassClearanceM,
-                             pose, f > 0 ? need[f - 1] : 0.0);
-    }
-    const int early = std::max(2, static_cast<int>(std::lround(0.2 * fps)));
-    std::vector<double> need_most(frames.size(), 0.0);
-    for (int f = 0; f < n; ++f) {
-        double most = 0;
-        for (int g = std::max(0, f - early); g <= std::min(n - 1, f + early); ++g) {
-            const double w = 1 - static_cast<double>(std::abs(g - f)) / (early + 1);
-            const double x = need[static_cast<size_t>(g)] * SmoothStep(w);
-            if (std::abs(x) > std::abs(most)) most = x;
-        }
-        need_most[static_cast<size_t>(f)] = most;
-    }
-    // Smoothed too (the most of a moving window turns sharply where another frame takes
-    // over: 2.9 rad/s at a cut), but never below that most.
-    const std::vector<double> swing = GaussianSmooth(need_most, early / 2, early / 4.0);
-    for (size_t f = 0; f < frames.size(); ++f)
-        out[f].swing = std::abs(swing[f]) > std::abs(need_most[f]) ? swing[f] : need_most[f];
+    // from lying flat) begins the swing 0.2 s early and ends it as late.
+    const std::vector<double> need = FloorSwingNeeds(rig, chain, wrists, elbows, hand, radius, p,
+                                                     frames, out, crawl_pelvis_m, fps);
+    const std::vector<double> swing =
+        SpreadSwings(need, std::max(2, static_cast<int>(std::lround(0.2 * fps))));
+    for (size_t f = 0; f < frames.size(); ++f) out[f].swing = swing[f];
     return out;
 }
 
