@@ -145,6 +145,86 @@ QueryResult ConnectDirectly(const PlanningContext& c, const scene::FloorPose& st
     return r;
 }
 
+namespace {
+
+// Dijkstra over two nodes per milestone (one per direction of travel through it), plus the
+// start and the goal. An edge is taken only without reversing at its milestone.
+class DirectedSearch {
+  public:
+    DirectedSearch(const Roadmap& map, const std::vector<std::vector<int>>& adjacency)
+        : map_(map),
+          adjacency_(adjacency),
+          n_(static_cast<int>(map.milestones.size())),
+          dist_(static_cast<size_t>(2 * n_ + 2), std::numeric_limits<double>::infinity()),
+          prev_(static_cast<size_t>(2 * n_ + 2), -1),
+          goal_len_(static_cast<size_t>(2 * n_), -1) {
+        dist_[static_cast<size_t>(start_node())] = 0;
+    }
+    int start_node() const { return 2 * n_; }
+    int goal_node() const { return 2 * n_ + 1; }
+    static int Node(int m, int sign) { return 2 * m + (sign > 0 ? 0 : 1); }
+    void Relax(int from, int to, double len) {
+        const double d = dist_[static_cast<size_t>(from)] + len;
+        if (d < dist_[static_cast<size_t>(to)]) {
+            dist_[static_cast<size_t>(to)] = d;
+            prev_[static_cast<size_t>(to)] = from;
+            open_.push({d, to});
+        }
+    }
+    void LinkToGoal(int node, double len) { goal_len_[static_cast<size_t>(node)] = len; }
+    double GoalDistance() const { return dist_[static_cast<size_t>(goal_node())]; }
+
+    // Expands nodes until the goal's distance is final; counts the expansions.
+    void Run(long& expanded) {
+        while (!open_.empty()) {
+            const auto [d, u] = open_.top();
+            open_.pop();
+            if (d > dist_[static_cast<size_t>(u)]) continue;
+            if (u == goal_node()) break;
+            ++expanded;
+            if (u >= 2 * n_) continue;
+            if (goal_len_[static_cast<size_t>(u)] >= 0)
+                Relax(u, goal_node(), goal_len_[static_cast<size_t>(u)]);
+            Expand(u);
+        }
+    }
+
+    // The nodes from the start to the goal.
+    std::vector<int> Chain() const {
+        std::vector<int> chain;
+        for (int u = goal_node(); u != -1; u = prev_[static_cast<size_t>(u)]) chain.push_back(u);
+        std::reverse(chain.begin(), chain.end());
+        return chain;
+    }
+
+  private:
+    void Expand(int u) {
+        const int m = u / 2, sign = (u % 2 == 0) ? 1 : -1;
+        const Milestone& mu = map_.milestones[static_cast<size_t>(m)];
+        const Eigen::Vector2d leave = sign * Line(mu.heading_rad);
+        for (int e : adjacency_[static_cast<size_t>(m)]) {
+            const RoadmapEdge& edge = map_.edges[static_cast<size_t>(e)];
+            const int v = edge.a == m ? edge.b : edge.a;
+            const Milestone& mv = map_.milestones[static_cast<size_t>(v)];
+            if (leave.dot(mv.position - mu.position) <= 0) continue;  // would reverse at m
+            const Eigen::Vector2d arrive =
+                DirectionTowards(Line(mv.heading_rad), mu.position, mv.position);
+            Relax(u, Node(v, arrive.dot(Line(mv.heading_rad)) > 0 ? 1 : -1), edge.length_m);
+        }
+    }
+
+    using Item = std::pair<double, int>;
+    const Roadmap& map_;
+    const std::vector<std::vector<int>>& adjacency_;
+    const int n_;
+    std::vector<double> dist_;
+    std::vector<int> prev_;
+    std::vector<double> goal_len_;
+    std::priority_queue<Item, std::vector<Item>, std::greater<>> open_;
+};
+
+}  // namespace
+
 QueryResult QueryRoadmap(const PlanningContext& c, const Roadmap& map,
                          const std::vector<std::vector<int>>& adjacency,
                          const scene::FloorPose& start, const scene::FloorPose& goal) {
@@ -157,68 +237,26 @@ QueryResult QueryRoadmap(const PlanningContext& c, const Roadmap& map,
     const std::vector<Link> to_goal = Connect(c, map, pg, dg, true, r.stats);
     r.stats.start_connections = static_cast<long>(from_start.size());
     r.stats.goal_connections = static_cast<long>(to_goal.size());
-
-    // Dijkstra over 2 nodes per milestone (one per direction), plus start and goal.
-    const int n = static_cast<int>(map.milestones.size());
-    const int start_node = 2 * n, goal_node = 2 * n + 1;
-    std::vector<double> dist(static_cast<size_t>(2 * n + 2),
-                             std::numeric_limits<double>::infinity());
-    std::vector<int> prev(static_cast<size_t>(2 * n + 2), -1);
-    using Item = std::pair<double, int>;
-    std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
-    auto node = [](int m, int sign) { return 2 * m + (sign > 0 ? 0 : 1); };
-    auto relax = [&](int from, int to, double len) {
-        const double d = dist[static_cast<size_t>(from)] + len;
-        if (d < dist[static_cast<size_t>(to)]) {
-            dist[static_cast<size_t>(to)] = d;
-            prev[static_cast<size_t>(to)] = from;
-            open.push({d, to});
-        }
-    };
-    dist[static_cast<size_t>(start_node)] = 0;
-    for (const Link& l : from_start) relax(start_node, node(l.milestone, l.sign), l.length);
+    DirectedSearch search(map, adjacency);
+    for (const Link& l : from_start)
+        search.Relax(search.start_node(), DirectedSearch::Node(l.milestone, l.sign), l.length);
     if (double length = 0; DirectPathHolds(c, {ps, ds}, {pg, dg}, r.stats, length))
-        relax(start_node, goal_node, length);
-    std::vector<double> goal_len(static_cast<size_t>(2 * n), -1);
+        search.Relax(search.start_node(), search.goal_node(), length);
     for (const Link& l : to_goal)
-        goal_len[static_cast<size_t>(node(l.milestone, l.sign))] = l.length;
-    while (!open.empty()) {
-        const auto [d, u] = open.top();
-        open.pop();
-        if (d > dist[static_cast<size_t>(u)]) continue;
-        if (u == goal_node) break;
-        ++r.stats.expanded;
-        if (u >= 2 * n) continue;
-        if (goal_len[static_cast<size_t>(u)] >= 0)
-            relax(u, goal_node, goal_len[static_cast<size_t>(u)]);
-        const int m = u / 2, sign = (u % 2 == 0) ? 1 : -1;
-        const Milestone& mu = map.milestones[static_cast<size_t>(m)];
-        const Eigen::Vector2d leave = sign * Line(mu.heading_rad);
-        for (int e : adjacency[static_cast<size_t>(m)]) {
-            const RoadmapEdge& edge = map.edges[static_cast<size_t>(e)];
-            const int v = edge.a == m ? edge.b : edge.a;
-            const Milestone& mv = map.milestones[static_cast<size_t>(v)];
-            if (leave.dot(mv.position - mu.position) <= 0) continue;  // would reverse at m
-            const Eigen::Vector2d arrive =
-                DirectionTowards(Line(mv.heading_rad), mu.position, mv.position);
-            relax(u, node(v, arrive.dot(Line(mv.heading_rad)) > 0 ? 1 : -1), edge.length_m);
-        }
-    }
+        search.LinkToGoal(DirectedSearch::Node(l.milestone, l.sign), l.length);
+    search.Run(r.stats.expanded);
     r.stats.seconds = watch.Elapsed();
-    if (!std::isfinite(dist[static_cast<size_t>(goal_node)])) {
+    if (!std::isfinite(search.GoalDistance())) {
         r.status = PlanStatus::kNoConnection;
         r.reason = from_start.empty() ? "the start connects to no milestone"
                    : to_goal.empty()  ? "the goal connects to no milestone"
                                       : "start and goal are not connected in the roadmap";
         return r;
     }
-    std::vector<int> chain;
-    for (int u = goal_node; u != -1; u = prev[static_cast<size_t>(u)]) chain.push_back(u);
-    std::reverse(chain.begin(), chain.end());
-    for (int u : chain) {
-        if (u == start_node) {
+    for (int u : search.Chain()) {
+        if (u == search.start_node()) {
             r.waypoints.push_back({ps, ds});
-        } else if (u == goal_node) {
+        } else if (u == search.goal_node()) {
             r.waypoints.push_back({pg, dg});
         } else {
             const Milestone& ms = map.milestones[static_cast<size_t>(u / 2)];
@@ -226,7 +264,7 @@ QueryResult QueryRoadmap(const PlanningContext& c, const Roadmap& map,
                 {ms.position, ((u % 2 == 0) ? 1.0 : -1.0) * Line(ms.heading_rad)});
         }
     }
-    r.length_m = dist[static_cast<size_t>(goal_node)];
+    r.length_m = search.GoalDistance();
     r.status = PlanStatus::kSolved;
     r.stats.seconds = watch.Elapsed();
     return r;
