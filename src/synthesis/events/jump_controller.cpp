@@ -162,6 +162,80 @@ JumpPlan PlanJump(const CharacterRig& rig, const std::vector<EventSource>& jumps
     return plan;
 }
 
+namespace {
+
+// Arc length at frames [a, b] from `from` to `to`: ground frames keep the clip's steps (shrunk
+// if the half is shorter than them); the flight covers the rest, evenly.
+void FillProgress(const SourceMotion& m, const std::vector<double>& clip_frame,
+                  const std::vector<double>& step, size_t a, size_t b, double from, double to,
+                  std::vector<double>& s) {
+    double ground = 0;
+    int air = 0;
+    for (size_t i = a + 1; i <= b; ++i) {
+        if (Airborne(m, clip_frame[i])) {
+            ++air;
+        } else {
+            ground += step[i];
+        }
+    }
+    const double total = to - from;
+    const double in_air = air > 0 ? std::max(0.0, total - ground) : 0.0;
+    const double ground_scale = ground > 0 ? std::min(1.0, (total - in_air) / ground) : 0.0;
+    const double spread =
+        air > 0 ? 0.0 : std::max(0.0, total - ground) / static_cast<double>(b - a);
+    s[a] = from;
+    for (size_t i = a + 1; i <= b; ++i) {
+        const double d =
+            Airborne(m, clip_frame[i]) ? in_air / air : step[i] * ground_scale + spread;
+        s[i] = s[i - 1] + d;
+    }
+}
+
+// The clip's poses at `clip_frame` placed along the path at arc lengths `s`, with its contacts.
+std::vector<SynthFrame> PlaceJumpFrames(const SourceMotion& m, const FilePath& path,
+                                        const Eigen::Quaterniond& unface,
+                                        const std::vector<double>& clip_frame,
+                                        const std::vector<double>& s) {
+    std::vector<SynthFrame> frames(clip_frame.size());
+    for (size_t i = 0; i < frames.size(); ++i) {
+        const PathPoint p = path.At(s[i]);
+        Pose pose = ClipPose(m, clip_frame[i]);
+        pose.rotations[0] = YawRotation(p.yaw) * unface * pose.rotations[0];
+        pose.root_position =
+            Eigen::Vector3d(p.position.x(), pose.root_position.y(), p.position.z());
+        frames[i].pose = std::move(pose);
+        const auto& c = m.contacts[static_cast<size_t>(
+            std::clamp<long>(std::lround(clip_frame[i]), 0, m.num_frames() - 1))];
+        frames[i].contact = {c[0] ? 1.0 : 0.0, c[1] ? 1.0 : 0.0};
+    }
+    return frames;
+}
+
+// Lifts the flight (frames around `k`, the peak) when the feet over the obstacle would not
+// clear it, spread over the flight and a little of the take-off and landing around it.
+// Returns the lift (file units).
+double LiftFlight(const CharacterRig& rig, const SourceMotion& m,
+                  const std::vector<double>& clip_frame, size_t k, const FilePath& path,
+                  const JumpRequest& req, std::vector<SynthFrame>& frames) {
+    const double needed = (req.clearance_m + 0.05) / rig.unit_to_m;
+    const PathPoint obstacle = path.At(req.obstacle_s_m);
+    double deficit = 0;
+    for (const SynthFrame& f : frames)
+        deficit = std::max(deficit, needed - LowestFootOver(rig, f.pose, obstacle, req.reach_m));
+    size_t a = k, b = k;
+    while (a > 0 && Airborne(m, clip_frame[a - 1])) --a;
+    while (b + 1 < frames.size() && Airborne(m, clip_frame[b + 1])) ++b;
+    if (deficit <= 0) return deficit;
+    const size_t lo = a > 2 ? a - 2 : 0, hi = std::min(frames.size() - 1, b + 2);
+    for (size_t i = lo; i <= hi; ++i) {
+        const double u = hi > lo ? static_cast<double>(i - lo) / static_cast<double>(hi - lo) : 0.5;
+        frames[i].pose.root_position.y() += deficit * std::sin(M_PI * u) * std::sin(M_PI * u);
+    }
+    return deficit;
+}
+
+}  // namespace
+
 void RunJump(const CharacterRig& rig, const JumpPlan& plan, const FilePath& path,
              const JumpRequest& req, double s_from, double s_to, double fps,
              std::vector<SynthFrame>& out, ControllerReport& report) {
@@ -180,63 +254,11 @@ void RunJump(const CharacterRig& rig, const JumpPlan& plan, const FilePath& path
     for (size_t i = 1; i < step.size(); ++i)
         step[i] = Forward(rig, m, unface, clip_frame[i - 1], clip_frame[i]);
     std::vector<double> s(static_cast<size_t>(n));
-    auto fill = [&](size_t a, size_t b, double from, double to) {
-        // Ground frames keep the clip's steps (shrunk if the half is shorter than them); the
-        // flight covers the rest, evenly.
-        double ground = 0;
-        int air = 0;
-        for (size_t i = a + 1; i <= b; ++i) {
-            if (Airborne(m, clip_frame[i])) {
-                ++air;
-            } else {
-                ground += step[i];
-            }
-        }
-        const double total = to - from;
-        const double in_air = air > 0 ? std::max(0.0, total - ground) : 0.0;
-        const double ground_scale = ground > 0 ? std::min(1.0, (total - in_air) / ground) : 0.0;
-        const double spread =
-            air > 0 ? 0.0 : std::max(0.0, total - ground) / static_cast<double>(b - a);
-        s[a] = from;
-        for (size_t i = a + 1; i <= b; ++i) {
-            const double d =
-                Airborne(m, clip_frame[i]) ? in_air / air : step[i] * ground_scale + spread;
-            s[i] = s[i - 1] + d;
-        }
-    };
-    fill(0, k, s_from, req.obstacle_s_m);
-    fill(k, static_cast<size_t>(n - 1), req.obstacle_s_m, s_to);
+    FillProgress(m, clip_frame, step, 0, k, s_from, req.obstacle_s_m, s);
+    FillProgress(m, clip_frame, step, k, static_cast<size_t>(n - 1), req.obstacle_s_m, s_to, s);
     SmoothProgress(s, k, req.obstacle_s_m);
-    std::vector<SynthFrame> frames(static_cast<size_t>(n));
-    for (size_t i = 0; i < frames.size(); ++i) {
-        const PathPoint p = path.At(s[i]);
-        Pose pose = ClipPose(m, clip_frame[i]);
-        pose.rotations[0] = YawRotation(p.yaw) * unface * pose.rotations[0];
-        pose.root_position =
-            Eigen::Vector3d(p.position.x(), pose.root_position.y(), p.position.z());
-        frames[i].pose = std::move(pose);
-        const auto& c = m.contacts[static_cast<size_t>(
-            std::clamp<long>(std::lround(clip_frame[i]), 0, m.num_frames() - 1))];
-        frames[i].contact = {c[0] ? 1.0 : 0.0, c[1] ? 1.0 : 0.0};
-    }
-    // Lift the flight when the feet over the obstacle would not clear it.
-    const double needed = (req.clearance_m + 0.05) / rig.unit_to_m;
-    const PathPoint obstacle = path.At(req.obstacle_s_m);
-    double deficit = 0;
-    for (const SynthFrame& f : frames)
-        deficit = std::max(deficit, needed - LowestFootOver(rig, f.pose, obstacle, req.reach_m));
-    size_t a = k, b = k;
-    while (a > 0 && Airborne(m, clip_frame[a - 1])) --a;
-    while (b + 1 < frames.size() && Airborne(m, clip_frame[b + 1])) ++b;
-    if (deficit > 0) {
-        // Spread over the flight and a little of the take-off and landing around it.
-        const size_t lo = a > 2 ? a - 2 : 0, hi = std::min(frames.size() - 1, b + 2);
-        for (size_t i = lo; i <= hi; ++i) {
-            const double u =
-                hi > lo ? static_cast<double>(i - lo) / static_cast<double>(hi - lo) : 0.5;
-            frames[i].pose.root_position.y() += deficit * std::sin(M_PI * u) * std::sin(M_PI * u);
-        }
-    }
+    std::vector<SynthFrame> frames = PlaceJumpFrames(m, path, unface, clip_frame, s);
+    const double deficit = LiftFlight(rig, m, clip_frame, k, path, req, frames);
     for (SynthFrame& f : frames) out.push_back(std::move(f));
     report.clips[m.clip + (m.mirrored ? ":mirrored" : "")] = 1.0;
     report.notes.push_back(fmt::format(
