@@ -435,76 +435,90 @@ std::optional<double> CrawlEntryPhase(const CrawlPlan& plan) {
     return GaitPhaseAt(*first.motion, first.first);
 }
 
+namespace {
+
+// A bridge's frames count half to each end's clip: it goes from the one's pose to the other's.
+void PlayBridge(const CharacterRig& rig, const PlacedStretch& p, const FilePath& path, double fps,
+                std::vector<SynthFrame>& out, ControllerReport& report) {
+    const size_t before = out.size();
+    RunBridge(rig, p, path, fps, out);
+    const double half = 0.5 * static_cast<double>(out.size() - before);
+    report.clips[p.stretch.motion->clip] += half;
+    report.clips[p.bridge_to.motion->clip] += half;
+}
+
+// Blended as the locomotion blends its gait cycles, from the cycles' first phase (the clip's
+// frame just played) to the whole cycles' end (the frame played next).
+void PlayBlended(const PlacedStretch& p, const FilePath& path, double fps,
+                 std::vector<SynthFrame>& out, ControllerReport& report) {
+    ControllerReport blend;
+    double cycle_phase = 0;
+    const int frames = RunLocomotion(*p.cycles, path, p.s_m, p.s_m + p.length_m, p.speed_mps, fps,
+                                     cycle_phase, out, blend, ClipCycleEnds(*p.cycles, p.stretch));
+    KeepToPath(path, p, fps, std::span(out).last(static_cast<size_t>(frames)));
+    for (const auto& [clip, w] : blend.clips) report.clips[clip] += w * frames;
+    for (const std::string& n : blend.notes) report.notes.push_back("crawl: " + n);
+}
+
+// The clip's own frames, resampled at `rate` and placed along the path. Sideways drift is
+// kept inside the stretch but not across its ends; in a crawl, only the sway about the clip's
+// track is. Returns the clip frame after the last one played.
+double PlayClip(const CharacterRig& rig, const PlacedStretch& p, const FilePath& path, double fps,
+                std::vector<SynthFrame>& out, ControllerReport& report) {
+    const SourceMotion& m = *p.stretch.motion;
+    const Eigen::Vector3d origin = m.poses[static_cast<size_t>(p.stretch.first)].root_position;
+    const double span = std::max(1, p.stretch.last - p.stretch.first);
+    const double end_side =
+        Flat(m.poses[static_cast<size_t>(p.stretch.last)].root_position - origin).dot(Side(p.yaw));
+    const double clip_frames_per_frame = m.fps * p.rate / fps;
+    const int frames = std::max(1, static_cast<int>(std::floor((p.stretch.last - p.stretch.first) /
+                                                               clip_frames_per_frame)));
+    for (int t = 0; t < frames; ++t) {
+        const double c = p.stretch.first + t * clip_frames_per_frame;
+        const int i = std::min(static_cast<int>(c), m.num_frames() - 2);
+        const Pose& a = m.poses[static_cast<size_t>(i)];
+        SynthFrame f;
+        f.pose = Interpolate(a, m.poses[static_cast<size_t>(i + 1)], c - i);
+        const Eigen::Vector3d rel = Flat(f.pose.root_position - origin);
+        double side = rel.dot(Side(p.yaw)) - end_side * (c - p.stretch.first) / span;
+        if (p.sway) {
+            const double w = p.sway->Weight(c);
+            const auto& o = p.sway->offset;
+            const double at = o[static_cast<size_t>(i)] +
+                              (c - i) * (o[static_cast<size_t>(i) + 1] - o[static_cast<size_t>(i)]);
+            side = (1 - w) * side + w * at;
+        }
+        const PathPoint pt = path.At(p.s_m + rel.dot(Dir(p.yaw)) * rig.unit_to_m);
+        const double height = f.pose.root_position.y();
+        f.pose.root_position = pt.position + side * Side(pt.yaw);
+        f.pose.root_position.y() = height;
+        f.pose.rotations[0] = YawRotation(pt.yaw - p.yaw) * f.pose.rotations[0];
+        const auto& contact = m.contacts[static_cast<size_t>(std::lround(c))];
+        f.contact = {contact[0] ? 1.0 : 0.0, contact[1] ? 1.0 : 0.0};
+        out.push_back(std::move(f));
+    }
+    report.clips[m.clip] += static_cast<double>(frames);
+    return p.stretch.first + frames * clip_frames_per_frame;
+}
+
+}  // namespace
+
 void RunCrawl(const CharacterRig& rig, const CrawlPlan& plan, const FilePath& path, double fps,
               std::vector<SynthFrame>& out, std::vector<int>& cuts, ControllerReport& report,
               double& phase) {
     const size_t start = out.size();
     phase = 0;
     for (const PlacedStretch& p : plan.stretches) {
-        const SourceMotion& m = *p.stretch.motion;
         if (out.size() > start) cuts.push_back(static_cast<int>(out.size()));
         if (p.bridge()) {
-            // Its frames count half to each end's clip: it goes from the one's pose to the
-            // other's.
-            const size_t before = out.size();
-            RunBridge(rig, p, path, fps, out);
-            const double half = 0.5 * static_cast<double>(out.size() - before);
-            report.clips[m.clip] += half;
-            report.clips[p.bridge_to.motion->clip] += half;
-            continue;
+            PlayBridge(rig, p, path, fps, out, report);
+        } else if (p.blended()) {
+            PlayBlended(p, path, fps, out, report);
+        } else {
+            const double next = PlayClip(rig, p, path, fps, out, report);
+            if (&p == &plan.stretches.back())
+                phase = GaitPhaseAt(*p.stretch.motion, next).value_or(0.0);
         }
-        if (p.blended()) {
-            // As the locomotion blends its gait cycles, from the cycles' first phase (the
-            // clip's frame just played) to the whole cycles' end (the frame played next).
-            ControllerReport blend;
-            double cycle_phase = 0;
-            const int frames =
-                RunLocomotion(*p.cycles, path, p.s_m, p.s_m + p.length_m, p.speed_mps, fps,
-                              cycle_phase, out, blend, ClipCycleEnds(*p.cycles, p.stretch));
-            KeepToPath(path, p, fps, std::span(out).last(static_cast<size_t>(frames)));
-            for (const auto& [clip, w] : blend.clips) report.clips[clip] += w * frames;
-            for (const std::string& n : blend.notes) report.notes.push_back("crawl: " + n);
-            continue;
-        }
-        const Eigen::Vector3d origin = m.poses[static_cast<size_t>(p.stretch.first)].root_position;
-        const double span = std::max(1, p.stretch.last - p.stretch.first);
-        const double end_side =
-            Flat(m.poses[static_cast<size_t>(p.stretch.last)].root_position - origin)
-                .dot(Side(p.yaw));
-        const double clip_frames_per_frame = m.fps * p.rate / fps;
-        const int frames =
-            std::max(1, static_cast<int>(std::floor((p.stretch.last - p.stretch.first) /
-                                                    clip_frames_per_frame)));
-        for (int t = 0; t < frames; ++t) {
-            const double c = p.stretch.first + t * clip_frames_per_frame;
-            const int i = std::min(static_cast<int>(c), m.num_frames() - 2);
-            const Pose& a = m.poses[static_cast<size_t>(i)];
-            SynthFrame f;
-            f.pose = Interpolate(a, m.poses[static_cast<size_t>(i + 1)], c - i);
-            const Eigen::Vector3d rel = Flat(f.pose.root_position - origin);
-            // Sideways drift is kept inside the stretch but not across its ends; in a crawl,
-            // only the sway about the clip's track is.
-            double side = rel.dot(Side(p.yaw)) - end_side * (c - p.stretch.first) / span;
-            if (p.sway) {
-                const double w = p.sway->Weight(c);
-                const auto& o = p.sway->offset;
-                const double at =
-                    o[static_cast<size_t>(i)] +
-                    (c - i) * (o[static_cast<size_t>(i) + 1] - o[static_cast<size_t>(i)]);
-                side = (1 - w) * side + w * at;
-            }
-            const PathPoint pt = path.At(p.s_m + rel.dot(Dir(p.yaw)) * rig.unit_to_m);
-            const double height = f.pose.root_position.y();
-            f.pose.root_position = pt.position + side * Side(pt.yaw);
-            f.pose.root_position.y() = height;
-            f.pose.rotations[0] = YawRotation(pt.yaw - p.yaw) * f.pose.rotations[0];
-            const auto& contact = m.contacts[static_cast<size_t>(std::lround(c))];
-            f.contact = {contact[0] ? 1.0 : 0.0, contact[1] ? 1.0 : 0.0};
-            out.push_back(std::move(f));
-        }
-        report.clips[m.clip] += static_cast<double>(frames);
-        if (&p == &plan.stretches.back())
-            phase = GaitPhaseAt(m, p.stretch.first + frames * clip_frames_per_frame).value_or(0.0);
     }
     const double total = static_cast<double>(out.size() - start);
     for (auto& [clip, w] : report.clips) w /= std::max(1.0, total);
