@@ -143,14 +143,89 @@ std::vector<double> FrameClearances(const CharacterRig& rig, const std::vector<S
     return out;
 }
 
+namespace {
+
+constexpr double kOnFloorM = 0.03;
+// Squatting with the pelvis low puts the head further above it than crawling or lying does.
+constexpr double kCrawlingHeadOverPelvisM = 0.2;
+
+// A support point: a joint and its capsule radius (metres).
+using SupportPoint = std::pair<int, double>;
+
+// The crawling frames' joints (scene metres), with their frame numbers: the pelvis below
+// kCrawlingPelvisM and the head less than kCrawlingHeadOverPelvisM above it.
+struct CrawlingFrames {
+    std::vector<Eigen::Matrix3Xd> p;
+    std::vector<int> frame;
+    // The height of a support point's capsule surface in crawling frame f.
+    double Surface(size_t f, const SupportPoint& j) const { return p[f](2, j.first) - j.second; }
+};
+
+CrawlingFrames FindCrawlingFrames(const CharacterRig& rig, const std::vector<SynthFrame>& frames,
+                                  int first, int last) {
+    CrawlingFrames c;
+    Eigen::Matrix3Xd q;
+    for (int f = std::max(0, first); f <= last && f < static_cast<int>(frames.size()); ++f) {
+        PoseJointPositions(*rig.skeleton, frames[static_cast<size_t>(f)].pose, q);
+        if (q(1, 0) * rig.unit_to_m > kCrawlingPelvisM) continue;  // crouched or standing
+        if ((q(1, rig.parts[mocap::BodyPart::kHead]) - q(1, 0)) * rig.unit_to_m >
+            kCrawlingHeadOverPelvisM)
+            continue;  // squatting
+        Eigen::Matrix3Xd m(3, q.cols());
+        for (Eigen::Index j = 0; j < q.cols(); ++j) m.col(j) = ScenePoint(rig, q.col(j));
+        c.p.push_back(std::move(m));
+        c.frame.push_back(f);
+    }
+    return c;
+}
+
+// Sliding as foot skating is measured (FootSkating), over the points that rest on the floor at
+// all (their 5th-percentile surface height within kOnFloorM of it): their mean, and the worst
+// of them in `worst` (an elbow may slide while the hand holds).
+double MeanSlide(const CrawlingFrames& c, const std::vector<SupportPoint>& points, double fps,
+                 double& worst) {
+    double total = 0;
+    int used = 0;
+    std::vector<double> h(c.p.size());
+    std::vector<Eigen::Vector2d> ground(c.p.size());
+    for (const auto& j : points) {
+        for (size_t f = 0; f < c.p.size(); ++f) {
+            h[f] = c.Surface(f, j);
+            ground[f] = c.p[f].col(j.first).head<2>();
+        }
+        const Slide sl = WeightedSlide(h, ground, fps, &c.frame);
+        if (c.p.size() < 2 || sl.planted_m > kOnFloorM) continue;
+        total += sl.mps;
+        worst = std::max(worst, sl.mps);
+        ++used;
+    }
+    return used > 0 ? total / used : 0.0;
+}
+
+// The fastest an arm joint moves about the pelvis from one crawling frame to the next: an arm
+// that jumps in a frame shows here.
+double FastestArm(const CrawlingFrames& c, const std::vector<SupportPoint>& arms, double fps) {
+    double fastest = 0;
+    for (size_t f = 1; f < c.p.size(); ++f) {
+        if (c.frame[f] != c.frame[f - 1] + 1) continue;
+        for (const auto& j : arms) {
+            const Eigen::Vector3d d = (c.p[f].col(j.first) - c.p[f].col(0)) -
+                                      (c.p[f - 1].col(j.first) - c.p[f - 1].col(0));
+            fastest = std::max(fastest, d.norm() * fps);
+        }
+    }
+    return fastest;
+}
+
+}  // namespace
+
 CrawlSupport MeasureCrawlSupport(const CharacterRig& rig, const std::vector<SynthFrame>& frames,
                                  int first, int last, double fps) {
     CrawlSupport out;
-    constexpr double kOnFloor = 0.03;
     constexpr double kUnderFloor = kPenetrationToleranceM;  // as an obstacle's penetration counts
     // Support points: the knees, and the joints of the arms (the upper body's bones of arm
-    // radius, not the trunk, neck or head), each with its capsule radius.
-    std::vector<std::pair<int, double>> knees, arms;
+    // radius, not the trunk, neck or head).
+    std::vector<SupportPoint> knees, arms;
     for (int side = 0; side < 2; ++side)
         knees.push_back({rig.knee[static_cast<size_t>(side)], 0.055});
     for (const BodyCapsule& c : BodyCapsules(rig)) {
@@ -158,71 +233,24 @@ CrawlSupport MeasureCrawlSupport(const CharacterRig& rig, const std::vector<Synt
             std::find(rig.upper_body.begin(), rig.upper_body.end(), c.to) != rig.upper_body.end();
         if (upper && c.radius_m < 0.05) arms.push_back({c.to, c.radius_m});
     }
-    std::vector<Eigen::Matrix3Xd> p;  // the crawling frames' joints, scene metres
-    std::vector<int> frame;           // and their frame numbers
-    Eigen::Matrix3Xd q;
-    for (int f = std::max(0, first); f <= last && f < static_cast<int>(frames.size()); ++f) {
-        PoseJointPositions(*rig.skeleton, frames[static_cast<size_t>(f)].pose, q);
-        if (q(1, 0) * rig.unit_to_m > kCrawlingPelvisM) continue;  // crouched or standing
-        // Nor squatting with the pelvis that low (the ACCAD squat on this character, head 0.22-
-        // 0.27 m above the pelvis; crawling or lying, at most 0.18 m).
-        if ((q(1, rig.parts[mocap::BodyPart::kHead]) - q(1, 0)) * rig.unit_to_m > 0.2) continue;
-        Eigen::Matrix3Xd m(3, q.cols());
-        for (Eigen::Index j = 0; j < q.cols(); ++j) m.col(j) = ScenePoint(rig, q.col(j));
-        p.push_back(std::move(m));
-        frame.push_back(f);
-    }
-    out.frames = static_cast<int>(p.size());
-    auto surface = [&](size_t f, const std::pair<int, double>& j) {
-        return p[f](2, j.first) - j.second;
-    };
-    auto any_down = [&](size_t f, const std::vector<std::pair<int, double>>& points) {
+    const CrawlingFrames c = FindCrawlingFrames(rig, frames, first, last);
+    out.frames = static_cast<int>(c.p.size());
+    auto any_down = [&](size_t f, const std::vector<SupportPoint>& points) {
         return std::any_of(points.begin(), points.end(),
-                           [&](const auto& j) { return std::abs(surface(f, j)) <= kOnFloor; });
+                           [&](const auto& j) { return std::abs(c.Surface(f, j)) <= kOnFloorM; });
     };
-    for (size_t f = 0; f < p.size(); ++f) {
+    for (size_t f = 0; f < c.p.size(); ++f) {
         out.knees_on_floor += any_down(f, knees) ? 1 : 0;
         out.arms_on_floor += any_down(f, arms) ? 1 : 0;
         double lowest = 1e300;
         for (const auto* points : {&knees, &arms})
-            for (const auto& j : *points) lowest = std::min(lowest, surface(f, j));
+            for (const auto& j : *points) lowest = std::min(lowest, c.Surface(f, j));
         out.under_floor_max_m = std::max(out.under_floor_max_m, -lowest);
         out.under_floor_frames += -lowest > kUnderFloor ? 1 : 0;
     }
-    // Sliding as foot skating is measured (FootSkating), over the points that rest on the
-    // floor at all (their 5th-percentile surface height within 3 cm of it).
-    // Their mean, and the worst of them in `worst` (an elbow may slide while the hand holds).
-    auto slide = [&](const std::vector<std::pair<int, double>>& points, double& worst) {
-        double total = 0;
-        int used = 0;
-        std::vector<double> h(p.size());
-        std::vector<Eigen::Vector2d> ground(p.size());
-        for (const auto& j : points) {
-            for (size_t f = 0; f < p.size(); ++f) {
-                h[f] = surface(f, j);
-                ground[f] = p[f].col(j.first).head<2>();
-            }
-            const Slide sl = WeightedSlide(h, ground, fps, &frame);
-            if (p.size() < 2 || sl.planted_m > kOnFloor) continue;
-            total += sl.mps;
-            worst = std::max(worst, sl.mps);
-            ++used;
-        }
-        return used > 0 ? total / used : 0.0;
-    };
-    out.knee_slide_mps = slide(knees, out.knee_slide_max_mps);
-    out.arm_slide_mps = slide(arms, out.arm_slide_max_mps);
-    // The fastest an arm joint moves about the pelvis from one crawling frame to the next: a
-    // hand let go of a spot it was held on 0.9 m away moved at 14 m/s in a frame; the ACCAD
-    // crawl's own arms at most 3.3 m/s.
-    for (size_t f = 1; f < p.size(); ++f) {
-        if (frame[f] != frame[f - 1] + 1) continue;
-        for (const auto& j : arms) {
-            const Eigen::Vector3d d =
-                (p[f].col(j.first) - p[f].col(0)) - (p[f - 1].col(j.first) - p[f - 1].col(0));
-            out.arm_speed_max_mps = std::max(out.arm_speed_max_mps, d.norm() * fps);
-        }
-    }
+    out.knee_slide_mps = MeanSlide(c, knees, fps, out.knee_slide_max_mps);
+    out.arm_slide_mps = MeanSlide(c, arms, fps, out.arm_slide_max_mps);
+    out.arm_speed_max_mps = FastestArm(c, arms, fps);
     return out;
 }
 
