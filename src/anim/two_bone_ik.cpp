@@ -36,53 +36,39 @@ void SolveLegIk(const CharacterRig& rig, Pose& pose, int side, const Eigen::Vect
                    softness, &front);
 }
 
-void SolveTwoBoneIk(const mocap::Skeleton& s, Pose& pose, const std::array<int, 3>& chain,
-                    const Eigen::Vector3d& target, double weight,
-                    const Eigen::Quaterniond* end_world, double softness,
-                    const Eigen::Vector3d* bend_toward) {
-    if (weight <= 0) return;
+namespace {
+
+// A chain bent past straight the wrong way (the middle joint on the other side of the
+// root-to-end line from `bend_toward`) is first bent as far the right way (the middle joint's
+// rotation mirrored through straight), so that the solve bends it on. Only where that side is
+// clear: along the chain (lying, the legs out behind) it is not. Returns whether it flipped.
+bool FlipToTheBendSide(const std::array<int, 3>& chain, const Eigen::Vector3d& bend_toward,
+                       const Eigen::Matrix3Xd& p, const std::vector<Eigen::Quaterniond>& world,
+                       Pose& pose) {
     const int hip = chain[0], knee = chain[1], ankle = chain[2];
-    std::vector<Eigen::Quaterniond> world;
-    Eigen::Matrix3Xd p;
-    PoseJointRotations(s, pose, world);
-    PoseJointPositions(s, pose, p);
-    const Eigen::Quaterniond end_now = world[static_cast<size_t>(ankle)];
-    if (bend_toward) {
-        // Bent past straight the wrong way: first bent as far the right way (the middle
-        // joint's rotation mirrored through straight), so the solve below bends it on.
-        const Eigen::Vector3d u = p.col(knee) - p.col(hip), v = p.col(ankle) - p.col(knee);
-        const Eigen::Vector3d axis = (u + v).normalized();
-        const Eigen::Vector3d side = u - axis * axis.dot(u);
-        const Eigen::Vector3d n = u.cross(v);
-        // Only where that side is clear: along the leg (lying, the legs out behind) it is not.
-        const Eigen::Vector3d want = *bend_toward - axis * axis.dot(*bend_toward);
-        if (want.norm() > 0.5 * bend_toward->norm() && side.dot(want) < 0 && n.norm() > 1e-9) {
-            const double bent =
-                std::acos(std::clamp(u.normalized().dot(v.normalized()), -1.0, 1.0));
-            const Eigen::Quaterniond mirror(Eigen::AngleAxisd(-2 * bent, n.normalized()));
-            pose.rotations[static_cast<size_t>(knee)] = (world[static_cast<size_t>(hip)].inverse() *
-                                                         mirror * world[static_cast<size_t>(knee)])
-                                                            .normalized();
-            PoseJointRotations(s, pose, world);
-            PoseJointPositions(s, pose, p);
-        }
-    }
-    const Eigen::Vector3d H = p.col(hip), K = p.col(knee), A = p.col(ankle);
-    const double l1 = (K - H).norm(), l2 = (A - K).norm();
-    Eigen::Vector3d to_target = target - H;
-    // Soft IK: within the last few per cent of the leg's length the reach approaches full
-    // extension exponentially, so the knee straightens smoothly instead of popping.
-    const double reach = l1 + l2, soft = softness * reach, hard = reach - soft;
-    double d = to_target.norm();
-    if (d > hard && soft > 0) {
-        d = hard + soft * (1 - std::exp(-(d - hard) / soft));
-        to_target = to_target.normalized() * d;
-    }
-    d = std::clamp(d, std::abs(l1 - l2) + 1e-6, reach - 1e-6);
-    // 1. Knee: bend or straighten about the leg plane's normal to reach distance d.
+    const Eigen::Vector3d u = p.col(knee) - p.col(hip), v = p.col(ankle) - p.col(knee);
+    const Eigen::Vector3d axis = (u + v).normalized();
+    const Eigen::Vector3d side = u - axis * axis.dot(u);
+    const Eigen::Vector3d n = u.cross(v);
+    const Eigen::Vector3d want = bend_toward - axis * axis.dot(bend_toward);
+    if (!(want.norm() > 0.5 * bend_toward.norm() && side.dot(want) < 0 && n.norm() > 1e-9))
+        return false;
+    const double bent = std::acos(std::clamp(u.normalized().dot(v.normalized()), -1.0, 1.0));
+    const Eigen::Quaterniond mirror(Eigen::AngleAxisd(-2 * bent, n.normalized()));
+    pose.rotations[static_cast<size_t>(knee)] =
+        (world[static_cast<size_t>(hip)].inverse() * mirror * world[static_cast<size_t>(knee)])
+            .normalized();
+    return true;
+}
+
+// The middle joint's bend that brings the end to distance `d` from the root: about the
+// chain plane's normal (a straight chain: the root's hinge axis, its x), whichever way round
+// reaches the wanted interior angle.
+Eigen::Quaterniond BendForReach(const Eigen::Vector3d& H, const Eigen::Vector3d& K,
+                                const Eigen::Vector3d& A, const Eigen::Quaterniond& root_world,
+                                double l1, double l2, double d) {
     Eigen::Vector3d n = (K - H).cross(A - K);
-    if (n.norm() < 1e-9)
-        n = world[static_cast<size_t>(hip)] * Eigen::Vector3d::UnitX();  // straight leg: hinge axis
+    if (n.norm() < 1e-9) n = root_world * Eigen::Vector3d::UnitX();  // straight: hinge axis
     n.normalize();
     const double interior_now =
         std::acos(std::clamp((H - K).normalized().dot((A - K).normalized()), -1.0, 1.0));
@@ -94,15 +80,49 @@ void SolveTwoBoneIk(const mocap::Skeleton& s, Pose& pose, const std::array<int, 
                  interior_want) > 1e-6) {
         bend = Eigen::Quaterniond(Eigen::AngleAxisd(interior_want - interior_now, n));
     }
+    return bend;
+}
+
+}  // namespace
+
+void SolveTwoBoneIk(const mocap::Skeleton& s, Pose& pose, const std::array<int, 3>& chain,
+                    const Eigen::Vector3d& target, double weight,
+                    const Eigen::Quaterniond* end_world, double softness,
+                    const Eigen::Vector3d* bend_toward) {
+    if (weight <= 0) return;
+    const int hip = chain[0], knee = chain[1], ankle = chain[2];
+    std::vector<Eigen::Quaterniond> world;
+    Eigen::Matrix3Xd p;
+    PoseJointRotations(s, pose, world);
+    PoseJointPositions(s, pose, p);
+    const Eigen::Quaterniond end_now = world[static_cast<size_t>(ankle)];
+    if (bend_toward && FlipToTheBendSide(chain, *bend_toward, p, world, pose)) {
+        PoseJointRotations(s, pose, world);
+        PoseJointPositions(s, pose, p);
+    }
+    const Eigen::Vector3d H = p.col(hip), K = p.col(knee), A = p.col(ankle);
+    const double l1 = (K - H).norm(), l2 = (A - K).norm();
+    Eigen::Vector3d to_target = target - H;
+    // Soft IK: within the last few per cent of the chain's length the reach approaches full
+    // extension exponentially, so the middle joint straightens smoothly instead of popping.
+    const double reach = l1 + l2, soft = softness * reach, hard = reach - soft;
+    double d = to_target.norm();
+    if (d > hard && soft > 0) {
+        d = hard + soft * (1 - std::exp(-(d - hard) / soft));
+        to_target = to_target.normalized() * d;
+    }
+    d = std::clamp(d, std::abs(l1 - l2) + 1e-6, reach - 1e-6);
+    // 1. The middle joint bends to reach distance d; 2. the root swings the end onto the target.
+    const Eigen::Quaterniond bend =
+        BendForReach(H, K, A, world[static_cast<size_t>(hip)], l1, l2, d);
     const Eigen::Vector3d A1 = K + bend * (A - K);
-    // 2. Hip: swing the leg so the ankle points at the target.
     const Eigen::Quaterniond swing = Eigen::Quaterniond::FromTwoVectors(A1 - H, to_target);
     const Eigen::Quaterniond hip_world = swing * world[static_cast<size_t>(hip)];
     const Eigen::Quaterniond knee_world = swing * bend * world[static_cast<size_t>(knee)];
     const Eigen::Quaterniond parent_world = world[static_cast<size_t>(s.parent(hip))];
     const Eigen::Quaterniond hip_local = parent_world.inverse() * hip_world;
     const Eigen::Quaterniond knee_local = hip_world.inverse() * knee_world;
-    // The foot keeps its world orientation (or takes the one given).
+    // The end keeps its world orientation (or takes the one given).
     const Eigen::Quaterniond ankle_local =
         knee_world.inverse() * (end_world ? *end_world : end_now);
     auto& r = pose.rotations;
