@@ -43,6 +43,78 @@ std::string MotionLibrary::ToString() const {
         skipped.size());
 }
 
+namespace {
+
+// The library's clips retargeted onto the character, each once; a clip that cannot drive it
+// is listed in `skipped`.
+class MotionSources {
+  public:
+    MotionSources(MotionLibrary& lib, const std::vector<mocap::LibraryClip>& clips)
+        : lib_(lib), clips_(clips) {}
+
+    const SourceMotion* Of(const mocap::LibraryClip& c) {
+        const std::string key = c.collection + "/" + c.clip.name;
+        if (auto it = by_clip_.find(key); it != by_clip_.end()) return it->second;
+        std::string why;
+        if (!CanDrive(lib_.rig, *c.clip.skeleton, &why)) {
+            lib_.skipped.push_back(fmt::format("{}: {}", c.clip.name, why));
+            return by_clip_[key] = nullptr;
+        }
+        lib_.motions.push_back(Retarget(lib_.rig, c.clip, c.entry.label));
+        return by_clip_[key] = &lib_.motions.back();
+    }
+    const SourceMotion* Named(const std::string& name) {
+        const auto it =
+            std::find_if(clips_.begin(), clips_.end(),
+                         [&](const mocap::LibraryClip& c) { return c.clip.name == name; });
+        return it == clips_.end() ? nullptr : Of(*it);
+    }
+    const std::vector<mocap::LibraryClip>& clips() const { return clips_; }
+
+  private:
+    MotionLibrary& lib_;
+    const std::vector<mocap::LibraryClip>& clips_;
+    std::map<std::string, const SourceMotion*> by_clip_;
+};
+
+// The gait cycles of the locomotion clips, each clip also mirrored.
+std::vector<GaitCycle> LocomotionCycles(const CharacterRig& rig, MotionSources& sources,
+                                        const std::vector<std::string>& locomotion_clips) {
+    std::vector<GaitCycle> cycles;
+    for (const mocap::LibraryClip& c : sources.clips()) {
+        if (std::find(locomotion_clips.begin(), locomotion_clips.end(), c.clip.name) ==
+            locomotion_clips.end())
+            continue;
+        const SourceMotion* m = sources.Of(c);
+        if (!m) continue;
+        for (auto& cycle : ExtractGaitCycles(rig, *m)) cycles.push_back(std::move(cycle));
+        for (auto& cycle : ExtractGaitCycles(rig, Mirror(rig, *m)))
+            cycles.push_back(std::move(cycle));
+    }
+    return cycles;
+}
+
+// The jump and bend examples of the database whose clips can drive the character. Examples
+// of clips that cannot (the extra folder's SFU and Bandai skeletons) classify but never drive
+// it: so the SFU vaults, jumps to the classifier, are no jump sources (a vault's hands need
+// the obstacle under them, which nothing here places).
+void AddEventSources(const motiondb::MotionDatabase& db, MotionSources& sources,
+                     MotionLibrary& lib) {
+    for (const motiondb::MotionExample& e : db.examples()) {
+        if (e.label != "jump" && e.label != "bend") continue;
+        const auto& clips = sources.clips();
+        const auto it = std::find_if(clips.begin(), clips.end(), [&](const mocap::LibraryClip& c) {
+            return c.clip.name == e.clip && c.collection == e.collection;
+        });
+        if (it == clips.end()) continue;
+        const SourceMotion* m = sources.Of(*it);
+        if (!m) continue;
+        (e.label == "jump" ? lib.jumps : lib.bends).push_back({e.label, m, e.window, e.params});
+    }
+}
+
+}  // namespace
+
 MotionLibrary BuildMotionLibrary(const mocap::Clip& character, const std::string& character_source,
                                  const std::vector<mocap::LibraryClip>& clips,
                                  const motiondb::MotionDatabase& db,
@@ -52,54 +124,15 @@ MotionLibrary BuildMotionLibrary(const mocap::Clip& character, const std::string
     MotionLibrary lib;
     lib.rig = MakeRig(character, character_source);
     lib.character_clip = character.name;
-    std::map<std::string, const SourceMotion*> by_clip;
-    auto source = [&](const mocap::LibraryClip& c) -> const SourceMotion* {
-        const std::string key = c.collection + "/" + c.clip.name;
-        if (auto it = by_clip.find(key); it != by_clip.end()) return it->second;
-        std::string why;
-        if (!CanDrive(lib.rig, *c.clip.skeleton, &why)) {
-            lib.skipped.push_back(fmt::format("{}: {}", c.clip.name, why));
-            return by_clip[key] = nullptr;
-        }
-        lib.motions.push_back(Retarget(lib.rig, c.clip, c.entry.label));
-        return by_clip[key] = &lib.motions.back();
-    };
-    std::vector<GaitCycle> cycles;
-    for (const mocap::LibraryClip& c : clips) {
-        if (std::find(locomotion_clips.begin(), locomotion_clips.end(), c.clip.name) ==
-            locomotion_clips.end())
-            continue;
-        const SourceMotion* m = source(c);
-        if (!m) continue;
-        for (auto& cycle : ExtractGaitCycles(lib.rig, *m)) cycles.push_back(std::move(cycle));
-        for (auto& cycle : ExtractGaitCycles(lib.rig, Mirror(lib.rig, *m)))
-            cycles.push_back(std::move(cycle));
-    }
-    lib.locomotion = std::make_unique<LocomotionBlender>(std::move(cycles));
-    // Examples of clips that cannot drive the character (the extra folder's SFU and Bandai
-    // skeletons) classify but never drive it: so the SFU vaults, jumps to the classifier, are no
-    // jump sources (a vault's hands need the obstacle under them, which nothing here places).
-    for (const motiondb::MotionExample& e : db.examples()) {
-        if (e.label != "jump" && e.label != "bend") continue;
-        const auto it = std::find_if(clips.begin(), clips.end(), [&](const mocap::LibraryClip& c) {
-            return c.clip.name == e.clip && c.collection == e.collection;
-        });
-        if (it == clips.end()) continue;
-        const SourceMotion* m = source(*it);
-        if (!m) continue;
-        (e.label == "jump" ? lib.jumps : lib.bends).push_back({e.label, m, e.window, e.params});
-    }
-    auto named = [&](const std::string& name) -> const SourceMotion* {
-        const auto it = std::find_if(clips.begin(), clips.end(), [&](const mocap::LibraryClip& c) {
-            return c.clip.name == name;
-        });
-        return it == clips.end() ? nullptr : source(*it);
-    };
+    MotionSources sources(lib, clips);
+    lib.locomotion =
+        std::make_unique<LocomotionBlender>(LocomotionCycles(lib.rig, sources, locomotion_clips));
+    AddEventSources(db, sources, lib);
     auto crawl_of = [&](const CrawlChainClips& clips_of_chain) {
         std::array<const SourceMotion*, 5> chain{};
         const auto names = clips_of_chain.Names();
         for (size_t i = 0; i < names.size(); ++i)
-            chain[i] = names[i].empty() ? nullptr : named(names[i]);
+            chain[i] = names[i].empty() ? nullptr : sources.Named(names[i]);
         return MakeCrawlSources(lib.rig, chain, clips_of_chain.lies());
     };
     lib.crawl = crawl_of(crawl_clips);
@@ -623,6 +656,88 @@ void FinishMotion(const MotionLibrary& lib, const SynthesisParams& params,
         KeepArmsClear(lib.rig, *params.scene, r.frames, params.fps, params.arm_clearance);
 }
 
+// Plays the pieces of path, segment by segment, each by its controller.
+class PiecePlayer {
+  public:
+    PiecePlayer(const MotionLibrary& lib, const std::vector<planner::PathSample>& path,
+                const std::vector<segment::ClassifiedSegment>& segments,
+                const planner::BoxModelParams& box, const SynthesisParams& params,
+                PlacedEvents& placed, double speed, double min_walk_m)
+        : lib_(lib),
+          path_(path),
+          file_path_(lib.rig, path),
+          segments_(segments),
+          box_(box),
+          params_(params),
+          ext_(placed.ext),
+          crawls_(placed.crawls),
+          speed_(speed),
+          min_walk_m_(min_walk_m) {}
+
+    void Play(size_t i, SynthesisResult& r) {
+        const segment::ClassifiedSegment& seg = segments_[i];
+        SegmentSynthesis out;
+        out.label = seg.label;
+        out.confidence = seg.classification.confidence;
+        out.first_frame = static_cast<int>(r.frames.size());
+        if (ext_[i].s_to - ext_[i].s_from < 1e-3) {
+            out.report.notes.push_back(
+                "no room left on the path: the neighbouring pieces cover it");
+            out.last_frame = out.first_frame - 1;
+            r.segments.push_back(std::move(out));
+            return;
+        }
+        if (!r.frames.empty()) r.boundaries.push_back(out.first_frame);
+        RunController(i, r, out.report);
+        if (i + 1 < segments_.size() && seg.range.event && segments_[i + 1].range.event)
+            WalkTheGap(lib_, file_path_, ext_[i].s_to, ext_[i + 1].s_from, segments_[i + 1].label,
+                       speed_, params_.fps, phase_, r, out.report);
+        out.last_frame = static_cast<int>(r.frames.size()) - 1;
+        r.segments.push_back(std::move(out));
+    }
+
+  private:
+    // The jump, the crawl, the bend or locomotion (a walk, or what no example can drive).
+    void RunController(size_t i, SynthesisResult& r, ControllerReport& report) {
+        const segment::ClassifiedSegment& seg = segments_[i];
+        const PieceExtent& e = ext_[i];
+        const double fps = params_.fps;
+        if (seg.label == "jump" && !lib_.jumps.empty()) {
+            RunJump(lib_.rig, e.jump, file_path_, e.jump_request, e.s_from, e.s_to, fps, r.frames,
+                    report);
+            phase_ = 0;  // the next walk starts from a left heel strike
+        } else if (crawls_[i]) {
+            report.notes = e.crawl_choice;
+            RunCrawl(lib_.rig, e.crawl, file_path_, fps, r.frames, r.boundaries, report, phase_);
+        } else if ((seg.label == "bend" || seg.label == "crawl") && !lib_.bends.empty()) {
+            RunBend(lib_.rig, *lib_.locomotion, lib_.bends, file_path_,
+                    BendRequestOf(path_, seg, e, box_, speed_), fps, phase_, r.frames, report);
+        } else {
+            if (seg.label != "walk" && seg.label != "run") {
+                report.notes.push_back(fmt::format(
+                    "no {} example can drive the character: walked instead", seg.label));
+            }
+            if (i + 1 < segments_.size() && crawls_[i + 1])
+                StepIntoCrawl(lib_, file_path_, speed_, fps, r.frames.empty(), min_walk_m_,
+                              i + 2 < segments_.size() && segments_[i + 2].range.event, phase_,
+                              std::span(ext_).subspan(i));
+            RunLocomotion(*lib_.locomotion, file_path_, ext_[i].s_from, ext_[i].s_to, speed_, fps,
+                          phase_, r.frames, report);
+        }
+    }
+
+    const MotionLibrary& lib_;
+    const std::vector<planner::PathSample>& path_;
+    const FilePath file_path_;
+    const std::vector<segment::ClassifiedSegment>& segments_;
+    const planner::BoxModelParams& box_;
+    const SynthesisParams& params_;
+    std::vector<PieceExtent>& ext_;
+    const std::vector<bool>& crawls_;
+    const double speed_, min_walk_m_;
+    double phase_ = 0;
+};
+
 // The motion with the event of segment i led into over `lead_in_s[i]` more: a jump's run-up
 // lengthened, a crawl before a bend ended that much walking earlier.
 SynthesisResult SynthesizeOnce(const MotionLibrary& lib,
@@ -632,63 +747,16 @@ SynthesisResult SynthesizeOnce(const MotionLibrary& lib,
                                const std::vector<double>& lead_in_s) {
     SynthesisResult r;
     r.fps = params.fps;
-    const FilePath file_path(lib.rig, path);
     const double speed =
         path.size() > 1 && path.back().t_s > 0 ? path.back().s_m / path.back().t_s : 1.2;
     const double min_walk_m = params.transition_s * speed;
+    // 1. Where each event goes; 2. the pieces.
     PlacedEvents placed =
         EventPlacer(lib, path, segments, box, speed, min_walk_m, params.scene, lead_in_s).Place();
-    std::vector<PieceExtent>& ext = placed.ext;
-    const std::vector<bool>& crawls = placed.crawls;
     r.conflicts = placed.conflicts;
-    auto is_jump = [&](size_t i) { return segments[i].label == "jump" && !lib.jumps.empty(); };
-    // 2. Pieces.
-    double phase = 0;
-    for (size_t i = 0; i < segments.size(); ++i) {
-        const segment::ClassifiedSegment& seg = segments[i];
-        SegmentSynthesis out;
-        out.label = seg.label;
-        out.confidence = seg.classification.confidence;
-        out.first_frame = static_cast<int>(r.frames.size());
-        if (ext[i].s_to - ext[i].s_from < 1e-3) {
-            out.report.notes.push_back(
-                "no room left on the path: the neighbouring pieces cover it");
-            out.last_frame = out.first_frame - 1;
-            r.segments.push_back(std::move(out));
-            continue;
-        }
-        if (!r.frames.empty()) r.boundaries.push_back(out.first_frame);
-        if (is_jump(i)) {
-            RunJump(lib.rig, ext[i].jump, file_path, ext[i].jump_request, ext[i].s_from,
-                    ext[i].s_to, params.fps, r.frames, out.report);
-            phase = 0;  // the next walk starts from a left heel strike
-        } else if (crawls[i]) {
-            out.report.notes = ext[i].crawl_choice;
-            RunCrawl(lib.rig, ext[i].crawl, file_path, params.fps, r.frames, r.boundaries,
-                     out.report, phase);
-        } else if ((seg.label == "bend" || seg.label == "crawl") && !lib.bends.empty()) {
-            RunBend(lib.rig, *lib.locomotion, lib.bends, file_path,
-                    BendRequestOf(path, seg, ext[i], box, speed), params.fps, phase, r.frames,
-                    out.report);
-        } else {
-            if (seg.label != "walk" && seg.label != "run") {
-                out.report.notes.push_back(fmt::format(
-                    "no {} example can drive the character: walked instead", seg.label));
-            }
-            if (i + 1 < segments.size() && crawls[i + 1])
-                StepIntoCrawl(lib, file_path, speed, params.fps, r.frames.empty(), min_walk_m,
-                              i + 2 < segments.size() && segments[i + 2].range.event, phase,
-                              std::span(ext).subspan(i));
-            RunLocomotion(*lib.locomotion, file_path, ext[i].s_from, ext[i].s_to, speed, params.fps,
-                          phase, r.frames, out.report);
-        }
-        if (i + 1 < segments.size() && seg.range.event && segments[i + 1].range.event)
-            WalkTheGap(lib, file_path, ext[i].s_to, ext[i + 1].s_from, segments[i + 1].label, speed,
-                       params.fps, phase, r, out.report);
-        out.last_frame = static_cast<int>(r.frames.size()) - 1;
-        r.segments.push_back(std::move(out));
-    }
-    FinishMotion(lib, params, crawls, lead_in_s, r);
+    PiecePlayer player(lib, path, segments, box, params, placed, speed, min_walk_m);
+    for (size_t i = 0; i < segments.size(); ++i) player.Play(i, r);
+    FinishMotion(lib, params, placed.crawls, lead_in_s, r);
     return r;
 }
 
