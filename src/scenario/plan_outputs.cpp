@@ -49,6 +49,41 @@ std::string PathCsv(const planner::PlanResult& r) {
     return csv;
 }
 
+namespace {
+
+// The box model's boxes, lowest first.
+nlohmann::json BoxesJson(const planner::BoxModelParams& box_model) {
+    nlohmann::json boxes = nlohmann::json::array();
+    for (const planner::BoxParams& b : box_model.boxes) {
+        boxes.push_back({{"neutral_m", b.neutral_m},
+                         {"below_m", b.below_m},
+                         {"above_m", b.above_m},
+                         {"half_depth_m", b.half_depth_m},
+                         {"half_width_m", b.half_width_m}});
+    }
+    return boxes;
+}
+
+// What learning, the query and smoothing counted.
+void AddPlanningCounts(const planner::PlanResult& r, nlohmann::json& j) {
+    j["nodes"] = r.learning.milestones;
+    j["edges"] = r.learning.edges;
+    j["components"] = r.learning.components;
+    j["sampler_attempts"] = r.learning.sampler_attempts;
+    j["chainmail_repairs"] = r.learning.repaired_samples;
+    j["rejected_samples"] = r.learning.rejected_samples;
+    j["local_path_checks"] = r.learning.curve_checks;
+    j["local_path_samples"] = r.learning.curve_samples;
+    j["collision_checks"] = r.learning.collision_tests;
+    j["query_connection_checks"] = r.query.connection_checks;
+    j["start_connections"] = r.query.start_connections;
+    j["goal_connections"] = r.query.goal_connections;
+    j["shortcut_checks"] = r.smoothing.shortcut_checks;
+    j["smoothing_checks"] = r.smoothing.smoothing_checks;
+}
+
+}  // namespace
+
 nlohmann::json PlanJson(const planner::PlanResult& r, const scene::Scene& scene,
                         const planner::PlannerSettings& settings, const Character& character) {
     long jump = 0, bend = 0;
@@ -57,15 +92,7 @@ nlohmann::json PlanJson(const planner::PlanResult& r, const scene::Scene& scene,
         bend +=
             (s.hint == planner::HeightHint::kBend || s.hint == planner::HeightHint::kCrawl) ? 1 : 0;
     }
-    nlohmann::json boxes = nlohmann::json::array();
-    for (const planner::BoxParams& b : character.box_model.boxes) {
-        boxes.push_back({{"neutral_m", b.neutral_m},
-                         {"below_m", b.below_m},
-                         {"above_m", b.above_m},
-                         {"half_depth_m", b.half_depth_m},
-                         {"half_width_m", b.half_width_m}});
-    }
-    return {
+    nlohmann::json j = {
         {"scene", scene.name},
         {"scene_file", scene.file.string()},
         {"planner", std::string(planner::PlannerKindName(r.kind))},
@@ -78,20 +105,6 @@ nlohmann::json PlanJson(const planner::PlanResult& r, const scene::Scene& scene,
         {"roadmap_loaded", r.roadmap_loaded},
         {"plain_sight", r.plain_sight},
         {"grown_from_milestones", r.grown_from_milestones},
-        {"nodes", r.learning.milestones},
-        {"edges", r.learning.edges},
-        {"components", r.learning.components},
-        {"sampler_attempts", r.learning.sampler_attempts},
-        {"chainmail_repairs", r.learning.repaired_samples},
-        {"rejected_samples", r.learning.rejected_samples},
-        {"local_path_checks", r.learning.curve_checks},
-        {"local_path_samples", r.learning.curve_samples},
-        {"collision_checks", r.learning.collision_tests},
-        {"query_connection_checks", r.query.connection_checks},
-        {"start_connections", r.query.start_connections},
-        {"goal_connections", r.query.goal_connections},
-        {"shortcut_checks", r.smoothing.shortcut_checks},
-        {"smoothing_checks", r.smoothing.smoothing_checks},
         {"path_length_m",
          {{"raw", r.raw_length_m},
           {"shortcut", r.shortcut_length_m},
@@ -107,8 +120,10 @@ nlohmann::json PlanJson(const planner::PlanResult& r, const scene::Scene& scene,
         {"neighbours_setting", settings.neighbours},
         {"character", character.source},
         {"box_model", character.box_model.ToString()},
-        {"boxes", boxes},
+        {"boxes", BoxesJson(character.box_model)},
         {"stature_m", character.stature_m}};
+    AddPlanningCounts(r, j);
+    return j;
 }
 
 void DrawTopView(const planner::PlanResult& r, const scene::Scene& scene,

@@ -9,6 +9,28 @@
 namespace mocapnav::synthesis {
 namespace {
 constexpr double kWeightEaseS = 0.15;  // time constant of the blend weights' easing
+
+LocomotionBlender::Weights Only(int cycle) {
+    LocomotionBlender::Weights one;
+    one.cycle = {cycle};
+    one.weight = {1.0};
+    return one;
+}
+
+// The blended pose placed on the path at `p`: the cycle's sway turned to the heading.
+SynthFrame PlaceOnPath(const LocomotionBlender& blender, const LocomotionBlender::Weights& w,
+                       double phase, const PathPoint& p) {
+    const Pose local = blender.Sample(w, phase);
+    SynthFrame frame;
+    frame.pose = local;
+    const Eigen::Quaterniond heading = YawRotation(p.yaw);
+    const Eigen::Vector3d sway(local.root_position.x(), 0, local.root_position.z());
+    frame.pose.root_position =
+        p.position + heading * sway + Eigen::Vector3d(0, local.root_position.y(), 0);
+    frame.pose.rotations[0] = heading * local.rotations[0];
+    frame.contact = blender.Contact(w, phase);
+    return frame;
+}
 }  // namespace
 
 int RunLocomotion(const LocomotionBlender& blender, const FilePath& path, double s_from,
@@ -21,12 +43,6 @@ int RunLocomotion(const LocomotionBlender& blender, const FilePath& path, double
     double max_turn = 0;
     LocomotionBlender::Weights w;
     const double ease = 1 - std::exp(-dt / kWeightEaseS);
-    auto only = [](int cycle) {
-        LocomotionBlender::Weights one;
-        one.cycle = {cycle};
-        one.weight = {1.0};
-        return one;
-    };
     const int last_second = static_cast<int>(std::lround(fps));
     for (int i = 0; i < frames; ++i) {
         const double s = s_from + i * step;
@@ -35,29 +51,19 @@ int RunLocomotion(const LocomotionBlender& blender, const FilePath& path, double
         max_turn = std::max(max_turn, std::abs(turn));
         // The blend eases toward the cycles the (v, w) query names, over about 0.15 s.
         LocomotionBlender::Weights target = blender.Query(speed, turn);
-        // Onto the last cycle over the last second, smoothly (eased onto it at once, the
-        // blend's feet slid as its poses changed: walk-crawl-walk's skating 0.0143 against
-        // 0.0119 m/s).
+        // Onto the last cycle over the last second, smoothly: eased onto it at once, the blend's
+        // feet would slide as its poses change.
         if (ends.last_cycle && frames - i <= last_second) {
             const double u = std::min(1.0, (last_second - (frames - i) + 1.0) / last_second);
-            LocomotionBlender::EaseToward(target, only(*ends.last_cycle), SmoothStep(u));
+            LocomotionBlender::EaseToward(target, Only(*ends.last_cycle), SmoothStep(u));
         }
         if (i == 0) {
-            w = ends.first_cycle ? only(*ends.first_cycle) : target;
+            w = ends.first_cycle ? Only(*ends.first_cycle) : target;
         } else {
             LocomotionBlender::EaseToward(w, target, ease);
         }
         clamped += w.clamped ? 1 : 0;
-        const Pose local = blender.Sample(w, phase);
-        SynthFrame frame;
-        frame.pose = local;
-        const Eigen::Quaterniond heading = YawRotation(p.yaw);
-        const Eigen::Vector3d sway(local.root_position.x(), 0, local.root_position.z());
-        frame.pose.root_position =
-            p.position + heading * sway + Eigen::Vector3d(0, local.root_position.y(), 0);
-        frame.pose.rotations[0] = heading * local.rotations[0];
-        frame.contact = blender.Contact(w, phase);
-        out.push_back(std::move(frame));
+        out.push_back(PlaceOnPath(blender, w, phase, p));
         for (size_t k = 0; k < w.cycle.size(); ++k) {
             const GaitCycle& c = blender.cycles()[static_cast<size_t>(w.cycle[k])];
             report.clips[c.clip + (c.mirrored ? ":mirrored" : "")] += w.weight[k] / frames;
