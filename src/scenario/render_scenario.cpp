@@ -120,6 +120,38 @@ void RenderTransitions(render::RenderWorld& world, const render::CharacterMotion
 
 }  // namespace
 
+namespace {
+
+// The five boxes' extents as plan.json records them, when it does.
+std::optional<std::array<planner::BoxParams, planner::kNumBoxes>> ReadBoxes(const fs::path& plan) {
+    if (!fs::exists(plan)) return std::nullopt;
+    const nlohmann::json pj = ReadJson(plan);
+    if (!pj.contains("boxes") || pj["boxes"].size() != planner::kNumBoxes) return std::nullopt;
+    std::array<planner::BoxParams, planner::kNumBoxes> boxes;
+    for (int k = 0; k < planner::kNumBoxes; ++k) {
+        const auto& b = pj["boxes"][static_cast<size_t>(k)];
+        boxes[static_cast<size_t>(k)].below_m = b.at("below_m").get<double>();
+        boxes[static_cast<size_t>(k)].above_m = b.at("above_m").get<double>();
+        boxes[static_cast<size_t>(k)].half_depth_m = b.at("half_depth_m").get<double>();
+        boxes[static_cast<size_t>(k)].half_width_m = b.at("half_width_m").get<double>();
+    }
+    return boxes;
+}
+
+// The roadmap's edges as floor polylines.
+std::vector<render::FloorPolyline> ReadRoadmapLines(const fs::path& vtp) {
+    std::vector<render::FloorPolyline> out;
+    const report::PolyData map = report::ReadVtp(vtp);
+    for (const auto& line : map.lines) {
+        render::FloorPolyline l;
+        for (int i : line) l.push_back(map.points[static_cast<size_t>(i)].head<2>().cast<float>());
+        out.push_back(std::move(l));
+    }
+    return out;
+}
+
+}  // namespace
+
 RenderInputs LoadRenderInputs(const fs::path& motion_bvh, double unit_to_m) {
     RenderInputs in;
     const fs::path dir = motion_bvh.parent_path();
@@ -152,34 +184,12 @@ RenderInputs LoadRenderInputs(const fs::path& motion_bvh, double unit_to_m) {
                 in.path_labels = LabelsFrom(motion_json["segments"], "path_frames", in.path.size(),
                                             {mj.string()});
         }
-        const fs::path plan = dir / "plan.json";
-        if (fs::exists(plan)) {
-            const nlohmann::json pj = ReadJson(plan);
-            if (pj.contains("boxes") && pj["boxes"].size() == planner::kNumBoxes) {
-                std::array<planner::BoxParams, planner::kNumBoxes> boxes;
-                for (int k = 0; k < planner::kNumBoxes; ++k) {
-                    const auto& b = pj["boxes"][static_cast<size_t>(k)];
-                    boxes[static_cast<size_t>(k)].below_m = b.at("below_m").get<double>();
-                    boxes[static_cast<size_t>(k)].above_m = b.at("above_m").get<double>();
-                    boxes[static_cast<size_t>(k)].half_depth_m = b.at("half_depth_m").get<double>();
-                    boxes[static_cast<size_t>(k)].half_width_m = b.at("half_width_m").get<double>();
-                }
-                in.boxes = boxes;
-            }
-        }
+        in.boxes = ReadBoxes(dir / "plan.json");
     } catch (const nlohmann::json::exception& e) {
         throw core::InputError({dir.string()},
                                fmt::format("motion.json or plan.json lacks a field: {}", e.what()));
     }
-    if (fs::exists(dir / "roadmap.vtp")) {
-        const report::PolyData map = report::ReadVtp(dir / "roadmap.vtp");
-        for (const auto& line : map.lines) {
-            render::FloorPolyline l;
-            for (int i : line)
-                l.push_back(map.points[static_cast<size_t>(i)].head<2>().cast<float>());
-            in.roadmap.push_back(std::move(l));
-        }
-    }
+    if (fs::exists(dir / "roadmap.vtp")) in.roadmap = ReadRoadmapLines(dir / "roadmap.vtp");
     return in;
 }
 

@@ -15,6 +15,42 @@ struct ContactPhase {
     int first = 0, last = 0, flat = 0;
 };
 
+// Crawling (the pelvis low), a foot flagged down while it drags along the floor on its top,
+// faster than a planted foot slides, is not planted there: held from where it lay flat, a foot
+// drawn up with the knee would sweep it along.
+bool DraggedOnItsTop(const CharacterRig& rig, const std::vector<Eigen::Matrix3Xd>& p, int ankle,
+                     int k, double fps) {
+    constexpr double kDragMps = 1.0;
+    const int n = static_cast<int>(p.size());
+    if (p[static_cast<size_t>(k)](1, 0) * rig.unit_to_m >= kCrawlingPelvisM) return false;
+    const int a = std::max(0, k - 1), b = std::min(n - 1, k + 1);
+    const Eigen::Vector3d d =
+        p[static_cast<size_t>(b)].col(ankle) - p[static_cast<size_t>(a)].col(ankle);
+    return std::hypot(d.x(), d.z()) * rig.unit_to_m * fps / std::max(1, b - a) > kDragMps;
+}
+
+// A phase's frames widened to when the foot is down. A contact flagged while the foot is still
+// in the air (the blend's flags, after a transition) starts when it is down; the landing starts
+// where the heel glides in within `land` of the floor, short of its spot (a blend of cycles that
+// land a frame or two apart); the toe stays down a few frames after.
+void WidenToTheFloor(const CharacterRig& rig, const std::vector<Eigen::Matrix3Xd>& p, int ankle,
+                     int toe, int floor_before, ContactPhase& c) {
+    const int n = static_cast<int>(p.size());
+    const double near = 0.02 / rig.unit_to_m, land = 0.025 / rig.unit_to_m;
+    constexpr double kMaxGlide = 0.12;  // m
+    auto y = [&](int f, int joint) { return p[static_cast<size_t>(f)](1, joint); };
+    auto gliding = [&](int k) {
+        const Eigen::Vector3d d =
+            p[static_cast<size_t>(k)].col(ankle) - p[static_cast<size_t>(c.flat)].col(ankle);
+        return y(k, ankle) < y(c.flat, ankle) + land &&
+               std::hypot(d.x(), d.z()) * rig.unit_to_m < kMaxGlide;
+    };
+    while (c.first < c.flat && y(c.first, ankle) > y(c.flat, ankle) + land) ++c.first;
+    for (int k = 0; k < 8 && c.first > floor_before && gliding(c.first - 1); ++k) --c.first;
+    for (int k = 0; k < 4 && c.last + 1 < n && y(c.last + 1, toe) < y(c.flat, toe) + near; ++k)
+        ++c.last;
+}
+
 // The phases where the blend's contact weight is above 0.5, widened to when the heel is on the
 // floor and while the toe is (`floor`: the ankle's lowest height over the frames): blended
 // contact flags lag a foot that lands (or leaves) by a frame or two.
@@ -25,36 +61,22 @@ std::vector<ContactPhase> FindContactPhases(const CharacterRig& rig,
     const int n = static_cast<int>(frames.size());
     const int ankle = rig.ankle[static_cast<size_t>(side)],
               toe = rig.toe[static_cast<size_t>(side)];
-    // Within `near` the heel is down (or the toe still is); within `land` a heel glides in,
-    // if its spot is within kMaxGlide; a flagged contact kFlicker up is no plant.
-    const double near = 0.02 / rig.unit_to_m, land = 0.025 / rig.unit_to_m;
-    constexpr double kMaxGlide = 0.12, kFlicker = 0.04;  // m
+    constexpr double kFlicker = 0.04;  // m: a flagged contact this far up is no plant
     auto y = [&](int f, int joint) { return p[static_cast<size_t>(f)](1, joint); };
+    auto down = [&](int f) {
+        return frames[static_cast<size_t>(f)].contact[static_cast<size_t>(side)] > 0.5;
+    };
     std::vector<ContactPhase> out;
     for (int f = 0; f < n;) {
-        if (frames[static_cast<size_t>(f)].contact[static_cast<size_t>(side)] <= 0.5) {
+        if (!down(f)) {
             ++f;
             continue;
         }
         ContactPhase c{f, f, f};
-        while (c.last + 1 < n &&
-               frames[static_cast<size_t>(c.last + 1)].contact[static_cast<size_t>(side)] > 0.5)
-            ++c.last;
+        while (c.last + 1 < n && down(c.last + 1)) ++c.last;
         f = c.last + 1;
-        // Crawling (the pelvis low), a foot flagged down while it drags along the floor on its
-        // top, faster than a planted foot slides, is not planted there: held from where it lay
-        // flat, a foot drawn up with the knee swept in 4 frames at 5.4 m/s where the clip
-        // takes 8 at 4 (walk-crawl-walk frames 207-210), the knee with it.
-        auto dragged = [&](int k) {
-            constexpr double kDragMps = 1.0;
-            if (p[static_cast<size_t>(k)](1, 0) * rig.unit_to_m >= kCrawlingPelvisM) return false;
-            const int a = std::max(0, k - 1), b = std::min(n - 1, k + 1);
-            const Eigen::Vector3d d =
-                p[static_cast<size_t>(b)].col(ankle) - p[static_cast<size_t>(a)].col(ankle);
-            return std::hypot(d.x(), d.z()) * rig.unit_to_m * fps / std::max(1, b - a) > kDragMps;
-        };
-        while (c.first <= c.last && dragged(c.first)) ++c.first;
-        while (c.last >= c.first && dragged(c.last)) --c.last;
+        while (c.first <= c.last && DraggedOnItsTop(rig, p, ankle, c.first, fps)) ++c.first;
+        while (c.last >= c.first && DraggedOnItsTop(rig, p, ankle, c.last, fps)) --c.last;
         if (c.first > c.last) continue;
         c.flat = c.first;
         for (int k = c.first; k <= c.last; ++k) {
@@ -63,21 +85,7 @@ std::vector<ContactPhase> FindContactPhases(const CharacterRig& rig,
         // A flicker of the blended flags (cycles that disagree for a frame or two) while the
         // foot is in the air is no plant.
         if (c.last - c.first < 3 && y(c.flat, ankle) > floor + kFlicker / rig.unit_to_m) continue;
-        const int floor_before = out.empty() ? 0 : out.back().last + 1;
-        // The landing also starts where the heel glides in within 2.5 cm of the floor, short of
-        // its spot (a blend of cycles that land a frame or two apart): there it comes down.
-        auto gliding = [&](int k) {
-            const Eigen::Vector3d d =
-                p[static_cast<size_t>(k)].col(ankle) - p[static_cast<size_t>(c.flat)].col(ankle);
-            return y(k, ankle) < y(c.flat, ankle) + land &&
-                   std::hypot(d.x(), d.z()) * rig.unit_to_m < kMaxGlide;
-        };
-        // A contact flagged while the foot is still in the air (the blend's flags, after a
-        // transition) starts when the foot is down: held from there, it stopped dead mid-air.
-        while (c.first < c.flat && y(c.first, ankle) > y(c.flat, ankle) + land) ++c.first;
-        for (int k = 0; k < 8 && c.first > floor_before && gliding(c.first - 1); ++k) --c.first;
-        for (int k = 0; k < 4 && c.last + 1 < n && y(c.last + 1, toe) < y(c.flat, toe) + near; ++k)
-            ++c.last;
+        WidenToTheFloor(rig, p, ankle, toe, out.empty() ? 0 : out.back().last + 1, c);
         out.push_back(c);
     }
     return out;
