@@ -121,6 +121,37 @@ SceneBenchmark BenchmarkScene(const scenario::SharedResources& shared, const sce
     return b;
 }
 
+namespace {
+
+// A run's properties by name, sorted, as OMPL writes them.
+std::map<std::string, std::string> RunProperties(const PlannerRun& r) {
+    const auto status =
+        r.solved ? ompl::base::PlannerStatus::EXACT_SOLUTION : ompl::base::PlannerStatus::TIMEOUT;
+    return std::map<std::string, std::string>{
+        {"approximate solution BOOLEAN", "0"},
+        {"behaviour sequence STRING",
+         r.labels.empty() ? std::string("none") : fmt::format("{}", fmt::join(r.labels, "-"))},
+        {"behaviour sequence matches BOOLEAN", r.matches_expected ? "1" : "0"},
+        {"chainmail repairs INTEGER", std::to_string(r.chainmail_repairs)},
+        {"clearance REAL", fmt::format("{}", r.clearance_m)},
+        {"collision checks INTEGER", std::to_string(r.collision_checks)},
+        {"correct solution BOOLEAN", r.solved ? "1" : "0"},
+        {"graph motions INTEGER", std::to_string(r.graph_motions)},
+        {"graph states INTEGER", std::to_string(r.graph_states)},
+        {"learning time REAL", fmt::format("{}", r.learning_s)},
+        {"query time REAL", fmt::format("{}", r.query_s)},
+        {"seed INTEGER", std::to_string(r.seed)},
+        {"simplification time REAL", fmt::format("{}", r.simplification_s)},
+        {"simplified solution length REAL", fmt::format("{}", r.length_m)},
+        {"solution length REAL", fmt::format("{}", r.raw_length_m)},
+        {"solved BOOLEAN", r.solved ? "1" : "0"},
+        {"status ENUM", std::to_string(static_cast<int>(status))},
+        {"time REAL", fmt::format("{}", r.time_s)},
+    };
+}
+
+}  // namespace
+
 std::string OmplLog(const SceneBenchmark& b, const BenchOptions& o, const std::string& cpu) {
     std::string out = fmt::format("OMPL version {}\n", MOCAPNAV_OMPL_VERSION);
     out += fmt::format("Experiment {}\n0 experiment properties\n", b.scene);
@@ -146,39 +177,12 @@ std::string OmplLog(const SceneBenchmark& b, const BenchOptions& o, const std::s
         std::vector<const PlannerRun*> runs;
         for (const PlannerRun& r : b.runs)
             if (r.planner == name) runs.push_back(&r);
-        // Property names sorted, as OMPL writes them; each run's values in the same order.
-        auto props = [&](const PlannerRun& r) {
-            const auto status = r.solved ? ompl::base::PlannerStatus::EXACT_SOLUTION
-                                         : ompl::base::PlannerStatus::TIMEOUT;
-            return std::map<std::string, std::string>{
-                {"approximate solution BOOLEAN", "0"},
-                {"behaviour sequence STRING", r.labels.empty()
-                                                  ? std::string("none")
-                                                  : fmt::format("{}", fmt::join(r.labels, "-"))},
-                {"behaviour sequence matches BOOLEAN", r.matches_expected ? "1" : "0"},
-                {"chainmail repairs INTEGER", std::to_string(r.chainmail_repairs)},
-                {"clearance REAL", fmt::format("{}", r.clearance_m)},
-                {"collision checks INTEGER", std::to_string(r.collision_checks)},
-                {"correct solution BOOLEAN", r.solved ? "1" : "0"},
-                {"graph motions INTEGER", std::to_string(r.graph_motions)},
-                {"graph states INTEGER", std::to_string(r.graph_states)},
-                {"learning time REAL", fmt::format("{}", r.learning_s)},
-                {"query time REAL", fmt::format("{}", r.query_s)},
-                {"seed INTEGER", std::to_string(r.seed)},
-                {"simplification time REAL", fmt::format("{}", r.simplification_s)},
-                {"simplified solution length REAL", fmt::format("{}", r.length_m)},
-                {"solution length REAL", fmt::format("{}", r.raw_length_m)},
-                {"solved BOOLEAN", r.solved ? "1" : "0"},
-                {"status ENUM", std::to_string(static_cast<int>(status))},
-                {"time REAL", fmt::format("{}", r.time_s)},
-            };
-        };
-        const auto names = props(PlannerRun{});
+        const auto names = RunProperties(PlannerRun{});
         out += fmt::format("{} properties for each run\n", names.size());
         for (const auto& [prop, value] : names) out += prop + "\n";
         out += fmt::format("{} runs\n", runs.size());
         for (const PlannerRun* r : runs) {
-            for (const auto& [prop, value] : props(*r)) out += value + "; ";
+            for (const auto& [prop, value] : RunProperties(*r)) out += value + "; ";
             out += "\n";
         }
         out += ".\n";

@@ -308,63 +308,71 @@ void KeepToPath(const FilePath& path, const PlacedStretch& p, double fps,
 
 }  // namespace
 
-CrawlPlan PlanCrawl(const CharacterRig& rig, const CrawlSources& c, const CrawlRequest& req) {
-    CrawlPlan plan;
-    const double high = req.clearance_m - kMarginM;
-    // One after another from 0: down to the crouch and lying (or a bridge onto all fours),
-    // and up again.
-    auto group = [&](std::vector<PlacedStretch> steps) {
-        double s = 0;
-        for (PlacedStretch& step : steps) {
-            step.s_m = s;
-            s += step.length_m;
-        }
-        return steps;
-    };
+namespace {
+
+// Stretches one after another from 0.
+std::vector<PlacedStretch> OneAfterAnother(std::vector<PlacedStretch> steps) {
+    double s = 0;
+    for (PlacedStretch& step : steps) {
+        step.s_m = s;
+        s += step.length_m;
+    }
+    return steps;
+}
+
+double TotalLengthM(const std::vector<PlacedStretch>& g) {
+    double l = 0;
+    for (const PlacedStretch& p : g) l += p.length_m;
+    return l;
+}
+
+// Down to the crouch and lying (or a bridge onto all fours), and up again, each from 0.
+std::pair<std::vector<PlacedStretch>, std::vector<PlacedStretch>> EntryAndExit(
+    const CharacterRig& rig, const CrawlSources& c, double crawl_yaw) {
     auto placed = [&](const ClipStretch& step) {
         return Place(rig, step, StretchYaw(rig, step), 0);
     };
-    auto length = [](const std::vector<PlacedStretch>& g) {
-        double l = 0;
-        for (const PlacedStretch& p : g) l += p.length_m;
-        return l;
-    };
+    if (c.lies) {
+        return {OneAfterAnother({placed(c.walk_to_crouch), placed(c.crouch_to_lie)}),
+                OneAfterAnother({placed(c.lie_to_crouch), placed(c.crouch_to_walk)})};
+    }
+    const PlacedStretch down = placed(c.walk_to_crouch), up = placed(c.crouch_to_walk);
+    return {
+        OneAfterAnother({down, Bridge(rig, c.walk_to_crouch, down.yaw, c.crawl, crawl_yaw, true)}),
+        OneAfterAnother({Bridge(rig, c.crawl, crawl_yaw, c.crouch_to_walk, up.yaw, false), up})};
+}
+
+// Appends the stretches moved on by `at` metres; returns their length.
+double AppendAt(const std::vector<PlacedStretch>& group, double at, CrawlPlan& plan) {
+    for (PlacedStretch p : group) {
+        p.s_m += at;
+        plan.stretches.push_back(p);
+    }
+    return TotalLengthM(group);
+}
+
+}  // namespace
+
+CrawlPlan PlanCrawl(const CharacterRig& rig, const CrawlSources& c, const CrawlRequest& req) {
+    CrawlPlan plan;
+    const double high = req.clearance_m - kMarginM;
     const ClipStretch crawling{c.crawl.motion, c.crawl_from, c.crawl_to};
     const double crawl_yaw = StretchYaw(rig, crawling);
-    std::vector<PlacedStretch> entry, exit;
-    if (c.lies) {
-        entry = group({placed(c.walk_to_crouch), placed(c.crouch_to_lie)});
-        exit = group({placed(c.lie_to_crouch), placed(c.crouch_to_walk)});
-    } else {
-        const PlacedStretch down = placed(c.walk_to_crouch), up = placed(c.crouch_to_walk);
-        entry = group({down, Bridge(rig, c.walk_to_crouch, down.yaw, c.crawl, crawl_yaw, true)});
-        exit = group({Bridge(rig, c.crawl, crawl_yaw, c.crouch_to_walk, up.yaw, false), up});
-    }
+    const auto [entry, exit] = EntryAndExit(rig, c, crawl_yaw);
     // Everything above the clearance stays before the obstacle on the way down, after it on
     // the way up.
     const double entry_s =
         req.under_from_m - kMarginM - ZeroIfNone(HighReach(rig, entry, high, true));
-    const double crawl_s = entry_s + length(entry);
+    const double crawl_s = entry_s + TotalLengthM(entry);
     const double exit_min =
         req.under_to_m + kMarginM - ZeroIfNone(HighReach(rig, exit, high, false));
-    std::vector<PlacedStretch> crawl =
+    const std::vector<PlacedStretch> crawl =
         CrawlStretches(rig, c, crawl_yaw, std::max(0.3, exit_min - crawl_s), plan.notes);
-    for (PlacedStretch& p : entry) {
-        p.s_m += entry_s;
-        plan.stretches.push_back(p);
-    }
-    for (PlacedStretch& p : crawl) {
-        p.s_m += crawl_s;
-        plan.crawl_m += p.length_m;
-        plan.stretches.push_back(p);
-    }
+    AppendAt(entry, entry_s, plan);
+    plan.crawl_m = AppendAt(crawl, crawl_s, plan);
     const double exit_s = crawl_s + plan.crawl_m;
-    for (PlacedStretch& p : exit) {
-        p.s_m += exit_s;
-        plan.stretches.push_back(p);
-    }
     plan.s_from = entry_s;
-    plan.s_to = exit_s + length(exit);
+    plan.s_to = exit_s + AppendAt(exit, exit_s, plan);
     if (std::isfinite(HighReach(rig, crawl, req.clearance_m, true))) {
         plan.notes.push_back(fmt::format(
             "the crawl clip reaches above the {:.2f} m the planner kept free", req.clearance_m));
