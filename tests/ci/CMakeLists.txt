@@ -6,3 +6,7 @@ add_test(NAME SlurmArray.ShardsMergeIntoOneReport
 # The layout's rule: #include between modules points down the pipeline (tools/check_layers.py).
 add_test(NAME Layout.IncludesPointDownThePipeline
          COMMAND python3 ${CMAKE_SOURCE_DIR}/tools/check_layers.py ${CMAKE_SOURCE_DIR}/src)
+# And functions stay short: none over 80 lines, at most 10 over 60 (tools/function_lengths.py).
+add_test(NAME Layout.FunctionsAreShort
+         COMMAND python3 ${CMAKE_SOURCE_DIR}/tools/function_lengths.py --top 0 --max 80 --few 10:60
+                 ${CMAKE_SOURCE_DIR}/src)
