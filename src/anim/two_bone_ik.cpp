@@ -21,9 +21,8 @@ void SolveLegIk(const CharacterRig& rig, Pose& pose, int side, const Eigen::Vect
     const mocap::Skeleton& s = *rig.skeleton;
     const auto i = static_cast<size_t>(side);
     // The knee bends to the body's front: the hips' line crossed with up, turned the way the
-    // toes point in the bind pose. Bent as the pose had it, a knee the performer had just past
-    // straight (3 cm, a heel strike) was bent 9 cm further back, then flipped forward in a
-    // frame (5 m/s).
+    // toes point in the bind pose. Bent as the pose had it, a knee just past straight (a heel
+    // strike) would bend further back, then flip forward in a frame.
     const Eigen::Vector3d up = Eigen::Vector3d::UnitY();
     auto front_of = [&](const Eigen::Vector3d& across) { return across.cross(up); };
     const Eigen::Vector3d bind_toe = BindPosition(s, rig.toe[i]) - BindPosition(s, rig.ankle[i]);

@@ -11,6 +11,7 @@
 #include "core/error.h"
 #include "core/stage.h"
 #include "mocap/clip_library.h"
+#include "motiondb/behaviour.h"
 #include "motiondb/behaviour_classifier.h"
 #include "motiondb/clip_analysis.h"
 #include "motiondb/evaluation.h"
@@ -47,7 +48,7 @@ void WriteFigures(const MotionDatabase& db, const fs::path& dir) {
     // Fig. 12 and 13 use a held-out example: the database is refitted without its clip.
     size_t pick = 0;
     for (size_t i = 0; i < db.examples().size(); ++i) {
-        if (db.examples()[i].label == "jump") pick = i;
+        if (motiondb::BehaviourOf(db.examples()[i].label) == motiondb::Behaviour::kJump) pick = i;
     }
     const motiondb::MotionExample& held = db.examples()[pick];
     std::vector<motiondb::MotionExample> rest;

@@ -81,16 +81,17 @@ std::vector<ExampleWindow> CutClip(const Eigen::MatrixXd& heights, double fps,
     const int frames = static_cast<int>(heights.cols());
     const int length = std::max(2, static_cast<int>(std::lround(rule.window_s * fps)));
     std::vector<ExampleWindow> out;
-    if (label == "walk" || label == "run" || label == "crawl") {
+    const Behaviour behaviour = BehaviourOf(label);
+    if (IsGait(behaviour) || behaviour == Behaviour::kCrawl) {
         // A crawl clip rests lying flat at its ends (or walks before getting down): its windows
         // are those of the crawl, the pelvis off the floor and low throughout.
         // A walk or run window has no bend in it: ACCAD c17 turns round touching the floor
         // (head 1 m down), which is no example of running.
         const auto pelvis = static_cast<Eigen::Index>(ObservedPoint::kPelvis);
         const Eigen::VectorXd bend =
-            label == "crawl" ? Eigen::VectorXd() : BendSignal(heights, rule);
+            behaviour == Behaviour::kCrawl ? Eigen::VectorXd() : BendSignal(heights, rule);
         const auto moving = [&](int first) {
-            if (label != "crawl")
+            if (behaviour != Behaviour::kCrawl)
                 return bend.segment(first, length).maxCoeff() <= rule.bend_head_drop_m;
             const auto window = heights.row(pelvis).segment(first, length);
             return window.minCoeff() > kCrawlPelvisMinM && window.maxCoeff() < kCrawlPelvisMaxM;
@@ -99,18 +100,19 @@ std::vector<ExampleWindow> CutClip(const Eigen::MatrixXd& heights, double fps,
         for (int start = 0; out.size() < static_cast<size_t>(rule.max_locomotion_windows);
              start += step) {
             if (start + length > frames) {
-                if (out.empty() && label != "crawl") out.push_back({0, frames - 1, -1});
+                if (out.empty() && behaviour != Behaviour::kCrawl)
+                    out.push_back({0, frames - 1, -1});
                 break;
             }
             if (moving(start)) out.push_back({start, start + length - 1, -1});
         }
         return out;
     }
-    if (label != "jump" && label != "bend") return out;
+    if (!IsPeakedEvent(behaviour)) return out;
     const auto feet = static_cast<Eigen::Index>(ObservedPoint::kFeet);
     Eigen::VectorXd signal(frames);
     double threshold = 0;
-    if (label == "jump") {
+    if (behaviour == Behaviour::kJump) {
         signal = heights.row(feet).transpose().array() - Median(heights.row(feet).transpose());
         threshold = rule.jump_feet_rise_m;
     } else {

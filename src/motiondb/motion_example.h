@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 
+#include "motiondb/behaviour.h"
 #include "motiondb/clip_analysis.h"
 
 namespace mocapnav::motiondb {
@@ -23,9 +24,8 @@ struct CuttingRule {
     double min_event_gap_s = 1.0;    // events closer than this are one event
 };
 
-// Walk and run: one behaviour, the gait, to the classifier's first stage (TwoStageVote) and to
-// the walk/run-as-one accuracy; told apart by speed.
-inline bool IsGait(const std::string& label) { return label == "walk" || label == "run"; }
+// Walk and run: one behaviour, the gait (see behaviour.h).
+inline bool IsGait(const std::string& label) { return IsGait(BehaviourOf(label)); }
 
 // A window of frames [first, last] (inclusive) of one clip; `peak` is the event frame, or -1.
 struct ExampleWindow {

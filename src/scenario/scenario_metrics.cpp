@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "core/build_info.h"
+#include "motiondb/behaviour.h"
 #include "motiondb/motion_example.h"
 
 namespace mocapnav::scenario {
@@ -44,7 +45,7 @@ nlohmann::json Common(const ScenarioContext& c) {
             {"finished_utc", NowUtc()}};
 }
 
-bool Lowering(const std::string& l) { return l == "bend" || l == "crawl"; }
+bool Lowering(const std::string& l) { return motiondb::IsLowering(motiondb::BehaviourOf(l)); }
 
 // Whether actual[a...] is what expected[e...] asks, with the freedoms BehavioursMatch allows.
 bool MatchFrom(const std::vector<std::string>& actual, size_t a,
@@ -57,11 +58,11 @@ bool MatchFrom(const std::vector<std::string>& actual, size_t a,
         return true;
     // Lowerings in a row, one crawl (or one bend, when none of them is a crawl) under all.
     if (a >= actual.size() || !Lowering(expected[e])) return false;
-    bool crawl = expected[e] == "crawl";
+    bool crawl = motiondb::BehaviourOf(expected[e]) == motiondb::Behaviour::kCrawl;
     for (size_t j = e + 2;
          j < expected.size() && motiondb::IsGait(expected[j - 1]) && Lowering(expected[j]);
          j += 2) {
-        crawl = crawl || expected[j] == "crawl";
+        crawl = crawl || motiondb::BehaviourOf(expected[j]) == motiondb::Behaviour::kCrawl;
         if (actual[a] == (crawl ? "crawl" : "bend") && MatchFrom(actual, a + 1, expected, j + 1))
             return true;
     }

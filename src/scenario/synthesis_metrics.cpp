@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <map>
 
+#include "motiondb/behaviour.h"
 #include "synthesis/passes/transitions.h"
 #include "synthesis/quality_metrics.h"
 
@@ -51,7 +52,7 @@ nlohmann::json BehaviourMetrics(const anim::CharacterRig& rig, const ScenarioRes
         double& c = closest.emplace(s.label, synthesis::kClearanceReachM).first->second;
         for (int f = s.first_frame; f <= s.last_frame; ++f)
             c = std::min(c, clearance[static_cast<size_t>(f)]);
-        if (s.label == "crawl")
+        if (motiondb::BehaviourOf(s.label) == motiondb::Behaviour::kCrawl)
             crawls.push_back(synthesis::MeasureCrawlSupport(rig, r.motion.frames, s.first_frame,
                                                             s.last_frame, fps)
                                  .ToJson());

@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 
+#include "motiondb/behaviour.h"
 #include "motiondb/behaviour_classifier.h"
 #include "planner/path_postprocess.h"
 
@@ -51,6 +52,7 @@ struct SegmentParams {
 struct ClassifiedSegment {
     PathSegment range;
     std::string label;  // walk, run, jump, bend or crawl
+    motiondb::Behaviour behaviour() const { return motiondb::BehaviourOf(label); }
     // The vote among the labels the segment's kind allows (events: jump, bend, crawl;
     // locomotion: walk, run), and the unconstrained vote among all examples, for reports.
     motiondb::Classification classification;

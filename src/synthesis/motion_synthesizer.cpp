@@ -10,6 +10,7 @@
 
 #include "core/error.h"
 #include "core/log.h"
+#include "motiondb/behaviour.h"
 #include "synthesis/crawl/crawl_support_planting.h"
 #include "synthesis/events/bend_controller.h"
 #include "synthesis/events/jump_controller.h"
@@ -19,6 +20,8 @@
 #include "synthesis/passes/pelvis_smoothing.h"
 
 namespace mocapnav::synthesis {
+
+using motiondb::Behaviour;
 
 std::vector<std::string> DefaultLocomotionClips() {
     return {"02_01", "02_02", "07_01", "07_04", "07_05", "07_11", "07_12",
@@ -101,7 +104,8 @@ std::vector<GaitCycle> LocomotionCycles(const CharacterRig& rig, MotionSources& 
 void AddEventSources(const motiondb::MotionDatabase& db, MotionSources& sources,
                      MotionLibrary& lib) {
     for (const motiondb::MotionExample& e : db.examples()) {
-        if (e.label != "jump" && e.label != "bend") continue;
+        const Behaviour behaviour = motiondb::BehaviourOf(e.label);
+        if (!motiondb::IsPeakedEvent(behaviour)) continue;
         const auto& clips = sources.clips();
         const auto it = std::find_if(clips.begin(), clips.end(), [&](const mocap::LibraryClip& c) {
             return c.clip.name == e.clip && c.collection == e.collection;
@@ -109,7 +113,8 @@ void AddEventSources(const motiondb::MotionDatabase& db, MotionSources& sources,
         if (it == clips.end()) continue;
         const SourceMotion* m = sources.Of(*it);
         if (!m) continue;
-        (e.label == "jump" ? lib.jumps : lib.bends).push_back({e.label, m, e.window, e.params});
+        (behaviour == Behaviour::kJump ? lib.jumps : lib.bends)
+            .push_back({e.label, m, e.window, e.params});
     }
 }
 
@@ -398,11 +403,11 @@ class EventPlacer {
                          ? path_[static_cast<size_t>(segments_[i + 1].range.first)].s_m
                          : path_.back().s_m;
             CrawlRequest crawl;
-            if (seg.label == "crawl" && lib_.crawl.complete()) {
+            if (seg.behaviour() == Behaviour::kCrawl && lib_.crawl.complete()) {
                 crawl = CrawlRequestOf(path_, seg, box_, scene_);
                 out_.crawls[i] = crawl.under_to_m >= crawl.under_from_m;  // the planner lay down
             }
-            if (seg.label == "jump" && !lib_.jumps.empty()) {
+            if (seg.behaviour() == Behaviour::kJump && !lib_.jumps.empty()) {
                 Jump(i);
             } else if (out_.crawls[i]) {
                 if (!Crawl(i, crawl)) continue;
@@ -466,7 +471,7 @@ class EventPlacer {
         // Lying down, the legs reach back: past a wall jumped just before, they would lie in
         // it. Then the chain lies down as late as the obstacle over it allows.
         const JumpRequest* jumped =
-            last_ >= 0 && segments_[static_cast<size_t>(last_)].label == "jump"
+            last_ >= 0 && segments_[static_cast<size_t>(last_)].behaviour() == Behaviour::kJump
                 ? &Ext(last_).jump_request
                 : nullptr;
         auto behind = [&] {
@@ -507,7 +512,8 @@ class EventPlacer {
         double goal = path_.back().s_m;
         if (out_.crawls[static_cast<size_t>(last_)] && e.s_to > goal)
             EndCrawlBy(lib_, scene_, path_, goal, e);
-        if (segments_[static_cast<size_t>(last_)].label == "jump") goal -= 0.5 * min_walk_m_;
+        if (segments_[static_cast<size_t>(last_)].behaviour() == Behaviour::kJump)
+            goal -= 0.5 * min_walk_m_;
         if (e.s_to > goal + 1e-6) Conflict(last_, -1, goal, e.s_to - goal);
     }
 
@@ -545,8 +551,8 @@ class EventPlacer {
 };
 
 // A walk into a crawl ends at the phase of the walk into the crouch at the chain's start, so the
-// clip steps on with the same foot: out of step, the switch blended a planted foot into a
-// swinging one, which skidded 20 cm a frame along the floor. A `first` walk may start at any
+// clip steps on with the same foot: out of step, the switch would blend a planted foot into a
+// swinging one, which skids along the floor. A `first` walk may start at any
 // phase: `phase` becomes the one that ends there. A walk after another piece starts at the phase
 // that piece left it: the chain moves back along the path instead, by the distance (less than a
 // stride; the crawl gets longer by as much) that puts the clip's step where the walk's is, if the
@@ -597,7 +603,7 @@ BendRequest BendRequestOf(const std::vector<planner::PathSample>& path,
     req.s_from = e.s_from;
     req.s_to = e.s_to;
     req.speed_mps = speed;
-    req.crawl = seg.label == "crawl";
+    req.crawl = seg.behaviour() == Behaviour::kCrawl;
     req.head_limit_m = 1e300;
     for (int f = seg.range.first; f <= seg.range.last; ++f) {
         const planner::PathSample& p = path[static_cast<size_t>(f)];
@@ -702,18 +708,18 @@ class PiecePlayer {
         const segment::ClassifiedSegment& seg = segments_[i];
         const PieceExtent& e = ext_[i];
         const double fps = params_.fps;
-        if (seg.label == "jump" && !lib_.jumps.empty()) {
+        if (seg.behaviour() == Behaviour::kJump && !lib_.jumps.empty()) {
             RunJump(lib_.rig, e.jump, file_path_, e.jump_request, e.s_from, e.s_to, fps, r.frames,
                     report);
             phase_ = 0;  // the next walk starts from a left heel strike
         } else if (crawls_[i]) {
             report.notes = e.crawl_choice;
             RunCrawl(lib_.rig, e.crawl, file_path_, fps, r.frames, r.boundaries, report, phase_);
-        } else if ((seg.label == "bend" || seg.label == "crawl") && !lib_.bends.empty()) {
+        } else if (motiondb::IsLowering(seg.behaviour()) && !lib_.bends.empty()) {
             RunBend(lib_.rig, *lib_.locomotion, lib_.bends, file_path_,
                     BendRequestOf(path_, seg, e, box_, speed_), fps, phase_, r.frames, report);
         } else {
-            if (seg.label != "walk" && seg.label != "run") {
+            if (!motiondb::IsGait(seg.behaviour())) {
                 report.notes.push_back(fmt::format(
                     "no {} example can drive the character: walked instead", seg.label));
             }
@@ -768,11 +774,13 @@ std::vector<double> EntryClearances(const MotionLibrary& lib, const SynthesisRes
                                     const SynthesisParams& params) {
     std::vector<double> out(r.segments.size(), std::numeric_limits<double>::infinity());
     const int span = static_cast<int>(std::lround(2 * params.transition_s * params.fps));
-    std::string event_before;
+    Behaviour event_before = Behaviour::kOther;
     for (size_t i = 0; i < r.segments.size(); ++i) {
         const SegmentSynthesis& s = r.segments[i];
-        const bool entered = s.label == "jump" || (s.label == "bend" && event_before == "crawl");
-        if (segments[i].range.event) event_before = s.label;
+        const bool entered =
+            s.behaviour() == Behaviour::kJump ||
+            (s.behaviour() == Behaviour::kBend && event_before == Behaviour::kCrawl);
+        if (segments[i].range.event) event_before = s.behaviour();
         if (!entered || s.last_frame < s.first_frame) continue;
         const std::vector<SynthFrame> way_in(
             r.frames.begin() + s.first_frame,
@@ -806,7 +814,7 @@ SynthesisResult Synthesize(const MotionLibrary& lib, const std::vector<planner::
     for (size_t i = 0; i < longer.segments.size(); ++i) {
         if (lead_in[i] == 0) continue;
         longer.segments[i].report.notes.push_back(
-            segments[i].label == "jump"
+            segments[i].behaviour() == Behaviour::kJump
                 ? fmt::format("run-up lengthened by {:.2f} s and kept on its own progress: the "
                               "transition into the jump had put the take-off foot in the obstacle",
                               lead_in[i])

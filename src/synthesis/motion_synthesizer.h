@@ -14,6 +14,7 @@
 
 #include "mocap/bvh.h"
 #include "mocap/clip_library.h"
+#include "motiondb/behaviour.h"
 #include "motiondb/motion_database.h"
 #include "planner/box_model.h"
 #include "scene/scene.h"
@@ -84,6 +85,7 @@ struct EventConflict {
 
 struct SegmentSynthesis {
     std::string label;
+    motiondb::Behaviour behaviour() const { return motiondb::BehaviourOf(label); }
     int first_frame = 0, last_frame = 0;
     double confidence = 0;
     ControllerReport report;

@@ -11,9 +11,9 @@
 namespace mocapnav::synthesis {
 
 // A hand's rest spot moved out from under the shoulder, as little as lets the elbow stay on
-// the floor through the rest: lying flat (the shoulder 16 cm up), the character's arm, longer
-// than the performer's, cannot fold between the shoulder and a hand under it, and the elbow
-// went 4 cm under the floor.
+// the floor through the rest: lying flat (the shoulder low), an arm longer than the
+// performer's cannot fold between the shoulder and a hand under it without the elbow going
+// under the floor.
 PlaceRest RoomToFoldTheArm(const CharacterRig& rig, const SupportChain& chain,
                            const std::vector<Eigen::Matrix3Xd>& p,
                            const std::vector<double>& radius) {
@@ -62,8 +62,8 @@ namespace {
 
 // The hand turned up about the wrist, just enough that none of its joints (fingers, thumb) is
 // under the floor, or within `clearance_m` of it; its new world orientation. Kept at the
-// clip's orientation on this character's longer forearm, the fingertips went 5-8 cm into the
-// floor.
+// clip's orientation on a longer forearm than the performer's, the fingertips would go into
+// the floor.
 Eigen::Quaterniond LiftFingersOntoFloor(const CharacterRig& rig, int wrist,
                                         const std::vector<double>& radius, double clearance_m,
                                         Pose& pose) {
@@ -95,8 +95,8 @@ Eigen::Quaterniond LiftFingersOntoFloor(const CharacterRig& rig, int wrist,
         Eigen::Vector3d across(from.x(), 0, from.z());
         const double length = from.norm(), y = std::min(from.y() + depth, length);
         // Pointing nearly straight down, the joint's own way across is noise (the fingers
-        // flicked half round, 17 cm in a frame, as the hands left the floor): leaned toward
-        // the forearm's way, as a hand put flat on the floor points.
+        // would flick half round as the hands leave the floor): leaned toward the forearm's
+        // way, as a hand put flat on the floor points.
         Eigen::Vector3d fore = q.col(wrist) - q.col(s.parent(wrist));
         fore.y() = 0;
         const double lean = std::clamp(1 - across.norm() / (0.5 * length), 0.0, 1.0);
@@ -119,8 +119,8 @@ Eigen::Quaterniond LiftFingersOntoFloor(const CharacterRig& rig, int wrist,
 // The hand's world orientation over the frames. Through each rest it is held (the clip's hand
 // turns on the floor, sweeping the fingers along it) at the clip's orientation on the rest's
 // first frame, turned up so that the fingers lie on the floor with the wrist on its spot where
-// it gets lowest (turned up on the first frame, the wrist still 15 cm up as the body went
-// down, the fingers then sank 1-7 cm into the floor with it).
+// it gets lowest (turned up on the first frame, with the wrist still high as the body goes
+// down, the fingers would then sink into the floor with it).
 // Between rests the turn is carried across a lift or eased out and in over `fade` frames, as
 // the spot's correction is (turned up only once the rest began, in one frame, the hand
 // snapped by up to 60 degrees).
@@ -200,7 +200,7 @@ void SwivelArm(const mocap::Skeleton& s, const SupportChain& chain, double angle
 // The swing about the line from the shoulder to the wrist that puts the elbow on the floor (or
 // `clearance_m` over it), the wrist and hand staying where they are: of the two ways round,
 // the one nearer `prefer` (by default the smaller). Both ends low, the two-bone IK (and the
-// clip) left the elbow up to 5 cm under the floor. Where that line is upright (lying flat, the
+// clip) can leave the elbow under the floor. Where that line is upright (lying flat, the
 // hand under the shoulder) every swing leaves the elbow as low: 0.
 double FloorSwing(const CharacterRig& rig, const SupportChain& chain,
                   const std::vector<double>& radius, double clearance_m, const Pose& pose,
@@ -227,8 +227,8 @@ double FloorSwing(const CharacterRig& rig, const SupportChain& chain,
 void SwivelElbowOffFloor(const CharacterRig& rig, const SupportChain& chain,
                          const std::vector<double>& radius, double clearance_m, Pose& pose) {
     // A swing of more than 45 degrees is given up gradually, none from 90: the line nearly
-    // upright, a few millimetres of lift took the elbow half round the wrist, and back (at
-    // 9 m/s). From 30 degrees, an elbow passing under a low shoulder went 3 cm under the floor.
+    // upright, a few millimetres of lift would take the elbow half round the wrist and back;
+    // given up from less, an elbow passing under a low shoulder goes under the floor.
     constexpr double kGiveUpFrom = std::numbers::pi / 4;
     const double angle = FloorSwing(rig, chain, radius, clearance_m, pose);
     const double give_up = std::clamp((std::abs(angle) - kGiveUpFrom) / kGiveUpFrom, 0.0, 1.0);
@@ -249,8 +249,8 @@ Eigen::Vector3d WristTarget(const CharacterRig& rig, const SupportChain& chain,
 }
 
 // The wrist on `target`, the hand turned to `hand_world`, by two-bone IK on the arm. No soft
-// reach (a leg's, keeping the knee from popping straight): it bent a straight arm even where
-// the target was the wrist's own place, then let go in one frame (8 rad/s at the crawl's end).
+// reach (a leg's, keeping the knee from popping straight): it would bend a straight arm even
+// where the target is the wrist's own place, then let go in one frame.
 void ReachWrist(const mocap::Skeleton& s, const SupportChain& chain, const Eigen::Vector3d& target,
                 const Eigen::Quaterniond& hand_world, Pose& pose) {
     const int end = chain.joints.back();
@@ -356,8 +356,8 @@ void PlaceArm(const CharacterRig& rig, const SupportChain& chain, const PointTar
 }  // namespace
 
 // How far over the floor a hand keeps as it sweeps along (SweepClearance), while crawling
-// only: rising out of the crawl (the hands nearing the floor as it falls away), the lift let
-// go at the stand-up's cut in one frame (2.5 rad/s).
+// only: rising out of the crawl (the hands nearing the floor as it falls away), a lift kept
+// would be let go at the stand-up's cut in one frame.
 double WristClearance(const CharacterRig& rig, const std::vector<Eigen::Matrix3Xd>& p,
                       const PointTargets& t, const SupportChain& chain, size_t f, double fps,
                       double crawl_pelvis_m) {

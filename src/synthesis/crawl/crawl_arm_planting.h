@@ -31,14 +31,14 @@ std::vector<Eigen::Quaterniond> PlanHandTurns(const CharacterRig& rig, const Sup
 // How a resting elbow is held on its spot: the shoulder girdle (the clavicle, the shoulder's
 // parent) turned, a world rotation vector, and then the arm swung about the shoulder-to-wrist
 // line. With the wrist held the elbow can only be on a circle about that line, and the trunk
-// carries the shoulder along (the elbows slid 0.02-0.04 m/s, 0.13 m/s while down); the
+// carries the shoulder along (so the elbows slide, the more while down); the
 // upper arm near upright, the girdle moves the shoulder the centimetre or two that puts the
 // spot on the circle.
 struct ElbowHold {
     Eigen::Vector3d girdle = Eigen::Vector3d::Zero();
     // From where the planted arm puts the elbow to where it goes (file units). Carried between
-    // rests as an offset, not as a swing angle: the arm upright, the swing from one rest's
-    // angle to the next took the elbow round the wrist at 9 m/s.
+    // rests as an offset, not as a swing angle: the arm upright, a swing from one rest's angle
+    // to the next would take the elbow round the wrist.
     Eigen::Vector3d offset = Eigen::Vector3d::Zero();
     double clearance_m = 0;  // over the floor, sweeping along (SweepClearance)
     double swing = 0;        // out from under a low shoulder, begun early (PlanElbowHolds)

@@ -280,11 +280,10 @@ BlendEnds ClipCycleEnds(const LocomotionBlender& cycles, const ClipStretch& s) {
 }
 
 // The blended cycles' frames `frames` (of stretch `p`) moved sideways onto the path on
-// average: each cycle sways about the line from its first frame to its last, and the
-// crawler's pelvis keeps up to 8 cm to one side of it (walk-crawl-walk's root 16.5 cm off the
-// path). Eased in and out over 2 s at either end, where the clip's own frames join: over 1 s
-// the legs' planting jumped 4.9 rad/s at the cut, with every cycle centred on its own line
-// instead the elbows slid 3 cm/s.
+// average: each cycle sways about the line from its first frame to its last, and a crawler's
+// pelvis may keep to one side of it. Eased in and out over 2 s at either end, where the clip's
+// own frames join: a shorter ease makes the legs' planting jump at the cut, and centring every
+// cycle on its own line instead makes the elbows slide.
 void KeepToPath(const FilePath& path, const PlacedStretch& p, double fps,
                 std::span<SynthFrame> frames) {
     const auto n = static_cast<int>(frames.size());

@@ -140,8 +140,8 @@ CrawlCycles ExtractCrawlCycles(const CharacterRig& rig, const SourceMotion& m,
             std::remainder(TwistYaw(sm.poses[static_cast<size_t>(s.b)].rotations[0]) -
                                TwistYaw(sm.poses[static_cast<size_t>(s.a)].rotations[0]),
                            2 * M_PI);
-        // Sampled at 60 Hz: at a gait cycle's 64 phases a 3 s crawl cycle loses the clip's
-        // detail (walk-crawl-walk's largest switch jump 4.8 rad/s, against 2.3 at 60 Hz).
+        // Sampled at 60 Hz: at a gait cycle's 64 phases a crawl cycle of seconds loses the
+        // clip's detail, and the switches in and out of it jump.
         const int phases =
             std::max(kPhaseSamples, static_cast<int>(std::lround((s.b - s.a) / sm.fps * 60)));
         c.cycles.push_back(CutCycle(

@@ -49,8 +49,7 @@ double CrawlSway::Weight(double c) const { return SmoothStep(std::min(c - in, ou
 
 namespace {
 
-// The ACCAD crawl is slow (0.19 m/s) but played faster its dragging toes slide: at 1.5 times
-// walk-crawl-walk's foot skating rose from 0.013 to 0.039 m/s. It is played as captured.
+// The crawl is played at its captured rate: played faster, its dragging toes slide.
 constexpr double kCrawlRate = 1.0;
 
 // The sway of the crawl clip's root across `yaw` about its track smoothed over 1.5 s (longer

@@ -82,9 +82,8 @@ void PlantKnee(const CharacterRig& rig, const SupportChain& chain, const PointTa
     const Eigen::Quaterniond end_world = world[static_cast<size_t>(end)];
     PoseJointPositions(s, pose, q);
     // Resting, on the thigh's sphere about the hip above the spot: aimed at the spot at its
-    // own height instead, the knee falls short of it or overshoots (its slide on
-    // walk-crawl-walk: 0.0123 -> 0.0073 m/s). Not between rests: there the height change made
-    // the largest switch jump 3.2 rad/s, and the knees slid more. Never under the floor
+    // own height instead, the knee falls short of it or overshoots, and slides. Not between
+    // rests: there the change of height makes the switches jump. Never under the floor
     // (LiftHipsOverRestingKnees raised the hips for that).
     const Eigen::Vector3d h = q.col(hip);
     const double thigh = (q.col(knee) - h).norm();
@@ -99,8 +98,8 @@ void PlantKnee(const CharacterRig& rig, const SupportChain& chain, const PointTa
         const double on_sphere = std::abs(h.y() - down - aim.y()) < std::abs(h.y() + down - aim.y())
                                      ? h.y() - down
                                      : h.y() + down;
-        // Eased onto the sphere over the rest's first and last `ease` frames: at once, a knee
-        // rose 3.5 cm in its rest's first frame (the SFU crawl out of its bridge, 6.2 rad/s).
+        // Eased onto the sphere over the rest's first and last `ease` frames: moved at once,
+        // a knee jumps in its rest's first frame.
         size_t into = 0, left = 0;
         while (into < static_cast<size_t>(ease) && into < f && t.set[f - into - 1] == kRest) ++into;
         while (left < static_cast<size_t>(ease) && f + left + 1 < t.set.size() &&

@@ -1,7 +1,7 @@
 #pragma once
 // The arms kept out of the obstacles the body passes. The planner keeps the box model clear, and
 // its box around the hands is as wide as the hips: in a turn past a box, a walking arm can swing
-// a hand into it (a generated maze: a fingertip 2.8 cm inside). Where an arm comes within a
+// a hand into it. Where an arm comes within a
 // margin of an obstacle beside it, its shoulder turns it away, the turn eased in and out so the
 // swing changes gently. Obstacles above or below (a slab, a beam, a wall jumped over) are left to
 // the planner and the controllers: turning an arm away from them would push it into the floor.

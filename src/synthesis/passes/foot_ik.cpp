@@ -119,7 +119,7 @@ void PlantContacts(const std::vector<Eigen::Matrix3Xd>& p, int ankle, int toe, d
 
 // Between plants the foot carries the correction it left with and eases into the one it lands
 // with. Spread over a step's swing, a foot the plant held back catches up at about stride /
-// swing time; a fade at the ends made it whip ahead (25 cm in a frame after a turn). The
+// swing time, where a fade at the ends would make it whip ahead. The
 // position is corrected, not the leg's rotations blended: those swing the ankle on an arc into
 // the floor.
 void CarryAcrossSwings(const CharacterRig& rig, const std::vector<Eigen::Matrix3Xd>& p, int ankle,
