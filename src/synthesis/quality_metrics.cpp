@@ -145,7 +145,7 @@ std::vector<double> FrameClearances(const CharacterRig& rig, const std::vector<S
 
 namespace {
 
-constexpr double kOnFloorM = 0.03;
+constexpr double kSupportOnFloorM = 0.03;
 // Squatting with the pelvis low puts the head further above it than crawling or lying does.
 constexpr double kCrawlingHeadOverPelvisM = 0.2;
 
@@ -180,8 +180,8 @@ CrawlingFrames FindCrawlingFrames(const CharacterRig& rig, const std::vector<Syn
 }
 
 // Sliding as foot skating is measured (FootSkating), over the points that rest on the floor at
-// all (their 5th-percentile surface height within kOnFloorM of it): their mean, and the worst
-// of them in `worst` (an elbow may slide while the hand holds).
+// all (their 5th-percentile surface height within kSupportOnFloorM of it): their mean, and the
+// worst of them in `worst` (an elbow may slide while the hand holds).
 double MeanSlide(const CrawlingFrames& c, const std::vector<SupportPoint>& points, double fps,
                  double& worst) {
     double total = 0;
@@ -194,7 +194,7 @@ double MeanSlide(const CrawlingFrames& c, const std::vector<SupportPoint>& point
             ground[f] = c.p[f].col(j.first).head<2>();
         }
         const Slide sl = WeightedSlide(h, ground, fps, &c.frame);
-        if (c.p.size() < 2 || sl.planted_m > kOnFloorM) continue;
+        if (c.p.size() < 2 || sl.planted_m > kSupportOnFloorM) continue;
         total += sl.mps;
         worst = std::max(worst, sl.mps);
         ++used;
@@ -236,8 +236,9 @@ CrawlSupport MeasureCrawlSupport(const CharacterRig& rig, const std::vector<Synt
     const CrawlingFrames c = FindCrawlingFrames(rig, frames, first, last);
     out.frames = static_cast<int>(c.p.size());
     auto any_down = [&](size_t f, const std::vector<SupportPoint>& points) {
-        return std::any_of(points.begin(), points.end(),
-                           [&](const auto& j) { return std::abs(c.Surface(f, j)) <= kOnFloorM; });
+        return std::any_of(points.begin(), points.end(), [&](const auto& j) {
+            return std::abs(c.Surface(f, j)) <= kSupportOnFloorM;
+        });
     };
     for (size_t f = 0; f < c.p.size(); ++f) {
         out.knees_on_floor += any_down(f, knees) ? 1 : 0;

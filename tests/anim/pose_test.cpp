@@ -13,7 +13,7 @@
 namespace mocapnav::anim {
 namespace {
 
-mocap::Clip HandBuilt(const testing::FixtureStyle& style) {
+mocap::Clip HandBuiltClip(const testing::FixtureStyle& style) {
     return mocap::ClipFromDocument(
         mocap::ParseBvh(testing::FixtureBvh(testing::FixtureSkeleton("cmu-motionbuilder"), style),
                         "hand-built.bvh"),
@@ -32,7 +32,7 @@ TEST(Pose, ChannelsWrittenBackReadAsTheSamePoseInEveryRotationOrder) {
         testing::FixtureStyle style;
         style.rotation = order;
         style.frames = 4;
-        const mocap::Clip clip = HandBuilt(style);
+        const mocap::Clip clip = HandBuiltClip(style);
         const mocap::Skeleton& s = *clip.skeleton;
         std::vector<double> row(static_cast<size_t>(clip.num_channels()));
         for (int f = 0; f < clip.num_frames(); ++f) {
@@ -48,7 +48,7 @@ TEST(Pose, ChannelsWrittenBackReadAsTheSamePoseInEveryRotationOrder) {
 TEST(Pose, InterpolationAndBlendingMeetTheirEnds) {
     testing::FixtureStyle style;
     style.frames = 4;
-    const mocap::Clip clip = HandBuilt(style);
+    const mocap::Clip clip = HandBuiltClip(style);
     const mocap::Skeleton& s = *clip.skeleton;
     const Pose a = PoseFromChannels(s, clip.row(0)), b = PoseFromChannels(s, clip.row(3));
     ASSERT_GT(LargestAngle(a, b), 0.4);  // knees 30 degrees apart

@@ -198,8 +198,8 @@ int LowestSupports(const CharacterRig& rig, const SourceMotion& m,
 
 // On all fours from end to end, no lying either side: the longest run on all fours, 0.5 s in
 // from either end. The ends are bridged from the crouch and back (PlacedStretch::bridge): each
-// is the frame, 0.5-1.5 s inside the run, with the knees and hands lowest (the SFU crawl's
-// first frames swing a hand 19 cm up).
+// is the frame, 0.5-1.5 s inside the run, with the knees and hands lowest: all four down, not
+// one mid-step.
 void TrimToAllFours(const CharacterRig& rig, const SourceMotion& m, int lying, CrawlSources& c) {
     const int n = m.num_frames();
     const std::vector<SupportChain> chains = CrawlSupportChains(rig);

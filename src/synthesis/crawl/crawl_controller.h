@@ -100,8 +100,8 @@ struct PlacedStretch {
     double s_m = 0;
     double length_m = 0;  // how far its root travels along `yaw`
     double rate = 1;      // played this many times faster than captured
-    // A crawl stretch: its root keeps to the path but for its sway (the performer drifted up
-    // to 24 cm sideways within a stretch).
+    // A crawl stretch: its root keeps to the path but for its sway (a performer drifts
+    // sideways within a stretch).
     std::shared_ptr<const CrawlSway> sway;
     // A bridge, where no clip has the step (from the crouch onto all fours and back;
     // crawl_bridge.h): not played, the pose goes from `stretch`'s one frame to `bridge_to`'s

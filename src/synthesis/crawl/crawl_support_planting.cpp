@@ -67,8 +67,8 @@ std::vector<double> LiftHipsOverRestingKnees(const CharacterRig& rig,
 // A knee: the hip turns it onto its spot, then the knee turns the shin back to where the
 // ankle was (`before`: the frame's joints before any turn), the foot keeping its orientation.
 // A resting knee is not lifted or lowered more than this onto the thigh's sphere: with the
-// hips sat back low over folded legs (the SFU crawl) the sphere is steep, and a spot a
-// centimetre further out put the knee 14 cm up for a frame.
+// hips sat back low over folded legs the sphere is steep, and a spot a little further out
+// would put the knee far up for a frame.
 constexpr double kMostSphereLiftM = 0.06;
 
 void PlantKnee(const CharacterRig& rig, const SupportChain& chain, const PointTargets& t, size_t f,
@@ -165,7 +165,7 @@ void PlantCrawlSupports(const CharacterRig& rig, std::vector<SynthFrame>& frames
     for (size_t f = 0; f < n; ++f)
         PoseJointPositions(s, frames[static_cast<size_t>(first) + f].pose, p[f]);
     // Each point's capsule radius, as the support metric sees it (BodyCapsules; the renderer's
-    // mannequin is slimmer, its hand 2.6 cm against 4.5).
+    // mannequin is slimmer).
     std::vector<double> radius(static_cast<size_t>(s.num_joints()), 0.045);
     for (const BodyCapsule& c : BodyCapsules(rig)) radius[static_cast<size_t>(c.to)] = c.radius_m;
     const std::vector<SupportChain> chains = CrawlSupportChains(rig);

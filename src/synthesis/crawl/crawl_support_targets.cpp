@@ -11,12 +11,11 @@ namespace {
 
 // `surface[f]`: the point's capsule surface height above its resting height (NaN where the
 // frame is not crawling); `at[f]` its position. A rest holds the point at its mean x, z; its
-// height stays the frame's (a wrist settling onto the floor; held at its lowest from the
-// start, the wrist swept along the floor as it left and arrived: the arms' slide 0.010 ->
-// 0.056 m/s).
+// height stays the frame's (a wrist settling onto the floor: held at its lowest from the
+// start, it would sweep along the floor as it left and arrived).
 // With `step` (a hand), a lift of a second or less goes from one spot to the next as a swing
-// foot does, over the floor (`lift_m`), not along it: the performer's hands dragged along the
-// floor between rests, and, carried with the clip, so did the character's (0.02 m/s).
+// foot does, over the floor (`lift_m`), not along it: a performer's hands may drag along the
+// floor between rests, and carried with the clip, so would the character's.
 // `place`, where given, moves a rest's spot (frames a..b, at the mean) where it must be.
 PointTargets PlanPoint(const std::vector<double>& surface, const std::vector<Eigen::Vector3d>& at,
                        int carry, int fade, bool step, const PlaceRest& place) {
@@ -106,9 +105,9 @@ PointTargets PlanSupport(const CharacterRig& rig, const std::vector<Eigen::Matri
     for (double& h : surface) h -= rest;  // else never on the floor: nothing to hold
     // Nor does a point rest that sweeps past faster than this under or near the floor (a knee
     // drawn up while lying, the performer's knee under the character's floor), nor a hand
-    // over a run of such frames that carries it on more than 5 cm (the performer dragged a
-    // hand 0.5 m forward along the floor: held through it as one rest, it stayed 0.5 m behind
-    // for 2.5 s, then let go in a frame). A hand's shorter flicks stay in its rest.
+    // over a run of such frames that carries it on more than kHandMoveM (a hand dragged
+    // forward along the floor, held through it as one rest, would stay behind and then let go
+    // in a frame). A hand's shorter flicks stay in its rest.
     constexpr double kRestMaxMps = 0.5, kHandMoveM = 0.05;
     auto fast = [&](size_t f) {
         const Eigen::Vector3d d = at[f + 1] - at[f];

@@ -66,8 +66,8 @@ double ArcLength(double chord, double turn) {
     return std::abs(turn) < 1e-6 ? chord : chord * (turn / 2) / std::sin(turn / 2);
 }
 
-// A cycle cut at two heel strikes does not quite repeat (the pelvis ended ~2 cm off its start
-// height). The ends' mismatch is spread over the cycle, so phase 1 is phase 0 again: each
+// A cycle cut at two heel strikes does not quite repeat (the pelvis ends off its start height).
+// The ends' mismatch is spread over the cycle, so phase 1 is phase 0 again: each
 // joint's rotation and the pelvis height move by the share of the residual their phase has
 // reached, and the root's velocity is made the same at both ends (their mean) by a parabola
 // that is zero at the ends. The pelvis then neither steps nor lurches at the wrap.
