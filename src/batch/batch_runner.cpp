@@ -204,9 +204,8 @@ std::vector<WorkerJob> PrepareWork(const BatchSpec& batch, const BatchOptions& o
 // What the workers tell the batch: each job's start, its progress lines and its end.
 WorkerCallbacks ProgressCallbacks(const BatchSpec& batch, const BatchOptions& o, PendingJobs& p,
                                   BatchResult& result, BatchProgress& progress,
-                                  std::vector<int>& running, size_t& started) {
+                                  std::vector<int>& running, size_t& started, int hw) {
     WorkerCallbacks cb;
-    const int hw = core::HardwareThreads();
     cb.started = [&](int j) {
         ++started;
         running.push_back(j);
@@ -279,7 +278,7 @@ BatchResult RunBatch(const BatchSpec& batch, const BatchOptions& options) {
     std::vector<int> running;  // jobs started and not finished
     size_t started = 0;
     const WorkerCallbacks cb =
-        ProgressCallbacks(batch, o, pending, result, progress, running, started);
+        ProgressCallbacks(batch, o, pending, result, progress, running, started, hw);
     const PoolStats pool = RunWorkers(WorkerArgv(batch, o, {shared_dir, result.jobs, batch.name}),
                                       work, {result.jobs, o.scenarios_per_worker}, cb);
     result.workers_started = pool.workers_started;

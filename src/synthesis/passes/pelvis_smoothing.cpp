@@ -47,8 +47,7 @@ int SmoothPelvisJolts(std::vector<SynthFrame>& frames, double unit_to_m, double 
 std::vector<double> PelvisSteps(const std::vector<SynthFrame>& frames, double unit_to_m) {
     std::vector<double> steps(frames.size(), 0.0);
     auto root = [&](size_t f) { return frames[f].pose.root_position * unit_to_m; };
-    // Take-off and landing are left out: their impacts are in the captured jumps too (CMU
-    // 01_01's landing scores 17 mm at 30 fps).
+    // Take-off and landing are left out: their impacts are in the captured jumps too.
     std::vector<bool> near_flight(frames.size(), false);
     for (size_t f = 0; f < frames.size(); ++f) {
         if (frames[f].contact[0] > 0.5 || frames[f].contact[1] > 0.5) continue;

@@ -1,8 +1,7 @@
 #pragma once
 // The source clips' own pelvis jolts, smoothed out of the assembled motion. A captured crouch
-// drops the hips onto the knees in a frame or two (ACCAD's walk to crouch scores an 8.5 mm
-// step at 30 fps, its crouch to lie 7.3 mm): real, but read on screen as a pop, and over the
-// 5 mm the motion is held to. Flights keep their take-off and landing impacts (PelvisSteps
+// drops the hips onto the knees in a frame or two: real, but read on screen as a pop, and over
+// the step the motion is held to. Flights keep their take-off and landing impacts (PelvisSteps
 // leaves them out).
 
 #include <vector>
@@ -14,7 +13,7 @@ namespace mocapnav::synthesis {
 // The largest one-frame step of the root (pelvis): over frames t, how far the root's motion
 // from t to t+1 departs from the mean of the motions before and after it,
 // |v_t - (v_{t-1} + v_{t+1}) / 2| with v_t = p_{t+1} - p_t. A smooth motion, however fast it
-// accelerates, scores only its jerk (captured walking: 2-4 mm at 30 fps); a pose that jumps in one
+// accelerates, scores only its jerk (well under the 5 mm target); a pose that jumps in one
 // frame, as where a gait cycle wraps onto a pose it does not match, scores the jump. Frames
 // within 2 of a flight (no foot planted) are left out: take-off and landing are impacts.
 struct PelvisStepResult {
