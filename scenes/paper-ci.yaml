@@ -6,6 +6,7 @@ name: paper-ci
 description: "The four paper scenes at 320x180, every 10th frame: the CI regression baseline"
 render:
   camera: side
+  body: capsules  # the baseline keeps the mannequin it was made with
   size: [320, 180]
   spp: 4
   frame_step: 10

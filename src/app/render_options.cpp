@@ -16,6 +16,9 @@ void AddRenderOptions(CLI::App& cmd, RenderCli& o) {
     cmd.add_flag("--variance", o.variance,
                  "also write frames/variance/*.exr, each pixel's standard error (for compare)");
     cmd.add_option("--format", o.format, "frame files: png (8-bit sRGB) or exr (linear half)");
+    cmd.add_option("--body", o.body,
+                   "the character: skinned (default: a closed body skinned to the skeleton) or "
+                   "capsules (the mannequin of capsules and spheres)");
     cmd.add_option("--color", o.color, "colour the body by behaviour (default) or by side");
     cmd.add_option("--soft-shadows", o.sun_angle_deg,
                    "sun's angular radius in degrees (default 1.5: soft shadows; 0: hard ones)");
@@ -51,6 +54,7 @@ scenario::RenderOptions RenderCli::Resolve(bool video, int strobe) const {
     r.denoise = denoise;
     r.format = format;
     r.color = color;
+    if (!body.empty()) r.body = body;
     if (seed >= 0) r.seed = static_cast<std::uint64_t>(seed);
     if (sun_angle_deg >= 0) r.sun_angle_deg = sun_angle_deg;
     if (!render_mode.empty()) r.render_mode = render_mode;

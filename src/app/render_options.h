@@ -14,10 +14,11 @@ struct RenderCli {
     int spp = 0, frame_step = 1;
     double sun_angle_deg = -1;  // unset: the default (soft)
     std::string render_mode;    // empty: the scene's or batch's, else cached
+    std::string body;           // empty: the batch's, else skinned
     long seed = -1;
     std::vector<std::string> overlays;
-    bool variance = false, denoise = false, show_roadmap = false, show_boxes = false, no_frames = false,
-         no_contact_sheets = false;
+    bool variance = false, denoise = false, show_roadmap = false, show_boxes = false,
+         no_frames = false, no_contact_sheets = false;
     scenario::RenderOptions Resolve(bool video, int strobe) const;
 };
 

@@ -11,6 +11,7 @@
 #include "core/strict_yaml.h"
 #include "render/frame_annotations.h"
 #include "render/renderer.h"
+#include "scenario/character_model.h"
 #include "scene/scene.h"
 
 namespace mocapnav::batch {
@@ -23,7 +24,7 @@ constexpr int kMaxStrobePoses = 1000;
 void ReadRender(const core::YamlValue& v, scenario::RenderOptions& o) {
     v.ExpectKeys({"camera", "size", "spp", "video", "strobe", "frames", "frame_step", "variance",
                   "format", "color", "show_boxes", "show_roadmap", "sun_angle_deg", "seed",
-                  "contact_sheets", "overlays", "render_mode", "denoise"});
+                  "contact_sheets", "overlays", "render_mode", "denoise", "body"});
     if (v.Has("camera")) o.camera = v["camera"].AsString();
     if (v.Has("size")) {
         const auto s = v["size"].AsInts(2, {scene::kMinImageSide, scene::kMaxImageSide});
@@ -51,6 +52,9 @@ void ReadRender(const core::YamlValue& v, scenario::RenderOptions& o) {
     if (o.format != "png" && o.format != "exr") v["format"].Fail("expected png or exr");
     v.Read("color", o.color);
     if (o.color != "behaviour" && o.color != "side") v["color"].Fail("expected behaviour or side");
+    v.Read("body", o.body);
+    if (scenario::BodyKind kind; !scenario::ParseBodyKind(o.body, kind))
+        v["body"].Fail("expected skinned or capsules");
     v.Read("show_boxes", o.boxes);
     v.Read("show_roadmap", o.roadmap);
     v.Read("render_mode", o.render_mode);

@@ -48,13 +48,13 @@ Eigen::Vector3d LocalTranslation(const Skeleton& skeleton, const double* row, in
     return t;
 }
 
-void ComputeFramePositions(const Skeleton& skeleton, const double* row,
-                           const Eigen::Affine3d& scene_from_file,
-                           Eigen::Ref<Eigen::Matrix3Xd> out) {
+namespace {
+
+// World rotation and position of every joint in the file's axes and units.
+void FileFrameKinematics(const Skeleton& skeleton, const double* row,
+                         std::vector<Eigen::Matrix3d>& rotation,
+                         std::vector<Eigen::Vector3d>& position) {
     const int n = skeleton.num_joints();
-    // World rotation and position per joint, in file axes; converted when stored.
-    thread_local std::vector<Eigen::Matrix3d> rotation;
-    thread_local std::vector<Eigen::Vector3d> position;
     rotation.resize(static_cast<size_t>(n));
     position.resize(static_cast<size_t>(n));
     for (int j = 0; j < n; ++j) {
@@ -71,7 +71,35 @@ void ComputeFramePositions(const Skeleton& skeleton, const double* row,
                                ? Eigen::Matrix3d(rotation[pp] * LocalRotation(skeleton, row, j))
                                : rotation[pp];
         }
-        out.col(j) = scene_from_file * position[jj];
+    }
+}
+
+}  // namespace
+
+void ComputeFramePositions(const Skeleton& skeleton, const double* row,
+                           const Eigen::Affine3d& scene_from_file,
+                           Eigen::Ref<Eigen::Matrix3Xd> out) {
+    thread_local std::vector<Eigen::Matrix3d> rotation;
+    thread_local std::vector<Eigen::Vector3d> position;
+    FileFrameKinematics(skeleton, row, rotation, position);
+    for (size_t j = 0; j < position.size(); ++j)
+        out.col(static_cast<long>(j)) = scene_from_file * position[j];
+}
+
+void ComputeFrameTransforms(const Skeleton& skeleton, const double* row,
+                            const Eigen::Affine3d& scene_from_file, JointTransforms& out) {
+    thread_local std::vector<Eigen::Matrix3d> rotation;
+    thread_local std::vector<Eigen::Vector3d> position;
+    FileFrameKinematics(skeleton, row, rotation, position);
+    // The file's axes turn into the scene's by a rotation times a scale; conjugating by the
+    // rotation alone gives the joint's rotation in scene axes.
+    const Eigen::Matrix3d linear = scene_from_file.linear();
+    const Eigen::Matrix3d axes = linear / std::cbrt(linear.determinant());
+    out.rotation.resize(position.size());
+    out.position.resize(3, static_cast<long>(position.size()));
+    for (size_t j = 0; j < position.size(); ++j) {
+        out.rotation[j] = Eigen::Quaterniond(axes * rotation[j] * axes.transpose()).normalized();
+        out.position.col(static_cast<long>(j)) = scene_from_file * position[j];
     }
 }
 

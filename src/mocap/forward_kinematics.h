@@ -1,6 +1,8 @@
 #pragma once
 // Forward kinematics: one loop over joints (parents first) per frame.
 
+#include <vector>
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
@@ -41,6 +43,14 @@ class JointPositions {
 void ComputeFramePositions(const Skeleton& skeleton, const double* row,
                            const Eigen::Affine3d& scene_from_file,
                            Eigen::Ref<Eigen::Matrix3Xd> out);
+// Every joint's world rotation (scene axes) and position (scene metres) in one frame: what
+// skinning needs beyond the positions.
+struct JointTransforms {
+    std::vector<Eigen::Quaterniond> rotation;
+    Eigen::Matrix3Xd position;
+};
+void ComputeFrameTransforms(const Skeleton& skeleton, const double* row,
+                            const Eigen::Affine3d& scene_from_file, JointTransforms& out);
 // World positions of all joints for all frames of a clip.
 JointPositions ComputeJointPositions(const Clip& clip);
 

@@ -65,6 +65,15 @@ Eigen::Vector3f FacingNormal(const RTCHit16& hit, int l, const Eigen::Vector3f& 
     return n.dot(d) > 0 ? -n : n;
 }
 
+Eigen::Vector3f PacketIntegrator::SmoothNormal(unsigned instance, int l,
+                                               const Eigen::Vector3f& geometric) const {
+    const std::optional<Eigen::Vector3f> smooth =
+        world_.ShadingNormal(instance, primary_.hit.geomID[l], primary_.hit.primID[l],
+                             primary_.hit.u[l], primary_.hit.v[l]);
+    if (!smooth) return geometric;
+    return smooth->dot(geometric) < 0 ? Eigen::Vector3f(-*smooth) : *smooth;
+}
+
 PacketIntegrator::PacketIntegrator(const RenderWorld& world, const Camera& cam,
                                    const RenderSettings& s, int frame,
                                    const StaticLightingCache* cache, const FrameReuse& reuse)
@@ -258,12 +267,14 @@ int PacketIntegrator::ShadeHits() {
             sum_[l] += Background(d);
             continue;
         }
-        const Eigen::Vector3f n = FacingNormal(primary_.hit, l, d);
+        const Eigen::Vector3f geometric = FacingNormal(primary_.hit, l, d);
         const Eigen::Vector3f pt = cam_.eye + primary_.ray.tfar[l] * d;
         const unsigned instance =
             reuse_.build ? RenderWorld::kStaticInstance : primary_.hit.instID[0][l];
         if (reuse_.build) hit_box_[l].extend(pt);
-        point_[l] = pt + kEpsilon * n;
+        // Rays leave off the geometric normal; the skinned body shades with its smooth one.
+        point_[l] = pt + kEpsilon * geometric;
+        const Eigen::Vector3f n = SmoothNormal(instance, l, geometric);
         normal_[l] = n;
         ++hits_[l];
         normal_sum_[l] += n;

@@ -97,6 +97,8 @@ class PacketIntegrator {
     void WriteGuides(int l, size_t i, DenoiseGuides& g) const;
     int TraceCamera(int sample);
     int ShadeHits();
+    // The shading normal of lane l's primary hit, on the side of its geometric one.
+    Eigen::Vector3f SmoothNormal(unsigned instance, int l, const Eigen::Vector3f& geometric) const;
     void CharacterOccludes(int* candidates, float tfar, bool* takes, Counters& count);
     void TraceSun(int sample, Counters& count);
     void TraceSky(int sample, Counters& count);

@@ -9,8 +9,9 @@
 namespace mocapnav::render {
 namespace {
 
-constexpr unsigned kFloorGeometry = 0;                         // static scene: 0 floor, 1.. meshes
-constexpr unsigned kCapsuleGeometry = 0, kSphereGeometry = 1;  // dynamic scene
+constexpr unsigned kFloorGeometry = 0;  // static scene: 0 floor, 1.. meshes
+// The dynamic scene's geometries.
+constexpr unsigned kCapsuleGeometry = 0, kSphereGeometry = 1, kMeshGeometry = 2;
 
 void AddTriangles(RTCDevice device, RTCScene scene, const std::vector<Eigen::Vector3f>& vertices,
                   const std::vector<Eigen::Vector3i>& triangles, unsigned id) {
@@ -114,9 +115,10 @@ void RenderWorld::AttachOrUpdate(GeometryHandle& geometry, unsigned id, RTCGeome
     capacity = count;
 }
 
-double RenderWorld::SetDynamic(const DynamicShapes& shapes) {
-    const core::Stopwatch watch;
-    // A NaN or infinite primitive would reach Embree's BVH builder and every ray near it.
+namespace {
+
+// A NaN or infinite primitive would reach Embree's BVH builder and every ray near it.
+void CheckFinite(const DynamicShapes& shapes) {
     for (const auto& c : shapes.capsules) {
         if (!c.a.allFinite() || !c.b.allFinite() || !std::isfinite(c.radius_a) ||
             !std::isfinite(c.radius_b))
@@ -126,66 +128,150 @@ double RenderWorld::SetDynamic(const DynamicShapes& shapes) {
         if (!s.center.allFinite() || !std::isfinite(s.radius))
             throw core::InputError("the character's pose holds a NaN or infinite sphere");
     }
-    const size_t nc = shapes.capsules.size(), ns = shapes.spheres.size();
-    dynamic_bounds_.setEmpty();
+    for (const auto& m : shapes.meshes) {
+        for (const auto& v : m.vertices) {
+            if (!v.allFinite())
+                throw core::InputError("the character's pose holds a NaN or infinite vertex");
+        }
+        if (m.normals.size() != m.vertices.size() || m.triangle_colors.size() != m.triangles.size())
+            throw core::InternalError("render: a moving mesh's normals or colours do not match it");
+    }
+}
+
+Eigen::AlignedBox3f Bounds(const DynamicShapes& shapes) {
+    Eigen::AlignedBox3f box;
     for (const auto& c : shapes.capsules) {
-        const float r = std::max(c.radius_a, c.radius_b);
-        dynamic_bounds_.extend(c.a - Eigen::Vector3f::Constant(r));
-        dynamic_bounds_.extend(c.a + Eigen::Vector3f::Constant(r));
-        dynamic_bounds_.extend(c.b - Eigen::Vector3f::Constant(r));
-        dynamic_bounds_.extend(c.b + Eigen::Vector3f::Constant(r));
+        const Eigen::Vector3f r = Eigen::Vector3f::Constant(std::max(c.radius_a, c.radius_b));
+        box.extend(c.a - r).extend(c.a + r).extend(c.b - r).extend(c.b + r);
     }
     for (const auto& s : shapes.spheres) {
-        dynamic_bounds_.extend(s.center - Eigen::Vector3f::Constant(s.radius));
-        dynamic_bounds_.extend(s.center + Eigen::Vector3f::Constant(s.radius));
+        const Eigen::Vector3f r = Eigen::Vector3f::Constant(s.radius);
+        box.extend(s.center - r).extend(s.center + r);
     }
+    for (const auto& m : shapes.meshes) {
+        for (const auto& v : m.vertices) box.extend(v);
+    }
+    return box;
+}
+
+}  // namespace
+
+void RenderWorld::Detach(GeometryHandle& geometry, unsigned id, size_t& capacity) {
+    if (!geometry.get()) return;
+    rtcDetachGeometry(dynamic_.get(), id);
+    geometry.Reset();
+    capacity = 0;
+}
+
+void RenderWorld::UpdateCapsules(const std::vector<Capsule>& capsules) {
+    const size_t n = capsules.size();
+    if (n == 0) return Detach(capsules_, kCapsuleGeometry, capsule_capacity_);
+    AttachOrUpdate(capsules_, kCapsuleGeometry, RTC_GEOMETRY_TYPE_ROUND_LINEAR_CURVE, n,
+                   capsule_capacity_);
+    auto* v =
+        static_cast<float*>(rtcGetGeometryBufferData(capsules_.get(), RTC_BUFFER_TYPE_VERTEX, 0));
+    capsule_colors_.resize(n);
+    for (size_t i = 0; i < n && v; ++i) {
+        const Capsule& c = capsules[i];
+        float* a = v + 8 * i;
+        a[0] = c.a.x(), a[1] = c.a.y(), a[2] = c.a.z(), a[3] = c.radius_a;
+        a[4] = c.b.x(), a[5] = c.b.y(), a[6] = c.b.z(), a[7] = c.radius_b;
+        capsule_colors_[i] = c.color;
+    }
+    rtcUpdateGeometryBuffer(capsules_.get(), RTC_BUFFER_TYPE_VERTEX, 0);
+    rtcCommitGeometry(capsules_.get());
+}
+
+void RenderWorld::UpdateSpheres(const std::vector<Sphere>& spheres) {
+    const size_t n = spheres.size();
+    if (n == 0) return Detach(spheres_, kSphereGeometry, sphere_capacity_);
+    AttachOrUpdate(spheres_, kSphereGeometry, RTC_GEOMETRY_TYPE_SPHERE_POINT, n, sphere_capacity_);
+    auto* v =
+        static_cast<float*>(rtcGetGeometryBufferData(spheres_.get(), RTC_BUFFER_TYPE_VERTEX, 0));
+    sphere_colors_.resize(n);
+    for (size_t i = 0; i < n && v; ++i) {
+        const Sphere& s = spheres[i];
+        float* a = v + 4 * i;
+        a[0] = s.center.x(), a[1] = s.center.y(), a[2] = s.center.z(), a[3] = s.radius;
+        sphere_colors_[i] = s.color;
+    }
+    rtcUpdateGeometryBuffer(spheres_.get(), RTC_BUFFER_TYPE_VERTEX, 0);
+    rtcCommitGeometry(spheres_.get());
+}
+
+void RenderWorld::UpdateMeshes(const std::vector<DynamicMesh>& meshes) {
+    // All moving meshes as one geometry. The same topology as last frame (the body posed
+    // again) only moves the vertices, and Embree refits the mesh's tree instead of rebuilding.
+    size_t nv = 0, nt = 0;
+    for (const DynamicMesh& m : meshes) nv += m.vertices.size(), nt += m.triangles.size();
+    if (nt == 0) return Detach(mesh_, kMeshGeometry, mesh_capacity_);
+    const bool same = mesh_.get() && mesh_capacity_ == nt && mesh_normals_.size() == nv;
+    mesh_triangles_.clear();
+    mesh_normals_.clear();
+    mesh_colors_.clear();
+    for (const DynamicMesh& m : meshes) {
+        const int base = static_cast<int>(mesh_normals_.size());
+        for (const Eigen::Vector3i& t : m.triangles)
+            mesh_triangles_.push_back(t + Eigen::Vector3i::Constant(base));
+        mesh_normals_.insert(mesh_normals_.end(), m.normals.begin(), m.normals.end());
+        mesh_colors_.insert(mesh_colors_.end(), m.triangle_colors.begin(), m.triangle_colors.end());
+    }
+    if (!same) {
+        if (mesh_.get()) rtcDetachGeometry(dynamic_.get(), kMeshGeometry);
+        mesh_ = GeometryHandle(rtcNewGeometry(device_->get(), RTC_GEOMETRY_TYPE_TRIANGLE));
+        rtcSetGeometryBuildQuality(mesh_.get(), RTC_BUILD_QUALITY_REFIT);
+        rtcSetNewGeometryBuffer(mesh_.get(), RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                3 * sizeof(float), nv);
+        auto* index = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
+            mesh_.get(), RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), nt));
+        for (size_t i = 0; i < nt && index; ++i) {
+            for (int k = 0; k < 3; ++k)
+                index[3 * i + static_cast<size_t>(k)] =
+                    static_cast<unsigned>(mesh_triangles_[i][k]);
+        }
+        rtcAttachGeometryByID(dynamic_.get(), mesh_.get(), kMeshGeometry);
+        mesh_capacity_ = nt;
+    }
+    auto* v = static_cast<float*>(rtcGetGeometryBufferData(mesh_.get(), RTC_BUFFER_TYPE_VERTEX, 0));
+    size_t i = 0;
+    for (const DynamicMesh& m : meshes) {
+        for (const Eigen::Vector3f& p : m.vertices) {
+            if (v) v[3 * i] = p.x(), v[3 * i + 1] = p.y(), v[3 * i + 2] = p.z();
+            ++i;
+        }
+    }
+    rtcUpdateGeometryBuffer(mesh_.get(), RTC_BUFFER_TYPE_VERTEX, 0);
+    rtcCommitGeometry(mesh_.get());
+}
+
+double RenderWorld::SetDynamic(const DynamicShapes& shapes) {
+    const core::Stopwatch watch;
+    CheckFinite(shapes);
+    dynamic_bounds_ = Bounds(shapes);
     // Empty kinds are detached: Embree geometries may not have zero primitives.
-    if (nc == 0 && capsules_.get()) {
-        rtcDetachGeometry(dynamic_.get(), kCapsuleGeometry);
-        capsules_.Reset();
-        capsule_capacity_ = 0;
-    }
-    if (ns == 0 && spheres_.get()) {
-        rtcDetachGeometry(dynamic_.get(), kSphereGeometry);
-        spheres_.Reset();
-        sphere_capacity_ = 0;
-    }
-    if (nc > 0) {
-        AttachOrUpdate(capsules_, kCapsuleGeometry, RTC_GEOMETRY_TYPE_ROUND_LINEAR_CURVE, nc,
-                       capsule_capacity_);
-        auto* v = static_cast<float*>(
-            rtcGetGeometryBufferData(capsules_.get(), RTC_BUFFER_TYPE_VERTEX, 0));
-        capsule_colors_.resize(nc);
-        for (size_t i = 0; i < nc && v; ++i) {
-            const Capsule& c = shapes.capsules[i];
-            float* a = v + 8 * i;
-            a[0] = c.a.x(), a[1] = c.a.y(), a[2] = c.a.z(), a[3] = c.radius_a;
-            a[4] = c.b.x(), a[5] = c.b.y(), a[6] = c.b.z(), a[7] = c.radius_b;
-            capsule_colors_[i] = c.color;
-        }
-        rtcUpdateGeometryBuffer(capsules_.get(), RTC_BUFFER_TYPE_VERTEX, 0);
-        rtcCommitGeometry(capsules_.get());
-    }
-    if (ns > 0) {
-        AttachOrUpdate(spheres_, kSphereGeometry, RTC_GEOMETRY_TYPE_SPHERE_POINT, ns,
-                       sphere_capacity_);
-        auto* v = static_cast<float*>(
-            rtcGetGeometryBufferData(spheres_.get(), RTC_BUFFER_TYPE_VERTEX, 0));
-        sphere_colors_.resize(ns);
-        for (size_t i = 0; i < ns && v; ++i) {
-            const Sphere& s = shapes.spheres[i];
-            float* a = v + 4 * i;
-            a[0] = s.center.x(), a[1] = s.center.y(), a[2] = s.center.z(), a[3] = s.radius;
-            sphere_colors_[i] = s.color;
-        }
-        rtcUpdateGeometryBuffer(spheres_.get(), RTC_BUFFER_TYPE_VERTEX, 0);
-        rtcCommitGeometry(spheres_.get());
-    }
+    UpdateCapsules(shapes.capsules);
+    UpdateSpheres(shapes.spheres);
+    UpdateMeshes(shapes.meshes);
     rtcCommitScene(dynamic_.get());
     rtcCommitGeometry(dynamic_instance_.get());
     rtcCommitScene(top_.get());
     device_->Check("updating the moving shapes");
     return watch.Elapsed();
+}
+
+std::optional<Eigen::Vector3f> RenderWorld::ShadingNormal(unsigned instance, unsigned geometry,
+                                                          unsigned primitive, float u,
+                                                          float v) const {
+    if (instance != kDynamicInstance || geometry != kMeshGeometry ||
+        primitive >= mesh_triangles_.size())
+        return std::nullopt;
+    const Eigen::Vector3i& t = mesh_triangles_[primitive];
+    const Eigen::Vector3f n = (1 - u - v) * mesh_normals_[static_cast<size_t>(t[0])] +
+                              u * mesh_normals_[static_cast<size_t>(t[1])] +
+                              v * mesh_normals_[static_cast<size_t>(t[2])];
+    const float len = n.norm();
+    if (!(len > 1e-12f) || !std::isfinite(len)) return std::nullopt;
+    return Eigen::Vector3f(n / len);
 }
 
 namespace {
@@ -205,7 +291,9 @@ float FilteredChecker(float x, float y, float w) {
 Rgb RenderWorld::Albedo(unsigned instance, unsigned geometry, unsigned primitive,
                         const Eigen::Vector3f& p, float footprint_m) const {
     if (instance == kDynamicInstance) {
-        const auto& colors = geometry == kCapsuleGeometry ? capsule_colors_ : sphere_colors_;
+        const auto& colors = geometry == kCapsuleGeometry  ? capsule_colors_
+                             : geometry == kSphereGeometry ? sphere_colors_
+                                                           : mesh_colors_;
         return primitive < colors.size() ? colors[primitive] : Rgb(1, 0, 1);
     }
     if (geometry == kFloorGeometry) {

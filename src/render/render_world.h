@@ -5,6 +5,7 @@
 // primitives and never the static BVH.
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -23,7 +24,8 @@ class RenderWorld {
     RenderWorld& operator=(const RenderWorld&) = delete;
 
     // Replaces the moving shapes and recommits (capsules become Embree round linear curves,
-    // spheres sphere points). Returns the seconds it took.
+    // spheres sphere points, meshes one triangle mesh refitted while its topology stays).
+    // Returns the seconds it took.
     double SetDynamic(const DynamicShapes& shapes);
 
     RTCScene scene() const { return top_.get(); }
@@ -43,6 +45,10 @@ class RenderWorld {
     // box-filtered over it, so it stays readable far away without moire (0: point sampled).
     Rgb Albedo(unsigned instance, unsigned geometry, unsigned primitive, const Eigen::Vector3f& p,
                float footprint_m = 0) const;
+    // The interpolated vertex normal at a hit (barycentrics u, v) of a moving mesh; none for
+    // other surfaces, which shade with their geometric normal.
+    std::optional<Eigen::Vector3f> ShadingNormal(unsigned instance, unsigned geometry,
+                                                 unsigned primitive, float u, float v) const;
 
     // Bounds of the obstacles and overlays (not the plain ground around the floor).
     const Eigen::AlignedBox3f& static_bounds() const { return static_bounds_; }
@@ -53,15 +59,20 @@ class RenderWorld {
   private:
     void AttachOrUpdate(GeometryHandle& geometry, unsigned id, RTCGeometryType type, size_t count,
                         size_t& capacity);
+    void Detach(GeometryHandle& geometry, unsigned id, size_t& capacity);
+    void UpdateCapsules(const std::vector<Capsule>& capsules);
+    void UpdateSpheres(const std::vector<Sphere>& spheres);
+    void UpdateMeshes(const std::vector<DynamicMesh>& meshes);
 
     std::shared_ptr<const EmbreeDevice> device_;
     StaticWorld world_;
     SceneHandle static_, dynamic_, top_;
     GeometryHandle dynamic_instance_;
-    GeometryHandle capsules_, spheres_;
-    size_t capsule_capacity_ = 0, sphere_capacity_ = 0;
-    bool capsules_attached_ = false, spheres_attached_ = false;
-    std::vector<Rgb> capsule_colors_, sphere_colors_;
+    GeometryHandle capsules_, spheres_, mesh_;
+    size_t capsule_capacity_ = 0, sphere_capacity_ = 0, mesh_capacity_ = 0;
+    std::vector<Rgb> capsule_colors_, sphere_colors_, mesh_colors_;
+    std::vector<Eigen::Vector3i> mesh_triangles_;
+    std::vector<Eigen::Vector3f> mesh_normals_;
     std::vector<MeshCreases> creases_;  // per mesh (empty for those without edge wear)
     Eigen::AlignedBox3f static_bounds_, dynamic_bounds_;
     double static_build_s_ = 0;

@@ -18,19 +18,19 @@
 #include "core/failpoint.h"
 #include "core/palette.h"
 #include "core/stage.h"
+#include "render/character_view.h"
 #include "render/lighting_cache.h"
 
 namespace mocapnav::render {
 namespace {
 
 void PoseAt(const CharacterMotion& m, const SequenceSettings& s, int frame, DynamicShapes& out) {
-    const Eigen::Matrix3Xd joints = m.joints->Frame(frame);
     std::optional<Rgb> color;
     if (s.color_by_behaviour && !m.frame_labels.empty()) {
         const size_t i = std::min(static_cast<size_t>(frame), m.frame_labels.size() - 1);
         color = ToRgb(core::LabelColorLinear(m.frame_labels[i]));
     }
-    m.mannequin->Pose(joints, color, out);
+    m.pose(frame, color, out);
 }
 
 // Saves frames and feeds the encoder on its own thread; at most `kDepth` frames wait.
@@ -155,39 +155,71 @@ class FrameWriter {
 
 }  // namespace
 
+CharacterPoseFn MannequinPose(const Mannequin& mannequin, const mocap::JointPositions& joints) {
+    return
+        [&mannequin, &joints](int frame, const std::optional<Rgb>& behaviour, DynamicShapes& out) {
+            mannequin.Pose(joints.Frame(frame), behaviour, out);
+        };
+}
+
+namespace {
+
+// min, mean and per frame of one measure of the character's view, over the frames where it
+// shows at all.
+nlohmann::json ViewJson(const std::vector<int>& frames, const std::vector<CharacterView>& views,
+                        double CharacterView::*measure) {
+    nlohmann::json per_frame = nlohmann::json::array();
+    double lo = 1, sum = 0;
+    int n = 0;
+    for (size_t i = 0; i < views.size(); ++i) {
+        if (views[i].silhouette_rays == 0) continue;
+        const double v = views[i].*measure;
+        per_frame.push_back({frames[i], v});
+        lo = std::min(lo, v), sum += v, ++n;
+    }
+    return {{"min", n ? lo : 0.0}, {"mean", n ? sum / n : 0.0}, {"per_frame", per_frame}};
+}
+
+}  // namespace
+
 nlohmann::json SequenceReport::ToJson() const {
     const double n = std::max(1, frames);
-    return {{"frames", frames},
-            {"static_build_s", static_build_s},
-            {"update_ms_per_frame", 1e3 * update_s / n},
-            {"update_max_ms", 1e3 * update_max_s},
-            {"render_ms_per_frame", 1e3 * render_s / n},
-            {"write_ms_per_frame", 1e3 * write_s / n},
-            {"encode_ms_per_frame", 1e3 * encode_s / n},
-            {"wall_s", wall_s},
-            {"rays", rays.rays()},
-            {"mrays_per_s", rays.seconds > 0 ? 1e-6 * rays.rays_per_second() : 0.0},
-            {"render_mode", render_mode},
-            {"render_mode_note", render_mode_note},
-            {"cache_texels", cache_texels},
-            {"split_ms_per_frame",
-             {{"primary", 1e3 * rays.primary_s / n},
-              {"shadow", 1e3 * rays.shadow_s / n},
-              {"sky", 1e3 * rays.sky_s / n},
-              {"character", 1e3 * rays.character_s / n},
-              {"cache_build", 1e3 * rays.cache_build_s / n},
-              {"denoise", 1e3 * rays.denoise_s / n}}},
-            {"cache_build_s", rays.cache_build_s},
-            {"embree_isa", embree_isa},
-            {"video", video.filename().string()},
-            {"webm", webm.filename().string()},
-            {"preview", preview.filename().string()},
-            {"strobe", strobe.filename().string()},
-            {"contact_sheets", [&] {
-                 nlohmann::json a = nlohmann::json::array();
-                 for (const auto& c : contact_sheets) a.push_back(c.generic_string());
-                 return a;
-             }()}};
+    return {
+        {"frames", frames},
+        {"static_build_s", static_build_s},
+        {"update_ms_per_frame", 1e3 * update_s / n},
+        {"update_max_ms", 1e3 * update_max_s},
+        {"render_ms_per_frame", 1e3 * render_s / n},
+        {"write_ms_per_frame", 1e3 * write_s / n},
+        {"encode_ms_per_frame", 1e3 * encode_s / n},
+        {"wall_s", wall_s},
+        {"rays", rays.rays()},
+        {"mrays_per_s", rays.seconds > 0 ? 1e-6 * rays.rays_per_second() : 0.0},
+        {"render_mode", render_mode},
+        {"render_mode_note", render_mode_note},
+        {"cache_texels", cache_texels},
+        {"split_ms_per_frame",
+         {{"primary", 1e3 * rays.primary_s / n},
+          {"shadow", 1e3 * rays.shadow_s / n},
+          {"sky", 1e3 * rays.sky_s / n},
+          {"character", 1e3 * rays.character_s / n},
+          {"cache_build", 1e3 * rays.cache_build_s / n},
+          {"denoise", 1e3 * rays.denoise_s / n}}},
+        {"cache_build_s", rays.cache_build_s},
+        {"character_visible_fraction",
+         ViewJson(view_frames, views, &CharacterView::visible_fraction)},
+        {"character_screen_height", ViewJson(view_frames, views, &CharacterView::screen_height)},
+        {"embree_isa", embree_isa},
+        {"body", body},
+        {"video", video.filename().string()},
+        {"webm", webm.filename().string()},
+        {"preview", preview.filename().string()},
+        {"strobe", strobe.filename().string()},
+        {"contact_sheets", [&] {
+             nlohmann::json a = nlohmann::json::array();
+             for (const auto& c : contact_sheets) a.push_back(c.generic_string());
+             return a;
+         }()}};
 }
 
 namespace {
@@ -215,10 +247,71 @@ std::string CacheOrFull(const RenderWorld& world, RenderSettings& s, std::size_t
 
 }  // namespace
 
+namespace {
+
+// What every frame of one sequence shares.
+struct SequenceRun {
+    RenderWorld& world;
+    const CharacterMotion& motion;
+    const SequenceSettings& settings;
+    Framing framing;
+    float aspect = 1;
+    RenderSettings image;
+};
+
+// One frame: the character posed, its view measured, the image rendered and handed on.
+void RenderOneFrame(const SequenceRun& run, int f, FrameWriter& writer, SequenceReport& report) {
+    DynamicShapes shapes;
+    PoseAt(run.motion, run.settings, f, shapes);
+    if (run.motion.overlays) run.motion.overlays(f, shapes);
+    const double update = run.world.SetDynamic(shapes);
+    report.update_s += update;
+    report.update_max_s = std::max(report.update_max_s, update);
+    const Camera camera = FrameCamera(run.settings.camera, run.framing, run.aspect, f);
+    // At half resolution: a silhouette's share is steady to about a percent.
+    report.views.push_back(
+        MeasureCharacterView(run.world, camera, run.image.width / 2, run.image.height / 2));
+    report.view_frames.push_back(f);
+    RenderStats stats;
+    Image standard_error;
+    Image image = RenderFrame(run.world, camera, run.image, f, &stats,
+                              run.settings.variance ? &standard_error : nullptr);
+    report.render_s += stats.seconds;
+    report.rays.Add(stats);
+    ++report.frames;
+    if (run.settings.annotations.Any())
+        AnnotateFrame(image, run.settings.annotations, f, run.motion.frame_labels);
+    writer.Push(f, std::move(image), std::move(standard_error));
+}
+
+// The strobe: `k` poses evenly over [first, last] in one picture.
+void RenderStrobe(const SequenceRun& run, int first, int last, const std::filesystem::path& dir,
+                  SequenceReport& report) {
+    DynamicShapes shapes;
+    const int k = std::max(1, run.settings.strobe);
+    for (int i = 0; i < k; ++i) {
+        const int f = k == 1 ? first : first + (last - first) * i / (k - 1);
+        PoseAt(run.motion, run.settings, f, shapes);
+    }
+    run.world.SetDynamic(shapes);
+    // A strobe shows the whole path, so a following camera becomes the side view (the demo
+    // camera the three-quarter one).
+    const CameraKind camera = run.settings.camera;
+    const CameraKind kind = camera == CameraKind::kFollow ? CameraKind::kSide
+                            : camera == CameraKind::kDemo ? CameraKind::kThreeQuarter
+                                                          : camera;
+    const Image image =
+        RenderFrame(run.world, FrameCamera(kind, run.framing, run.aspect, 0), run.image, 0);
+    report.strobe = dir / "strobe.png";
+    WriteImage(report.strobe, image);
+}
+
+}  // namespace
+
 SequenceReport RenderSequence(RenderWorld& world, const CharacterMotion& motion,
                               const SequenceSettings& settings, const std::filesystem::path& dir,
                               const ProgressFn& progress) {
-    if (!motion.mannequin || !motion.joints || motion.joints->num_frames() == 0)
+    if (!motion.pose || !motion.joints || motion.joints->num_frames() == 0)
         throw core::InternalError("RenderSequence: no motion to render");
     const core::Stopwatch wall;
     SequenceReport report;
@@ -226,62 +319,32 @@ SequenceReport RenderSequence(RenderWorld& world, const CharacterMotion& motion,
     const int n = motion.joints->num_frames();
     const int first = std::clamp(settings.first, 0, n - 1);
     const int last = settings.last < 0 ? n - 1 : std::clamp(settings.last, first, n - 1);
-    const Framing framing = WithTrajectory(settings.framing, motion);
-    const float aspect =
-        static_cast<float>(settings.image.width) / static_cast<float>(settings.image.height);
+    SequenceRun run{
+        world,
+        motion,
+        settings,
+        WithTrajectory(settings.framing, motion),
+        static_cast<float>(settings.image.width) / static_cast<float>(settings.image.height),
+        settings.image};
     const int step = std::max(1, settings.step);
     const int total = (settings.write_frames || settings.video ? (last - first) / step + 1 : 0) +
                       (settings.strobe > 0 ? 1 : 0);
     int done = 0;
-    RenderSettings image_settings = settings.image;
-    image_settings.fixed_camera = IsFixedCamera(settings.camera);
-    report.render_mode_note = CacheOrFull(world, image_settings, report.cache_texels);
-    report.render_mode = std::string(RenderModeName(image_settings.mode));
+    run.image.fixed_camera = IsFixedCamera(settings.camera);
+    report.render_mode_note = CacheOrFull(world, run.image, report.cache_texels);
+    report.render_mode = std::string(RenderModeName(run.image.mode));
     if (settings.write_frames || settings.video) {
         FrameWriter writer(settings, dir);
-        DynamicShapes shapes;
-        for (int f = first; f <= last; f += std::max(1, settings.step)) {
+        for (int f = first; f <= last; f += step) {
             core::ThrowIfInterrupted();
-            shapes.capsules.clear();
-            shapes.spheres.clear();
-            PoseAt(motion, settings, f, shapes);
-            if (motion.overlays) motion.overlays(f, shapes);
-            const double update = world.SetDynamic(shapes);
-            report.update_s += update;
-            report.update_max_s = std::max(report.update_max_s, update);
-            RenderStats stats;
-            Image standard_error;
-            Image image =
-                RenderFrame(world, FrameCamera(settings.camera, framing, aspect, f), image_settings,
-                            f, &stats, settings.variance ? &standard_error : nullptr);
-            report.render_s += stats.seconds;
-            report.rays.Add(stats);
-            ++report.frames;
-            if (settings.annotations.Any())
-                AnnotateFrame(image, settings.annotations, f, motion.frame_labels);
-            writer.Push(f, std::move(image), std::move(standard_error));
+            RenderOneFrame(run, f, writer, report);
             if (progress) progress(++done, total);
         }
         writer.Finish(report);
     }
     if (settings.strobe > 0) {
         core::ThrowIfInterrupted();
-        DynamicShapes shapes;
-        const int k = std::max(1, settings.strobe);
-        for (int i = 0; i < k; ++i) {
-            const int f = k == 1 ? first : first + (last - first) * i / (k - 1);
-            PoseAt(motion, settings, f, shapes);
-        }
-        world.SetDynamic(shapes);
-        // A strobe shows the whole path, so a following camera becomes the side view (the demo
-        // camera the three-quarter one).
-        const CameraKind kind = settings.camera == CameraKind::kFollow ? CameraKind::kSide
-                                : settings.camera == CameraKind::kDemo ? CameraKind::kThreeQuarter
-                                                                       : settings.camera;
-        const Image image =
-            RenderFrame(world, FrameCamera(kind, framing, aspect, 0), image_settings, 0);
-        report.strobe = dir / "strobe.png";
-        WriteImage(report.strobe, image);
+        RenderStrobe(run, first, last, dir, report);
         if (progress) progress(++done, total);
     }
     report.wall_s = wall.Elapsed();

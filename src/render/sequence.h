@@ -10,10 +10,11 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json_fwd.hpp>
+#include <nlohmann/json.hpp>
 
 #include "mocap/forward_kinematics.h"
 #include "render/camera.h"
+#include "render/character_view.h"
 #include "render/frame_annotations.h"
 #include "render/mannequin.h"
 #include "render/renderer.h"
@@ -21,8 +22,16 @@
 
 namespace mocapnav::render {
 
+// Draws the character at a frame into `out`: in the behaviour's colour when one is given
+// (left limbs darker so the sides still read), else coloured by side.
+using CharacterPoseFn =
+    std::function<void(int frame, const std::optional<Rgb>& behaviour, DynamicShapes& out)>;
+
+// The mannequin of capsules as a CharacterPoseFn over `joints` (both must outlive it).
+CharacterPoseFn MannequinPose(const Mannequin& mannequin, const mocap::JointPositions& joints);
+
 struct CharacterMotion {
-    const Mannequin* mannequin = nullptr;
+    CharacterPoseFn pose;
     const mocap::JointPositions* joints = nullptr;  // scene metres
     double fps = 30;
     std::vector<std::string> frame_labels;  // behaviour per frame (empty: colour by side)
@@ -59,6 +68,9 @@ struct SequenceReport {
     std::filesystem::path video, strobe;
     std::filesystem::path webm, preview;  // video.webm (VP9), preview.webp (animated, small)
     std::vector<std::filesystem::path> contact_sheets;  // relative to the output folder
+    std::vector<CharacterView> views;                   // per rendered frame
+    std::vector<int> view_frames;                       // their frame numbers
+    nlohmann::json body;  // what the character is drawn as, and its checks (the caller's)
     nlohmann::json ToJson() const;
 };
 

@@ -7,6 +7,7 @@ namespace mocapnav::render {
 void DynamicShapes::Append(const DynamicShapes& other) {
     capsules.insert(capsules.end(), other.capsules.begin(), other.capsules.end());
     spheres.insert(spheres.end(), other.spheres.begin(), other.spheres.end());
+    meshes.insert(meshes.end(), other.meshes.begin(), other.meshes.end());
 }
 
 Mesh FloorStrip(const std::vector<Eigen::Vector2f>& points, float width_m, float lift_m,

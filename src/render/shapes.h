@@ -27,11 +27,20 @@ struct Sphere {
     Rgb color{0.8f, 0.8f, 0.8f};
 };
 
+// A moving triangle mesh (the skinned body in one pose): shaded smoothly with its vertex
+// normals, one albedo a triangle.
+struct DynamicMesh {
+    std::vector<Eigen::Vector3f> vertices, normals;
+    std::vector<Eigen::Vector3i> triangles;
+    std::vector<Rgb> triangle_colors;
+};
+
 // Everything that moves in one frame: the character (one or several poses, for a strobe) and
 // debugging overlays such as the reduced model's boxes drawn as wireframes.
 struct DynamicShapes {
     std::vector<Capsule> capsules;
     std::vector<Sphere> spheres;
+    std::vector<DynamicMesh> meshes;
     void Append(const DynamicShapes& other);
 };
 

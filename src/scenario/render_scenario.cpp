@@ -17,6 +17,7 @@
 #include "mocap/forward_kinematics.h"
 #include "render/mannequin.h"
 #include "report/vtk_export.h"
+#include "scenario/character_model.h"
 
 namespace mocapnav::scenario {
 namespace {
@@ -338,9 +339,12 @@ render::SequenceReport RenderScenario(const scene::Scene& scene, const RenderInp
     if (in.motion.num_frames() == 0) throw core::InputError("the motion has no frames");
     s.video_settings.fps = in.motion.fps() / s.step;
 
+    BodyKind body = BodyKind::kSkinned;
+    if (!ParseBodyKind(o.body, body))
+        throw core::InputError(fmt::format("--body {}: expected skinned or capsules", o.body));
     const mocap::BodyPartMap parts = mocap::MapBodyParts(*in.motion.skeleton, in.motion.name);
-    const render::Mannequin mannequin(*in.motion.skeleton, parts, in.motion.unit_to_m);
     const mocap::JointPositions joints = mocap::ComputeJointPositions(in.motion);
+    const CharacterModel character(in.motion, parts, joints, body);
 
     render::PathOverlay overlay;
     for (const auto& p : in.path) overlay.points.push_back(p.position.cast<float>());
@@ -354,7 +358,7 @@ render::SequenceReport RenderScenario(const scene::Scene& scene, const RenderInp
                                        static_cast<float>(scene.goal.y - scene.start.y));
 
     render::CharacterMotion motion;
-    motion.mannequin = &mannequin;
+    motion.pose = character.PoseFn();
     motion.joints = &joints;
     motion.fps = in.motion.fps();
     motion.frame_labels = in.frame_labels;
@@ -367,6 +371,7 @@ render::SequenceReport RenderScenario(const scene::Scene& scene, const RenderInp
         };
     }
     render::SequenceReport report = render::RenderSequence(world, motion, s, dir, progress);
+    report.body = character.Describe();
     report.embree_isa = render::IsaName(isa);
     if (o.contact_sheets) RenderTransitions(world, motion, s, in.frame_labels, dir, report);
     return report;

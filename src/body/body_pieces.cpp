@@ -1,0 +1,208 @@
+#include "body/body_pieces.h"
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cmath>
+
+#include "core/error.h"
+
+namespace mocapnav::body {
+namespace {
+
+using mocap::BodyPart;
+
+bool IsAncestorOrSelf(const mocap::Skeleton& s, int ancestor, int j) {
+    for (int a = j; a >= 0; a = s.parent(a)) {
+        if (a == ancestor) return true;
+    }
+    return false;
+}
+
+int CommonAncestor(const mocap::Skeleton& s, int a, int b) {
+    for (int x = a; x >= 0; x = s.parent(x)) {
+        if (IsAncestorOrSelf(s, x, b)) return x;
+    }
+    return 0;
+}
+
+// "LeftArm", "LHipJoint", "l_shoulder", "CC_Base_L_Upperarm": left; the same for right.
+Side NameSide(const std::string& name) {
+    std::string lower;
+    for (char c : name) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (lower.find("left") != std::string::npos || lower.find("_l_") != std::string::npos)
+        return Side::kLeft;
+    if (lower.find("right") != std::string::npos || lower.find("_r_") != std::string::npos)
+        return Side::kRight;
+    if (name.size() > 1 && std::isupper(static_cast<unsigned char>(name[1]))) {
+        if (name[0] == 'L') return Side::kLeft;
+        if (name[0] == 'R') return Side::kRight;
+    }
+    if (lower.rfind("l_", 0) == 0) return Side::kLeft;
+    if (lower.rfind("r_", 0) == 0) return Side::kRight;
+    return Side::kCentre;
+}
+
+// Sizes a skeleton's bones: the radii (m, before scaling) and region of the bone p -> j.
+class PieceSizer {
+  public:
+    PieceSizer(const mocap::Skeleton& s, const mocap::BodyPartMap& parts) : s_(s), parts_(parts) {
+        hips_ = {parts[BodyPart::kLeftHip], parts[BodyPart::kRightHip]};
+        knees_ = {parts[BodyPart::kLeftKnee], parts[BodyPart::kRightKnee]};
+        ankles_ = {parts[BodyPart::kLeftFoot], parts[BodyPart::kRightFoot]};
+    }
+
+    // False for bones that carry no piece of their own (the head's are one piece).
+    bool Size(int p, int j, BodyPiece& piece, const std::vector<double>& length,
+              bool& clavicle) const {
+        clavicle = false;
+        const int head = parts_[BodyPart::kHead];
+        if (p == head) return false;
+        for (int k = 0; k < 2; ++k) {
+            if (!IsAncestorOrSelf(s_, hips_[static_cast<size_t>(k)], p)) continue;
+            if (p == hips_[static_cast<size_t>(k)]) return Set(piece, Region::kThigh, 0.078, 0.054);
+            if (p == knees_[static_cast<size_t>(k)]) return Set(piece, Region::kShin, 0.052, 0.040);
+            if (p == ankles_[static_cast<size_t>(k)])
+                return Set(piece, Region::kFoot, 0.044, 0.033);
+            return Set(piece, Region::kFoot, 0.031, 0.025);  // toes
+        }
+        if (IsAncestorOrSelf(s_, j, head)) {
+            // The spine chain: trunk below the chest joint, neck above it.
+            const bool trunk = IsAncestorOrSelf(s_, j, parts_[BodyPart::kSpine]);
+            piece.side = Side::kCentre;
+            return trunk ? Set(piece, Region::kTorso, 0.11, 0.11)
+                         : Set(piece, Region::kTorso, 0.05, 0.05);
+        }
+        if (IsAncestorOrSelf(s_, j, hips_[0]) || IsAncestorOrSelf(s_, j, hips_[1]))
+            return Set(piece, Region::kTorso, 0.08, 0.08);  // pelvis to hip joint
+        // Arms: bones counted from the spine chain (clavicle 1, upper arm 2, forearm 3, hand).
+        int depth = 0;
+        for (int a = j; a >= 0 && !IsAncestorOrSelf(s_, a, head); a = s_.parent(a))
+            depth += length[static_cast<size_t>(a)] >= 0.01 ? 1 : 0;
+        if (depth == 1) {
+            clavicle = true;
+            return Set(piece, Region::kTorso, 0.055, 0.05);
+        }
+        if (depth == 2) return Set(piece, Region::kUpperArm, 0.047, 0.038);
+        if (depth == 3) return Set(piece, Region::kForearm, 0.036, 0.028);
+        return Set(piece, Region::kHand, 0.024, 0.022);
+    }
+
+  private:
+    static bool Set(BodyPiece& p, Region region, double ra, double rb) {
+        p.region = region;
+        p.radius_a = ra;
+        p.radius_b = rb;
+        return true;
+    }
+    const mocap::Skeleton& s_;
+    const mocap::BodyPartMap& parts_;
+    std::array<int, 2> hips_{}, knees_{}, ankles_{};
+};
+
+}  // namespace
+
+std::string RegionName(Region region) {
+    static const char* const kNames[] = {"torso", "head",  "upper_arm", "forearm",
+                                         "hand",  "thigh", "shin",      "foot"};
+    return kNames[static_cast<int>(region)];
+}
+
+double RoundConeDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
+                         const Eigen::Vector3d& b, double ra, double rb) {
+    // The round cone is the union of spheres along ab with radii linear in between; for the
+    // gentle tapers of limbs the distance to the nearest of those spheres is close enough.
+    const Eigen::Vector3d ab = b - a;
+    const double len2 = ab.squaredNorm();
+    const double t = len2 > 1e-12 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+    return (p - (a + t * ab)).norm() - (ra + t * (rb - ra));
+}
+
+BodyPlan PlanBody(const mocap::Skeleton& s, const mocap::BodyPartMap& parts,
+                  const mocap::JointTransforms& bind) {
+    const auto at = [&](int j) { return Eigen::Vector3d(bind.position.col(j)); };
+    const auto n = static_cast<size_t>(s.num_joints());
+    std::vector<double> length(n, 0);
+    std::vector<Side> side(n, Side::kCentre);
+    for (int j = 1; j < s.num_joints(); ++j) {
+        const auto jj = static_cast<size_t>(j);
+        length[jj] = (at(j) - at(s.parent(j))).norm();
+        const Side named = NameSide(s.name(j));
+        side[jj] = named != Side::kCentre ? named : side[static_cast<size_t>(s.parent(j))];
+    }
+    const auto len = [&](BodyPart part) { return length[static_cast<size_t>(parts[part])]; };
+    const double leg = 0.5 * (len(BodyPart::kLeftKnee) + len(BodyPart::kLeftFoot) +
+                              len(BodyPart::kRightKnee) + len(BodyPart::kRightFoot));
+    BodyPlan plan;
+    plan.bind = bind;
+    plan.parents = s.parents();
+    plan.scale = std::clamp(leg / 0.85, 0.3, 3.0);
+    const double k = plan.scale;
+
+    const PieceSizer sizer(s, parts);
+    std::vector<int> shoulders;
+    for (int j = 1; j < s.num_joints(); ++j) {
+        const int p = s.parent(j);
+        if (length[static_cast<size_t>(j)] < 0.01) continue;  // zero-length bones add nothing
+        BodyPiece piece{at(p), at(j), 0, 0, p, p, j, Region::kTorso, side[static_cast<size_t>(j)]};
+        bool clavicle = false;
+        if (!sizer.Size(p, j, piece, length, clavicle)) continue;
+        if (clavicle) shoulders.push_back(j);
+        piece.radius_a *= k;
+        piece.radius_b *= k;
+        // A bone to an End Site (toe tips, finger tips) ends at the site, not a radius beyond.
+        if (s.is_end_site(j)) {
+            const Eigen::Vector3d along = piece.b - piece.a;
+            piece.b -= std::min(piece.radius_b, 0.5 * along.norm()) * along.normalized();
+        }
+        plan.pieces.push_back(piece);
+    }
+    const auto line = [&](int a, int b, double r) {
+        plan.pieces.push_back({at(a), at(b), r * k, r * k, CommonAncestor(s, a, b), a, b,
+                               Region::kTorso, Side::kCentre});
+    };
+    // The torso filled across the hips and the shoulders.
+    const int lhip = parts[BodyPart::kLeftHip], rhip = parts[BodyPart::kRightHip];
+    line(lhip, rhip, 0.088);
+    std::stable_sort(shoulders.begin(), shoulders.end(), [&](int a, int b) {
+        return side[static_cast<size_t>(a)] == Side::kLeft &&
+               side[static_cast<size_t>(b)] != Side::kLeft;
+    });
+    if (shoulders.size() >= 2) line(shoulders.front(), shoulders.back(), 0.065);
+
+    // The head: a sphere between the head joint and the top of the skull, and a nose that
+    // shows where the body faces (forward: up crossed with the hips' left-to-right).
+    const int head = parts[BodyPart::kHead];
+    const Eigen::Vector3d centre =
+        parts.head_top >= 0 ? Eigen::Vector3d(0.35 * at(head) + 0.65 * at(parts.head_top))
+                            : Eigen::Vector3d(at(head) + 0.1 * k * (at(head) - at(0)).normalized());
+    plan.pieces.push_back(
+        {centre, centre, 0.1 * k, 0.1 * k, head, head, head, Region::kHead, Side::kCentre});
+    Eigen::Vector3d right = at(rhip) - at(lhip);
+    right.z() = 0;
+    if (right.norm() > 1e-6) {
+        const Eigen::Vector3d nose =
+            centre + 0.095 * k * Eigen::Vector3d::UnitZ().cross(right.normalized()) -
+            0.01 * k * Eigen::Vector3d::UnitZ();
+        plan.pieces.push_back(
+            {nose, nose, 0.028 * k, 0.028 * k, head, head, head, Region::kHead, Side::kCentre});
+    }
+    return plan;
+}
+
+mocap::JointTransforms ComputeBindPose(const mocap::Skeleton& s, const mocap::BodyPartMap& parts,
+                                       const Eigen::Affine3d& scene_from_file,
+                                       const double* first_row) {
+    const std::vector<double> rest(static_cast<size_t>(s.num_channels()), 0.0);
+    mocap::JointTransforms bind;
+    mocap::ComputeFrameTransforms(s, rest.data(), scene_from_file, bind);
+    const auto z = [&](BodyPart part) { return bind.position(2, parts[part]); };
+    const double feet = 0.5 * (z(BodyPart::kLeftFoot) + z(BodyPart::kRightFoot));
+    const double hips = 0.5 * (z(BodyPart::kLeftHip) + z(BodyPart::kRightHip));
+    // Standing: the head well above the hips, the hips well above the feet.
+    const bool stands = z(BodyPart::kHead) - hips > 0.3 && hips - feet > 0.4;
+    if (!stands && first_row) mocap::ComputeFrameTransforms(s, first_row, scene_from_file, bind);
+    return bind;
+}
+
+}  // namespace mocapnav::body

@@ -1,0 +1,83 @@
+#include "render/character_view.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace mocapnav::render {
+namespace {
+
+// Distance to the first surface of `scene` along d, or infinity.
+float FirstHit(RTCScene scene, const Eigen::Vector3f& o, const Eigen::Vector3f& d) {
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    RTCRayHit rh{};
+    rh.ray.org_x = o.x(), rh.ray.org_y = o.y(), rh.ray.org_z = o.z();
+    rh.ray.dir_x = d.x(), rh.ray.dir_y = d.y(), rh.ray.dir_z = d.z();
+    rh.ray.tnear = 0;
+    rh.ray.tfar = std::numeric_limits<float>::infinity();
+    rh.ray.mask = ~0u;
+    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rtcIntersect1(scene, &context, &rh);
+    return rh.hit.geomID == RTC_INVALID_GEOMETRY_ID ? std::numeric_limits<float>::infinity()
+                                                    : rh.ray.tfar;
+}
+
+bool Occluded(RTCScene scene, const Eigen::Vector3f& o, const Eigen::Vector3f& d, float tfar) {
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    RTCRay ray{};
+    ray.org_x = o.x(), ray.org_y = o.y(), ray.org_z = o.z();
+    ray.dir_x = d.x(), ray.dir_y = d.y(), ray.dir_z = d.z();
+    ray.tnear = 0;
+    ray.tfar = tfar;
+    ray.mask = ~0u;
+    rtcOccluded1(scene, &context, &ray);
+    return ray.tfar < 0;
+}
+
+// The cells of the grid the moving shapes' bounds cover on screen (all when any corner is
+// behind the camera).
+void ScreenRect(const Eigen::AlignedBox3f& box, const Camera& camera, int columns, int rows,
+                int& x0, int& x1, int& y0, int& y1) {
+    x0 = 0, x1 = columns - 1, y0 = 0, y1 = rows - 1;
+    Eigen::AlignedBox2f screen;
+    for (int c = 0; c < 8; ++c) {
+        Eigen::Vector2f p;
+        if (!camera.Project(box.corner(static_cast<Eigen::AlignedBox3f::CornerType>(c)), p)) return;
+        screen.extend(p);
+    }
+    x0 = std::clamp(static_cast<int>(std::floor(screen.min().x() * columns)), 0, columns - 1);
+    x1 = std::clamp(static_cast<int>(std::ceil(screen.max().x() * columns)), 0, columns - 1);
+    y0 = std::clamp(static_cast<int>(std::floor(screen.min().y() * rows)), 0, rows - 1);
+    y1 = std::clamp(static_cast<int>(std::ceil(screen.max().y() * rows)), 0, rows - 1);
+}
+
+}  // namespace
+
+CharacterView MeasureCharacterView(const RenderWorld& world, const Camera& camera, int columns,
+                                   int rows) {
+    CharacterView view;
+    if (world.dynamic_bounds().isEmpty() || columns < 1 || rows < 1) return view;
+    int x0, x1, y0, y1;
+    ScreenRect(world.dynamic_bounds(), camera, columns, rows, x0, x1, y0, y1);
+    int visible = 0, top = rows, bottom = -1;
+    for (int y = y0; y <= y1; ++y) {
+        for (int x = x0; x <= x1; ++x) {
+            const Eigen::Vector3f d = camera.Direction((static_cast<float>(x) + 0.5f) / columns,
+                                                       (static_cast<float>(y) + 0.5f) / rows);
+            const float t = FirstHit(world.dynamic_scene(), camera.eye, d);
+            if (!std::isfinite(t)) continue;
+            ++view.silhouette_rays;
+            top = std::min(top, y), bottom = std::max(bottom, y);
+            visible += Occluded(world.static_scene(), camera.eye, d, 0.9999f * t) ? 0 : 1;
+        }
+    }
+    if (view.silhouette_rays > 0) {
+        view.visible_fraction = static_cast<double>(visible) / view.silhouette_rays;
+        view.screen_height = static_cast<double>(bottom - top + 1) / rows;
+    }
+    return view;
+}
+
+}  // namespace mocapnav::render
