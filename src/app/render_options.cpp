@@ -19,6 +19,10 @@ void AddRenderOptions(CLI::App& cmd, RenderCli& o) {
     cmd.add_option("--body", o.body,
                    "the character: skinned (default: a closed body skinned to the skeleton) or "
                    "capsules (the mannequin of capsules and spheres)");
+    cmd.add_option("--cutaway", o.cutaway,
+                   "cut obstacles away where they hide the character: auto (where they hide "
+                   "more than 15% of it; the default for the demo camera), on, or off (the "
+                   "default for the others)");
     cmd.add_option("--color", o.color, "colour the body by behaviour (default) or by side");
     cmd.add_option("--soft-shadows", o.sun_angle_deg,
                    "sun's angular radius in degrees (default 1.5: soft shadows; 0: hard ones)");
@@ -55,6 +59,7 @@ scenario::RenderOptions RenderCli::Resolve(bool video, int strobe) const {
     r.format = format;
     r.color = color;
     if (!body.empty()) r.body = body;
+    r.cutaway = cutaway;
     if (seed >= 0) r.seed = static_cast<std::uint64_t>(seed);
     if (sun_angle_deg >= 0) r.sun_angle_deg = sun_angle_deg;
     if (!render_mode.empty()) r.render_mode = render_mode;

@@ -15,6 +15,7 @@ struct RenderCli {
     double sun_angle_deg = -1;  // unset: the default (soft)
     std::string render_mode;    // empty: the scene's or batch's, else cached
     std::string body;           // empty: the batch's, else skinned
+    std::string cutaway;        // empty: by camera
     long seed = -1;
     std::vector<std::string> overlays;
     bool variance = false, denoise = false, show_roadmap = false, show_boxes = false,

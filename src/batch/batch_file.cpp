@@ -22,9 +22,10 @@ constexpr int kMaxStrobePoses = 1000;
 
 // Reads a 'render' map into `o` (only the keys present change it).
 void ReadRender(const core::YamlValue& v, scenario::RenderOptions& o) {
-    v.ExpectKeys({"camera", "size", "spp", "video", "strobe", "frames", "frame_step", "variance",
-                  "format", "color", "show_boxes", "show_roadmap", "sun_angle_deg", "seed",
-                  "contact_sheets", "overlays", "render_mode", "denoise", "body"});
+    v.ExpectKeys({"camera",     "size",         "spp",           "video",  "strobe",
+                  "frames",     "frame_step",   "variance",      "format", "color",
+                  "show_boxes", "show_roadmap", "sun_angle_deg", "seed",   "contact_sheets",
+                  "overlays",   "render_mode",  "denoise",       "body",   "cutaway"});
     if (v.Has("camera")) o.camera = v["camera"].AsString();
     if (v.Has("size")) {
         const auto s = v["size"].AsInts(2, {scene::kMinImageSide, scene::kMaxImageSide});
@@ -55,6 +56,10 @@ void ReadRender(const core::YamlValue& v, scenario::RenderOptions& o) {
     v.Read("body", o.body);
     if (scenario::BodyKind kind; !scenario::ParseBodyKind(o.body, kind))
         v["body"].Fail("expected skinned or capsules");
+    v.Read("cutaway", o.cutaway);
+    if (render::CutawayMode mode;
+        !o.cutaway.empty() && !render::ParseCutawayMode(o.cutaway.c_str(), mode))
+        v["cutaway"].Fail("expected auto, on or off");
     v.Read("show_boxes", o.boxes);
     v.Read("show_roadmap", o.roadmap);
     v.Read("render_mode", o.render_mode);

@@ -57,6 +57,7 @@ void ForEachField(Spec& s, F&& f) {
     f("boxes", r.boxes);
     f("color", r.color);
     f("body", r.body);
+    f("cutaway", r.cutaway);
     f("sun_angle_deg", r.sun_angle_deg);
     f("render_seed", r.seed);
     f("embree_isa", r.embree_isa);

@@ -67,6 +67,24 @@ struct DampedValue {
     }
 };
 
+// How far around its aim the demo camera must show at frame k: the body and a step either
+// side, out to where the character meets the next obstacle within the next 2.5 s (with the
+// obstacle's near part), so the approach, the clearance and the exit stay in view.
+float DemoReach(const Framing& f, const Eigen::Vector2f& aim, int k) {
+    constexpr float kBody = 1.2f;  // metres either side of the aim, the character alone
+    const int n = static_cast<int>(f.trajectory.size());
+    const int ahead = static_cast<int>(std::lround(2.5f * f.fps));
+    for (int q = k; q <= std::min(n - 1, k + ahead); ++q) {
+        const Eigen::Vector2f p = f.trajectory[static_cast<size_t>(q)].head<2>();
+        for (const Eigen::AlignedBox3f& box : f.obstacles) {
+            const Eigen::AlignedBox2f flat(box.min().head<2>(), box.max().head<2>());
+            if (flat.exteriorDistance(p) > 0.6f) continue;
+            return std::max(kBody, (p - aim).norm() + 1.0f);
+        }
+    }
+    return kBody;
+}
+
 Camera DemoCamera(const Framing& f, float aspect, int frame) {
     const int n = static_cast<int>(f.trajectory.size());
     const Eigen::Vector2f travel =
@@ -74,11 +92,11 @@ Camera DemoCamera(const Framing& f, float aspect, int frame) {
     if (n == 0)
         return Framed(SideForward(travel, 18), Eigen::Vector3f::UnitZ(), f.bounds, f.vfov_deg,
                       aspect);
-    const int lead = static_cast<int>(std::lround(1.5f * f.fps));  // aim 1.5 s ahead ...
+    const int lead = static_cast<int>(std::lround(1.0f * f.fps));  // aim 1 s ahead ...
     const int half = static_cast<int>(std::lround(1.0f * f.fps));  // ... heading over 2 s
     auto at = [&](int k) { return f.trajectory[static_cast<size_t>(std::clamp(k, 0, n - 1))]; };
     auto aim = [&](int k) -> Eigen::Vector2f {
-        return (0.65f * at(k) + 0.35f * at(k + lead)).head<2>();
+        return (0.75f * at(k) + 0.25f * at(k + lead)).head<2>();
     };
     Eigen::Vector2f heading = travel;
     auto heading_goal = [&](int k) {
@@ -86,27 +104,32 @@ Camera DemoCamera(const Framing& f, float aspect, int frame) {
         if (d.norm() > 0.2f) heading = d.normalized();  // standing still keeps the last one
         return heading;
     };
-    // Replayed from the first frame, so any frame is rendered the same on its own.
+    // Replayed from the first frame, so any frame is rendered the same on its own. The reach
+    // widens and narrows through the same kind of spring: the camera pulls back and closes
+    // in smoothly, never cuts.
     DampedValue target{aim(0), Eigen::Vector2f::Zero()},
-        dir{heading_goal(0), Eigen::Vector2f::Zero()};
+        dir{heading_goal(0), Eigen::Vector2f::Zero()},
+        reach{Eigen::Vector2f::Constant(DemoReach(f, aim(0), 0)), Eigen::Vector2f::Zero()};
     const float dt = 1 / f.fps;
     const int last = std::clamp(frame, 0, n - 1);
     for (int k = 1; k <= last; ++k) {
         target.Step(aim(k), 2.5f, dt);        // about 0.4 s behind its goal
         dir.Step(heading_goal(k), 1.2f, dt);  // turns take about a second to follow
+        reach.Step(Eigen::Vector2f::Constant(DemoReach(f, target.x, k)), 1.5f, dt);
     }
     const Eigen::Vector2f h = dir.x.norm() > 1e-6f ? dir.x.normalized() : travel;
-    // From behind and to the side (the three-quarter view's diagonal), 24 degrees down.
+    // From behind and to the side (the three-quarter view's diagonal), 22 degrees down.
     const Eigen::Vector3f side = SideForward(h, 0);
     const Eigen::Vector2f diagonal = (Eigen::Vector2f(side.x(), side.y()) + 1.1f * h).normalized();
-    const float pitch = 24 * kDegToRad;
+    const float pitch = 22 * kDegToRad;
     const Eigen::Vector3f forward(diagonal.x() * std::cos(pitch), diagonal.y() * std::cos(pitch),
                                   -std::sin(pitch));
     Camera c = Oriented(forward, Eigen::Vector3f::UnitZ(), f.vfov_deg, aspect);
-    const float height = std::max(1.9f, f.bounds.max().z());
+    const float height = std::max(1.8f, f.bounds.max().z());
+    const float r = reach.x.x();
     const Eigen::Vector3f centre(target.x.x(), target.x.y(), 0.45f * height);
-    const Eigen::AlignedBox3f window(centre - Eigen::Vector3f(2.4f, 2.4f, 0.45f * height),
-                                     centre + Eigen::Vector3f(2.4f, 2.4f, 0.55f * height));
+    const Eigen::AlignedBox3f window(centre - Eigen::Vector3f(r, r, 0.45f * height),
+                                     centre + Eigen::Vector3f(r, r, 0.55f * height));
     c.eye = centre - FitDistance(c, centre, window) * c.forward;
     return c;
 }

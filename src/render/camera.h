@@ -40,10 +40,11 @@ bool ParseCameraKind(std::string_view name, CameraKind& kind);
 
 // What a framing must keep in view.
 struct Framing {
-    Eigen::AlignedBox3f bounds;               // the path with the character's height, obstacles
-    Eigen::Vector2f travel = {1, 0};          // main direction of travel (start to goal)
-    std::vector<Eigen::Vector3f> trajectory;  // the character's root, per frame (follow, demo)
-    float fps = 30;                           // frames a second of the trajectory
+    Eigen::AlignedBox3f bounds;                  // the path with the character's height, obstacles
+    Eigen::Vector2f travel = {1, 0};             // main direction of travel (start to goal)
+    std::vector<Eigen::Vector3f> trajectory;     // the character's root, per frame (follow, demo)
+    float fps = 30;                              // frames a second of the trajectory
+    std::vector<Eigen::AlignedBox3f> obstacles;  // what the demo camera shows as it nears
     float vfov_deg = 40;
 };
 

@@ -23,13 +23,14 @@ float FirstHit(RTCScene scene, const Eigen::Vector3f& o, const Eigen::Vector3f& 
                                                     : rh.ray.tfar;
 }
 
-bool Occluded(RTCScene scene, const Eigen::Vector3f& o, const Eigen::Vector3f& d, float tfar) {
+bool Occluded(RTCScene scene, const Eigen::Vector3f& o, const Eigen::Vector3f& d, float tnear,
+              float tfar) {
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
     RTCRay ray{};
     ray.org_x = o.x(), ray.org_y = o.y(), ray.org_z = o.z();
     ray.dir_x = d.x(), ray.dir_y = d.y(), ray.dir_z = d.z();
-    ray.tnear = 0;
+    ray.tnear = tnear;
     ray.tfar = tfar;
     ray.mask = ~0u;
     rtcOccluded1(scene, &context, &ray);
@@ -56,7 +57,7 @@ void ScreenRect(const Eigen::AlignedBox3f& box, const Camera& camera, int column
 }  // namespace
 
 CharacterView MeasureCharacterView(const RenderWorld& world, const Camera& camera, int columns,
-                                   int rows) {
+                                   int rows, const Cutaway& cutaway) {
     CharacterView view;
     if (world.dynamic_bounds().isEmpty() || columns < 1 || rows < 1) return view;
     int x0, x1, y0, y1;
@@ -64,13 +65,18 @@ CharacterView MeasureCharacterView(const RenderWorld& world, const Camera& camer
     int visible = 0, top = rows, bottom = -1;
     for (int y = y0; y <= y1; ++y) {
         for (int x = x0; x <= x1; ++x) {
-            const Eigen::Vector3f d = camera.Direction((static_cast<float>(x) + 0.5f) / columns,
-                                                       (static_cast<float>(y) + 0.5f) / rows);
+            const float sx = (static_cast<float>(x) + 0.5f) / static_cast<float>(columns),
+                        sy = (static_cast<float>(y) + 0.5f) / static_cast<float>(rows);
+            const Eigen::Vector3f d = camera.Direction(sx, sy);
             const float t = FirstHit(world.dynamic_scene(), camera.eye, d);
             if (!std::isfinite(t)) continue;
             ++view.silhouette_rays;
             top = std::min(top, y), bottom = std::max(bottom, y);
-            visible += Occluded(world.static_scene(), camera.eye, d, 0.9999f * t) ? 0 : 1;
+            // Cut away, only what lies beyond the cut plane can hide the character.
+            const float from = cutaway.CutDistance(camera, d, sx, sy);
+            const bool hidden =
+                from < t && Occluded(world.static_scene(), camera.eye, d, from, 0.9999f * t);
+            visible += hidden ? 0 : 1;
         }
     }
     if (view.silhouette_rays > 0) {

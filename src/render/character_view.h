@@ -5,6 +5,7 @@
 // whole world.
 
 #include "render/camera.h"
+#include "render/cutaway.h"
 #include "render/render_world.h"
 
 namespace mocapnav::render {
@@ -15,8 +16,9 @@ struct CharacterView {
     double screen_height = 0;     // the silhouette's rows, over the image height (0 to 1)
 };
 
-// A `columns` x `rows` grid over the image of `camera` (one ray a cell centre).
+// A `columns` x `rows` grid over the image of `camera` (one ray a cell centre), with the
+// obstacles cut away as `cutaway` says.
 CharacterView MeasureCharacterView(const RenderWorld& world, const Camera& camera, int columns,
-                                   int rows);
+                                   int rows, const Cutaway& cutaway = {});
 
 }  // namespace mocapnav::render

@@ -244,15 +244,84 @@ int PacketIntegrator::TraceCamera(int sample) {
         PixelPlan& p = plan_[l];
         const float jx = (static_cast<float>(sample) + p.rng.Next()) / static_cast<float>(spp_);
         const float jy = Stratum(0, sample, p);
-        dir_[l] = cam_.Direction((static_cast<float>(bx_ + (l & 3)) + jx) * inv_w,
-                                 (static_cast<float>(by_ + (l >> 2)) + jy) * inv_h);
+        screen_[l] = {(static_cast<float>(bx_ + (l & 3)) + jx) * inv_w,
+                      (static_cast<float>(by_ + (l >> 2)) + jy) * inv_h};
+        dir_[l] = cam_.Direction(screen_[l].x(), screen_[l].y());
         SetRay(primary_.ray, l, cam_.eye, dir_[l], 1e30f);
         ++active;
     }
     rtcInitIntersectContext(&context_);
     rtcIntersect16(valid_, reuse_.build ? world_.static_scene() : world_.scene(), &context_,
                    &primary_);
+    for (int l = 0; l < kLanes; ++l) {
+        cap_[l] = rim_[l] = false;
+        if (valid_[l] && s_.cutaway.on && !reuse_.build) CutAway(l);
+    }
     return active;
+}
+
+namespace {
+
+RTCRayHit RayFrom(const Eigen::Vector3f& o, const Eigen::Vector3f& d, float tnear) {
+    RTCRayHit r{};
+    r.ray.org_x = o.x(), r.ray.org_y = o.y(), r.ray.org_z = o.z();
+    r.ray.dir_x = d.x(), r.ray.dir_y = d.y(), r.ray.dir_z = d.z();
+    r.ray.tnear = tnear;
+    r.ray.tfar = 1e30f;
+    r.ray.mask = ~0u;
+    r.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    r.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+    return r;
+}
+
+}  // namespace
+
+// Lane l's primary hit with the obstacles in front of the cut plane removed: the first
+// surface beyond them (the floor, the character, what lies past the plane), or the cut face
+// where the plane runs inside an obstacle.
+void PacketIntegrator::CutAway(int l) {
+    const unsigned geom = primary_.hit.geomID[l], inst = primary_.hit.instID[0][l];
+    if (geom == RTC_INVALID_GEOMETRY_ID || !world_.Cuttable(inst, geom)) return;
+    const float cut = s_.cutaway.CutDistance(cam_, dir_[l], screen_[l].x(), screen_[l].y());
+    if (cut <= 0) {
+        rim_[l] = s_.cutaway.OnRim(screen_[l].x(), screen_[l].y());
+        return;
+    }
+    float t = primary_.ray.tfar[l];
+    if (t >= cut) return;
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    RTCRayHit next{};
+    for (int step = 0; step < 16; ++step) {  // through at most 8 obstacles in a row
+        next = RayFrom(cam_.eye, dir_[l], t * (1 + 1e-5f) + 1e-5f);
+        rtcIntersect1(world_.scene(), &context, &next);
+        const bool obstacle = next.hit.geomID != RTC_INVALID_GEOMETRY_ID &&
+                              world_.Cuttable(next.hit.instID[0], next.hit.geomID);
+        if (!obstacle || next.ray.tfar >= cut) break;
+        t = next.ray.tfar;
+    }
+    const Eigen::Vector3f ng(next.hit.Ng_x, next.hit.Ng_y, next.hit.Ng_z);
+    if (next.hit.geomID != RTC_INVALID_GEOMETRY_ID && next.ray.tfar >= cut &&
+        world_.Cuttable(next.hit.instID[0], next.hit.geomID) && ng.dot(dir_[l]) > 0) {
+        // Leaving an obstacle past the plane: inside it at the plane, so its cut face shows.
+        primary_.ray.tfar[l] = cut;
+        primary_.hit.geomID[l] = next.hit.geomID;
+        primary_.hit.primID[l] = next.hit.primID;
+        primary_.hit.instID[0][l] = next.hit.instID[0];
+        primary_.hit.Ng_x[l] = -cam_.forward.x();
+        primary_.hit.Ng_y[l] = -cam_.forward.y();
+        primary_.hit.Ng_z[l] = -cam_.forward.z();
+        cap_[l] = true;
+        return;
+    }
+    const bool miss = next.hit.geomID == RTC_INVALID_GEOMETRY_ID;
+    primary_.ray.tfar[l] = miss ? 1e30f : next.ray.tfar;
+    primary_.hit.geomID[l] = next.hit.geomID;
+    primary_.hit.primID[l] = next.hit.primID;
+    primary_.hit.instID[0][l] = next.hit.instID[0];
+    primary_.hit.Ng_x[l] = next.hit.Ng_x, primary_.hit.Ng_y[l] = next.hit.Ng_y;
+    primary_.hit.Ng_z[l] = next.hit.Ng_z;
+    primary_.hit.u[l] = next.hit.u, primary_.hit.v[l] = next.hit.v;
 }
 
 // Surfaces: albedo, normal facing the viewer; misses see the sky; static surfaces in cached
@@ -285,8 +354,16 @@ int PacketIntegrator::ShadeHits() {
         const float footprint = t * pixel_angle_ / std::max(0.1f, std::abs(n.dot(d)));
         albedo_[l] =
             world_.Albedo(instance, primary_.hit.geomID[l], primary_.hit.primID[l], pt, footprint);
+        // The porthole's rim dark; a cut face, inside the solid where no light reaches, lit
+        // flat by half the sky, so it reads as the obstacle's section.
+        if (rim_[l]) albedo_[l] *= 0.2f;
         albedo_sum_[l] += albedo_[l];
-        cached_[l] = cache_ && instance == RenderWorld::kStaticInstance;
+        if (cap_[l]) {
+            sum_[l] += albedo_[l] * (0.5f * L_.sky + 0.25f * L_.sun);
+            continue;
+        }
+        // The cache knows the obstacles' surfaces, not their cut faces.
+        cached_[l] = cache_ && instance == RenderWorld::kStaticInstance && !cap_[l];
         if (cached_[l]) {
             const StaticLight light =
                 cache_->Lookup(primary_.hit.geomID[l], primary_.hit.primID[l], pt, n);

@@ -96,6 +96,7 @@ class PacketIntegrator {
     int Begin(int bx, int by, const FrameTargets& out);
     void WriteGuides(int l, size_t i, DenoiseGuides& g) const;
     int TraceCamera(int sample);
+    void CutAway(int l);
     int ShadeHits();
     // The shading normal of lane l's primary hit, on the side of its geometric one.
     Eigen::Vector3f SmoothNormal(unsigned instance, int l, const Eigen::Vector3f& geometric) const;
@@ -128,6 +129,8 @@ class PacketIntegrator {
     alignas(64) int valid_[kLanes] = {};
     alignas(64) int shade_[kLanes] = {};
     bool cached_[kLanes] = {}, near_sky_[kLanes] = {}, near_sun_[kLanes] = {};
+    bool cap_[kLanes] = {}, rim_[kLanes] = {};  // a cut face; the cutaway's rim
+    Eigen::Vector2f screen_[kLanes];            // each lane's image point, [0, 1]^2
     // The denoiser's guides, summed over the samples: what they hit, the luminance moments,
     // and whether any sample drew a random ray (else the pixel has no noise to filter).
     bool moments_ = false, stochastic_[kLanes] = {};

@@ -50,6 +50,11 @@ class RenderWorld {
     std::optional<Eigen::Vector3f> ShadingNormal(unsigned instance, unsigned geometry,
                                                  unsigned primitive, float u, float v) const;
 
+    // Whether a hit's surface may be cut away to show the character (the obstacles).
+    bool Cuttable(unsigned instance, unsigned geometry) const {
+        return instance == kStaticInstance && geometry >= 1 &&
+               geometry - 1 < world_.meshes.size() && world_.meshes[geometry - 1].cutaway;
+    }
     // Bounds of the obstacles and overlays (not the plain ground around the floor).
     const Eigen::AlignedBox3f& static_bounds() const { return static_bounds_; }
     double static_build_s() const { return static_build_s_; }

@@ -9,6 +9,7 @@
 #include <string_view>
 
 #include "render/camera.h"
+#include "render/cutaway.h"
 #include "render/image.h"
 #include "render/render_world.h"
 
@@ -54,6 +55,8 @@ struct RenderSettings {
     // Edge-aware denoising of the pixels whose samples drew random rays (denoiser.h),
     // guided by each pixel's albedo, normal, depth and noise.
     bool denoise = false;
+    // A porthole cut through the obstacles in front of the character (cutaway.h).
+    Cutaway cutaway;
 };
 
 struct RenderStats {

@@ -28,6 +28,7 @@ StaticWorld BuildStaticWorld(const scene::Scene& scene, const PathOverlay* path,
                   : o.kind == scene::Obstacle::Kind::kBox ? Rgb(0.70f, 0.50f, 0.30f)
                                                           : Rgb(0.55f, 0.48f, 0.40f);
         m.material = ObstacleMaterial();
+        m.cutaway = true;
         w.meshes.push_back(std::move(m));
     }
     if (roadmap) {

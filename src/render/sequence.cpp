@@ -209,6 +209,7 @@ nlohmann::json SequenceReport::ToJson() const {
         {"character_visible_fraction",
          ViewJson(view_frames, views, &CharacterView::visible_fraction)},
         {"character_screen_height", ViewJson(view_frames, views, &CharacterView::screen_height)},
+        {"cutaway_frames", cutaway_frames},
         {"embree_isa", embree_isa},
         {"body", body},
         {"video", video.filename().string()},
@@ -259,6 +260,22 @@ struct SequenceRun {
     RenderSettings image;
 };
 
+// How much of the character the viewer sees, with the obstacles cut away where the mode asks
+// (then set in `settings`). At half resolution: a silhouette's share is steady to a percent.
+CharacterView ViewWithCutaway(const SequenceRun& run, const Camera& camera,
+                              RenderSettings& settings) {
+    const int columns = std::max(1, settings.width / 2), rows = std::max(1, settings.height / 2);
+    const CharacterView whole = MeasureCharacterView(run.world, camera, columns, rows);
+    const CutawayMode mode = run.settings.cutaway.value_or(
+        run.settings.camera == CameraKind::kDemo ? CutawayMode::kAuto : CutawayMode::kOff);
+    const bool hidden = whole.silhouette_rays > 0 && whole.visible_fraction < kCutawayBelowVisible;
+    if (mode == CutawayMode::kOff || (mode == CutawayMode::kAuto && !hidden)) return whole;
+    settings.cutaway = Cutaway::Around(run.world.dynamic_bounds(), camera);
+    // A fixed camera's copied pixels are those of the whole obstacles.
+    settings.fixed_camera = false;
+    return MeasureCharacterView(run.world, camera, columns, rows, settings.cutaway);
+}
+
 // One frame: the character posed, its view measured, the image rendered and handed on.
 void RenderOneFrame(const SequenceRun& run, int f, FrameWriter& writer, SequenceReport& report) {
     DynamicShapes shapes;
@@ -268,13 +285,13 @@ void RenderOneFrame(const SequenceRun& run, int f, FrameWriter& writer, Sequence
     report.update_s += update;
     report.update_max_s = std::max(report.update_max_s, update);
     const Camera camera = FrameCamera(run.settings.camera, run.framing, run.aspect, f);
-    // At half resolution: a silhouette's share is steady to about a percent.
-    report.views.push_back(
-        MeasureCharacterView(run.world, camera, run.image.width / 2, run.image.height / 2));
+    RenderSettings settings = run.image;
+    report.views.push_back(ViewWithCutaway(run, camera, settings));
     report.view_frames.push_back(f);
+    report.cutaway_frames += settings.cutaway.on ? 1 : 0;
     RenderStats stats;
     Image standard_error;
-    Image image = RenderFrame(run.world, camera, run.image, f, &stats,
+    Image image = RenderFrame(run.world, camera, settings, f, &stats,
                               run.settings.variance ? &standard_error : nullptr);
     report.render_s += stats.seconds;
     report.rays.Add(stats);

@@ -52,6 +52,9 @@ struct SequenceSettings {
     VideoSettings video_settings;
     int strobe = 0;  // poses in the strobe picture, 0 for none
     bool color_by_behaviour = true;
+    // Cut obstacles away where they hide the character; unset: auto for the demo camera, off
+    // for the others (the side camera keeps the paper's view).
+    std::optional<CutawayMode> cutaway;
     FrameAnnotations annotations;  // timeline bar, name, label on the frames and videos
 };
 
@@ -70,6 +73,7 @@ struct SequenceReport {
     std::vector<std::filesystem::path> contact_sheets;  // relative to the output folder
     std::vector<CharacterView> views;                   // per rendered frame
     std::vector<int> view_frames;                       // their frame numbers
+    int cutaway_frames = 0;                             // frames drawn cut away
     nlohmann::json body;  // what the character is drawn as, and its checks (the caller's)
     nlohmann::json ToJson() const;
 };

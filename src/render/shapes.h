@@ -60,6 +60,7 @@ struct Mesh {
     // Per-triangle albedo; when empty, `color` for all.
     std::vector<Rgb> triangle_colors;
     Material material;
+    bool cutaway = false;  // an obstacle: cut away where it hides the character
 };
 
 // The part of the world that does not move: built once, at high BVH quality.

@@ -278,6 +278,13 @@ void ReadOutputOptions(const scene::Scene& scene, const RenderOptions& o,
     if (o.color != "behaviour" && o.color != "side")
         throw core::InputError(fmt::format("--color {}: expected behaviour or side", o.color));
     s.color_by_behaviour = o.color == "behaviour";
+    if (!o.cutaway.empty()) {
+        render::CutawayMode mode;
+        if (!render::ParseCutawayMode(o.cutaway.c_str(), mode))
+            throw core::InputError(
+                fmt::format("--cutaway {}: expected auto, on or off", o.cutaway));
+        s.cutaway = mode;
+    }
     if (s.video && (s.image.width % 2 || s.image.height % 2)) {
         throw core::InputError(
             fmt::format("size {}x{}: a video needs even width and height (yuv420p)", s.image.width,
@@ -354,6 +361,8 @@ render::SequenceReport RenderScenario(const scene::Scene& scene, const RenderInp
         Device(isa), render::BuildStaticWorld(scene, &overlay, o.roadmap ? &in.roadmap : nullptr));
     s.framing.bounds = render::FramingBounds(scene, in.path.empty() ? nullptr : &overlay,
                                              MotionTop(joints) + 0.15f);
+    for (const scene::Obstacle& ob : scene.obstacles)
+        s.framing.obstacles.emplace_back(ob.mesh.Min().cast<float>(), ob.mesh.Max().cast<float>());
     s.framing.travel = Eigen::Vector2f(static_cast<float>(scene.goal.x - scene.start.x),
                                        static_cast<float>(scene.goal.y - scene.start.y));
 

@@ -53,6 +53,7 @@ struct RenderOptions {
     std::string embree_isa;  // sse4.2, avx, avx2, avx512, auto; empty: MOCAPNAV_EMBREE_ISA
     std::string render_mode = "cached";  // or "full" (render::RenderMode)
     std::string body = "skinned";        // or "capsules" (the mannequin)
+    std::string cutaway;  // auto, on or off; empty: auto for the demo camera, else off
 };
 
 // Parses "A:B" (either side may be empty) into first/last frames; throws InputError.
