@@ -4,6 +4,8 @@
 #include <array>
 #include <cctype>
 #include <cmath>
+#include <initializer_list>
+#include <string>
 
 #include "core/error.h"
 
@@ -30,9 +32,15 @@ int CommonAncestor(const mocap::Skeleton& s, int a, int b) {
 Side NameSide(const std::string& name) {
     std::string lower;
     for (char c : name) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    if (lower.find("left") != std::string::npos || lower.find("_l_") != std::string::npos)
+    const auto ends = [&](const char* tail) {
+        const size_t n = std::char_traits<char>::length(tail);
+        return lower.size() > n && lower.compare(lower.size() - n, n, tail) == 0;
+    };
+    if (lower.find("left") != std::string::npos || lower.find("_l_") != std::string::npos ||
+        ends("_l") || ends(".l"))
         return Side::kLeft;
-    if (lower.find("right") != std::string::npos || lower.find("_r_") != std::string::npos)
+    if (lower.find("right") != std::string::npos || lower.find("_r_") != std::string::npos ||
+        ends("_r") || ends(".r"))
         return Side::kRight;
     if (name.size() > 1 && std::isupper(static_cast<unsigned char>(name[1]))) {
         if (name[0] == 'L') return Side::kLeft;
@@ -41,6 +49,19 @@ Side NameSide(const std::string& name) {
     if (lower.rfind("l_", 0) == 0) return Side::kLeft;
     if (lower.rfind("r_", 0) == 0) return Side::kRight;
     return Side::kCentre;
+}
+
+std::string Lower(const std::string& name) {
+    std::string lower;
+    for (char c : name) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return lower;
+}
+
+bool Has(const std::string& lower, std::initializer_list<const char*> words) {
+    for (const char* w : words) {
+        if (lower.find(w) != std::string::npos) return true;
+    }
+    return false;
 }
 
 // Sizes a skeleton's bones: the radii (m, before scaling) and region of the bone p -> j.
@@ -52,43 +73,60 @@ class PieceSizer {
         ankles_ = {parts[BodyPart::kLeftFoot], parts[BodyPart::kRightFoot]};
     }
 
-    // False for bones that carry no piece of their own (the head's are one piece).
-    bool Size(int p, int j, BodyPiece& piece, const std::vector<double>& length,
-              bool& clavicle) const {
-        clavicle = false;
+    // False for bones that carry no piece of their own: the head's (one piece), and those
+    // above the pelvis (a root at the floor's origin, as Bandai's joint_Root).
+    bool Size(int p, int j, BodyPiece& piece, const std::vector<double>& length) const {
         const int head = parts_[BodyPart::kHead];
-        if (p == head) return false;
+        if (p == head || !IsAncestorOrSelf(s_, parts_[BodyPart::kPelvis], p)) return false;
         for (int k = 0; k < 2; ++k) {
-            if (!IsAncestorOrSelf(s_, hips_[static_cast<size_t>(k)], p)) continue;
-            if (p == hips_[static_cast<size_t>(k)]) return Set(piece, Region::kThigh, 0.078, 0.054);
-            if (p == knees_[static_cast<size_t>(k)]) return Set(piece, Region::kShin, 0.052, 0.040);
-            if (p == ankles_[static_cast<size_t>(k)])
-                return Set(piece, Region::kFoot, 0.044, 0.033);
-            return Set(piece, Region::kFoot, 0.031, 0.025);  // toes
+            if (IsAncestorOrSelf(s_, hips_[static_cast<size_t>(k)], p))
+                return LegPiece(p, static_cast<size_t>(k), piece);
         }
         if (IsAncestorOrSelf(s_, j, head)) {
-            // The spine chain: trunk below the chest joint, neck above it.
+            // The spine chain: the trunk up to the chest joint, then narrowing to the neck.
             const bool trunk = IsAncestorOrSelf(s_, j, parts_[BodyPart::kSpine]);
             piece.side = Side::kCentre;
-            return trunk ? Set(piece, Region::kTorso, 0.11, 0.11)
-                         : Set(piece, Region::kTorso, 0.05, 0.05);
+            return trunk       ? Set(piece, Region::kTorso, 0.11, 0.11)
+                   : j == head ? Set(piece, Region::kTorso, 0.05, 0.05)
+                               : Set(piece, Region::kTorso, 0.10, 0.05);
         }
         if (IsAncestorOrSelf(s_, j, hips_[0]) || IsAncestorOrSelf(s_, j, hips_[1]))
             return Set(piece, Region::kTorso, 0.08, 0.08);  // pelvis to hip joint
-        // Arms: bones counted from the spine chain (clavicle 1, upper arm 2, forearm 3, hand).
+        return ArmPiece(p, j, piece, length);
+    }
+
+  private:
+    bool LegPiece(int p, size_t side, BodyPiece& piece) const {
+        if (p == hips_[side]) return Set(piece, Region::kThigh, 0.078, 0.054);
+        if (p == knees_[side]) return Set(piece, Region::kShin, 0.052, 0.040);
+        if (p == ankles_[side]) return Set(piece, Region::kFoot, 0.044, 0.033);
+        return Set(piece, Region::kFoot, 0.031, 0.025);  // toes
+    }
+
+    // An arm's bone by its joint's name where that says (LeftForeArm, LowerArm_L, Hand_L),
+    // else by the bones counted from the spine chain (clavicle, upper arm, forearm, hand).
+    bool ArmPiece(int p, int j, BodyPiece& piece, const std::vector<double>& length) const {
+        const std::string name = Lower(s_.name(p));
+        const int head = parts_[BodyPart::kHead];
+        const bool from_spine = IsAncestorOrSelf(s_, p, head);
+        if (!from_spine) {
+            if (Has(name, {"hand", "wrist", "finger", "thumb", "index", "pinky", "carpal"}))
+                return Set(piece, Region::kHand, 0.024, 0.022);
+            if (Has(name, {"forearm", "lowerarm", "elbow"}))
+                return Set(piece, Region::kForearm, 0.036, 0.028);
+            if (Has(name, {"shoulder", "clavicle", "collar"}))
+                return Set(piece, Region::kTorso, 0.055, 0.05);
+            if (Has(name, {"arm"})) return Set(piece, Region::kUpperArm, 0.047, 0.038);
+        }
         int depth = 0;
         for (int a = j; a >= 0 && !IsAncestorOrSelf(s_, a, head); a = s_.parent(a))
             depth += length[static_cast<size_t>(a)] >= 0.01 ? 1 : 0;
-        if (depth == 1) {
-            clavicle = true;
-            return Set(piece, Region::kTorso, 0.055, 0.05);
-        }
+        if (depth <= 1) return Set(piece, Region::kTorso, 0.055, 0.05);
         if (depth == 2) return Set(piece, Region::kUpperArm, 0.047, 0.038);
         if (depth == 3) return Set(piece, Region::kForearm, 0.036, 0.028);
         return Set(piece, Region::kHand, 0.024, 0.022);
     }
 
-  private:
     static bool Set(BodyPiece& p, Region region, double ra, double rb) {
         p.region = region;
         p.radius_a = ra;
@@ -145,9 +183,8 @@ BodyPlan PlanBody(const mocap::Skeleton& s, const mocap::BodyPartMap& parts,
         const int p = s.parent(j);
         if (length[static_cast<size_t>(j)] < 0.01) continue;  // zero-length bones add nothing
         BodyPiece piece{at(p), at(j), 0, 0, p, p, j, Region::kTorso, side[static_cast<size_t>(j)]};
-        bool clavicle = false;
-        if (!sizer.Size(p, j, piece, length, clavicle)) continue;
-        if (clavicle) shoulders.push_back(j);
+        if (!sizer.Size(p, j, piece, length)) continue;
+        if (piece.region == Region::kUpperArm) shoulders.push_back(p);
         piece.radius_a *= k;
         piece.radius_b *= k;
         // A bone to an End Site (toe tips, finger tips) ends at the site, not a radius beyond.

@@ -240,6 +240,11 @@ class StructureMapper {
         spine.insert(spine.begin(), pelvis_);
         for (int j : spine)
             if (!s_.is_end_site(j) && NamePart(s_.name(j)) == "head") head_ = j;
+        if (head_ < 0) {
+            head_ = NamedHead();
+            head_named_ = head_ >= 0;
+            if (head_named_) spine = PathFromPelvis(head_);
+        }
         if (head_ < 0)
             head_ = s_.is_end_site(spine.back()) ? s_.parent(spine.back()) : spine.back();
         for (size_t i = 1; i + 1 < spine.size() && chest_ < 0; ++i) {
@@ -259,6 +264,31 @@ class StructureMapper {
             }
         chest_how_ = "no arms: the spine joint 70% of the way to the head";
         if (chest_ < 0) chest_ = head_;
+    }
+
+    // A joint off the highest chain that names itself the head (CC_Base_Head, where a
+    // breast's End Site stands higher): the name wins when it is the only such chain and the
+    // joint stands well above the pelvis in this pose. -1 when none does.
+    int NamedHead() const {
+        int head = -1;
+        for (int j = 0; j < s_.num_joints(); ++j) {
+            if (s_.is_end_site(j) || NamePart(s_.name(j)) != "head") continue;
+            if (head >= 0 && !IsAbove(head, j)) return -1;  // two heads: ambiguous
+            if (head < 0) head = j;
+        }
+        if (head < 0 || !IsAbove(pelvis_, head)) return -1;
+        return (P(head) - P(pelvis_)).dot(up_) > 0.4 * leg_len_ ? head : -1;
+    }
+    bool IsAbove(int ancestor, int j) const {
+        for (int a = j; a >= 0; a = s_.parent(a))
+            if (a == ancestor) return true;
+        return false;
+    }
+    std::vector<int> PathFromPelvis(int j) const {
+        std::vector<int> path;
+        for (int a = j; a >= 0 && a != pelvis_; a = s_.parent(a)) path.push_back(a);
+        path.push_back(pelvis_);
+        return {path.rbegin(), path.rend()};
     }
 
     // 4. Left and right: forward from the feet to the toes, left = up x forward, voted with
@@ -308,7 +338,10 @@ class StructureMapper {
                 how + (word ? (named ? "; name agrees" : "; name does not say") : "")};
         };
         set(BodyPart::kPelvis, pelvis_, 0.9, "where the legs and the spine part", "pelvis");
-        set(BodyPart::kHead, head_, 0.9, "top of the spine chain (highest End Site)", "head");
+        set(BodyPart::kHead, head_, 0.9,
+            head_named_ ? "named the head, above the shoulders (the highest End Site is not)"
+                        : "top of the spine chain (highest End Site)",
+            "head");
         set(BodyPart::kSpine, chest_, 0.8, chest_how_, "spine");
         const Leg& L = side_ > 0 ? legs_[0] : legs_[1];
         const Leg& R = side_ > 0 ? legs_[1] : legs_[0];
@@ -337,6 +370,7 @@ class StructureMapper {
     const std::vector<Vector3d>& pos_;
     std::string* why_;
     int pelvis_ = -1, head_ = -1, chest_ = -1;
+    bool head_named_ = false;
     std::vector<int> limbs_;
     Leg legs_[2];
     Vector3d up_ = Vector3d::UnitY();

@@ -1,6 +1,7 @@
 #include "render/cutaway.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 
 namespace mocapnav::render {
@@ -9,8 +10,8 @@ namespace {
 // The porthole: the silhouette's screen bounds grown by a quarter and a margin of 2% of the
 // image, so the body never touches the rim.
 constexpr float kGrow = 1.25f, kMargin = 0.02f;
-// The rim's width, as a share of the porthole's radius.
-constexpr float kRim = 0.035f;
+// The rim's width, as a share of the image (3 pixels at 540 rows).
+constexpr float kRim = 0.006f;
 
 }  // namespace
 
@@ -46,8 +47,10 @@ float Cutaway::CutDistance(const Camera& camera, const Eigen::Vector3f& d, float
 
 bool Cutaway::OnRim(float sx, float sy) const {
     if (!on) return false;
-    const float e = Ellipse(sx, sy);
-    return e >= 1 && e < (1 + kRim) * (1 + kRim);
+    // sqrt(e) - 1 is the distance beyond the rim in radii; times the smaller radius, nearly
+    // the distance in the image.
+    const float beyond = std::sqrt(Ellipse(sx, sy)) - 1;
+    return beyond >= 0 && beyond * std::min(radii.x(), radii.y()) < kRim;
 }
 
 bool ParseCutawayMode(const char* text, CutawayMode& mode) {

@@ -1,7 +1,7 @@
 mocapnav_test(render renderer_test.cpp image_video_test.cpp mannequin_test.cpp golden_test.cpp
               render_test_scenes.cpp embree_isa_test.cpp camera_test.cpp
               frame_annotations_test.cpp cached_render_test.cpp denoiser_test.cpp
-              material_test.cpp
+              material_test.cpp cutaway_test.cpp
               # Left to the release build: five of the six cameras of the cached-render
               # comparison (the cached renderer's code is the same for every camera, and the
               # comparison is among the slowest tests under ASan), and the checks that compare pixel values across Embree

@@ -82,3 +82,54 @@ TEST(DemoCamera, AFrameIsTheSameRenderedAloneOrInSequence) {
 
 }  // namespace
 }  // namespace mocapnav::render
+
+namespace mocapnav::render {
+namespace {
+
+// The on-screen height (share of the image) of a 1.7 m tall body standing at `root`.
+float ScreenHeight(const Camera& c, const Eigen::Vector3f& root) {
+    Eigen::Vector2f feet, head;
+    const Eigen::Vector3f ground(root.x(), root.y(), 0);
+    if (!c.Project(ground, feet) || !c.Project(ground + Eigen::Vector3f(0, 0, 1.7f), head))
+        return 0;
+    return feet.y() - head.y();
+}
+
+TEST(DemoCamera, AWalkerFillsMoreThanAThirdOfTheImageHeight) {
+    const Framing f = Walk();
+    for (int k : {30, 90, 140, 250}) {
+        const Camera c = FrameCamera(CameraKind::kDemo, f, 16.0f / 9.0f, k);
+        EXPECT_GE(ScreenHeight(c, f.trajectory[static_cast<size_t>(k)]), 0.35f) << k;
+    }
+}
+
+// A wall across the walk at x = 4 m: the camera pulls back to show it before the walker
+// reaches it, smoothly, and closes in again once it is past.
+TEST(DemoCamera, PullsBackSmoothlyToShowTheNextObstacle) {
+    Framing f = Walk();
+    for (auto& p : f.trajectory) p.y() = 0;  // straight on along +x, then +y after the turn
+    const Eigen::AlignedBox3f wall(Eigen::Vector3f(4.0f, -1.5f, 0),
+                                   Eigen::Vector3f(4.2f, 1.5f, 0.5f));
+    f.obstacles.push_back(wall);
+    const Camera far = FrameCamera(CameraKind::kDemo, f, 16.0f / 9.0f, 0);
+    const Camera near = FrameCamera(CameraKind::kDemo, f, 16.0f / 9.0f, 70);  // 1.3 s before it
+    Eigen::Vector2f corner;
+    ASSERT_TRUE(near.Project(wall.center(), corner));
+    EXPECT_GT(corner.x(), 0) << "the wall is in view before it is reached";
+    EXPECT_LT(corner.x(), 1);
+    EXPECT_GT(corner.y(), 0);
+    EXPECT_LT(corner.y(), 1);
+    const float h_near = ScreenHeight(near, f.trajectory[70]);
+    EXPECT_LT(h_near, ScreenHeight(far, f.trajectory[0])) << "pulled back";
+    // No cut: the framing changes by at most 2% of the image a frame.
+    float prev = ScreenHeight(FrameCamera(CameraKind::kDemo, f, 16.0f / 9.0f, 0), f.trajectory[0]);
+    for (int k = 1; k < 150; ++k) {
+        const float h = ScreenHeight(FrameCamera(CameraKind::kDemo, f, 16.0f / 9.0f, k),
+                                     f.trajectory[static_cast<size_t>(k)]);
+        EXPECT_LT(std::abs(h - prev), 0.02f) << k;
+        prev = h;
+    }
+}
+
+}  // namespace
+}  // namespace mocapnav::render
