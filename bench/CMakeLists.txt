@@ -19,7 +19,7 @@ target_link_libraries(segment_bench PRIVATE mocapnav::segment mocapnav::scene TB
 mocapnav_bench(synthesis_bench synthesis_bench.cpp one_core_main.cpp)
 target_link_libraries(synthesis_bench PRIVATE mocapnav::synthesis mocapnav::retarget TBB::tbb fmt::fmt)
 
-mocapnav_bench(render_bench render_bench.cpp render_side_by_side.cpp)
+mocapnav_bench(render_bench render_bench.cpp render_side_by_side.cpp body_bench.cpp)
 target_link_libraries(render_bench PRIVATE mocapnav::render mocapnav::scene mocapnav::scenario
                       mocapnav::compare TBB::tbb fmt::fmt nlohmann_json::nlohmann_json)
 

@@ -277,6 +277,7 @@ void CompareEncoders() {
 }
 
 int RunSideBySide(int argc, char** argv);  // render_side_by_side.cpp
+void PrintBodyRatio();                     // body_bench.cpp
 
 int main(int argc, char** argv) {
     if (argc > 1 && std::string(argv[1]) == "--side-by-side") return RunSideBySide(argc, argv);
@@ -306,7 +307,8 @@ int main(int argc, char** argv) {
         std::printf("character update %.3f ms a frame = %.2f%% of the frame's %.0f ms of rays\n",
                     g_update_ms, 100 * g_update_ms / g_frame_ms, g_frame_ms);
     }
-    CompareEncoders();
+    PrintBodyRatio();
+    if (g_update_ms > 0) CompareEncoders();
     benchmark::Shutdown();
     return 0;
 }
