@@ -9,17 +9,6 @@
 namespace mocapnav::body {
 namespace {
 
-int TreeDistance(const std::vector<int>& parents, int a, int b) {
-    int steps_a = 0;
-    for (int x = a; x >= 0; x = parents[static_cast<size_t>(x)], ++steps_a) {
-        int steps_b = 0;
-        for (int y = b; y >= 0; y = parents[static_cast<size_t>(y)], ++steps_b) {
-            if (x == y) return steps_a + steps_b;
-        }
-    }
-    return std::numeric_limits<int>::max();
-}
-
 bool Joined(const BodyPiece& a, const BodyPiece& b, const std::vector<int>& parents) {
     for (int x : {a.joint, a.from, a.to}) {
         for (int y : {b.joint, b.from, b.to}) {
@@ -34,7 +23,7 @@ bool Joined(const BodyPiece& a, const BodyPiece& b, const std::vector<int>& pare
     // A limb meets the trunk over more than its joint: the thigh the belly, the upper arm the
     // chest.
     const bool trunk = !a.is_limb() || !b.is_limb();
-    return TreeDistance(parents, a.joint, b.joint) <= (trunk ? 3 : 2);
+    return BoneDistance(parents, a.joint, b.joint) <= (trunk ? 3 : 2);
 }
 
 // Parameters (s, t) of the closest points of segments p0 + s (p1 - p0) and q0 + t (q1 - q0)
@@ -69,6 +58,14 @@ double Overlap(const BodyPiece& a, const BodyPiece& b) {
 std::string PieceName(const BodyPiece& p) {
     const char* side = p.side == Side::kLeft ? "_left" : p.side == Side::kRight ? "_right" : "";
     return RegionName(p.region) + side;
+}
+
+// The name of a part the joint carries (its first piece's).
+std::string PartOfJoint(const BodyPlan& plan, int joint) {
+    for (const BodyPiece& p : plan.pieces) {
+        if (p.joint == joint) return PieceName(p);
+    }
+    return "?";
 }
 
 }  // namespace
@@ -136,9 +133,10 @@ BodyMotionCheck CheckBodyMotion(const SkinnedBody& body, const mocap::Clip& clip
         body.Pose(frame, vertices);
         const double deviation = std::abs(MeshVolume(vertices, mesh.triangles) / bind_volume - 1);
         out.volume_deviation_max = std::max(out.volume_deviation_max, deviation);
-        for (const Eigen::Vector3f& v : vertices) {
-            if (static_cast<double>(v.z()) < out.lowest_point_m)
-                out.lowest_point_m = static_cast<double>(v.z()), out.lowest_frame = f;
+        for (size_t i = 0; i < vertices.size(); ++i) {
+            if (static_cast<double>(vertices[i].z()) >= out.lowest_point_m) continue;
+            out.lowest_point_m = static_cast<double>(vertices[i].z()), out.lowest_frame = f;
+            out.lowest_part = PartOfJoint(body.plan(), mesh.weights[i].joint[0]);
         }
         const std::vector<BodyPiece> pieces = body.PosePieces(frame);
         const Interpenetration deepest = DeepestInterpenetration(pieces, body.plan().parents);

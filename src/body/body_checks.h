@@ -43,6 +43,7 @@ struct BodyMotionCheck {
     double volume_deviation_max = 0;     // |volume / bind volume - 1|
     double lowest_point_m = 0;           // the lowest vertex of any frame (floor at 0)
     int lowest_frame = -1;
+    std::string lowest_part;  // the part it belongs to ("foot_left")
 };
 BodyMotionCheck CheckBodyMotion(const SkinnedBody& body, const mocap::Clip& clip);
 

@@ -13,9 +13,11 @@
 namespace mocapnav::body {
 
 struct BodyMeshSettings {
-    double voxel_m = 0.008;           // the grid the surface is contoured on
-    int triangles = 20000;            // the budget the contour is decimated to
-    double blend_m = 0.02;            // how far the smooth union rounds where pieces meet
+    double voxel_m = 0.008;  // the grid the surface is contoured on
+    int triangles = 20000;   // the budget the contour is decimated to
+    // How far the smooth union rounds where pieces meet; it swells the surface there by a
+    // quarter of that, so it stays small: a sole swollen 5 mm would stand in the floor.
+    double blend_m = 0.012;
     double weight_falloff_m = 0.015;  // how fast a joint's weight fades away from its pieces
 };
 

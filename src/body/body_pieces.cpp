@@ -5,9 +5,11 @@
 #include <cctype>
 #include <cmath>
 #include <initializer_list>
+#include <limits>
 #include <string>
 
 #include "core/error.h"
+#include "mocap/joint_names.h"
 
 namespace mocapnav::body {
 namespace {
@@ -28,27 +30,16 @@ int CommonAncestor(const mocap::Skeleton& s, int a, int b) {
     return 0;
 }
 
-// "LeftArm", "LHipJoint", "l_shoulder", "CC_Base_L_Upperarm": left; the same for right.
+// The side a joint's name says (mocap's reading of names: "LeftArm", "UpperLeg_L", "lfemur").
 Side NameSide(const std::string& name) {
-    std::string lower;
-    for (char c : name) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    const auto ends = [&](const char* tail) {
-        const size_t n = std::char_traits<char>::length(tail);
-        return lower.size() > n && lower.compare(lower.size() - n, n, tail) == 0;
-    };
-    if (lower.find("left") != std::string::npos || lower.find("_l_") != std::string::npos ||
-        ends("_l") || ends(".l"))
-        return Side::kLeft;
-    if (lower.find("right") != std::string::npos || lower.find("_r_") != std::string::npos ||
-        ends("_r") || ends(".r"))
-        return Side::kRight;
-    if (name.size() > 1 && std::isupper(static_cast<unsigned char>(name[1]))) {
-        if (name[0] == 'L') return Side::kLeft;
-        if (name[0] == 'R') return Side::kRight;
+    switch (mocap::NameSide(name)) {
+        case mocap::Side::kLeft:
+            return Side::kLeft;
+        case mocap::Side::kRight:
+            return Side::kRight;
+        default:
+            return Side::kCentre;
     }
-    if (lower.rfind("l_", 0) == 0) return Side::kLeft;
-    if (lower.rfind("r_", 0) == 0) return Side::kRight;
-    return Side::kCentre;
 }
 
 std::string Lower(const std::string& name) {
@@ -140,6 +131,17 @@ class PieceSizer {
 
 }  // namespace
 
+int BoneDistance(const std::vector<int>& parents, int a, int b) {
+    int steps_a = 0;
+    for (int x = a; x >= 0; x = parents[static_cast<size_t>(x)], ++steps_a) {
+        int steps_b = 0;
+        for (int y = b; y >= 0; y = parents[static_cast<size_t>(y)], ++steps_b) {
+            if (x == y) return steps_a + steps_b;
+        }
+    }
+    return std::numeric_limits<int>::max();
+}
+
 std::string RegionName(Region region) {
     static const char* const kNames[] = {"torso", "head",  "upper_arm", "forearm",
                                          "hand",  "thigh", "shin",      "foot"};
@@ -156,19 +158,67 @@ double RoundConeDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
     return (p - (a + t * ab)).norm() - (ra + t * (rb - ra));
 }
 
-BodyPlan PlanBody(const mocap::Skeleton& s, const mocap::BodyPartMap& parts,
-                  const mocap::JointTransforms& bind) {
-    const auto at = [&](int j) { return Eigen::Vector3d(bind.position.col(j)); };
+namespace {
+
+// What the planner needs of every joint: its bone's length in the bind pose and its side.
+struct JointFacts {
+    std::vector<double> length;
+    std::vector<Side> side;
+};
+
+JointFacts MeasureJoints(const mocap::Skeleton& s, const mocap::JointTransforms& bind) {
     const auto n = static_cast<size_t>(s.num_joints());
-    std::vector<double> length(n, 0);
-    std::vector<Side> side(n, Side::kCentre);
+    JointFacts f{std::vector<double>(n, 0), std::vector<Side>(n, Side::kCentre)};
     for (int j = 1; j < s.num_joints(); ++j) {
         const auto jj = static_cast<size_t>(j);
-        length[jj] = (at(j) - at(s.parent(j))).norm();
+        f.length[jj] = (bind.position.col(j) - bind.position.col(s.parent(j))).norm();
         const Side named = NameSide(s.name(j));
-        side[jj] = named != Side::kCentre ? named : side[static_cast<size_t>(s.parent(j))];
+        f.side[jj] = named != Side::kCentre ? named : f.side[static_cast<size_t>(s.parent(j))];
     }
-    const auto len = [&](BodyPart part) { return length[static_cast<size_t>(parts[part])]; };
+    return f;
+}
+
+// A foot no thicker than its joints stand above the floor, less 4 mm for the contour's error
+// and the smooth union's swell: a sole on the floor, not in it.
+void FitSole(BodyPiece& piece, const std::vector<double>& standing) {
+    if (piece.region != Region::kFoot || standing.empty()) return;
+    constexpr double kThinnest = 0.008, kMeshError = 0.004;
+    const auto fit = [&](double radius, int joint) {
+        return std::min(radius,
+                        std::max(kThinnest, standing[static_cast<size_t>(joint)] - kMeshError));
+    };
+    piece.radius_a = fit(piece.radius_a, piece.from);
+    piece.radius_b = fit(piece.radius_b, piece.to);
+}
+
+// The head: a sphere between the head joint and the top of the skull, and a nose that shows
+// where the body faces (forward: up crossed with the hips' left-to-right).
+void AddHead(const mocap::BodyPartMap& parts, const mocap::JointTransforms& bind, double k,
+             std::vector<BodyPiece>& pieces) {
+    const auto at = [&](int j) { return Eigen::Vector3d(bind.position.col(j)); };
+    const int head = parts[BodyPart::kHead];
+    const Eigen::Vector3d centre =
+        parts.head_top >= 0 ? Eigen::Vector3d(0.35 * at(head) + 0.65 * at(parts.head_top))
+                            : Eigen::Vector3d(at(head) + 0.1 * k * (at(head) - at(0)).normalized());
+    pieces.push_back(
+        {centre, centre, 0.1 * k, 0.1 * k, head, head, head, Region::kHead, Side::kCentre});
+    Eigen::Vector3d right = at(parts[BodyPart::kRightHip]) - at(parts[BodyPart::kLeftHip]);
+    right.z() = 0;
+    if (right.norm() < 1e-6) return;
+    const Eigen::Vector3d nose = centre +
+                                 0.095 * k * Eigen::Vector3d::UnitZ().cross(right.normalized()) -
+                                 0.01 * k * Eigen::Vector3d::UnitZ();
+    pieces.push_back(
+        {nose, nose, 0.028 * k, 0.028 * k, head, head, head, Region::kHead, Side::kCentre});
+}
+
+}  // namespace
+
+BodyPlan PlanBody(const mocap::Skeleton& s, const mocap::BodyPartMap& parts,
+                  const mocap::JointTransforms& bind, const std::vector<double>& standing) {
+    const auto at = [&](int j) { return Eigen::Vector3d(bind.position.col(j)); };
+    const JointFacts facts = MeasureJoints(s, bind);
+    const auto len = [&](BodyPart part) { return facts.length[static_cast<size_t>(parts[part])]; };
     const double leg = 0.5 * (len(BodyPart::kLeftKnee) + len(BodyPart::kLeftFoot) +
                               len(BodyPart::kRightKnee) + len(BodyPart::kRightFoot));
     BodyPlan plan;
@@ -176,17 +226,18 @@ BodyPlan PlanBody(const mocap::Skeleton& s, const mocap::BodyPartMap& parts,
     plan.parents = s.parents();
     plan.scale = std::clamp(leg / 0.85, 0.3, 3.0);
     const double k = plan.scale;
-
     const PieceSizer sizer(s, parts);
     std::vector<int> shoulders;
     for (int j = 1; j < s.num_joints(); ++j) {
         const int p = s.parent(j);
-        if (length[static_cast<size_t>(j)] < 0.01) continue;  // zero-length bones add nothing
-        BodyPiece piece{at(p), at(j), 0, 0, p, p, j, Region::kTorso, side[static_cast<size_t>(j)]};
-        if (!sizer.Size(p, j, piece, length)) continue;
+        if (facts.length[static_cast<size_t>(j)] < 0.01) continue;  // zero-length: nothing
+        BodyPiece piece{
+            at(p), at(j), 0, 0, p, p, j, Region::kTorso, facts.side[static_cast<size_t>(j)]};
+        if (!sizer.Size(p, j, piece, facts.length)) continue;
         if (piece.region == Region::kUpperArm) shoulders.push_back(p);
         piece.radius_a *= k;
         piece.radius_b *= k;
+        FitSole(piece, standing);
         // A bone to an End Site (toe tips, finger tips) ends at the site, not a radius beyond.
         if (s.is_end_site(j)) {
             const Eigen::Vector3d along = piece.b - piece.a;
@@ -198,33 +249,27 @@ BodyPlan PlanBody(const mocap::Skeleton& s, const mocap::BodyPartMap& parts,
         plan.pieces.push_back({at(a), at(b), r * k, r * k, CommonAncestor(s, a, b), a, b,
                                Region::kTorso, Side::kCentre});
     };
-    // The torso filled across the hips and the shoulders.
-    const int lhip = parts[BodyPart::kLeftHip], rhip = parts[BodyPart::kRightHip];
-    line(lhip, rhip, 0.088);
+    // The torso filled across the hips and the shoulders (left first, then right).
+    line(parts[BodyPart::kLeftHip], parts[BodyPart::kRightHip], 0.088);
     std::stable_sort(shoulders.begin(), shoulders.end(), [&](int a, int b) {
-        return side[static_cast<size_t>(a)] == Side::kLeft &&
-               side[static_cast<size_t>(b)] != Side::kLeft;
+        return facts.side[static_cast<size_t>(a)] == Side::kLeft &&
+               facts.side[static_cast<size_t>(b)] != Side::kLeft;
     });
     if (shoulders.size() >= 2) line(shoulders.front(), shoulders.back(), 0.065);
-
-    // The head: a sphere between the head joint and the top of the skull, and a nose that
-    // shows where the body faces (forward: up crossed with the hips' left-to-right).
-    const int head = parts[BodyPart::kHead];
-    const Eigen::Vector3d centre =
-        parts.head_top >= 0 ? Eigen::Vector3d(0.35 * at(head) + 0.65 * at(parts.head_top))
-                            : Eigen::Vector3d(at(head) + 0.1 * k * (at(head) - at(0)).normalized());
-    plan.pieces.push_back(
-        {centre, centre, 0.1 * k, 0.1 * k, head, head, head, Region::kHead, Side::kCentre});
-    Eigen::Vector3d right = at(rhip) - at(lhip);
-    right.z() = 0;
-    if (right.norm() > 1e-6) {
-        const Eigen::Vector3d nose =
-            centre + 0.095 * k * Eigen::Vector3d::UnitZ().cross(right.normalized()) -
-            0.01 * k * Eigen::Vector3d::UnitZ();
-        plan.pieces.push_back(
-            {nose, nose, 0.028 * k, 0.028 * k, head, head, head, Region::kHead, Side::kCentre});
-    }
+    AddHead(parts, bind, k, plan.pieces);
     return plan;
+}
+
+std::vector<double> StandingHeights(const mocap::Clip& clip) {
+    const mocap::JointPositions joints = mocap::ComputeJointPositions(clip);
+    std::vector<double> out(static_cast<size_t>(joints.num_joints()), 0);
+    std::vector<double> h(static_cast<size_t>(joints.num_frames()));
+    for (int j = 0; j < joints.num_joints() && !h.empty(); ++j) {
+        for (int f = 0; f < joints.num_frames(); ++f)
+            h[static_cast<size_t>(f)] = joints.Height(f, j);
+        out[static_cast<size_t>(j)] = *std::min_element(h.begin(), h.end());
+    }
+    return out;
 }
 
 mocap::JointTransforms ComputeBindPose(const mocap::Skeleton& s, const mocap::BodyPartMap& parts,

@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 
 #include "mocap/body_parts.h"
+#include "mocap/clip.h"
 #include "mocap/forward_kinematics.h"
 #include "mocap/skeleton.h"
 
@@ -38,8 +39,13 @@ struct BodyPlan {
 
 // The pieces of a skeleton in a bind pose (its rest pose when that stands, as ComputeBindPose
 // decides). Throws core::InputError when the map lacks a part the body needs.
+// `standing` (optional, per joint): how high each joint stands above the floor when it is
+// on it (StandingHeights); the feet are made no thicker, so their soles meet the floor.
 BodyPlan PlanBody(const mocap::Skeleton& skeleton, const mocap::BodyPartMap& parts,
-                  const mocap::JointTransforms& bind);
+                  const mocap::JointTransforms& bind, const std::vector<double>& standing = {});
+
+// Per joint, the lowest height (m) it reaches over the clip's frames.
+std::vector<double> StandingHeights(const mocap::Clip& clip);
 
 // The bind pose: the rest pose (every rotation zero) when its head is over its feet, else the
 // first frame of `first_row` (rigs whose rest pose lies down or sits).
@@ -47,6 +53,10 @@ mocap::JointTransforms ComputeBindPose(const mocap::Skeleton& skeleton,
                                        const mocap::BodyPartMap& parts,
                                        const Eigen::Affine3d& scene_from_file,
                                        const double* first_row);
+
+// Bones between joints a and b of a skeleton given by its parents (through their common
+// ancestor).
+int BoneDistance(const std::vector<int>& parents, int a, int b);
 
 // Signed distance (m) from p to a round cone (negative inside).
 double RoundConeDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& a,

@@ -11,17 +11,6 @@ namespace {
 // Joints within this many bones of the nearest piece's joint may share a vertex.
 constexpr int kReachBones = 3;
 
-int TreeDistance(const std::vector<int>& parents, int a, int b) {
-    int steps_a = 0;
-    for (int x = a; x >= 0; x = parents[static_cast<size_t>(x)], ++steps_a) {
-        int steps_b = 0;
-        for (int y = b; y >= 0; y = parents[static_cast<size_t>(y)], ++steps_b) {
-            if (x == y) return steps_a + steps_b;
-        }
-    }
-    return std::numeric_limits<int>::max();
-}
-
 double PieceDistance(const BodyPiece& p, const Eigen::Vector3d& q) {
     return RoundConeDistance(q, p.a, p.b, p.radius_a, p.radius_b);
 }
@@ -69,7 +58,7 @@ void AssignSkinWeights(const BodyPlan& plan, double falloff_m, BodyMesh& mesh) {
     for (size_t a = 0; a < n; ++a) {
         for (size_t b = 0; b < n; ++b)
             near[a][b] =
-                TreeDistance(plan.parents, static_cast<int>(a), static_cast<int>(b)) <= kReachBones;
+                BoneDistance(plan.parents, static_cast<int>(a), static_cast<int>(b)) <= kReachBones;
     }
     mesh.weights.resize(mesh.vertices.size());
     for (size_t i = 0; i < mesh.vertices.size(); ++i)

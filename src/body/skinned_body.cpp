@@ -12,7 +12,7 @@ SkinnedBody SkinnedBody::Of(const mocap::Clip& clip, const mocap::BodyPartMap& p
                             const BodyMeshSettings& settings) {
     const mocap::JointTransforms bind = ComputeBindPose(*clip.skeleton, parts, clip.SceneFromFile(),
                                                         clip.num_frames() ? clip.row(0) : nullptr);
-    BodyPlan plan = PlanBody(*clip.skeleton, parts, bind);
+    BodyPlan plan = PlanBody(*clip.skeleton, parts, bind, StandingHeights(clip));
     BodyMesh mesh = BuildBodyMesh(plan, settings);
     return {std::move(plan), std::move(mesh)};
 }

@@ -68,18 +68,18 @@ struct DampedValue {
 };
 
 // How far around its aim the demo camera must show at frame k: the body and a step either
-// side, out to where the character meets the next obstacle within the next 2.5 s (with the
+// side, out to where the character meets the next obstacle within the next 1.5 s (with the
 // obstacle's near part), so the approach, the clearance and the exit stay in view.
 float DemoReach(const Framing& f, const Eigen::Vector2f& aim, int k) {
     constexpr float kBody = 1.2f;  // metres either side of the aim, the character alone
     const int n = static_cast<int>(f.trajectory.size());
-    const int ahead = static_cast<int>(std::lround(2.5f * f.fps));
+    const int ahead = static_cast<int>(std::lround(1.5f * f.fps));
     for (int q = k; q <= std::min(n - 1, k + ahead); ++q) {
         const Eigen::Vector2f p = f.trajectory[static_cast<size_t>(q)].head<2>();
         for (const Eigen::AlignedBox3f& box : f.obstacles) {
             const Eigen::AlignedBox2f flat(box.min().head<2>(), box.max().head<2>());
             if (flat.exteriorDistance(p) > 0.6f) continue;
-            return std::max(kBody, (p - aim).norm() + 1.0f);
+            return std::max(kBody, (p - aim).norm() + 0.6f);
         }
     }
     return kBody;

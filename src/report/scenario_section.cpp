@@ -181,6 +181,32 @@ std::string TransitionSheets(const ScenarioRecord& s, const ScenarioFiles& files
     return sheets.empty() ? "" : "<h4>transitions</h4>\n" + sheets;
 }
 
+// Still frames before and after a change at the same frame numbers, where
+// tools/before_after.sh left them (before_after/before_NNNNN.png beside after_NNNNN.png).
+std::string BeforeAfter(const ScenarioRecord& s, const ScenarioFiles& files) {
+    const fs::path dir = s.dir / "before_after";
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec)) return "";
+    std::vector<std::string> frames;
+    for (const auto& e : fs::directory_iterator(dir, ec)) {
+        const std::string name = e.path().filename().string();
+        if (name.rfind("before_", 0) == 0 && fs::exists(dir / ("after_" + name.substr(7))))
+            frames.push_back(name.substr(7));
+    }
+    std::sort(frames.begin(), frames.end());
+    std::string rows;
+    for (const std::string& f : frames) {
+        const std::string number = fs::path(f).stem().string();
+        rows += fmt::format(
+            "<div><img alt=\"before, frame {0}\" src=\"{1}\"><p class=muted>before, frame "
+            "{0}</p></div>\n<div><img alt=\"after, frame {0}\" src=\"{2}\"><p "
+            "class=muted>after, frame {0}</p></div>\n",
+            std::stoi(number), files.LinkTo(dir / ("before_" + f)),
+            files.LinkTo(dir / ("after_" + f)));
+    }
+    return rows.empty() ? "" : "<h4>before and after</h4>\n<div class=grid>\n" + rows + "</div>\n";
+}
+
 // The motion's quality against the targets synthesis.json states (metrics.json's "targets").
 std::string QualityTable(const json& m) {
     if (!m.contains("quality") || !m["quality"].is_object()) return "";
@@ -236,6 +262,30 @@ std::string RenderLine(const json& m) {
 }
 
 // Links to the data files.
+// What the character was drawn as, how it shows and its body's checks (render.json's).
+std::string BodyLine(const json& m) {
+    if (!m.contains("render") || !m["render"].is_object()) return "";
+    const json& r = m["render"];
+    std::string h;
+    if (r.contains("character_visible_fraction") && r["character_visible_fraction"].is_object()) {
+        const json& v = r["character_visible_fraction"];
+        h += fmt::format("character seen: {:.0f}% of its silhouette at least, {:.0f}% on average",
+                         100 * v.value("min", 0.0), 100 * v.value("mean", 0.0));
+        if (r.value("cutaway_frames", 0) > 0)
+            h += fmt::format(" ({} frames cut away)", r.value("cutaway_frames", 0));
+    }
+    if (r.contains("body") && r["body"].is_object() && r["body"].value("kind", "") == "skinned") {
+        const json& b = r["body"];
+        h += fmt::format(
+            "; skinned body of {} triangles: deepest part in another {:.1f} cm ({}), volume "
+            "within {:.1f}%, lowest point {:.1f} cm",
+            b.value("triangles", 0), 100 * b.value("interpenetration_max_m", 0.0),
+            Html(b.value("interpenetration_parts", "")), 100 * b.value("volume_deviation_max", 0.0),
+            100 * b.value("lowest_point_m", 0.0));
+    }
+    return h.empty() ? "" : "<p class=muted>" + h + "</p>\n";
+}
+
 std::string FileLinks(const ScenarioRecord& s, const ScenarioFiles& files) {
     const std::vector<std::pair<const char*, const char*>> kinds = {
         {"plan", "plan.json"},      {"path", "path.csv"},
@@ -258,8 +308,8 @@ std::string ScenarioSection(const ScenarioRecord& s, const fs::path& page_dir) {
     const json& m = s.metrics;
     const bool ok = core::ReadScenarioStatus(m.value("status", "")) == core::ScenarioStatus::kOk;
     const ScenarioFiles files(s, page_dir);
-    return StatusBlock(m, ok) + BehaviourTable(m) + MediaGrid(s, files) +
+    return StatusBlock(m, ok) + BehaviourTable(m) + MediaGrid(s, files) + BeforeAfter(s, files) +
            TransitionSheets(s, files) + QualityTable(m) + CrawlSupportTable(m) + RenderLine(m) +
-           FileLinks(s, files);
+           BodyLine(m) + FileLinks(s, files);
 }
 }  // namespace mocapnav::report

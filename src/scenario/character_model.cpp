@@ -60,7 +60,8 @@ nlohmann::json CharacterModel::Describe() const {
             {"interpenetration_parts", check.interpenetration_parts},
             {"volume_deviation_max", check.volume_deviation_max},
             {"lowest_point_m", check.lowest_point_m},
-            {"lowest_frame", check.lowest_frame}};
+            {"lowest_frame", check.lowest_frame},
+            {"lowest_part", check.lowest_part}};
 }
 
 render::CharacterPoseFn CharacterModel::PoseFn() const {

@@ -83,6 +83,7 @@ nlohmann::json SynthesisMetrics(const SharedResources& shared, const ScenarioRes
                                        std::max<size_t>(1, r.motion.frames.size())},
         {"quality", quality.ToJson()},
         {"pelvis_smoothed_frames", r.motion.pelvis_smoothed_frames},
+        {"toe_tips_lifted_frames", r.motion.toe_tips_lifted_frames},
         {"arm_clearance",
          {{"frames_turned", r.motion.arm_clearance.frames_turned},
           {"largest_turn_deg", r.motion.arm_clearance.largest_turn_rad * 180 / M_PI}}},

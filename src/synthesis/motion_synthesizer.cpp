@@ -18,6 +18,7 @@
 #include "synthesis/locomotion/locomotion_controller.h"
 #include "synthesis/passes/foot_ik.h"
 #include "synthesis/passes/pelvis_smoothing.h"
+#include "synthesis/passes/toe_tips.h"
 
 namespace mocapnav::synthesis {
 
@@ -626,6 +627,17 @@ void WalkTheGap(const MotionLibrary& lib, const FilePath& path, double from, dou
     report.notes.push_back(fmt::format("then walks {:.2f} m to the {} after it", to - from, next));
 }
 
+// After the smoothing: the crawl's supports are held and eased on their own (smoothed at the
+// crawl's cuts, a hand held on its spot would drift off it and sweep along the floor).
+void HoldCrawlSupports(const MotionLibrary& lib, const SynthesisParams& params,
+                       const std::vector<bool>& crawls, SynthesisResult& r) {
+    for (size_t i = 0; i < r.segments.size(); ++i) {
+        if (crawls[i])
+            PlantCrawlSupports(lib.rig, r.frames, r.segments[i].first_frame,
+                               r.segments[i].last_frame, params.fps);
+    }
+}
+
 // 3. The pieces joined: transitions at the switches (a jump made again, `lead_in_s[i]` > 0,
 // keeps its run-up's own progress), the pelvis's jolts smoothed, the feet planted, the crawl's
 // supports held and the arms kept clear.
@@ -648,18 +660,14 @@ void FinishMotion(const MotionLibrary& lib, const SynthesisParams& params,
     // short enough to keep most of the plants.
     SmoothCorrectionsAtBoundaries(before, r.frames, r.boundaries,
                                   std::max(2, static_cast<int>(std::lround(0.15 * params.fps))));
-    // After the smoothing: the crawl's supports are held and eased on their own (smoothed at
-    // the crawl's cuts, a hand held on its spot would drift off it and sweep along the floor).
-    for (size_t i = 0; i < r.segments.size(); ++i) {
-        if (crawls[i])
-            PlantCrawlSupports(lib.rig, r.frames, r.segments[i].first_frame,
-                               r.segments[i].last_frame, params.fps);
-    }
+    HoldCrawlSupports(lib, params, crawls, r);
     // Last, so that nothing moves the feet or the arms after; a turn is eased over its own 0.3 s.
-    if (!params.scene) return;
-    r.foot_clearance = KeepFeetClear(lib.rig, *params.scene, r.frames);
-    r.arm_clearance =
-        KeepArmsClear(lib.rig, *params.scene, r.frames, params.fps, params.arm_clearance);
+    if (params.scene) {
+        r.foot_clearance = KeepFeetClear(lib.rig, *params.scene, r.frames);
+        r.arm_clearance =
+            KeepArmsClear(lib.rig, *params.scene, r.frames, params.fps, params.arm_clearance);
+    }
+    r.toe_tips_lifted_frames = LiftToeTips(lib.rig, r.frames);
 }
 
 // Plays the pieces of path, segment by segment, each by its controller.

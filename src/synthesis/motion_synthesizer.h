@@ -97,6 +97,7 @@ struct SynthesisResult {
     std::vector<SegmentSynthesis> segments;
     double fps = 30;
     int pelvis_smoothed_frames = 0;  // frames whose root SmoothPelvisJolts moved
+    int toe_tips_lifted_frames = 0;  // frames whose toes LiftToeTips bent up
     ArmClearanceReport arm_clearance;
     FootClearanceReport foot_clearance;
     // Non-empty: the motion would drop an event or pass through an obstacle; a caller refuses

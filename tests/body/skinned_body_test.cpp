@@ -116,15 +116,3 @@ TEST(SkinnedBody, ATwistedBentForearmKeepsItsVolume) {
 
 }  // namespace
 }  // namespace mocapnav::body
-namespace mocapnav::body {
-TEST(SkinnedBodyExplore, Plan) {
-    const char* path = std::getenv("BODY_BVH");
-    if (!path) GTEST_SKIP();
-    const mocap::Clip clip = mocap::LoadClipAnywhere(path, 0);
-    const mocap::BodyPartMap parts = mocap::MapBodyParts(*clip.skeleton, clip.name);
-    const SkinnedBody body = SkinnedBody::Of(clip, parts);
-    std::printf("scale %.3f pieces %zu\n", body.plan().scale, body.plan().pieces.size());
-    for (const auto& p : body.plan().pieces)
-        std::printf("%-12s %s j=%s a=(%.2f %.2f %.2f) b=(%.2f %.2f %.2f) r %.3f %.3f\n", RegionName(p.region).c_str(), p.side==Side::kLeft?"L":p.side==Side::kRight?"R":"C", clip.skeleton->name(p.joint).c_str(), p.a.x(), p.a.y(), p.a.z(), p.b.x(), p.b.y(), p.b.z(), p.radius_a, p.radius_b);
-}
-}

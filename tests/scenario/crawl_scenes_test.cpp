@@ -11,6 +11,8 @@
 #include <algorithm>
 #include <functional>
 
+#include "body/body_checks.h"
+#include "body/skinned_body.h"
 #include "core/build_info.h"
 #include "mocap/clip_library.h"
 #include "motiondb/clip_analysis.h"
@@ -87,9 +89,27 @@ ScenarioResult RunSceneOn(const SharedResources& shared, const scene::Scene& sce
     return r;
 }
 
+// The skinned body over the whole motion (render/ draws it): closed and 2-manifold, its volume
+// within 5% of the bind pose's, and its lowest point at most 1 cm under the floor, the crawl
+// included.
+void ExpectBodyHolds(const SharedResources& shared, const ScenarioResult& r,
+                     const std::string& name) {
+    const synthesis::MotionLibrary& lib = *shared.library;
+    const mocap::Clip motion =
+        mocap::ClipFromDocument(synthesis::ToBvh(lib, r.motion), name, lib.rig.unit_to_m);
+    const mocap::BodyPartMap parts = mocap::MapBodyParts(*motion.skeleton, motion.name);
+    const body::SkinnedBody body = body::SkinnedBody::Of(motion, parts);
+    EXPECT_TRUE(body::CheckTopology(body.mesh().triangles).closed_manifold()) << name;
+    const body::BodyMotionCheck check = body::CheckBodyMotion(body, motion);
+    EXPECT_LE(check.volume_deviation_max, 0.05) << name;
+    EXPECT_GE(check.lowest_point_m, -0.01)
+        << name << ": " << check.lowest_part << " at frame " << check.lowest_frame;
+}
+
 ScenarioResult RunScene(const std::string& name) {
     ScenarioResult r = RunSceneOn(Shared(), LoadSceneNamed(name), "crawl_" + name);
     ExpectMotionTargets(r, name);
+    if (r.status == core::ScenarioStatus::kOk) ExpectBodyHolds(Shared(), r, name);
     return r;
 }
 
