@@ -9,23 +9,6 @@
 namespace mocapnav::body {
 namespace {
 
-bool Joined(const BodyPiece& a, const BodyPiece& b, const std::vector<int>& parents) {
-    for (int x : {a.joint, a.from, a.to}) {
-        for (int y : {b.joint, b.from, b.to}) {
-            if (x == y) return true;
-        }
-    }
-    // Fingers of one hand, and the next part down a limb (the hand on its forearm).
-    const int step = std::abs(static_cast<int>(a.region) - static_cast<int>(b.region));
-    const bool arm = a.region <= Region::kHand && b.region <= Region::kHand;
-    const bool leg = a.region >= Region::kThigh && b.region >= Region::kThigh;
-    if (a.is_limb() && b.is_limb() && a.side == b.side && (arm || leg) && step <= 1) return true;
-    // A limb meets the trunk over more than its joint: the thigh the belly, the upper arm the
-    // chest.
-    const bool trunk = !a.is_limb() || !b.is_limb();
-    return BoneDistance(parents, a.joint, b.joint) <= (trunk ? 3 : 2);
-}
-
 // Parameters (s, t) of the closest points of segments p0 + s (p1 - p0) and q0 + t (q1 - q0)
 // (Ericson, Real-Time Collision Detection, 5.1.9).
 std::pair<double, double> ClosestParameters(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
@@ -48,13 +31,6 @@ std::pair<double, double> ClosestParameters(const Eigen::Vector3d& p0, const Eig
     return {s, t};
 }
 
-double Overlap(const BodyPiece& a, const BodyPiece& b) {
-    const auto [s, t] = ClosestParameters(a.a, a.b, b.a, b.b);
-    const double ra = a.radius_a + s * (a.radius_b - a.radius_a);
-    const double rb = b.radius_a + t * (b.radius_b - b.radius_a);
-    return ra + rb - ((a.a + s * (a.b - a.a)) - (b.a + t * (b.b - b.a))).norm();
-}
-
 std::string PieceName(const BodyPiece& p) {
     const char* side = p.side == Side::kLeft ? "_left" : p.side == Side::kRight ? "_right" : "";
     return RegionName(p.region) + side;
@@ -69,6 +45,32 @@ std::string PartOfJoint(const BodyPlan& plan, int joint) {
 }
 
 }  // namespace
+
+bool PiecesJoin(const BodyPiece& a, const BodyPiece& b, const std::vector<int>& parents) {
+    for (int x : {a.joint, a.from, a.to}) {
+        for (int y : {b.joint, b.from, b.to}) {
+            if (x == y) return true;
+        }
+    }
+    // Fingers of one hand, and the next part down a limb (the hand on its forearm).
+    const int step = std::abs(static_cast<int>(a.region) - static_cast<int>(b.region));
+    const bool arm = a.region <= Region::kHand && b.region <= Region::kHand;
+    const bool leg = a.region >= Region::kThigh && b.region >= Region::kThigh;
+    if (a.is_limb() && b.is_limb() && a.side == b.side && (arm || leg) && step <= 1) return true;
+    // A limb meets the trunk over more than its joint: the thigh the belly, the upper arm the
+    // chest.
+    const bool trunk = !a.is_limb() || !b.is_limb();
+    return BoneDistance(parents, a.joint, b.joint) <= (trunk ? 3 : 2);
+}
+
+double PieceOverlap(const BodyPiece& a, const BodyPiece& b, double* s_out, double* t_out) {
+    const auto [s, t] = ClosestParameters(a.a, a.b, b.a, b.b);
+    if (s_out) *s_out = s;
+    if (t_out) *t_out = t;
+    const double ra = a.radius_a + s * (a.radius_b - a.radius_a);
+    const double rb = b.radius_a + t * (b.radius_b - b.radius_a);
+    return ra + rb - ((a.a + s * (a.b - a.a)) - (b.a + t * (b.b - b.a))).norm();
+}
 
 MeshTopology CheckTopology(const std::vector<Eigen::Vector3i>& triangles) {
     // Each undirected edge: how many triangles use it, and the sum of +1 (low to high) and
@@ -107,9 +109,9 @@ Interpenetration DeepestInterpenetration(const std::vector<BodyPiece>& posed,
     for (size_t i = 0; i < posed.size(); ++i) {
         if (!posed[i].is_limb()) continue;
         for (size_t k = 0; k < posed.size(); ++k) {
-            if (k == i || (posed[k].is_limb() && k < i) || Joined(posed[i], posed[k], parents))
+            if (k == i || (posed[k].is_limb() && k < i) || PiecesJoin(posed[i], posed[k], parents))
                 continue;
-            const double depth = Overlap(posed[i], posed[k]);
+            const double depth = PieceOverlap(posed[i], posed[k]);
             if (depth > out.depth_m) {
                 out.depth_m = depth;
                 out.piece_a = static_cast<int>(i);

@@ -33,6 +33,13 @@ struct Interpenetration {
 };
 Interpenetration DeepestInterpenetration(const std::vector<BodyPiece>& posed,
                                          const std::vector<int>& parents);
+// Whether two pieces join (share a joint, are within two bones, or are the next part down one
+// limb): their overlap is the body's own shape, not one part in another.
+bool PiecesJoin(const BodyPiece& a, const BodyPiece& b, const std::vector<int>& parents);
+// How deep two pieces overlap (m, negative: the gap between them), and where: the parameters
+// along each piece's axis of the closest points.
+double PieceOverlap(const BodyPiece& a, const BodyPiece& b, double* s = nullptr,
+                    double* t = nullptr);
 
 // A motion's body measures, over every frame.
 struct BodyMotionCheck {

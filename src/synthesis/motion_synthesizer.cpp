@@ -18,6 +18,7 @@
 #include "synthesis/locomotion/locomotion_controller.h"
 #include "synthesis/passes/foot_ik.h"
 #include "synthesis/passes/pelvis_smoothing.h"
+#include "synthesis/passes/self_clearance.h"
 #include "synthesis/passes/toe_tips.h"
 
 namespace mocapnav::synthesis {
@@ -661,6 +662,7 @@ void FinishMotion(const MotionLibrary& lib, const SynthesisParams& params,
     SmoothCorrectionsAtBoundaries(before, r.frames, r.boundaries,
                                   std::max(2, static_cast<int>(std::lround(0.15 * params.fps))));
     HoldCrawlSupports(lib, params, crawls, r);
+    r.self_clearance = KeepArmsOffTheBody(lib.rig, r.frames, params.fps);
     // Last, so that nothing moves the feet or the arms after; a turn is eased over its own 0.3 s.
     if (params.scene) {
         r.foot_clearance = KeepFeetClear(lib.rig, *params.scene, r.frames);

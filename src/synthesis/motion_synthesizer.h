@@ -25,6 +25,7 @@
 #include "synthesis/locomotion/gait_cycles.h"
 #include "synthesis/passes/arm_clearance.h"
 #include "synthesis/passes/foot_clearance.h"
+#include "synthesis/passes/self_clearance.h"
 #include "synthesis/passes/transitions.h"
 #include "synthesis/quality_metrics.h"
 
@@ -99,6 +100,7 @@ struct SynthesisResult {
     int pelvis_smoothed_frames = 0;  // frames whose root SmoothPelvisJolts moved
     int toe_tips_lifted_frames = 0;  // frames whose toes LiftToeTips bent up
     ArmClearanceReport arm_clearance;
+    SelfClearanceReport self_clearance;  // the arms turned out of the legs and trunk
     FootClearanceReport foot_clearance;
     // Non-empty: the motion would drop an event or pass through an obstacle; a caller refuses
     // it (`no_motion`) rather than show it.
