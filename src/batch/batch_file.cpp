@@ -11,7 +11,6 @@
 #include "core/strict_yaml.h"
 #include "render/frame_annotations.h"
 #include "render/renderer.h"
-#include "scenario/character_model.h"
 #include "scene/scene.h"
 
 namespace mocapnav::batch {
@@ -54,8 +53,7 @@ void ReadRender(const core::YamlValue& v, scenario::RenderOptions& o) {
     v.Read("color", o.color);
     if (o.color != "behaviour" && o.color != "side") v["color"].Fail("expected behaviour or side");
     v.Read("body", o.body);
-    if (scenario::BodyKind kind; !scenario::ParseBodyKind(o.body, kind))
-        v["body"].Fail("expected skinned or capsules");
+    if (o.body != "skinned" && o.body != "capsules") v["body"].Fail("expected skinned or capsules");
     v.Read("cutaway", o.cutaway);
     if (render::CutawayMode mode;
         !o.cutaway.empty() && !render::ParseCutawayMode(o.cutaway.c_str(), mode))

@@ -74,7 +74,7 @@ DistanceGrid SampleUnion(const BodyPlan& plan, const BodyMeshSettings& s) {
                     const Eigen::Vector3d q = g.origin + g.h * Eigen::Vector3d(x, y, z);
                     float& v = g.value[g.Index(x, y, z)];
                     const double d = RoundConeDistance(q, p.a, p.b, p.radius_a, p.radius_b);
-                    v = static_cast<float>(SmoothMin(v, d, s.blend_m));
+                    v = static_cast<float>(SmoothMin(static_cast<double>(v), d, s.blend_m));
                 }
             }
         }

@@ -108,6 +108,21 @@ TEST(BatchFile, DenoiseForAllOrPerScenarioButNotWithVariance) {
     EXPECT_NE(e.find("variance"), std::string::npos) << e;
 }
 
+TEST(BatchFile, BodyAndCutawayForAllOrPerScenarioAndCheckedByName) {
+    const auto b = LoadBatch(Batch("batch_body",
+                                   "render: {body: capsules, cutaway: on}\nscenarios:\n  - scene: "
+                                   "a.yaml\n  - {scene: b.yaml, render: {body: skinned}}\n"));
+    EXPECT_EQ(b.scenarios[0].render.body, "capsules");
+    EXPECT_EQ(b.scenarios[0].render.cutaway, "on");
+    EXPECT_EQ(b.scenarios[1].render.body, "skinned");
+    for (const char* bad : {"render: {body: robot}", "render: {cutaway: sometimes}"}) {
+        const std::string e = ErrorOf(
+            Batch("batch_body_bad", std::string(bad) + "\nscenarios:\n  - scene: a.yaml\n"));
+        EXPECT_NE(e.find("batch.yaml:1"), std::string::npos) << e;
+        EXPECT_NE(e.find("expected"), std::string::npos) << e;
+    }
+}
+
 TEST(BatchFile, OverlaysForAllOrPerScenario) {
     const auto b = LoadBatch(Batch("batch_overlays",
                                    "render: {overlays: [timeline, name]}\nscenarios:\n  - scene: "

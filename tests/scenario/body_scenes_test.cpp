@@ -14,7 +14,7 @@
 namespace mocapnav::scenario {
 namespace {
 
-const SharedResources& Shared() {
+const SharedResources& DefaultShared() {
     static const std::unique_ptr<SharedResources> shared = [] {
         DataOptions data;
         data.mocap = testing::SharedCmuDir().string();
@@ -32,9 +32,9 @@ TEST_P(PaperScene, TheSkinnedBodyKeepsItsVolumeAndStaysOutOfTheFloor) {
     ScenarioSettings settings;
     settings.render = false;
     const ScenarioResult r =
-        RunScenario(Shared(), scene, settings, testing::ScratchDir("body_" + name));
+        RunScenario(DefaultShared(), scene, settings, testing::ScratchDir("body_" + name));
     ASSERT_EQ(r.status, core::ScenarioStatus::kOk) << r.error;
-    const synthesis::MotionLibrary& lib = *Shared().library;
+    const synthesis::MotionLibrary& lib = *DefaultShared().library;
     const mocap::Clip motion =
         mocap::ClipFromDocument(synthesis::ToBvh(lib, r.motion), name, lib.rig.unit_to_m);
     const body::SkinnedBody body =

@@ -20,7 +20,7 @@ bool Below(const mocap::Skeleton& s, int ancestor, int j) {
 class ArmAgainstBody {
   public:
     ArmAgainstBody(const CharacterRig& rig, const body::BodyPlan& plan, int shoulder)
-        : rig_(rig), plan_(plan), scene_from_file_(rig.SceneFromFile()) {
+        : plan_(plan), scene_from_file_(rig.SceneFromFile()) {
         const mocap::Skeleton& s = *rig.skeleton;
         for (size_t i = 0; i < plan.pieces.size(); ++i) {
             const body::BodyPiece& p = plan.pieces[i];
@@ -82,7 +82,6 @@ class ArmAgainstBody {
         piece.b = from + frac * (to - from);
     }
 
-    const CharacterRig& rig_;
     const body::BodyPlan& plan_;
     const Eigen::Affine3d scene_from_file_;
     std::vector<size_t> arm_, rest_;
