@@ -89,3 +89,46 @@ TEST(Cutaway, ParsesItsModes) {
 
 }  // namespace
 }  // namespace mocapnav::render
+
+namespace mocapnav::render {
+namespace {
+
+// Whether a ray straight down at (x, y) meets the moving shapes.
+bool HitsFromAbove(const RenderWorld& world, float x, float y) {
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    RTCRayHit rh{};
+    rh.ray.org_x = x, rh.ray.org_y = y, rh.ray.org_z = 5;
+    rh.ray.dir_z = -1;
+    rh.ray.tfar = 100;
+    rh.ray.mask = ~0u;
+    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rtcIntersect1(world.dynamic_scene(), &context, &rh);
+    return rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
+}
+
+// A moving mesh whose counts stay but whose triangles change (another body, the same size) is
+// rebuilt, not refitted with the old triangles.
+TEST(MovingMesh, OtherTrianglesOfTheSameCountReplaceTheOld) {
+    RenderWorld world(testing::TestDevice(), testing::PlainFloor(0.5f));
+    DynamicShapes shapes;
+    DynamicMesh& m = shapes.meshes.emplace_back();
+    m.vertices = {{0, 0, 1}, {1, 0, 1}, {0, 1, 1}, {-1, 0, 1}};
+    m.normals.assign(4, Eigen::Vector3f::UnitZ());
+    m.triangles = {{0, 1, 2}};
+    m.triangle_colors = {{1, 0, 0}};
+    world.SetDynamic(shapes);
+    EXPECT_TRUE(HitsFromAbove(world, 0.2f, 0.2f));
+    EXPECT_FALSE(HitsFromAbove(world, -0.2f, 0.2f));
+    shapes.meshes[0].triangles = {{0, 2, 3}};  // the same counts, the other side
+    world.SetDynamic(shapes);
+    EXPECT_FALSE(HitsFromAbove(world, 0.2f, 0.2f));
+    EXPECT_TRUE(HitsFromAbove(world, -0.2f, 0.2f));
+    // The same triangles again with moved vertices: refitted where they are now.
+    shapes.meshes[0].vertices[3] = {-2, 0, 1};
+    world.SetDynamic(shapes);
+    EXPECT_TRUE(HitsFromAbove(world, -1.2f, 0.2f));
+}
+
+}  // namespace
+}  // namespace mocapnav::render
