@@ -236,17 +236,7 @@ class StructureMapper {
     // 3. Spine to head: the chain to the highest point (a joint named the head on it wins);
     // the chest where two long limbs, the arms, leave it sideways.
     void FindHeadAndChest() {
-        std::vector<int> spine = Chain(s_, limbs_[0], [&](int k) { return P(k).dot(up_); });
-        spine.insert(spine.begin(), pelvis_);
-        for (int j : spine)
-            if (!s_.is_end_site(j) && NamePart(s_.name(j)) == "head") head_ = j;
-        if (head_ < 0) {
-            head_ = NamedHead();
-            head_named_ = head_ >= 0;
-            if (head_named_) spine = PathFromPelvis(head_);
-        }
-        if (head_ < 0)
-            head_ = s_.is_end_site(spine.back()) ? s_.parent(spine.back()) : spine.back();
+        const std::vector<int> spine = SpineToHead();
         for (size_t i = 1; i + 1 < spine.size() && chest_ < 0; ++i) {
             int arms = 0;
             for (int c : s_.Children(spine[i]))
@@ -264,6 +254,22 @@ class StructureMapper {
             }
         chest_how_ = "no arms: the spine joint 70% of the way to the head";
         if (chest_ < 0) chest_ = head_;
+    }
+
+    // The spine chain from the pelvis to the head, which it sets: the highest chain (a joint on
+    // it named the head wins), or the chain to a joint named the head off it (NamedHead).
+    std::vector<int> SpineToHead() {
+        std::vector<int> spine = Chain(s_, limbs_[0], [&](int k) { return P(k).dot(up_); });
+        spine.insert(spine.begin(), pelvis_);
+        for (int j : spine)
+            if (!s_.is_end_site(j) && NamePart(s_.name(j)) == "head") head_ = j;
+        if (head_ < 0 && (head_ = NamedHead()) >= 0) {
+            head_named_ = true;
+            return PathFromPelvis(head_);
+        }
+        if (head_ < 0)
+            head_ = s_.is_end_site(spine.back()) ? s_.parent(spine.back()) : spine.back();
+        return spine;
     }
 
     // A joint off the highest chain that names itself the head (CC_Base_Head, where a
@@ -326,6 +332,9 @@ class StructureMapper {
     }
 
     // 5. The map, each part with how it was found and how sure that is.
+    static constexpr const char* kNamedHead =
+        "named the head, above the pelvis (the highest End Site is not on its chain)";
+    static constexpr const char* kHighestHead = "top of the spine chain (highest End Site)";
     BodyPartMap FillMap() const {
         BodyPartMap map;
         map.dialect = "structure";
@@ -338,10 +347,7 @@ class StructureMapper {
                 how + (word ? (named ? "; name agrees" : "; name does not say") : "")};
         };
         set(BodyPart::kPelvis, pelvis_, 0.9, "where the legs and the spine part", "pelvis");
-        set(BodyPart::kHead, head_, 0.9,
-            head_named_ ? "named the head, above the shoulders (the highest End Site is not)"
-                        : "top of the spine chain (highest End Site)",
-            "head");
+        set(BodyPart::kHead, head_, 0.9, head_named_ ? kNamedHead : kHighestHead, "head");
         set(BodyPart::kSpine, chest_, 0.8, chest_how_, "spine");
         const Leg& L = side_ > 0 ? legs_[0] : legs_[1];
         const Leg& R = side_ > 0 ? legs_[1] : legs_[0];

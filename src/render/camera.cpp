@@ -85,6 +85,24 @@ float DemoReach(const Framing& f, const Eigen::Vector2f& aim, int k) {
     return kBody;
 }
 
+// The demo camera looking along heading `h` at `aim`, `reach` metres either side in view: from
+// behind and to the side (the three-quarter view's diagonal), 22 degrees down.
+Camera PlaceDemoCamera(const Framing& f, float aspect, const Eigen::Vector2f& h,
+                       const Eigen::Vector2f& aim, float reach) {
+    const Eigen::Vector3f side = SideForward(h, 0);
+    const Eigen::Vector2f diagonal = (Eigen::Vector2f(side.x(), side.y()) + 1.1f * h).normalized();
+    const float pitch = 22 * kDegToRad;
+    const Eigen::Vector3f forward(diagonal.x() * std::cos(pitch), diagonal.y() * std::cos(pitch),
+                                  -std::sin(pitch));
+    Camera c = Oriented(forward, Eigen::Vector3f::UnitZ(), f.vfov_deg, aspect);
+    const float height = std::max(1.8f, f.bounds.max().z());
+    const Eigen::Vector3f centre(aim.x(), aim.y(), 0.45f * height);
+    const Eigen::AlignedBox3f window(centre - Eigen::Vector3f(reach, reach, 0.45f * height),
+                                     centre + Eigen::Vector3f(reach, reach, 0.55f * height));
+    c.eye = centre - FitDistance(c, centre, window) * c.forward;
+    return c;
+}
+
 Camera DemoCamera(const Framing& f, float aspect, int frame) {
     const int n = static_cast<int>(f.trajectory.size());
     const Eigen::Vector2f travel =
@@ -118,20 +136,7 @@ Camera DemoCamera(const Framing& f, float aspect, int frame) {
         reach.Step(Eigen::Vector2f::Constant(DemoReach(f, target.x, k)), 1.5f, dt);
     }
     const Eigen::Vector2f h = dir.x.norm() > 1e-6f ? dir.x.normalized() : travel;
-    // From behind and to the side (the three-quarter view's diagonal), 22 degrees down.
-    const Eigen::Vector3f side = SideForward(h, 0);
-    const Eigen::Vector2f diagonal = (Eigen::Vector2f(side.x(), side.y()) + 1.1f * h).normalized();
-    const float pitch = 22 * kDegToRad;
-    const Eigen::Vector3f forward(diagonal.x() * std::cos(pitch), diagonal.y() * std::cos(pitch),
-                                  -std::sin(pitch));
-    Camera c = Oriented(forward, Eigen::Vector3f::UnitZ(), f.vfov_deg, aspect);
-    const float height = std::max(1.8f, f.bounds.max().z());
-    const float r = reach.x.x();
-    const Eigen::Vector3f centre(target.x.x(), target.x.y(), 0.45f * height);
-    const Eigen::AlignedBox3f window(centre - Eigen::Vector3f(r, r, 0.45f * height),
-                                     centre + Eigen::Vector3f(r, r, 0.55f * height));
-    c.eye = centre - FitDistance(c, centre, window) * c.forward;
-    return c;
+    return PlaceDemoCamera(f, aspect, h, target.x, reach.x.x());
 }
 
 }  // namespace

@@ -238,14 +238,12 @@ int PacketIntegrator::TraceCamera(int sample) {
                 inv_h = 1.0f / static_cast<float>(s_.height);
     int active = 0;
     for (int l = 0; l < kLanes; ++l) {
-        primary_.hit.geomID[l] = RTC_INVALID_GEOMETRY_ID;
-        primary_.hit.instID[0][l] = RTC_INVALID_GEOMETRY_ID;
+        primary_.hit.geomID[l] = primary_.hit.instID[0][l] = RTC_INVALID_GEOMETRY_ID;
         if (!valid_[l]) continue;
         PixelPlan& p = plan_[l];
         const float jx = (static_cast<float>(sample) + p.rng.Next()) / static_cast<float>(spp_);
-        const float jy = Stratum(0, sample, p);
         screen_[l] = {(static_cast<float>(bx_ + (l & 3)) + jx) * inv_w,
-                      (static_cast<float>(by_ + (l >> 2)) + jy) * inv_h};
+                      (static_cast<float>(by_ + (l >> 2)) + Stratum(0, sample, p)) * inv_h};
         dir_[l] = cam_.Direction(screen_[l].x(), screen_[l].y());
         SetRay(primary_.ray, l, cam_.eye, dir_[l], 1e30f);
         ++active;
@@ -253,10 +251,7 @@ int PacketIntegrator::TraceCamera(int sample) {
     rtcInitIntersectContext(&context_);
     rtcIntersect16(valid_, reuse_.build ? world_.static_scene() : world_.scene(), &context_,
                    &primary_);
-    for (int l = 0; l < kLanes; ++l) {
-        cap_[l] = rim_[l] = false;
-        if (valid_[l] && s_.cutaway.on && !reuse_.build) CutAway(l);
-    }
+    CutAwayPacket();
     return active;
 }
 
@@ -275,6 +270,13 @@ RTCRayHit RayFrom(const Eigen::Vector3f& o, const Eigen::Vector3f& d, float tnea
 }
 
 }  // namespace
+
+void PacketIntegrator::CutAwayPacket() {
+    for (int l = 0; l < kLanes; ++l) {
+        cap_[l] = rim_[l] = false;
+        if (valid_[l] && s_.cutaway.on && !reuse_.build) CutAway(l);
+    }
+}
 
 // Lane l's primary hit with the obstacles in front of the cut plane removed: the first
 // surface beyond them (the floor, the character, what lies past the plane), or the cut face
@@ -326,61 +328,66 @@ void PacketIntegrator::CutAway(int l) {
 
 // Surfaces: albedo, normal facing the viewer; misses see the sky; static surfaces in cached
 // mode their cached light. Returns the surfaces that still trace rays.
+// Lane l's albedo at its primary hit (the floor's checkerboard filtered over one pixel's width
+// of floor: the pixel's cone at this distance, stretched by the grazing angle, at most
+// tenfold), darkened on the porthole's rim.
+Rgb PacketIntegrator::HitAlbedo(int l, unsigned instance, const Eigen::Vector3f& pt,
+                                const Eigen::Vector3f& n) const {
+    const float footprint =
+        primary_.ray.tfar[l] * pixel_angle_ / std::max(0.1f, std::abs(n.dot(dir_[l])));
+    const Rgb albedo =
+        world_.Albedo(instance, primary_.hit.geomID[l], primary_.hit.primID[l], pt, footprint);
+    return rim_[l] ? Rgb(0.2f * albedo) : albedo;
+}
+
+// Cached mode: within the sky's occlusion range of the moving shapes? Could their shadow fall
+// here (the sun's cone swept from the point, before any direction is drawn)?
+void PacketIntegrator::NearTheCharacter(int l) {
+    near_sky_[l] = character_.exteriorDistance(point_[l]) < L_.ao_distance_m;
+    near_sun_[l] = false;
+    if (!s_.shadows) return;
+    const float reach = (character_.center() - point_[l]).norm() + half_diagonal_;
+    Eigen::AlignedBox3f cone = character_;
+    cone.min().array() -= 1.01f * reach * sun_radius_;
+    cone.max().array() += 1.01f * reach * sun_radius_;
+    near_sun_[l] = RayMeetsBox(point_[l], to_sun_, 1e30f, cone);
+}
+
 int PacketIntegrator::ShadeHits() {
     int shading = 0;
     for (int l = 0; l < kLanes; ++l) {
         shade_[l] = 0;
         if (!valid_[l]) continue;
-        const Eigen::Vector3f& d = dir_[l];
         if (primary_.hit.geomID[l] == RTC_INVALID_GEOMETRY_ID) {
-            sum_[l] += Background(d);
+            sum_[l] += Background(dir_[l]);
             continue;
         }
-        const Eigen::Vector3f geometric = FacingNormal(primary_.hit, l, d);
-        const Eigen::Vector3f pt = cam_.eye + primary_.ray.tfar[l] * d;
+        const Eigen::Vector3f geometric = FacingNormal(primary_.hit, l, dir_[l]);
+        const Eigen::Vector3f pt = cam_.eye + primary_.ray.tfar[l] * dir_[l];
         const unsigned instance =
             reuse_.build ? RenderWorld::kStaticInstance : primary_.hit.instID[0][l];
         if (reuse_.build) hit_box_[l].extend(pt);
         // Rays leave off the geometric normal; the skinned body shades with its smooth one.
         point_[l] = pt + kEpsilon * geometric;
-        const Eigen::Vector3f n = SmoothNormal(instance, l, geometric);
-        normal_[l] = n;
+        const Eigen::Vector3f n = normal_[l] = SmoothNormal(instance, l, geometric);
         ++hits_[l];
         normal_sum_[l] += n;
         depth_sum_[l] += primary_.ray.tfar[l];
-        // One pixel's width of floor here: the cone of the pixel at this distance, stretched
-        // by the grazing angle (at most tenfold).
-        const float t = primary_.ray.tfar[l];
-        const float footprint = t * pixel_angle_ / std::max(0.1f, std::abs(n.dot(d)));
-        albedo_[l] =
-            world_.Albedo(instance, primary_.hit.geomID[l], primary_.hit.primID[l], pt, footprint);
-        // The porthole's rim dark; a cut face, inside the solid where no light reaches, lit
-        // flat by half the sky, so it reads as the obstacle's section.
-        if (rim_[l]) albedo_[l] *= 0.2f;
-        albedo_sum_[l] += albedo_[l];
+        albedo_sum_[l] += albedo_[l] = HitAlbedo(l, instance, pt, n);
+        // A cut face, inside the solid where no light reaches, lit flat by half the sky so it
+        // reads as the obstacle's section; the cache knows only the obstacles' surfaces.
         if (cap_[l]) {
             sum_[l] += albedo_[l] * (0.5f * L_.sky + 0.25f * L_.sun);
             continue;
         }
-        // The cache knows the obstacles' surfaces, not their cut faces.
-        cached_[l] = cache_ && instance == RenderWorld::kStaticInstance && !cap_[l];
+        cached_[l] = cache_ && instance == RenderWorld::kStaticInstance;
         if (cached_[l]) {
             const StaticLight light =
                 cache_->Lookup(primary_.hit.geomID[l], primary_.hit.primID[l], pt, n);
             sum_[l] +=
                 albedo_[l].cwiseProduct(L_.sun * light.sun * Rgb::Ones() + L_.sky * light.sky);
             if (character_.isEmpty()) continue;
-            // Within the sky's occlusion range of the moving shapes? Could their shadow fall
-            // here (the sun's cone swept from the point, before any direction is drawn)?
-            near_sky_[l] = character_.exteriorDistance(point_[l]) < L_.ao_distance_m;
-            near_sun_[l] = false;
-            if (s_.shadows) {
-                const float reach = (character_.center() - point_[l]).norm() + half_diagonal_;
-                Eigen::AlignedBox3f cone = character_;
-                cone.min().array() -= 1.01f * reach * sun_radius_;
-                cone.max().array() += 1.01f * reach * sun_radius_;
-                near_sun_[l] = RayMeetsBox(point_[l], to_sun_, 1e30f, cone);
-            }
+            NearTheCharacter(l);
         }
         stochastic_[l] = stochastic_[l] || !cached_[l] || near_sky_[l] || near_sun_[l];
         shade_[l] = -1;

@@ -96,7 +96,11 @@ class PacketIntegrator {
     int Begin(int bx, int by, const FrameTargets& out);
     void WriteGuides(int l, size_t i, DenoiseGuides& g) const;
     int TraceCamera(int sample);
+    void CutAwayPacket();
     void CutAway(int l);
+    Rgb HitAlbedo(int l, unsigned instance, const Eigen::Vector3f& pt,
+                  const Eigen::Vector3f& n) const;
+    void NearTheCharacter(int l);
     int ShadeHits();
     // The shading normal of lane l's primary hit, on the side of its geometric one.
     Eigen::Vector3f SmoothNormal(unsigned instance, int l, const Eigen::Vector3f& geometric) const;

@@ -251,6 +251,27 @@ void ReadImageOptions(const scene::Scene& scene, const RenderOptions& o,
     s.image.denoise = o.denoise;
 }
 
+// --cutaway, when given.
+std::optional<render::CutawayMode> CutawayOf(const RenderOptions& o) {
+    if (o.cutaway.empty()) return std::nullopt;
+    render::CutawayMode mode;
+    if (!render::ParseCutawayMode(o.cutaway.c_str(), mode))
+        throw core::InputError(fmt::format("--cutaway {}: expected auto, on or off", o.cutaway));
+    return mode;
+}
+
+// Whether to write variance images: not with denoising, and only from 2 samples a pixel.
+bool Variance(const RenderOptions& o, int spp) {
+    if (o.variance && o.denoise)
+        throw core::InputError(
+            "variance images and denoising: a denoised pixel's error is not "
+            "its samples' spread; choose one");
+    if (o.variance && spp < 2)
+        throw core::InputError(
+            fmt::format("variance images need 2 or more samples a pixel (spp is {})", spp));
+    return o.variance;
+}
+
 // The frames, what is written of them and how they are annotated.
 void ReadOutputOptions(const scene::Scene& scene, const RenderOptions& o,
                        render::SequenceSettings& s) {
@@ -259,14 +280,7 @@ void ReadOutputOptions(const scene::Scene& scene, const RenderOptions& o,
     if (o.frame_step < 1 || o.frame_step > 100000)
         throw core::InputError(fmt::format("frame step {}: expected 1 or more", o.frame_step));
     s.step = o.frame_step;
-    s.variance = o.variance;
-    if (o.variance && o.denoise)
-        throw core::InputError(
-            "variance images and denoising: a denoised pixel's error is not "
-            "its samples' spread; choose one");
-    if (o.variance && s.image.spp < 2)
-        throw core::InputError(
-            fmt::format("variance images need 2 or more samples a pixel (spp is {})", s.image.spp));
+    s.variance = Variance(o, s.image.spp);
     s.annotations = render::ParseAnnotations(o.overlays, scene.name, "overlays");
     if (s.annotations.name || s.annotations.label) render::CaptionFont();  // fails before rendering
     s.write_frames = o.frames;
@@ -278,13 +292,7 @@ void ReadOutputOptions(const scene::Scene& scene, const RenderOptions& o,
     if (o.color != "behaviour" && o.color != "side")
         throw core::InputError(fmt::format("--color {}: expected behaviour or side", o.color));
     s.color_by_behaviour = o.color == "behaviour";
-    if (!o.cutaway.empty()) {
-        render::CutawayMode mode;
-        if (!render::ParseCutawayMode(o.cutaway.c_str(), mode))
-            throw core::InputError(
-                fmt::format("--cutaway {}: expected auto, on or off", o.cutaway));
-        s.cutaway = mode;
-    }
+    s.cutaway = CutawayOf(o);
     if (s.video && (s.image.width % 2 || s.image.height % 2)) {
         throw core::InputError(
             fmt::format("size {}x{}: a video needs even width and height (yuv420p)", s.image.width,
@@ -335,6 +343,23 @@ float MotionTop(const mocap::JointPositions& joints) {
     return top;
 }
 
+// What the camera frames: the path, the obstacles and the motion's top; the travel's direction.
+void FrameScene(const scene::Scene& scene, const render::PathOverlay* path,
+                const mocap::JointPositions& joints, render::Framing& f) {
+    f.bounds = render::FramingBounds(scene, path, MotionTop(joints) + 0.15f);
+    for (const scene::Obstacle& ob : scene.obstacles)
+        f.obstacles.emplace_back(ob.mesh.Min().cast<float>(), ob.mesh.Max().cast<float>());
+    f.travel = Eigen::Vector2f(static_cast<float>(scene.goal.x - scene.start.x),
+                               static_cast<float>(scene.goal.y - scene.start.y));
+}
+
+BodyKind BodyOf(const RenderOptions& o) {
+    BodyKind body = BodyKind::kSkinned;
+    if (!ParseBodyKind(o.body, body))
+        throw core::InputError(fmt::format("--body {}: expected skinned or capsules", o.body));
+    return body;
+}
+
 }  // namespace
 
 render::SequenceReport RenderScenario(const scene::Scene& scene, const RenderInputs& in,
@@ -346,12 +371,9 @@ render::SequenceReport RenderScenario(const scene::Scene& scene, const RenderInp
     if (in.motion.num_frames() == 0) throw core::InputError("the motion has no frames");
     s.video_settings.fps = in.motion.fps() / s.step;
 
-    BodyKind body = BodyKind::kSkinned;
-    if (!ParseBodyKind(o.body, body))
-        throw core::InputError(fmt::format("--body {}: expected skinned or capsules", o.body));
     const mocap::BodyPartMap parts = mocap::MapBodyParts(*in.motion.skeleton, in.motion.name);
     const mocap::JointPositions joints = mocap::ComputeJointPositions(in.motion);
-    const CharacterModel character(in.motion, parts, joints, body);
+    const CharacterModel character(in.motion, parts, joints, BodyOf(o));
 
     render::PathOverlay overlay;
     for (const auto& p : in.path) overlay.points.push_back(p.position.cast<float>());
@@ -359,12 +381,7 @@ render::SequenceReport RenderScenario(const scene::Scene& scene, const RenderInp
     const render::EmbreeIsa isa = render::ResolveIsa(o.embree_isa);
     render::RenderWorld world(
         Device(isa), render::BuildStaticWorld(scene, &overlay, o.roadmap ? &in.roadmap : nullptr));
-    s.framing.bounds = render::FramingBounds(scene, in.path.empty() ? nullptr : &overlay,
-                                             MotionTop(joints) + 0.15f);
-    for (const scene::Obstacle& ob : scene.obstacles)
-        s.framing.obstacles.emplace_back(ob.mesh.Min().cast<float>(), ob.mesh.Max().cast<float>());
-    s.framing.travel = Eigen::Vector2f(static_cast<float>(scene.goal.x - scene.start.x),
-                                       static_cast<float>(scene.goal.y - scene.start.y));
+    FrameScene(scene, in.path.empty() ? nullptr : &overlay, joints, s.framing);
 
     render::CharacterMotion motion;
     motion.pose = character.PoseFn();

@@ -56,19 +56,11 @@ ArmClearanceReport KeepArmsClear(const CharacterRig& rig, const scene::Scene& sc
     const int ease = std::max(2, static_cast<int>(std::lround(params.ease_s * fps)));
     const ObstacleIndex index(scene);
     for (const Arm& arm : ArmsOf(rig)) {
-        // A second pass takes what the first left: where the eased turn's direction, a mean
-        // over neighbouring frames, fell short of one frame's need.
-        int turned = 0;
-        for (int pass = 0; pass < 2; ++pass) {
-            const ClosestFn closest = [&](const Eigen::Matrix3Xd& p) {
-                return Closest(rig, arm, p, index, params.margin_m);
-            };
-            const int t = TurnArmsAway(rig, arm, closest, frames, ease, params.margin_m,
-                                       report.largest_turn_rad);
-            if (t == 0) break;
-            turned = std::max(turned, t);
-        }
-        report.frames_turned += turned;
+        const ClosestFn closest = [&](const Eigen::Matrix3Xd& p) {
+            return Closest(rig, arm, p, index, params.margin_m);
+        };
+        report.frames_turned +=
+            TurnArmsAway(rig, arm, closest, frames, ease, params.margin_m, report.largest_turn_rad);
     }
     return report;
 }

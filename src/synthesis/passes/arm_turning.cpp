@@ -71,9 +71,11 @@ std::vector<Arm> ArmsOf(const CharacterRig& rig) {
     return out;
 }
 
+namespace {
+
 // One pass: the turns each frame needs, eased in and out, applied. Returns the frames turned.
-int TurnArmsAway(const CharacterRig& rig, const Arm& arm, const ClosestFn& closest,
-                 std::vector<SynthFrame>& frames, int ease, double margin, double& largest) {
+int TurnOnce(const CharacterRig& rig, const Arm& arm, const ClosestFn& closest,
+             std::vector<SynthFrame>& frames, int ease, double margin, double& largest) {
     const size_t n = frames.size();
     std::vector<Eigen::Vector3d> need(n, Eigen::Vector3d::Zero());
     std::vector<double> amount(n, 0.0);
@@ -105,6 +107,21 @@ int TurnArmsAway(const CharacterRig& rig, const Arm& arm, const ClosestFn& close
         q = turn * q;
         largest = std::max(largest, envelope[f]);
         ++turned;
+    }
+    return turned;
+}
+
+}  // namespace
+
+int TurnArmsAway(const CharacterRig& rig, const Arm& arm, const ClosestFn& closest,
+                 std::vector<SynthFrame>& frames, int ease, double margin, double& largest) {
+    // A second pass takes what the first left: where the eased turn's direction, a mean over
+    // neighbouring frames, fell short of one frame's need.
+    int turned = 0;
+    for (int pass = 0; pass < 2; ++pass) {
+        const int t = TurnOnce(rig, arm, closest, frames, ease, margin, largest);
+        if (t == 0) break;
+        turned = std::max(turned, t);
     }
     return turned;
 }

@@ -33,8 +33,8 @@ struct Approach {
 // The approach of one arm in a pose, given its joints' positions (file frame).
 using ClosestFn = std::function<Approach(const Eigen::Matrix3Xd& joints)>;
 
-// One pass over `frames`: the turns each frame needs to bring the arm to `margin`, eased over
-// `ease` frames, applied. Returns the frames turned; `largest` keeps the largest turn.
+// The turns each frame needs to bring the arm to `margin`, eased over `ease` frames, applied
+// in up to two passes. Returns the frames turned; `largest` keeps the largest turn.
 int TurnArmsAway(const CharacterRig& rig, const Arm& arm, const ClosestFn& closest,
                  std::vector<SynthFrame>& frames, int ease, double margin, double& largest);
 

@@ -104,15 +104,8 @@ SelfClearanceReport KeepArmsOffTheBody(const CharacterRig& rig, std::vector<Synt
         const ClosestFn closest = [&](const Eigen::Matrix3Xd& p) {
             return against.Closest(p, margin_m);
         };
-        // A second pass takes what the first left, as for obstacles.
-        int turned = 0;
-        for (int pass = 0; pass < 2; ++pass) {
-            const int t =
-                TurnArmsAway(rig, arm, closest, frames, ease, margin_m, report.largest_turn_rad);
-            if (t == 0) break;
-            turned = std::max(turned, t);
-        }
-        report.frames_turned += turned;
+        report.frames_turned +=
+            TurnArmsAway(rig, arm, closest, frames, ease, margin_m, report.largest_turn_rad);
     }
     return report;
 }
