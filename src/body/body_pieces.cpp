@@ -16,16 +16,9 @@ namespace {
 
 using mocap::BodyPart;
 
-bool IsAncestorOrSelf(const mocap::Skeleton& s, int ancestor, int j) {
-    for (int a = j; a >= 0; a = s.parent(a)) {
-        if (a == ancestor) return true;
-    }
-    return false;
-}
-
 int CommonAncestor(const mocap::Skeleton& s, int a, int b) {
     for (int x = a; x >= 0; x = s.parent(x)) {
-        if (IsAncestorOrSelf(s, x, b)) return x;
+        if (s.IsAncestorOrSelf(x, b)) return x;
     }
     return 0;
 }
@@ -68,20 +61,20 @@ class PieceSizer {
     // above the pelvis (a root at the floor's origin, as Bandai's joint_Root).
     bool Size(int p, int j, BodyPiece& piece, const std::vector<double>& length) const {
         const int head = parts_[BodyPart::kHead];
-        if (p == head || !IsAncestorOrSelf(s_, parts_[BodyPart::kPelvis], p)) return false;
+        if (p == head || !s_.IsAncestorOrSelf(parts_[BodyPart::kPelvis], p)) return false;
         for (int k = 0; k < 2; ++k) {
-            if (IsAncestorOrSelf(s_, hips_[static_cast<size_t>(k)], p))
+            if (s_.IsAncestorOrSelf(hips_[static_cast<size_t>(k)], p))
                 return LegPiece(p, static_cast<size_t>(k), piece);
         }
-        if (IsAncestorOrSelf(s_, j, head)) {
+        if (s_.IsAncestorOrSelf(j, head)) {
             // The spine chain: the trunk up to the chest joint, then narrowing to the neck.
-            const bool trunk = IsAncestorOrSelf(s_, j, parts_[BodyPart::kSpine]);
+            const bool trunk = s_.IsAncestorOrSelf(j, parts_[BodyPart::kSpine]);
             piece.side = Side::kCentre;
             return trunk       ? Set(piece, Region::kTorso, 0.11, 0.11)
                    : j == head ? Set(piece, Region::kTorso, 0.05, 0.05)
                                : Set(piece, Region::kTorso, 0.10, 0.05);
         }
-        if (IsAncestorOrSelf(s_, j, hips_[0]) || IsAncestorOrSelf(s_, j, hips_[1]))
+        if (s_.IsAncestorOrSelf(j, hips_[0]) || s_.IsAncestorOrSelf(j, hips_[1]))
             return Set(piece, Region::kTorso, 0.08, 0.08);  // pelvis to hip joint
         return ArmPiece(p, j, piece, length);
     }
@@ -99,7 +92,7 @@ class PieceSizer {
     bool ArmPiece(int p, int j, BodyPiece& piece, const std::vector<double>& length) const {
         const std::string name = Lower(s_.name(p));
         const int head = parts_[BodyPart::kHead];
-        const bool from_spine = IsAncestorOrSelf(s_, p, head);
+        const bool from_spine = s_.IsAncestorOrSelf(p, head);
         if (!from_spine) {
             if (Has(name, {"hand", "wrist", "finger", "thumb", "index", "pinky", "carpal"}))
                 return Set(piece, Region::kHand, 0.024, 0.022);
@@ -110,7 +103,7 @@ class PieceSizer {
             if (Has(name, {"arm"})) return Set(piece, Region::kUpperArm, 0.047, 0.038);
         }
         int depth = 0;
-        for (int a = j; a >= 0 && !IsAncestorOrSelf(s_, a, head); a = s_.parent(a))
+        for (int a = j; a >= 0 && !s_.IsAncestorOrSelf(a, head); a = s_.parent(a))
             depth += length[static_cast<size_t>(a)] >= 0.01 ? 1 : 0;
         if (depth <= 1) return Set(piece, Region::kTorso, 0.055, 0.05);
         if (depth == 2) return Set(piece, Region::kUpperArm, 0.047, 0.038);

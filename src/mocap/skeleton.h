@@ -47,6 +47,12 @@ class Skeleton {
     const JointChannels& channels(int j) const { return channels_[static_cast<size_t>(j)]; }
     // Joint index by exact name, then case-insensitively; -1 when absent.
     int Find(std::string_view name) const;
+    // Whether `ancestor` is j or on its path to the root.
+    bool IsAncestorOrSelf(int ancestor, int j) const {
+        for (int a = j; a >= 0; a = parent(a))
+            if (a == ancestor) return true;
+        return false;
+    }
     // Indices of the direct children of a joint.
     std::vector<int> Children(int j) const;
     // Number of joints that are not End Sites.

@@ -279,16 +279,11 @@ class StructureMapper {
         int head = -1;
         for (int j = 0; j < s_.num_joints(); ++j) {
             if (s_.is_end_site(j) || NamePart(s_.name(j)) != "head") continue;
-            if (head >= 0 && !IsAbove(head, j)) return -1;  // two heads: ambiguous
+            if (head >= 0 && !s_.IsAncestorOrSelf(head, j)) return -1;  // two heads: ambiguous
             if (head < 0) head = j;
         }
-        if (head < 0 || !IsAbove(pelvis_, head)) return -1;
+        if (head < 0 || !s_.IsAncestorOrSelf(pelvis_, head)) return -1;
         return (P(head) - P(pelvis_)).dot(up_) > 0.4 * leg_len_ ? head : -1;
-    }
-    bool IsAbove(int ancestor, int j) const {
-        for (int a = j; a >= 0; a = s_.parent(a))
-            if (a == ancestor) return true;
-        return false;
     }
     std::vector<int> PathFromPelvis(int j) const {
         std::vector<int> path;

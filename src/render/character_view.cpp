@@ -4,38 +4,10 @@
 #include <cmath>
 #include <limits>
 
+#include "render/single_rays.h"
+
 namespace mocapnav::render {
 namespace {
-
-// Distance to the first surface of `scene` along d, or infinity.
-float FirstHit(RTCScene scene, const Eigen::Vector3f& o, const Eigen::Vector3f& d) {
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
-    RTCRayHit rh{};
-    rh.ray.org_x = o.x(), rh.ray.org_y = o.y(), rh.ray.org_z = o.z();
-    rh.ray.dir_x = d.x(), rh.ray.dir_y = d.y(), rh.ray.dir_z = d.z();
-    rh.ray.tnear = 0;
-    rh.ray.tfar = std::numeric_limits<float>::infinity();
-    rh.ray.mask = ~0u;
-    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-    rtcIntersect1(scene, &context, &rh);
-    return rh.hit.geomID == RTC_INVALID_GEOMETRY_ID ? std::numeric_limits<float>::infinity()
-                                                    : rh.ray.tfar;
-}
-
-bool Occluded(RTCScene scene, const Eigen::Vector3f& o, const Eigen::Vector3f& d, float tnear,
-              float tfar) {
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
-    RTCRay ray{};
-    ray.org_x = o.x(), ray.org_y = o.y(), ray.org_z = o.z();
-    ray.dir_x = d.x(), ray.dir_y = d.y(), ray.dir_z = d.z();
-    ray.tnear = tnear;
-    ray.tfar = tfar;
-    ray.mask = ~0u;
-    rtcOccluded1(scene, &context, &ray);
-    return ray.tfar < 0;
-}
 
 // The cells of the grid the moving shapes' bounds cover on screen (all when any corner is
 // behind the camera).
@@ -68,7 +40,8 @@ CharacterView MeasureCharacterView(const RenderWorld& world, const Camera& camer
             const float sx = (static_cast<float>(x) + 0.5f) / static_cast<float>(columns),
                         sy = (static_cast<float>(y) + 0.5f) / static_cast<float>(rows);
             const Eigen::Vector3f d = camera.Direction(sx, sy);
-            const float t = FirstHit(world.dynamic_scene(), camera.eye, d);
+            const float inf = std::numeric_limits<float>::infinity();
+            const float t = HitDistance(world.dynamic_scene(), camera.eye, d, 0, inf, inf);
             if (!std::isfinite(t)) continue;
             ++view.silhouette_rays;
             top = std::min(top, y), bottom = std::max(bottom, y);

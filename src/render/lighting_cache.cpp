@@ -13,6 +13,7 @@
 #include "render/render_cache.h"
 #include "render/render_world.h"
 #include "render/sampling.h"
+#include "render/single_rays.h"
 #include "render/static_frame.h"
 
 namespace mocapnav::render {
@@ -23,34 +24,6 @@ using namespace sampling;
 constexpr int kMaxTexelsASide = 1024;
 constexpr float kMaxFloorTexels = 4e6f;
 constexpr int kProbe = 16;  // first-pass rays of each kind: all agreeing settles a texel
-
-bool Occluded(RTCScene scene, const Eigen::Vector3f& o, const Eigen::Vector3f& d, float tfar) {
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
-    RTCRay ray{};
-    ray.org_x = o.x(), ray.org_y = o.y(), ray.org_z = o.z();
-    ray.dir_x = d.x(), ray.dir_y = d.y(), ray.dir_z = d.z();
-    ray.tnear = 0;
-    ray.tfar = tfar;
-    ray.mask = ~0u;
-    rtcOccluded1(scene, &context, &ray);
-    return ray.tfar < 0;
-}
-
-// Distance to the first static surface along d within tfar, or tfar when there is none.
-float HitDistance(RTCScene scene, const Eigen::Vector3f& o, const Eigen::Vector3f& d, float tfar) {
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
-    RTCRayHit rh{};
-    rh.ray.org_x = o.x(), rh.ray.org_y = o.y(), rh.ray.org_z = o.z();
-    rh.ray.dir_x = d.x(), rh.ray.dir_y = d.y(), rh.ray.dir_z = d.z();
-    rh.ray.tnear = 0;
-    rh.ray.tfar = tfar;
-    rh.ray.mask = ~0u;
-    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-    rtcIntersect1(scene, &context, &rh);
-    return rh.hit.geomID == RTC_INVALID_GEOMETRY_ID ? tfar : rh.ray.tfar;
-}
 
 // The point of triangle t nearest p (Ericson, Real-Time Collision Detection, 5.1.5).
 Eigen::Vector3f ClosestPointOnTriangle(const Eigen::Vector3f& p, const Eigen::Vector3f* t) {
@@ -244,7 +217,7 @@ StaticLightingCache::Texel StaticLightingCache::Estimate(RTCScene scene, const C
                 if (c <= 0) continue;
                 ++tried;
                 ++traced;
-                if (!Occluded(scene, p, l, 1e30f)) {
+                if (!Occluded(scene, p, l, 0, 1e30f)) {
                     sum += c;
                     ++lit;
                 }
@@ -265,7 +238,7 @@ StaticLightingCache::Texel StaticLightingCache::Estimate(RTCScene scene, const C
                 const float u2 = (static_cast<float>(b) + rng.Next()) / static_cast<float>(grid);
                 const Eigen::Vector3f d = CosineDirection(n, u1, u2);
                 ++traced;
-                const float hit = HitDistance(scene, p, d, L.ao_distance_m);
+                const float hit = HitDistance(scene, p, d, 0, L.ao_distance_m, L.ao_distance_m);
                 if (hit < L.ao_distance_m) {
                     ++blocked;
                     near += hit < near_m;

@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "core/error.h"
+#include "render/single_rays.h"
 
 #if defined(__x86_64__) || defined(__i386__)
 #include <x86intrin.h>
@@ -255,22 +256,6 @@ int PacketIntegrator::TraceCamera(int sample) {
     return active;
 }
 
-namespace {
-
-RTCRayHit RayFrom(const Eigen::Vector3f& o, const Eigen::Vector3f& d, float tnear) {
-    RTCRayHit r{};
-    r.ray.org_x = o.x(), r.ray.org_y = o.y(), r.ray.org_z = o.z();
-    r.ray.dir_x = d.x(), r.ray.dir_y = d.y(), r.ray.dir_z = d.z();
-    r.ray.tnear = tnear;
-    r.ray.tfar = 1e30f;
-    r.ray.mask = ~0u;
-    r.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-    r.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-    return r;
-}
-
-}  // namespace
-
 void PacketIntegrator::CutAwayPacket() {
     for (int l = 0; l < kLanes; ++l) {
         cap_[l] = rim_[l] = false;
@@ -291,12 +276,9 @@ void PacketIntegrator::CutAway(int l) {
     }
     float t = primary_.ray.tfar[l];
     if (t >= cut) return;
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
     RTCRayHit next{};
     for (int step = 0; step < 16; ++step) {  // through at most 8 obstacles in a row
-        next = RayFrom(cam_.eye, dir_[l], t * (1 + 1e-5f) + 1e-5f);
-        rtcIntersect1(world_.scene(), &context, &next);
+        next = Intersect(world_.scene(), SingleRay(cam_.eye, dir_[l], t * (1 + 1e-5f) + 1e-5f));
         const bool obstacle = next.hit.geomID != RTC_INVALID_GEOMETRY_ID &&
                               world_.Cuttable(next.hit.instID[0], next.hit.geomID);
         if (!obstacle || next.ray.tfar >= cut) break;

@@ -53,7 +53,7 @@ TEST_P(EveryRig, ItsBodyIsClosedSkinnedAndKeepsItsVolume) {
     EXPECT_TRUE(topology.closed_manifold())
         << topology.boundary_edges << " boundary, " << topology.non_manifold_edges
         << " non-manifold, " << topology.misoriented_edges << " misoriented edges";
-    // A person's volume: 45-80 litres a tonne... here about 30 to 110 litres.
+    // A person's volume (about a litre a kilogram): 30 to 110 litres.
     const double volume = MeshVolume(mesh.vertices, mesh.triangles);
     EXPECT_GT(volume, 0.03);
     EXPECT_LT(volume, 0.11);

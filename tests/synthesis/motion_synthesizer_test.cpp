@@ -8,7 +8,10 @@
 #include <filesystem>
 
 #include "anim/body_capsules.h"
+#include "body/body_checks.h"
+#include "body/skinned_body.h"
 #include "core/build_info.h"
+#include "mocap/body_parts.h"
 #include "mocap/bvh.h"
 #include "mocap/clip_library.h"
 #include "mocap/forward_kinematics.h"
@@ -123,6 +126,17 @@ TEST_P(PaperScene, FollowsThePathWithoutPenetratingAndTransitionsSmoothly) {
         lowest_ankle(motion.segments[0].first_frame, motion.segments[0].last_frame);
     EXPECT_GT(lowest_ankle(0, static_cast<int>(motion.frames.size()) - 1), walking - 0.03)
         << GetParam();
+    // The skinned body drawn over it: closed and 2-manifold, its volume within 5% of the bind
+    // pose's in every frame, its lowest point at most 1 cm under the floor.
+    const mocap::Clip clip =
+        mocap::ClipFromDocument(ToBvh(*w.library, motion), GetParam(), w.library->rig.unit_to_m);
+    const body::SkinnedBody body =
+        body::SkinnedBody::Of(clip, mocap::MapBodyParts(*clip.skeleton, clip.name));
+    EXPECT_TRUE(body::CheckTopology(body.mesh().triangles).closed_manifold()) << GetParam();
+    const body::BodyMotionCheck check = body::CheckBodyMotion(body, clip);
+    EXPECT_LE(check.volume_deviation_max, 0.05) << GetParam();
+    EXPECT_GE(check.lowest_point_m, -0.01)
+        << GetParam() << ": " << check.lowest_part << " at frame " << check.lowest_frame;
 }
 
 INSTANTIATE_TEST_SUITE_P(All, PaperScene,

@@ -10,12 +10,6 @@
 namespace mocapnav::synthesis {
 namespace {
 
-bool Below(const mocap::Skeleton& s, int ancestor, int j) {
-    for (int a = j; a >= 0; a = s.parent(a))
-        if (a == ancestor) return true;
-    return false;
-}
-
 // The body's pieces of one arm against the rest, posed from joint positions alone.
 class ArmAgainstBody {
   public:
@@ -26,7 +20,7 @@ class ArmAgainstBody {
             const body::BodyPiece& p = plan.pieces[i];
             if (p.from == p.to) continue;  // the head's: an arm turned out does not reach it
             const bool arm = p.is_limb() && p.region <= body::Region::kHand;
-            if (arm && Below(s, shoulder, p.joint)) {
+            if (arm && s.IsAncestorOrSelf(shoulder, p.joint)) {
                 arm_.push_back(i);
                 owns_upper_arm_ =
                     owns_upper_arm_ || (p.region == body::Region::kUpperArm && p.from == shoulder);

@@ -1,7 +1,7 @@
 #pragma once
-// The arms kept out of the body's own legs and trunk. Retargeted onto the character, a
-// crouch's arms can hang inside its thighs (10 cm deep in the crawl scenes' crouch, where the
-// captured subject's own are clear: the character's proportions differ). Measured on the body
+// The arms kept out of the body's own legs and trunk. Retargeted onto a character of other
+// proportions, a crouch's arms can hang inside its thighs where the captured subject's were
+// clear. Measured on the body
 // that is drawn (body/body_pieces.h), where an arm comes within a margin of a part it does not
 // join, its shoulder turns it out, the turn eased in and out as for obstacles.
 

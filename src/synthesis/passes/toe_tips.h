@@ -1,11 +1,10 @@
 #pragma once
-// The toe tips kept out of the floor. Captured toes roll under the floor at toe-off (a tip's
-// End Site down to 3-6 cm below it in the paper and beyond scenes, where the clips' floors are
-// not the character's), and the ball of the foot a few millimetres: a body drawn round them
-// would stand in the floor. Where the ball goes under 12 mm (the body's thinnest sole, with
-// room for its mesh's error), the ankle bends it up; where a tip goes under, its toe joint bends it
-// up to the floor; each bend eased in and out over a few frames. The ankle stays where it is, so
-// the plants and the skating measures barely change.
+// The toe tips kept out of the floor. Captured toes roll under the floor at toe-off, where the
+// clips' floors are not the character's, and the ball of the foot with them: a body drawn
+// round them would stand in the floor. Where the ball goes under 12 mm (the body's thinnest sole,
+// with room for its mesh's error), the ankle bends it up; where a tip goes under, its toe joint
+// bends it up to the floor; each bend eased in and out over a few frames. The ankle stays where it
+// is, so the plants and the skating measures barely change.
 
 #include <vector>
 
