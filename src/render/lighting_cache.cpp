@@ -24,6 +24,27 @@ using namespace sampling;
 constexpr int kMaxTexelsASide = 1024;
 constexpr float kMaxFloorTexels = 4e6f;
 constexpr int kProbe = 16;  // first-pass rays of each kind: all agreeing settles a texel
+// Each term is estimated in full on every 4th texel each way (and a chart's last), then on
+// every 2nd and then every texel only where the 4 around it from the level before differ (by
+// more than kSkyAgree of the open sky, or any lit where another is not); elsewhere it is
+// interpolated from them.
+constexpr int kLevels = 3;  // steps 4, 2, 1
+constexpr float kSkyAgree = 0.05f;
+
+int Step(int level) { return 1 << (kLevels - 1 - level); }
+bool OnGrid(int i, int n, int step) { return i % step == 0 || i == n - 1; }
+// The level of texel (i, j) of an nu x nv chart: 0 on the coarsest grid.
+int LevelOf(int i, int j, int nu, int nv) {
+    for (int level = 0; level < kLevels - 1; ++level)
+        if (OnGrid(i, nu, Step(level)) && OnGrid(j, nv, Step(level))) return level;
+    return kLevels - 1;
+}
+// The grid points `step` apart either side of i, and i's place between them.
+void Span(int i, int n, int step, int& lo, int& hi, float& f) {
+    lo = i - i % step;
+    hi = std::min(lo + step, n - 1);
+    f = hi > lo ? static_cast<float>(i - lo) / static_cast<float>(hi - lo) : 0.0f;
+}
 
 // The point of triangle t nearest p (Ericson, Real-Time Collision Detection, 5.1.5).
 Eigen::Vector3f ClosestPointOnTriangle(const Eigen::Vector3f& p, const Eigen::Vector3f* t) {
@@ -78,7 +99,8 @@ StaticLightingCache::StaticLightingCache(const RenderWorld& world, const RenderS
     grid_ =
         std::max(2, static_cast<int>(std::lround(std::sqrt(std::max(4, settings.cache_samples)))));
     samples_ = grid_ * grid_;
-    open_floor_ = OpenSky(Eigen::Vector3f::UnitZ());
+    const StaticLight open_floor = OpenSky(Eigen::Vector3f::UnitZ());
+    open_floor_ = L.sun * open_floor.sun * Rgb::Ones() + L.sky * open_floor.sky;
 
     for (const Mesh& m : w.meshes) {
         Eigen::AlignedBox3f bounds;
@@ -192,43 +214,44 @@ StaticLight StaticLightingCache::OpenSky(const Eigen::Vector3f& n) const {
     return open;
 }
 
-// One texel: a probe of a few stratified rays of each kind first; when the probe is
-// unanimous (all lit or all shadowed, no sky ray blocked), the texel takes the open value,
-// otherwise a full stratified estimate.
-StaticLightingCache::Texel StaticLightingCache::Estimate(RTCScene scene, const Chart& ch, int side,
-                                                         const Eigen::Vector3f& p, float near_m,
-                                                         std::uint64_t seed,
-                                                         std::uint64_t& traced) const {
-    const Lighting& L = settings_.lighting;
-    const Eigen::Vector3f n = side == 0 ? ch.normal : Eigen::Vector3f(-ch.normal);
-    const StaticLight& open = ch.open[side];
-    PixelRng rng(seed);
-    Texel out;
-    out.sun = open.sun;
-    if (settings_.shadows && open.sun > 0) {
-        const auto pass = [&](int strata, bool& mixed) {
-            float sum = 0;
-            int lit = 0, tried = 0;
-            for (int q = 0; q < strata; ++q) {
-                const float u1 = (static_cast<float>(q) + rng.Next()) / static_cast<float>(strata);
-                const Eigen::Vector3f l =
-                    SunDirection(to_sun_, sun_t_, sun_b_, sun_radius_, u1, rng.Next());
-                const float c = n.dot(l);
-                if (c <= 0) continue;
-                ++tried;
-                ++traced;
-                if (!Occluded(scene, p, l, 0, 1e30f)) {
-                    sum += c;
-                    ++lit;
-                }
+// A texel's sun term: a probe of a few stratified rays first; when it is unanimous (all lit
+// or all shadowed) the texel takes that, otherwise a full stratified estimate.
+float StaticLightingCache::EstimateSun(RTCScene scene, const Site& at, PixelRng& rng,
+                                       std::uint64_t& traced) const {
+    const Chart& ch = *at.chart;
+    const StaticLight& open = ch.open[at.side];
+    if (!settings_.shadows || open.sun <= 0) return open.sun;
+    const Eigen::Vector3f n = at.side == 0 ? ch.normal : Eigen::Vector3f(-ch.normal);
+    const auto pass = [&](int strata, bool& mixed) {
+        float sum = 0;
+        int lit = 0, tried = 0;
+        for (int q = 0; q < strata; ++q) {
+            const float u1 = (static_cast<float>(q) + rng.Next()) / static_cast<float>(strata);
+            const Eigen::Vector3f l =
+                SunDirection(to_sun_, sun_t_, sun_b_, sun_radius_, u1, rng.Next());
+            const float c = n.dot(l);
+            if (c <= 0) continue;
+            ++tried;
+            ++traced;
+            if (!Occluded(scene, at.p, l, 0, 1e30f)) {
+                sum += c;
+                ++lit;
             }
-            mixed = lit > 0 && lit < tried;
-            return std::make_pair(sum / static_cast<float>(strata), lit);
-        };
-        bool mixed = false;
-        if (pass(sun_radius_ > 0 ? kProbe : 1, mixed).second == 0) out.sun = 0;
-        if (mixed) out.sun = pass(samples_, mixed).first;
-    }
+        }
+        mixed = lit > 0 && lit < tried;
+        return std::make_pair(sum / static_cast<float>(strata), lit);
+    };
+    bool mixed = false;
+    if (pass(sun_radius_ > 0 ? kProbe : 1, mixed).second == 0) return 0;
+    return mixed ? pass(samples_, mixed).first : open.sun;
+}
+
+// A texel's sky term, the same way: a 4x4 probe, and where any of it is blocked the full
+// grid. A texel whose probe meets surfaces at once lies inside or right under geometry.
+void StaticLightingCache::EstimateSky(RTCScene scene, const Site& at, PixelRng& rng,
+                                      std::uint64_t& traced, Texel& out) const {
+    const Lighting& L = settings_.lighting;
+    const Eigen::Vector3f n = at.side == 0 ? at.chart->normal : Eigen::Vector3f(-at.chart->normal);
     const auto sky_pass = [&](int grid, int& blocked, int& near) {
         Rgb sky = Rgb::Zero();
         blocked = near = 0;
@@ -238,10 +261,10 @@ StaticLightingCache::Texel StaticLightingCache::Estimate(RTCScene scene, const C
                 const float u2 = (static_cast<float>(b) + rng.Next()) / static_cast<float>(grid);
                 const Eigen::Vector3f d = CosineDirection(n, u1, u2);
                 ++traced;
-                const float hit = HitDistance(scene, p, d, 0, L.ao_distance_m, L.ao_distance_m);
+                const float hit = HitDistance(scene, at.p, d, 0, L.ao_distance_m, L.ao_distance_m);
                 if (hit < L.ao_distance_m) {
                     ++blocked;
-                    near += hit < near_m;
+                    near += hit < at.near_m;
                 } else {
                     sky += Gradient(L.sky_horizon, L.sky_zenith, d.z());
                 }
@@ -251,8 +274,9 @@ StaticLightingCache::Texel StaticLightingCache::Estimate(RTCScene scene, const C
     };
     int blocked = 0, near = 0;
     sky_pass(4, blocked, near);
-    out.sky = open.sky;
-    if (near == 16) {  // every probe met a surface at once: inside or right under geometry
+    out.sky = at.chart->open[at.side].sky;
+    out.valid = true;
+    if (near == 16) {
         out.sky = Rgb::Zero();
         out.valid = false;
     } else if (blocked > 0) {
@@ -262,12 +286,92 @@ StaticLightingCache::Texel StaticLightingCache::Estimate(RTCScene scene, const C
         // so their darkness does not bleed into the floor beside a box or a strip.
         out.valid = 2 * near <= samples_ && blocked < samples_ - 1;
     }
-    return out;
 }
 
+// The four texels `step` apart around a texel, and its place between them.
+StaticLightingCache::Corners StaticLightingCache::CornersOf(const std::vector<Texel>& texels,
+                                                            const Site& at, int step) const {
+    const Chart& ch = *at.chart;
+    int i0, i1, j0, j1;
+    Corners c;
+    Span(at.i, ch.nu, step, i0, i1, c.fx);
+    Span(at.j, ch.nv, step, j0, j1, c.fy);
+    const std::size_t base = ch.first + static_cast<size_t>(at.side) * static_cast<size_t>(ch.nu) *
+                                            static_cast<size_t>(ch.nv);
+    const auto at_ij = [&](int i, int j) {
+        return &texels[base + static_cast<size_t>(j) * static_cast<size_t>(ch.nu) +
+                       static_cast<size_t>(i)];
+    };
+    c.t[0] = at_ij(i0, j0), c.t[1] = at_ij(i1, j0), c.t[2] = at_ij(i0, j1), c.t[3] = at_ij(i1, j1);
+    return c;
+}
+
+// The sun term of a texel between coarse ones that are all lit or all in shadow: the same,
+// when one ray to the sun's centre agrees; false when it has to be estimated.
+bool StaticLightingCache::SunFromCoarse(RTCScene scene, const Corners& c, const Site& at,
+                                        std::uint64_t& traced, float& sun) const {
+    const float open = at.chart->open[at.side].sun;
+    if (!settings_.shadows || open <= 0) return false;
+    int lit = 0, dark = 0;
+    for (const Texel* t : c.t) {
+        lit += t->sun == open;
+        dark += t->sun == 0;
+    }
+    if (lit != 4 && dark != 4) return false;
+    ++traced;
+    if (Occluded(scene, at.p, to_sun_, 0, 1e30f) != (dark == 4)) return false;
+    sun = dark == 4 ? 0 : open;
+    return true;
+}
+
+// The sky of a texel between coarse ones, interpolated from the four around it when they all
+// count and agree, or inside geometry when all four are; false when it has to be estimated.
+bool StaticLightingCache::SkyFromCoarse(const Corners& c, const Site& at, Texel& out) const {
+    if (std::none_of(std::begin(c.t), std::end(c.t), [](const Texel* t) { return t->valid; })) {
+        out.sky = Rgb::Zero();  // inside, like all four around it: never seen
+        out.valid = false;
+        return true;
+    }
+    Rgb lo = c.t[0]->sky, hi = c.t[0]->sky;
+    for (const Texel* t : c.t) {
+        if (!t->valid) return false;
+        lo = lo.cwiseMin(t->sky);
+        hi = hi.cwiseMax(t->sky);
+    }
+    if ((hi - lo).maxCoeff() > kSkyAgree * at.chart->open[at.side].sky.maxCoeff()) return false;
+    out.sky = (1 - c.fy) * ((1 - c.fx) * c.t[0]->sky + c.fx * c.t[1]->sky) +
+              c.fy * ((1 - c.fx) * c.t[2]->sky + c.fx * c.t[3]->sky);
+    out.valid = true;
+    return true;
+}
+
+StaticLightingCache::Site StaticLightingCache::SiteOf(std::size_t k) const {
+    const auto it = std::upper_bound(charts_.begin(), charts_.end(), k,
+                                     [](std::size_t v, const Chart& c) { return v < c.first; });
+    const Chart& ch = *(it - 1);
+    const std::size_t local = k - ch.first, per_side = ch.size() / static_cast<size_t>(ch.sides);
+    Site at{&ch,
+            static_cast<int>(local / per_side),
+            static_cast<int>((local % per_side) % static_cast<size_t>(ch.nu)),
+            static_cast<int>((local % per_side) / static_cast<size_t>(ch.nu)),
+            Eigen::Vector3f::Zero(),
+            0};
+    const float s = (static_cast<float>(at.i) + 0.5f) / static_cast<float>(ch.nu);
+    const float t = (static_cast<float>(at.j) + 0.5f) / static_cast<float>(ch.nv);
+    Eigen::Vector3f on = ch.origin + s * ch.u + t * ch.v;
+    if (ch.triangle) on = ClosestPointOnTriangle(on, ch.corners);
+    at.p = on + kEpsilon * (at.side == 0 ? ch.normal : Eigen::Vector3f(-ch.normal));
+    at.near_m = 1.5f * std::max(ch.u.norm() / static_cast<float>(ch.nu),
+                                ch.v.norm() / static_cast<float>(ch.nv));
+    return at;
+}
+
+// One pass over the texels a level, each in parallel: the coarsest in full (sun and sky),
+// then each finer level's terms estimated only where the level before disagrees around it.
+// Each texel draws from its own seed, so the cache is the same on any thread count.
 void StaticLightingCache::Build(const RenderWorld& world) {
     const std::size_t total = charts_.empty() ? 0 : charts_.back().first + charts_.back().size();
-    texels_.assign(total, Texel{});
+    std::vector<Texel> texels(total);
     // Each chart's light with nothing in the way, which its texels start from.
     tbb::parallel_for(std::size_t{0}, charts_.size(), [&](std::size_t c) {
         Chart& ch = charts_[c];
@@ -277,73 +381,63 @@ void StaticLightingCache::Build(const RenderWorld& world) {
     const std::uint64_t seed = core::HashCombine(settings_.seed, 0x11e7ca5eull);
     RTCScene scene = world.static_scene();
     std::atomic<std::uint64_t> rays{0};
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, total, 256), [&](const auto& range) {
-        if (core::InterruptRequested()) return;  // Ctrl-C: the build is dropped below
-        std::uint64_t traced = 0;
-        for (std::size_t k = range.begin(); k != range.end(); ++k) {
-            const auto it =
-                std::upper_bound(charts_.begin(), charts_.end(), k,
-                                 [](std::size_t v, const Chart& c) { return v < c.first; });
-            const Chart& ch = *(it - 1);
-            const std::size_t local = k - ch.first,
-                              per_side = ch.size() / static_cast<size_t>(ch.sides);
-            const int side = static_cast<int>(local / per_side);
-            const int i = static_cast<int>((local % per_side) % static_cast<size_t>(ch.nu));
-            const int j = static_cast<int>((local % per_side) / static_cast<size_t>(ch.nu));
-            const float s = (static_cast<float>(i) + 0.5f) / static_cast<float>(ch.nu);
-            const float t = (static_cast<float>(j) + 0.5f) / static_cast<float>(ch.nv);
-            Eigen::Vector3f on = ch.origin + s * ch.u + t * ch.v;
-            if (ch.triangle) on = ClosestPointOnTriangle(on, ch.corners);
-            const Eigen::Vector3f n = side == 0 ? ch.normal : Eigen::Vector3f(-ch.normal);
-            const Eigen::Vector3f p = on + kEpsilon * n;
-            const float near_m = 1.5f * std::max(ch.u.norm() / static_cast<float>(ch.nu),
-                                                 ch.v.norm() / static_cast<float>(ch.nv));
-            texels_[k] = Estimate(scene, ch, side, p, near_m, core::HashCombine(seed, k), traced);
-        }
-        rays += traced;
-    });
+    const auto pass = [&](int level) {
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, total, 256), [&](const auto& range) {
+            if (core::InterruptRequested()) return;  // Ctrl-C: the build is dropped below
+            std::uint64_t traced = 0;
+            for (std::size_t k = range.begin(); k != range.end(); ++k) {
+                const Site at = SiteOf(k);
+                if (LevelOf(at.i, at.j, at.chart->nu, at.chart->nv) != level) continue;
+                PixelRng rng(core::HashCombine(seed, k));
+                Texel& t = texels[k];
+                if (level == 0) {
+                    t.sun = EstimateSun(scene, at, rng, traced);
+                    EstimateSky(scene, at, rng, traced, t);
+                    continue;
+                }
+                const Corners c = CornersOf(texels, at, Step(level - 1));
+                if (!SunFromCoarse(scene, c, at, traced, t.sun))
+                    t.sun = EstimateSun(scene, at, rng, traced);
+                if (!SkyFromCoarse(c, at, t)) EstimateSky(scene, at, rng, traced, t);
+            }
+            rays += traced;
+        });
+    };
+    for (int level = 0; level < kLevels; ++level) pass(level);
     core::ThrowIfInterrupted();
     rays_ = rays;
+    const Lighting& L = settings_.lighting;
+    light_.resize(total);
+    for (std::size_t k = 0; k < total; ++k) {
+        const Texel& t = texels[k];
+        const Rgb light = L.sun * t.sun * Rgb::Ones() + L.sky * t.sky;
+        light_[k] =
+            t.valid ? Eigen::Array4f(light.x(), light.y(), light.z(), 1) : Eigen::Array4f::Zero();
+    }
 }
 
-StaticLight StaticLightingCache::Interpolate(const Chart& ch, int side,
-                                             const Eigen::Vector3f& p) const {
+Rgb StaticLightingCache::Interpolate(const Chart& ch, int side, const Eigen::Vector3f& p) const {
     const Eigen::Vector3f q = p - ch.origin;
     const float x = std::clamp(ch.du.dot(q) * static_cast<float>(ch.nu) - 0.5f, 0.0f,
                                static_cast<float>(ch.nu - 1));
     const float y = std::clamp(ch.dv.dot(q) * static_cast<float>(ch.nv) - 0.5f, 0.0f,
                                static_cast<float>(ch.nv - 1));
     const int x0 = static_cast<int>(x), y0 = static_cast<int>(y);
-    const int x1 = std::min(x0 + 1, ch.nu - 1), y1 = std::min(y0 + 1, ch.nv - 1);
+    const size_t dx = x0 + 1 < ch.nu ? 1 : 0, dy = y0 + 1 < ch.nv ? static_cast<size_t>(ch.nu) : 0;
     const float fx = x - static_cast<float>(x0), fy = y - static_cast<float>(y0);
-    const std::size_t base = ch.first + static_cast<size_t>(side) * static_cast<size_t>(ch.nu) *
-                                            static_cast<size_t>(ch.nv);
-    const auto at = [&](int i, int j) -> const Texel& {
-        return texels_[base + static_cast<size_t>(j) * static_cast<size_t>(ch.nu) +
-                       static_cast<size_t>(i)];
-    };
-    const Texel* corner[4] = {&at(x0, y0), &at(x1, y0), &at(x0, y1), &at(x1, y1)};
-    const float weight[4] = {(1 - fx) * (1 - fy), fx * (1 - fy), (1 - fx) * fy, fx * fy};
-    StaticLight light;
-    float total = 0;
-    for (int c = 0; c < 4; ++c) {
-        if (!corner[c]->valid) continue;
-        light.sun += weight[c] * corner[c]->sun;
-        light.sky += weight[c] * corner[c]->sky;
-        total += weight[c];
-    }
-    if (total > 1e-4f) {
-        light.sun /= total;
-        light.sky /= total;
-        return light;
-    }
-    const Texel& nearest = at(fx < 0.5f ? x0 : x1, fy < 0.5f ? y0 : y1);
-    return {nearest.sun, nearest.sky};
+    const Eigen::Array4f* t =
+        light_.data() + ch.first +
+        static_cast<size_t>(side) * static_cast<size_t>(ch.nu) * static_cast<size_t>(ch.nv) +
+        static_cast<size_t>(y0) * static_cast<size_t>(ch.nu) + static_cast<size_t>(x0);
+    const Eigen::Array4f sum =
+        (1 - fy) * ((1 - fx) * t[0] + fx * t[dx]) + fy * ((1 - fx) * t[dy] + fx * t[dx + dy]);
+    if (sum.w() > 1e-4f) return (sum.head<3>() / sum.w()).matrix();
+    const Eigen::Array4f& nearest = t[(fx < 0.5f ? 0 : dx) + (fy < 0.5f ? 0 : dy)];
+    return nearest.head<3>().matrix();
 }
 
-StaticLight StaticLightingCache::Lookup(unsigned geometry, unsigned primitive,
-                                        const Eigen::Vector3f& p,
-                                        const Eigen::Vector3f& facing) const {
+Rgb StaticLightingCache::Light(unsigned geometry, unsigned primitive, const Eigen::Vector3f& p,
+                               const Eigen::Vector3f& facing) const {
     if (geometry == 0) {
         for (std::size_t c = 0; c < floor_rects_.size(); ++c)
             if (floor_rects_[c].contains(p.head<2>())) return Interpolate(charts_[c], 0, p);

@@ -19,21 +19,20 @@ std::uint64_t Ticks() {
 #endif
 }
 
+// An axis-parallel ray divides by zero: +-inf keeps the slabs right. Only a ray running
+// exactly in a slab's face gets a NaN, and may then count as missing the box.
 MOCAPNAV_MEANS_DIVISION_BY_ZERO
 bool RayMeetsBox(const Eigen::Vector3f& o, const Eigen::Vector3f& d, float tfar,
                  const Eigen::AlignedBox3f& box) {
     if (box.isEmpty()) return false;
+    const Eigen::Array3f inv = d.array().inverse();
+    const Eigen::Array3f a = (box.min() - o).array() * inv, b = (box.max() - o).array() * inv;
     float t0 = 0, t1 = tfar;
     for (int k = 0; k < 3; ++k) {
-        const float inv = 1.0f / d[k];  // +-inf for an axis-parallel ray: the slabs still work
-        float near = (box.min()[k] - o[k]) * inv, far = (box.max()[k] - o[k]) * inv;
-        if (near > far) std::swap(near, far);
-        if (std::isnan(near) || std::isnan(far)) continue;  // on a slab's face, parallel to it
-        t0 = std::max(t0, near);
-        t1 = std::min(t1, far);
-        if (t0 > t1) return false;
+        t0 = std::max(t0, std::min(a[k], b[k]));
+        t1 = std::min(t1, std::max(a[k], b[k]));
     }
-    return true;
+    return t0 <= t1;
 }
 
 // A lane of a 16-wide packet that carries no ray still has to hold a valid one: on AVX2 CPUs
@@ -89,6 +88,7 @@ PacketIntegrator::PacketIntegrator(const RenderWorld& world, const Camera& cam,
       sun_radius_(std::tan(L_.sun_angle_deg * kPi / 180.0f)),
       frame_seed_(core::HashCombine(s.seed, static_cast<std::uint64_t>(frame))) {
     Basis(to_sun_, sun_t_, sun_b_);
+    inv_to_sun_ = InverseDirection(to_sun_);
     sun_disc_cos_ = std::cos(std::max(L_.sun_angle_deg, 0.5f) * kPi / 180.0f);
     pixel_angle_ = 2 * cam.tan_half_vfov / static_cast<float>(std::max(1, s.height));
     character_ = world.dynamic_bounds();
@@ -325,14 +325,19 @@ Rgb PacketIntegrator::HitAlbedo(int l, unsigned instance, const Eigen::Vector3f&
 // Cached mode: within the sky's occlusion range of the moving shapes? Could their shadow fall
 // here (the sun's cone swept from the point, before any direction is drawn)?
 void PacketIntegrator::NearTheCharacter(int l) {
-    near_sky_[l] = character_.exteriorDistance(point_[l]) < L_.ao_distance_m;
+    const Eigen::Vector3f& p = point_[l];
+    near_sky_[l] = character_.squaredExteriorDistance(p) < L_.ao_distance_m * L_.ao_distance_m;
     near_sun_[l] = false;
     if (!s_.shadows) return;
-    const float reach = (character_.center() - point_[l]).norm() + half_diagonal_;
-    Eigen::AlignedBox3f cone = character_;
-    cone.min().array() -= 1.01f * reach * sun_radius_;
-    cone.max().array() += 1.01f * reach * sun_radius_;
-    near_sun_[l] = RayMeetsBox(point_[l], to_sun_, 1e30f, cone);
+    const float grow = 1.01f * sun_radius_ * ((character_.center() - p).norm() + half_diagonal_);
+    const Eigen::Array3f a = (character_.min().array() - grow - p.array()) * inv_to_sun_,
+                         b = (character_.max().array() + grow - p.array()) * inv_to_sun_;
+    float t0 = 0, t1 = 1e30f;
+    for (int k = 0; k < 3; ++k) {
+        t0 = std::max(t0, std::min(a[k], b[k]));
+        t1 = std::min(t1, std::max(a[k], b[k]));
+    }
+    near_sun_[l] = t0 <= t1;
 }
 
 int PacketIntegrator::ShadeHits() {
@@ -344,39 +349,45 @@ int PacketIntegrator::ShadeHits() {
             sum_[l] += Background(dir_[l]);
             continue;
         }
-        const Eigen::Vector3f geometric = FacingNormal(primary_.hit, l, dir_[l]);
-        const Eigen::Vector3f pt = cam_.eye + primary_.ray.tfar[l] * dir_[l];
-        const unsigned instance =
-            reuse_.build ? RenderWorld::kStaticInstance : primary_.hit.instID[0][l];
-        if (reuse_.build) hit_box_[l].extend(pt);
-        // Rays leave off the geometric normal; the skinned body shades with its smooth one.
-        point_[l] = pt + kEpsilon * geometric;
-        const Eigen::Vector3f n = normal_[l] = SmoothNormal(instance, l, geometric);
-        ++hits_[l];
-        normal_sum_[l] += n;
-        depth_sum_[l] += primary_.ray.tfar[l];
-        albedo_sum_[l] += albedo_[l] = HitAlbedo(l, instance, pt, n);
-        // A cut face, inside the solid where no light reaches, lit flat by half the sky so it
-        // reads as the obstacle's section; the cache knows only the obstacles' surfaces.
-        if (cap_[l]) {
-            sum_[l] += albedo_[l] * (0.5f * L_.sky + 0.25f * L_.sun);
-            continue;
-        }
-        cached_[l] = cache_ && instance == RenderWorld::kStaticInstance;
-        if (cached_[l]) {
-            const StaticLight light =
-                cache_->Lookup(primary_.hit.geomID[l], primary_.hit.primID[l], pt, n);
-            sum_[l] +=
-                albedo_[l].cwiseProduct(L_.sun * light.sun * Rgb::Ones() + L_.sky * light.sky);
-            if (character_.isEmpty()) continue;
-            NearTheCharacter(l);
-        }
-        stochastic_[l] = stochastic_[l] || !cached_[l] || near_sky_[l] || near_sun_[l];
+        if (!ShadeSurface(l)) continue;
         shade_[l] = -1;
         ++shading;
     }
     shading_ = shading;
     return shading;
+}
+
+// Lane l's surface: its point, normals and albedo, and the light it needs no ray for (a cut
+// face's flat light, the cache's static light). Returns whether it still traces rays.
+bool PacketIntegrator::ShadeSurface(int l) {
+    const Eigen::Vector3f geometric = FacingNormal(primary_.hit, l, dir_[l]);
+    const Eigen::Vector3f pt = cam_.eye + primary_.ray.tfar[l] * dir_[l];
+    const unsigned instance =
+        reuse_.build ? RenderWorld::kStaticInstance : primary_.hit.instID[0][l];
+    if (reuse_.build) hit_box_[l].extend(pt);
+    // Rays leave off the geometric normal; the skinned body shades with its smooth one.
+    point_[l] = pt + kEpsilon * geometric;
+    const Eigen::Vector3f n = normal_[l] = SmoothNormal(instance, l, geometric);
+    ++hits_[l];
+    normal_sum_[l] += n;
+    depth_sum_[l] += primary_.ray.tfar[l];
+    cached_[l] = cache_ && instance == RenderWorld::kStaticInstance && !cap_[l];
+    albedo_sum_[l] += albedo_[l] = HitAlbedo(l, instance, pt, n);
+    if (cached_[l])
+        sum_[l] += albedo_[l].cwiseProduct(
+            cache_->Light(primary_.hit.geomID[l], primary_.hit.primID[l], pt, n));
+    // A cut face, inside the solid where no light reaches, lit flat by half the sky so it
+    // reads as the obstacle's section; the cache knows only the obstacles' surfaces.
+    if (cap_[l]) {
+        sum_[l] += albedo_[l] * (0.5f * L_.sky + 0.25f * L_.sun);
+        return false;
+    }
+    if (cached_[l]) {
+        if (character_.isEmpty()) return false;
+        NearTheCharacter(l);
+    }
+    stochastic_[l] = stochastic_[l] || !cached_[l] || near_sky_[l] || near_sun_[l];
+    return true;
 }
 
 // Of the lanes in `candidates` (rays set in shadow_), the ones the moving shapes occlude and

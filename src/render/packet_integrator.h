@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "core/error.h"
 #include "core/rng.h"
 #include "render/denoiser.h"
 #include "render/lighting_cache.h"
@@ -69,6 +70,9 @@ std::uint64_t Ticks();
 // Whether the ray o + t d, 0 <= t <= tfar, meets the box (slabs).
 bool RayMeetsBox(const Eigen::Vector3f& o, const Eigen::Vector3f& d, float tfar,
                  const Eigen::AlignedBox3f& box);
+// 1 / d per axis (+-inf along an axis d is square to), for slab tests of many boxes.
+MOCAPNAV_MEANS_DIVISION_BY_ZERO
+inline Eigen::Array3f InverseDirection(const Eigen::Vector3f& d) { return d.array().inverse(); }
 // Writes one lane's ray (see renderer.cpp on why unused lanes stay valid).
 void SetRay(RTCRay16& r, int l, const Eigen::Vector3f& org, const Eigen::Vector3f& dir, float tfar);
 // The geometric normal at a hit, facing the viewer (the ray's reverse if degenerate).
@@ -102,6 +106,7 @@ class PacketIntegrator {
                   const Eigen::Vector3f& n) const;
     void NearTheCharacter(int l);
     int ShadeHits();
+    bool ShadeSurface(int l);
     // The shading normal of lane l's primary hit, on the side of its geometric one.
     Eigen::Vector3f SmoothNormal(unsigned instance, int l, const Eigen::Vector3f& geometric) const;
     void CharacterOccludes(int* candidates, float tfar, bool* takes, Counters& count);
@@ -122,6 +127,7 @@ class PacketIntegrator {
     const float sun_radius_;
     const std::uint64_t frame_seed_;
     Eigen::Vector3f sun_t_, sun_b_;
+    Eigen::Array3f inv_to_sun_;
     float sun_disc_cos_ = 1;
     float pixel_angle_ = 0;          // radians a pixel spans
     Eigen::AlignedBox3f character_;  // the moving shapes' bounds, a hair larger

@@ -147,42 +147,46 @@ TEST(CachedRenderCheck, SamePixelsWhateverTheThreadCount) {
 }
 
 TEST(StaticLightingCache, OpenFloorShadowAndContact) {
-    // A 1 m cube on the floor, the sun straight above, a uniform sky of 0.5.
+    // A 1 m cube on the floor, the sun straight above, a uniform sky of 0.5; one cache of the
+    // sun alone and one of the sky alone, so that each term is read on its own.
     StaticWorld w = testing::PlainFloor(0.5f);
     w.meshes.push_back(testing::BoxMesh({0, 0, 0.5f}, {1, 1, 1}, {0.5f, 0.5f, 0.5f}));
     RenderWorld world(TestDevice(), w);
     world.SetDynamic({});
-    RenderSettings s;
-    s.lighting = testing::SunOnly({0.3f, 0, 1}, 1);
-    s.lighting.sky = 1;
-    s.lighting.sky_zenith = s.lighting.sky_horizon = Rgb::Constant(0.5f);
-    const StaticLightingCache cache(world, s);
-    const Eigen::Vector3f up = Eigen::Vector3f::UnitZ();
+    RenderSettings sun;
+    sun.lighting = testing::SunOnly({0.3f, 0, 1}, 1);
+    RenderSettings sky = sun;
+    sky.lighting.sun = 0;
+    sky.lighting.sky = 1;
+    sky.lighting.sky_zenith = sky.lighting.sky_horizon = Rgb::Constant(0.5f);
+    const StaticLightingCache sun_cache(world, sun), sky_cache(world, sky);
+    const auto sun_at = [&](unsigned g, unsigned t, const Eigen::Vector3f& p) {
+        return sun_cache.Light(g, t, p, Eigen::Vector3f::UnitZ()).x();
+    };
+    const auto sky_at = [&](unsigned g, unsigned t, const Eigen::Vector3f& p) {
+        return sky_cache.Light(g, t, p, Eigen::Vector3f::UnitZ()).x();
+    };
     const float cos_sun = Eigen::Vector3f(0.3f, 0, 1).normalized().z();
     // Far from the cube: the open sky and the unshadowed sun.
-    const StaticLight far = cache.Lookup(0, 0, {4, 4, 0}, up);
-    EXPECT_NEAR(far.sun, cos_sun, 1e-4f);
-    EXPECT_NEAR(far.sky.x(), 0.5f, 1e-4f);
+    EXPECT_NEAR(sun_at(0, 0, {4, 4, 0}), cos_sun, 1e-4f);
+    EXPECT_NEAR(sky_at(0, 0, {4, 4, 0}), 0.5f, 1e-4f);
     // Beside the cube, away from the sun (-x): in its shadow, and some sky hidden.
-    const StaticLight shadow = cache.Lookup(0, 0, {-0.6f, 0, 0}, up);
-    EXPECT_NEAR(shadow.sun, 0, 1e-4f);
-    EXPECT_LT(shadow.sky.x(), 0.45f);
-    EXPECT_GT(shadow.sky.x(), 0.2f);
+    EXPECT_NEAR(sun_at(0, 0, {-0.6f, 0, 0}), 0, 1e-4f);
+    EXPECT_LT(sky_at(0, 0, {-0.6f, 0, 0}), 0.45f);
+    EXPECT_GT(sky_at(0, 0, {-0.6f, 0, 0}), 0.2f);
     // On the sun's side, lit; farther away, more sky.
-    const StaticLight lit = cache.Lookup(0, 0, {0.7f, 0, 0}, up);
-    EXPECT_NEAR(lit.sun, cos_sun, 1e-4f);
-    EXPECT_LT(lit.sky.x(), cache.Lookup(0, 0, {1.5f, 0, 0}, up).sky.x());
+    EXPECT_NEAR(sun_at(0, 0, {0.7f, 0, 0}), cos_sun, 1e-4f);
+    EXPECT_LT(sky_at(0, 0, {0.7f, 0, 0}), sky_at(0, 0, {1.5f, 0, 0}));
     // The cube's top sees the whole sky (it is the highest thing) and the sun.
     int tops = 0;
     for (unsigned t = 0; t < 12; ++t) {
-        const StaticLight top = cache.Lookup(1, t, {0.1f, 0.1f, 1.0f}, up);
-        if (std::abs(top.sun - cos_sun) > 1e-3f) continue;  // not a top triangle
-        EXPECT_NEAR(top.sky.x(), 0.5f, 0.02f);
+        if (std::abs(sun_at(1, t, {0.1f, 0.1f, 1.0f}) - cos_sun) > 1e-3f) continue;  // not a top
+        EXPECT_NEAR(sky_at(1, t, {0.1f, 0.1f, 1.0f}), 0.5f, 0.02f);
         ++tops;
     }
     EXPECT_EQ(tops, 2);  // the top face's two triangles, and only they, see the sun head-on
-    EXPECT_GT(cache.rays(), 0u);
-    EXPECT_GT(cache.texels(), 0u);
+    EXPECT_GT(sun_cache.rays(), 0u);
+    EXPECT_GT(sun_cache.texels(), 0u);
 }
 
 TEST(StaticLightingCache, RebuiltOnlyWhenTheLightingChanges) {
