@@ -67,24 +67,6 @@ struct DampedValue {
     }
 };
 
-// How far around its aim the demo camera must show at frame k: the body and a step either
-// side, out to where the character meets the next obstacle within the next 1.5 s (with the
-// obstacle's near part), so the approach, the clearance and the exit stay in view.
-float DemoReach(const Framing& f, const Eigen::Vector2f& aim, int k) {
-    constexpr float kBody = 1.2f;  // metres either side of the aim, the character alone
-    const int n = static_cast<int>(f.trajectory.size());
-    const int ahead = static_cast<int>(std::lround(1.5f * f.fps));
-    for (int q = k; q <= std::min(n - 1, k + ahead); ++q) {
-        const Eigen::Vector2f p = f.trajectory[static_cast<size_t>(q)].head<2>();
-        for (const Eigen::AlignedBox3f& box : f.obstacles) {
-            const Eigen::AlignedBox2f flat(box.min().head<2>(), box.max().head<2>());
-            if (flat.exteriorDistance(p) > 0.6f) continue;
-            return std::max(kBody, (p - aim).norm() + 0.6f);
-        }
-    }
-    return kBody;
-}
-
 // The demo camera looking along heading `h` at `aim`, `reach` metres either side in view: from
 // behind and to the side (the three-quarter view's diagonal), 22 degrees down.
 Camera PlaceDemoCamera(const Framing& f, float aspect, const Eigen::Vector2f& h,
@@ -101,6 +83,48 @@ Camera PlaceDemoCamera(const Framing& f, float aspect, const Eigen::Vector2f& h,
                                      centre + Eigen::Vector3f(reach, reach, 0.55f * height));
     c.eye = centre - FitDistance(c, centre, window) * c.forward;
     return c;
+}
+
+// Where, within the next 1.5 s from frame k, the character comes within 0.6 m of an
+// obstacle: the point on its path, and that obstacle. None when it meets none.
+bool NextMeeting(const Framing& f, int k, Eigen::Vector2f& at, Eigen::AlignedBox3f& obstacle) {
+    const int n = static_cast<int>(f.trajectory.size());
+    const int ahead = static_cast<int>(std::lround(1.5f * f.fps));
+    for (int q = k; q <= std::min(n - 1, k + ahead); ++q) {
+        const Eigen::Vector2f p = f.trajectory[static_cast<size_t>(q)].head<2>();
+        for (const Eigen::AlignedBox3f& box : f.obstacles) {
+            const Eigen::AlignedBox2f flat(box.min().head<2>(), box.max().head<2>());
+            if (flat.exteriorDistance(p) > 0.6f) continue;
+            at = p;
+            obstacle = box;
+            return true;
+        }
+    }
+    return false;
+}
+
+bool InView(const Camera& c, const Eigen::Vector3f& p) {
+    Eigen::Vector2f s;
+    return c.Project(p, s) && s.minCoeff() >= 0.05f && s.maxCoeff() <= 0.95f;
+}
+
+// How far around its aim the demo camera shows at frame k: the body and a step either side,
+// as close as keeps the character above a third of the image height; wider only as far as
+// the next obstacle's meeting point (on the floor and at the obstacle's top) needs to come
+// into view, so the approach, the clearance and the exit stay in view.
+float DemoReach(const Framing& f, float aspect, const Eigen::Vector2f& h,
+                const Eigen::Vector2f& aim, int k) {
+    constexpr float kBody = 0.9f;  // metres either side of the aim, the character alone
+    Eigen::Vector2f at;
+    Eigen::AlignedBox3f obstacle;
+    if (!NextMeeting(f, k, at, obstacle)) return kBody;
+    const float top = std::clamp(obstacle.max().z(), 0.0f, 2.5f);
+    float reach = kBody;
+    for (int step = 0; step < 12; ++step, reach *= 1.12f) {
+        const Camera c = PlaceDemoCamera(f, aspect, h, aim, reach);
+        if (InView(c, {at.x(), at.y(), 0}) && InView(c, {at.x(), at.y(), top})) break;
+    }
+    return reach;
 }
 
 Camera DemoCamera(const Framing& f, float aspect, int frame) {
@@ -127,13 +151,15 @@ Camera DemoCamera(const Framing& f, float aspect, int frame) {
     // in smoothly, never cuts.
     DampedValue target{aim(0), Eigen::Vector2f::Zero()},
         dir{heading_goal(0), Eigen::Vector2f::Zero()},
-        reach{Eigen::Vector2f::Constant(DemoReach(f, aim(0), 0)), Eigen::Vector2f::Zero()};
+        reach{Eigen::Vector2f::Constant(DemoReach(f, aspect, dir.x, aim(0), 0)),
+              Eigen::Vector2f::Zero()};
     const float dt = 1 / f.fps;
     const int last = std::clamp(frame, 0, n - 1);
     for (int k = 1; k <= last; ++k) {
         target.Step(aim(k), 2.5f, dt);        // about 0.4 s behind its goal
         dir.Step(heading_goal(k), 1.2f, dt);  // turns take about a second to follow
-        reach.Step(Eigen::Vector2f::Constant(DemoReach(f, target.x, k)), 1.5f, dt);
+        const Eigen::Vector2f h = dir.x.norm() > 1e-6f ? dir.x.normalized() : travel;
+        reach.Step(Eigen::Vector2f::Constant(DemoReach(f, aspect, h, target.x, k)), 1.5f, dt);
     }
     const Eigen::Vector2f h = dir.x.norm() > 1e-6f ? dir.x.normalized() : travel;
     return PlaceDemoCamera(f, aspect, h, target.x, reach.x.x());

@@ -103,15 +103,14 @@ TEST(DemoCamera, AWalkerFillsMoreThanAThirdOfTheImageHeight) {
     }
 }
 
-// A wall across the walk at x = 4 m: the camera pulls back to show it before the walker
-// reaches it, smoothly, and closes in again once it is past.
-TEST(DemoCamera, PullsBackSmoothlyToShowTheNextObstacle) {
+// A wall across the walk at x = 4 m: the wall is in view before the walker reaches it, the
+// walker stays over a third of the image height all along, and the framing never cuts.
+TEST(DemoCamera, ShowsTheNextObstacleAndStaysClose) {
     Framing f = Walk();
     for (auto& p : f.trajectory) p.y() = 0;  // straight on along +x, then +y after the turn
     const Eigen::AlignedBox3f wall(Eigen::Vector3f(4.0f, -1.5f, 0),
                                    Eigen::Vector3f(4.2f, 1.5f, 0.5f));
     f.obstacles.push_back(wall);
-    const Camera far = FrameCamera(CameraKind::kDemo, f, 16.0f / 9.0f, 0);
     const Camera near = FrameCamera(CameraKind::kDemo, f, 16.0f / 9.0f, 70);  // 1.3 s before it
     Eigen::Vector2f corner;
     ASSERT_TRUE(near.Project(wall.center(), corner));
@@ -119,16 +118,30 @@ TEST(DemoCamera, PullsBackSmoothlyToShowTheNextObstacle) {
     EXPECT_LT(corner.x(), 1);
     EXPECT_GT(corner.y(), 0);
     EXPECT_LT(corner.y(), 1);
-    const float h_near = ScreenHeight(near, f.trajectory[70]);
-    EXPECT_LT(h_near, ScreenHeight(far, f.trajectory[0])) << "pulled back";
     // No cut: the framing changes by at most 2% of the image a frame.
     float prev = ScreenHeight(FrameCamera(CameraKind::kDemo, f, 16.0f / 9.0f, 0), f.trajectory[0]);
     for (int k = 1; k < 150; ++k) {
         const float h = ScreenHeight(FrameCamera(CameraKind::kDemo, f, 16.0f / 9.0f, k),
                                      f.trajectory[static_cast<size_t>(k)]);
         EXPECT_LT(std::abs(h - prev), 0.02f) << k;
+        EXPECT_GE(h, 0.35f) << k;
         prev = h;
     }
+}
+
+// An obstacle the close framing cannot show whole (a post 6 m tall beside the path): the
+// camera pulls back until its top is in view.
+TEST(DemoCamera, PullsBackWhereTheNextObstacleIsOutOfView) {
+    Framing f = Walk();
+    for (auto& p : f.trajectory) p.y() = 0;
+    const Eigen::Vector3f at = f.trajectory[110];
+    const Eigen::AlignedBox3f post(Eigen::Vector3f(at.x() + 0.3f, at.y() - 0.5f, 0),
+                                   Eigen::Vector3f(at.x() + 0.5f, at.y() - 0.3f, 6.0f));
+    const Camera open = FrameCamera(CameraKind::kDemo, f, 16.0f / 9.0f, 90);
+    f.obstacles.push_back(post);
+    const Camera near = FrameCamera(CameraKind::kDemo, f, 16.0f / 9.0f, 90);
+    EXPECT_LT(ScreenHeight(near, f.trajectory[90]), ScreenHeight(open, f.trajectory[90]))
+        << "pulled back to show the post's top";
 }
 
 }  // namespace
