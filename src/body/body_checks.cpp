@@ -44,6 +44,12 @@ std::string PartOfJoint(const BodyPlan& plan, int joint) {
     return "?";
 }
 
+// A limb's root piece against the trunk, closest within the root's radius of its joint.
+bool FoldAtTheJoint(const BodyPiece& limb, const BodyPiece& other, double s) {
+    const bool root = limb.region == Region::kThigh || limb.region == Region::kUpperArm;
+    return root && !other.is_limb() && s * (limb.b - limb.a).norm() <= limb.radius_a;
+}
+
 }  // namespace
 
 bool PiecesJoin(const BodyPiece& a, const BodyPiece& b, const std::vector<int>& parents) {
@@ -111,12 +117,14 @@ Interpenetration DeepestInterpenetration(const std::vector<BodyPiece>& posed,
         for (size_t k = 0; k < posed.size(); ++k) {
             if (k == i || (posed[k].is_limb() && k < i) || PiecesJoin(posed[i], posed[k], parents))
                 continue;
-            const double depth = PieceOverlap(posed[i], posed[k]);
-            if (depth > out.depth_m) {
-                out.depth_m = depth;
-                out.piece_a = static_cast<int>(i);
-                out.piece_b = static_cast<int>(k);
-            }
+            double s = 0;
+            const double depth = PieceOverlap(posed[i], posed[k], &s);
+            const bool fold = FoldAtTheJoint(posed[i], posed[k], s);
+            double& deepest = fold ? out.fold_m : out.depth_m;
+            if (depth <= deepest) continue;
+            deepest = depth;
+            (fold ? out.fold_a : out.piece_a) = static_cast<int>(i);
+            (fold ? out.fold_b : out.piece_b) = static_cast<int>(k);
         }
     }
     return out;
@@ -142,12 +150,19 @@ BodyMotionCheck CheckBodyMotion(const SkinnedBody& body, const mocap::Clip& clip
         }
         const std::vector<BodyPiece> pieces = body.PosePieces(frame);
         const Interpenetration deepest = DeepestInterpenetration(pieces, body.plan().parents);
+        const auto names = [&](int a, int b) {
+            return PieceName(pieces[static_cast<size_t>(a)]) + " in " +
+                   PieceName(pieces[static_cast<size_t>(b)]);
+        };
         if (deepest.depth_m > out.interpenetration_max_m) {
             out.interpenetration_max_m = deepest.depth_m;
             out.interpenetration_frame = f;
-            out.interpenetration_parts = PieceName(pieces[static_cast<size_t>(deepest.piece_a)]) +
-                                         " in " +
-                                         PieceName(pieces[static_cast<size_t>(deepest.piece_b)]);
+            out.interpenetration_parts = names(deepest.piece_a, deepest.piece_b);
+        }
+        if (deepest.fold_m > out.fold_max_m) {
+            out.fold_max_m = deepest.fold_m;
+            out.fold_frame = f;
+            out.fold_parts = names(deepest.fold_a, deepest.fold_b);
         }
         ++out.frames;
     }

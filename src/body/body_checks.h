@@ -26,10 +26,15 @@ double MeshVolume(const std::vector<Eigen::Vector3f>& vertices,
                   const std::vector<Eigen::Vector3i>& triangles);
 
 // The deepest a limb piece goes into a piece it does not join (m, 0 when none does): pieces
-// whose joints are within two bones of each other, or that share a joint, are joined.
+// whose joints are within two bones of each other, or that share a joint, are joined. Where
+// a limb's root piece (a thigh, an upper arm) meets the trunk within its own radius of its
+// joint, the overlap is the fold of a hip or a shoulder (a belly folded onto a thigh bent up
+// to it), kept apart as `fold_m`: skin pressed on skin at the joint, not a limb through a part.
 struct Interpenetration {
     double depth_m = 0;
     int piece_a = -1, piece_b = -1;
+    double fold_m = 0;
+    int fold_a = -1, fold_b = -1;
 };
 Interpenetration DeepestInterpenetration(const std::vector<BodyPiece>& posed,
                                          const std::vector<int>& parents);
@@ -47,8 +52,11 @@ struct BodyMotionCheck {
     double interpenetration_max_m = 0;
     int interpenetration_frame = -1;
     std::string interpenetration_parts;  // "hand_left in thigh_right"
-    double volume_deviation_max = 0;     // |volume / bind volume - 1|
-    double lowest_point_m = 0;           // the lowest vertex of any frame (floor at 0)
+    double fold_max_m = 0;               // the deepest fold at a hip or a shoulder
+    int fold_frame = -1;
+    std::string fold_parts;
+    double volume_deviation_max = 0;  // |volume / bind volume - 1|
+    double lowest_point_m = 0;        // the lowest vertex of any frame (floor at 0)
     int lowest_frame = -1;
     std::string lowest_part;  // the part it belongs to ("foot_left")
 };

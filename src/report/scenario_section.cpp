@@ -277,11 +277,11 @@ std::string BodyLine(const json& m) {
     if (r.contains("body") && r["body"].is_object() && r["body"].value("kind", "") == "skinned") {
         const json& b = r["body"];
         h += fmt::format(
-            "; skinned body of {} triangles: deepest part in another {:.1f} cm ({}), volume "
-            "within {:.1f}%, lowest point {:.1f} cm",
+            "; skinned body of {} triangles: deepest part in another {:.1f} cm ({}), deepest "
+            "fold at a hip or shoulder {:.1f} cm, volume within {:.1f}%, lowest point {:.1f} cm",
             b.value("triangles", 0), 100 * b.value("interpenetration_max_m", 0.0),
-            Html(b.value("interpenetration_parts", "")), 100 * b.value("volume_deviation_max", 0.0),
-            100 * b.value("lowest_point_m", 0.0));
+            Html(b.value("interpenetration_parts", "")), 100 * b.value("fold_max_m", 0.0),
+            100 * b.value("volume_deviation_max", 0.0), 100 * b.value("lowest_point_m", 0.0));
     }
     return h.empty() ? "" : "<p class=muted>" + h + "</p>\n";
 }

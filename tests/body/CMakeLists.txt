@@ -1,2 +1,2 @@
-mocapnav_test(body skinned_body_test.cpp)
+mocapnav_test(body skinned_body_test.cpp body_checks_test.cpp)
 target_link_libraries(body_tests PRIVATE fmt::fmt)

@@ -127,7 +127,10 @@ TEST_P(PaperScene, FollowsThePathWithoutPenetratingAndTransitionsSmoothly) {
     EXPECT_GT(lowest_ankle(0, static_cast<int>(motion.frames.size()) - 1), walking - 0.03)
         << GetParam();
     // The skinned body drawn over it: closed and 2-manifold, its volume within 5% of the bind
-    // pose's in every frame, its lowest point at most 1 cm under the floor.
+    // pose's in every frame, its lowest point at most 1 cm under the floor, no limb in another
+    // part by more than 1.2 cm (1.1 cm in walk-jump-walk, a shin brushing the other foot after
+    // the landing) and no fold at a hip deeper than 4 cm (3.4 cm, the belly on the thigh in
+    // the bends).
     const mocap::Clip clip =
         mocap::ClipFromDocument(ToBvh(*w.library, motion), GetParam(), w.library->rig.unit_to_m);
     const body::SkinnedBody body =
@@ -137,6 +140,10 @@ TEST_P(PaperScene, FollowsThePathWithoutPenetratingAndTransitionsSmoothly) {
     EXPECT_LE(check.volume_deviation_max, 0.05) << GetParam();
     EXPECT_GE(check.lowest_point_m, -0.01)
         << GetParam() << ": " << check.lowest_part << " at frame " << check.lowest_frame;
+    EXPECT_LE(check.interpenetration_max_m, 0.012)
+        << GetParam() << ": " << check.interpenetration_parts << " at frame "
+        << check.interpenetration_frame;
+    EXPECT_LE(check.fold_max_m, 0.04) << GetParam() << ": " << check.fold_parts;
 }
 
 INSTANTIATE_TEST_SUITE_P(All, PaperScene,
