@@ -44,6 +44,26 @@ std::string PartOfJoint(const BodyPlan& plan, int joint) {
     return "?";
 }
 
+// Frame f's deepest limb in a part and deepest fold, kept where deeper than so far.
+void KeepDeepestOverlaps(const std::vector<BodyPiece>& pieces, const std::vector<int>& parents,
+                         int f, BodyMotionCheck& out) {
+    const Interpenetration deepest = DeepestInterpenetration(pieces, parents);
+    const auto names = [&](int a, int b) {
+        return PieceName(pieces[static_cast<size_t>(a)]) + " in " +
+               PieceName(pieces[static_cast<size_t>(b)]);
+    };
+    if (deepest.depth_m > out.interpenetration_max_m) {
+        out.interpenetration_max_m = deepest.depth_m;
+        out.interpenetration_frame = f;
+        out.interpenetration_parts = names(deepest.piece_a, deepest.piece_b);
+    }
+    if (deepest.fold_m > out.fold_max_m) {
+        out.fold_max_m = deepest.fold_m;
+        out.fold_frame = f;
+        out.fold_parts = names(deepest.fold_a, deepest.fold_b);
+    }
+}
+
 // A limb's root piece against the trunk, closest within the root's radius of its joint.
 bool FoldAtTheJoint(const BodyPiece& limb, const BodyPiece& other, double s) {
     const bool root = limb.region == Region::kThigh || limb.region == Region::kUpperArm;
@@ -119,12 +139,8 @@ Interpenetration DeepestInterpenetration(const std::vector<BodyPiece>& posed,
                 continue;
             double s = 0;
             const double depth = PieceOverlap(posed[i], posed[k], &s);
-            const bool fold = FoldAtTheJoint(posed[i], posed[k], s);
-            double& deepest = fold ? out.fold_m : out.depth_m;
-            if (depth <= deepest) continue;
-            deepest = depth;
-            (fold ? out.fold_a : out.piece_a) = static_cast<int>(i);
-            (fold ? out.fold_b : out.piece_b) = static_cast<int>(k);
+            out.Keep(FoldAtTheJoint(posed[i], posed[k], s), depth, static_cast<int>(i),
+                     static_cast<int>(k));
         }
     }
     return out;
@@ -148,22 +164,7 @@ BodyMotionCheck CheckBodyMotion(const SkinnedBody& body, const mocap::Clip& clip
             out.lowest_point_m = static_cast<double>(vertices[i].z()), out.lowest_frame = f;
             out.lowest_part = PartOfJoint(body.plan(), mesh.weights[i].joint[0]);
         }
-        const std::vector<BodyPiece> pieces = body.PosePieces(frame);
-        const Interpenetration deepest = DeepestInterpenetration(pieces, body.plan().parents);
-        const auto names = [&](int a, int b) {
-            return PieceName(pieces[static_cast<size_t>(a)]) + " in " +
-                   PieceName(pieces[static_cast<size_t>(b)]);
-        };
-        if (deepest.depth_m > out.interpenetration_max_m) {
-            out.interpenetration_max_m = deepest.depth_m;
-            out.interpenetration_frame = f;
-            out.interpenetration_parts = names(deepest.piece_a, deepest.piece_b);
-        }
-        if (deepest.fold_m > out.fold_max_m) {
-            out.fold_max_m = deepest.fold_m;
-            out.fold_frame = f;
-            out.fold_parts = names(deepest.fold_a, deepest.fold_b);
-        }
+        KeepDeepestOverlaps(body.PosePieces(frame), body.plan().parents, f, out);
         ++out.frames;
     }
     return out;

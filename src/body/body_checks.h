@@ -35,6 +35,13 @@ struct Interpenetration {
     int piece_a = -1, piece_b = -1;
     double fold_m = 0;
     int fold_a = -1, fold_b = -1;
+    void Keep(bool fold, double depth, int a, int b) {
+        double& deepest = fold ? fold_m : depth_m;
+        if (depth <= deepest) return;
+        deepest = depth;
+        (fold ? fold_a : piece_a) = a;
+        (fold ? fold_b : piece_b) = b;
+    }
 };
 Interpenetration DeepestInterpenetration(const std::vector<BodyPiece>& posed,
                                          const std::vector<int>& parents);

@@ -80,10 +80,10 @@ class PieceSizer {
     }
 
   private:
+    // An ankle about 7 cm across, as measured ones are: a walk's swing foot passes the other
+    // ankle within a few centimetres.
     bool LegPiece(int p, size_t side, BodyPiece& piece) const {
         if (p == hips_[side]) return Set(piece, Region::kThigh, 0.078, 0.054);
-        // An ankle about 7 cm across, as measured ones are: a walk's swing foot passes the
-        // other ankle within a few centimetres.
         if (p == knees_[side]) return Set(piece, Region::kShin, 0.052, 0.036);
         if (p == ankles_[side]) return Set(piece, Region::kFoot, 0.038, 0.031);
         return Set(piece, Region::kFoot, 0.031, 0.025);  // toes

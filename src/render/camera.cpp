@@ -86,8 +86,9 @@ Camera PlaceDemoCamera(const Framing& f, float aspect, const Eigen::Vector2f& h,
 }
 
 // Where, within the next 1.5 s from frame k, the character comes within 0.6 m of an
-// obstacle: the point on its path, and that obstacle. None when it meets none.
-bool NextMeeting(const Framing& f, int k, Eigen::Vector2f& at, Eigen::AlignedBox3f& obstacle) {
+// obstacle: the point on its path, and the obstacle's top (at most 2.5 m). None when it
+// meets none.
+bool NextMeeting(const Framing& f, int k, Eigen::Vector2f& at, float& top) {
     const int n = static_cast<int>(f.trajectory.size());
     const int ahead = static_cast<int>(std::lround(1.5f * f.fps));
     for (int q = k; q <= std::min(n - 1, k + ahead); ++q) {
@@ -96,7 +97,7 @@ bool NextMeeting(const Framing& f, int k, Eigen::Vector2f& at, Eigen::AlignedBox
             const Eigen::AlignedBox2f flat(box.min().head<2>(), box.max().head<2>());
             if (flat.exteriorDistance(p) > 0.6f) continue;
             at = p;
-            obstacle = box;
+            top = std::clamp(box.max().z(), 0.0f, 2.5f);
             return true;
         }
     }
@@ -116,10 +117,8 @@ float DemoReach(const Framing& f, float aspect, const Eigen::Vector2f& h,
                 const Eigen::Vector2f& aim, int k) {
     constexpr float kBody = 0.9f;  // metres either side of the aim, the character alone
     Eigen::Vector2f at;
-    Eigen::AlignedBox3f obstacle;
-    if (!NextMeeting(f, k, at, obstacle)) return kBody;
-    const float top = std::clamp(obstacle.max().z(), 0.0f, 2.5f);
-    float reach = kBody;
+    float top = 0, reach = kBody;
+    if (!NextMeeting(f, k, at, top)) return kBody;
     for (int step = 0; step < 12; ++step, reach *= 1.12f) {
         const Camera c = PlaceDemoCamera(f, aspect, h, aim, reach);
         if (InView(c, {at.x(), at.y(), 0}) && InView(c, {at.x(), at.y(), top})) break;
@@ -134,35 +133,31 @@ Camera DemoCamera(const Framing& f, float aspect, int frame) {
     if (n == 0)
         return Framed(SideForward(travel, 18), Eigen::Vector3f::UnitZ(), f.bounds, f.vfov_deg,
                       aspect);
-    const int lead = static_cast<int>(std::lround(1.0f * f.fps));  // aim 1 s ahead ...
-    const int half = static_cast<int>(std::lround(1.0f * f.fps));  // ... heading over 2 s
+    const int second = static_cast<int>(std::lround(f.fps));  // aim 1 s ahead, heading over 2 s
     auto at = [&](int k) { return f.trajectory[static_cast<size_t>(std::clamp(k, 0, n - 1))]; };
     auto aim = [&](int k) -> Eigen::Vector2f {
-        return (0.75f * at(k) + 0.25f * at(k + lead)).head<2>();
+        return (0.75f * at(k) + 0.25f * at(k + second)).head<2>();
     };
     Eigen::Vector2f heading = travel;
     auto heading_goal = [&](int k) {
-        const Eigen::Vector2f d = (at(k + half) - at(k - half)).head<2>();
+        const Eigen::Vector2f d = (at(k + second) - at(k - second)).head<2>();
         if (d.norm() > 0.2f) heading = d.normalized();  // standing still keeps the last one
         return heading;
     };
     // Replayed from the first frame, so any frame is rendered the same on its own. The reach
     // widens and narrows through the same kind of spring: the camera pulls back and closes
     // in smoothly, never cuts.
-    DampedValue target{aim(0), Eigen::Vector2f::Zero()},
-        dir{heading_goal(0), Eigen::Vector2f::Zero()},
-        reach{Eigen::Vector2f::Constant(DemoReach(f, aspect, dir.x, aim(0), 0)),
-              Eigen::Vector2f::Zero()};
+    DampedValue target{aim(0)}, dir{heading_goal(0)};
+    DampedValue reach{Eigen::Vector2f::Constant(DemoReach(f, aspect, dir.x, aim(0), 0))};
+    auto facing = [&] { return dir.x.norm() > 1e-6f ? dir.x.normalized().eval() : travel; };
     const float dt = 1 / f.fps;
-    const int last = std::clamp(frame, 0, n - 1);
-    for (int k = 1; k <= last; ++k) {
+    for (int k = 1; k <= std::clamp(frame, 0, n - 1); ++k) {
         target.Step(aim(k), 2.5f, dt);        // about 0.4 s behind its goal
         dir.Step(heading_goal(k), 1.2f, dt);  // turns take about a second to follow
-        const Eigen::Vector2f h = dir.x.norm() > 1e-6f ? dir.x.normalized() : travel;
-        reach.Step(Eigen::Vector2f::Constant(DemoReach(f, aspect, h, target.x, k)), 1.5f, dt);
+        reach.Step(Eigen::Vector2f::Constant(DemoReach(f, aspect, facing(), target.x, k)), 1.5f,
+                   dt);
     }
-    const Eigen::Vector2f h = dir.x.norm() > 1e-6f ? dir.x.normalized() : travel;
-    return PlaceDemoCamera(f, aspect, h, target.x, reach.x.x());
+    return PlaceDemoCamera(f, aspect, facing(), target.x, reach.x.x());
 }
 
 }  // namespace

@@ -69,6 +69,11 @@ Eigen::Vector3f ClosestPointOnTriangle(const Eigen::Vector3f& p, const Eigen::Ve
     return a + ab * (vb * denom) + ac * (vc * denom);
 }
 
+// What a white surface sends back under its sun and sky terms.
+Rgb LightOf(const Lighting& L, const StaticLight& terms) {
+    return L.sun * terms.sun * Rgb::Ones() + L.sky * terms.sky;
+}
+
 bool SameLighting(const Lighting& a, const Lighting& b) {
     return a.to_sun == b.to_sun && a.sun == b.sun && a.sun_angle_deg == b.sun_angle_deg &&
            a.sky_zenith == b.sky_zenith && a.sky_horizon == b.sky_horizon && a.sky == b.sky &&
@@ -99,9 +104,7 @@ StaticLightingCache::StaticLightingCache(const RenderWorld& world, const RenderS
     grid_ =
         std::max(2, static_cast<int>(std::lround(std::sqrt(std::max(4, settings.cache_samples)))));
     samples_ = grid_ * grid_;
-    const StaticLight open_floor = OpenSky(Eigen::Vector3f::UnitZ());
-    open_floor_ = L.sun * open_floor.sun * Rgb::Ones() + L.sky * open_floor.sky;
-
+    open_floor_ = LightOf(L, OpenSky(Eigen::Vector3f::UnitZ()));
     for (const Mesh& m : w.meshes) {
         Eigen::AlignedBox3f bounds;
         for (const auto& v : m.vertices) bounds.extend(v);
@@ -378,41 +381,42 @@ void StaticLightingCache::Build(const RenderWorld& world) {
         ch.open[0] = OpenSky(ch.normal);
         if (ch.sides > 1) ch.open[1] = OpenSky(-ch.normal);
     });
-    const std::uint64_t seed = core::HashCombine(settings_.seed, 0x11e7ca5eull);
     RTCScene scene = world.static_scene();
     std::atomic<std::uint64_t> rays{0};
-    const auto pass = [&](int level) {
+    for (int level = 0; level < kLevels; ++level) {
         tbb::parallel_for(tbb::blocked_range<std::size_t>(0, total, 256), [&](const auto& range) {
             if (core::InterruptRequested()) return;  // Ctrl-C: the build is dropped below
             std::uint64_t traced = 0;
-            for (std::size_t k = range.begin(); k != range.end(); ++k) {
-                const Site at = SiteOf(k);
-                if (LevelOf(at.i, at.j, at.chart->nu, at.chart->nv) != level) continue;
-                PixelRng rng(core::HashCombine(seed, k));
-                Texel& t = texels[k];
-                if (level == 0) {
-                    t.sun = EstimateSun(scene, at, rng, traced);
-                    EstimateSky(scene, at, rng, traced, t);
-                    continue;
-                }
-                const Corners c = CornersOf(texels, at, Step(level - 1));
-                if (!SunFromCoarse(scene, c, at, traced, t.sun))
-                    t.sun = EstimateSun(scene, at, rng, traced);
-                if (!SkyFromCoarse(c, at, t)) EstimateSky(scene, at, rng, traced, t);
-            }
+            for (std::size_t k = range.begin(); k != range.end(); ++k)
+                EstimateTexel(scene, level, k, texels, traced);
             rays += traced;
         });
-    };
-    for (int level = 0; level < kLevels; ++level) pass(level);
+    }
     core::ThrowIfInterrupted();
     rays_ = rays;
-    const Lighting& L = settings_.lighting;
-    light_.resize(total);
-    for (std::size_t k = 0; k < total; ++k) {
-        const Texel& t = texels[k];
-        const Rgb light = L.sun * t.sun * Rgb::Ones() + L.sky * t.sky;
-        light_[k] =
-            t.valid ? Eigen::Array4f(light.x(), light.y(), light.z(), 1) : Eigen::Array4f::Zero();
+    Pack(texels);
+}
+
+// Texel k, when it lies on `level`: in full on the coarsest, else each term from the four
+// around it on the level before where they agree.
+void StaticLightingCache::EstimateTexel(RTCScene scene, int level, std::size_t k,
+                                        std::vector<Texel>& texels, std::uint64_t& traced) const {
+    const Site at = SiteOf(k);
+    if (LevelOf(at.i, at.j, at.chart->nu, at.chart->nv) != level) return;
+    PixelRng rng(core::HashCombine(core::HashCombine(settings_.seed, 0x11e7ca5eull), k));
+    Texel& t = texels[k];
+    const Corners c = level > 0 ? CornersOf(texels, at, Step(level - 1)) : Corners{};
+    if (level == 0 || !SunFromCoarse(scene, c, at, traced, t.sun))
+        t.sun = EstimateSun(scene, at, rng, traced);
+    if (level == 0 || !SkyFromCoarse(c, at, t)) EstimateSky(scene, at, rng, traced, t);
+}
+
+void StaticLightingCache::Pack(const std::vector<Texel>& texels) {
+    light_.resize(texels.size());
+    for (std::size_t k = 0; k < texels.size(); ++k) {
+        const Rgb light = LightOf(settings_.lighting, texels[k]);
+        light_[k] = texels[k].valid ? Eigen::Array4f(light.x(), light.y(), light.z(), 1)
+                                    : Eigen::Array4f::Zero();
     }
 }
 
@@ -443,12 +447,10 @@ Rgb StaticLightingCache::Light(unsigned geometry, unsigned primitive, const Eige
             if (floor_rects_[c].contains(p.head<2>())) return Interpolate(charts_[c], 0, p);
         return open_floor_;
     }
-    const std::size_t mesh = geometry - 1;
-    if (mesh >= mesh_chart_.size()) return open_floor_;
-    const std::size_t c = mesh_chart_[mesh] + primitive;
+    const std::size_t c =
+        geometry - 1 < mesh_chart_.size() ? mesh_chart_[geometry - 1] + primitive : charts_.size();
     if (c >= charts_.size()) return open_floor_;
-    const Chart& ch = charts_[c];
-    return Interpolate(ch, facing.dot(ch.normal) >= 0 ? 0 : 1, p);
+    return Interpolate(charts_[c], facing.dot(charts_[c].normal) >= 0 ? 0 : 1, p);
 }
 
 bool StaticLightingCache::Matches(const RenderSettings& s) const {

@@ -54,10 +54,8 @@ class StaticLightingCache {
   private:
     // Lays out the charts; `build` then estimates their texels.
     StaticLightingCache(const RenderWorld& world, const RenderSettings& settings, bool build);
-    struct Texel {  // while building
-        float sun = 0;
-        Rgb sky = Rgb::Zero();
-        bool valid = true;  // false: inside or right under geometry
+    struct Texel : StaticLight {  // while building
+        bool valid = true;        // false: inside or right under geometry
     };
     // A planar chart: texel (i, j) of side k sits at origin + s u + t v, s = (i + 0.5) / nu,
     // t = (j + 0.5) / nv (a triangle's texels outside it move to its nearest point).
@@ -85,13 +83,16 @@ class StaticLightingCache {
     void AddChart(const Eigen::Vector3f& a, const Eigen::Vector3f& b, const Eigen::Vector3f& c,
                   bool triangle, int sides, float texel_m);
     void Build(const RenderWorld& world);
+    void EstimateTexel(RTCScene scene, int level, std::size_t k, std::vector<Texel>& texels,
+                       std::uint64_t& traced) const;
+    void Pack(const std::vector<Texel>& texels);
     Site SiteOf(std::size_t k) const;
     float EstimateSun(RTCScene scene, const Site& at, sampling::PixelRng& rng,
                       std::uint64_t& traced) const;
     void EstimateSky(RTCScene scene, const Site& at, sampling::PixelRng& rng, std::uint64_t& traced,
                      Texel& out) const;
     struct Corners {
-        const Texel* t[4];
+        const Texel* t[4] = {};
         float fx = 0, fy = 0;
     };
     Corners CornersOf(const std::vector<Texel>& texels, const Site& at, int step) const;

@@ -98,10 +98,8 @@ float GrainNoise(const Eigen::Vector3f& p, float scale_m, float footprint_m, int
         // An octave finer than two footprints would alias: it fades out to its mean, 0.
         const float keep = footprint_m > 0 ? std::clamp(scale / footprint_m - 1, 0.0f, 1.0f) : 1;
         // An irrational-ish offset per octave keeps their lattices from lining up.
-        if (keep > 0)
-            sum +=
-                keep * amplitude *
-                ValueNoise(p / scale + Eigen::Vector3f::Constant(17.31f * static_cast<float>(o)));
+        sum += keep * amplitude *
+               ValueNoise(p / scale + Eigen::Vector3f::Constant(17.31f * static_cast<float>(o)));
         norm += amplitude;
     }
     return norm > 0 ? sum / norm : 0;

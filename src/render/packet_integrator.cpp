@@ -26,7 +26,10 @@ bool RayMeetsBox(const Eigen::Vector3f& o, const Eigen::Vector3f& d, float tfar,
                  const Eigen::AlignedBox3f& box) {
     if (box.isEmpty()) return false;
     const Eigen::Array3f inv = d.array().inverse();
-    const Eigen::Array3f a = (box.min() - o).array() * inv, b = (box.max() - o).array() * inv;
+    return SlabsMeet((box.min() - o).array() * inv, (box.max() - o).array() * inv, tfar);
+}
+
+bool SlabsMeet(const Eigen::Array3f& a, const Eigen::Array3f& b, float tfar) {
     float t0 = 0, t1 = tfar;
     for (int k = 0; k < 3; ++k) {
         t0 = std::max(t0, std::min(a[k], b[k]));
@@ -88,7 +91,6 @@ PacketIntegrator::PacketIntegrator(const RenderWorld& world, const Camera& cam,
       sun_radius_(std::tan(L_.sun_angle_deg * kPi / 180.0f)),
       frame_seed_(core::HashCombine(s.seed, static_cast<std::uint64_t>(frame))) {
     Basis(to_sun_, sun_t_, sun_b_);
-    inv_to_sun_ = InverseDirection(to_sun_);
     sun_disc_cos_ = std::cos(std::max(L_.sun_angle_deg, 0.5f) * kPi / 180.0f);
     pixel_angle_ = 2 * cam.tan_half_vfov / static_cast<float>(std::max(1, s.height));
     character_ = world.dynamic_bounds();
@@ -327,17 +329,10 @@ Rgb PacketIntegrator::HitAlbedo(int l, unsigned instance, const Eigen::Vector3f&
 void PacketIntegrator::NearTheCharacter(int l) {
     const Eigen::Vector3f& p = point_[l];
     near_sky_[l] = character_.squaredExteriorDistance(p) < L_.ao_distance_m * L_.ao_distance_m;
-    near_sun_[l] = false;
-    if (!s_.shadows) return;
     const float grow = 1.01f * sun_radius_ * ((character_.center() - p).norm() + half_diagonal_);
-    const Eigen::Array3f a = (character_.min().array() - grow - p.array()) * inv_to_sun_,
-                         b = (character_.max().array() + grow - p.array()) * inv_to_sun_;
-    float t0 = 0, t1 = 1e30f;
-    for (int k = 0; k < 3; ++k) {
-        t0 = std::max(t0, std::min(a[k], b[k]));
-        t1 = std::min(t1, std::max(a[k], b[k]));
-    }
-    near_sun_[l] = t0 <= t1;
+    near_sun_[l] =
+        s_.shadows && SlabsMeet((character_.min().array() - grow - p.array()) * inv_sun_,
+                                (character_.max().array() + grow - p.array()) * inv_sun_, 1e30f);
 }
 
 int PacketIntegrator::ShadeHits() {

@@ -70,6 +70,9 @@ std::uint64_t Ticks();
 // Whether the ray o + t d, 0 <= t <= tfar, meets the box (slabs).
 bool RayMeetsBox(const Eigen::Vector3f& o, const Eigen::Vector3f& d, float tfar,
                  const Eigen::AlignedBox3f& box);
+// Whether the slabs [a_k, b_k] (either order) along a ray, its box's faces' distances over
+// its direction per axis, overlap within [0, tfar].
+bool SlabsMeet(const Eigen::Array3f& a, const Eigen::Array3f& b, float tfar);
 // 1 / d per axis (+-inf along an axis d is square to), for slab tests of many boxes.
 MOCAPNAV_MEANS_DIVISION_BY_ZERO
 inline Eigen::Array3f InverseDirection(const Eigen::Vector3f& d) { return d.array().inverse(); }
@@ -124,10 +127,10 @@ class PacketIntegrator {
     const StaticLightingCache* cache_;
     const int spp_;
     const Eigen::Vector3f to_sun_;
+    const Eigen::Array3f inv_sun_ = InverseDirection(to_sun_);
     const float sun_radius_;
     const std::uint64_t frame_seed_;
     Eigen::Vector3f sun_t_, sun_b_;
-    Eigen::Array3f inv_to_sun_;
     float sun_disc_cos_ = 1;
     float pixel_angle_ = 0;          // radians a pixel spans
     Eigen::AlignedBox3f character_;  // the moving shapes' bounds, a hair larger

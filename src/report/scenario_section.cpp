@@ -263,6 +263,16 @@ std::string RenderLine(const json& m) {
 
 // Links to the data files.
 // What the character was drawn as, how it shows and its body's checks (render.json's).
+// The skinned body's checks over every frame (render.json's `body`), as a clause.
+std::string SkinnedBodyChecks(const json& b) {
+    return fmt::format(
+        "; skinned body of {} triangles: deepest part in another {:.1f} cm ({}), deepest fold "
+        "at a hip or shoulder {:.1f} cm, volume within {:.1f}%, lowest point {:.1f} cm",
+        b.value("triangles", 0), 100 * b.value("interpenetration_max_m", 0.0),
+        Html(b.value("interpenetration_parts", "")), 100 * b.value("fold_max_m", 0.0),
+        100 * b.value("volume_deviation_max", 0.0), 100 * b.value("lowest_point_m", 0.0));
+}
+
 std::string BodyLine(const json& m) {
     if (!m.contains("render") || !m["render"].is_object()) return "";
     const json& r = m["render"];
@@ -274,15 +284,8 @@ std::string BodyLine(const json& m) {
         if (r.value("cutaway_frames", 0) > 0)
             h += fmt::format(" ({} frames cut away)", r.value("cutaway_frames", 0));
     }
-    if (r.contains("body") && r["body"].is_object() && r["body"].value("kind", "") == "skinned") {
-        const json& b = r["body"];
-        h += fmt::format(
-            "; skinned body of {} triangles: deepest part in another {:.1f} cm ({}), deepest "
-            "fold at a hip or shoulder {:.1f} cm, volume within {:.1f}%, lowest point {:.1f} cm",
-            b.value("triangles", 0), 100 * b.value("interpenetration_max_m", 0.0),
-            Html(b.value("interpenetration_parts", "")), 100 * b.value("fold_max_m", 0.0),
-            100 * b.value("volume_deviation_max", 0.0), 100 * b.value("lowest_point_m", 0.0));
-    }
+    if (r.contains("body") && r["body"].is_object() && r["body"].value("kind", "") == "skinned")
+        h += SkinnedBodyChecks(r["body"]);
     return h.empty() ? "" : "<p class=muted>" + h + "</p>\n";
 }
 

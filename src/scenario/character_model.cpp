@@ -23,6 +23,21 @@ render::Rgb PieceColor(const body::BodyPiece& p, const std::optional<render::Rgb
     return {0.62f, 0.60f, 0.56f};
 }
 
+// The body's checks over every frame of its motion, as render.json's `body` gives them.
+nlohmann::json CheckFields(const body::BodyMotionCheck& check) {
+    return {{"frames_checked", check.frames},
+            {"interpenetration_max_m", check.interpenetration_max_m},
+            {"interpenetration_frame", check.interpenetration_frame},
+            {"interpenetration_parts", check.interpenetration_parts},
+            {"fold_max_m", check.fold_max_m},
+            {"fold_frame", check.fold_frame},
+            {"fold_parts", check.fold_parts},
+            {"volume_deviation_max", check.volume_deviation_max},
+            {"lowest_point_m", check.lowest_point_m},
+            {"lowest_frame", check.lowest_frame},
+            {"lowest_part", check.lowest_part}};
+}
+
 }  // namespace
 
 bool ParseBodyKind(std::string_view text, BodyKind& kind) {
@@ -48,23 +63,14 @@ nlohmann::json CharacterModel::Describe() const {
     const body::MeshTopology topology = body::CheckTopology(mesh.triangles);
     const core::Stopwatch watch;
     const body::BodyMotionCheck check = body::CheckBodyMotion(*body_, motion_);
-    return {{"kind", "skinned"},
-            {"vertices", mesh.vertices.size()},
-            {"triangles", mesh.triangles.size()},
-            {"build_s", build_s_},
-            {"closed_manifold", topology.closed_manifold()},
-            {"frames_checked", check.frames},
-            {"check_ms_per_frame", 1e3 * watch.Elapsed() / std::max(1, check.frames)},
-            {"interpenetration_max_m", check.interpenetration_max_m},
-            {"interpenetration_frame", check.interpenetration_frame},
-            {"interpenetration_parts", check.interpenetration_parts},
-            {"fold_max_m", check.fold_max_m},
-            {"fold_frame", check.fold_frame},
-            {"fold_parts", check.fold_parts},
-            {"volume_deviation_max", check.volume_deviation_max},
-            {"lowest_point_m", check.lowest_point_m},
-            {"lowest_frame", check.lowest_frame},
-            {"lowest_part", check.lowest_part}};
+    nlohmann::json out = CheckFields(check);
+    out.update({{"kind", "skinned"},
+                {"vertices", mesh.vertices.size()},
+                {"triangles", mesh.triangles.size()},
+                {"build_s", build_s_},
+                {"closed_manifold", topology.closed_manifold()},
+                {"check_ms_per_frame", 1e3 * watch.Elapsed() / std::max(1, check.frames)}});
+    return out;
 }
 
 render::CharacterPoseFn CharacterModel::PoseFn() const {

@@ -146,47 +146,54 @@ TEST(CachedRenderCheck, SamePixelsWhateverTheThreadCount) {
     EXPECT_EQ(one.rgb, four.rgb);
 }
 
+// A 1 m cube on the floor, the sun straight above, a uniform sky of 0.5: a cache of the sun
+// alone and one of the sky alone, so that each term is read on its own.
+struct CubeOnTheFloor {
+    static StaticWorld World() {
+        StaticWorld w = testing::PlainFloor(0.5f);
+        w.meshes.push_back(testing::BoxMesh({0, 0, 0.5f}, {1, 1, 1}, {0.5f, 0.5f, 0.5f}));
+        return w;
+    }
+    static RenderSettings Lit(bool by_sun) {
+        RenderSettings s;
+        s.lighting = testing::SunOnly({0.3f, 0, 1}, by_sun ? 1 : 0);
+        s.lighting.sky = by_sun ? 0 : 1;
+        s.lighting.sky_zenith = s.lighting.sky_horizon = Rgb::Constant(0.5f);
+        return s;
+    }
+    float Sun(unsigned g, unsigned t, const Eigen::Vector3f& p) const {
+        return sun.Light(g, t, p, Eigen::Vector3f::UnitZ()).x();
+    }
+    float Sky(unsigned g, unsigned t, const Eigen::Vector3f& p) const {
+        return sky.Light(g, t, p, Eigen::Vector3f::UnitZ()).x();
+    }
+    RenderWorld world{TestDevice(), World()};
+    StaticLightingCache sun{world, Lit(true)}, sky{world, Lit(false)};
+};
+
 TEST(StaticLightingCache, OpenFloorShadowAndContact) {
-    // A 1 m cube on the floor, the sun straight above, a uniform sky of 0.5; one cache of the
-    // sun alone and one of the sky alone, so that each term is read on its own.
-    StaticWorld w = testing::PlainFloor(0.5f);
-    w.meshes.push_back(testing::BoxMesh({0, 0, 0.5f}, {1, 1, 1}, {0.5f, 0.5f, 0.5f}));
-    RenderWorld world(TestDevice(), w);
-    world.SetDynamic({});
-    RenderSettings sun;
-    sun.lighting = testing::SunOnly({0.3f, 0, 1}, 1);
-    RenderSettings sky = sun;
-    sky.lighting.sun = 0;
-    sky.lighting.sky = 1;
-    sky.lighting.sky_zenith = sky.lighting.sky_horizon = Rgb::Constant(0.5f);
-    const StaticLightingCache sun_cache(world, sun), sky_cache(world, sky);
-    const auto sun_at = [&](unsigned g, unsigned t, const Eigen::Vector3f& p) {
-        return sun_cache.Light(g, t, p, Eigen::Vector3f::UnitZ()).x();
-    };
-    const auto sky_at = [&](unsigned g, unsigned t, const Eigen::Vector3f& p) {
-        return sky_cache.Light(g, t, p, Eigen::Vector3f::UnitZ()).x();
-    };
+    const CubeOnTheFloor c;
     const float cos_sun = Eigen::Vector3f(0.3f, 0, 1).normalized().z();
     // Far from the cube: the open sky and the unshadowed sun.
-    EXPECT_NEAR(sun_at(0, 0, {4, 4, 0}), cos_sun, 1e-4f);
-    EXPECT_NEAR(sky_at(0, 0, {4, 4, 0}), 0.5f, 1e-4f);
+    EXPECT_NEAR(c.Sun(0, 0, {4, 4, 0}), cos_sun, 1e-4f);
+    EXPECT_NEAR(c.Sky(0, 0, {4, 4, 0}), 0.5f, 1e-4f);
     // Beside the cube, away from the sun (-x): in its shadow, and some sky hidden.
-    EXPECT_NEAR(sun_at(0, 0, {-0.6f, 0, 0}), 0, 1e-4f);
-    EXPECT_LT(sky_at(0, 0, {-0.6f, 0, 0}), 0.45f);
-    EXPECT_GT(sky_at(0, 0, {-0.6f, 0, 0}), 0.2f);
+    EXPECT_NEAR(c.Sun(0, 0, {-0.6f, 0, 0}), 0, 1e-4f);
+    EXPECT_LT(c.Sky(0, 0, {-0.6f, 0, 0}), 0.45f);
+    EXPECT_GT(c.Sky(0, 0, {-0.6f, 0, 0}), 0.2f);
     // On the sun's side, lit; farther away, more sky.
-    EXPECT_NEAR(sun_at(0, 0, {0.7f, 0, 0}), cos_sun, 1e-4f);
-    EXPECT_LT(sky_at(0, 0, {0.7f, 0, 0}), sky_at(0, 0, {1.5f, 0, 0}));
+    EXPECT_NEAR(c.Sun(0, 0, {0.7f, 0, 0}), cos_sun, 1e-4f);
+    EXPECT_LT(c.Sky(0, 0, {0.7f, 0, 0}), c.Sky(0, 0, {1.5f, 0, 0}));
     // The cube's top sees the whole sky (it is the highest thing) and the sun.
     int tops = 0;
     for (unsigned t = 0; t < 12; ++t) {
-        if (std::abs(sun_at(1, t, {0.1f, 0.1f, 1.0f}) - cos_sun) > 1e-3f) continue;  // not a top
-        EXPECT_NEAR(sky_at(1, t, {0.1f, 0.1f, 1.0f}), 0.5f, 0.02f);
+        if (std::abs(c.Sun(1, t, {0.1f, 0.1f, 1.0f}) - cos_sun) > 1e-3f) continue;  // not a top
+        EXPECT_NEAR(c.Sky(1, t, {0.1f, 0.1f, 1.0f}), 0.5f, 0.02f);
         ++tops;
     }
     EXPECT_EQ(tops, 2);  // the top face's two triangles, and only they, see the sun head-on
-    EXPECT_GT(sun_cache.rays(), 0u);
-    EXPECT_GT(sun_cache.texels(), 0u);
+    EXPECT_GT(c.sun.rays(), 0u);
+    EXPECT_GT(c.sun.texels(), 0u);
 }
 
 TEST(StaticLightingCache, RebuiltOnlyWhenTheLightingChanges) {

@@ -73,6 +73,25 @@ Result Prepare(const std::string& name) {
 
 class PaperScene : public ::testing::TestWithParam<const char*> {};
 
+// The skinned body drawn over a motion: closed and 2-manifold, its volume within 5% of the
+// bind pose's in every frame, its lowest point at most 1 cm under the floor, no limb in
+// another part by more than 1 cm, and no fold at a hip deeper than 4 cm (a deep bend folds
+// the belly onto the thigh).
+void ExpectTheBodyHolds(const World& w, const SynthesisResult& motion, const std::string& name) {
+    const mocap::Clip clip =
+        mocap::ClipFromDocument(ToBvh(*w.library, motion), name, w.library->rig.unit_to_m);
+    const body::SkinnedBody body =
+        body::SkinnedBody::Of(clip, mocap::MapBodyParts(*clip.skeleton, clip.name));
+    EXPECT_TRUE(body::CheckTopology(body.mesh().triangles).closed_manifold()) << name;
+    const body::BodyMotionCheck check = body::CheckBodyMotion(body, clip);
+    EXPECT_LE(check.volume_deviation_max, 0.05) << name;
+    EXPECT_GE(check.lowest_point_m, -0.01)
+        << name << ": " << check.lowest_part << " at frame " << check.lowest_frame;
+    EXPECT_LE(check.interpenetration_max_m, 0.01) << name << ": " << check.interpenetration_parts
+                                                  << " at frame " << check.interpenetration_frame;
+    EXPECT_LE(check.fold_max_m, 0.04) << name << ": " << check.fold_parts;
+}
+
 TEST_P(PaperScene, FollowsThePathWithoutPenetratingAndTransitionsSmoothly) {
     MOCAPNAV_NEED_SHARED_DATA();
     const World& w = Shared();
@@ -126,24 +145,7 @@ TEST_P(PaperScene, FollowsThePathWithoutPenetratingAndTransitionsSmoothly) {
         lowest_ankle(motion.segments[0].first_frame, motion.segments[0].last_frame);
     EXPECT_GT(lowest_ankle(0, static_cast<int>(motion.frames.size()) - 1), walking - 0.03)
         << GetParam();
-    // The skinned body drawn over it: closed and 2-manifold, its volume within 5% of the bind
-    // pose's in every frame, its lowest point at most 1 cm under the floor, no limb in another
-    // part by more than 1.2 cm (1.1 cm in walk-jump-walk, a shin brushing the other foot after
-    // the landing) and no fold at a hip deeper than 4 cm (3.4 cm, the belly on the thigh in
-    // the bends).
-    const mocap::Clip clip =
-        mocap::ClipFromDocument(ToBvh(*w.library, motion), GetParam(), w.library->rig.unit_to_m);
-    const body::SkinnedBody body =
-        body::SkinnedBody::Of(clip, mocap::MapBodyParts(*clip.skeleton, clip.name));
-    EXPECT_TRUE(body::CheckTopology(body.mesh().triangles).closed_manifold()) << GetParam();
-    const body::BodyMotionCheck check = body::CheckBodyMotion(body, clip);
-    EXPECT_LE(check.volume_deviation_max, 0.05) << GetParam();
-    EXPECT_GE(check.lowest_point_m, -0.01)
-        << GetParam() << ": " << check.lowest_part << " at frame " << check.lowest_frame;
-    EXPECT_LE(check.interpenetration_max_m, 0.012)
-        << GetParam() << ": " << check.interpenetration_parts << " at frame "
-        << check.interpenetration_frame;
-    EXPECT_LE(check.fold_max_m, 0.04) << GetParam() << ": " << check.fold_parts;
+    ExpectTheBodyHolds(w, motion, GetParam());
 }
 
 INSTANTIATE_TEST_SUITE_P(All, PaperScene,
