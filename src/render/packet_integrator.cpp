@@ -19,13 +19,12 @@ std::uint64_t Ticks() {
 #endif
 }
 
-// An axis-parallel ray divides by zero: +-inf keeps the slabs right. Only a ray running
-// exactly in a slab's face gets a NaN, and may then count as missing the box.
-MOCAPNAV_MEANS_DIVISION_BY_ZERO
+// An axis-parallel ray's inverse direction is +-inf there, which keeps the slabs right. Only a
+// ray running exactly in a slab's face gets a NaN, and may then count as missing the box.
 bool RayMeetsBox(const Eigen::Vector3f& o, const Eigen::Vector3f& d, float tfar,
                  const Eigen::AlignedBox3f& box) {
     if (box.isEmpty()) return false;
-    const Eigen::Array3f inv = d.array().inverse();
+    const Eigen::Array3f inv = InverseDirection(d);
     return SlabsMeet((box.min() - o).array() * inv, (box.max() - o).array() * inv, tfar);
 }
 

@@ -73,9 +73,12 @@ bool RayMeetsBox(const Eigen::Vector3f& o, const Eigen::Vector3f& d, float tfar,
 // Whether the slabs [a_k, b_k] (either order) along a ray, its box's faces' distances over
 // its direction per axis, overlap within [0, tfar].
 bool SlabsMeet(const Eigen::Array3f& a, const Eigen::Array3f& b, float tfar);
-// 1 / d per axis (+-inf along an axis d is square to), for slab tests of many boxes.
+// 1 / d per axis (+-inf along an axis d is square to), for slab tests of many boxes. Divided
+// here rather than by Eigen's inverse(), whose functor the attribute would not cover.
 MOCAPNAV_MEANS_DIVISION_BY_ZERO
-inline Eigen::Array3f InverseDirection(const Eigen::Vector3f& d) { return d.array().inverse(); }
+inline Eigen::Array3f InverseDirection(const Eigen::Vector3f& d) {
+    return {1.0f / d.x(), 1.0f / d.y(), 1.0f / d.z()};
+}
 // Writes one lane's ray (see renderer.cpp on why unused lanes stay valid).
 void SetRay(RTCRay16& r, int l, const Eigen::Vector3f& org, const Eigen::Vector3f& dir, float tfar);
 // The geometric normal at a hit, facing the viewer (the ray's reverse if degenerate).
