@@ -348,17 +348,21 @@ bool StaticLightingCache::SkyFromCoarse(const Corners& c, const Site& at, Texel&
     return true;
 }
 
-StaticLightingCache::Site StaticLightingCache::SiteOf(std::size_t k) const {
+StaticLightingCache::Site StaticLightingCache::Locate(std::size_t k) const {
     const auto it = std::upper_bound(charts_.begin(), charts_.end(), k,
                                      [](std::size_t v, const Chart& c) { return v < c.first; });
     const Chart& ch = *(it - 1);
     const std::size_t local = k - ch.first, per_side = ch.size() / static_cast<size_t>(ch.sides);
-    Site at{&ch,
+    return {&ch,
             static_cast<int>(local / per_side),
             static_cast<int>((local % per_side) % static_cast<size_t>(ch.nu)),
             static_cast<int>((local % per_side) / static_cast<size_t>(ch.nu)),
             Eigen::Vector3f::Zero(),
             0};
+}
+
+void StaticLightingCache::PlaceRays(Site& at) const {
+    const Chart& ch = *at.chart;
     const float s = (static_cast<float>(at.i) + 0.5f) / static_cast<float>(ch.nu);
     const float t = (static_cast<float>(at.j) + 0.5f) / static_cast<float>(ch.nv);
     Eigen::Vector3f on = ch.origin + s * ch.u + t * ch.v;
@@ -366,7 +370,6 @@ StaticLightingCache::Site StaticLightingCache::SiteOf(std::size_t k) const {
     at.p = on + kEpsilon * (at.side == 0 ? ch.normal : Eigen::Vector3f(-ch.normal));
     at.near_m = 1.5f * std::max(ch.u.norm() / static_cast<float>(ch.nu),
                                 ch.v.norm() / static_cast<float>(ch.nv));
-    return at;
 }
 
 // One pass over the texels a level, each in parallel: the coarsest in full (sun and sky),
@@ -401,9 +404,10 @@ void StaticLightingCache::Build(const RenderWorld& world) {
 // around it on the level before where they agree.
 void StaticLightingCache::EstimateTexel(RTCScene scene, int level, std::size_t k,
                                         std::vector<Texel>& texels, std::uint64_t& traced) const {
-    const Site at = SiteOf(k);
+    Site at = Locate(k);
     if (LevelOf(at.i, at.j, at.chart->nu, at.chart->nv) != level) return;
-    PixelRng rng(core::HashCombine(core::HashCombine(settings_.seed, 0x11e7ca5eull), k));
+    PlaceRays(at);
+    PixelRng rng(core::HashCombine(texel_seed_, k));
     Texel& t = texels[k];
     const Corners c = level > 0 ? CornersOf(texels, at, Step(level - 1)) : Corners{};
     if (level == 0 || !SunFromCoarse(scene, c, at, traced, t.sun))

@@ -17,6 +17,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "core/rng.h"
 #include "render/renderer.h"
 #include "render/sampling.h"
 
@@ -86,7 +87,9 @@ class StaticLightingCache {
     void EstimateTexel(RTCScene scene, int level, std::size_t k, std::vector<Texel>& texels,
                        std::uint64_t& traced) const;
     void Pack(const std::vector<Texel>& texels);
-    Site SiteOf(std::size_t k) const;
+    // Texel k's chart, side, column and row; PlaceRays adds where its rays leave from.
+    Site Locate(std::size_t k) const;
+    void PlaceRays(Site& at) const;
     float EstimateSun(RTCScene scene, const Site& at, sampling::PixelRng& rng,
                       std::uint64_t& traced) const;
     void EstimateSky(RTCScene scene, const Site& at, sampling::PixelRng& rng, std::uint64_t& traced,
@@ -103,6 +106,8 @@ class StaticLightingCache {
     StaticLight OpenSky(const Eigen::Vector3f& n) const;
 
     RenderSettings settings_;  // the lighting and sampling it was built for
+    // Texel k draws from HashCombine(texel_seed_, k).
+    const std::uint64_t texel_seed_ = core::HashCombine(settings_.seed, 0x11e7ca5eull);
     Eigen::Vector3f to_sun_, sun_t_, sun_b_;
     float sun_radius_ = 0;
     int grid_ = 8, samples_ = 64;  // the full estimate's strata: grid_ x grid_ sky rays

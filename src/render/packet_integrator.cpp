@@ -309,8 +309,6 @@ void PacketIntegrator::CutAway(int l) {
     primary_.hit.u[l] = next.hit.u, primary_.hit.v[l] = next.hit.v;
 }
 
-// Surfaces: albedo, normal facing the viewer; misses see the sky; static surfaces in cached
-// mode their cached light. Returns the surfaces that still trace rays.
 // Lane l's albedo at its primary hit (the floor's checkerboard filtered over one pixel's width
 // of floor: the pixel's cone at this distance, stretched by the grazing angle, at most
 // tenfold), darkened on the porthole's rim.
@@ -334,6 +332,8 @@ void PacketIntegrator::NearTheCharacter(int l) {
                                 (character_.max().array() + grow - p.array()) * inv_sun_, 1e30f);
 }
 
+// Surfaces: albedo, normal facing the viewer; misses see the sky; static surfaces in cached
+// mode their cached light. Returns the surfaces that still trace rays.
 int PacketIntegrator::ShadeHits() {
     int shading = 0;
     for (int l = 0; l < kLanes; ++l) {

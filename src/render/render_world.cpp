@@ -206,8 +206,8 @@ void RenderWorld::UpdateMeshes(const std::vector<DynamicMesh>& meshes) {
     for (const DynamicMesh& m : meshes) nv += m.vertices.size(), nt += m.triangles.size();
     if (nt == 0) return Detach(mesh_, kMeshGeometry, mesh_capacity_);
     const size_t previous_vertices = mesh_normals_.size();
-    std::vector<Eigen::Vector3i> previous;
-    previous.swap(mesh_triangles_);
+    previous_triangles_.swap(mesh_triangles_);  // both keep their storage from frame to frame
+    mesh_triangles_.clear();
     mesh_normals_.clear();
     mesh_colors_.clear();
     for (const DynamicMesh& m : meshes) {
@@ -217,7 +217,8 @@ void RenderWorld::UpdateMeshes(const std::vector<DynamicMesh>& meshes) {
         mesh_normals_.insert(mesh_normals_.end(), m.normals.begin(), m.normals.end());
         mesh_colors_.insert(mesh_colors_.end(), m.triangle_colors.begin(), m.triangle_colors.end());
     }
-    const bool same = mesh_.get() && previous_vertices == nv && previous == mesh_triangles_;
+    const bool same =
+        mesh_.get() && previous_vertices == nv && previous_triangles_ == mesh_triangles_;
     if (!same) {
         if (mesh_.get()) rtcDetachGeometry(dynamic_.get(), kMeshGeometry);
         mesh_ = GeometryHandle(rtcNewGeometry(device_->get(), RTC_GEOMETRY_TYPE_TRIANGLE));

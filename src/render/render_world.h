@@ -76,7 +76,7 @@ class RenderWorld {
     GeometryHandle capsules_, spheres_, mesh_;
     size_t capsule_capacity_ = 0, sphere_capacity_ = 0, mesh_capacity_ = 0;
     std::vector<Rgb> capsule_colors_, sphere_colors_, mesh_colors_;
-    std::vector<Eigen::Vector3i> mesh_triangles_;
+    std::vector<Eigen::Vector3i> mesh_triangles_, previous_triangles_;  // this frame's, the last
     std::vector<Eigen::Vector3f> mesh_normals_;
     std::vector<MeshCreases> creases_;  // per mesh (empty for those without edge wear)
     Eigen::AlignedBox3f static_bounds_, dynamic_bounds_;

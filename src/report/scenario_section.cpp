@@ -261,8 +261,6 @@ std::string RenderLine(const json& m) {
         Seconds(m.value("wall_s", 0.0)), m.contains("seed") ? m["seed"].dump() : "?");
 }
 
-// Links to the data files.
-// What the character was drawn as, how it shows and its body's checks (render.json's).
 // The skinned body's checks over every frame (render.json's `body`), as a clause.
 std::string SkinnedBodyChecks(const json& b) {
     return fmt::format(
@@ -273,6 +271,7 @@ std::string SkinnedBodyChecks(const json& b) {
         100 * b.value("volume_deviation_max", 0.0), 100 * b.value("lowest_point_m", 0.0));
 }
 
+// What the character was drawn as, how it shows and its body's checks (render.json's).
 std::string BodyLine(const json& m) {
     if (!m.contains("render") || !m["render"].is_object()) return "";
     const json& r = m["render"];
@@ -289,6 +288,7 @@ std::string BodyLine(const json& m) {
     return h.empty() ? "" : "<p class=muted>" + h + "</p>\n";
 }
 
+// Links to the data files.
 std::string FileLinks(const ScenarioRecord& s, const ScenarioFiles& files) {
     const std::vector<std::pair<const char*, const char*>> kinds = {
         {"plan", "plan.json"},      {"path", "path.csv"},

@@ -8,6 +8,7 @@
 #include "render/cutaway.h"
 #include "render/render_world.h"
 #include "render/renderer.h"
+#include "render/single_rays.h"
 #include "render_test_scenes.h"
 
 namespace mocapnav::render {
@@ -87,24 +88,9 @@ TEST(Cutaway, ParsesItsModes) {
     EXPECT_FALSE(ParseCutawayMode("sometimes", m));
 }
 
-}  // namespace
-}  // namespace mocapnav::render
-
-namespace mocapnav::render {
-namespace {
-
 // Whether a ray straight down at (x, y) meets the moving shapes.
 bool HitsFromAbove(const RenderWorld& world, float x, float y) {
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
-    RTCRayHit rh{};
-    rh.ray.org_x = x, rh.ray.org_y = y, rh.ray.org_z = 5;
-    rh.ray.dir_z = -1;
-    rh.ray.tfar = 100;
-    rh.ray.mask = ~0u;
-    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-    rtcIntersect1(world.dynamic_scene(), &context, &rh);
-    return rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
+    return HitDistance(world.dynamic_scene(), {x, y, 5}, {0, 0, -1}, 0, 100, -1) >= 0;
 }
 
 // A moving mesh whose counts stay but whose triangles change (another body, the same size) is
