@@ -6,7 +6,7 @@ its own module's headers and those of modules listed before it in LAYERS, nothin
 import pathlib, re, sys
 
 # Lowest first. A synthesis room is a module of its own (src/synthesis/<room>/).
-LAYERS = ["core", "mocap", "anim", "body", "motiondb", "scene", "planner", "scenegen", "segment",
+LAYERS = ["core", "mocap", "anim", "body", "motiondb", "scene", "planner", "scenegen", "crowd", "segment",
           "synthesis/frames", "synthesis/locomotion", "synthesis/events", "synthesis/crawl",
           "synthesis/passes", "synthesis", "retarget", "render", "report", "compare",
           "scenario", "batch", "planbench", "app"]

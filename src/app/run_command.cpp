@@ -11,6 +11,7 @@
 #include "core/error.h"
 #include "report/figure.h"
 #include "retarget/humanoid_skeleton.h"
+#include "scenario/crowd_scenario.h"
 #include "scenario/pipeline.h"
 #include "scenario/plan_step.h"
 #include "scenario/scenario.h"
@@ -52,6 +53,26 @@ void PrintSummary(const scene::Scene& scene, const ScenarioResult& r, const std:
     std::printf("  timings: %s\n  outputs in %s\n", r.times.ToString().c_str(), output.c_str());
 }
 
+// The frames rendered so far, on one line of a terminal.
+void RenderProgressLine(int done, int total) {
+    std::fprintf(stderr, "\rrender: frame %d of %d", done, total);
+    if (done == total) std::fprintf(stderr, "\n");
+}
+
+// A scene of many characters: planned together, each synthesized; crowd.json says how it went.
+void RunCrowd(const scene::Scene& scene, const ScenarioSettings& s, const RunOptions& o) {
+    const auto shared = BuildSharedResources(o.data, LoadDatabaseConfig(o.config));
+    const CrowdResult r = RunCrowdScenario(*shared, scene, s, o.output);
+    std::printf(
+        "%s: %d of %zu characters solved (%d planning orders); closest bodies %.3f m apart "
+        "(%zu pairs under %.2f m)\n  roadmap %.2f s, planning %.2f s, synthesis %.2f s, "
+        "separation check %.2f s; outputs in %s\n",
+        scene.name.c_str(), r.plan.solved(), r.plan.agents.size(), r.plan.orders_tried,
+        r.separation.min_m, r.separation.under_margin.size(), r.margin_m, r.roadmap_s,
+        r.plan.seconds, r.synthesis_s, r.separation_s, o.output.c_str());
+    if (!r.separation.under_margin.empty()) ExitCode() = 1;
+}
+
 void RunRun(const RunOptions& o) {
     const scene::Scene scene = scene::LoadScene(o.scene);
     ScenarioSettings s = ScenarioSettingsFrom(scene);
@@ -74,13 +95,8 @@ void RunRun(const RunOptions& o) {
     if (o.margin_s >= 0) s.segmentation.margin_s = o.margin_s;
     s.render = !o.no_render;
     s.render_options = o.render.Resolve(!o.no_video, o.strobe);
-    const bool tty = isatty(fileno(stderr));
-    if (tty) {
-        s.render_progress = [](int done, int total) {
-            std::fprintf(stderr, "\rrender: frame %d of %d", done, total);
-            if (done == total) std::fprintf(stderr, "\n");
-        };
-    }
+    if (isatty(fileno(stderr))) s.render_progress = RenderProgressLine;
+    if (!scene.characters.empty()) return RunCrowd(scene, s, o);
     const auto shared = BuildSharedResources(o.data, LoadDatabaseConfig(o.config));
     const ScenarioResult r = RunScenario(*shared, scene, s, o.output);
     using core::ScenarioStatus;

@@ -14,7 +14,7 @@ namespace {
 
 struct GenerateOptions {
     std::string family, output = "scenes_out";
-    int count = 10;
+    int count = 10, characters = 100;
     long seed = 1;
     double stature = 0;
     DataOptions data;
@@ -34,9 +34,9 @@ void RunGenerate(const GenerateOptions& o) {
     for (int k = 0; k < families; ++k) {
         const int share = all ? o.count / families + (k < o.count % families ? 1 : 0) : o.count;
         if (share == 0) continue;
-        auto part =
-            scenegen::GenerateFamily(all ? names[static_cast<size_t>(k)] : o.family, share,
-                                     static_cast<std::uint64_t>(o.seed), character.box_model);
+        auto part = scenegen::GenerateFamily(all ? names[static_cast<size_t>(k)] : o.family, share,
+                                             static_cast<std::uint64_t>(o.seed),
+                                             character.box_model, o.characters);
         for (auto& scene : part) scenes.push_back(std::move(scene));
     }
     scenegen::WriteFamily(scenes, o.family, o.output);
@@ -55,11 +55,13 @@ void AddScenesCommands(CLI::App& app) {
         "N scene files of a family, each with the behaviours its geometry implies, "
         "and a batch file");
     cmd->add_option("--family", o.family,
-                    fmt::format("{}, or all (the count shared among them)",
+                    fmt::format("{}, or all (the count shared among them), or crowd (--characters "
+                                "in each scene)",
                                 fmt::join(scenegen::FamilyNames(), ", ")))
         ->required();
     cmd->add_option("--count", o.count, "scenes to write (default 10)");
     cmd->add_option("--seed", o.seed, "seed of the family (default 1)");
+    cmd->add_option("--characters", o.characters, "characters in each crowd scene (default 100)");
     cmd->add_option("-o,--output", o.output, "output folder");
     cmd->add_option("--stature", o.stature,
                     "size the box model for this stature instead of the character clip");

@@ -85,7 +85,7 @@ std::optional<PlanResult> Planner::PlanInPlainSight(const scene::FloorPose& star
     r.kind = context_.settings().kind;
     r.query = q.stats;
     r.plain_sight = q.status == PlanStatus::kSolved;
-    FinishPath(q, r);  // a blocked end needs no roadmap to be refused
+    FinishQuery(context_, q, r);  // a blocked end needs no roadmap to be refused
     return r;
 }
 
@@ -119,33 +119,33 @@ PlanResult Planner::PlanOnRoadmap(const scene::FloorPose& start, const scene::Fl
         q.reason += fmt::format(" (nor when grown from {} to {} milestones)", base,
                                 roadmap_->milestones.size());
     r.query = q.stats;
-    FinishPath(q, r);
+    FinishQuery(context_, q, r);
     return r;
 }
 
-void Planner::FinishPath(const QueryResult& q, PlanResult& r) const {
+void FinishQuery(const PlanningContext& context, const QueryResult& q, PlanResult& r) {
     r.status = q.status;
     r.reason = q.reason;
     if (!q.waypoints.empty()) {
         r.raw = q.waypoints;
-        r.raw_length_m = PathLength(r.raw, context_.settings().limits);
+        r.raw_length_m = PathLength(r.raw, context.settings().limits);
     }
     if (q.status != PlanStatus::kSolved) return;
     const core::Stopwatch watch;
-    r.shortcut = ShortcutPath(context_.curves(), r.raw, r.smoothing);
-    r.shortcut_length_m = PathLength(r.shortcut, context_.settings().limits);
-    r.smoothed = SmoothPath(context_.curves(), r.shortcut, context_.settings().smoothing_passes,
-                            r.smoothing);
-    r.smoothed_length_m = PathLength(r.smoothed, context_.settings().limits);
-    SampledPath sampled = SamplePath(context_, r.smoothed);
+    r.shortcut = ShortcutPath(context.curves(), r.raw, r.smoothing);
+    r.shortcut_length_m = PathLength(r.shortcut, context.settings().limits);
+    r.smoothed =
+        SmoothPath(context.curves(), r.shortcut, context.settings().smoothing_passes, r.smoothing);
+    r.smoothed_length_m = PathLength(r.smoothed, context.settings().limits);
+    SampledPath sampled = SamplePath(context, r.smoothed);
     // Sampled densely, a smoothed or shortcut path can graze what the roadmap's coarser edge
     // checks passed: then the path before smoothing, then the roadmap's own, if either holds.
     for (const std::vector<Waypoint>* fallback : {&r.shortcut, &r.raw}) {
         if (sampled.valid) break;
-        SampledPath other = SamplePath(context_, *fallback);
+        SampledPath other = SamplePath(context, *fallback);
         if (!other.valid) continue;
         r.smoothed = *fallback;
-        r.smoothed_length_m = PathLength(r.smoothed, context_.settings().limits);
+        r.smoothed_length_m = PathLength(r.smoothed, context.settings().limits);
         sampled = std::move(other);
     }
     r.smoothing.seconds = watch.Elapsed();

@@ -48,6 +48,8 @@ class Planner {
     bool has_roadmap() const { return roadmap_.has_value(); }
     const Roadmap& roadmap() const { return *roadmap_; }
     const Roadmap* roadmap_or_null() const { return roadmap_ ? &*roadmap_ : nullptr; }
+    // The roadmap's edges at each milestone (with a roadmap).
+    const std::vector<std::vector<int>>& adjacency() const { return adjacency_; }
     const PlanningContext& context() const { return context_; }
 
     // A query on the roadmap (learning first if needed). Where it finds no connection, the
@@ -64,14 +66,17 @@ class Planner {
     std::optional<PlanResult> PlanInPlainSight(const scene::FloorPose& start,
                                                const scene::FloorPose& goal) const;
     PlanResult PlanOnRoadmap(const scene::FloorPose& start, const scene::FloorPose& goal);
-    // Shortcuts, smooths and samples a query's waypoints into `r` (its status and reason too).
-    void FinishPath(const QueryResult& q, PlanResult& r) const;
 
     PlanningContext context_;
     std::optional<Roadmap> roadmap_;
     std::vector<std::vector<int>> adjacency_;
     bool loaded_ = false;
 };
+
+// Shortcuts, smooths and samples a query's waypoints with `context`'s checks into `r` (its
+// status and reason too): a path that fails the dense check falls back to the one before
+// smoothing, then to the roadmap's own.
+void FinishQuery(const PlanningContext& context, const QueryResult& q, PlanResult& r);
 
 // One of OMPL's planners over all 8 DOF (settings.kind: RRT-Connect, LazyPRM or BIT*; heights
 // sampled within their limits like x, y and the heading), with a seeded sampler and a cap on

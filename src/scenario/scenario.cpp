@@ -266,12 +266,7 @@ class ScenarioSteps {
 
     // 1. Plan; false when there is no path (the status says why).
     bool Plan() {
-        {
-            // OMPL's planners report no learning time of their own: their whole run is timed.
-            core::ScopedStageTimer t(planner::IsOmplBaseline(ps_.kind) ? &r_.times : nullptr,
-                                     core::Stage::kRoadmap);
-            PlanScene(scene_, box_, ps_, settings_.roadmap, step_);
-        }
+        PlanOrFollow();
         r_.plan = std::move(step_.plan);
         if (step_.planner)
             r_.times.Add(core::Stage::kRoadmap,
@@ -283,6 +278,18 @@ class ScenarioSteps {
         r_.status = planner::ScenarioStatusOf(r_.plan.status);
         r_.error = r_.plan.reason;
         return false;
+    }
+
+    // The scene planned here, or the crowd's plan followed.
+    void PlanOrFollow() {
+        if (settings_.plan) {
+            step_.plan = *settings_.plan;
+            return;
+        }
+        // OMPL's planners report no learning time of their own: their whole run is timed.
+        core::ScopedStageTimer t(planner::IsOmplBaseline(ps_.kind) ? &r_.times : nullptr,
+                                 core::Stage::kRoadmap);
+        PlanScene(scene_, box_, ps_, settings_.roadmap, step_);
     }
 
     // 2. Segment and classify.

@@ -52,7 +52,9 @@ struct ScenarioSettings {
     double max_planning_mb = -1;  // likewise
     segment::SegmentationParams segmentation;
     synthesis::SynthesisParams synthesis;
-    std::string roadmap;             // load it when it exists, else save the learned one there
+    std::string roadmap;  // load it when it exists, else save the learned one there
+    // A plan made already (a crowd's character, planned with the others): followed as it is.
+    const planner::PlanResult* plan = nullptr;
     std::filesystem::path skeleton;  // motion.bvh retargeted onto this BVH's skeleton ("" : none)
     bool render = true;
     // kDraw: the figures' PNGs at the end of the run, all in one gnuplot process; kScript:

@@ -75,12 +75,34 @@ struct RenderSection {
     std::optional<double> fps;
 };
 
+// One character of a scene with many (`characters:`): where it starts and ends, how long it
+// stands before it may leave, how fast it prefers to walk, its skeleton and colour.
+struct CharacterSpec {
+    std::string name;
+    FloorPose start, goal;
+    double start_time_s = 0;
+    std::optional<double> speed_mps;  // the planner's walking speed when absent
+    std::filesystem::path skeleton;   // a BVH its motion is retargeted onto ("": the character's)
+    std::optional<Eigen::Vector3d> color;  // linear albedo, 0-1
+    core::SourceLocation where;
+};
+// Two characters whose centres are closer than this stand in each other: two bodies' width at
+// the shoulders (2 x 0.25 m).
+inline constexpr double kCharacterSpacingM = 0.5;
+// How far an obstacle must stay from a character's start or goal: the box model's half width.
+inline constexpr double kCharacterFootprintM = 0.15;
+
 struct Scene {
     std::string name;
     std::string description;
     std::filesystem::path file;
     Eigen::Vector2d floor_min{-5, -3}, floor_max{5, 3};
-    FloorPose start, goal;
+    FloorPose start, goal;  // with `characters`, the first one's
+    // Empty: one character, from `start` to `goal`.
+    std::vector<CharacterSpec> characters;
+    // `arrivals: leave`: a character that reaches its goal leaves the floor (SteerSuite's
+    // agents are disabled there), instead of standing at it (`stay`, the default).
+    bool arrivals_leave = false;
     std::vector<Obstacle> obstacles;
     std::uint64_t seed = 1;
     PlannerSection planner;

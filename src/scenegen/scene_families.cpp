@@ -260,6 +260,62 @@ SceneSpec Spacing(int i, std::uint64_t seed, core::RngStream& r) {
     return s;
 }
 
+// `n` points in three columns 1.5 m apart from x0 on and rows 1.5 m apart centred on y = 0,
+// each moved up to 0.05 m: room for a footprint beside the crowd planner's spacing.
+std::vector<Eigen::Vector2d> Columns(int n, double x0, core::RngStream& r) {
+    std::vector<Eigen::Vector2d> out;
+    const int rows = (n + 2) / 3;
+    for (int k = 0; k < n; ++k) {
+        const double y = 1.5 * (k / 3 - 0.5 * (rows - 1));
+        out.push_back({x0 + 1.5 * (k % 3) + r.Uniform(-0.05, 0.05), y + r.Uniform(-0.05, 0.05)});
+    }
+    return out;
+}
+
+// A 30 x 30 m floor with tall pillars in its middle; the characters come in four groups, each
+// from three columns along one side to three columns short of the opposite side, crossing
+// the others in the middle. A group's goals lie 1.4 m short of the opposite group's starts
+// and 1 m clear of the goals of the groups across it; its inner column walks to its far one.
+// The characters leave at their goals.
+SceneSpec Crowd(int i, std::uint64_t seed, int characters, core::RngStream& r) {
+    SceneSpec s;
+    s.name = fmt::format("crowd-{:04d}", i);
+    s.seed = core::DeriveSeed(seed, s.name) % 1000000;
+    constexpr double kHalf = 15;
+    s.floor_min = {-kHalf, -kHalf};
+    s.floor_max = {kHalf, kHalf};
+    const int pillars = 8 + static_cast<int>(r.Below(5));
+    for (int k = 0; k < pillars; ++k)
+        s.obstacles.push_back({{r.Uniform(-4.5, 4.5), r.Uniform(-4.5, 4.5), 1.0},
+                               {r.Uniform(0.6, 1.6), r.Uniform(0.6, 1.6), 2.0},
+                               r.Uniform(0, 90)});
+    for (int side = 0; side < 4; ++side) {
+        const int n = characters / 4 + (side < characters % 4 ? 1 : 0);
+        // Side 0 is the -x band, going to +x; the others turn it by 90 degrees each.
+        const std::vector<Eigen::Vector2d> from = Columns(n, -kHalf + 0.6, r);
+        const std::vector<Eigen::Vector2d> to = Columns(n, 7.0, r);
+        const double turn = side * kPi / 2, c = std::cos(turn), sn = std::sin(turn);
+        const auto rot = [&](const Eigen::Vector2d& p) {
+            return Eigen::Vector2d(c * p.x() - sn * p.y(), sn * p.x() + c * p.y());
+        };
+        for (int k = 0; k < n; ++k) {
+            const Eigen::Vector2d a = rot(from[static_cast<size_t>(k)]),
+                                  b = rot(to[static_cast<size_t>(k)]);
+            const double heading = std::atan2(b.y() - a.y(), b.x() - a.x()) * 180 / kPi;
+            s.agents.push_back({fmt::format("c{:03d}", static_cast<int>(s.agents.size())),
+                                {a.x(), a.y(), heading},
+                                {b.x(), b.y(), heading}});
+        }
+    }
+    s.start = s.agents.front().start;
+    s.goal = s.agents.front().goal;
+    s.description = fmt::format("generated crowd: {} characters crossing among {} pillars",
+                                characters, pillars);
+    s.milestones = 2000;      // the paper's 250 on 60 m^2 is sparse on 900
+    s.arrivals_leave = true;  // as SteerSuite's agents do: the floor is a crossing, not a room
+    return s;
+}
+
 SceneSpec Make(const std::string& family, int i, std::uint64_t seed, core::RngStream& r,
                const Limits& limits) {
     if (family == "walls" || family == "beams" || family == "slabs") {
@@ -336,28 +392,58 @@ SceneSpec Make(const std::string& family, int i, std::uint64_t seed, core::RngSt
 
 }  // namespace
 
-std::vector<SceneSpec> GenerateFamily(const std::string& family, int count, std::uint64_t seed,
-                                      const planner::BoxModelParams& box) {
+namespace {
+
+void CheckCounts(int count, int characters) {
     if (count < 1 || count > 100000)
         throw core::InputError(fmt::format("--count {}: expected 1 to 100000", count));
+    if (characters < 1 || characters > 1000)
+        throw core::InputError(fmt::format("--characters {}: expected 1 to 1000", characters));
+}
+
+SceneSpec Expected(SceneSpec s, const planner::BoxModelParams& box) {
+    DeriveExpectation(box, s);
+    return s;
+}
+
+}  // namespace
+
+std::vector<SceneSpec> GenerateFamily(const std::string& family, int count, std::uint64_t seed,
+                                      const planner::BoxModelParams& box, int characters) {
+    CheckCounts(count, characters);
     std::vector<SceneSpec> out;
     core::RngStream rng(seed, "scenes-" + family);
-    for (int i = 0; i < count; ++i) {
-        SceneSpec s = Make(family, i, seed, rng, LimitsOf(box));
-        DeriveExpectation(box, s);
-        out.push_back(std::move(s));
-    }
+    for (int i = 0; i < count; ++i)  // a crowd's behaviours, per character, are the run's to tell
+        out.push_back(family == "crowd" ? Crowd(i, seed, characters, rng)
+                                        : Expected(Make(family, i, seed, rng, LimitsOf(box)), box));
     return out;
 }
+
+namespace {
+
+std::string PoseYaml(const Eigen::Vector3d& p) {
+    return fmt::format("{{x: {:.3f}, y: {:.3f}, heading_deg: {:.2f}}}", p.x(), p.y(), p.z());
+}
+
+std::string EndsYaml(const SceneSpec& s) {
+    if (s.agents.empty())
+        return fmt::format("start: {}\ngoal:  {}\n", PoseYaml(s.start), PoseYaml(s.goal));
+    std::string y = "characters:\n";
+    for (const AgentSpec& a : s.agents)
+        y += fmt::format("  - {{name: {}, start: {}, goal: {}}}\n", a.name, PoseYaml(a.start),
+                         PoseYaml(a.goal));
+    return y + (s.arrivals_leave ? "arrivals: leave\n" : "");
+}
+
+}  // namespace
 
 std::string ToYaml(const SceneSpec& s) {
     std::string y = fmt::format(
         "# Generated by mocapnav scenes generate; the expectation is derived from the geometry.\n"
         "name: {}\ndescription: \"{}\"\nfloor: {{min: [{:.3f}, {:.3f}], max: [{:.3f}, {:.3f}]}}\n"
-        "start: {{x: {:.3f}, y: {:.3f}, heading_deg: {:.2f}}}\n"
-        "goal:  {{x: {:.3f}, y: {:.3f}, heading_deg: {:.2f}}}\nobstacles:\n",
+        "{}obstacles:\n",
         s.name, s.description, s.floor_min.x(), s.floor_min.y(), s.floor_max.x(), s.floor_max.y(),
-        s.start.x(), s.start.y(), s.start.z(), s.goal.x(), s.goal.y(), s.goal.z());
+        EndsYaml(s));
     for (const BoxSpec& b : s.obstacles) {
         y += fmt::format(
             "  - box: {{center: [{:.3f}, {:.3f}, {:.3f}], size: [{:.3f}, {:.3f}, {:.3f}], "
@@ -366,10 +452,11 @@ std::string ToYaml(const SceneSpec& s) {
             b.yaw_deg);
     }
     y += fmt::format("seed: {}\n", s.seed);
+    if (s.milestones > 0) y += fmt::format("planner: {{milestones: {}}}\n", s.milestones);
     if (s.expected_status)
         y +=
             fmt::format("expected: {{status: {}}}\n", core::ScenarioStatusName(*s.expected_status));
-    else
+    else if (!s.expected_behaviours.empty())
         y +=
             fmt::format("expected: {{behaviours: [{}]}}\n", fmt::join(s.expected_behaviours, ", "));
     return y;

@@ -17,8 +17,10 @@
 
 namespace mocapnav::scenegen {
 
-// walls (jump), beams (bend), slabs (crawl), mazes (walk around), mixed (several of the
-// first three in a row) and refused (start inside an obstacle, or the goal walled in).
+// The one-character families: walls (jump), beams (bend), slabs (crawl), mazes (walk around),
+// mixed (several of the first three in a row), spacing and refused (start inside an obstacle,
+// or the goal walled in). GenerateFamily also makes "crowd": many characters crossing a
+// 30 x 30 m floor among pillars, four groups from its four sides.
 const std::vector<std::string>& FamilyNames();
 
 struct BoxSpec {
@@ -26,11 +28,20 @@ struct BoxSpec {
     double yaw_deg = 0;
 };
 
+// One of many characters (the crowd family): name, start and goal (x, y, heading in degrees).
+struct AgentSpec {
+    std::string name;
+    Eigen::Vector3d start = Eigen::Vector3d::Zero(), goal = Eigen::Vector3d::Zero();
+};
+
 struct SceneSpec {
     std::string name, description;
     Eigen::Vector2d floor_min{-5, -3}, floor_max{5, 3};
     Eigen::Vector3d start{-4, 0, 0}, goal{4, 0, 0};  // x, y, heading (degrees)
     std::vector<BoxSpec> obstacles;
+    std::vector<AgentSpec> agents;  // none: one character from start to goal
+    int milestones = 0;             // the roadmap's (0: the planner's default)
+    bool arrivals_leave = false;    // characters leave the floor at their goals
     std::uint64_t seed = 1;
     // What the geometry implies: a behaviour sequence, or the planner status of a refusal.
     std::vector<std::string> expected_behaviours;
@@ -45,9 +56,10 @@ struct SceneSpec {
 // the floor with the body's radius).
 void DeriveExpectation(const planner::BoxModelParams& box, SceneSpec& scene);
 
-// `count` scenes of a family from `seed` (the same seed gives the same scenes).
+// `count` scenes of a family from `seed` (the same seed gives the same scenes); a crowd scene
+// has `characters` characters.
 std::vector<SceneSpec> GenerateFamily(const std::string& family, int count, std::uint64_t seed,
-                                      const planner::BoxModelParams& box);
+                                      const planner::BoxModelParams& box, int characters = 100);
 
 // The scene as a scene file (scenes/*.yaml format).
 std::string ToYaml(const SceneSpec& scene);

@@ -173,5 +173,50 @@ TEST(MeshLoader, ReadsObjStlAndPlyThroughVtk) {
     }
 }
 
+// ---- many characters -------------------------------------------------------------------
+
+const char* kCrowd = R"(name: two
+floor: {min: [-5, -3], max: [5, 3]}
+characters:
+  - {name: alice, start: {x: -4, y: 0}, goal: {x: 4, y: 0}, speed_mps: 1.0}
+  - {name: bob, start: {x: 4, y: 1, heading_deg: 180}, goal: {x: -4, y: 1}, start_time_s: 2}
+obstacles:
+  - box: {center: [0, -2, 1], size: [1, 1, 2]}
+arrivals: leave
+)";
+
+TEST(SceneFile, CharactersAreReadWithTheirSettings) {
+    const Scene s = LoadScene(Write("crowd", kCrowd));
+    ASSERT_EQ(s.characters.size(), 2u);
+    EXPECT_EQ(s.characters[1].name, "bob");
+    EXPECT_DOUBLE_EQ(s.characters[1].start_time_s, 2);
+    EXPECT_DOUBLE_EQ(*s.characters[0].speed_mps, 1.0);
+    EXPECT_FALSE(s.characters[1].speed_mps);
+    EXPECT_NEAR(s.characters[1].start.heading_rad, 3.14159265, 1e-6);
+    EXPECT_EQ(s.characters[1].where.line, 5);
+    EXPECT_TRUE(s.arrivals_leave);
+    EXPECT_DOUBLE_EQ(s.start.x, -4);  // the first character's, for what reads one
+}
+
+TEST(SceneFile, CharactersThatStandInSomethingAreErrorsNamingThem) {
+    std::string t = kCrowd;
+    t.replace(t.find("{x: 4, y: 1, heading_deg: 180}"), 30, "{x: -3.8, y: 0.2}");
+    ExpectError("in_other", t, 5, "character 'bob' starts inside character 'alice' (0.28 m apart");
+    t = kCrowd;
+    t.replace(t.find("goal: {x: -4, y: 1}"), 19, "goal: {x: 0.2, y: -2.3}");
+    ExpectError("in_box", t, 5, "character 'bob' ends inside the obstacle at");
+    t = kCrowd;
+    t.replace(t.find("name: bob"), 9, "name: alice");
+    ExpectError("twice", t, 5, "a second character 'alice'");
+    t = kCrowd;
+    ExpectError("both", t + "start: {x: 0, y: 0}\n", 4, "either 'characters' or one 'start'");
+    t = kCrowd;
+    t.replace(t.find("leave"), 5, "vanish");
+    ExpectError("arrivals", t, 8, "expected stay or leave");
+    t = kCrowd;
+    t.replace(t.find("start_time_s: 2"), 15, "start_time_s: -1");
+    ExpectError("time", t, 5, "outside 0 to 3600");
+}
+
 }  // namespace
 }  // namespace mocapnav::scene

@@ -156,5 +156,25 @@ TEST(SceneFamilies, UnknownFamiliesAndBadExpectationsAreClearErrors) {
     }
 }
 
+TEST(SceneFamilies, CrowdScenesHoldTheirCharactersApartAndReproduce) {
+    const auto scenes = GenerateFamily("crowd", 2, 5, Box(), 40);
+    const auto dir = testing::ScratchDir("scenegen_crowd");
+    WriteFamily(scenes, "crowd", dir);
+    for (const SceneSpec& s : scenes) {
+        // Loading checks that no start or goal stands in an obstacle or in another character.
+        const scene::Scene loaded = scene::LoadScene(dir / (s.name + ".yaml"));
+        ASSERT_EQ(loaded.characters.size(), 40u);
+        EXPECT_TRUE(loaded.arrivals_leave);
+        EXPECT_EQ(loaded.planner.milestones.value_or(0), 2000);
+        for (const scene::CharacterSpec& c : loaded.characters) {
+            // From one side to the other: at least 16 m, and inside the 30 x 30 m floor.
+            EXPECT_GT(std::hypot(c.goal.x - c.start.x, c.goal.y - c.start.y), 16) << c.name;
+            EXPECT_LT(std::max(std::abs(c.start.x), std::abs(c.start.y)), 15) << c.name;
+        }
+    }
+    EXPECT_EQ(ToYaml(scenes[1]), ToYaml(GenerateFamily("crowd", 2, 5, Box(), 40)[1]));
+    EXPECT_NE(ToYaml(scenes[1]), ToYaml(GenerateFamily("crowd", 2, 6, Box(), 40)[1]));
+}
+
 }  // namespace
 }  // namespace mocapnav::scenegen

@@ -1,0 +1,1 @@
+mocapnav_test(crowd space_time_test.cpp body_separation_test.cpp crowd_planner_test.cpp)

@@ -1,0 +1,74 @@
+// Many characters end to end: planned together, synthesized each, their whole bodies checked.
+#include <gtest/gtest.h>
+
+#include <tbb/global_control.h>
+
+#include "core/atomic_file.h"
+#include "scenario/crowd_scenario.h"
+#include "scenario/plan_step.h"
+#include "scenegen/scene_families.h"
+#include "support/test_data.h"
+
+namespace mocapnav::scenario {
+namespace {
+
+const SharedResources& Shared() {
+    static const std::unique_ptr<SharedResources> shared = [] {
+        DataOptions data;
+        data.mocap = testing::SharedCmuDir().string();
+        return BuildSharedResources(data, motiondb::DatabaseConfig{});
+    }();
+    return *shared;
+}
+
+// A 16-character crowd family scene (the 100-character one is the CLI's and the closing
+// note's to time), written and read as a user's would be.
+scene::Scene SmallCrowd() {
+    const auto dir = testing::ScratchDir("crowd_scene");
+    scenegen::WriteFamily(scenegen::GenerateFamily("crowd", 1, 4, Shared().character.box_model, 16),
+                          "crowd", dir);
+    return scene::LoadScene(dir / "crowd-0000.yaml");
+}
+
+nlohmann::json WithoutTimes(nlohmann::json j) {
+    j.erase("times_s");
+    return j;
+}
+
+TEST(CrowdScenario, EveryCharacterArrivesAndNoTwoBodiesMeet) {
+    MOCAPNAV_NEED_SHARED_DATA();
+    const scene::Scene scene = SmallCrowd();
+    const auto dir = testing::ScratchDir("crowd_run");
+    const CrowdResult r = RunCrowdScenario(Shared(), scene, ScenarioSettingsFrom(scene), dir);
+    EXPECT_EQ(r.plan.solved(), 16);
+    EXPECT_TRUE(r.separation.under_margin.empty())
+        << r.separation.min_m << " m at frame " << r.separation.frame;
+    EXPECT_GE(r.separation.min_m, r.margin_m);
+    EXPECT_GT(r.separation.pairs_measured, 0);  // they did come near one another
+    for (size_t i = 0; i < r.characters.size(); ++i) {
+        const ScenarioResult& c = r.characters[i];
+        EXPECT_EQ(c.status, core::ScenarioStatus::kOk)
+            << scene.characters[i].name << ": " << c.error;
+        EXPECT_FALSE(c.motion.frames.empty());
+        // Its motion lasts as long as its timed path.
+        const crowd::AgentPlan& a = r.plan.agents[i];
+        EXPECT_NEAR(c.motion.frames.size() / 30.0, a.arrive_s - a.depart_s, 0.1) << a.name;
+        EXPECT_TRUE(std::filesystem::exists(dir / "characters" / a.name / "motion.bvh"));
+    }
+    const nlohmann::json j = nlohmann::json::parse(core::ReadFile(dir / "crowd.json"));
+    EXPECT_EQ(j["totals"]["solved"], 16);
+    EXPECT_EQ(j["separation"]["collisions"], 0);
+    EXPECT_LE(j["totals"]["mean_path_length_ratio"].get<double>(), 1.3);
+
+    // The same crowd on one thread: the same plans and motions.
+    const tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
+    const auto again_dir = testing::ScratchDir("crowd_run_1thread");
+    const CrowdResult again =
+        RunCrowdScenario(Shared(), scene, ScenarioSettingsFrom(scene), again_dir);
+    EXPECT_EQ(WithoutTimes(again.Json(scene)), WithoutTimes(r.Json(scene)));
+    EXPECT_EQ(core::ReadFile(again_dir / "characters" / "c005" / "motion.bvh"),
+              core::ReadFile(dir / "characters" / "c005" / "motion.bvh"));
+}
+
+}  // namespace
+}  // namespace mocapnav::scenario
