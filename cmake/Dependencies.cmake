@@ -13,6 +13,7 @@ if(MOCAPNAV_BUILD_BENCH)
 endif()
 find_path(FAST_FLOAT_INCLUDE_DIR fast_float/fast_float.h REQUIRED)
 find_package(Boost 1.74 REQUIRED)     # compare/: Boost.Math's Student t quantile (header-only)
+find_package(tinyxml2 REQUIRED)       # scenegen/: SteerBench test cases (XML, with line numbers)
 
 # Heavy libraries: each is linked only by the module that needs it.
 find_package(ompl REQUIRED)           # planner/: OMPL_INCLUDE_DIRS, OMPL_LIBRARIES (no target)

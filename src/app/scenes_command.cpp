@@ -6,8 +6,11 @@
 #include <fmt/format.h>
 
 #include "app/commands.h"
+#include "core/atomic_file.h"
 #include "scenario/pipeline.h"
+#include "scene/scene.h"
 #include "scenegen/scene_families.h"
+#include "scenegen/steerbench_import.h"
 
 namespace mocapnav::app {
 namespace {
@@ -44,6 +47,29 @@ void RunGenerate(const GenerateOptions& o) {
                 o.family.c_str(), o.output.c_str(), character.source.c_str());
 }
 
+struct ImportOptions {
+    std::string xml, output = "scene.yaml";
+    scenegen::SteerBenchImport import;
+};
+
+// Writes the scene, then reads it back as any scene is read: a character the test case puts
+// inside an obstacle or another is an error here, and the file is not left behind.
+void RunImport(const ImportOptions& o) {
+    const scenegen::SceneSpec spec = scenegen::ImportSteerBench(o.xml, o.import);
+    const std::filesystem::path out = o.output, checking = out.string() + ".checking.yaml";
+    core::WriteFileAtomic(checking, scenegen::ToYaml(spec));
+    try {
+        scene::LoadScene(checking);
+    } catch (...) {
+        std::filesystem::remove(checking);
+        throw;
+    }
+    std::filesystem::rename(checking, out);
+    std::printf("wrote %s: %zu characters, %zu obstacles, floor %.1f x %.1f m\n",
+                out.string().c_str(), spec.agents.size(), spec.obstacles.size(),
+                spec.floor_max.x() - spec.floor_min.x(), spec.floor_max.y() - spec.floor_min.y());
+}
+
 }  // namespace
 
 void AddScenesCommands(CLI::App& app) {
@@ -67,6 +93,15 @@ void AddScenesCommands(CLI::App& app) {
                     "size the box model for this stature instead of the character clip");
     AddDataOptions(*cmd, o.data);
     cmd->callback([] { RunGenerate(o); });
+
+    static ImportOptions io;
+    auto* imp = scenes->add_subcommand(
+        "import", "a SteerBench test case (SteerSuite XML) as a scene file of many characters");
+    imp->add_option("xml", io.xml, "the test case")->required()->check(CLI::ExistingFile);
+    imp->add_option("-o,--output", io.output, "the scene file to write (default scene.yaml)");
+    imp->add_option("--scale", io.import.scale, "metres per SteerSuite unit (default 1)");
+    imp->add_option("--seed", io.import.seed, "places the agents of agent regions (default 1)");
+    imp->callback([] { RunImport(io); });
 }
 
 }  // namespace mocapnav::app

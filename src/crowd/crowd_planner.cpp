@@ -208,7 +208,8 @@ class OrderPlanner {
                    const std::vector<AgentPlan>& plans) const {
         const scene::CharacterSpec& me = agents_[static_cast<size_t>(order[rank])];
         const Eigen::Vector2d s(me.start.x, me.start.y), g(me.goal.x, me.goal.y);
-        const double keep = settings_.spacing_m + scene::kCharacterFootprintM;
+        // Nearer than this, a standing character's box would cover its start or goal.
+        const double keep = settings_.spacing_m + 0.07 + 2 * scene::kCharacterFootprintM;
         const double fastest = me.speed_mps.value_or(planner_.context().settings().walk_speed_mps);
         Still out;
         for (size_t r = 0; r < order.size(); ++r) {

@@ -62,8 +62,14 @@ std::optional<Eigen::Vector2d> SpaceTimeTable::FirstConflict(const TimedPath& pa
     std::optional<Eigen::Vector2d> hit;
     for (long k = 0; k <= end && !hit; ++k) {
         const Eigen::Vector2d p = path.At(static_cast<double>(k) * dt_);
+        const double t = static_cast<double>(k) * dt_;
         ForEachNear(k, p, [&](int j, const Eigen::Vector2d& q) {
-            const double m = MarginOf(path, paths_[static_cast<size_t>(j)]);
+            const TimedPath& other = paths_[static_cast<size_t>(j)];
+            // Two still waiting where the scene put them are not the planner's to part; two it
+            // put closer than the spacing may not come any closer.
+            if (t <= path.depart_s && t <= other.depart_s) return true;
+            const double m = std::min(MarginOf(path, other),
+                                      (path.points.front() - other.points.front()).norm());
             if ((p - q).squaredNorm() >= m * m) return true;
             hit = q;
             return false;

@@ -2,7 +2,8 @@
 // The characters planned so far, reserved in space-time: each one's position at every time
 // step, binned in floor cells, and where it parks once it arrives. A new character's timed
 // path is clear when it keeps the spacing from all of them at every step, waiting at its
-// start and parked at its goal included.
+// start and parked at its goal included (two that both still wait at their starts, where the
+// scene put them, are not held to it).
 
 #include <cstdint>
 #include <optional>

@@ -286,6 +286,10 @@ class ScenarioSteps {
             step_.plan = *settings_.plan;
             return;
         }
+        if (!scene_.characters.empty())
+            throw core::InputError({scene_.file.string()},
+                                   "a scene of many characters: `mocapnav run` plans them together "
+                                   "(batches of such scenes are not supported yet)");
         // OMPL's planners report no learning time of their own: their whole run is timed.
         core::ScopedStageTimer t(planner::IsOmplBaseline(ps_.kind) ? &r_.times : nullptr,
                                  core::Stage::kRoadmap);

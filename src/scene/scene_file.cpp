@@ -190,7 +190,8 @@ void CheckCharacters(const core::YamlValue& list, const Scene& s) {
             for (const Obstacle& o : s.obstacles)
                 if (StandsInBox(o, p))
                     fail(fmt::format("{} inside the obstacle at {}", verb, o.where.ToString()));
-            for (size_t j = 0; j < i; ++j) {
+            // Characters that leave at their goals may share one.
+            for (size_t j = 0; j < i && (pose == &c.start || !s.arrivals_leave); ++j) {
                 const CharacterSpec& other = s.characters[j];
                 const FloorPose& q = pose == &c.start ? other.start : other.goal;
                 const double d = (p - Eigen::Vector2d(q.x, q.y)).norm();

@@ -32,6 +32,7 @@ struct BoxSpec {
 struct AgentSpec {
     std::string name;
     Eigen::Vector3d start = Eigen::Vector3d::Zero(), goal = Eigen::Vector3d::Zero();
+    double speed_mps = 0;  // preferred (0: the planner's)
 };
 
 struct SceneSpec {

@@ -2,7 +2,9 @@
 #include <gtest/gtest.h>
 
 #include "core/atomic_file.h"
+#include "core/build_info.h"
 #include "crowd/crowd_planner.h"
+#include "scenegen/steerbench_import.h"
 #include "support/test_data.h"
 
 namespace mocapnav::crowd {
@@ -29,16 +31,18 @@ CrowdPlan Plan(const scene::Scene& s) {
     return PlanCrowd(planner, s);
 }
 
-// The smallest centre distance between two plans, every 1/30 s.
-double Closest(const AgentPlan& a, const AgentPlan& b) {
+// The smallest centre distance between two plans, every 1/30 s, while both are on the floor
+// (`leave`: until each arrives).
+double Closest(const AgentPlan& a, const AgentPlan& b, bool leave = false) {
     const auto at = [](const AgentPlan& p, double t) {
         const auto& s = p.plan.samples;
         const double k = std::clamp((t - p.depart_s) * 30.0, 0.0, double(s.size() - 1));
         return s[static_cast<size_t>(k)].position;
     };
     double best = 1e9;
-    for (double t = 0; t < std::max(a.arrive_s, b.arrive_s) + 1; t += 1 / 30.0)
-        best = std::min(best, (at(a, t) - at(b, t)).norm());
+    const double end =
+        leave ? std::min(a.arrive_s, b.arrive_s) : std::max(a.arrive_s, b.arrive_s) + 1;
+    for (double t = 0; t < end; t += 1 / 30.0) best = std::min(best, (at(a, t) - at(b, t)).norm());
     return best;
 }
 
@@ -112,6 +116,31 @@ TEST(CrowdPlanner, TheSamePlanEveryTime) {
         ASSERT_EQ(a.agents[i].plan.samples.size(), b.agents[i].plan.samples.size());
         EXPECT_EQ(a.agents[i].plan.samples.back().position,
                   b.agents[i].plan.samples.back().position);
+    }
+}
+
+// The SteerBench-style fixtures (tests/fixtures/steerbench): every character reaches its goal
+// keeping the spacing from every other, on a path at most 1.3x the straight line.
+TEST(CrowdPlanner, SteerBenchCasesAreSolvedApartAndShort) {
+    for (const char* name :
+         {"oncoming-obstacle", "crossing", "doorway-two-way", "4-way-confusion-obstacle"}) {
+        const auto xml =
+            core::SourceDir() / "tests" / "fixtures" / "steerbench" / (std::string(name) + ".xml");
+        const scene::Scene scene = Scene(name, scenegen::ToYaml(scenegen::ImportSteerBench(xml)));
+        const CrowdPlan p = Plan(scene);
+        EXPECT_EQ(p.solved(), static_cast<int>(p.agents.size())) << name;
+        EXPECT_GE(p.min_centre_distance_m, CrowdSettings{}.spacing_m) << name;
+        for (const AgentPlan& a : p.agents) {
+            if (!a.solved()) continue;
+            EXPECT_LE(a.plan.samples.back().s_m, 1.3 * a.straight_m) << name << " " << a.name;
+            EXPECT_NEAR(a.speed_mps, 1.3, 0.4)
+                << name << " " << a.name;  // its desired speed, or a share
+        }
+        for (size_t i = 0; i < p.agents.size(); ++i)
+            for (size_t j = i + 1; j < p.agents.size(); ++j)
+                EXPECT_GE(Closest(p.agents[i], p.agents[j], scene.arrivals_leave),
+                          CrowdSettings{}.spacing_m - 0.05)
+                    << name << ": " << p.agents[i].name << ", " << p.agents[j].name;
     }
 }
 
