@@ -8,9 +8,11 @@
 
 #include "app/commands.h"
 #include "app/render_options.h"
+#include "core/atomic_file.h"
 #include "core/error.h"
 #include "report/figure.h"
 #include "retarget/humanoid_skeleton.h"
+#include "scenario/crowd_render.h"
 #include "scenario/crowd_scenario.h"
 #include "scenario/pipeline.h"
 #include "scenario/plan_step.h"
@@ -63,6 +65,14 @@ void RenderProgressLine(int done, int total) {
 void RunCrowd(const scene::Scene& scene, const ScenarioSettings& s, const RunOptions& o) {
     const auto shared = BuildSharedResources(o.data, LoadDatabaseConfig(o.config));
     const CrowdResult r = RunCrowdScenario(*shared, scene, s, o.output);
+    if (s.render) {
+        const render::SequenceReport rendered =
+            RenderCrowd(*shared, scene, r, s.render_options, o.output, s.render_progress);
+        core::WriteFileAtomic(std::filesystem::path(o.output) / "render.json",
+                              rendered.ToJson().dump(2) + "\n");
+        std::printf("rendered %d frames (%.0f ms a frame)\n", rendered.frames,
+                    1e3 * rendered.render_s / std::max(1, rendered.frames));
+    }
     std::printf(
         "%s: %d of %zu characters solved (%d planning orders); closest bodies %.3f m apart "
         "(%zu pairs under %.2f m)\n  roadmap %.2f s, planning %.2f s, synthesis %.2f s, "

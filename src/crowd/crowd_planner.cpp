@@ -53,11 +53,13 @@ using Points = std::vector<Eigen::Vector2d>;
 // A character standing still, as the planner sees it: a box around it that the footprint of
 // one walking by keeps the spacing from, too tall to jump and reaching the floor.
 constexpr double kStandingHeightM = 2.5;
+// Its half side: 7 cm more than the spacing (what the space-time check adds, against one
+// standing still, for motion between its steps: half a step of 0.1 s at 1.2 m/s), less the
+// footprint's half width.
+double StandingHalf(double spacing_m) { return spacing_m + 0.07 - scene::kCharacterFootprintM; }
 scene::Obstacle StandingBox(const Eigen::Vector2d& p, double spacing_m) {
     scene::Obstacle o;
-    // 7 cm more than the spacing: what the space-time check adds, against one standing still,
-    // for motion between its steps (half a step of 0.1 s at 1.2 m/s).
-    const double side = 2 * (spacing_m + 0.07 - scene::kCharacterFootprintM);
+    const double side = 2 * StandingHalf(spacing_m);
     o.center = {p.x(), p.y(), 0.5 * kStandingHeightM};
     o.size = {side, side, kStandingHeightM};
     o.mesh = scene::BoxMesh(o.center, o.size, 0);
@@ -208,8 +210,9 @@ class OrderPlanner {
                    const std::vector<AgentPlan>& plans) const {
         const scene::CharacterSpec& me = agents_[static_cast<size_t>(order[rank])];
         const Eigen::Vector2d s(me.start.x, me.start.y), g(me.goal.x, me.goal.y);
-        // Nearer than this, a standing character's box would cover its start or goal.
-        const double keep = settings_.spacing_m + 0.07 + 2 * scene::kCharacterFootprintM;
+        // Nearer than this, a standing character's box (a square, its corner reaching out) may
+        // cover its start or goal.
+        const double keep = StandingHalf(settings_.spacing_m) * std::sqrt(2.0) + 0.3;
         const double fastest = me.speed_mps.value_or(planner_.context().settings().walk_speed_mps);
         Still out;
         for (size_t r = 0; r < order.size(); ++r) {

@@ -3,7 +3,7 @@
 mocapnav_module(scenario
     SOURCES data_source.cpp character.cpp pipeline.cpp plan_step.cpp plan_outputs.cpp scenario.cpp
             render_scenario.cpp character_model.cpp motion_output.cpp scenario_metrics.cpp synthesis_metrics.cpp motion_figures.cpp
-            db_figures.cpp ompl_log.cpp crowd_scenario.cpp
+            db_figures.cpp ompl_log.cpp crowd_scenario.cpp crowd_render.cpp
     DEPS mocapnav::core mocapnav::mocap mocapnav::motiondb mocapnav::scene mocapnav::planner mocapnav::crowd
          mocapnav::segment mocapnav::synthesis mocapnav::retarget mocapnav::body mocapnav::render mocapnav::report
          nlohmann_json::nlohmann_json

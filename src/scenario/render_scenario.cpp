@@ -83,9 +83,9 @@ std::vector<planner::PathSample> ReadPathCsv(const fs::path& path) {
     return out;
 }
 
-std::shared_ptr<const render::EmbreeDevice> Device(render::EmbreeIsa isa) {
-    // One Embree device for each ISA in the process: a device is thread-safe, and each one
-    // costs a start-up.
+}  // namespace
+
+std::shared_ptr<const render::EmbreeDevice> SharedDevice(render::EmbreeIsa isa) {
     static std::mutex mutex;
     static std::map<render::EmbreeIsa, std::shared_ptr<const render::EmbreeDevice>> devices;
     const std::lock_guard<std::mutex> lock(mutex);
@@ -93,6 +93,8 @@ std::shared_ptr<const render::EmbreeDevice> Device(render::EmbreeIsa isa) {
     if (!device) device = std::make_shared<render::EmbreeDevice>(isa);
     return device;
 }
+
+namespace {
 
 render::Rgb BoxColor(int box) {
     static const render::Rgb kColors[planner::kNumBoxes] = {{0.9f, 0.6f, 0.1f},
@@ -362,12 +364,17 @@ BodyKind BodyOf(const RenderOptions& o) {
 
 }  // namespace
 
-render::SequenceReport RenderScenario(const scene::Scene& scene, const RenderInputs& in,
-                                      const RenderOptions& o, const fs::path& dir,
-                                      const render::ProgressFn& progress) {
+render::SequenceSettings SequenceSettingsFor(const scene::Scene& scene, const RenderOptions& o) {
     render::SequenceSettings s;
     ReadImageOptions(scene, o, s);
     ReadOutputOptions(scene, o, s);
+    return s;
+}
+
+render::SequenceReport RenderScenario(const scene::Scene& scene, const RenderInputs& in,
+                                      const RenderOptions& o, const fs::path& dir,
+                                      const render::ProgressFn& progress) {
+    render::SequenceSettings s = SequenceSettingsFor(scene, o);
     if (in.motion.num_frames() == 0) throw core::InputError("the motion has no frames");
     s.video_settings.fps = in.motion.fps() / s.step;
 
@@ -380,7 +387,8 @@ render::SequenceReport RenderScenario(const scene::Scene& scene, const RenderInp
     overlay.labels = in.path_labels;
     const render::EmbreeIsa isa = render::ResolveIsa(o.embree_isa);
     render::RenderWorld world(
-        Device(isa), render::BuildStaticWorld(scene, &overlay, o.roadmap ? &in.roadmap : nullptr));
+        SharedDevice(isa),
+        render::BuildStaticWorld(scene, &overlay, o.roadmap ? &in.roadmap : nullptr));
     FrameScene(scene, in.path.empty() ? nullptr : &overlay, joints, s.framing);
 
     render::CharacterMotion motion;

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -60,6 +61,14 @@ struct RenderOptions {
 void ParseFrameRange(const std::string& text, int& first, int& last);
 // Parses "WxH"; throws InputError.
 std::array<int, 2> ParseImageSize(const std::string& text);
+
+// The sequence settings of `scene`'s render section with `options` over them; throws
+// InputError for bad ones.
+render::SequenceSettings SequenceSettingsFor(const scene::Scene& scene,
+                                             const RenderOptions& options);
+// The process's Embree device for `isa`, made on first use (a device is thread-safe, and each
+// one costs a start-up).
+std::shared_ptr<const render::EmbreeDevice> SharedDevice(render::EmbreeIsa isa);
 
 // Renders into `dir`: frames/, video.mp4, strobe.png and a contact sheet per transition
 // (where the behaviour label changes) in transitions/. Throws InputError for bad settings.

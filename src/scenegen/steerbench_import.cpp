@@ -16,7 +16,7 @@ namespace {
 
 using tinyxml2::XMLElement;
 
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kDegreesPerRadian = 180 / 3.14159265358979323846;
 
 // Reads one test case, failing with the file and line.
 class CaseReader {
@@ -122,7 +122,7 @@ class CaseReader {
     void Add(SceneSpec& s, std::string name, const Eigen::Vector2d& p,
              std::optional<double> heading, const std::pair<Eigen::Vector2d, double>& goal) const {
         const Eigen::Vector2d d = goal.first - p;
-        const double towards = std::atan2(d.y(), d.x()) * 180 / kPi;
+        const double towards = std::atan2(d.y(), d.x()) * kDegreesPerRadian;
         s.agents.push_back({std::move(name),
                             {p.x(), p.y(), heading.value_or(towards)},
                             {goal.first.x(), goal.first.y(), towards},
@@ -134,7 +134,7 @@ class CaseReader {
         if (!d || IsRandom(*d)) return std::nullopt;
         const Eigen::Vector2d v = Floor(*d);
         if (v.norm() < 1e-9) return std::nullopt;
-        return std::atan2(v.y(), v.x()) * 180 / kPi;
+        return std::atan2(v.y(), v.x()) * kDegreesPerRadian;
     }
 
     void Agent(const XMLElement& e, SceneSpec& s) {

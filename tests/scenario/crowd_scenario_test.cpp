@@ -4,6 +4,7 @@
 #include <tbb/global_control.h>
 
 #include "core/atomic_file.h"
+#include "scenario/crowd_render.h"
 #include "scenario/crowd_scenario.h"
 #include "scenario/plan_step.h"
 #include "scenegen/scene_families.h"
@@ -68,6 +69,31 @@ TEST(CrowdScenario, EveryCharacterArrivesAndNoTwoBodiesMeet) {
     EXPECT_EQ(WithoutTimes(again.Json(scene)), WithoutTimes(r.Json(scene)));
     EXPECT_EQ(core::ReadFile(again_dir / "characters" / "c005" / "motion.bvh"),
               core::ReadFile(dir / "characters" / "c005" / "motion.bvh"));
+}
+
+TEST(CrowdScenario, RendersEveryCharacterInOneSequence) {
+    MOCAPNAV_NEED_SHARED_DATA();
+    const scene::Scene scene = SmallCrowd();
+    const auto dir = testing::ScratchDir("crowd_render");
+    ScenarioSettings settings = ScenarioSettingsFrom(scene);
+    settings.render = false;
+    const CrowdResult r = RunCrowdScenario(Shared(), scene, settings, dir);
+    RenderOptions o;
+    o.camera = "top";
+    o.size = std::array<int, 2>{160, 90};
+    o.spp = 1;
+    o.first = 30;
+    o.last = 35;
+    o.video = false;
+    o.strobe = 0;
+    const render::SequenceReport report = RenderCrowd(Shared(), scene, r, o, dir);
+    EXPECT_EQ(report.frames, 6);
+    EXPECT_TRUE(std::filesystem::exists(dir / "frames" / "frame_00030.png"));
+    EXPECT_TRUE(std::filesystem::exists(dir / "closest.png"));
+    EXPECT_EQ(report.body["characters"], 16);
+    // At frame 30 every character is on the floor (none has arrived): the moving shapes are
+    // sixteen mannequins' worth.
+    EXPECT_GT(report.views.front().silhouette_rays, 0);
 }
 
 }  // namespace
