@@ -13,7 +13,7 @@
 namespace mocapnav::scenario {
 namespace {
 
-const SharedResources& Shared() {
+const SharedResources& CrowdShared() {
     static const std::unique_ptr<SharedResources> shared = [] {
         DataOptions data;
         data.mocap = testing::SharedCmuDir().string();
@@ -26,7 +26,7 @@ const SharedResources& Shared() {
 // note's to time), written and read as a user's would be.
 scene::Scene SmallCrowd() {
     const auto dir = testing::ScratchDir("crowd_scene");
-    scenegen::WriteFamily(scenegen::GenerateFamily("crowd", 1, 4, Shared().character.box_model, 16),
+    scenegen::WriteFamily(scenegen::GenerateFamily("crowd", 1, 4, CrowdShared().character.box_model, 16),
                           "crowd", dir);
     return scene::LoadScene(dir / "crowd-0000.yaml");
 }
@@ -40,7 +40,7 @@ TEST(CrowdScenario, EveryCharacterArrivesAndNoTwoBodiesMeet) {
     MOCAPNAV_NEED_SHARED_DATA();
     const scene::Scene scene = SmallCrowd();
     const auto dir = testing::ScratchDir("crowd_run");
-    const CrowdResult r = RunCrowdScenario(Shared(), scene, ScenarioSettingsFrom(scene), dir);
+    const CrowdResult r = RunCrowdScenario(CrowdShared(), scene, ScenarioSettingsFrom(scene), dir);
     EXPECT_EQ(r.plan.solved(), 16);
     EXPECT_TRUE(r.separation.under_margin.empty())
         << r.separation.min_m << " m at frame " << r.separation.frame;
@@ -65,7 +65,7 @@ TEST(CrowdScenario, EveryCharacterArrivesAndNoTwoBodiesMeet) {
     const tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
     const auto again_dir = testing::ScratchDir("crowd_run_1thread");
     const CrowdResult again =
-        RunCrowdScenario(Shared(), scene, ScenarioSettingsFrom(scene), again_dir);
+        RunCrowdScenario(CrowdShared(), scene, ScenarioSettingsFrom(scene), again_dir);
     EXPECT_EQ(WithoutTimes(again.Json(scene)), WithoutTimes(r.Json(scene)));
     EXPECT_EQ(core::ReadFile(again_dir / "characters" / "c005" / "motion.bvh"),
               core::ReadFile(dir / "characters" / "c005" / "motion.bvh"));
@@ -77,7 +77,7 @@ TEST(CrowdScenario, RendersEveryCharacterInOneSequence) {
     const auto dir = testing::ScratchDir("crowd_render");
     ScenarioSettings settings = ScenarioSettingsFrom(scene);
     settings.render = false;
-    const CrowdResult r = RunCrowdScenario(Shared(), scene, settings, dir);
+    const CrowdResult r = RunCrowdScenario(CrowdShared(), scene, settings, dir);
     RenderOptions o;
     o.camera = "top";
     o.size = std::array<int, 2>{160, 90};
@@ -86,7 +86,7 @@ TEST(CrowdScenario, RendersEveryCharacterInOneSequence) {
     o.last = 35;
     o.video = false;
     o.strobe = 0;
-    const render::SequenceReport report = RenderCrowd(Shared(), scene, r, o, dir);
+    const render::SequenceReport report = RenderCrowd(CrowdShared(), scene, r, o, dir);
     EXPECT_EQ(report.frames, 6);
     EXPECT_TRUE(std::filesystem::exists(dir / "frames" / "frame_00030.png"));
     EXPECT_TRUE(std::filesystem::exists(dir / "closest.png"));
