@@ -70,6 +70,20 @@ std::string CaptionFont() {
         "does) or set MOCAPNAV_FONT to a .ttf file");
 }
 
+void TagFrame(Image& image, const Camera& camera, const std::vector<NameTag>& tags) {
+    const int size = std::max(9, image.height / 32);
+    for (const NameTag& t : tags) {
+        Eigen::Vector2f at;
+        if (!camera.Project(t.at, at) || at.x() < 0 || at.x() > 1 || at.y() < 0 || at.y() > 1)
+            continue;
+        // About half a caption's width to the left: 0.55 of its size a character.
+        const int x = static_cast<int>(at.x() * static_cast<float>(image.width)) -
+                      static_cast<int>(0.28 * size * static_cast<double>(t.text.size()));
+        const int y = static_cast<int>(at.y() * static_cast<float>(image.height)) - size;
+        Caption(image, x, y, t.text, size, t.color);
+    }
+}
+
 void AnnotateFrame(Image& image, const FrameAnnotations& a, int frame,
                    const std::vector<std::string>& frame_labels) {
     const int w = image.width, h = image.height;

@@ -276,6 +276,13 @@ CharacterView ViewWithCutaway(const SequenceRun& run, const Camera& camera,
     return MeasureCharacterView(run.world, camera, columns, rows, settings.cutaway);
 }
 
+// The overlays asked for, and the characters' names with the name overlay.
+void Annotate(const SequenceRun& run, const Camera& camera, int f, Image& image) {
+    const FrameAnnotations& a = run.settings.annotations;
+    if (a.Any()) AnnotateFrame(image, a, f, run.motion.frame_labels);
+    if (a.name && run.motion.tags) TagFrame(image, camera, run.motion.tags(f));
+}
+
 // One frame: the character posed, its view measured, the image rendered and handed on.
 void RenderOneFrame(const SequenceRun& run, int f, FrameWriter& writer, SequenceReport& report) {
     DynamicShapes shapes;
@@ -296,8 +303,7 @@ void RenderOneFrame(const SequenceRun& run, int f, FrameWriter& writer, Sequence
     report.render_s += stats.seconds;
     report.rays.Add(stats);
     ++report.frames;
-    if (run.settings.annotations.Any())
-        AnnotateFrame(image, run.settings.annotations, f, run.motion.frame_labels);
+    Annotate(run, camera, f, image);
     writer.Push(f, std::move(image), std::move(standard_error));
 }
 

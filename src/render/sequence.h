@@ -37,6 +37,8 @@ struct CharacterMotion {
     std::vector<std::string> frame_labels;  // behaviour per frame (empty: colour by side)
     // Extra moving shapes of a frame (the reduced model's boxes), or empty.
     std::function<void(int frame, DynamicShapes& out)> overlays;
+    // Names over the characters of a frame (a crowd's), drawn with the name overlay; or empty.
+    std::function<std::vector<NameTag>(int frame)> tags;
 };
 
 struct SequenceSettings {

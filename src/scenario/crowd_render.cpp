@@ -15,6 +15,7 @@ namespace {
 
 // One character on the crowd's timeline.
 struct CrowdBody {
+    std::string name;
     mocap::JointPositions joints;
     int first = 0;
     bool leaves = false;
@@ -45,7 +46,7 @@ std::vector<CrowdBody> BodiesOf(const SharedResources& shared, const scene::Scen
         const mocap::Clip clip = mocap::ClipFromDocument(
             synthesis::ToBvh(*shared.library, c.motion), "motion", shared.library->rig.unit_to_m);
         const auto& spec = scene.characters[i];
-        bodies.push_back({mocap::ComputeJointPositions(clip),
+        bodies.push_back({spec.name, mocap::ComputeJointPositions(clip),
                           static_cast<int>(std::lround(crowd.plan.agents[i].depart_s * fps)),
                           scene.arrivals_leave,
                           spec.color ? spec.color->cast<float>() : Palette(i)});
@@ -118,6 +119,16 @@ render::SequenceReport RenderCrowd(const SharedResources& shared, const scene::S
         for (const CrowdBody& b : bodies)
             if (const int k = b.Local(frame); k >= 0)
                 mannequin.Pose(b.joints.Frame(k), b.color, out);
+    };
+    const int head = shared.library->rig.parts[mocap::BodyPart::kHead];
+    motion.tags = [&bodies, head](int frame) {
+        std::vector<render::NameTag> tags;
+        for (const CrowdBody& b : bodies)
+            if (const int k = b.Local(frame); k >= 0)
+                tags.push_back({b.joints.At(k, head).cast<float>() + Eigen::Vector3f(0, 0, 0.3f),
+                                b.name,
+                                {0.95f, 0.95f, 0.95f}});
+        return tags;
     };
     render::SequenceReport report = render::RenderSequence(world, motion, s, dir, progress);
     report.embree_isa = render::IsaName(isa);

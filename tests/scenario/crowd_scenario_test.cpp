@@ -4,6 +4,7 @@
 #include <tbb/global_control.h>
 
 #include "core/atomic_file.h"
+#include "render/image.h"
 #include "scenario/crowd_render.h"
 #include "scenario/crowd_scenario.h"
 #include "scenario/plan_step.h"
@@ -26,8 +27,9 @@ const SharedResources& CrowdShared() {
 // note's to time), written and read as a user's would be.
 scene::Scene SmallCrowd() {
     const auto dir = testing::ScratchDir("crowd_scene");
-    scenegen::WriteFamily(scenegen::GenerateFamily("crowd", 1, 4, CrowdShared().character.box_model, 16),
-                          "crowd", dir);
+    scenegen::WriteFamily(
+        scenegen::GenerateFamily("crowd", 1, 4, CrowdShared().character.box_model, 16), "crowd",
+        dir);
     return scene::LoadScene(dir / "crowd-0000.yaml");
 }
 
@@ -94,6 +96,24 @@ TEST(CrowdScenario, RendersEveryCharacterInOneSequence) {
     // At frame 30 every character is on the floor (none has arrived): the moving shapes are
     // sixteen mannequins' worth.
     EXPECT_GT(report.views.front().silhouette_rays, 0);
+
+    // With the name overlay, the characters' names are drawn over them: the frame changes
+    // there and nowhere near its corners but the top left (the scene's name).
+    o.overlays = {"name"};
+    o.last = 30;
+    o.contact_sheets = false;
+    const auto named = testing::ScratchDir("crowd_render_named");
+    RenderCrowd(CrowdShared(), scene, r, o, named);
+    int w = 0, h = 0, w2 = 0, h2 = 0;
+    const auto plain = render::ReadImage8(dir / "frames" / "frame_00030.png", w, h);
+    const auto tagged = render::ReadImage8(named / "frames" / "frame_00030.png", w2, h2);
+    ASSERT_EQ(plain.size(), tagged.size());
+    int changed_below_title = 0;
+    for (int y = h / 5; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+            changed_below_title += plain[static_cast<size_t>(3 * (y * w + x))] !=
+                                   tagged[static_cast<size_t>(3 * (y * w + x))];
+    EXPECT_GT(changed_below_title, 20);
 }
 
 }  // namespace
