@@ -66,10 +66,14 @@ double BodyGap(const std::vector<Capsule>& x, const std::vector<Capsule>& y) {
 
 }  // namespace
 
+int LocalFrame(int frame, int first, int frames, bool leaves) {
+    if (leaves && frame - first >= frames) return -1;
+    return std::clamp(frame - first, 0, frames - 1);
+}
+
 const std::vector<Capsule>* BodyTrack::At(int frame) const {
-    const int last = static_cast<int>(poses.size()) - 1;
-    if (leaves && frame - first_frame > last) return nullptr;
-    return &poses[static_cast<size_t>(std::clamp(frame - first_frame, 0, last))];
+    const int k = LocalFrame(frame, first_frame, static_cast<int>(poses.size()), leaves);
+    return k < 0 ? nullptr : &poses[static_cast<size_t>(k)];
 }
 
 double CapsuleGap(const Capsule& x, const Capsule& y) {

@@ -15,6 +15,11 @@ struct Capsule {
     double radius_m = 0.05;
 };
 
+// A body's own frame at timeline frame `frame`, for a motion of `frames` frames that starts at
+// timeline frame `first`: its first before then, its last after it ends, or -1 once it has
+// left (`leaves`).
+int LocalFrame(int frame, int first, int frames, bool leaves);
+
 // One character's body on the common timeline: its poses from `first_frame` on; before it
 // the first pose (standing at its start), after them the last (arrived), or none once it has
 // left.

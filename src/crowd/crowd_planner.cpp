@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <unordered_map>
 
 #include <fmt/format.h>
 
@@ -13,6 +12,7 @@
 #include "planner/bezier.h"
 #include "planner/planning_context.h"
 #include "planner/roadmap_query.h"
+#include "scene/floor_grid.h"
 
 namespace mocapnav::crowd {
 
@@ -32,10 +32,14 @@ std::string_view AgentStatusName(AgentStatus status) {
     return "?";
 }
 
-int CrowdPlan::solved() const {
+namespace {
+int Solved(const std::vector<AgentPlan>& plans) {
     return static_cast<int>(
-        std::count_if(agents.begin(), agents.end(), [](const AgentPlan& a) { return a.solved(); }));
+        std::count_if(plans.begin(), plans.end(), [](const AgentPlan& a) { return a.solved(); }));
 }
+}  // namespace
+
+int CrowdPlan::solved() const { return Solved(agents); }
 
 std::vector<scene::CharacterSpec> CharactersOf(const scene::Scene& scene) {
     if (!scene.characters.empty()) return scene.characters;
@@ -67,12 +71,12 @@ scene::Obstacle StandingBox(const Eigen::Vector2d& p, double spacing_m) {
     return o;
 }
 
-// Every roadmap edge's local path as points about 0.2 m apart, in floor cells of `cell_m`,
-// to find the edges that pass near a point.
+// Every roadmap edge's local path as points about 0.2 m apart, in a floor grid, to find the
+// edges that pass near a point.
 class EdgeIndex {
   public:
     EdgeIndex(const planner::Roadmap& map, const planner::LocalPathLimits& limits, double cell_m)
-        : cell_(cell_m) {
+        : grid_(cell_m) {
         const auto line = [](double h) { return Eigen::Vector2d(std::cos(h), std::sin(h)); };
         for (size_t e = 0; e < map.edges.size(); ++e) {
             const planner::RoadmapEdge& edge = map.edges[e];
@@ -85,29 +89,24 @@ class EdgeIndex {
             const int n = std::max(2, static_cast<int>(std::ceil(edge.length_m / 0.2)) + 1);
             for (int i = 0; i < n; ++i) {
                 const Eigen::Vector2d p = curve.Point(i / double(n - 1));
-                cells_[Key(p, 0, 0)].push_back({static_cast<int>(e), p});
+                grid_.Insert(static_cast<int>(points_.size()), p, p);
+                points_.push_back({static_cast<int>(e), p});
             }
         }
     }
-    // Marks every edge that passes within `reach` (at most a cell) of `q`.
+    // Marks every edge that passes within `reach` of `q`.
     void MarkNear(const Eigen::Vector2d& q, double reach, std::vector<char>& marked) const {
-        for (int dx = -1; dx <= 1; ++dx)
-            for (int dy = -1; dy <= 1; ++dy)
-                if (auto it = cells_.find(Key(q, dx, dy)); it != cells_.end())
-                    for (const auto& [e, p] : it->second)
-                        if ((p - q).squaredNorm() < reach * reach)
-                            marked[static_cast<size_t>(e)] = 1;
+        std::vector<int> near;
+        grid_.Query(q.array() - reach, q.array() + reach, near);
+        for (int id : near) {
+            const auto& [e, p] = points_[static_cast<size_t>(id)];
+            if ((p - q).squaredNorm() < reach * reach) marked[static_cast<size_t>(e)] = 1;
+        }
     }
 
   private:
-    std::int64_t Key(const Eigen::Vector2d& p, int dx, int dy) const {
-        const auto c = [&](double v, int d) {
-            return static_cast<std::int64_t>(std::floor(v / cell_)) + d;
-        };
-        return c(p.x(), dx) * 4000037 + c(p.y(), dy);
-    }
-    double cell_;
-    std::unordered_map<std::int64_t, std::vector<std::pair<int, Eigen::Vector2d>>> cells_;
+    scene::FloorGrid grid_;
+    std::vector<std::pair<int, Eigen::Vector2d>> points_;  // edge, point
 };
 
 // The samples of a path walked at `speed` instead: positions and headings between the old
@@ -133,8 +132,13 @@ std::vector<planner::PathSample> AtSpeed(const std::vector<planner::PathSample>&
     return out;
 }
 
-TimedPath TimedPathOf(const std::vector<planner::PathSample>& samples) {
+// The path of `samples` leaving at `depart_s` at `speed_mps`.
+TimedPath TimedPathOf(const std::vector<planner::PathSample>& samples, double depart_s,
+                      double speed_mps, bool leaves) {
     TimedPath t;
+    t.depart_s = depart_s;
+    t.speed_mps = speed_mps;
+    t.leaves = leaves;
     for (const planner::PathSample& s : samples) {
         if (!t.s_m.empty() && s.s_m <= t.s_m.back()) continue;
         t.points.push_back(s.position);
@@ -171,24 +175,14 @@ class OrderPlanner {
                 (Eigen::Vector2d(c.goal.x, c.goal.y) - Eigen::Vector2d(c.start.x, c.start.y))
                     .norm();
             moves[i] = PlanAgent(c, Standing(order, rank, plans), table, a);
-            if (a.solved()) {
-                table.Reserve(Timed(a));
-            } else {
-                table.Reserve(StandingAt({c.start.x, c.start.y}));
-            }
+            table.Reserve(a.solved() ? TimedPathOf(a.plan.samples, a.depart_s, a.speed_mps,
+                                                   scene_.arrivals_leave)
+                                     : StandingAt({c.start.x, c.start.y}));
         }
         return plans;
     }
 
   private:
-    TimedPath Timed(const AgentPlan& a) const {
-        TimedPath t = TimedPathOf(a.plan.samples);
-        t.depart_s = a.depart_s;
-        t.speed_mps = a.speed_mps;
-        t.leaves = scene_.arrivals_leave;
-        return t;
-    }
-
     struct Still {
         Points waiting, arrived;  // at their starts (planned after it), at their ends (before)
         // At their ends, but not before it could pass there; or at their starts, but gone by then.
@@ -199,13 +193,13 @@ class OrderPlanner {
             return all;
         }
     };
+    // How long a character planned later stands at its start once it may go: one waiting longer
+    // than that where this one passes finds no plan, and the next order plans it earlier.
+    static constexpr double kLeaving = 3.0;
     // Where the others stand still while character order[rank] walks: those after it at their
     // starts; those before it at their goals (or starts, unsolved), unless it can pass there
     // before they arrive (the space-time check then sees whether it does). Those that stand at
     // its own start or goal are left to the space-time check.
-    // How long a character planned later stands at its start once it may go: one waiting longer
-    // than that where this one passes finds no plan, and the next order plans it earlier.
-    static constexpr double kLeaving = 3.0;
     Still Standing(const std::vector<int>& order, size_t rank,
                    const std::vector<AgentPlan>& plans) const {
         const scene::CharacterSpec& me = agents_[static_cast<size_t>(order[rank])];
@@ -277,10 +271,12 @@ class OrderPlanner {
                 if (a.status != AgentStatus::kDeadlock) return 0;
                 return Query(c, still.arrived, ps).solved() ? +1 : -1;
             }
-            const std::optional<Eigen::Vector2d> met =
-                table.FirstConflict(AtOnce(c, speed, tried.plan));
-            const bool ok = Schedule(c, speed, table, tried);
-            if (ok && (!a.solved() || tried.arrive_s < a.arrive_s)) {
+            // Leaving at once at its own speed, first; then whatever Schedule finds clear.
+            TimedPath path =
+                TimedPathOf(tried.plan.samples, c.start_time_s, speed, scene_.arrivals_leave);
+            const std::optional<Eigen::Vector2d> met = table.FirstConflict(path);
+            if (Schedule(c, speed, table, path, tried) &&
+                (!a.solved() || tried.arrive_s < a.arrive_s)) {
                 a = std::move(tried);
                 a.status = AgentStatus::kSolved;
             }
@@ -298,16 +294,6 @@ class OrderPlanner {
         }
         if (a.speed_mps != speed) a.plan.samples = AtSpeed(a.plan.samples, a.speed_mps, ps.fps);
         return 0;
-    }
-
-    // The path leaving at once at the preferred speed.
-    TimedPath AtOnce(const scene::CharacterSpec& c, double speed,
-                     const planner::PlanResult& plan) const {
-        TimedPath t = TimedPathOf(plan.samples);
-        t.leaves = scene_.arrivals_leave;
-        t.depart_s = c.start_time_s;
-        t.speed_mps = speed;
-        return t;
     }
 
     planner::PlanResult Query(const scene::CharacterSpec& c, const Points& standing,
@@ -331,30 +317,20 @@ class OrderPlanner {
                 AgentPlan& a) const {
         const planner::QueryResult alone = planner::QueryRoadmap(
             planner_.context(), planner_.roadmap(), planner_.adjacency(), c.start, c.goal);
+        using planner::PlanStatus;
         a.plan = among;
-        a.reason = among.reason;
-        switch (alone.status) {
-            case planner::PlanStatus::kSolved:
-                a.status = AgentStatus::kDeadlock;
-                a.reason = "characters standing still block every route: " + a.reason;
-                return;
-            case planner::PlanStatus::kStartBlocked:
-                a.status = AgentStatus::kStartBlocked;
-                break;
-            case planner::PlanStatus::kGoalBlocked:
-                a.status = AgentStatus::kGoalBlocked;
-                break;
-            default:
-                a.status = AgentStatus::kNoRoute;
-        }
-        a.reason = alone.reason;
+        a.status = alone.status == PlanStatus::kSolved         ? AgentStatus::kDeadlock
+                   : alone.status == PlanStatus::kStartBlocked ? AgentStatus::kStartBlocked
+                   : alone.status == PlanStatus::kGoalBlocked  ? AgentStatus::kGoalBlocked
+                                                               : AgentStatus::kNoRoute;
+        a.reason = a.status == AgentStatus::kDeadlock
+                       ? "characters standing still block every route: " + among.reason
+                       : alone.reason;
     }
 
     // The earliest arrival among the departures and speeds tried whose timed path is clear.
     bool Schedule(const scene::CharacterSpec& c, double speed, const SpaceTimeTable& table,
-                  AgentPlan& a) const {
-        TimedPath path = TimedPathOf(a.plan.samples);
-        path.leaves = scene_.arrivals_leave;
+                  TimedPath& path, AgentPlan& a) const {
         struct Try {
             double arrive, depart, speed;
         };
@@ -398,10 +374,7 @@ double MinCentreDistance(const std::vector<AgentPlan>& plans, const CrowdSetting
     double best = std::numeric_limits<double>::infinity();
     for (const AgentPlan& a : plans) {
         if (!a.solved()) continue;
-        TimedPath t = TimedPathOf(a.plan.samples);
-        t.depart_s = a.depart_s;
-        t.speed_mps = a.speed_mps;
-        t.leaves = leave;
+        const TimedPath t = TimedPathOf(a.plan.samples, a.depart_s, a.speed_mps, leave);
         best = std::min(best, table.Closest(t));
         table.Reserve(t);
     }
@@ -441,10 +414,7 @@ CrowdPlan PlanCrowd(const planner::Planner& planner, const scene::Scene& scene,
         order = std::move(next);
         std::vector<AgentPlan> again = planner_of.Plan(order, moves);
         ++best.orders_tried;
-        const auto solved = [](const std::vector<AgentPlan>& v) {
-            return std::count_if(v.begin(), v.end(), [](const AgentPlan& a) { return a.solved(); });
-        };
-        if (solved(again) > solved(best.agents)) best.agents = std::move(again);
+        if (Solved(again) > Solved(best.agents)) best.agents = std::move(again);
     }
     best.min_centre_distance_m = MinCentreDistance(best.agents, settings, scene.arrivals_leave);
     best.seconds = watch.Elapsed();

@@ -19,8 +19,7 @@ namespace mocapnav::crowd {
 
 struct CrowdSettings {
     // Between two characters' centres: two bodies' reach (2 x 0.5 m: a foot a stride ahead of
-    // the pelvis, an arm swinging out, measured on the crowd family's walks side by side) and
-    // the 0.1 m margin the bodies keep.
+    // the pelvis, an arm swinging out) and the 0.1 m margin the bodies keep.
     double spacing_m = 1.1;
     double time_step_s = 0.1;
     double wait_step_s = 0.5;  // departures tried this far apart

@@ -26,11 +26,16 @@ std::uint64_t SpaceTimeTable::Key(long step, const Eigen::Vector2d& p, int dx, i
 void SpaceTimeTable::Reserve(const TimedPath& path) {
     const int j = static_cast<int>(paths_.size());
     paths_.push_back(path);
-    top_speed_mps_ = std::max(top_speed_mps_, path.speed_mps);
     last_arrival_s_ = std::max(last_arrival_s_, path.arrive_s());
     for (long k = 0, end = StepsTo(path.arrive_s(), dt_); k <= end; ++k)
         moving_[Key(k, path.At(static_cast<double>(k) * dt_))].push_back(j);
     if (!path.leaves) parked_[Key(kParked, path.points.back())].push_back(j);
+}
+
+long SpaceTimeTable::LastStep(const TimedPath& path) const {
+    return StepsTo(path.leaves ? path.arrive_s() : std::max(path.arrive_s(), last_arrival_s_),
+                   dt_) +
+           1;
 }
 
 double SpaceTimeTable::MarginOf(const TimedPath& a, const TimedPath& b) const {
@@ -56,13 +61,10 @@ bool SpaceTimeTable::ForEachNear(long k, const Eigen::Vector2d& p, Near&& near) 
 }
 
 std::optional<Eigen::Vector2d> SpaceTimeTable::FirstConflict(const TimedPath& path) const {
-    const long end =
-        StepsTo(path.leaves ? path.arrive_s() : std::max(path.arrive_s(), last_arrival_s_), dt_) +
-        1;
     std::optional<Eigen::Vector2d> hit;
-    for (long k = 0; k <= end && !hit; ++k) {
-        const Eigen::Vector2d p = path.At(static_cast<double>(k) * dt_);
+    for (long k = 0, end = LastStep(path); k <= end && !hit; ++k) {
         const double t = static_cast<double>(k) * dt_;
+        const Eigen::Vector2d p = path.At(t);
         ForEachNear(k, p, [&](int j, const Eigen::Vector2d& q) {
             const TimedPath& other = paths_[static_cast<size_t>(j)];
             // Two still waiting where the scene put them are not the planner's to part; two it
@@ -80,10 +82,7 @@ std::optional<Eigen::Vector2d> SpaceTimeTable::FirstConflict(const TimedPath& pa
 
 double SpaceTimeTable::Closest(const TimedPath& path) const {
     double best = std::numeric_limits<double>::infinity();
-    const long end =
-        StepsTo(path.leaves ? path.arrive_s() : std::max(path.arrive_s(), last_arrival_s_), dt_) +
-        1;
-    for (long k = 0; k <= end; ++k) {
+    for (long k = 0, end = LastStep(path); k <= end; ++k) {
         const Eigen::Vector2d p = path.At(static_cast<double>(k) * dt_);
         ForEachNear(k, p, [&](int, const Eigen::Vector2d& q) {
             best = std::min(best, (p - q).norm());

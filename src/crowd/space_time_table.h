@@ -39,8 +39,10 @@ class SpaceTimeTable {
     template <typename Near>
     bool ForEachNear(long k, const Eigen::Vector2d& p, Near&& near) const;
     double MarginOf(const TimedPath& a, const TimedPath& b) const;
+    // The last step to check `path` at: its arrival, or, if it stays, the last one's.
+    long LastStep(const TimedPath& path) const;
 
-    double spacing_, dt_, cell_m_, top_speed_mps_ = 0, last_arrival_s_ = 0;
+    double spacing_, dt_, cell_m_, last_arrival_s_ = 0;
     std::vector<TimedPath> paths_;
     // (step, cell) -> paths there at that step, until they arrive; cell -> paths parked there.
     std::unordered_map<std::uint64_t, std::vector<int>> moving_, parked_;

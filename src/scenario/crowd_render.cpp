@@ -16,16 +16,11 @@ namespace {
 // One character on the crowd's timeline.
 struct CrowdBody {
     std::string name;
-    mocap::JointPositions joints;
+    const mocap::JointPositions* joints;
     int first = 0;
     bool leaves = false;
     render::Rgb color;
-    // Its frame at timeline frame `f`, or -1 once it has left.
-    int Local(int f) const {
-        const int last = joints.num_frames() - 1;
-        if (leaves && f - first > last) return -1;
-        return std::clamp(f - first, 0, last);
-    }
+    int Local(int f) const { return crowd::LocalFrame(f, first, joints->num_frames(), leaves); }
 };
 
 // Colours apart from one another and from the grey floor and obstacles (each character's own
@@ -37,18 +32,12 @@ render::Rgb Palette(size_t i) {
     return kColors[i % std::size(kColors)];
 }
 
-std::vector<CrowdBody> BodiesOf(const SharedResources& shared, const scene::Scene& scene,
-                                const CrowdResult& crowd, double fps) {
+std::vector<CrowdBody> BodiesOf(const scene::Scene& scene, const CrowdResult& crowd) {
     std::vector<CrowdBody> bodies;
-    for (size_t i = 0; i < crowd.characters.size(); ++i) {
-        const ScenarioResult& c = crowd.characters[i];
-        if (c.motion.frames.empty()) continue;
-        const mocap::Clip clip = mocap::ClipFromDocument(
-            synthesis::ToBvh(*shared.library, c.motion), "motion", shared.library->rig.unit_to_m);
+    for (size_t i = 0; i < crowd.joints.size(); ++i) {
+        if (crowd.joints[i].num_frames() == 0) continue;
         const auto& spec = scene.characters[i];
-        bodies.push_back({spec.name, mocap::ComputeJointPositions(clip),
-                          static_cast<int>(std::lround(crowd.plan.agents[i].depart_s * fps)),
-                          scene.arrivals_leave,
+        bodies.push_back({spec.name, &crowd.joints[i], crowd.FirstFrame(i), scene.arrivals_leave,
                           spec.color ? spec.color->cast<float>() : Palette(i)});
     }
     if (bodies.empty()) throw core::InputError({scene.file.string()}, "no character to render");
@@ -59,13 +48,13 @@ std::vector<CrowdBody> BodiesOf(const SharedResources& shared, const scene::Scen
 // the follow and demo cameras frame.
 mocap::JointPositions Centroids(const std::vector<CrowdBody>& bodies, int frames) {
     mocap::JointPositions c(frames, 1);
-    Eigen::Vector3d last = bodies.front().joints.At(0, 0);
+    Eigen::Vector3d last = bodies.front().joints->At(0, 0);
     for (int f = 0; f < frames; ++f) {
         Eigen::Vector3d sum = Eigen::Vector3d::Zero();
         int n = 0;
         for (const CrowdBody& b : bodies)
             if (const int k = b.Local(f); k >= 0) {
-                sum += b.joints.At(k, 0);
+                sum += b.joints->At(k, 0);
                 ++n;
             }
         if (n > 0) last = sum / n;
@@ -78,9 +67,9 @@ render::Framing CrowdFraming(const scene::Scene& scene, const std::vector<CrowdB
     render::Framing f;
     float top = 0;
     for (const CrowdBody& b : bodies)
-        for (int k = 0; k < b.joints.num_frames(); ++k)
-            for (int j = 0; j < b.joints.num_joints(); ++j)
-                top = std::max(top, static_cast<float>(b.joints.Height(k, j)));
+        for (int k = 0; k < b.joints->num_frames(); ++k)
+            for (int j = 0; j < b.joints->num_joints(); ++j)
+                top = std::max(top, static_cast<float>(b.joints->Height(k, j)));
     f.bounds = render::FramingBounds(scene, nullptr, top + 0.15f);
     for (const scene::Obstacle& ob : scene.obstacles)
         f.obstacles.emplace_back(ob.mesh.Min().cast<float>(), ob.mesh.Max().cast<float>());
@@ -99,11 +88,8 @@ render::SequenceReport RenderCrowd(const SharedResources& shared, const scene::S
                                    const std::filesystem::path& dir,
                                    const render::ProgressFn& progress) {
     render::SequenceSettings s = SequenceSettingsFor(scene, options);
-    const auto moving =
-        std::find_if(crowd.characters.begin(), crowd.characters.end(),
-                     [](const ScenarioResult& c) { return !c.motion.frames.empty(); });
-    const double fps = moving == crowd.characters.end() ? 30.0 : moving->motion.fps;
-    const std::vector<CrowdBody> bodies = BodiesOf(shared, scene, crowd, fps);
+    const double fps = crowd.fps;
+    const std::vector<CrowdBody> bodies = BodiesOf(scene, crowd);
     const mocap::JointPositions centroids = Centroids(bodies, std::max(1, crowd.frames));
     const mocap::Skeleton& skeleton = *shared.library->rig.skeleton;
     const render::Mannequin mannequin(skeleton, shared.library->rig.parts,
@@ -118,14 +104,14 @@ render::SequenceReport RenderCrowd(const SharedResources& shared, const scene::S
     motion.pose = [&](int frame, const std::optional<render::Rgb>&, render::DynamicShapes& out) {
         for (const CrowdBody& b : bodies)
             if (const int k = b.Local(frame); k >= 0)
-                mannequin.Pose(b.joints.Frame(k), b.color, out);
+                mannequin.Pose(b.joints->Frame(k), b.color, out);
     };
     const int head = shared.library->rig.parts[mocap::BodyPart::kHead];
     motion.tags = [&bodies, head](int frame) {
         std::vector<render::NameTag> tags;
         for (const CrowdBody& b : bodies)
             if (const int k = b.Local(frame); k >= 0)
-                tags.push_back({b.joints.At(k, head).cast<float>() + Eigen::Vector3f(0, 0, 0.3f),
+                tags.push_back({b.joints->At(k, head).cast<float>() + Eigen::Vector3f(0, 0, 0.3f),
                                 b.name,
                                 {0.95f, 0.95f, 0.95f}});
         return tags;

@@ -16,18 +16,13 @@ namespace mocapnav::scenario {
 namespace {
 
 // A character's whole body as capsules at every frame of its motion, in scene coordinates.
-crowd::BodyTrack TrackOf(const synthesis::MotionLibrary& lib, const std::string& name,
-                         const synthesis::SynthesisResult& motion, int first_frame) {
-    const std::vector<anim::BodyCapsule> capsules = anim::BodyCapsules(lib.rig);
-    const Eigen::Affine3d to_scene = lib.rig.SceneFromFile();
+crowd::BodyTrack TrackOf(const std::vector<anim::BodyCapsule>& capsules, const std::string& name,
+                         const mocap::JointPositions& joints, int first_frame) {
     crowd::BodyTrack track{name, {}, first_frame};
-    Eigen::Matrix3Xd joints;
-    for (const synthesis::SynthFrame& f : motion.frames) {
-        anim::PoseJointPositions(*lib.rig.skeleton, f.pose, joints);
+    for (int f = 0; f < joints.num_frames(); ++f) {
         std::vector<crowd::Capsule>& pose = track.poses.emplace_back();
         for (const anim::BodyCapsule& c : capsules)
-            pose.push_back(
-                {to_scene * joints.col(c.from), to_scene * joints.col(c.to), c.radius_m});
+            pose.push_back({joints.At(f, c.from), joints.At(f, c.to), c.radius_m});
     }
     return track;
 }
@@ -58,6 +53,7 @@ void SynthesizeCharacters(const SharedResources& shared, const scene::Scene& sce
                           CrowdResult& r) {
     const std::vector<scene::CharacterSpec> specs = crowd::CharactersOf(scene);
     r.characters.resize(specs.size());
+    r.joints.resize(specs.size());
     tbb::parallel_for(size_t{0}, specs.size(), [&](size_t i) {
         const crowd::AgentPlan& plan = r.plan.agents[i];
         ScenarioResult& out = r.characters[i];
@@ -71,6 +67,10 @@ void SynthesizeCharacters(const SharedResources& shared, const scene::Scene& sce
         std::filesystem::create_directories(here);
         try {
             out = RunScenario(shared, run.scene, run.settings, here);
+            if (!out.motion.frames.empty())
+                r.joints[i] = mocap::ComputeJointPositions(
+                    mocap::ClipFromDocument(synthesis::ToBvh(*shared.library, out.motion), "motion",
+                                            shared.library->rig.unit_to_m));
         } catch (const core::InputError& e) {
             out.status = core::ScenarioStatus::kFailed;
             out.error = e.what();
@@ -78,34 +78,29 @@ void SynthesizeCharacters(const SharedResources& shared, const scene::Scene& sce
     });
 }
 
-void CheckBodies(const SharedResources& shared, double fps, bool leave, CrowdResult& r) {
+void CheckBodies(const SharedResources& shared, bool leave, CrowdResult& r) {
+    const std::vector<anim::BodyCapsule> capsules = anim::BodyCapsules(shared.library->rig);
     std::vector<crowd::BodyTrack> tracks;
+    std::vector<int> character;  // of each track
     for (size_t i = 0; i < r.characters.size(); ++i) {
-        const ScenarioResult& c = r.characters[i];
-        if (c.motion.frames.empty()) continue;
-        const int first = static_cast<int>(std::lround(r.plan.agents[i].depart_s * fps));
-        tracks.push_back(TrackOf(*shared.library, r.plan.agents[i].name, c.motion, first));
+        if (r.joints[i].num_frames() == 0) continue;
+        tracks.push_back(TrackOf(capsules, r.plan.agents[i].name, r.joints[i], r.FirstFrame(i)));
         tracks.back().leaves = leave;
-        r.frames = std::max(r.frames, first + static_cast<int>(c.motion.frames.size()));
+        character.push_back(static_cast<int>(i));
+        r.frames = std::max(r.frames, r.FirstFrame(i) + r.joints[i].num_frames());
     }
     r.separation = crowd::CheckSeparation(tracks, r.frames, r.margin_m);
-    // The report's pair indices name characters of the scene, not of the tracks.
-    const auto scene_index = [&](int t) {
-        if (t < 0) return t;
-        for (size_t i = 0; i < r.plan.agents.size(); ++i)
-            if (r.plan.agents[i].name == tracks[static_cast<size_t>(t)].name)
-                return static_cast<int>(i);
-        return -1;
-    };
-    r.separation.a = scene_index(r.separation.a);
-    r.separation.b = scene_index(r.separation.b);
+    // The report's pair indices name characters of the scene, not tracks.
+    const auto of = [&](int t) { return t < 0 ? t : character[static_cast<size_t>(t)]; };
+    r.separation.a = of(r.separation.a);
+    r.separation.b = of(r.separation.b);
     for (auto& run : r.separation.under_margin) {
-        run.a = scene_index(run.a);
-        run.b = scene_index(run.b);
+        run.a = of(run.a);
+        run.b = of(run.b);
     }
 }
 
-nlohmann::json CharacterJson(const crowd::AgentPlan& a, const ScenarioResult& c, double fps) {
+nlohmann::json CharacterJson(const crowd::AgentPlan& a, const ScenarioResult& c, int first_frame) {
     nlohmann::json j = {{"name", a.name},
                         {"status", crowd::AgentStatusName(a.status)},
                         {"priority", a.priority},
@@ -120,7 +115,7 @@ nlohmann::json CharacterJson(const crowd::AgentPlan& a, const ScenarioResult& c,
               {"arrive_s", a.arrive_s},
               {"path_length_m", length},
               {"path_length_ratio", a.straight_m > 0 ? length / a.straight_m : 1.0},
-              {"first_frame", static_cast<int>(std::lround(a.depart_s * fps))},
+              {"first_frame", first_frame},
               {"frames", c.motion.frames.size()},
               {"labels", c.labels()},
               {"motion_status", core::ScenarioStatusName(c.status)}});
@@ -131,14 +126,15 @@ nlohmann::json CharacterJson(const crowd::AgentPlan& a, const ScenarioResult& c,
 
 }  // namespace
 
+int CrowdResult::FirstFrame(size_t i) const {
+    return static_cast<int>(std::lround(plan.agents[i].depart_s * fps));
+}
+
 nlohmann::json CrowdResult::Json(const scene::Scene& scene) const {
     nlohmann::json list = nlohmann::json::array();
-    const double fps = characters.empty() || characters.front().motion.fps <= 0
-                           ? 30.0
-                           : characters.front().motion.fps;
     double arrive_sum = 0, ratio_sum = 0;
     for (size_t i = 0; i < plan.agents.size(); ++i) {
-        list.push_back(CharacterJson(plan.agents[i], characters[i], fps));
+        list.push_back(CharacterJson(plan.agents[i], characters[i], FirstFrame(i)));
         if (!plan.agents[i].solved()) continue;
         arrive_sum += plan.agents[i].arrive_s;
         ratio_sum += list.back()["path_length_ratio"].get<double>();
@@ -183,6 +179,7 @@ CrowdResult RunCrowdScenario(const SharedResources& shared, const scene::Scene& 
                              const crowd::CrowdSettings& crowd, double margin_m) {
     CrowdResult r;
     r.margin_m = margin_m;
+    r.fps = settings.synthesis.fps;
     std::filesystem::create_directories(dir);
     planner::Planner planner(scene, shared.character.box_model,
                              PlannerSettingsFor(scene, settings));
@@ -199,7 +196,7 @@ CrowdResult RunCrowdScenario(const SharedResources& shared, const scene::Scene& 
     }
     {
         const core::Stopwatch watch;
-        CheckBodies(shared, settings.synthesis.fps, scene.arrivals_leave, r);
+        CheckBodies(shared, scene.arrivals_leave, r);
         r.separation_s = watch.Elapsed();
     }
     core::WriteFileAtomic(dir / "crowd.json", r.Json(scene).dump(2) + "\n");

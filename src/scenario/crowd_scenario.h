@@ -10,6 +10,7 @@
 
 #include "crowd/body_separation.h"
 #include "crowd/crowd_planner.h"
+#include "mocap/forward_kinematics.h"
 #include "scenario/scenario.h"
 
 namespace mocapnav::scenario {
@@ -17,9 +18,15 @@ namespace mocapnav::scenario {
 struct CrowdResult {
     crowd::CrowdPlan plan;
     std::vector<ScenarioResult> characters;  // in the scene's order; empty motion when unsolved
+    // Per character, its motion's joints in scene metres (none without a motion): what the
+    // body check and the render pose.
+    std::vector<mocap::JointPositions> joints;
     crowd::SeparationReport separation;
     double margin_m = 0.1;
-    int frames = 0;  // of the common timeline
+    double fps = 30;  // of the motions and the common timeline
+    int frames = 0;   // of the common timeline
+    // The timeline frame character i departs at.
+    int FirstFrame(size_t i) const;
     double roadmap_s = 0, synthesis_s = 0, separation_s = 0;
     nlohmann::json Json(const scene::Scene& scene) const;
 };

@@ -117,7 +117,7 @@ void ReadFloor(const core::YamlValue& floor, Scene& s) {
                                kMaxFloorSideM));
 }
 
-std::optional<Eigen::Vector3d> ReadColor(const core::YamlValue& c) {
+Eigen::Vector3d ReadColor(const core::YamlValue& c) {
     const std::vector<double> rgb = c.AsDoubles(3);
     for (double v : rgb)
         if (v < 0 || v > 1) c.Fail("expected [r, g, b], each 0 to 1 (linear albedo)");

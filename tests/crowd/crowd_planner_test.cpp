@@ -83,15 +83,12 @@ TEST(CrowdPlanner, CrossingCharactersKeepTheSpacing) {
     ASSERT_EQ(p.solved(), 2);
     EXPECT_GE(Closest(p.agents[0], p.agents[1]), CrowdSettings{}.spacing_m - 0.05);
     // Both on straight lines through the same point at the same speed: one waits, slows or
-    // steps aside, and neither takes more than a few seconds longer than alone.
+    // steps aside (the spacing above), and neither takes more than a few seconds longer than
+    // alone.
     for (const AgentPlan& a : p.agents) {
         EXPECT_LE(a.plan.samples.back().s_m, 1.3 * a.straight_m) << a.name;
         EXPECT_LE(a.arrive_s, 10 / 1.2 + 4) << a.name;
     }
-    EXPECT_FALSE(p.agents[0].depart_s == 0 && p.agents[1].depart_s == 0 &&
-                 p.agents[0].speed_mps == p.agents[1].speed_mps &&
-                 p.agents[0].plan.samples.back().s_m < 10.01 &&
-                 p.agents[1].plan.samples.back().s_m < 10.01);
 }
 
 TEST(CrowdPlanner, AWalledInCharacterFailsAloneWithItsReason) {
