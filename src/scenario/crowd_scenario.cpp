@@ -27,6 +27,21 @@ crowd::BodyTrack TrackOf(const std::vector<anim::BodyCapsule>& capsules, const s
     return track;
 }
 
+// Every joint of every frame of a motion, in scene metres: the rig posed frame by frame (the
+// positions motion.bvh gives, without writing it out and reading it back).
+mocap::JointPositions SceneJoints(const anim::CharacterRig& rig,
+                                  const synthesis::SynthesisResult& motion) {
+    const int frames = static_cast<int>(motion.frames.size());
+    mocap::JointPositions out(frames, rig.skeleton->num_joints());
+    const Eigen::Affine3d to_scene = rig.SceneFromFile();
+    Eigen::Matrix3Xd joints;
+    for (int f = 0; f < frames; ++f) {
+        anim::PoseJointPositions(*rig.skeleton, motion.frames[static_cast<size_t>(f)].pose, joints);
+        out.Frame(f) = to_scene * joints;
+    }
+    return out;
+}
+
 // The character's own scene (its start and goal) and settings: the crowd's plan followed,
 // nothing rendered or drawn.
 struct CharacterRun {
@@ -67,10 +82,7 @@ void SynthesizeCharacters(const SharedResources& shared, const scene::Scene& sce
         std::filesystem::create_directories(here);
         try {
             out = RunScenario(shared, run.scene, run.settings, here);
-            if (!out.motion.frames.empty())
-                r.joints[i] = mocap::ComputeJointPositions(
-                    mocap::ClipFromDocument(synthesis::ToBvh(*shared.library, out.motion), "motion",
-                                            shared.library->rig.unit_to_m));
+            r.joints[i] = SceneJoints(shared.library->rig, out.motion);
         } catch (const core::InputError& e) {
             out.status = core::ScenarioStatus::kFailed;
             out.error = e.what();
